@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.20)
+project(shopchimp LANGUAGES CXX VERSION 0.1.0)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(SHOPCHIMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHOPCHIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SHOPCHIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
+
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# Libraries, bottom-up: each folder is one layer of the architecture.
+add_subdirectory(support)      # source files, diagnostics, search limits
+add_subdirectory(lisp)         # Lisp values, printer and the evaluator for SHOP's Lisp subset
+add_subdirectory(parsers)      # readers: Lisp s-expressions, CHIMP .ddl/.pdl
+add_subdirectory(plan)         # the one plan model + validation, Gantt, JSON, IPC output
+add_subdirectory(shop)         # SHOP2/SHOP3-compatible HTN engine
+add_subdirectory(chimp)        # CHIMP hierarchical hybrid meta-CSP planner
+add_subdirectory(translators)  # SHOP2 -> CHIMP, plan post-pass
+add_subdirectory(cli)          # the shopchimp program
+
+if(SHOPCHIMP_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(SHOPCHIMP_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(bench)
+  endif()
+endif()

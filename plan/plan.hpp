@@ -1,0 +1,52 @@
+#pragma once
+// The one plan model. SHOP plans (totally ordered), post-passed SHOP plans (partially
+// ordered by shared resources) and CHIMP plans (flexible time windows) are all converted to
+// this form, so that validation output, Gantt charts, JSON/IPC output and the comparison
+// are written once. Everything here is display-ready text plus integer times; engines keep
+// their own richer internal models.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sc::plan {
+
+// Flexible time window of an action, in the plan's time unit (CHIMP: ms; serial SHOP plans
+// and post-passed plans: one unit per action unless durations are supplied).
+struct TimeWindow {
+  int64_t earliest_start = 0;
+  int64_t latest_start = 0;
+  int64_t earliest_end = 0;
+  int64_t latest_end = 0;
+};
+
+struct Action {
+  std::string name;               // as printed by the engine, e.g. "!MOVE_BASE" or "!move_base"
+  std::vector<std::string> args;  // printed arguments
+  std::string cost;               // printed cost ("1.0"); empty when the engine has none
+  std::optional<TimeWindow> time;
+  std::vector<std::string> resources;  // resources / state variables the action occupies
+  int task = -1;                       // index of its node in Plan::tree, -1 if no tree
+};
+
+// A node of the decomposition tree: a compound task with its method, or a primitive task
+// pointing at its action.
+struct TaskNode {
+  std::string name;
+  std::vector<std::string> args;
+  std::string method;  // method (and branch) used; empty for primitives
+  int parent = -1;
+  std::vector<int> children;
+  int action = -1;  // index into Plan::actions for primitive tasks
+};
+
+struct Plan {
+  std::string planner;          // "shop", "shop+postpass", "chimp"
+  std::vector<Action> actions;  // serial order (SHOP) or earliest-start order (CHIMP)
+  std::vector<TaskNode> tree;   // may be empty; roots have parent -1
+  // Ordering edges between actions (from, to): "from must end before to starts".
+  std::vector<std::pair<int, int>> precedences;
+  std::string total_cost;  // printed, empty if none
+};
+
+}  // namespace sc::plan

@@ -1,0 +1,2 @@
+shopchimp_library(sc_support source.cpp diagnostic.cpp limits.cpp)
+target_link_libraries(sc_support PUBLIC fmt::fmt)

@@ -1,0 +1,52 @@
+#include "support/source.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "support/diagnostic.hpp"
+
+namespace sc {
+
+SourceManager::SourceManager() {
+  files_.push_back(std::make_unique<SourceFile>());  // id 0: "no file"
+  line_starts_.emplace_back();
+}
+
+uint32_t SourceManager::load(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot open file", path));
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return add(path, buffer.str());
+}
+
+uint32_t SourceManager::add(std::string path, std::string text) {
+  std::vector<uint32_t> starts{0};
+  for (size_t i = 0; i < text.size(); ++i)
+    if (text[i] == '\n') starts.push_back(static_cast<uint32_t>(i + 1));
+  files_.push_back(std::make_unique<SourceFile>(SourceFile{std::move(path), std::move(text)}));
+  line_starts_.push_back(std::move(starts));
+  return static_cast<uint32_t>(files_.size() - 1);
+}
+
+SourceLoc SourceManager::locate(uint32_t file, size_t offset) const {
+  const auto& starts = line_starts_.at(file);
+  auto it = std::upper_bound(starts.begin(), starts.end(), static_cast<uint32_t>(offset));
+  auto line = static_cast<uint32_t>(it - starts.begin());
+  return SourceLoc{file, line, static_cast<uint32_t>(offset - starts[line - 1] + 1)};
+}
+
+std::string SourceManager::describe(SourceLoc loc) const {
+  if (loc.file == 0 || loc.file >= files_.size()) return {};
+  const auto& path = files_[loc.file]->path;
+  if (!loc.known()) return path;
+  return fmt::format("{}:{}:{}", path, loc.line, loc.column);
+}
+
+SourceManager& SourceManager::global() {
+  static SourceManager manager;
+  return manager;
+}
+
+}  // namespace sc
