@@ -1,0 +1,6 @@
+add_executable(shopchimp
+  main.cpp
+)
+target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(shopchimp PRIVATE sc_support CLI11::CLI11 fmt::fmt)
+shopchimp_warnings(shopchimp)

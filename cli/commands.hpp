@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand lives in cli/<name>_command.cpp and registers itself on the app.
+// A registered callback returns the process exit code through `sc::cli::exit_code`.
+#include <CLI/CLI.hpp>
+
+namespace sc::cli {
+
+// Exit codes shared by all subcommands.
+enum ExitCode : int { kPlanFound = 0, kNoPlan = 1, kBadInput = 2, kLimitReached = 3 };
+
+// The code a subcommand's callback sets; main returns it.
+inline int exit_code = kPlanFound;
+
+}  // namespace sc::cli

@@ -1,0 +1,180 @@
+#include "lisp/printer.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+
+namespace sc::lisp {
+
+namespace {
+
+// Shortest round-trip digits of |x| and its decimal exponent e such that
+// |x| = 0.d1d2d3... * 10^e.
+template <typename F>
+void shortest_digits(F x, std::string& digits, int& exponent) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, std::fabs(x), std::chars_format::scientific);
+  std::string_view s(buf, static_cast<size_t>(res.ptr - buf));
+  auto epos = s.find('e');
+  std::string_view mantissa = s.substr(0, epos);
+  int exp10 = std::stoi(std::string(s.substr(epos + 1)));
+  digits.clear();
+  for (char c : mantissa)
+    if (c != '.') digits.push_back(c);
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  exponent = exp10 + 1;
+}
+
+// SBCL's FLONUM-TO-STRING style output for a finite float; `marker` is the exponent marker
+// ("e" for single-floats, "d" for double-floats) and `always_marker` forces "d0" on
+// positional doubles.
+template <typename F>
+std::string format_float(F x, char marker, bool always_marker) {
+  if (std::isnan(x)) return "#<NaN>";
+  if (std::isinf(x)) return x > 0 ? "#.SB-EXT:DOUBLE-FLOAT-POSITIVE-INFINITY" : "#.SB-EXT:DOUBLE-FLOAT-NEGATIVE-INFINITY";
+  std::string out;
+  if (std::signbit(x)) out.push_back('-');
+  if (x == 0) {
+    out += "0.0";
+    if (always_marker) out += "d0";
+    return out;
+  }
+  std::string digits;
+  int e = 0;
+  shortest_digits(x, digits, e);
+  F ax = std::fabs(x);
+  if (ax >= static_cast<F>(1e-3) && ax < static_cast<F>(1e7)) {
+    if (e <= 0) {
+      out += "0.";
+      out.append(static_cast<size_t>(-e), '0');
+      out += digits;
+    } else if (static_cast<size_t>(e) >= digits.size()) {
+      out += digits;
+      out.append(static_cast<size_t>(e) - digits.size(), '0');
+      out += ".0";
+    } else {
+      out += digits.substr(0, static_cast<size_t>(e));
+      out += '.';
+      out += digits.substr(static_cast<size_t>(e));
+    }
+    if (always_marker) out += "d0";
+    return out;
+  }
+  // Exponent form: d.ddd e(e-1)
+  out += digits[0];
+  out += '.';
+  out += digits.size() > 1 ? digits.substr(1) : "0";
+  out += marker;
+  out += std::to_string(e - 1);
+  return out;
+}
+
+bool needs_bars(const std::string& name) {
+  if (name.empty()) return true;
+  for (char c : name) {
+    auto u = static_cast<unsigned char>(c);
+    if (std::islower(u) || std::isspace(u) || c == '(' || c == ')' || c == '"' || c == ';' ||
+        c == '\'' || c == '|' || c == '\\' || c == '`' || c == ',')
+      return true;
+  }
+  return false;
+}
+
+void print_symbol(std::string& out, SymbolId id, PrintStyle style) {
+  const auto& info = SymbolTable::global().info(id);
+  bool uninterned = SymbolTable::global().find(info.name) != id;
+  if (style == PrintStyle::Prin1 && uninterned) out += "#:";
+  if (style == PrintStyle::Prin1 && !info.keyword && needs_bars(info.name)) {
+    out += '|';
+    for (char c : info.name) {
+      if (c == '|' || c == '\\') out += '\\';
+      out += c;
+    }
+    out += '|';
+    return;
+  }
+  out += info.name;
+}
+
+}  // namespace
+
+std::string format_single(float f) { return format_float(f, 'e', false); }
+std::string format_double(double d) { return format_float(d, 'd', true); }
+
+void print_to(std::string& out, Value v, PrintStyle style) {
+  switch (v.tag()) {
+    case Tag::Symbol: print_symbol(out, v.as_symbol(), style); return;
+    case Tag::Fixnum: out += std::to_string(v.as_fixnum()); return;
+    case Tag::Single: out += format_single(v.as_single()); return;
+    case Tag::Object: break;
+  }
+  switch (v.as_object()->kind) {
+    case Kind::Cons: {
+      const Cons& c = as_cons(v);
+      if (c.car == Value::symbol(S::QUOTE) && c.cdr.is_cons() && as_cons(c.cdr).cdr.is_nil()) {
+        out += '\'';
+        print_to(out, as_cons(c.cdr).car, style);
+        return;
+      }
+      if (c.car == Value::symbol(S::FUNCTION) && c.cdr.is_cons() && as_cons(c.cdr).cdr.is_nil()) {
+        out += "#'";
+        print_to(out, as_cons(c.cdr).car, style);
+        return;
+      }
+      out += '(';
+      bool first = true;
+      Value cell = v;
+      for (; cell.is_cons(); cell = as_cons(cell).cdr) {
+        if (!first) out += ' ';
+        first = false;
+        print_to(out, as_cons(cell).car, style);
+      }
+      if (!cell.is_nil()) {
+        out += " . ";
+        print_to(out, cell, style);
+      }
+      out += ')';
+      return;
+    }
+    case Kind::String:
+      if (style == PrintStyle::Princ) {
+        out += as_string(v);
+      } else {
+        out += '"';
+        for (char c : as_string(v)) {
+          if (c == '"' || c == '\\') out += '\\';
+          out += c;
+        }
+        out += '"';
+      }
+      return;
+    case Kind::Double: out += format_double(as_double(v)); return;
+    case Kind::Ratio: out += fmt::format("{}/{}", as_ratio(v).num, as_ratio(v).den); return;
+    case Kind::Vector: {
+      out += "#(";
+      bool first = true;
+      for (Value item : static_cast<const Vector*>(v.as_object())->items) {
+        if (!first) out += ' ';
+        first = false;
+        print_to(out, item, style);
+      }
+      out += ')';
+      return;
+    }
+    case Kind::HashTable: out += "#<HASH-TABLE>"; return;
+    case Kind::Function:
+      out += "#<FUNCTION ";
+      print_symbol(out, static_cast<const Function*>(v.as_object())->name, style);
+      out += '>';
+      return;
+  }
+}
+
+std::string print(Value v, PrintStyle style) {
+  std::string out;
+  print_to(out, v, style);
+  return out;
+}
+
+}  // namespace sc::lisp

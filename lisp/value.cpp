@@ -1,0 +1,260 @@
+#include "lisp/value.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <new>
+
+#include "support/diagnostic.hpp"
+
+namespace sc::lisp {
+
+bool Value::is_number() const {
+  return is_fixnum() || is_single() || is_kind(Kind::Double) || is_kind(Kind::Ratio);
+}
+
+// ------------------------------------------------------------------------------ symbols
+SymbolTable::SymbolTable() {
+  // Fixed ids of namespace S.
+  for (const char* name : {"NIL", "T", "QUOTE", "FUNCTION", "QUASIQUOTE", "UNQUOTE",
+                           "UNQUOTE-SPLICING"})
+    intern(name);
+}
+
+SymbolId SymbolTable::intern(std::string_view name) {
+  if (auto it = index_.find(name); it != index_.end()) return it->second;
+  SymbolInfo info;
+  info.name = std::string(name);
+  info.variable = !name.empty() && name[0] == '?';
+  info.anonymous = name.size() > 1 && name[0] == '?' && name[1] == '_';
+  info.primitive = !name.empty() && name[0] == '!';
+  info.internal = name.size() > 1 && name[0] == '!' && name[1] == '!';
+  info.keyword = !name.empty() && name[0] == ':';
+  auto id = static_cast<SymbolId>(symbols_.size());
+  symbols_.push_back(std::move(info));
+  index_.emplace(std::string(name), id);
+  return id;
+}
+
+SymbolId SymbolTable::find(std::string_view name) const {
+  auto it = index_.find(name);
+  return it == index_.end() ? ~0u : it->second;
+}
+
+SymbolId SymbolTable::gensym(std::string_view prefix) {
+  // Not entered in the index: like an uninterned symbol, it is distinct from every
+  // symbol the reader can produce.
+  SymbolInfo info;
+  info.name = std::string(prefix) + std::to_string(++gensym_counter_);
+  info.variable = !prefix.empty() && prefix[0] == '?';
+  info.anonymous = prefix.size() > 1 && prefix[0] == '?' && prefix[1] == '_';
+  auto id = static_cast<SymbolId>(symbols_.size());
+  symbols_.push_back(std::move(info));
+  return id;
+}
+
+SymbolTable& SymbolTable::global() {
+  static SymbolTable table;
+  return table;
+}
+
+// ---------------------------------------------------------------------------------- heap
+namespace {
+constexpr size_t kBlockSize = 1 << 20;
+}
+
+Heap::~Heap() {
+  for (Object* o : owned_) {
+    switch (o->kind) {
+      case Kind::String: static_cast<String*>(o)->~String(); break;
+      case Kind::Vector: static_cast<Vector*>(o)->~Vector(); break;
+      default: break;
+    }
+  }
+  for (char* b : blocks_) ::operator delete(b);
+}
+
+void* Heap::allocate(size_t size) {
+  size = (size + 7) & ~size_t{7};
+  if (blocks_.empty() || used_in_block_ + size > block_size_) {
+    block_size_ = std::max(kBlockSize, size);
+    blocks_.push_back(static_cast<char*>(::operator new(block_size_)));
+    used_in_block_ = 0;
+  }
+  void* p = blocks_.back() + used_in_block_;
+  used_in_block_ += size;
+  bytes_ += size;
+  return p;
+}
+
+Value Heap::cons(Value car, Value cdr, SourceLoc car_loc) {
+  auto* c = new (allocate(sizeof(Cons))) Cons{};
+  c->kind = Kind::Cons;
+  c->car = car;
+  c->cdr = cdr;
+  c->car_loc = car_loc;
+  return Value::object(c);
+}
+
+Value Heap::string(std::string text) {
+  auto* s = new (allocate(sizeof(String))) String{};
+  s->kind = Kind::String;
+  s->text = std::move(text);
+  owned_.push_back(s);
+  return Value::object(s);
+}
+
+Value Heap::make_double(double d) {
+  auto* o = new (allocate(sizeof(Double))) Double{};
+  o->kind = Kind::Double;
+  o->value = d;
+  return Value::object(o);
+}
+
+Value Heap::ratio(int64_t num, int64_t den) {
+  if (den == 0) throw Error("division by zero");
+  if (den < 0) {
+    num = -num;
+    den = -den;
+  }
+  int64_t g = std::gcd(num < 0 ? -num : num, den);
+  if (g > 1) {
+    num /= g;
+    den /= g;
+  }
+  if (den == 1) return make_integer(num);
+  auto* r = new (allocate(sizeof(Ratio))) Ratio{};
+  r->kind = Kind::Ratio;
+  r->num = num;
+  r->den = den;
+  return Value::object(r);
+}
+
+Value Heap::vector(std::vector<Value> items) {
+  auto* v = new (allocate(sizeof(Vector))) Vector{};
+  v->kind = Kind::Vector;
+  v->items = std::move(items);
+  owned_.push_back(v);
+  return Value::object(v);
+}
+
+Value Heap::function(SymbolId name) {
+  auto* f = new (allocate(sizeof(Function))) Function{};
+  f->kind = Kind::Function;
+  f->name = name;
+  return Value::object(f);
+}
+
+Heap& Heap::global() {
+  static Heap heap;
+  return heap;
+}
+
+Value make_integer(int64_t n) {
+  if (n > Value::kFixnumMax || n < Value::kFixnumMin)
+    throw Error(fmt::format("integer {} exceeds the supported range (61-bit fixnums)", n));
+  return Value::fixnum(n);
+}
+
+// ---------------------------------------------------------------------------------- lists
+Value list(std::initializer_list<Value> items) {
+  return list_from(std::vector<Value>(items));
+}
+
+Value list_from(const std::vector<Value>& items, Value tail) {
+  Value result = tail;
+  for (auto it = items.rbegin(); it != items.rend(); ++it) result = Heap::global().cons(*it, result);
+  return result;
+}
+
+std::vector<Value> to_vector(Value l) {
+  std::vector<Value> out;
+  for (Value v : ListRange(l)) out.push_back(v);
+  return out;
+}
+
+size_t length(Value l) {
+  size_t n = 0;
+  while (l.is_cons()) {
+    ++n;
+    l = as_cons(l).cdr;
+  }
+  return n;
+}
+
+// ------------------------------------------------------------------------------- equality
+bool eql(Value a, Value b) {
+  if (a == b) return true;
+  if (!a.is_object() || !b.is_object()) return false;
+  Kind ka = a.as_object()->kind;
+  if (ka != b.as_object()->kind) return false;
+  if (ka == Kind::Double) return as_double(a) == as_double(b);
+  if (ka == Kind::Ratio) return as_ratio(a).num == as_ratio(b).num && as_ratio(a).den == as_ratio(b).den;
+  return false;
+}
+
+bool equal(Value a, Value b) {
+  while (true) {
+    if (eql(a, b)) return true;
+    if (a.is_cons() && b.is_cons()) {
+      if (!equal(as_cons(a).car, as_cons(b).car)) return false;
+      a = as_cons(a).cdr;
+      b = as_cons(b).cdr;
+      continue;
+    }
+    if (a.is_string() && b.is_string()) return as_string(a) == as_string(b);
+    return false;
+  }
+}
+
+namespace {
+// Exact comparison of two real numbers as CL's `=` does (rationals compared exactly with
+// floats by converting the float to its exact rational value; doubles suffice here).
+long double to_long_double(Value v) {
+  if (v.is_fixnum()) return static_cast<long double>(v.as_fixnum());
+  if (v.is_single()) return v.as_single();
+  if (v.is_kind(Kind::Double)) return as_double(v);
+  const Ratio& r = as_ratio(v);
+  return static_cast<long double>(r.num) / static_cast<long double>(r.den);
+}
+}  // namespace
+
+bool equalp(Value a, Value b) {
+  if (a.is_number() && b.is_number()) return to_long_double(a) == to_long_double(b);
+  if (a.is_string() && b.is_string()) {
+    const auto& x = as_string(a);
+    const auto& y = as_string(b);
+    if (x.size() != y.size()) return false;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (std::toupper(static_cast<unsigned char>(x[i])) != std::toupper(static_cast<unsigned char>(y[i])))
+        return false;
+    return true;
+  }
+  if (a.is_cons() && b.is_cons())
+    return equalp(as_cons(a).car, as_cons(b).car) && equalp(as_cons(a).cdr, as_cons(b).cdr);
+  if (a.is_kind(Kind::Vector) && b.is_kind(Kind::Vector)) {
+    const auto& x = static_cast<const Vector*>(a.as_object())->items;
+    const auto& y = static_cast<const Vector*>(b.as_object())->items;
+    if (x.size() != y.size()) return false;
+    for (size_t i = 0; i < x.size(); ++i)
+      if (!equalp(x[i], y[i])) return false;
+    return true;
+  }
+  return eql(a, b);
+}
+
+size_t hash_equal(Value v) {
+  if (!v.is_object()) return std::hash<uint64_t>{}(v.bits());
+  switch (v.as_object()->kind) {
+    case Kind::Cons: {
+      size_t h = 0x9e3779b97f4a7c15ull;
+      for (; v.is_cons(); v = as_cons(v).cdr) h = (h ^ hash_equal(as_cons(v).car)) * 0x100000001b3ull;
+      return h ^ hash_equal(v);
+    }
+    case Kind::String: return std::hash<std::string>{}(as_string(v));
+    case Kind::Double: return std::hash<double>{}(as_double(v));
+    case Kind::Ratio: return std::hash<int64_t>{}(as_ratio(v).num * 31 + as_ratio(v).den);
+    default: return std::hash<const void*>{}(v.as_object());
+  }
+}
+
+}  // namespace sc::lisp

@@ -1,0 +1,239 @@
+#pragma once
+// Lisp values as a tagged 64-bit word. Symbols, fixnums and single-floats are immediate;
+// everything else (conses, strings, doubles, ratios, vectors, hash tables, functions) lives in
+// an arena owned by the process-wide Heap. Equality follows Common Lisp: eq / eql / equal /
+// equalp. This one representation serves the reader, the evaluator and the SHOP engine's
+// terms, so no conversion happens between precondition matching and `eval`.
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "support/source.hpp"
+
+namespace sc::lisp {
+
+enum class Tag : uint8_t { Object = 0, Symbol = 1, Fixnum = 2, Single = 3 };
+enum class Kind : uint8_t { Cons, String, Double, Ratio, Vector, HashTable, Function };
+
+struct Object {
+  Kind kind;
+};
+
+using SymbolId = uint32_t;
+
+class Value {
+ public:
+  constexpr Value() : bits_(static_cast<uint64_t>(Tag::Symbol)) {}  // NIL
+  static constexpr Value symbol(SymbolId id) {
+    return Value((static_cast<uint64_t>(id) << 2) | static_cast<uint64_t>(Tag::Symbol));
+  }
+  static constexpr int64_t kFixnumMax = (int64_t{1} << 61) - 1;
+  static constexpr int64_t kFixnumMin = -(int64_t{1} << 61);
+  // Precondition: kFixnumMin <= n <= kFixnumMax (use make_integer for checked construction).
+  static constexpr Value fixnum(int64_t n) {
+    return Value((static_cast<uint64_t>(n) << 2) | static_cast<uint64_t>(Tag::Fixnum));
+  }
+  static Value single(float f) {
+    uint32_t raw;
+    std::memcpy(&raw, &f, sizeof raw);
+    return Value((static_cast<uint64_t>(raw) << 2) | static_cast<uint64_t>(Tag::Single));
+  }
+  static Value object(const Object* o) { return Value(reinterpret_cast<uint64_t>(o)); }
+  static constexpr Value from_bits(uint64_t bits) { return Value(bits); }
+
+  [[nodiscard]] constexpr Tag tag() const { return static_cast<Tag>(bits_ & 3u); }
+  [[nodiscard]] constexpr uint64_t bits() const { return bits_; }
+  [[nodiscard]] constexpr bool is_symbol() const { return tag() == Tag::Symbol; }
+  [[nodiscard]] constexpr bool is_fixnum() const { return tag() == Tag::Fixnum; }
+  [[nodiscard]] constexpr bool is_single() const { return tag() == Tag::Single; }
+  [[nodiscard]] constexpr bool is_object() const { return tag() == Tag::Object; }
+  [[nodiscard]] constexpr bool is_nil() const { return bits_ == Value().bits_; }
+  [[nodiscard]] constexpr SymbolId as_symbol() const { return static_cast<SymbolId>(bits_ >> 2); }
+  [[nodiscard]] constexpr int64_t as_fixnum() const { return static_cast<int64_t>(bits_) >> 2; }
+  [[nodiscard]] float as_single() const {
+    auto raw = static_cast<uint32_t>(bits_ >> 2);
+    float f;
+    std::memcpy(&f, &raw, sizeof f);
+    return f;
+  }
+  [[nodiscard]] const Object* as_object() const { return reinterpret_cast<const Object*>(bits_); }
+  [[nodiscard]] bool is_kind(Kind k) const { return is_object() && as_object()->kind == k; }
+  [[nodiscard]] bool is_cons() const { return is_kind(Kind::Cons); }
+  [[nodiscard]] bool is_list() const { return is_nil() || is_cons(); }
+  [[nodiscard]] bool is_string() const { return is_kind(Kind::String); }
+  [[nodiscard]] bool is_number() const;
+
+  // eq: identity (also true for equal immediates: symbols, fixnums, same single-float bits).
+  friend constexpr bool operator==(Value a, Value b) { return a.bits_ == b.bits_; }
+
+ private:
+  constexpr explicit Value(uint64_t bits) : bits_(bits) {}
+  uint64_t bits_;
+};
+
+struct Cons : Object {
+  Value car;
+  Value cdr;
+  SourceLoc car_loc;  // where the car was read; unknown for conses made at run time
+};
+struct String : Object {
+  std::string text;
+};
+struct Double : Object {
+  double value;
+};
+struct Ratio : Object {  // normalised: den > 1, gcd(num, den) == 1
+  int64_t num;
+  int64_t den;
+};
+struct Vector : Object {
+  std::vector<Value> items;
+};
+struct Function : Object {
+  SymbolId name;  // the named function (#'name), resolved by the evaluator
+};
+
+// ---------------------------------------------------------------------------------------
+// Symbols. One namespace (package prefixes are dropped by the reader); keywords keep their
+// leading ':' in the name so they are distinct symbols. Names are stored as read (the reader
+// upcases unescaped tokens).
+struct SymbolInfo {
+  std::string name;
+  bool variable = false;   // starts with '?'
+  bool anonymous = false;  // starts with "?_"
+  bool primitive = false;  // starts with '!'
+  bool internal = false;   // starts with "!!"
+  bool keyword = false;    // starts with ':'
+};
+
+class SymbolTable {
+ public:
+  SymbolTable();
+  SymbolId intern(std::string_view name);
+  // Returns ~0u when absent.
+  [[nodiscard]] SymbolId find(std::string_view name) const;
+  [[nodiscard]] const SymbolInfo& info(SymbolId id) const { return symbols_[id]; }
+  [[nodiscard]] const std::string& name(SymbolId id) const { return symbols_[id].name; }
+  [[nodiscard]] size_t size() const { return symbols_.size(); }
+  // Fresh uninterned-style symbol (a gensym) with the given prefix: "#:?X12" semantics.
+  SymbolId gensym(std::string_view prefix);
+
+  static SymbolTable& global();
+
+ private:
+  std::vector<SymbolInfo> symbols_;
+  struct Hash {
+    using is_transparent = void;
+    size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
+  std::unordered_map<std::string, SymbolId, Hash, std::equal_to<>> index_;
+  uint64_t gensym_counter_ = 0;
+};
+
+inline SymbolId intern(std::string_view name) { return SymbolTable::global().intern(name); }
+inline Value sym(std::string_view name) { return Value::symbol(intern(name)); }
+inline const std::string& symbol_name(Value v) { return SymbolTable::global().name(v.as_symbol()); }
+inline const SymbolInfo& symbol_info(Value v) { return SymbolTable::global().info(v.as_symbol()); }
+
+// Well-known symbols with fixed ids (asserted by the SymbolTable constructor).
+namespace S {
+constexpr SymbolId NIL = 0;
+constexpr SymbolId T = 1;
+constexpr SymbolId QUOTE = 2;
+constexpr SymbolId FUNCTION = 3;
+constexpr SymbolId QUASIQUOTE = 4;
+constexpr SymbolId UNQUOTE = 5;
+constexpr SymbolId UNQUOTE_SPLICING = 6;
+}  // namespace S
+inline constexpr Value NIL = Value::symbol(S::NIL);
+inline constexpr Value T = Value::symbol(S::T);
+inline Value boolean(bool b) { return b ? T : NIL; }
+
+// ---------------------------------------------------------------------------------------
+// Heap: arena allocation. Objects are never freed individually; a planning run is bounded by
+// the search limits. Vectors and hash tables own std containers and are destroyed with the
+// heap.
+class Heap {
+ public:
+  Heap() = default;
+  Heap(const Heap&) = delete;
+  Heap& operator=(const Heap&) = delete;
+  ~Heap();
+
+  Value cons(Value car, Value cdr, SourceLoc car_loc = {});
+  Value string(std::string text);
+  Value make_double(double d);
+  Value ratio(int64_t num, int64_t den);  // normalises; den != 0; may return a fixnum
+  Value vector(std::vector<Value> items);
+  Value function(SymbolId name);
+  [[nodiscard]] size_t bytes_allocated() const { return bytes_; }
+
+  static Heap& global();
+
+ private:
+  void* allocate(size_t size);
+  std::vector<char*> blocks_;
+  size_t used_in_block_ = 0;
+  size_t block_size_ = 0;
+  size_t bytes_ = 0;
+  std::vector<Object*> owned_;  // objects with non-trivial destructors
+};
+
+// Checked integer construction: throws sc::Error beyond the fixnum range (bignums are not
+// supported; no SHOP corpus needs them, and silent wraparound would be a wrong answer).
+// Arithmetic should detect int64 overflow with __builtin_*_overflow and then call this.
+Value make_integer(int64_t n);
+
+// Convenience accessors (precondition: the value has that kind).
+inline const Cons& as_cons(Value v) { return *static_cast<const Cons*>(v.as_object()); }
+inline Cons& as_cons_mut(Value v) { return *const_cast<Cons*>(static_cast<const Cons*>(v.as_object())); }
+inline Value car(Value v) { return v.is_cons() ? as_cons(v).car : NIL; }
+inline Value cdr(Value v) { return v.is_cons() ? as_cons(v).cdr : NIL; }
+inline const std::string& as_string(Value v) { return static_cast<const String*>(v.as_object())->text; }
+inline double as_double(Value v) { return static_cast<const Double*>(v.as_object())->value; }
+inline const Ratio& as_ratio(Value v) { return *static_cast<const Ratio*>(v.as_object()); }
+// The location a list element was read at (unknown for run-time conses / non-conses).
+inline SourceLoc loc_of(Value list_cell) { return list_cell.is_cons() ? as_cons(list_cell).car_loc : SourceLoc{}; }
+
+Value list(std::initializer_list<Value> items);
+Value list_from(const std::vector<Value>& items, Value tail = NIL);
+std::vector<Value> to_vector(Value list);
+size_t length(Value list);
+
+// Equality predicates of Common Lisp.
+bool eql(Value a, Value b);
+bool equal(Value a, Value b);
+bool equalp(Value a, Value b);
+// A hash consistent with `equal` (numbers by eql, strings by content, conses recursively).
+size_t hash_equal(Value v);
+
+// Iterate a proper list: for (Value item : ListRange(v)).
+class ListRange {
+ public:
+  explicit ListRange(Value list) : list_(list) {}
+  class iterator {
+   public:
+    explicit iterator(Value cell) : cell_(cell) {}
+    Value operator*() const { return as_cons(cell_).car; }
+    iterator& operator++() {
+      cell_ = as_cons(cell_).cdr;
+      if (!cell_.is_cons()) cell_ = NIL;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return !(cell_ == o.cell_); }
+    [[nodiscard]] Value cell() const { return cell_; }
+
+   private:
+    Value cell_;
+  };
+  [[nodiscard]] iterator begin() const { return iterator(list_.is_cons() ? list_ : NIL); }
+  [[nodiscard]] iterator end() const { return iterator(NIL); }
+
+ private:
+  Value list_;
+};
+
+}  // namespace sc::lisp

@@ -1,0 +1,5 @@
+shopchimp_library(sc_parsers
+  lisp_number.cpp
+  lisp_reader.cpp
+)
+target_link_libraries(sc_parsers PUBLIC sc_support sc_lisp Boost::headers fmt::fmt)

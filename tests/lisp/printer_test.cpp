@@ -1,0 +1,38 @@
+#include <gtest/gtest.h>
+
+#include "lisp/printer.hpp"
+
+using namespace sc::lisp;
+
+// Expected strings are what SBCL 2.2 prints (SHOP3-SEMANTICS.md §6).
+TEST(LispPrinter, SingleFloatsLikeSbcl) {
+  EXPECT_EQ(format_single(1.0f), "1.0");
+  EXPECT_EQ(format_single(0.3f), "0.3");
+  EXPECT_EQ(format_single(1.4142135f), "1.4142135");
+  EXPECT_EQ(format_single(0.001f), "0.001");
+  EXPECT_EQ(format_single(1.0e-4f), "1.0e-4");
+  EXPECT_EQ(format_single(1.0e7f), "1.0e7");
+  EXPECT_EQ(format_single(1.2345678e7f), "1.2345678e7");
+  EXPECT_EQ(format_single(3.4242425f), "3.4242425");
+  EXPECT_EQ(format_single(-2.5f), "-2.5");
+  EXPECT_EQ(format_single(326.0f), "326.0");
+}
+
+TEST(LispPrinter, DoubleFloatsLikeSbcl) {
+  EXPECT_EQ(format_double(3.4), "3.4d0");
+  EXPECT_EQ(format_double(0.1 + 0.2), "0.30000000000000004d0");
+  EXPECT_EQ(format_double(1.0e7), "1.0d7");
+  EXPECT_EQ(format_double(3.5), "3.5d0");
+  EXPECT_EQ(format_double(13.721884388779289), "13.721884388779289d0");
+  EXPECT_EQ(format_double(11.0), "11.0d0");
+}
+
+TEST(LispPrinter, PrincVersusPrin1) {
+  Value s = Heap::global().string("ab");
+  EXPECT_EQ(print(s, PrintStyle::Princ), "ab");
+  EXPECT_EQ(print(s, PrintStyle::Prin1), "\"ab\"");
+  Value lower = sym("armUp");
+  EXPECT_EQ(print(lower, PrintStyle::Princ), "armUp");
+  EXPECT_EQ(print(lower, PrintStyle::Prin1), "|armUp|");
+  EXPECT_EQ(print(list({sym("A"), make_integer(1), Heap::global().ratio(1, 2)})), "(A 1 1/2)");
+}
