@@ -42,9 +42,13 @@ struct TaskNode {
 
 struct Plan {
   std::string planner;          // "shop", "shop+postpass", "chimp"
+  std::string problem;          // problem name, empty if unknown
+  std::string time_unit;        // "ms" for CHIMP; empty = abstract units (1 per action)
   std::vector<Action> actions;  // serial order (SHOP) or earliest-start order (CHIMP)
   std::vector<TaskNode> tree;   // may be empty; roots have parent -1
   // Ordering edges between actions (from, to): "from must end before to starts".
+  // A totally ordered SHOP plan may leave this empty and the actions without time windows;
+  // plan/schedule.hpp (schedule_serially) then gives it the chain and the serial schedule.
   std::vector<std::pair<int, int>> precedences;
   std::string total_cost;  // printed, empty if none
 };

@@ -1,0 +1,105 @@
+#include "plan/plan_text.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+#include "support/diagnostic.hpp"
+
+namespace sc::plan {
+
+std::string call_text(const std::string& name, const std::vector<std::string>& args) {
+  std::string text = name;
+  for (const auto& arg : args) {
+    text += ' ';
+    text += arg;
+  }
+  return text;
+}
+
+std::string action_text(const Action& action) {
+  std::string text(1, '(');
+  text += call_text(action.name, action.args);
+  text += ')';
+  return text;
+}
+
+namespace {
+
+bool all_digits(std::string_view text) {
+  if (text.empty()) return false;
+  for (char c : text)
+    if (std::isdigit(static_cast<unsigned char>(c)) == 0) return false;
+  return true;
+}
+
+std::string_view without_sign(std::string_view text) {
+  if (!text.empty() && (text.front() == '+' || text.front() == '-')) text.remove_prefix(1);
+  return text;
+}
+
+// Decimal syntax "digits[.digits][marker[sign]digits]" with at least one digit before or
+// after the point; returns the text with the exponent marker replaced by 'e'.
+std::optional<std::string> decimal_for_strtod(std::string_view text) {
+  std::string_view body = without_sign(text);
+  size_t exponent_at = body.find_first_of("eEdDfFsSlL");
+  std::string_view mantissa = body.substr(0, exponent_at);
+  size_t point = mantissa.find('.');
+  std::string_view whole = mantissa.substr(0, point);
+  std::string_view fraction =
+      point == std::string_view::npos ? std::string_view{} : mantissa.substr(point + 1);
+  if (!whole.empty() && !all_digits(whole)) return std::nullopt;
+  if (!fraction.empty() && !all_digits(fraction)) return std::nullopt;
+  if (whole.empty() && fraction.empty()) return std::nullopt;
+  std::string result(text.substr(0, text.size() - body.size()));
+  result += mantissa;
+  if (exponent_at != std::string_view::npos) {
+    std::string_view exponent = without_sign(body.substr(exponent_at + 1));
+    if (!all_digits(exponent)) return std::nullopt;
+    result += 'e';
+    result += body.substr(exponent_at + 1);
+  }
+  return result;
+}
+
+}  // namespace
+
+std::optional<double> parse_number(std::string_view text) {
+  size_t slash = text.find('/');
+  if (slash != std::string_view::npos) {
+    std::string_view numerator = text.substr(0, slash);
+    std::string_view denominator = text.substr(slash + 1);
+    if (!all_digits(without_sign(numerator)) || !all_digits(denominator)) return std::nullopt;
+    double d = std::strtod(std::string(denominator).c_str(), nullptr);
+    if (d == 0) return std::nullopt;
+    return std::strtod(std::string(numerator).c_str(), nullptr) / d;
+  }
+  auto decimal = decimal_for_strtod(text);
+  if (!decimal) return std::nullopt;
+  return std::strtod(decimal->c_str(), nullptr);
+}
+
+std::string format_cost(double value) {
+  if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)
+    return fmt::format("{:.1f}", value);
+  return fmt::format("{}", value);
+}
+
+std::string sum_costs(const std::vector<Action>& actions) {
+  bool any = false;
+  double total = 0;
+  for (const auto& action : actions) {
+    if (action.cost.empty()) continue;
+    auto value = parse_number(action.cost);
+    if (!value)
+      throw Error(fmt::format("cost of {} is not a number: '{}'", action_text(action),
+                              action.cost));
+    total += *value;
+    any = true;
+  }
+  return any ? format_cost(total) : std::string{};
+}
+
+}  // namespace sc::plan
