@@ -1,0 +1,181 @@
+#include "chimp/temporal/stn.hpp"
+
+#include <functional>
+#include <queue>
+#include <stdexcept>
+#include <utility>
+
+namespace sc::chimp {
+
+Stn::Stn(Time horizon) : horizon_(horizon) {
+  if (horizon < 0 || horizon > kMaxHorizon) {
+    throw std::invalid_argument("STN horizon must lie in [0, 2^60]");
+  }
+  add_point();
+  dist_[kFromOrigin][kOrigin] = 0;
+}
+
+PointId Stn::add_point() {
+  const auto id = static_cast<PointId>(point_count());
+  dist_[kFromOrigin].push_back(horizon_);
+  dist_[kToOrigin].push_back(0);
+  adjacency_[kFromOrigin].emplace_back();
+  adjacency_[kToOrigin].emplace_back();
+  queued_.push_back(0);
+  return id;
+}
+
+bool Stn::add_constraint(const DistanceConstraint& c) {
+  if (c.from >= point_count() || c.to >= point_count()) {
+    throw std::out_of_range("STN constraint names a point that does not exist");
+  }
+  // Every point lies in [0, H], so |t_to - t_from| <= H: bounds beyond +-H are either
+  // redundant (no edge) or unsatisfiable (refused before anything changes).
+  bool ok = c.lo <= c.hi && c.lo <= horizon_ && c.hi >= -horizon_ &&
+            (c.from != c.to || (c.lo <= 0 && c.hi >= 0));
+  const Checkpoint before = checkpoint();
+  if (ok) {
+    constraints_.push_back(c);
+    if (c.from != c.to && c.hi < horizon_) ok = insert_edge(c.from, c.to, c.hi);
+    if (ok && c.from != c.to && c.lo > -horizon_) ok = insert_edge(c.to, c.from, -c.lo);
+  }
+  if (ok) {
+    ++stats_.constraints_added;
+  } else {
+    rollback(before);
+    ++stats_.failures;
+  }
+  return ok;
+}
+
+bool Stn::add_constraints(std::span<const DistanceConstraint> constraints) {
+  const Checkpoint before = checkpoint();
+  for (const DistanceConstraint& c : constraints) {
+    if (!add_constraint(c)) {
+      rollback(before);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Stn::insert_edge(PointId from, PointId to, Time weight) {
+  adjacency_[kFromOrigin][from].push_back({to, weight});
+  adjacency_[kToOrigin][to].push_back({from, weight});
+  edges_.push_back({from, to});
+  const bool ok =
+      propagate(kFromOrigin, from, to, weight) && propagate(kToOrigin, to, from, weight);
+  clear_queue();
+  return ok;
+}
+
+// Label-correcting shortest paths (FIFO queue) from the head of the new edge u -> v. Without
+// a negative cycle no shortest path to u uses the new edge (it leaves u), so a change at u
+// proves a cycle; so does a point whose two bounds cross (earliest > latest).
+bool Stn::propagate(Side side, PointId u, PointId v, Time w) {
+  std::vector<Time>& dist = dist_[side];
+  const std::vector<Time>& opposite = dist_[1 - side];
+  const Time first = dist[u] + w;
+  if (first >= dist[v]) return true;
+  ++stats_.propagations;
+  set_distance(side, v, first);
+  if (first + opposite[v] < 0) return false;
+  queue_.push_back(v);
+  queued_[v] = 1;
+  for (size_t head = 0; head < queue_.size(); ++head) {
+    const PointId x = queue_[head];
+    queued_[x] = 0;
+    for (const Edge& e : adjacency_[side][x]) {
+      const Time candidate = dist[x] + e.weight;
+      if (candidate >= dist[e.other]) continue;
+      if (e.other == u) return false;
+      set_distance(side, e.other, candidate);
+      if (candidate + opposite[e.other] < 0) return false;
+      if (!queued_[e.other]) {
+        queued_[e.other] = 1;
+        queue_.push_back(e.other);
+      }
+    }
+  }
+  queue_.clear();
+  return true;
+}
+
+void Stn::clear_queue() {
+  for (const PointId p : queue_) queued_[p] = 0;
+  queue_.clear();
+}
+
+void Stn::set_distance(Side side, PointId point, Time value) {
+  trail_.push_back({point * 2u + side, dist_[side][point]});
+  dist_[side][point] = value;
+  ++stats_.bound_updates;
+}
+
+Stn::Checkpoint Stn::checkpoint() const {
+  return {trail_.size(), edges_.size(), constraints_.size(), point_count()};
+}
+
+void Stn::rollback(const Checkpoint& cp) {
+  if (cp.trail > trail_.size() || cp.edges > edges_.size() ||
+      cp.constraints > constraints_.size() || cp.points > point_count() || cp.points == 0) {
+    throw std::logic_error("STN rollback to a checkpoint that is not in the current history");
+  }
+  ++stats_.rollbacks;
+  while (trail_.size() > cp.trail) {
+    const TrailEntry& t = trail_.back();
+    dist_[t.point_and_side & 1u][t.point_and_side / 2u] = t.old_value;
+    trail_.pop_back();
+  }
+  // Edges were appended in global order, so each is the last one of its two lists.
+  while (edges_.size() > cp.edges) {
+    const EdgeRecord& e = edges_.back();
+    adjacency_[kFromOrigin][e.from].pop_back();
+    adjacency_[kToOrigin][e.to].pop_back();
+    edges_.pop_back();
+  }
+  constraints_.resize(cp.constraints);
+  for (int side = 0; side < 2; ++side) {
+    dist_[side].resize(cp.points);
+    adjacency_[side].resize(cp.points);
+  }
+  queued_.resize(cp.points);
+}
+
+Time Stn::max_distance(PointId a, PointId b) const {
+  if (a >= point_count() || b >= point_count()) {
+    throw std::out_of_range("STN distance query names a point that does not exist");
+  }
+  if (a == b) return 0;
+  const std::vector<Time>& latest = dist_[kFromOrigin];
+  // Paths through the origin's implicit edges (p -> origin weight 0, origin -> p weight H)
+  // are summarised by the bounds themselves.
+  Time best = latest[b] - earliest(a);
+  // Dijkstra over the explicit edges with reduced costs w + latest[x] - latest[y] >= 0
+  // (latest is a feasible potential because propagation reached a fixpoint).
+  std::vector<Time> reduced(point_count(), kInf);
+  using Item = std::pair<Time, PointId>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> frontier;
+  reduced[a] = 0;
+  frontier.push({0, a});
+  // A reduced distance to b equals the real one plus latest[a] - latest[b]; anything popped
+  // at or beyond the reduced value of `best` cannot improve it.
+  const Time cutoff = best + latest[a] - latest[b];
+  while (!frontier.empty()) {
+    const auto [d, x] = frontier.top();
+    frontier.pop();
+    if (d != reduced[x]) continue;
+    if (d >= cutoff) break;
+    if (x == b) return d - latest[a] + latest[b];
+    for (const Edge& e : adjacency_[kFromOrigin][x]) {
+      const Time next = d + e.weight + latest[x] - latest[e.other];
+      if (next < reduced[e.other]) {
+        reduced[e.other] = next;
+        frontier.push({next, e.other});
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace sc::chimp

@@ -1,0 +1,144 @@
+#pragma once
+// Simple Temporal Network over integer time points (milliseconds), the temporal ground CSP of
+// CHIMP.
+//
+// Model
+// - Point 0 (kOrigin) is the origin, fixed at time 0. Every other point lies in [0, H], H being
+//   the network's horizon.
+// - A distance constraint lo <= t_to - t_from <= hi is stored as up to two weighted edges:
+//   from -> to with weight hi and to -> from with weight -lo. kInf / -kInf mean "no bound".
+// - Each point keeps its bounds relative to the origin: earliest(p) = -d(p, origin) and
+//   latest(p) = d(origin, p), d being shortest-path distance.
+//
+// Propagation is incremental (Cesta & Oddi style): a new edge u -> v relaxes latest bounds
+// forwards from v and earliest bounds backwards from u, with a FIFO queue, touching only
+// points whose bounds change. A negative cycle must run through the new edge, so it shows as
+// the latest bound of u (or the earliest bound of v) changing, or as earliest > latest; either
+// stops propagation at once.
+//
+// The network is therefore always consistent: an addition that would make it inconsistent is
+// refused (returns false) and the network is left exactly as before the call.
+//
+// Undo: every bound change is recorded on a trail (point, side, old value); edges and points
+// are kept in insertion order. rollback(checkpoint) restores old bounds from the trail and
+// truncates edges, constraints and points, in time proportional to what changed since the
+// checkpoint. No all-pairs matrix is kept and nothing is ever recomputed from scratch.
+//
+// Point ids are dense and reused after a rollback that removed them.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "chimp/model/relation.hpp"
+
+namespace sc::chimp {
+
+using Time = int64_t;
+using PointId = uint32_t;
+
+inline constexpr PointId kOrigin = 0;
+// Largest horizon accepted; keeps every sum of a bound and a clamped weight inside int64.
+inline constexpr Time kMaxHorizon = Time{1} << 60;
+
+// lo <= t_to - t_from <= hi. lo may be -kInf and hi may be kInf (unbounded).
+struct DistanceConstraint {
+  PointId from = kOrigin;
+  PointId to = kOrigin;
+  Time lo = -kInf;
+  Time hi = kInf;
+  friend bool operator==(const DistanceConstraint&, const DistanceConstraint&) = default;
+};
+
+// Counters for --stats. Monotonic: rollback does not decrease them.
+struct StnStats {
+  uint64_t constraints_added = 0;  // successful add_constraint calls
+  uint64_t failures = 0;           // refused additions (inconsistent)
+  uint64_t propagations = 0;       // edge insertions that started a propagation
+  uint64_t bound_updates = 0;      // individual bound tightenings (trail records written)
+  uint64_t rollbacks = 0;          // rollback() calls, including internal ones after failures
+};
+
+class Stn {
+ public:
+  // A position in the history of the network. Only valid for rolling back a network whose
+  // state descends from the moment it was taken (rollbacks must nest like a stack).
+  struct Checkpoint {
+    size_t trail = 0;
+    size_t edges = 0;
+    size_t constraints = 0;
+    size_t points = 0;
+  };
+
+  // Creates a network holding only the origin. Throws std::invalid_argument unless
+  // 0 <= horizon <= kMaxHorizon.
+  explicit Stn(Time horizon);
+
+  [[nodiscard]] Time horizon() const { return horizon_; }
+  [[nodiscard]] size_t point_count() const { return dist_[kFromOrigin].size(); }
+
+  // A new point with bounds [0, H].
+  PointId add_point();
+
+  // Adds lo <= t_to - t_from <= hi and propagates. Returns false, leaving the network
+  // unchanged, if the result would be inconsistent (also when lo > hi). Both points must exist.
+  bool add_constraint(const DistanceConstraint& constraint);
+  // All or nothing: on failure the constraints added by this call are removed again.
+  bool add_constraints(std::span<const DistanceConstraint> constraints);
+
+  // Bounds of a point relative to the origin. earliest(kOrigin) == latest(kOrigin) == 0.
+  [[nodiscard]] Time earliest(PointId point) const { return -dist_[kToOrigin][point]; }
+  [[nodiscard]] Time latest(PointId point) const { return dist_[kFromOrigin][point]; }
+
+  // The tightest implied upper bound on t_b - t_a (shortest path a -> b), by a Dijkstra run
+  // over reduced costs: O(E log V) per call, for occasional queries, not for inner loops.
+  // The implied lower bound on t_b - t_a is -max_distance(b, a).
+  [[nodiscard]] Time max_distance(PointId a, PointId b) const;
+
+  // Always true: inconsistent additions are refused. Kept for readability at call sites.
+  [[nodiscard]] static constexpr bool consistent() { return true; }
+
+  [[nodiscard]] Checkpoint checkpoint() const;
+  void rollback(const Checkpoint& checkpoint);
+
+  // The constraints as given, in insertion order (for checkers and printing).
+  [[nodiscard]] std::span<const DistanceConstraint> constraints() const { return constraints_; }
+  [[nodiscard]] const StnStats& stats() const { return stats_; }
+
+ private:
+  // Both bounds are shortest-path distances: latest(p) = d(origin, p) over the edges,
+  // -earliest(p) = d(p, origin), i.e. d(origin, p) over the reversed edges. One propagation
+  // routine serves both sides.
+  enum Side : uint8_t { kFromOrigin = 0, kToOrigin = 1 };
+  struct Edge {
+    PointId other;  // target in the forward lists, source in the reversed ones
+    Time weight;
+  };
+  struct EdgeRecord {
+    PointId from;
+    PointId to;
+  };
+  struct TrailEntry {
+    uint32_t point_and_side;  // point * 2 + side
+    Time old_value;
+  };
+
+  bool insert_edge(PointId from, PointId to, Time weight);
+  // Relaxes `side` from the new edge u -> v (as seen on that side) with weight w.
+  bool propagate(Side side, PointId u, PointId v, Time w);
+  void set_distance(Side side, PointId point, Time value);
+  void clear_queue();
+
+  Time horizon_;
+  std::vector<Time> dist_[2];
+  std::vector<std::vector<Edge>> adjacency_[2];  // forward lists, reversed lists
+  std::vector<EdgeRecord> edges_;
+  std::vector<DistanceConstraint> constraints_;
+  std::vector<TrailEntry> trail_;
+  StnStats stats_;
+  // Propagation scratch, kept between calls to avoid reallocation.
+  std::vector<PointId> queue_;
+  std::vector<uint8_t> queued_;
+};
+
+}  // namespace sc::chimp
