@@ -11,4 +11,6 @@ enum ExitCode : int { kPlanFound = 0, kNoPlan = 1, kBadInput = 2, kLimitReached 
 // The code a subcommand's callback sets; main returns it.
 inline int exit_code = kPlanFound;
 
+void add_parallelize_command(CLI::App& app);
+
 }  // namespace sc::cli

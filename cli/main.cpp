@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   CLI::App app{"shopchimp: hierarchical task planning for robots (SHOP2-compatible HTN planning and CHIMP hybrid planning)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shopchimp 0.1.0");
+  sc::cli::add_parallelize_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,8 +10,8 @@
 
 namespace sc::plan {
 
-std::string call_text(const std::string& name, const std::vector<std::string>& args) {
-  std::string text = name;
+std::string call_text(std::string_view name, const std::vector<std::string>& args) {
+  std::string text(name);
   for (const auto& arg : args) {
     text += ' ';
     text += arg;

@@ -13,7 +13,7 @@ namespace sc::plan {
 // "(!OP A B)"; an action without arguments prints as "(!OP)".
 std::string action_text(const Action& action);
 // "name A B" (no parentheses), as the IPC format and the tree pictures want it.
-std::string call_text(const std::string& name, const std::vector<std::string>& args);
+std::string call_text(std::string_view name, const std::vector<std::string>& args);
 
 // Value of a printed Lisp number: integers, decimals with an optional exponent whose marker
 // is one of e, d, f, s, l (any case), and ratios "n/d". nullopt if the text is no number.

@@ -1,0 +1,268 @@
+#include "plan/gantt_svg.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <string_view>
+
+#include "plan/check.hpp"
+#include "plan/plan_text.hpp"
+#include "plan/resource_map.hpp"
+#include "plan/schedule.hpp"
+
+namespace sc::plan {
+
+namespace {
+
+constexpr double kChartWidth = 960;
+constexpr double kMargin = 10;
+constexpr double kTitleHeight = 24;
+constexpr double kHeaderHeight = 22;
+constexpr double kRowHeight = 18;
+constexpr double kLanePadding = 3;
+constexpr double kAxisHeight = 26;
+constexpr double kSectionGap = 14;
+constexpr double kCharWidth = 6.6;  // of the 11px monospace font
+constexpr size_t kMaxLaneLabelChars = 32;
+constexpr double kMinActionWidth = 2;
+constexpr std::string_view kUnassigned = "unassigned";
+constexpr std::array<std::string_view, 12> kPalette = {
+    "#8dd3c7", "#ffffb3", "#bebada", "#fb8072", "#80b1d3", "#fdb462",
+    "#b3de69", "#fccde5", "#d9d9d9", "#bc80bd", "#ccebc5", "#ffed6f"};
+
+std::string xml_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default:
+        // Control characters are not allowed in XML 1.0 text.
+        out += static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' ? '?' : c;
+    }
+  }
+  return out;
+}
+
+std::string num(double value) { return fmt::format("{:.2f}", value); }
+
+// Shortens text to at most `room` characters, marking the cut with "~".
+std::string fit(std::string_view text, size_t room) {
+  if (text.size() <= room) return std::string(text);
+  if (room == 0) return {};
+  return std::string(text.substr(0, room - 1)) + "~";
+}
+
+std::string_view colour_of(const std::string& name) {
+  uint32_t hash = 2166136261u;  // FNV-1a: stable across runs and platforms
+  for (char c : operator_key(name)) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= 16777619u;
+  }
+  return kPalette[hash % kPalette.size()];
+}
+
+struct Lane {
+  std::string name;
+  std::vector<int> actions;
+  std::vector<size_t> row_of;  // parallel to actions
+  size_t rows = 1;
+};
+
+struct Section {
+  Plan plan;  // with times
+  std::vector<Lane> lanes;
+  [[nodiscard]] double lanes_height() const {
+    double height = 0;
+    for (const auto& lane : lanes)
+      height += static_cast<double>(lane.rows) * kRowHeight + 2 * kLanePadding;
+    return height;
+  }
+  [[nodiscard]] double height() const { return kHeaderHeight + lanes_height() + kAxisHeight; }
+};
+
+// Greedy interval partitioning: each action takes the first row that is free at its start.
+void assign_rows(Lane& lane, const Plan& plan) {
+  std::vector<size_t> order(lane.actions.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto start = [&](size_t k) { return plan.actions[lane.actions[k]].time->earliest_start; };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return start(a) < start(b); });
+  std::vector<double> row_end;
+  lane.row_of.assign(lane.actions.size(), 0);
+  for (size_t k : order) {
+    const TimeWindow& t = *plan.actions[lane.actions[k]].time;
+    // An instantaneous action still occupies its instant.
+    double end = t.earliest_end > t.earliest_start ? static_cast<double>(t.earliest_end)
+                                                    : static_cast<double>(t.earliest_start) + 1e-6;
+    size_t row = 0;
+    while (row < row_end.size() && row_end[row] > static_cast<double>(t.earliest_start)) ++row;
+    if (row == row_end.size()) row_end.push_back(end);
+    row_end[row] = end;
+    lane.row_of[k] = row;
+  }
+  lane.rows = std::max<size_t>(1, row_end.size());
+}
+
+Section build_section(const Plan& input) {
+  check_plan(input);
+  Section section{with_times(input), {}};
+  const Plan& plan = section.plan;
+  std::map<std::string, size_t> lane_index;
+  Lane unassigned{std::string(kUnassigned), {}, {}, 1};
+  for (size_t i = 0; i < plan.actions.size(); ++i) {
+    const auto& resources = plan.actions[i].resources;
+    if (resources.empty()) unassigned.actions.push_back(static_cast<int>(i));
+    for (const auto& resource : resources) {
+      auto [it, fresh] = lane_index.try_emplace(resource, section.lanes.size());
+      if (fresh) section.lanes.push_back(Lane{resource, {}, {}, 1});
+      auto& actions = section.lanes[it->second].actions;
+      if (actions.empty() || actions.back() != static_cast<int>(i))
+        actions.push_back(static_cast<int>(i));
+    }
+  }
+  if (!unassigned.actions.empty()) section.lanes.push_back(std::move(unassigned));
+  for (auto& lane : section.lanes) assign_rows(lane, plan);
+  return section;
+}
+
+// Tick spacing 1, 2, 5, 10, 20, 50, ... giving at most 10 intervals.
+int64_t tick_step(int64_t horizon) {
+  int64_t magnitude = 1;
+  while (true) {
+    for (int64_t factor : {1, 2, 5})
+      if (horizon / (factor * magnitude) <= 10) return factor * magnitude;
+    magnitude *= 10;
+  }
+}
+
+class SvgPainter {
+ public:
+  SvgPainter(double label_width, int64_t horizon)
+      : x0_(kMargin + label_width), scale_(kChartWidth / static_cast<double>(horizon)),
+        horizon_(horizon) {}
+
+  void title(const std::string& text, double y) {
+    out_ += fmt::format("<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"14\">{}</text>\n",
+                        num(kMargin), num(y + 16), xml_escape(text));
+  }
+
+  void section(const Section& section, double y) {
+    const Plan& plan = section.plan;
+    std::string unit = plan.time_unit.empty() ? "" : " " + plan.time_unit;
+    out_ += fmt::format("<g class=\"plan\">\n<text class=\"header\" x=\"{}\" y=\"{}\" font-weight=\"bold\">{}</text>\n",
+                        num(kMargin), num(y + 15),
+                        xml_escape(fmt::format("{}: {} actions, makespan {}{}, max parallelism {}",
+                                               plan.planner.empty() ? "plan" : plan.planner,
+                                               plan.actions.size(), makespan(plan), unit,
+                                               max_parallelism(plan))));
+    double top = y + kHeaderHeight;
+    double lane_y = top;
+    for (size_t l = 0; l < section.lanes.size(); ++l) {
+      lane(section.lanes[l], plan, lane_y, l % 2 == 0);
+      lane_y += static_cast<double>(section.lanes[l].rows) * kRowHeight + 2 * kLanePadding;
+    }
+    axis(top, lane_y);
+    out_ += "</g>\n";
+  }
+
+  [[nodiscard]] std::string finish(double height) const {
+    double width = x0_ + kChartWidth + 3 * kMargin;
+    return fmt::format(
+               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+               "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" "
+               "viewBox=\"0 0 {0} {1}\" font-family=\"monospace\" font-size=\"11\">\n"
+               "<rect class=\"background\" x=\"0\" y=\"0\" width=\"{0}\" height=\"{1}\" fill=\"#ffffff\"/>\n",
+               num(width), num(height)) +
+           out_ + "</svg>\n";
+  }
+
+ private:
+  [[nodiscard]] double x_of(int64_t time) const { return x0_ + static_cast<double>(time) * scale_; }
+
+  void lane(const Lane& lane, const Plan& plan, double y, bool shaded) {
+    double height = static_cast<double>(lane.rows) * kRowHeight + 2 * kLanePadding;
+    out_ += fmt::format(
+        "<rect class=\"lane\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n"
+        "<text class=\"lane-label\" x=\"{}\" y=\"{}\">{}</text>\n",
+        num(kMargin), num(y), num(x0_ - kMargin + kChartWidth), num(height),
+        shaded ? "#f2f2f2" : "#fafafa", num(kMargin + 2), num(y + height / 2 + 4),
+        xml_escape(fit(lane.name, kMaxLaneLabelChars)));
+    for (size_t k = 0; k < lane.actions.size(); ++k)
+      action(plan, lane.actions[k], y + kLanePadding + static_cast<double>(lane.row_of[k]) * kRowHeight);
+  }
+
+  void action(const Plan& plan, int index, double y) {
+    const Action& a = plan.actions[index];
+    const TimeWindow& t = *a.time;
+    double x = x_of(t.earliest_start);
+    double width = std::max(kMinActionWidth, x_of(t.earliest_end) - x);
+    std::string tooltip = fmt::format("{} [{}, {})", action_text(a), t.earliest_start, t.earliest_end);
+    out_ += fmt::format(
+        "<rect class=\"action\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+        "stroke=\"#555555\" stroke-width=\"0.5\"><title>{}</title></rect>\n",
+        num(x), num(y + 1), num(width), num(kRowHeight - 2), colour_of(a.name), xml_escape(tooltip));
+    std::string_view name = a.name;
+    while (!name.empty() && name.front() == '!') name.remove_prefix(1);
+    auto room = static_cast<size_t>(std::max(0.0, (width - 4) / kCharWidth));
+    if (room >= 3)
+      out_ += fmt::format("<text class=\"action-label\" x=\"{}\" y=\"{}\">{}</text>\n", num(x + 2),
+                          num(y + kRowHeight - 5), xml_escape(fit(name, room)));
+  }
+
+  void axis(double top, double bottom) {
+    out_ += fmt::format("<line class=\"axis\" x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#000000\"/>\n",
+                        num(x0_), num(bottom), num(x_of(horizon_)), num(bottom));
+    int64_t step = tick_step(horizon_);
+    for (int64_t t = 0; t <= horizon_; t += step) {
+      double x = x_of(t);
+      out_ += fmt::format(
+          "<line class=\"grid\" x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#cccccc\" "
+          "stroke-dasharray=\"2,2\"/>\n"
+          "<line class=\"tick\" x1=\"{0}\" y1=\"{2}\" x2=\"{0}\" y2=\"{3}\" stroke=\"#000000\"/>\n"
+          "<text class=\"tick-label\" x=\"{0}\" y=\"{4}\" text-anchor=\"middle\">{5}</text>\n",
+          num(x), num(top), num(bottom), num(bottom + 4), num(bottom + 16), t);
+    }
+  }
+
+  double x0_;
+  double scale_;
+  int64_t horizon_;
+  std::string out_;
+};
+
+}  // namespace
+
+std::string gantt_comparison_svg(const std::vector<const Plan*>& plans, const std::string& title) {
+  std::vector<Section> sections;
+  int64_t horizon = 1;
+  size_t label_chars = kUnassigned.size();
+  for (const Plan* plan : plans) {
+    sections.push_back(build_section(*plan));
+    horizon = std::max(horizon, makespan(sections.back().plan));
+    for (const auto& lane : sections.back().lanes)
+      label_chars = std::max(label_chars, std::min(lane.name.size(), kMaxLaneLabelChars));
+  }
+  SvgPainter painter(static_cast<double>(label_chars) * kCharWidth + 12, horizon);
+  double y = kMargin;
+  if (!title.empty()) {
+    painter.title(title, y);
+    y += kTitleHeight;
+  }
+  for (const auto& section : sections) {
+    painter.section(section, y);
+    y += section.height() + kSectionGap;
+  }
+  return painter.finish(y + kMargin);
+}
+
+std::string gantt_svg(const Plan& plan, const std::string& title) {
+  return gantt_comparison_svg({&plan}, title);
+}
+
+}  // namespace sc::plan

@@ -1,0 +1,22 @@
+#pragma once
+// Gantt charts of the earliest-start schedule as standalone SVG. One lane per resource or
+// state variable, in order of first use; an action is drawn in every lane it occupies, and
+// actions without resources share the lane "unassigned" at the bottom. Actions that overlap
+// within one lane get stacked rows, so nothing hides anything. Colours follow the operator
+// name. Plans without time windows are drawn with their serial unit-duration schedule.
+// Every action rectangle has class="action" and a <title> tooltip. Same input, same bytes.
+#include <string>
+#include <vector>
+
+#include "plan/plan.hpp"
+
+namespace sc::plan {
+
+// One plan; `title` (may be empty) is printed above the chart.
+std::string gantt_svg(const Plan& plan, const std::string& title = "");
+// Several plans (e.g. serial SHOP, post-passed SHOP, CHIMP) stacked top to bottom on one
+// common time axis, so their makespans compare at a glance.
+std::string gantt_comparison_svg(const std::vector<const Plan*>& plans,
+                                 const std::string& title = "");
+
+}  // namespace sc::plan
