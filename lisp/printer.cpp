@@ -162,6 +162,19 @@ void print_to(std::string& out, Value v, PrintStyle style) {
       out += ')';
       return;
     }
+    case Kind::Bignum: {
+      int128 n = integer_value(v);
+      bool negative = n < 0;
+      std::string digits;
+      do {
+        int128 digit = n % 10;
+        digits.push_back(static_cast<char>('0' + (digit < 0 ? -digit : digit)));
+        n /= 10;
+      } while (n != 0);
+      if (negative) digits.push_back('-');
+      out.append(digits.rbegin(), digits.rend());
+      return;
+    }
     case Kind::HashTable: out += "#<HASH-TABLE>"; return;
     case Kind::Function:
       out += "#<FUNCTION ";

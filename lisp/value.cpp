@@ -9,7 +9,9 @@
 namespace sc::lisp {
 
 bool Value::is_number() const {
-  return is_fixnum() || is_single() || is_kind(Kind::Double) || is_kind(Kind::Ratio);
+  return is_fixnum() || is_single() ||
+         (is_object() && (as_object()->kind == Kind::Double || as_object()->kind == Kind::Ratio ||
+                          as_object()->kind == Kind::Bignum));
 }
 
 // ------------------------------------------------------------------------------ symbols
@@ -67,6 +69,7 @@ Heap::~Heap() {
     switch (o->kind) {
       case Kind::String: static_cast<String*>(o)->~String(); break;
       case Kind::Vector: static_cast<Vector*>(o)->~Vector(); break;
+      case Kind::HashTable: static_cast<HashTable*>(o)->~HashTable(); break;
       default: break;
     }
   }
@@ -144,15 +147,47 @@ Value Heap::function(SymbolId name) {
   return Value::object(f);
 }
 
+Value Heap::closure(const void* code, uint32_t ncaptured) {
+  auto* f = new (allocate(sizeof(Function))) Function{};
+  f->kind = Kind::Function;
+  f->name = intern("LAMBDA");
+  f->code = code;
+  f->ncaptured = ncaptured;
+  if (ncaptured != 0) {
+    f->captured = static_cast<Value*>(allocate(sizeof(Value) * ncaptured));
+    for (uint32_t i = 0; i < ncaptured; ++i) new (&f->captured[i]) Value();
+  }
+  return Value::object(f);
+}
+
+Value Heap::hash_table(HashTable::Test test) {
+  auto* h = new (allocate(sizeof(HashTable))) HashTable{};
+  h->kind = Kind::HashTable;
+  h->test = test;
+  owned_.push_back(h);
+  return Value::object(h);
+}
+
+Value Heap::bignum(int128 n) {
+  auto* b = new (allocate(sizeof(Bignum))) Bignum{};
+  b->kind = Kind::Bignum;
+  b->value = n;
+  return Value::object(b);
+}
+
 Heap& Heap::global() {
   static Heap heap;
   return heap;
 }
 
 Value make_integer(int64_t n) {
-  if (n > Value::kFixnumMax || n < Value::kFixnumMin)
-    throw Error(fmt::format("integer {} exceeds the supported range (61-bit fixnums)", n));
+  if (n > Value::kFixnumMax || n < Value::kFixnumMin) return Heap::global().bignum(n);
   return Value::fixnum(n);
+}
+
+Value make_integer(int128 n) {
+  if (n > Value::kFixnumMax || n < Value::kFixnumMin) return Heap::global().bignum(n);
+  return Value::fixnum(static_cast<int64_t>(n));
 }
 
 // ---------------------------------------------------------------------------------- lists
@@ -189,6 +224,7 @@ bool eql(Value a, Value b) {
   if (ka != b.as_object()->kind) return false;
   if (ka == Kind::Double) return as_double(a) == as_double(b);
   if (ka == Kind::Ratio) return as_ratio(a).num == as_ratio(b).num && as_ratio(a).den == as_ratio(b).den;
+  if (ka == Kind::Bignum) return integer_value(a) == integer_value(b);
   return false;
 }
 
@@ -213,6 +249,7 @@ long double to_long_double(Value v) {
   if (v.is_fixnum()) return static_cast<long double>(v.as_fixnum());
   if (v.is_single()) return v.as_single();
   if (v.is_kind(Kind::Double)) return as_double(v);
+  if (v.is_kind(Kind::Bignum)) return static_cast<long double>(integer_value(v));
   const Ratio& r = as_ratio(v);
   return static_cast<long double>(r.num) / static_cast<long double>(r.den);
 }
@@ -253,8 +290,29 @@ size_t hash_equal(Value v) {
     case Kind::String: return std::hash<std::string>{}(as_string(v));
     case Kind::Double: return std::hash<double>{}(as_double(v));
     case Kind::Ratio: return std::hash<int64_t>{}(as_ratio(v).num * 31 + as_ratio(v).den);
+    case Kind::Bignum: return std::hash<int64_t>{}(static_cast<int64_t>(integer_value(v) >> 3));
     default: return std::hash<const void*>{}(v.as_object());
   }
+}
+
+size_t hash_equalp(Value v) {
+  if (v.is_number()) return std::hash<long double>{}(to_long_double(v) + 0.0L);
+  if (v.is_string()) {
+    size_t h = 0xcbf29ce484222325ull;
+    for (char c : as_string(v)) h = (h ^ static_cast<size_t>(std::toupper(static_cast<unsigned char>(c)))) * 0x100000001b3ull;
+    return h;
+  }
+  if (v.is_cons()) {
+    size_t h = 0x9e3779b97f4a7c15ull;
+    for (; v.is_cons(); v = as_cons(v).cdr) h = (h ^ hash_equalp(as_cons(v).car)) * 0x100000001b3ull;
+    return h ^ hash_equalp(v);
+  }
+  if (v.is_kind(Kind::Vector)) {
+    size_t h = 0x51ed27ull;
+    for (Value item : static_cast<const Vector*>(v.as_object())->items) h = (h ^ hash_equalp(item)) * 0x100000001b3ull;
+    return h;
+  }
+  return hash_equal(v);
 }
 
 }  // namespace sc::lisp

@@ -16,7 +16,12 @@
 namespace sc::lisp {
 
 enum class Tag : uint8_t { Object = 0, Symbol = 1, Fixnum = 2, Single = 3 };
-enum class Kind : uint8_t { Cons, String, Double, Ratio, Vector, HashTable, Function };
+enum class Kind : uint8_t { Cons, String, Double, Ratio, Vector, HashTable, Function, Bignum };
+
+// Integers beyond the 61-bit fixnum range are boxed 128-bit integers (class Bignum): enough
+// for SBCL's most-positive-fixnum (2^62-1) and sums of it, which SHOP helper code uses as
+// "infinity". Arithmetic beyond 127 bits is an error, never a silent wraparound.
+__extension__ typedef __int128 int128;
 
 struct Object {
   Kind kind;
@@ -89,11 +94,41 @@ struct Ratio : Object {  // normalised: den > 1, gcd(num, den) == 1
   int64_t num;
   int64_t den;
 };
+struct Bignum : Object {  // always outside the fixnum range (smaller values are fixnums)
+  int128 value;
+};
 struct Vector : Object {
   std::vector<Value> items;
 };
 struct Function : Object {
-  SymbolId name;  // the named function (#'name), resolved by the evaluator
+  SymbolId name;  // the named function (#'name), resolved by the evaluator; LAMBDA for closures
+  // Closures only: the compiled lambda (owned by the Interpreter) and the boxes of the
+  // variables it captured (arena memory, ncaptured entries).
+  const void* code = nullptr;
+  uint32_t ncaptured = 0;
+  Value* captured = nullptr;
+};
+
+// Hash tables keep their entries in insertion order, so MAPHASH is deterministic (and
+// matches SBCL's order for tables without REMHASH).
+struct HashTable : Object {
+  enum class Test : uint8_t { Eq, Eql, Equal, Equalp };
+  struct Entry {
+    Value key;
+    Value value;
+    bool live;
+  };
+  Test test = Test::Eql;
+  std::vector<Entry> entries;
+  std::unordered_multimap<size_t, uint32_t> index;  // key hash -> position in entries
+  size_t count = 0;
+
+  [[nodiscard]] const Value* find(Value key) const;
+  void put(Value key, Value value);
+  bool remove(Value key);
+  void clear();
+  [[nodiscard]] size_t hash(Value key) const;
+  [[nodiscard]] bool same_key(Value a, Value b) const;
 };
 
 // ---------------------------------------------------------------------------------------
@@ -169,6 +204,10 @@ class Heap {
   Value ratio(int64_t num, int64_t den);  // normalises; den != 0; may return a fixnum
   Value vector(std::vector<Value> items);
   Value function(SymbolId name);
+  // A closure over `ncaptured` boxes (filled in by the caller through Function::captured).
+  Value closure(const void* code, uint32_t ncaptured);
+  Value hash_table(HashTable::Test test);
+  Value bignum(int128 n);  // precondition: n is outside the fixnum range
   [[nodiscard]] size_t bytes_allocated() const { return bytes_; }
 
   static Heap& global();
@@ -182,10 +221,14 @@ class Heap {
   std::vector<Object*> owned_;  // objects with non-trivial destructors
 };
 
-// Checked integer construction: throws sc::Error beyond the fixnum range (bignums are not
-// supported; no SHOP corpus needs them, and silent wraparound would be a wrong answer).
-// Arithmetic should detect int64 overflow with __builtin_*_overflow and then call this.
+// Integer construction: a fixnum when it fits, else a boxed Bignum (128-bit). Arithmetic
+// detects int128 overflow with __builtin_*_overflow and throws sc::Error.
 Value make_integer(int64_t n);
+Value make_integer(int128 n);
+inline bool is_integer(Value v) { return v.is_fixnum() || v.is_kind(Kind::Bignum); }
+inline int128 integer_value(Value v) {  // precondition: is_integer(v)
+  return v.is_fixnum() ? int128{v.as_fixnum()} : static_cast<const Bignum*>(v.as_object())->value;
+}
 
 // Convenience accessors (precondition: the value has that kind).
 inline const Cons& as_cons(Value v) { return *static_cast<const Cons*>(v.as_object()); }
@@ -195,6 +238,10 @@ inline Value cdr(Value v) { return v.is_cons() ? as_cons(v).cdr : NIL; }
 inline const std::string& as_string(Value v) { return static_cast<const String*>(v.as_object())->text; }
 inline double as_double(Value v) { return static_cast<const Double*>(v.as_object())->value; }
 inline const Ratio& as_ratio(Value v) { return *static_cast<const Ratio*>(v.as_object()); }
+inline HashTable& as_hash_table(Value v) {
+  return *const_cast<HashTable*>(static_cast<const HashTable*>(v.as_object()));
+}
+inline const Function& as_function(Value v) { return *static_cast<const Function*>(v.as_object()); }
 // The location a list element was read at (unknown for run-time conses / non-conses).
 inline SourceLoc loc_of(Value list_cell) { return list_cell.is_cons() ? as_cons(list_cell).car_loc : SourceLoc{}; }
 
@@ -209,6 +256,8 @@ bool equal(Value a, Value b);
 bool equalp(Value a, Value b);
 // A hash consistent with `equal` (numbers by eql, strings by content, conses recursively).
 size_t hash_equal(Value v);
+// A hash consistent with `equalp` (numbers by value, strings ignoring case).
+size_t hash_equalp(Value v);
 
 // Iterate a proper list: for (Value item : ListRange(v)).
 class ListRange {
