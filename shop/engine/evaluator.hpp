@@ -1,0 +1,47 @@
+#pragma once
+// The engine's only dependency on Lisp evaluation: compile a form once against the slots of
+// a schema's binding frame, run it many times. "Substitute the bindings, then eval"
+// semantics; an unbound SHOP variable is passed as the variable symbol itself.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "lisp/value.hpp"
+#include "support/source.hpp"
+
+namespace sc::lisp {
+class Interpreter;
+}
+
+namespace sc::shop {
+
+using lisp::SymbolId;
+using lisp::Value;
+
+// Read access to the planner's current state for Lisp helpers (query-current-state).
+class StateView {
+ public:
+  virtual ~StateView() = default;
+  // The atoms of `predicate` in SHOP3's list order (most recently inserted first).
+  virtual std::vector<Value> atoms_of(SymbolId predicate) const = 0;
+};
+
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // `slot_of(var)` gives the frame slot of a SHOP variable (or -1: not a slot). Returns a
+  // handle for run(). Throws sc::Error for forms outside the supported subset.
+  virtual uint32_t compile(Value form, const std::function<int(SymbolId)>& slot_of, SourceLoc loc) = 0;
+  virtual Value run(uint32_t handle, const Value* slots) = 0;
+  // FUNCALL of a function designator (for :sort-by predicates).
+  virtual Value funcall(Value function, std::span<const Value> args, SourceLoc loc) = 0;
+  // The planner announces its state while planning (nullptr when done).
+  virtual void set_state_view(const StateView* view) = 0;
+};
+
+// The production evaluator: lisp::Interpreter, with `query-current-state` registered.
+std::unique_ptr<Evaluator> make_interpreter_evaluator(lisp::Interpreter& interpreter);
+
+}  // namespace sc::shop

@@ -1,0 +1,105 @@
+#pragma once
+// The SHOP planning engine: SHOP3's seek-plans search (task choice, immediate marking,
+// method/branch order, state order, operator application, protections, costs) over a
+// domain compiled once into indexed schemas. See docs/shop-engine.md and
+// ../shared/spec/SHOP3-SEMANTICS.md for the behaviour reproduced here.
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "lisp/value.hpp"
+#include "shop/model/domain.hpp"
+#include "support/limits.hpp"
+
+namespace sc::lisp {
+class Interpreter;
+}
+
+namespace sc::shop {
+
+class Evaluator;  // shop/engine/evaluator.hpp: the engine's one door to Lisp evaluation
+
+struct PlanOptions {
+  enum class Which { First, All, Shallowest, AllShallowest, IdFirst, IdAll };
+  Which which = Which::First;
+  bool optimize_cost = false;  // branch and bound on plan cost (SHOP3 :optimize-cost t)
+  SearchLimits limits;         // exceeded -> sc::LimitReached is thrown by plan()
+  bool record_tree = false;    // fill FoundPlan::tree
+  // "first", "all", "shallowest", "all-shallowest", "id-first", "id-all" (case-insensitive).
+  static std::optional<Which> parse_which(std::string_view name);
+};
+
+struct PlanStep {
+  Value action;  // ground operator head, e.g. (!PICK-UP A)
+  Value cost;    // that step's own cost, a Lisp number (1.0 single-float by default)
+};
+
+// Decomposition tree of one plan. Compound nodes name the method branch used; primitive
+// nodes point at their plan step (-1 for !!inop, which is not in the plan).
+struct PlanTreeNode {
+  Value task;                      // the task as it was reduced / executed (ground where bound)
+  Value method = lisp::NIL;        // branch label of the reduction (NIL for primitives)
+  int step = -1;                   // index into FoundPlan::steps for primitives
+  std::vector<uint32_t> children;  // in the order they were planned
+};
+struct PlanTree {
+  std::vector<PlanTreeNode> nodes;
+  std::vector<uint32_t> roots;  // the problem's top tasks, in the order they were planned
+};
+
+struct FoundPlan {
+  std::vector<PlanStep> steps;  // !!inop removed, other !! operators kept (as SHOP3 does)
+  Value total_cost;             // 0 + c1 + c2 + ... with Common Lisp number contagion
+  uint32_t depth = 0;           // search depth at which the plan was found
+  PlanTree tree;                // only with PlanOptions::record_tree
+};
+
+struct PlanStats {
+  uint64_t expansions = 0;  // seek-plans nodes (SHOP3's *expansions*)
+  uint64_t inferences = 0;  // prover calls
+  double seconds = 0;
+};
+
+struct PlanResult {
+  std::vector<FoundPlan> plans;  // empty = no plan exists
+  PlanStats stats;
+};
+
+// Replaying a given action sequence (for `shopchimp validate`).
+struct ReplayResult {
+  bool ok = true;
+  size_t failed_step = 0;  // index of the first action that cannot be applied (when !ok)
+  std::string reason;      // why: no operator, head mismatch, precondition, protection
+  std::vector<Value> costs;
+  Value total_cost;
+};
+
+class Planner {
+ public:
+  // Compiles the domain (schemas, variable slots, predicate ids). Throws sc::Error with the
+  // location of a malformed schema. `evaluator` must outlive the planner.
+  Planner(const Domain& domain, Evaluator& evaluator);
+  // Convenience: evaluates through the given interpreter (registers query-current-state).
+  Planner(const Domain& domain, lisp::Interpreter& interpreter);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  // Plans one problem. Errors that SHOP3 signals (undefined task, no operator, enforce,
+  // arity mismatch, non-ground add, violated new protection, Lisp errors) -> sc::Error;
+  // limits -> sc::LimitReached.
+  PlanResult plan(const Problem& problem, const PlanOptions& options);
+
+  // Applies `actions` (ground operator instances) in order from the problem's initial
+  // state: each must unify with its operator's head and satisfy its precondition (first
+  // solution, as SHOP), and must not violate a protection.
+  ReplayResult replay(const Problem& problem, const std::vector<Value>& actions);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sc::shop
