@@ -4,8 +4,9 @@
 // in one SymbolTable shared with the problems loaded for this domain.
 //
 // Schema conventions (operators and methods alike):
-// - Variables (`?x`) are numbered per schema in order of first appearance, head first, then
-//   in file order of the elements; `Schema::variables` holds their names.
+// - Variables (`?x`) are numbered per schema in order of first appearance: head, then
+//   preconditions, effects, subtasks (each in file order), then variables that occur only
+//   in restrictions, VarDifferent or IC. `Schema::variables` holds their names (no '?').
 // - Local elements are referred to by ElementRef: the head ("task"), a precondition (Pre),
 //   a positive effect (Add) or a subtask (Sub), each by index into its vector.
 // - Argument positions (StateVariable, Param filters) are 1-based: position 1 is the first
@@ -181,6 +182,9 @@ class Domain {
   SymbolId name = 0;
   uint32_t max_args = 0;
   uint32_t max_integer_args = 0;
+  // The constant `n` that pads fluents shorter than MaxArgs (the repository's convention,
+  // which makes `(StateVariable RobotAt 2 n)` group all RobotAt(?x) fluents).
+  SymbolId padding = 0;
   std::vector<SymbolId> predicate_symbols;  // as declared, in file order
   std::vector<Resource> resources;
   std::vector<StateVariable> state_variables;

@@ -11,13 +11,19 @@
 
 namespace sc::chimp {
 
-// A ground fluent of the problem: (Fluent f1 On(mug1 counter1)) or (Task t0 serve(guest1)).
+// A fluent of the problem: (Fluent f1 On(mug1 counter1)) or (Task t0 serve(guest1)).
+// State fluents are always ground. A goal task may leave arguments open, as in
+// (Task t0 bring(?c p12)): such an argument holds the interned variable name ("?c", never an
+// argument symbol) and its position is listed in variable_args; each task's variables are
+// its own (the same name in two tasks does not link them).
 struct GroundFluent {
   SymbolId label = 0;
   SymbolId predicate = 0;
   std::vector<SymbolId> args;
+  std::vector<uint32_t> variable_args;  // 0-based positions into args; tasks only
   std::vector<int64_t> integer_args;
   SourceLoc loc;
+  [[nodiscard]] bool is_ground() const { return variable_args.empty(); }
 };
 
 // A reference to a problem fluent: a state fluent (index into Problem::fluents) or a goal
