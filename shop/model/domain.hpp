@@ -15,13 +15,23 @@ namespace sc::shop {
 using lisp::SymbolId;
 using lisp::Value;
 
-// (:operator head precondition delete-list add-list [cost])
+// (:operator head precondition delete-list add-list [cost]), SHOP1 (:operator head del add [cost]),
+// SHOP3 (:op head :precond p :delete d :add a :cost c) and PDDL (:action name :parameters ...).
 struct Operator {
   Value head;           // (!name ?v ...)
-  Value precondition;   // a logical expression or a list of goals (implicit conjunction); NIL = true
-  Value delete_list;    // list of atoms, (forall ...) forms and (:protection a) items
+  Value precondition;   // a logical expression or a list of goals (implicit conjunction); NIL = true.
+                        // :op implicit conjunctions are already rewritten to (and ...) as SHOP3 does.
+  Value delete_list;    // list of atoms, (forall (?v..) bounds atoms) forms and (:protection a) items;
+                        // may also be a single variable (meta-operators such as (!!assert ?g) with add ?g)
   Value add_list;       // same
   Value cost;           // cost form; the loader supplies 1.0 (single-float) when absent
+  // PDDL :action only (pddl_action = true): delete_list/add_list are NIL and `effect` is the
+  // PDDL effect, already translated to SHOP quantifier syntax: (and e...), (not atom),
+  // (forall (?v..) bounds effect), (when condition effect), atom. SHOP3 (apply-action) splits
+  // it into adds and deletes in the pre-state at application time; `when` conditions are
+  // solved just-one, forall bounds all-solutions.
+  Value effect;
+  bool pddl_action = false;
   SourceLoc loc;
   [[nodiscard]] SymbolId name() const { return lisp::car(head).as_symbol(); }
 };
@@ -51,9 +61,12 @@ struct Axiom {
 
 struct Domain {
   SymbolId name = 0;
+  SymbolId type = 0;                // the :type option (DOMAIN, PDDL-DOMAIN, ...), NIL when absent
   std::vector<Operator> operators;  // definition order
   std::vector<Method> methods;      // definition order (SHOP tries methods in this order)
-  std::vector<Axiom> axioms;        // definition order
+  std::vector<Axiom> axioms;        // definition order (PDDL :types become (:- (super ?x) (type ?x)) axioms
+                                    // and PDDL domains get SHOP3's (:- (= ?x ?x) nil) first)
+  // The loader adds SHOP3's (:operator (!!inop) () () () 0) unless the domain defines !!INOP.
   SourceLoc loc;
 };
 
@@ -63,6 +76,7 @@ struct Problem {
   std::vector<Value> state;   // initial atoms, in the order written
   std::vector<SourceLoc> state_locs;
   Value tasks;                // task list as written: ((t1 ..) (t2 ..)) or (:ordered ...) / (:unordered ...)
+  SourceLoc tasks_loc;
   SourceLoc loc;
 };
 
