@@ -1,0 +1,2 @@
+# populated by its owners
+add_subdirectory(loader)
