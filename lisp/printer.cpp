@@ -97,6 +97,24 @@ void print_symbol(std::string& out, SymbolId id, PrintStyle style) {
   out += info.name;
 }
 
+// A multi-dimensional array as SBCL prints it: #2A((1 2) (3 4)).
+void print_array(std::string& out, const Vector& vec, size_t axis, size_t offset, PrintStyle style) {
+  if (axis == 0) {
+    out += '#';
+    out += std::to_string(vec.dimensions.size());
+    out += 'A';
+  }
+  size_t stride = 1;
+  for (size_t a = axis + 1; a < vec.dimensions.size(); ++a) stride *= vec.dimensions[a];
+  out += '(';
+  for (size_t i = 0; i < vec.dimensions[axis]; ++i) {
+    if (i > 0) out += ' ';
+    if (axis + 1 == vec.dimensions.size()) print_to(out, vec.items[offset + i], style);
+    else print_array(out, vec, axis + 1, offset + i * stride, style);
+  }
+  out += ')';
+}
+
 }  // namespace
 
 std::string format_single(float f) { return format_float(f, 'e', false); }
@@ -152,9 +170,14 @@ void print_to(std::string& out, Value v, PrintStyle style) {
     case Kind::Double: out += format_double(as_double(v)); return;
     case Kind::Ratio: out += fmt::format("{}/{}", as_ratio(v).num, as_ratio(v).den); return;
     case Kind::Vector: {
+      const Vector& vec = *static_cast<const Vector*>(v.as_object());
+      if (vec.dimensions.size() > 1) {
+        print_array(out, vec, 0, 0, style);
+        return;
+      }
       out += "#(";
       bool first = true;
-      for (Value item : static_cast<const Vector*>(v.as_object())->items) {
+      for (Value item : vec.items) {
         if (!first) out += ' ';
         first = false;
         print_to(out, item, style);
