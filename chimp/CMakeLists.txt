@@ -1,5 +1,16 @@
 # The CHIMP planner: one library. Add new sources to this list.
 shopchimp_library(sc_chimp
+  check/plan_check.cpp
+  heuristics/value_ordering.cpp
+  meta/guess_ordering.cpp
+  meta/htn_expansion.cpp
+  meta/htn_meta_constraint.cpp
+  meta/htn_schema.cpp
+  meta/move_duration.cpp
+  meta/precedence.cpp
+  meta/resource_scheduler.cpp
+  meta/route_planning.cpp
+  meta/state_variable_scheduler.cpp
   model/build_domain.cpp
   model/build_problem.cpp
   model/build_support.cpp
@@ -7,6 +18,10 @@ shopchimp_library(sc_chimp
   model/load.cpp
   model/problem.cpp
   model/symbols.cpp
+  network/network.cpp
+  search/plan_export.cpp
+  search/planner.cpp
+  search/search.cpp
   symbolic/symbolic_network.cpp
   temporal/allen.cpp
   temporal/relation_table.cpp

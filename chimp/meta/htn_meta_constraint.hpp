@@ -1,0 +1,46 @@
+#pragma once
+// HTN decomposition meta-constraint (thesis Def. 5.10, Alg. 5.1). Its single meta-variable
+// holds every unplanned task whose ordering predecessors are all planned; its meta-values,
+// over all of those tasks, are
+//   - applications of an operator or method whose head matches the task, one per combination
+//     of active state fluents supporting its preconditions (active: may start before the task's
+//     latest start and may still hold at its earliest start; a deleted precondition must not
+//     be closed already), dropping combinations whose variable domains become empty;
+//   - with unification on, a `matches` with an already planned task of the same name, the same
+//     argument domains and compatible time bounds.
+// They are ranked by the configured value ordering (stable: task creation order, then
+// unifications, then schemas in file order, then precondition fluents in creation order).
+#include "chimp/heuristics/value_ordering.hpp"
+#include "chimp/meta/htn_schema.hpp"
+#include "chimp/search/meta_constraint.hpp"
+
+namespace sc::chimp::meta {
+
+struct HtnOptions {
+  bool unification = false;
+  heuristics::ValueOrdering ordering;
+};
+
+class HtnMetaConstraint : public search::MetaConstraint {
+ public:
+  HtnMetaConstraint(const CompiledDomain& domain, HtnOptions options) : domain_(domain), options_(std::move(options)) {}
+  [[nodiscard]] std::string_view name() const override { return "HTN"; }
+  std::optional<search::Resolvers> conflict(network::Network& net) override;
+
+  // The tasks of the meta-variable (unplanned, all ordering predecessors planned).
+  static std::vector<network::FluentId> ready_tasks(const network::Network& net);
+
+ private:
+  const CompiledDomain& domain_;
+  HtnOptions options_;
+};
+
+// Applies schema `schema` to `task` with the given precondition fluents (one per
+// precondition, in order): bindings, links, new fluents, constraints, usages.
+bool expand_task(network::Network& net, const CompiledDomain& domain, const CompiledSchema& schema,
+                 network::FluentId task, std::span<const network::FluentId> preconditions);
+
+// Unifies `task` with the planned task `target` (matches: equal intervals and arguments).
+bool unify_task(network::Network& net, network::FluentId task, network::FluentId target);
+
+}  // namespace sc::chimp::meta

@@ -1,0 +1,126 @@
+#include "chimp/meta/htn_schema.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace sc::chimp::meta {
+namespace {
+
+std::vector<SymbolId> sorted_unique(std::vector<SymbolId> v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+std::vector<SymbolId> intersect(const std::vector<SymbolId>& a, const std::vector<SymbolId>& b) {
+  std::vector<SymbolId> out;
+  std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+std::vector<SymbolId> restriction_symbols(const ValueRestriction& r, const Problem& problem) {
+  if (!r.by_type()) return sorted_unique(r.symbols);
+  std::vector<SymbolId> out;
+  for (SymbolId type : r.symbols) {
+    const auto& inst = problem.instances_of(type);
+    out.insert(out.end(), inst.begin(), inst.end());
+  }
+  return sorted_unique(std::move(out));
+}
+
+CompiledElement compile_element(const LocalFluent& local, const Schema& schema, ElementRef ref,
+                                const Domain& domain) {
+  CompiledElement e;
+  e.predicate = local.fluent.predicate;
+  e.args = local.fluent.args;
+  e.has_explicit = std::any_of(schema.temporal.begin(), schema.temporal.end(), [&](const TemporalConstraint& c) {
+    return c.from != c.to && ((c.from == ref && c.to.kind == ElementRef::Kind::Task) ||
+                              (c.to == ref && c.from.kind == ElementRef::Kind::Task));
+  });
+  e.primitive = domain.is_operator_name(e.predicate);
+  return e;
+}
+
+CompiledSchema compile_schema(const Schema& schema, int32_t index, const Domain& domain, const Problem& problem) {
+  CompiledSchema c;
+  c.source = &schema;
+  c.is_operator = schema.is_operator;
+  c.index = index;
+  c.weight = schema.weight;
+  c.task = schema.head.predicate;
+  c.head = schema.head.args;
+  c.variables.resize(schema.variables.size());
+  for (const ValueRestriction& r : schema.restrictions) {
+    VariableRestriction& v = c.variables.at(r.variable);
+    std::vector<SymbolId> symbols = restriction_symbols(r, problem);
+    if (r.negated()) {
+      v.excluded = sorted_unique([&] {
+        auto all = v.excluded;
+        all.insert(all.end(), symbols.begin(), symbols.end());
+        return all;
+      }());
+    } else {
+      v.allowed = v.allowed ? intersect(*v.allowed, symbols) : symbols;
+    }
+  }
+  for (uint32_t i = 0; i < schema.preconditions.size(); ++i) {
+    c.preconditions.push_back(
+        compile_element(schema.preconditions[i], schema, {ElementRef::Kind::Precondition, i}, domain));
+  }
+  for (uint32_t k : schema.negative_effects) c.preconditions.at(k).deleted = true;
+  const auto& outs = schema.is_operator ? schema.effects : schema.subtasks;
+  ElementRef::Kind out_kind = schema.is_operator ? ElementRef::Kind::Effect : ElementRef::Kind::Subtask;
+  for (uint32_t i = 0; i < outs.size(); ++i) {
+    c.outputs.push_back(compile_element(outs[i], schema, {out_kind, i}, domain));
+  }
+  for (const TemporalConstraint& t : schema.temporal) {
+    c.relations.push_back({make_relation(t.relation, t.bounds, t.loc), t.from, t.to});
+  }
+  for (const Ordering& o : schema.orderings) c.orderings.emplace_back(o.first, o.second);
+  for (const VarDifferent& d : schema.differences) c.differences.emplace_back(d.first, d.second);
+  c.usages = schema.resource_usages;
+  return c;
+}
+
+void collect_terms(const std::vector<Term>& terms, std::set<SymbolId>& out) {
+  for (const Term& t : terms) {
+    if (t.kind == Term::Kind::Constant) out.insert(t.id);
+  }
+}
+
+}  // namespace
+
+CompiledDomain compile_domain(const Domain& domain, const Problem& problem) {
+  CompiledDomain out;
+  out.domain = &domain;
+  for (size_t i = 0; i < domain.operators.size(); ++i) {
+    out.schemas.push_back(compile_schema(domain.operators[i], static_cast<int32_t>(i), domain, problem));
+  }
+  for (size_t i = 0; i < domain.methods.size(); ++i) {
+    out.schemas.push_back(compile_schema(domain.methods[i], static_cast<int32_t>(i), domain, problem));
+  }
+  out.schemas_by_task.resize(domain.symbols->size());
+  for (size_t i = 0; i < out.schemas.size(); ++i) {
+    out.schemas_by_task[out.schemas[i].task].push_back(static_cast<uint32_t>(i));
+  }
+  std::set<SymbolId> universe(problem.argument_symbols.begin(), problem.argument_symbols.end());
+  for (const CompiledSchema& s : out.schemas) {
+    collect_terms(s.head, universe);
+    for (const auto& e : s.preconditions) collect_terms(e.args, universe);
+    for (const auto& e : s.outputs) collect_terms(e.args, universe);
+    for (const auto& v : s.variables) {
+      if (v.allowed) universe.insert(v.allowed->begin(), v.allowed->end());
+      universe.insert(v.excluded.begin(), v.excluded.end());
+    }
+  }
+  for (const GroundFluent& f : problem.fluents) universe.insert(f.args.begin(), f.args.end());
+  for (const GroundFluent& f : problem.tasks) universe.insert(f.args.begin(), f.args.end());
+  for (const StateVariable& sv : domain.state_variables) universe.insert(sv.values.begin(), sv.values.end());
+  for (const FluentResourceUsage& u : domain.fluent_resource_usages) {
+    for (const ParamFilter& p : u.params) universe.insert(p.value);
+  }
+  out.universe.assign(universe.begin(), universe.end());
+  return out;
+}
+
+}  // namespace sc::chimp::meta

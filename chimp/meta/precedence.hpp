@@ -1,0 +1,35 @@
+#pragma once
+// The meta-value shared by the schedulers: "first BeforeOrMeets second". Candidate pairs are
+// ranked by the slack the ordering leaves, latest start of the second minus earliest end of
+// the first, largest first (the least constraining ordering first, after Cesta et al.).
+#include "chimp/search/meta_constraint.hpp"
+
+namespace sc::chimp::meta {
+
+class PrecedenceResolver : public search::Resolver {
+ public:
+  PrecedenceResolver(network::FluentId first, network::FluentId second) : first_(first), second_(second) {}
+  bool apply(network::Network& net) const override;
+  [[nodiscard]] network::FluentId first() const { return first_; }
+  [[nodiscard]] network::FluentId second() const { return second_; }
+
+ private:
+  network::FluentId first_;
+  network::FluentId second_;
+};
+
+struct OrderedPair {
+  network::FluentId first;
+  network::FluentId second;
+};
+
+// Both orderings of every pair, ranked by slack (stable: generation order breaks ties).
+// Orderings whose first fluent is a state fluent nobody closes are left out when
+// `skip_open_first` is set: such a fluent lasts to the horizon and cannot precede anything.
+search::Resolvers rank_precedences(const network::Network& net, std::span<const OrderedPair> pairs,
+                                   bool skip_open_first);
+
+// True for a state fluent that no action closes.
+[[nodiscard]] bool is_open_state(const network::Network& net, network::FluentId f);
+
+}  // namespace sc::chimp::meta

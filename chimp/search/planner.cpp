@@ -1,0 +1,166 @@
+#include "chimp/search/planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+
+#include "chimp/meta/guess_ordering.hpp"
+#include "chimp/meta/htn_meta_constraint.hpp"
+#include "chimp/meta/resource_scheduler.hpp"
+#include "chimp/meta/route_planning.hpp"
+#include "chimp/meta/state_variable_scheduler.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::chimp::search {
+
+std::vector<std::string> default_order() { return {"statevars", "resources", "guess", "moveduration", "routes", "htn"}; }
+
+Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions options)
+    : domain_(domain), problem_(problem), options_(std::move(options)), compiled_(meta::compile_domain(domain, problem)) {
+  net_ = std::make_unique<network::Network>(domain.symbols, compiled_.universe, options_.horizon);
+  search_ = std::make_unique<MetaSearch>(build_constraints(), options_.limits);
+  load_problem();
+}
+
+void Planner::add_state_fluent_usages(network::FluentId f) {
+  for (const FluentResourceUsage& u : domain_.fluent_resource_usages) {
+    if (u.predicate == net_->fluent(f).predicate) net_->add_usage({f, u.resource, u.amount, u.params});
+  }
+}
+
+void Planner::load_problem() {
+  network::Network& net = *net_;
+  std::vector<network::FluentId> fluents;
+  std::vector<network::FluentId> tasks;
+  auto ground = [&](const GroundFluent& g) {
+    std::vector<VarId> args;
+    for (SymbolId s : g.args) args.push_back(net.constant(s));
+    return args;
+  };
+  for (const GroundFluent& g : problem_.fluents) {
+    fluents.push_back(net.add_fluent(network::FluentKind::State, g.predicate, ground(g)));
+    add_state_fluent_usages(fluents.back());
+  }
+  for (const GroundFluent& g : problem_.tasks) {
+    auto kind = domain_.is_operator_name(g.predicate) ? network::FluentKind::Primitive : network::FluentKind::Compound;
+    tasks.push_back(net.add_fluent(kind, g.predicate, ground(g)));
+  }
+  auto id_of = [&](ProblemRef ref) {
+    return ref.kind == ProblemRef::Kind::Fluent ? fluents.at(ref.index) : tasks.at(ref.index);
+  };
+  bool ok = true;
+  for (const ProblemConstraint& c : problem_.constraints) {
+    TemporalRelation relation = make_relation(c.relation, c.bounds, c.loc);
+    ok = net.relate(relation, id_of(c.from), id_of(c.to)) && ok;
+  }
+  for (const Ordering& o : problem_.orderings) net.add_ordering(tasks.at(o.first), tasks.at(o.second));
+  initial_consistent_ = ok && net.consistent();
+}
+
+std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
+  std::vector<std::unique_ptr<MetaConstraint>> out;
+  const SymbolTable& symbols = *domain_.symbols;
+  auto symbol = [&](std::string_view name) -> std::optional<SymbolId> { return symbols.find(name); };
+  for (const std::string& group : options_.order) {
+    if (group == "statevars") {
+      std::optional<SymbolId> padding = symbol("n");
+      for (const StateVariable& sv : domain_.state_variables) {
+        for (SymbolId value : sv.values) {
+          out.push_back(std::make_unique<meta::StateVariableScheduler>(
+              fmt::format("StateVariable {} {} {}", symbols.name(sv.predicate), sv.position, symbols.name(value)),
+              sv.predicate, sv.position, value, padding && *padding == value));
+        }
+      }
+    } else if (group == "resources") {
+      for (size_t r = 0; r < domain_.resources.size(); ++r) {
+        const Resource& res = domain_.resources[r];
+        out.push_back(std::make_unique<meta::ResourceScheduler>(fmt::format("Resource {}", symbols.name(res.name)),
+                                                                static_cast<ResourceId>(r), res.capacity));
+      }
+    } else if (group == "guess") {
+      if (options_.guess_ordering) out.push_back(std::make_unique<meta::GuessOrderingMetaConstraint>());
+    } else if (group == "moveduration") {
+      if (options_.move_durations) {
+        auto move_base = symbol("!move_base");
+        auto robot_at = symbol("RobotAt");
+        if (move_base && robot_at) {
+          out.push_back(std::make_unique<meta::MoveDurationMetaConstraint>(*options_.move_durations, *move_base, *robot_at));
+        }
+      }
+    } else if (group == "routes") {
+      if (options_.route_planning) {
+        auto navigate = symbol("navigate");
+        auto connected = symbol("connected");
+        auto move = symbol("!move");
+        if (!navigate || !connected || !move) {
+          throw Error("--route-planning needs the domain to use navigate, connected and !move");
+        }
+        out.push_back(std::make_unique<meta::RoutePlanningMetaConstraint>(*navigate, *connected, *move));
+      }
+    } else if (group == "htn") {
+      out.push_back(std::make_unique<meta::HtnMetaConstraint>(
+          compiled_, meta::HtnOptions{options_.htn_unification, options_.ordering}));
+    } else {
+      throw Error(fmt::format("unknown meta-constraint group '{}': expected statevars, resources, guess, "
+                              "moveduration, routes or htn",
+                              group));
+    }
+  }
+  return out;
+}
+
+bool Planner::plan() {
+  auto start = std::chrono::steady_clock::now();
+  bool found = initial_consistent_ && search_->solve(*net_);
+  last_seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return found;
+}
+
+network::FluentId Planner::insert_task(SymbolId name, const std::vector<SymbolId>& args) {
+  std::vector<VarId> vars;
+  for (SymbolId s : args) vars.push_back(net_->constant(s));
+  auto kind = domain_.is_operator_name(name) ? network::FluentKind::Primitive : network::FluentKind::Compound;
+  return net_->add_fluent(kind, name, std::move(vars));
+}
+
+network::FluentId Planner::insert_task(const std::string& text) {
+  size_t open = text.find('(');
+  size_t close = text.rfind(')');
+  if (open == std::string::npos || close == std::string::npos || close < open) {
+    throw Error(fmt::format("task to insert: expected 'name(arg ...)', found '{}'", text));
+  }
+  auto trim = [](std::string s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.erase(s.begin());
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    return s;
+  };
+  std::string name = trim(text.substr(0, open));
+  auto id = domain_.symbols->find(name);
+  if (!id || compiled_.schemas_for(*id).empty()) {
+    throw Error(fmt::format("task to insert: no operator or method for '{}'", name));
+  }
+  std::vector<SymbolId> args;
+  std::string rest = text.substr(open + 1, close - open - 1);
+  for (char& c : rest) {
+    if (c == ',') c = ' ';
+  }
+  size_t pos = 0;
+  while (pos < rest.size()) {
+    while (pos < rest.size() && std::isspace(static_cast<unsigned char>(rest[pos]))) ++pos;
+    size_t end = pos;
+    while (end < rest.size() && !std::isspace(static_cast<unsigned char>(rest[end]))) ++end;
+    if (end > pos) {
+      std::string arg = rest.substr(pos, end - pos);
+      auto sym = domain_.symbols->find(arg);
+      if (!sym || !std::binary_search(compiled_.universe.begin(), compiled_.universe.end(), *sym)) {
+        throw Error(fmt::format("task to insert: '{}' is not an argument symbol of the problem", arg));
+      }
+      args.push_back(*sym);
+    }
+    pos = end;
+  }
+  return insert_task(*id, args);
+}
+
+}  // namespace sc::chimp::search

@@ -1,0 +1,74 @@
+#pragma once
+// The CHIMP planner: builds the initial network from a problem (ground state fluents, goal
+// tasks, their constraints and orderings, fluent resource usages), assembles the
+// meta-constraints in the configured order and runs the meta-CSP search. After a successful
+// plan(), insert_task() adds a new goal task to the solved network and plan() continues from
+// there (online task insertion, thesis §5.5): nothing planned so far is retracted unless the
+// search has to backtrack into it.
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "chimp/heuristics/value_ordering.hpp"
+#include "chimp/meta/htn_schema.hpp"
+#include "chimp/meta/move_duration.hpp"
+#include "chimp/search/search.hpp"
+
+namespace sc::chimp::search {
+
+// Names of the meta-constraint groups, for PlannerOptions::order.
+//   statevars  one state-variable scheduler per (StateVariable, value), declaration order
+//   resources  one reusable-resource scheduler per Resource, declaration order
+//   guess      guess-ordering (only with guess_ordering)
+//   moveduration  move-duration (only with a table)
+//   routes     DWR route planning (only with route_planning)
+//   htn        HTN decomposition
+std::vector<std::string> default_order();
+
+struct PlannerOptions {
+  bool htn_unification = false;
+  bool guess_ordering = false;
+  bool route_planning = false;
+  std::optional<meta::MoveDurationTable> move_durations;
+  heuristics::ValueOrdering ordering;
+  Time horizon = 3'600'000;
+  SearchLimits limits;
+  std::vector<std::string> order = default_order();
+};
+
+class Planner {
+ public:
+  // Throws sc::Error for options that do not fit the domain (unknown order names).
+  Planner(const Domain& domain, const Problem& problem, PlannerOptions options);
+  bool plan();
+  // Adds a goal task `name(args)` (ground, by symbol) to the network; plan() again to merge it.
+  network::FluentId insert_task(SymbolId name, const std::vector<SymbolId>& args);
+  // The same from text "name(a b c)"; throws sc::Error for unknown names.
+  network::FluentId insert_task(const std::string& text);
+
+  [[nodiscard]] const network::Network& network() const { return *net_; }
+  [[nodiscard]] const MetaSearch& search() const { return *search_; }
+  [[nodiscard]] const meta::CompiledDomain& compiled() const { return compiled_; }
+  [[nodiscard]] const Domain& domain() const { return domain_; }
+  [[nodiscard]] const Problem& problem() const { return problem_; }
+  [[nodiscard]] double last_plan_seconds() const { return last_seconds_; }
+  [[nodiscard]] bool initial_state_consistent() const { return initial_consistent_; }
+
+ private:
+  void load_problem();
+  void add_state_fluent_usages(network::FluentId f);
+  std::vector<std::unique_ptr<MetaConstraint>> build_constraints();
+
+  const Domain& domain_;
+  const Problem& problem_;
+  PlannerOptions options_;
+  meta::CompiledDomain compiled_;
+  std::unique_ptr<network::Network> net_;
+  std::unique_ptr<MetaSearch> search_;
+  bool initial_consistent_ = true;
+  double last_seconds_ = 0;
+};
+
+}  // namespace sc::chimp::search

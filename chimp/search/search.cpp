@@ -1,0 +1,39 @@
+#include "chimp/search/search.hpp"
+
+namespace sc::chimp::search {
+
+MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits)
+    : constraints_(std::move(constraints)), guard_(limits) {
+  stats_.conflicts_per_constraint.assign(constraints_.size(), 0);
+}
+
+bool MetaSearch::solve(network::Network& net) {
+  if (!net.consistent()) return false;
+  return backtrack(net);
+}
+
+bool MetaSearch::backtrack(network::Network& net) {
+  guard_.check();
+  for (size_t i = 0; i < constraints_.size(); ++i) {
+    std::optional<Resolvers> resolvers = constraints_[i]->conflict(net);
+    if (!resolvers) continue;
+    ++stats_.meta_variables;
+    ++stats_.conflicts_per_constraint[i];
+    if (resolvers->empty()) ++stats_.dead_ends;
+    for (const auto& resolver : *resolvers) {
+      ++stats_.meta_values;
+      network::Checkpoint mark = net.checkpoint();
+      if (resolver->apply(net) && net.consistent()) {
+        if (backtrack(net)) return true;
+        ++stats_.backtracks;
+      } else {
+        ++stats_.inconsistent;
+      }
+      net.rollback(mark);
+    }
+    return false;
+  }
+  return true;  // no meta-constraint reports a conflict: the network is a plan
+}
+
+}  // namespace sc::chimp::search
