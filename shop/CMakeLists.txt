@@ -1,2 +1,3 @@
 # populated by its owners
 add_subdirectory(loader)
+add_subdirectory(engine)

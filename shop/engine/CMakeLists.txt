@@ -1,0 +1,10 @@
+shopchimp_library(sc_shop
+  state.cpp
+  compiler.cpp
+  prover.cpp
+  task_network.cpp
+  search.cpp
+  planner.cpp
+  interpreter_evaluator.cpp
+)
+target_link_libraries(sc_shop PUBLIC sc_lisp sc_support fmt::fmt pthread)

@@ -1,0 +1,74 @@
+#pragma once
+// Variable cells of every live binding frame, on one stack shared by the search and the
+// prover (a frame is a schema's standardisation: fresh cells, no copied terms), with a
+// trail for undo. A cell is unbound, bound to a Lisp value, or a reference to another cell.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "lisp/value.hpp"
+
+namespace sc::shop::engine {
+
+using lisp::SymbolId;
+using lisp::Value;
+
+// Never a real Lisp value (an object pointer of 0); marks "unbound" in cells and tuples.
+inline constexpr Value kUnbound = Value::from_bits(0);
+inline bool is_unbound(Value v) { return v == kUnbound; }
+
+class Bindings {
+ public:
+  struct Cell {
+    Value value = kUnbound;
+    uint32_t ref = ~0u;
+  };
+
+  uint32_t push_frame(uint32_t n) {
+    auto base = static_cast<uint32_t>(cells_.size());
+    cells_.resize(cells_.size() + n);
+    return base;
+  }
+  void pop_to(uint32_t size) { cells_.resize(size); }
+  [[nodiscard]] uint32_t top() const { return static_cast<uint32_t>(cells_.size()); }
+
+  [[nodiscard]] uint32_t deref(uint32_t c) const {
+    while (cells_[c].ref != ~0u) c = cells_[c].ref;
+    return c;
+  }
+  [[nodiscard]] Value value(uint32_t c) const { return cells_[deref(c)].value; }
+  void bind(uint32_t c, Value v) {
+    cells_[c].value = v;
+    trail_.push_back(c);
+  }
+  // Makes the younger of two unbound cells refer to the older one.
+  void alias(uint32_t a, uint32_t b) {
+    if (a == b) return;
+    if (a < b) std::swap(a, b);
+    cells_[a].ref = b;
+    trail_.push_back(a);
+  }
+  [[nodiscard]] size_t mark() const { return trail_.size(); }
+  void undo_to(size_t mark) {
+    while (trail_.size() > mark) {
+      uint32_t c = trail_.back();
+      trail_.pop_back();
+      if (c < cells_.size()) cells_[c] = Cell{};
+    }
+  }
+
+  // Task variables: symbols standing for a cell (a variable left unbound in a reduction).
+  void name_cell(SymbolId symbol, uint32_t cell) { task_vars_[symbol] = cell; }
+  [[nodiscard]] uint32_t cell_named(SymbolId symbol) const {
+    auto it = task_vars_.find(symbol);
+    return it == task_vars_.end() ? ~0u : it->second;
+  }
+  [[nodiscard]] bool has_task_vars() const { return !task_vars_.empty(); }
+
+ private:
+  std::vector<Cell> cells_;
+  std::vector<uint32_t> trail_;
+  std::unordered_map<SymbolId, uint32_t> task_vars_;
+};
+
+}  // namespace sc::shop::engine

@@ -1,0 +1,582 @@
+#include "shop/engine/prover.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "lisp/printer.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::shop::engine {
+
+namespace {
+size_t hash_tuple(const Value* t, uint32_t n) {
+  size_t h = n;
+  for (uint32_t i = 0; i < n; ++i) h = h * 1000003u ^ (is_unbound(t[i]) ? 7u : lisp::hash_equal(t[i]));
+  return h;
+}
+bool same_value(Value a, Value b) {
+  if (is_unbound(a) || is_unbound(b)) return a == b;
+  return lisp::equal(a, b);
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------- AnswerSet
+
+void AnswerSet::add(const Value* tuple) {
+  size_t h = hash_tuple(tuple, width_);
+  auto [lo, hi] = index_.equal_range(h);
+  for (auto it = lo; it != hi; ++it) {
+    const Value* old = (*this)[it->second];
+    bool same = true;
+    for (uint32_t i = 0; i < width_ && same; ++i) same = same_value(old[i], tuple[i]);
+    if (same) return;
+  }
+  values_.insert(values_.end(), tuple, tuple + width_);
+  index_.emplace(h, count_++);
+}
+
+void AnswerSet::reorder(const std::vector<uint32_t>& order) {
+  std::vector<Value> out;
+  out.reserve(values_.size());
+  for (uint32_t i : order) out.insert(out.end(), (*this)[i], (*this)[i] + width_);
+  values_ = std::move(out);
+  index_.clear();
+  for (uint32_t i = 0; i < count_; ++i) index_.emplace(hash_tuple((*this)[i], width_), i);
+}
+
+// -------------------------------------------------------------------------------- Terms
+
+bool Terms::unify_cell(uint32_t cell, Value v) {
+  uint32_t c = b_.deref(cell);
+  Value cur = b_.value(c);
+  if (!is_unbound(cur)) return lisp::equal(cur, v);
+  if (v.is_symbol() && b_.has_task_vars()) {
+    uint32_t other = b_.cell_named(v.as_symbol());
+    if (other != ~0u) {
+      uint32_t o = b_.deref(other);
+      Value ov = b_.value(o);
+      if (is_unbound(ov)) {
+        b_.alias(c, o);
+        return true;
+      }
+      v = ov;
+    }
+  }
+  b_.bind(c, v);
+  return true;
+}
+
+bool Terms::unify(const Term& t, uint32_t base, Value v) {
+  switch (t.kind) {
+    case Term::Const:
+      if (v.is_symbol() && b_.has_task_vars()) {
+        uint32_t cell = b_.cell_named(v.as_symbol());
+        if (cell != ~0u) return unify_cell(cell, t.value);
+      }
+      return lisp::equal(t.value, v);
+    case Term::Var:
+      return unify_cell(base + t.slot, v);
+    case Term::List: {
+      if (v.is_symbol() && b_.has_task_vars() && b_.cell_named(v.as_symbol()) != ~0u) {
+        return unify_cell(b_.cell_named(v.as_symbol()), materialize(t, base));
+      }
+      Value cell = v;
+      for (uint32_t i = 0; i < t.count; ++i) {
+        if (!cell.is_cons()) return false;
+        if (!unify(d_.terms[t.first + i], base, lisp::car(cell))) return false;
+        cell = lisp::cdr(cell);
+      }
+      return cell.is_nil();
+    }
+  }
+  return false;
+}
+
+bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b) {
+  if (a.kind == Term::Var && b.kind == Term::Var) {
+    uint32_t ca = b_.deref(base_a + a.slot);
+    uint32_t cb = b_.deref(base_b + b.slot);
+    Value va = b_.value(ca);
+    Value vb = b_.value(cb);
+    if (is_unbound(va) && is_unbound(vb)) {
+      b_.alias(ca, cb);
+      return true;
+    }
+    if (is_unbound(va)) {
+      b_.bind(ca, vb);
+      return true;
+    }
+    if (is_unbound(vb)) {
+      b_.bind(cb, va);
+      return true;
+    }
+    return lisp::equal(va, vb);
+  }
+  if (a.kind == Term::List && b.kind == Term::List) {
+    if (a.count != b.count) return false;
+    for (uint32_t i = 0; i < a.count; ++i) {
+      if (!unify(d_.terms[a.first + i], base_a, d_.terms[b.first + i], base_b)) return false;
+    }
+    return true;
+  }
+  if (b.kind == Term::Var || b.kind == Term::Const) {
+    if (b.kind == Term::Var) {
+      Value vb = b_.value(base_b + b.slot);
+      if (is_unbound(vb)) return unify(b, base_b, materialize(a, base_a));
+      return unify(a, base_a, vb);
+    }
+    return unify(a, base_a, b.value);
+  }
+  // a is Var or Const, b is a List
+  if (a.kind == Term::Var) {
+    Value va = b_.value(base_a + a.slot);
+    if (is_unbound(va)) return unify(a, base_a, materialize(b, base_b));
+    return unify(b, base_b, va);
+  }
+  return unify(b, base_b, a.value);
+}
+
+Value Terms::materialize(const Term& t, uint32_t base) const {
+  switch (t.kind) {
+    case Term::Const:
+      return t.value;
+    case Term::Var: {
+      uint32_t c = b_.deref(base + t.slot);
+      Value v = b_.value(c);
+      return is_unbound(v) ? t.value : v;
+    }
+    case Term::List: {
+      std::vector<Value> items;
+      items.reserve(t.count);
+      for (uint32_t i = 0; i < t.count; ++i) items.push_back(materialize(d_.terms[t.first + i], base));
+      return lisp::list_from(items);
+    }
+  }
+  return t.value;
+}
+
+Value Terms::value_of(Value datum) const {
+  if (!b_.has_task_vars()) return datum;
+  if (datum.is_symbol()) {
+    uint32_t c = b_.cell_named(datum.as_symbol());
+    if (c == ~0u) return datum;
+    Value v = b_.value(c);
+    return is_unbound(v) ? datum : v;
+  }
+  return datum;
+}
+
+bool Terms::ground(const Term& t, uint32_t base) const {
+  switch (t.kind) {
+    case Term::Const:
+      return true;
+    case Term::Var:
+      return !is_unbound(b_.value(base + t.slot));
+    case Term::List:
+      for (uint32_t i = 0; i < t.count; ++i) {
+        if (!ground(d_.terms[t.first + i], base)) return false;
+      }
+      return true;
+  }
+  return true;
+}
+
+// ------------------------------------------------------------------------------- Prover
+
+Value Prover::run_form(uint32_t handle, uint32_t base, SourceLoc) {
+  const FormInfo& info = d_.forms[handle];
+  // A scratch window of the frame: bound cells give their value, unbound ones the symbol.
+  size_t start = scratch_.size();
+  scratch_.resize(start + info.width, lisp::NIL);
+  for (const auto& [slot, name] : info.slots) {
+    Value v = b_.value(base + slot);
+    scratch_[start + slot] = is_unbound(v) ? name : v;
+  }
+  std::vector<Value> copy(scratch_.begin() + static_cast<std::ptrdiff_t>(start), scratch_.end());
+  scratch_.resize(start);
+  return ev_.run(handle, copy.data());
+}
+
+void Prover::emit(Scope& sc) {
+  if (sc.answers == nullptr) return;
+  Value tuple[64];
+  std::vector<Value> big;
+  Value* t = tuple;
+  if (sc.width > 64) {
+    big.resize(sc.width);
+    t = big.data();
+  }
+  for (uint32_t i = 0; i < sc.width; ++i) {
+    uint32_t slot = sc.slots == nullptr ? i : sc.slots[i];
+    t[i] = b_.value(sc.base + slot);
+  }
+  sc.answers->add(t);
+}
+
+void Prover::apply(const Value* tuple, uint32_t base, const uint32_t* slots, uint32_t n) {
+  for (uint32_t i = 0; i < n; ++i) {
+    if (is_unbound(tuple[i])) continue;
+    uint32_t c = b_.deref(base + (slots == nullptr ? i : slots[i]));
+    if (is_unbound(b_.value(c))) b_.bind(c, tuple[i]);
+  }
+}
+
+void Prover::apply_frame(const Value* tuple, uint32_t base, uint32_t n) { apply(tuple, base, nullptr, n); }
+
+void Prover::collect(uint32_t seq, uint32_t base, const uint32_t* slots, uint32_t width, AnswerSet& out, bool just1) {
+  out.reset(width);
+  Scope inner{base, slots, width, &out};
+  const GoalSeq& s = d_.seqs[seq];
+  Cont body{s.goals.data(), static_cast<uint32_t>(s.goals.size()), base, nullptr, nullptr};
+  size_t mark = b_.mark();
+  solve(&body, inner, just1);
+  b_.undo_to(mark);
+}
+
+void Prover::find_all(uint32_t seq, uint32_t base, const std::vector<uint32_t>& slots, AnswerSet& out) {
+  collect(seq, base, slots.data(), static_cast<uint32_t>(slots.size()), out, false);
+}
+
+void Prover::find_satisfiers(const Precondition& pre, uint32_t base, uint32_t nslots, bool just1, AnswerSet& out) {
+  bool one = just1 || pre.mode == Precondition::First;
+  collect(pre.seq, base, nullptr, nslots, out, one);
+  if (pre.mode != Precondition::SortBy || out.size() < 2) return;
+  // :sort-by -- keys evaluated per answer, CL's stable list sort with pred (default #'<).
+  std::vector<Value> keys(out.size());
+  for (uint32_t i = 0; i < out.size(); ++i) {
+    size_t mark = b_.mark();
+    apply_frame(out[i], base, nslots);
+    keys[i] = run_form(pre.sort_key, base, {});
+    b_.undo_to(mark);
+  }
+  Value pred = lisp::sym("<");
+  if (pre.has_pred) pred = run_form(pre.sort_pred_form, base, {});
+  std::vector<uint32_t> order(out.size());
+  std::iota(order.begin(), order.end(), 0u);
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    Value args[2] = {keys[a], keys[b]};
+    return !ev_.funcall(pred, args, {}).is_nil();
+  });
+  out.reorder(order);
+}
+
+bool Prover::holds(Value atom) {
+  // A ground atom: state membership first, then the axioms (just1, as protection-ok does).
+  SymbolId pred = lisp::car(atom).as_symbol();
+  std::vector<Value> args = lisp::to_vector(lisp::cdr(atom));
+  if (state_.find_present(pred, args.data(), static_cast<uint32_t>(args.size())) != kNone) return true;
+  auto it = d_.axioms_of.find(pred);
+  if (it == d_.axioms_of.end()) return false;
+  // Build a throw-away goal: constants only.
+  Goal g;
+  g.kind = GoalKind::Atom;
+  g.predicate = pred;
+  std::vector<Term> consts;
+  for (Value a : args) {
+    Term t;
+    t.value = a;
+    consts.push_back(t);
+  }
+  auto& terms = const_cast<CompiledDomain&>(d_).terms;
+  auto first = static_cast<uint32_t>(terms.size());
+  terms.insert(terms.end(), consts.begin(), consts.end());
+  g.args = TermRange{first, static_cast<uint32_t>(consts.size())};
+  Scope sc{b_.top(), nullptr, 0, nullptr};
+  Cont rest{nullptr, 0, 0, nullptr, nullptr};
+  size_t mark = b_.mark();
+  bool ok = solve_axioms(g, b_.top(), rest, sc, true);
+  b_.undo_to(mark);
+  terms.resize(first);
+  return ok;
+}
+
+bool Prover::continue_with(const AnswerSet& u, uint32_t base, const uint32_t* slots, const Cont& rest,
+                           Scope& sc, bool just1) {
+  // incorporate-unifiers: just1 walks the answers forward and stops at the first success;
+  // the all-solutions union puts each later answer's results in front (reverse walk).
+  bool any = false;
+  for (uint32_t k = 0; k < u.size(); ++k) {
+    uint32_t i = just1 ? k : u.size() - 1 - k;
+    size_t mark = b_.mark();
+    apply(u[i], base, slots, u.width());
+    bool r = solve(&rest, sc, just1);
+    b_.undo_to(mark);
+    if (r && just1) return true;
+    any = any || r;
+  }
+  return any;
+}
+
+bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
+  while (k != nullptr && k->n == 0) {
+    if (k->cut != nullptr) *k->cut = true;
+    k = k->next;
+  }
+  if (k == nullptr) {
+    emit(sc);
+    return true;
+  }
+  const Goal& g = d_.goals[k->goals[0]];
+  const uint32_t base = k->base;
+  Cont rest{k->goals + 1, k->n - 1, base, k->next, nullptr};
+  switch (g.kind) {
+    case GoalKind::True:
+      return solve(&rest, sc, just1);
+    case GoalKind::Atom:
+      return solve_atom(g, base, rest, sc, just1);
+    case GoalKind::SubQuery: {
+      AnswerSet u;
+      collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
+      return continue_with(u, base, g.query_slots.data(), rest, sc, just1);
+    }
+    case GoalKind::Or: {
+      // Each disjunct's answers in turn; all-solutions puts later disjuncts first.
+      std::vector<std::pair<uint32_t, size_t>> parts;  // seq, offset of its slot list
+      size_t off = 0;
+      for (uint32_t seq : g.seqs) {
+        parts.emplace_back(seq, off);
+        off += 1 + g.query_slots[off];
+      }
+      bool any = false;
+      for (size_t n = 0; n < parts.size(); ++n) {
+        auto [seq, at] = parts[just1 ? n : parts.size() - 1 - n];
+        const uint32_t* slots = g.query_slots.data() + at + 1;
+        uint32_t width = g.query_slots[at];
+        AnswerSet u;
+        collect(seq, base, slots, width, u, false);
+        bool r = continue_with(u, base, slots, rest, sc, just1);
+        if (r && just1) return true;
+        any = any || r;
+      }
+      return any;
+    }
+    case GoalKind::Not: {
+      AnswerSet none;
+      Scope probe{base, nullptr, 0, nullptr};
+      const GoalSeq& s = d_.seqs[g.seqs[0]];
+      Cont body{s.goals.data(), static_cast<uint32_t>(s.goals.size()), base, nullptr, nullptr};
+      size_t mark = b_.mark();
+      bool found = solve(&body, probe, true);
+      b_.undo_to(mark);
+      if (found) return false;
+      return solve(&rest, sc, just1);
+    }
+    case GoalKind::Forall:
+    case GoalKind::Exists: {
+      AnswerSet u;
+      collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
+      const GoalSeq& conds = d_.seqs[g.seqs[1]];
+      bool forall = g.kind == GoalKind::Forall;
+      bool decided = !forall;  // exists: fails unless some bound satisfies the conditions
+      for (uint32_t i = 0; i < u.size(); ++i) {
+        size_t mark = b_.mark();
+        apply(u[i], base, g.query_slots.data(), u.width());
+        Scope probe{base, nullptr, 0, nullptr};
+        Cont body{conds.goals.data(), static_cast<uint32_t>(conds.goals.size()), base, nullptr, nullptr};
+        bool ok = solve(&body, probe, true);
+        b_.undo_to(mark);
+        if (forall && !ok) return false;
+        if (!forall && ok) {
+          decided = false;
+          break;
+        }
+      }
+      if (!forall && decided) return false;
+      return solve(&rest, sc, just1);
+    }
+    case GoalKind::Eval: {
+      Value v = run_form(g.form, base, g.loc);
+      if (v.is_nil()) return false;
+      return solve(&rest, sc, just1);
+    }
+    case GoalKind::Assign: {
+      Value v = run_form(g.form, base, g.loc);
+      if (!g.var_is_slot) {
+        if (!lisp::equalp(g.var_value, v)) return false;
+        return solve(&rest, sc, just1);
+      }
+      uint32_t c = b_.deref(base + g.var_slot);
+      Value cur = b_.value(c);
+      if (!is_unbound(cur)) {
+        if (!lisp::equalp(cur, v)) return false;
+        return solve(&rest, sc, just1);
+      }
+      size_t mark = b_.mark();
+      b_.bind(c, v);
+      bool r = solve(&rest, sc, just1);
+      b_.undo_to(mark);
+      return r;
+    }
+    case GoalKind::AssignStar: {
+      Value list = run_form(g.form, base, g.loc);
+      std::vector<Value> items = lisp::to_vector(list);
+      bool any = false;
+      for (size_t n = 0; n < items.size(); ++n) {
+        Value v = items[just1 ? n : items.size() - 1 - n];
+        size_t mark = b_.mark();
+        bool ok = true;
+        if (g.var_is_slot) {
+          uint32_t c = b_.deref(base + g.var_slot);
+          Value cur = b_.value(c);
+          if (is_unbound(cur)) b_.bind(c, v);
+          else ok = lisp::equalp(cur, v);
+        } else {
+          ok = lisp::equalp(g.var_value, v);
+        }
+        bool r = ok && solve(&rest, sc, just1);
+        b_.undo_to(mark);
+        if (r && just1) return true;
+        any = any || r;
+      }
+      return any;
+    }
+    case GoalKind::Setof:
+    case GoalKind::Bagof: {
+      AnswerSet u;
+      collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
+      if (u.size() == 0) return false;
+      std::vector<Value> items;
+      const Term& t = d_.terms[g.args.first];
+      for (uint32_t i = 0; i < u.size(); ++i) {
+        size_t mark = b_.mark();
+        apply(u[i], base, g.query_slots.data(), u.width());
+        Value v = terms_.materialize(t, base);
+        b_.undo_to(mark);
+        if (g.kind == GoalKind::Setof &&
+            std::any_of(items.begin(), items.end(), [&](Value o) { return lisp::equal(o, v); })) {
+          continue;
+        }
+        items.push_back(v);
+      }
+      Value result = lisp::list_from(items);
+      uint32_t c = b_.deref(base + g.var_slot);
+      Value cur = b_.value(c);
+      if (!is_unbound(cur)) {
+        if (!lisp::equal(cur, result)) return false;
+        return solve(&rest, sc, just1);
+      }
+      size_t mark = b_.mark();
+      b_.bind(c, result);
+      bool r = solve(&rest, sc, just1);
+      b_.undo_to(mark);
+      return r;
+    }
+    case GoalKind::Enforce: {
+      AnswerSet u;
+      collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, just1);
+      if (u.size() == 0) {
+        std::string message;
+        if (g.args.count > 0) {
+          std::vector<Value> args{lisp::NIL};
+          for (uint32_t i = 0; i < g.args.count; ++i) args.push_back(terms_.materialize(d_.terms[g.args.first + i], base));
+          Value text = ev_.funcall(lisp::sym("FORMAT"), args, g.loc);
+          message = text.is_string() ? lisp::as_string(text) : lisp::print(text, lisp::PrintStyle::Princ);
+        } else {
+          message = "enforce failed: " + lisp::print(g.source);
+        }
+        throw Error(message, g.loc);
+      }
+      return continue_with(u, base, g.query_slots.data(), rest, sc, just1);
+    }
+  }
+  return false;
+}
+
+bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& sc, bool just1) {
+  ++inferences_;
+  const uint32_t arity = g.args.count;
+  Value vals[16];
+  bool bound[16];
+  std::vector<Value> vbig;
+  std::unique_ptr<bool[]> bbig;
+  Value* values = vals;
+  bool* is_bound = bound;
+  if (arity > 16) {
+    vbig.resize(arity);
+    bbig = std::make_unique<bool[]>(arity);
+    values = vbig.data();
+    is_bound = bbig.get();
+  }
+  bool all_atomic = true;
+  for (uint32_t i = 0; i < arity; ++i) {
+    const Term& t = d_.terms[g.args.first + i];
+    Value v = t.kind == Term::Const ? t.value : t.kind == Term::Var ? b_.value(base + t.slot) : kUnbound;
+    if (!is_unbound(v) && v.is_symbol() && b_.has_task_vars() && b_.cell_named(v.as_symbol()) != ~0u) v = kUnbound;
+    is_bound[i] = !is_unbound(v);
+    values[i] = v;
+    if (!is_bound[i] || v.is_cons()) all_atomic = false;
+  }
+  bool any = false;
+  auto try_record = [&](uint32_t r) -> bool {
+    const AtomRecord& rec = state_.record(r);
+    if (rec.arity != arity) return false;
+    const Value* args = state_.args(r);
+    size_t mark = b_.mark();
+    bool ok = true;
+    for (uint32_t i = 0; i < arity && ok; ++i) {
+      if (is_bound[i]) ok = lisp::equal(values[i], args[i]);
+      else ok = terms_.unify(d_.terms[g.args.first + i], base, args[i]);
+    }
+    bool r2 = ok && solve(&rest, sc, just1);
+    b_.undo_to(mark);
+    return r2;
+  };
+  if (all_atomic) {
+    uint32_t r = state_.find_present(g.predicate, values, arity);
+    if (r != kNone) {
+      any = try_record(r);
+      if (any && just1) return true;
+    }
+  } else {
+    const Chain* chain = state_.best_chain(g.predicate, arity, values, is_bound);
+    if (chain != nullptr) {
+      if (just1) {
+        for (uint32_t r = chain->head; r != kNone; r = state_.next_in(chain, r)) {
+          if (try_record(r)) return true;
+        }
+      } else {
+        for (uint32_t r = chain->tail; r != kNone; r = state_.prev_in(chain, r)) {
+          if (try_record(r)) any = true;
+        }
+      }
+    }
+  }
+  if (d_.axioms_of.count(g.predicate) == 0) return any;
+  bool ax = solve_axioms(g, base, rest, sc, just1);
+  return any || ax;
+}
+
+bool Prover::solve_axioms(const Goal& g, uint32_t base, const Cont& rest, Scope& sc, bool just1) {
+  const std::vector<uint32_t>& list = d_.axioms_of.at(g.predicate);
+  bool any = false;
+  for (size_t n = 0; n < list.size(); ++n) {
+    // just1: definition order, first success wins; all: later axioms' answers first.
+    const CompiledAxiom& ax = d_.axioms[list[just1 ? n : list.size() - 1 - n]];
+    if (ax.head.count != g.args.count) continue;
+    uint32_t top = b_.top();
+    uint32_t frame = b_.push_frame(ax.nslots);
+    size_t mark = b_.mark();
+    bool unified = true;
+    for (uint32_t i = 0; i < ax.head.count && unified; ++i) {
+      unified = terms_.unify(d_.terms[ax.head.first + i], frame, d_.terms[g.args.first + i], base);
+    }
+    bool found = false;
+    if (unified) {
+      for (const CompiledAxiom::Body& body : ax.bodies) {
+        bool committed = false;
+        Cont cut{nullptr, 0, 0, &rest, &committed};
+        const GoalSeq& s = d_.seqs[body.seq];
+        Cont k{s.goals.data(), static_cast<uint32_t>(s.goals.size()), frame, &cut, nullptr};
+        found = solve(&k, sc, just1 || body.first);
+        if (found || committed) break;
+      }
+    }
+    b_.undo_to(mark);
+    b_.pop_to(top);
+    if (found && just1) return true;
+    any = any || found;
+  }
+  return any;
+}
+
+}  // namespace sc::shop::engine

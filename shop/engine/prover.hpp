@@ -1,0 +1,115 @@
+#pragma once
+// SHOP3's theorem prover over the compiled goals, reproducing the two answer orders of
+// SHOP3-SEMANTICS §3.3: with just1 the first solution in DFS order; without it the
+// all-solutions list, which equals a traversal (candidates back to front, later axioms
+// first, sub-query answers reversed) with duplicate answer tuples dropped keeping the
+// first. Sub-queries (and, or, imply, setof, forall bounds) are materialised exactly as
+// find-satisfiers returns them.
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "shop/engine/bindings.hpp"
+#include "shop/engine/compiled.hpp"
+#include "shop/engine/evaluator.hpp"
+#include "shop/engine/state.hpp"
+
+namespace sc::shop::engine {
+
+// Answer tuples in find-satisfiers order, duplicates (by `equal`) merged keeping the first.
+class AnswerSet {
+ public:
+  explicit AnswerSet(uint32_t width = 0) : width_(width) {}
+  void reset(uint32_t width) {
+    width_ = width;
+    values_.clear();
+    index_.clear();
+    count_ = 0;
+  }
+  void add(const Value* tuple);
+  [[nodiscard]] uint32_t size() const { return count_; }
+  [[nodiscard]] uint32_t width() const { return width_; }
+  [[nodiscard]] const Value* operator[](uint32_t i) const { return &values_[size_t{i} * width_]; }
+  void reorder(const std::vector<uint32_t>& order);
+
+ private:
+  uint32_t width_;
+  uint32_t count_ = 0;
+  std::vector<Value> values_;
+  std::unordered_multimap<size_t, uint32_t> index_;
+};
+
+// Term helpers shared with the search (heads, effects, tasks).
+class Terms {
+ public:
+  Terms(const CompiledDomain& d, Bindings& b) : d_(d), b_(b) {}
+  // Unifies a pattern in frame `base` with a datum (task variables in the datum unify as
+  // variables). Records bindings on the trail; the caller undoes on failure.
+  bool unify(const Term& t, uint32_t base, Value v);
+  bool unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b);
+  // The datum a term denotes now; unbound variables become their symbols.
+  Value materialize(const Term& t, uint32_t base) const;
+  Value value_of(Value datum) const;  // resolves task variables in a datum
+  [[nodiscard]] bool ground(const Term& t, uint32_t base) const;
+  [[nodiscard]] const Term& term(uint32_t i) const { return d_.terms[i]; }
+
+ private:
+  bool unify_cell(uint32_t cell, Value v);
+  const CompiledDomain& d_;
+  Bindings& b_;
+};
+
+class Prover {
+ public:
+  Prover(const CompiledDomain& d, WorldState& state, Bindings& b, Evaluator& ev)
+      : d_(d), state_(state), b_(b), ev_(ev), terms_(d, b) {}
+
+  // find-satisfiers of a schema precondition whose frame starts at `base`: answers are
+  // whole frames of `nslots` values. just1 gives at most one (the DFS-first).
+  void find_satisfiers(const Precondition& pre, uint32_t base, uint32_t nslots, bool just1, AnswerSet& out);
+  // find-satisfiers of a goal sequence with answers over `slots` (relative to base).
+  void find_all(uint32_t seq, uint32_t base, const std::vector<uint32_t>& slots, AnswerSet& out);
+  // Does a ground atom hold (state, then axioms)? (protections)
+  bool holds(Value atom);
+  // Binds the cells of `slots` (relative to base) from a tuple (unbound entries left).
+  void apply(const Value* tuple, uint32_t base, const uint32_t* slots, uint32_t n);
+  void apply_frame(const Value* tuple, uint32_t base, uint32_t n);
+
+  Value run_form(uint32_t handle, uint32_t base, SourceLoc loc);
+  Terms& terms() { return terms_; }
+  [[nodiscard]] const Terms& terms() const { return terms_; }
+  [[nodiscard]] uint64_t inferences() const { return inferences_; }
+
+ private:
+  struct Cont {
+    const uint32_t* goals;
+    uint32_t n;
+    uint32_t base;
+    const Cont* next;
+    bool* cut;  // a cut marker: reached -> the axiom body committed
+  };
+  struct Scope {
+    uint32_t base;
+    const uint32_t* slots;  // nullptr: the whole frame
+    uint32_t width;
+    AnswerSet* answers;  // nullptr: only success matters
+  };
+
+  bool solve(const Cont* k, Scope& sc, bool just1);
+  bool solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& sc, bool just1);
+  bool solve_axioms(const Goal& g, uint32_t base, const Cont& rest, Scope& sc, bool just1);
+  bool continue_with(const AnswerSet& u, uint32_t base, const uint32_t* slots, const Cont& rest,
+                     Scope& sc, bool just1);
+  void emit(Scope& sc);
+  void collect(uint32_t seq, uint32_t base, const uint32_t* slots, uint32_t width, AnswerSet& out, bool just1);
+
+  const CompiledDomain& d_;
+  WorldState& state_;
+  Bindings& b_;
+  Evaluator& ev_;
+  Terms terms_;
+  uint64_t inferences_ = 0;
+  std::vector<Value> scratch_;
+};
+
+}  // namespace sc::shop::engine

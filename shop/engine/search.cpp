@@ -1,0 +1,589 @@
+#include "shop/engine/search.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "lisp/printer.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::shop::engine {
+
+namespace {
+std::string brief(Value v) {
+  std::string s = lisp::print(v);
+  return s.size() > 100 ? s.substr(0, 97) + "..." : s;
+}
+bool is_number(Value v) {
+  return v.is_fixnum() || v.is_single() || v.is_kind(lisp::Kind::Double) || v.is_kind(lisp::Kind::Ratio) ||
+         v.is_kind(lisp::Kind::Bignum);
+}
+}  // namespace
+
+Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOptions& options)
+    : d_(domain),
+      ev_(evaluator),
+      options_(options),
+      prover_(domain, state_, b_, evaluator),
+      guard_(options.limits),
+      optimal_cost_(lisp::NIL),
+      inop_(lisp::intern("!!INOP")) {}
+
+Search::~Search() { ev_.set_state_view(nullptr); }
+
+void Search::load_state(const Problem& problem) {
+  for (size_t i = 0; i < problem.state.size(); ++i) {
+    Value atom = problem.state[i];
+    SourceLoc loc = i < problem.state_locs.size() ? problem.state_locs[i] : problem.loc;
+    if (!atom.is_cons() || !lisp::car(atom).is_symbol() || lisp::car(atom).is_nil()) {
+      throw Error("expected a ground atom (predicate args...) in the initial state, found " + brief(atom), loc);
+    }
+    std::vector<Value> args = lisp::to_vector(lisp::cdr(atom));
+    state_.insert(lisp::car(atom).as_symbol(), args.data(), static_cast<uint32_t>(args.size()));
+  }
+}
+
+void Search::check_stack() const {
+  char here = 0;
+  if (stack_size_ == 0) return;
+  auto used = static_cast<size_t>(stack_base_ - &here);
+  if (used + (size_t{8} << 20) > stack_size_) throw LimitReached("search recursion too deep for the stack");
+}
+
+Value Search::add_cost(Value a, Value b) {
+  if (a.is_fixnum() && b.is_fixnum()) return lisp::make_integer(a.as_fixnum() + b.as_fixnum());
+  if (a.is_single() && b.is_single()) return Value::single(a.as_single() + b.as_single());
+  if (a.is_single() && b.is_fixnum()) return Value::single(a.as_single() + static_cast<float>(b.as_fixnum()));
+  if (a.is_fixnum() && b.is_single()) return Value::single(static_cast<float>(a.as_fixnum()) + b.as_single());
+  Value args[2] = {a, b};
+  return ev_.funcall(lisp::sym("+"), args, {});
+}
+
+bool Search::acceptable(Value cost) {
+  if (!options_.optimize_cost || !have_optimal_) return true;
+  Value args[2] = {cost, optimal_cost_};
+  return !ev_.funcall(lisp::sym("<="), args, {}).is_nil();
+}
+
+bool Search::done() const {
+  if (result_.plans.empty() || options_.which != PlanOptions::Which::First) return false;
+  if (!options_.optimize_cost) return true;
+  // optimize-continue-p: stop early only when the optimum found costs zero.
+  Value c = optimal_cost_;
+  bool zero = (c.is_fixnum() && c.as_fixnum() == 0) || (c.is_single() && c.as_single() == 0.0f) ||
+              (c.is_kind(lisp::Kind::Double) && lisp::as_double(c) == 0.0);
+  return zero;
+}
+
+Value Search::task_value(uint32_t t) const {
+  const TaskInst& task = net_.tasks[t];
+  std::vector<Value> items{Value::symbol(task.name)};
+  for (uint32_t i = 0; i < task.nargs; ++i) items.push_back(prover_.terms().value_of(net_.args[task.args + i]));
+  return lisp::list_from(items);
+}
+
+// ---------------------------------------------------------------------------- the search
+
+PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
+  auto start = std::chrono::steady_clock::now();
+  ev_.set_state_view(this);
+  uint32_t frame = b_.push_frame(tasks.nslots);
+  uint32_t counter = 0;
+  uint32_t root = instantiate(tasks.root, frame, ~0u, ~0u, counter);
+  (void)loc;
+  // The problem's tasks are not forced immediate; the agenda is their top tasks.
+  std::vector<uint32_t> tops;
+  net_.top_tasks(root, tops);
+  TaskNetwork::Slice agenda{static_cast<uint32_t>(net_.agenda.size()), static_cast<uint32_t>(tops.size())};
+  net_.agenda.insert(net_.agenda.end(), tops.begin(), tops.end());
+  Node top{root, agenda, 0, Value::fixnum(0)};
+  using W = PlanOptions::Which;
+  if (options_.which == W::IdFirst || options_.which == W::IdAll) {
+    uint64_t old_expansions = 0, old_inferences = 0;
+    uint64_t expansions_before = 0, inferences_before = 0;
+    for (uint32_t cutoff = 0;; ++cutoff) {
+      bool continuing = options_.which == W::IdAll || (options_.optimize_cost && !done());
+      if (!result_.plans.empty() && !continuing) break;
+      has_cutoff_ = true;
+      depth_cutoff_ = cutoff;
+      expansions_before = result_.stats.expansions;
+      inferences_before = prover_.inferences();
+      seek(top);
+      uint64_t expansions = result_.stats.expansions - expansions_before;
+      uint64_t inferences = prover_.inferences() - inferences_before;
+      if (expansions == old_expansions && inferences == old_inferences) break;
+      old_expansions = expansions;
+      old_inferences = inferences;
+      old_depth_ = cutoff;
+    }
+  } else {
+    seek(top);
+  }
+  ev_.set_state_view(nullptr);
+  result_.stats.inferences = prover_.inferences();
+  result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return std::move(result_);
+}
+
+bool Search::seek(const Node& n) {
+  check_stack();
+  guard_.check();
+  ++result_.stats.expansions;
+  if (n.agenda.n == 0) return plan_found(n);
+  if (has_cutoff_ && n.depth >= depth_cutoff_) return false;
+  // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
+  for (uint32_t i = 0; i < n.agenda.n; ++i) {
+    uint32_t t = net_.agenda[n.agenda.at + i];
+    const TaskInst& task = net_.tasks[net_.nodes[t].task];
+    if (task.immediate || task.name == inop_) return seek_task(n, t);
+  }
+  for (uint32_t i = 0; i < n.agenda.n; ++i) {
+    if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
+  }
+  return false;
+}
+
+bool Search::seek_task(const Node& n, uint32_t task_node) {
+  const TaskInst& task = net_.tasks[net_.nodes[task_node].task];
+  if (lisp::SymbolTable::global().info(task.name).primitive) return seek_primitive(n, task_node);
+  return seek_compound(n, task_node);
+}
+
+bool Search::seek_primitive(const Node& n, uint32_t task_node) {
+  uint32_t task = net_.nodes[task_node].task;
+  TaskInst inst = net_.tasks[task];
+  auto it = d_.operator_of.find(inst.name);
+  if (it == d_.operator_of.end()) throw Error("No operator for task " + brief(task_value(task)), inst.loc);
+  const CompiledOperator& op = d_.operators[it->second];
+
+  size_t bmark = b_.mark();
+  uint32_t btop = b_.top();
+  size_t smark = state_.mark();
+  TaskNetwork::Mark nmark = net_.mark();
+  size_t nsteps = steps_.size(), nstep_args = step_args_.size(), nevents = events_.size();
+  auto saved_protections = protections_;
+  auto restore = [&] {
+    state_.undo_to(smark);
+    b_.undo_to(bmark);
+    b_.pop_to(btop);
+    net_.release(nmark);
+    steps_.resize(nsteps);
+    step_args_.resize(nstep_args);
+    events_.resize(nevents);
+    protections_ = std::move(saved_protections);
+  };
+  uint32_t frame = b_.top();
+  Applied a = apply_operator(op, task, inst.loc, nullptr);
+  if (!a.ok) {
+    restore();
+    return false;
+  }
+  Value new_cost = add_cost(a.cost, n.cost);
+  if (options_.optimize_cost && !acceptable(new_cost)) {
+    restore();
+    return false;
+  }
+  Step step{op.name, static_cast<uint32_t>(step_args_.size()), op.head.count, a.cost, task};
+  for (uint32_t i = 0; i < op.head.count; ++i) {
+    step_args_.push_back(prover_.terms().materialize(d_.terms[op.head.first + i], frame));
+  }
+  steps_.push_back(step);
+  if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
+  Node child{};
+  child.root = net_.remove(n.root, task_node, n.agenda, child.agenda);
+  child.depth = n.depth + 1;
+  child.cost = new_cost;
+  bool r = seek(child);
+  restore();
+  return r;
+}
+
+Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why) {
+  Applied out;
+  const TaskInst inst = net_.tasks[task];
+  if (op.head.count != inst.nargs) {
+    throw Error(fmt::format("task {} has {} arguments but operator {} takes {}", brief(task_value(task)),
+                            inst.nargs, lisp::symbol_name(Value::symbol(op.name)), op.head.count),
+                loc.known() ? loc : op.loc);
+  }
+  uint32_t frame = b_.push_frame(op.nslots);
+  for (uint32_t i = 0; i < op.head.count; ++i) {
+    if (!prover_.terms().unify(d_.terms[op.head.first + i], frame, net_.args[inst.args + i])) {
+      if (why != nullptr) *why = "the action does not match the operator's head";
+      return out;
+    }
+  }
+  if (!op.pre.empty) {
+    AnswerSet answers;
+    prover_.find_satisfiers(op.pre, frame, op.nslots, true, answers);
+    if (answers.size() == 0) {
+      if (why != nullptr) *why = "precondition not satisfied: " + brief(op.pre_source);
+      return out;
+    }
+    prover_.apply_frame(answers[0], frame, op.nslots);
+  }
+  if (op.constant_cost) {
+    out.cost = op.cost;
+  } else {
+    Value c = prover_.run_form(op.cost_form, frame, op.loc);
+    out.cost = is_number(c) ? c : Value::fixnum(1);
+  }
+  std::vector<uint32_t> dels, adds;
+  effect_atoms_.clear();
+  effect_args_.clear();
+  compute_effects(op.deletes, frame, dels);
+  compute_effects(op.adds, frame, adds);
+  for (uint32_t e : dels) {
+    const EffectAtom& ea = effect_atoms_[e];
+    if (ea.protection) {
+      Value atom = lisp::list_from(std::vector<Value>(effect_args_.begin() + ea.args, effect_args_.begin() + ea.args + ea.nargs), lisp::NIL);
+      atom = lisp::Heap::global().cons(Value::symbol(ea.predicate), atom);
+      for (size_t i = 0; i < protections_.size(); ++i) {
+        if (lisp::equal(protections_[i].first, atom)) {
+          if (--protections_[i].second == 0) protections_.erase(protections_.begin() + static_cast<std::ptrdiff_t>(i));
+          break;
+        }
+      }
+    } else {
+      state_.remove(ea.predicate, &effect_args_[ea.args], ea.nargs);
+    }
+  }
+  for (uint32_t e : adds) {
+    const EffectAtom& ea = effect_atoms_[e];
+    if (ea.protection) continue;
+    for (uint32_t i = 0; i < ea.nargs; ++i) {
+      Value v = effect_args_[ea.args + i];
+      if (v.is_symbol() && lisp::symbol_info(v).variable) {
+        throw Error(fmt::format("Attempting to add non-ground literal ({} ...) to state (unbound {})",
+                                lisp::symbol_name(Value::symbol(ea.predicate)), lisp::symbol_name(v)),
+                    op.loc);
+      }
+    }
+    state_.insert(ea.predicate, &effect_args_[ea.args], ea.nargs);
+  }
+  for (const auto& [atom, count] : protections_) {
+    if (!prover_.holds(atom)) {
+      if (why != nullptr) *why = "violates the protected condition " + brief(atom);
+      return out;
+    }
+  }
+  for (uint32_t e : adds) {
+    const EffectAtom& ea = effect_atoms_[e];
+    if (!ea.protection) continue;
+    Value atom = lisp::Heap::global().cons(
+        Value::symbol(ea.predicate),
+        lisp::list_from(std::vector<Value>(effect_args_.begin() + ea.args, effect_args_.begin() + ea.args + ea.nargs)));
+    if (!prover_.holds(atom)) throw Error("Adding a protection " + brief(atom) + " that is violated in state", op.loc);
+    bool found = false;
+    for (auto& p : protections_) {
+      if (lisp::equal(p.first, atom)) {
+        ++p.second;
+        found = true;
+        break;
+      }
+    }
+    if (!found) protections_.insert(protections_.begin(), {atom, 1});
+  }
+  out.ok = true;
+  return out;
+}
+
+void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, std::vector<uint32_t>& out) {
+  // shop-union of (list d) with the set so far: the newest item goes to the front, an equal
+  // earlier item is dropped. `order` keeps the list back to front.
+  std::vector<uint32_t> order;
+  auto push = [&](const Effect& e, uint32_t at) {
+    EffectAtom ea{e.kind == Effect::Protection, e.predicate, static_cast<uint32_t>(effect_args_.size()), e.args.count};
+    for (uint32_t i = 0; i < e.args.count; ++i) {
+      effect_args_.push_back(prover_.terms().materialize(d_.terms[e.args.first + i], at));
+    }
+    for (size_t k = 0; k < order.size(); ++k) {
+      const EffectAtom& o = effect_atoms_[order[k]];
+      if (o.protection != ea.protection || o.predicate != ea.predicate || o.nargs != ea.nargs) continue;
+      bool same = true;
+      for (uint32_t i = 0; i < ea.nargs && same; ++i) same = lisp::equal(effect_args_[o.args + i], effect_args_[ea.args + i]);
+      if (same) {
+        order.erase(order.begin() + static_cast<std::ptrdiff_t>(k));
+        break;
+      }
+    }
+    effect_atoms_.push_back(ea);
+    order.push_back(static_cast<uint32_t>(effect_atoms_.size() - 1));
+  };
+  for (uint32_t item : items) {
+    const Effect& e = d_.effects[item];
+    if (e.kind != Effect::Forall) {
+      push(e, base);
+      continue;
+    }
+    AnswerSet u;
+    prover_.find_all(e.bounds, base, e.query_slots, u);
+    for (uint32_t i = 0; i < u.size(); ++i) {
+      size_t mark = b_.mark();
+      prover_.apply(u[i], base, e.query_slots.data(), u.width());
+      for (uint32_t a : e.atoms) push(d_.effects[a], base);
+      b_.undo_to(mark);
+    }
+  }
+  out.assign(order.rbegin(), order.rend());
+}
+
+namespace {
+void template_tops(const CompiledDomain& d, uint32_t t, std::vector<uint32_t>& out) {
+  const TaskTemplate& tt = d.task_templates[t];
+  switch (tt.kind) {
+    case TaskTemplate::Task:
+      out.push_back(t);
+      return;
+    case TaskTemplate::Ordered:
+      if (!tt.children.empty()) template_tops(d, tt.children[0], out);
+      return;
+    case TaskTemplate::Unordered:
+      for (uint32_t c : tt.children) template_tops(d, c, out);
+      return;
+  }
+}
+bool already_immediate(const CompiledDomain& d, uint32_t t) {
+  const TaskTemplate& tt = d.task_templates[t];
+  switch (tt.kind) {
+    case TaskTemplate::Task:
+      return tt.immediate;
+    case TaskTemplate::Ordered:
+      return !tt.children.empty() && already_immediate(d, tt.children[0]);
+    case TaskTemplate::Unordered:
+      return std::any_of(tt.children.begin(), tt.children.end(), [&](uint32_t c) { return already_immediate(d, c); });
+  }
+  return false;
+}
+}  // namespace
+
+void Search::reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key) {
+  const TaskTemplate& t = d_.task_templates[templ];
+  if (t.kind != TaskTemplate::Task) {
+    for (uint32_t c : t.children) reduction_key(c, base, key);
+    return;
+  }
+  for (uint32_t i = 0; i < t.args.count; ++i) {
+    if (t.arg_forms[i] != 0) key.push_back(prover_.run_form(static_cast<uint32_t>(t.arg_forms[i] - 1), base, t.loc));
+    else key.push_back(prover_.terms().materialize(d_.terms[t.args.first + i], base));
+  }
+}
+
+uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter) {
+  const TaskTemplate& t = d_.task_templates[templ];
+  if (t.kind == TaskTemplate::Task) {
+    TaskInst inst{t.name, static_cast<uint32_t>(net_.args.size()), t.args.count, t.immediate || templ == marked,
+                  parent, t.loc};
+    for (uint32_t i = 0; i < t.args.count; ++i) {
+      const Term& term = d_.terms[t.args.first + i];
+      Value v;
+      if (t.arg_forms[i] != 0) {
+        v = prover_.run_form(static_cast<uint32_t>(t.arg_forms[i] - 1), base, t.loc);
+      } else if (term.kind == Term::Var && is_unbound(b_.value(base + term.slot))) {
+        // A variable the reduction leaves unbound becomes a task variable: a fresh symbol
+        // standing for the frame cell, so that a later operator can bind it.
+        uint32_t cell = b_.deref(base + term.slot);
+        SymbolId s = lisp::SymbolTable::global().gensym(lisp::symbol_name(term.value));
+        b_.name_cell(s, cell);
+        v = Value::symbol(s);
+        ++counter;
+      } else {
+        v = prover_.terms().materialize(term, base);
+      }
+      net_.args.push_back(v);
+    }
+    return net_.task_node(net_.add_task(inst));
+  }
+  std::vector<uint32_t> kids;
+  for (uint32_t c : t.children) kids.push_back(instantiate(c, base, marked, parent, counter));
+  return net_.container(t.kind == TaskTemplate::Ordered ? TaskNode::Ordered : TaskNode::Unordered, kids);
+}
+
+bool Search::seek_compound(const Node& n, uint32_t task_node) {
+  uint32_t task = net_.nodes[task_node].task;
+  const TaskInst inst = net_.tasks[task];
+  auto it = d_.methods_of.find(inst.name);
+  if (it == d_.methods_of.end()) throw Error("No method definition for task " + brief(task_value(task)), inst.loc);
+  for (uint32_t mi : it->second) {
+    const CompiledMethod& m = d_.methods[mi];
+    if (m.arity != inst.nargs) {
+      throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", brief(task_value(task)),
+                              inst.nargs, m.arity),
+                  inst.loc.known() ? inst.loc : m.loc);
+    }
+    size_t bmark = b_.mark();
+    uint32_t btop = b_.top();
+    uint32_t frame = b_.push_frame(m.nslots);
+    bool unified = true;
+    for (uint32_t i = 0; i < m.head.count && unified; ++i) {
+      unified = prover_.terms().unify(d_.terms[m.head.first + i], frame, net_.args[inst.args + i]);
+    }
+    if (unified) {
+      for (const CompiledBranch& br : m.branches) {
+        AnswerSet answers;
+        prover_.find_satisfiers(br.pre, frame, m.nslots, false, answers);
+        if (answers.size() == 0) continue;
+        // The first satisfiable branch is committed: its reductions are unifier-major, then
+        // one variant per possible first task; equal reductions are tried once.
+        std::vector<uint32_t> variants;
+        if (already_immediate(d_, br.tasks)) variants.push_back(~0u);
+        else template_tops(d_, br.tasks, variants);
+        std::vector<std::vector<Value>> seen;
+        std::vector<Value> key;
+        for (uint32_t ai = 0; ai < answers.size(); ++ai) {
+          size_t amark = b_.mark();
+          prover_.apply_frame(answers[ai], frame, m.nslots);
+          std::vector<Value> base_key;
+          reduction_key(br.tasks, frame, base_key);
+          for (uint32_t v : variants) {
+            key = base_key;
+            key.push_back(Value::fixnum(v == ~0u ? -1 : static_cast<int64_t>(v)));
+            bool dup = std::any_of(seen.begin(), seen.end(), [&](const std::vector<Value>& s) {
+              return std::equal(s.begin(), s.end(), key.begin(), key.end(), [](Value a, Value b) { return lisp::equal(a, b); });
+            });
+            if (dup) continue;
+            seen.push_back(key);
+            TaskNetwork::Mark nmark = net_.mark();
+            size_t nevents = events_.size();
+            size_t vmark = b_.mark();
+            uint32_t counter = 0;
+            uint32_t reduction = instantiate(br.tasks, frame, v, task, counter);
+            if (options_.record_tree) events_.push_back({task, br.label, -1});
+            Node child{};
+            child.root = net_.replace(n.root, task_node, reduction, n.agenda, child.agenda);
+            child.depth = n.depth + 1;
+            child.cost = n.cost;
+            bool r = seek(child);
+            b_.undo_to(vmark);
+            net_.release(nmark);
+            events_.resize(nevents);
+            if (r) return true;
+          }
+          b_.undo_to(amark);
+        }
+        break;
+      }
+    }
+    b_.undo_to(bmark);
+    b_.pop_to(btop);
+  }
+  return false;
+}
+
+bool Search::plan_found(const Node& n) {
+  using W = PlanOptions::Which;
+  Value cost = n.cost;
+  bool ok_cost = acceptable(cost);
+  if (options_.optimize_cost && ok_cost && options_.which == W::First && have_optimal_ &&
+      lisp::eql(optimal_cost_, cost)) {
+    return false;
+  }
+  if (options_.optimize_cost && ok_cost) {
+    Value args[2] = {cost, optimal_cost_};
+    if (!have_optimal_ || !ev_.funcall(lisp::sym("<"), args, {}).is_nil()) {
+      optimal_cost_ = cost;
+      have_optimal_ = true;
+    }
+    if (options_.which == W::First || options_.which == W::Shallowest) {
+      result_.plans.clear();
+    } else {
+      std::erase_if(result_.plans, [&](const FoundPlan& p) { return !acceptable(p.total_cost); });
+    }
+  }
+  if (options_.which == W::AllShallowest || (options_.which == W::Shallowest && options_.optimize_cost)) {
+    if (!(has_cutoff_ && depth_cutoff_ == n.depth)) {
+      result_.plans.clear();
+      has_cutoff_ = true;
+      depth_cutoff_ = n.depth;
+    }
+  } else if (options_.which == W::IdAll) {
+    if (static_cast<int64_t>(n.depth) <= old_depth_) return false;
+  } else if (options_.which == W::Shallowest) {
+    has_cutoff_ = true;
+    depth_cutoff_ = n.depth == 0 ? 0 : n.depth - 1;
+    result_.plans.clear();
+  }
+  if (ok_cost) {
+    FoundPlan plan;
+    plan.total_cost = cost;
+    plan.depth = n.depth;
+    std::vector<int> step_index(steps_.size(), -1);
+    for (size_t i = 0; i < steps_.size(); ++i) {
+      const Step& s = steps_[i];
+      if (s.name == inop_) continue;
+      std::vector<Value> items{Value::symbol(s.name)};
+      for (uint32_t k = 0; k < s.nargs; ++k) items.push_back(prover_.terms().value_of(step_args_[s.args + k]));
+      step_index[i] = static_cast<int>(plan.steps.size());
+      plan.steps.push_back({lisp::list_from(items), s.cost});
+    }
+    if (options_.record_tree) {
+      std::unordered_map<uint32_t, uint32_t> node_of;  // task instance -> tree node
+      for (const TreeEvent& e : events_) {
+        auto id = static_cast<uint32_t>(plan.tree.nodes.size());
+        PlanTreeNode node;
+        node.task = task_value(e.task);
+        node.method = e.label;
+        node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
+        plan.tree.nodes.push_back(node);
+        node_of[e.task] = id;
+        uint32_t parent = net_.tasks[e.task].parent;
+        auto p = node_of.find(parent);
+        if (parent == ~0u || p == node_of.end()) plan.tree.roots.push_back(id);
+        else plan.tree.nodes[p->second].children.push_back(id);
+      }
+    }
+    result_.plans.push_back(std::move(plan));
+  }
+  return done();
+}
+
+// ------------------------------------------------------------------------------- replay
+
+ReplayResult Search::replay(const std::vector<Value>& actions) {
+  ReplayResult out;
+  ev_.set_state_view(this);
+  Value total = Value::fixnum(0);
+  for (size_t i = 0; i < actions.size(); ++i) {
+    Value a = actions[i];
+    if (!a.is_cons() || !lisp::car(a).is_symbol()) {
+      out.ok = false;
+      out.failed_step = i;
+      out.reason = "not an action (name args...): " + brief(a);
+      break;
+    }
+    SymbolId name = lisp::car(a).as_symbol();
+    auto it = d_.operator_of.find(name);
+    if (it == d_.operator_of.end()) {
+      out.ok = false;
+      out.failed_step = i;
+      out.reason = "no operator named " + lisp::symbol_name(lisp::car(a));
+      break;
+    }
+    const CompiledOperator& op = d_.operators[it->second];
+    std::vector<Value> args = lisp::to_vector(lisp::cdr(a));
+    if (args.size() != op.head.count) {
+      out.ok = false;
+      out.failed_step = i;
+      out.reason = fmt::format("{} takes {} arguments, the action has {}", lisp::symbol_name(lisp::car(a)),
+                               op.head.count, args.size());
+      break;
+    }
+    TaskInst inst{name, static_cast<uint32_t>(net_.args.size()), static_cast<uint32_t>(args.size()), false, ~0u, {}};
+    net_.args.insert(net_.args.end(), args.begin(), args.end());
+    uint32_t task = net_.add_task(inst);
+    std::string why;
+    Applied r = apply_operator(op, task, op.loc, &why);
+    if (!r.ok) {
+      out.ok = false;
+      out.failed_step = i;
+      out.reason = why;
+      break;
+    }
+    out.costs.push_back(r.cost);
+    total = add_cost(r.cost, total);
+  }
+  out.total_cost = total;
+  ev_.set_state_view(nullptr);
+  return out;
+}
+
+}  // namespace sc::shop::engine

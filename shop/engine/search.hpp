@@ -1,0 +1,108 @@
+#pragma once
+// SHOP3's seek-plans over the compiled domain (SHOP3-SEMANTICS §0-§5).
+#include <memory>
+#include <vector>
+
+#include "shop/engine/bindings.hpp"
+#include "shop/engine/compiled.hpp"
+#include "shop/engine/compiler.hpp"
+#include "shop/engine/evaluator.hpp"
+#include "shop/engine/planner.hpp"
+#include "shop/engine/prover.hpp"
+#include "shop/engine/state.hpp"
+#include "shop/engine/task_network.hpp"
+#include "support/limits.hpp"
+
+namespace sc::shop::engine {
+
+class Search : public StateView {
+ public:
+  Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOptions& options);
+  ~Search() override;
+
+  void load_state(const Problem& problem);
+  // The stack the search runs on (for the recursion-depth check).
+  void set_stack(const char* base, size_t size) {
+    stack_base_ = base;
+    stack_size_ = size;
+  }
+  PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
+  ReplayResult replay(const std::vector<Value>& actions);
+
+  std::vector<Value> atoms_of(SymbolId predicate) const override { return state_.atoms_of(predicate); }
+
+ private:
+  struct Node {
+    uint32_t root;
+    TaskNetwork::Slice agenda;
+    uint32_t depth;
+    Value cost;
+  };
+  struct Step {
+    SymbolId name;
+    uint32_t args;  // into step_args_
+    uint32_t nargs;
+    Value cost;
+    uint32_t task;  // task instance
+  };
+  struct TreeEvent {
+    uint32_t task;
+    Value label;  // method branch label, NIL for a primitive
+    int step;
+  };
+  struct Applied {
+    bool ok = false;
+    Value cost;
+  };
+
+  bool seek(const Node& n);
+  bool seek_task(const Node& n, uint32_t task_node);
+  bool seek_primitive(const Node& n, uint32_t task_node);
+  bool seek_compound(const Node& n, uint32_t task_node);
+  bool plan_found(const Node& n);
+  [[nodiscard]] bool done() const;
+
+  Applied apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why);
+  void compute_effects(const std::vector<uint32_t>& items, uint32_t base, std::vector<uint32_t>& out);
+  uint32_t instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter);
+  void reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key);
+  Value task_value(uint32_t task) const;
+  Value add_cost(Value a, Value b);
+  bool acceptable(Value cost);
+  void check_stack() const;
+
+  const CompiledDomain& d_;
+  Evaluator& ev_;
+  PlanOptions options_;
+  WorldState state_;
+  Bindings b_;
+  Prover prover_;
+  TaskNetwork net_;
+  LimitGuard guard_;
+
+  std::vector<Step> steps_;
+  std::vector<Value> step_args_;
+  std::vector<TreeEvent> events_;
+  std::vector<std::pair<Value, int>> protections_;
+  // Effect atoms of the current operator: (kind, predicate, args...) in effect_args_.
+  struct EffectAtom {
+    bool protection;
+    SymbolId predicate;
+    uint32_t args;
+    uint32_t nargs;
+  };
+  std::vector<EffectAtom> effect_atoms_;
+  std::vector<Value> effect_args_;
+
+  PlanResult result_;
+  bool has_cutoff_ = false;
+  uint32_t depth_cutoff_ = 0;
+  int64_t old_depth_ = -1;
+  bool have_optimal_ = false;
+  Value optimal_cost_;
+  const char* stack_base_ = nullptr;
+  size_t stack_size_ = 0;
+  SymbolId inop_;
+};
+
+}  // namespace sc::shop::engine
