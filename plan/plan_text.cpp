@@ -66,7 +66,7 @@ std::optional<std::string> decimal_for_strtod(std::string_view text) {
 
 }  // namespace
 
-std::optional<double> parse_number(std::string_view text) {
+std::optional<LispNumber> parse_lisp_number(std::string_view text) {
   size_t slash = text.find('/');
   if (slash != std::string_view::npos) {
     std::string_view numerator = text.substr(0, slash);
@@ -74,32 +74,69 @@ std::optional<double> parse_number(std::string_view text) {
     if (!all_digits(without_sign(numerator)) || !all_digits(denominator)) return std::nullopt;
     double d = std::strtod(std::string(denominator).c_str(), nullptr);
     if (d == 0) return std::nullopt;
-    return std::strtod(std::string(numerator).c_str(), nullptr) / d;
+    return LispNumber{LispNumber::kRatio, std::strtod(std::string(numerator).c_str(), nullptr) / d};
   }
   auto decimal = decimal_for_strtod(text);
   if (!decimal) return std::nullopt;
-  return std::strtod(decimal->c_str(), nullptr);
+  double value = std::strtod(decimal->c_str(), nullptr);
+  bool has_fraction = text.find('.') != std::string_view::npos && text.back() != '.';
+  if (text.find_first_of("dDlL") != std::string_view::npos) return LispNumber{LispNumber::kDouble, value};
+  if (has_fraction || text.find_first_of("eEfFsS") != std::string_view::npos)
+    return LispNumber{LispNumber::kSingle, static_cast<double>(static_cast<float>(value))};
+  return LispNumber{LispNumber::kInteger, value};  // "12" and "12." are integers
 }
 
-std::string format_cost(double value) {
-  if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15)
-    return fmt::format("{:.1f}", value);
-  return fmt::format("{}", value);
+std::optional<double> parse_number(std::string_view text) {
+  auto number = parse_lisp_number(text);
+  if (!number) return std::nullopt;
+  return number->value;
+}
+
+namespace {
+
+// Shortest round-trip digits in Lisp float syntax: a point is always present and the
+// exponent, if any, uses `marker` ("1.0d20"); `marker` is also appended when `always`.
+std::string lisp_float_text(std::string digits, char marker, bool always) {
+  std::string exponent;
+  size_t e = digits.find('e');
+  if (e != std::string::npos) {
+    exponent = digits.substr(e + 1);
+    digits.resize(e);
+    if (!exponent.empty() && exponent.front() == '+') exponent.erase(0, 1);
+  }
+  if (digits.find('.') == std::string::npos && digits.find_first_of("ni") == std::string::npos)
+    digits += ".0";
+  if (!exponent.empty()) return digits + marker + exponent;
+  return always ? digits + marker + "0" : digits;
+}
+
+}  // namespace
+
+std::string print_lisp_number(const LispNumber& number) {
+  switch (number.kind) {
+    case LispNumber::kInteger: return fmt::format("{:.0f}", number.value);
+    case LispNumber::kSingle: return lisp_float_text(fmt::format("{}", static_cast<float>(number.value)), 'e', false);
+    case LispNumber::kRatio:
+    case LispNumber::kDouble: break;
+  }
+  return lisp_float_text(fmt::format("{}", number.value), 'd', number.kind == LispNumber::kDouble);
 }
 
 std::string sum_costs(const std::vector<Action>& actions) {
   bool any = false;
-  double total = 0;
+  LispNumber total;
   for (const auto& action : actions) {
     if (action.cost.empty()) continue;
-    auto value = parse_number(action.cost);
-    if (!value)
-      throw Error(fmt::format("cost of {} is not a number: '{}'", action_text(action),
-                              action.cost));
-    total += *value;
+    auto term = parse_lisp_number(action.cost);
+    if (!term)
+      throw Error(fmt::format("cost of {} is not a number: '{}'", action_text(action), action.cost));
+    // Contagion: the result has the wider kind; single-float sums round to single.
+    total.kind = std::max(total.kind, term->kind);
+    total.value += term->value;
+    if (total.kind == LispNumber::kSingle) total.value = static_cast<double>(static_cast<float>(total.value));
     any = true;
   }
-  return any ? format_cost(total) : std::string{};
+  return any ? print_lisp_number(total) : std::string{};
 }
 
 }  // namespace sc::plan

@@ -15,14 +15,22 @@ std::string action_text(const Action& action);
 // "name A B" (no parentheses), as the IPC format and the tree pictures want it.
 std::string call_text(std::string_view name, const std::vector<std::string>& args);
 
-// Value of a printed Lisp number: integers, decimals with an optional exponent whose marker
-// is one of e, d, f, s, l (any case), and ratios "n/d". nullopt if the text is no number.
+// A printed Lisp number: integers, ratios "n/d", and floats with an optional exponent whose
+// marker is one of e, d, f, s, l (any case). As in Common Lisp, a float without a d/l marker
+// is a single-float, and `value` is then the double nearest to that single-float.
+struct LispNumber {
+  enum Kind { kInteger, kRatio, kSingle, kDouble };  // in contagion order
+  Kind kind = kInteger;
+  double value = 0;
+};
+std::optional<LispNumber> parse_lisp_number(std::string_view text);
+// Just the value; nullopt if the text is no number.
 std::optional<double> parse_number(std::string_view text);
-// A cost for display: integral values keep one decimal ("3.0", as Lisp prints floats),
-// others the shortest text that reads back to the same double.
-std::string format_cost(double value);
-// Sum of the action costs, formatted; empty when no action has a cost. Throws sc::Error if
-// a cost is not a number.
+// Printed as Lisp prints it: "16", "16.0" (single-float), "16.0d0" (double-float). Ratios
+// are approximated by decimals.
+std::string print_lisp_number(const LispNumber& number);
+// Sum of the action costs in plan order with Lisp's float contagion, printed as Lisp would;
+// empty when no action has a cost. Throws sc::Error if a cost is not a number.
 std::string sum_costs(const std::vector<Action>& actions);
 
 }  // namespace sc::plan

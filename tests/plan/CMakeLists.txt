@@ -1,0 +1,14 @@
+shopchimp_test(plan_tests
+  check_test.cpp
+  cli_parallelize_test.cpp
+  compare_test.cpp
+  dot_tree_test.cpp
+  gantt_svg_test.cpp
+  ipc_test.cpp
+  json_writer_test.cpp
+  plan_reader_test.cpp
+  postpass_test.cpp
+  schedule_test.cpp
+  test_support.cpp
+)
+target_link_libraries(plan_tests PRIVATE sc_plan)
