@@ -27,7 +27,7 @@ class TaskChecker {
   void task_list(Value tasks, SourceLoc loc, std::string_view context) {
     if (!tasks.is_cons()) return;  // NIL: the no-op task
     Value head = lisp::car(tasks);
-    SourceLoc at = loader::loc_or(tasks, loc);
+    SourceLoc at = loc.known() ? loc : loader::loc_or(tasks, loc);
     if (is_symbol_named(head, ":ORDERED") || is_symbol_named(head, ":UNORDERED")) {
       for (Value cell = lisp::cdr(tasks); cell.is_cons(); cell = lisp::cdr(cell))
         task_list(lisp::car(cell), loader::loc_or(cell, at), context);
@@ -124,7 +124,7 @@ void check_domain(const Domain& domain) {
   TaskChecker tasks(domain, false);
   for (const auto& m : domain.methods)
     for (const auto& b : m.branches)
-      tasks.task_list(b.task_list, b.loc, fmt::format("method {}", lisp::symbol_name(lisp::car(m.head))));
+      tasks.task_list(b.task_list, loader::loc_or(b.task_list, b.loc), fmt::format("method {}", lisp::symbol_name(lisp::car(m.head))));
 }
 
 void check_problem(const Domain& domain, const Problem& problem) {

@@ -42,17 +42,16 @@ struct Loader::Impl {
     return dir.empty() ? std::string(".") : dir.string();
   }
 
-  // #.form: the corpora use (make-problem ...) and (merge-pathnames "file" <load path>).
+  // #.form: the corpora use (make-problem ...) at top level and (merge-pathnames "file" <load path>).
   Value read_eval(Value form, SourceLoc loc) {
     if (form.is_cons() && loader::is_symbol_named(lisp::car(form), "MERGE-PATHNAMES")) {
       Value file = loader::second(form);
       if (!file.is_string()) fail(loc, "merge-pathnames: expected a file name string");
       return lisp::Heap::global().string((std::filesystem::path(current_dir()) / lisp::as_string(file)).string());
     }
-    if (form.is_cons() && loader::is_symbol_named(lisp::car(form), "MAKE-PROBLEM")) {
-      call_make_problem(form, loc);
-      return NIL;
-    }
+    // The file is read before its forms run; handing the form back lets it run in its place
+    // among the top-level forms, as Lisp's read-eval-read-eval `load` would.
+    if (form.is_cons() && loader::is_symbol_named(lisp::car(form), "MAKE-PROBLEM")) return form;
     fail(loc, fmt::format("unsupported read-time evaluation #.{}: only (make-problem ...) and (merge-pathnames ...) are "
                           "supported",
                           loader::brief(form)));

@@ -1,0 +1,29 @@
+#pragma once
+// What `shopchimp shop` and `shopchimp validate` share: loading SHOP files in order (the
+// loader collects domains and problems, the Lisp helper definitions go to the interpreter)
+// and choosing the problems to plan.
+#include <set>
+#include <string>
+#include <vector>
+
+#include "lisp/interpreter.hpp"
+#include "shop/loader/loader.hpp"
+
+namespace sc::cli {
+
+struct ShopSession {
+  lisp::Interpreter interpreter;
+  shop::Loader loader;
+
+  // Throws sc::Error with the location of the first bad datum.
+  void load(const std::vector<std::string>& files);
+  // `name` read like a Lisp symbol; empty = every problem in definition order.
+  [[nodiscard]] std::vector<const shop::Problem*> select(const std::string& name) const;
+  // The domain for a problem, checked; `domain_name` (may be empty) overrides as :domain does.
+  [[nodiscard]] const shop::Domain& domain_for(const shop::Problem& problem, const std::string& domain_name) const;
+
+ private:
+  mutable std::set<lisp::SymbolId> checked_domains_;  // each domain's warnings are printed once
+};
+
+}  // namespace sc::cli

@@ -1,0 +1,83 @@
+// The corpus of broken SHOP inputs (tests/shop_cli/cases/*.lisp): each file's first line says
+// `; expect: LINE:COL text`; `shopchimp shop FILE` must exit with code 2 (never crash) and
+// print "FILE:LINE:COL: error: ..." containing the text.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const fs::path kCases = fs::path(SHOPCHIMP_SOURCE_DIR) / "tests/shop_cli/cases";
+
+struct Result {
+  int code = -1;
+  std::string err;
+};
+
+Result run_shop(const std::vector<std::string>& args) {
+  std::string cmd = std::string("'") + SHOPCHIMP_BINARY + "' shop";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " 2>&1 >/dev/null";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buf{};
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.err.append(buf.data(), n);
+  int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return r;
+}
+
+std::vector<std::string> case_names() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(kCases))
+    if (e.path().extension() == ".lisp") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class ErrorCorpus : public testing::TestWithParam<std::string> {};
+
+TEST_P(ErrorCorpus, ReportsLocationAndExitsWithTwo) {
+  const fs::path file = kCases / (GetParam() + ".lisp");
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  const std::string tag = "; expect: ";
+  ASSERT_EQ(header.rfind(tag, 0), 0u) << file << " lacks the expectation line";
+  const std::string rest = header.substr(tag.size());
+  const std::string where = rest.substr(0, rest.find(' '));
+  const std::string text = rest.substr(rest.find(' ') + 1);
+  const Result r = run_shop({file.string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_NE(r.err.find(file.string() + ":" + where + ": error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(text), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, ErrorCorpus, testing::ValuesIn(case_names()));
+
+TEST(ShopCli, UnknownProblemNameIsBadInput) {
+  const Result r = run_shop({(kCases / "wrong_arity.lisp").string(), "--problem", "nosuch"});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("no problem named NOSUCH"), std::string::npos) << r.err;
+}
+
+TEST(ShopCli, MissingFileIsBadInput) {
+  const Result r = run_shop({(kCases / "does-not-exist.lisp").string()});
+  EXPECT_EQ(r.code, 2) << r.err;
+}
+
+TEST(ShopCli, BadWhichIsBadInput) {
+  const Result r = run_shop({(kCases / "wrong_arity.lisp").string(), "--which", "sideways"});
+  EXPECT_EQ(r.code, 2) << r.err;
+}
+
+}  // namespace

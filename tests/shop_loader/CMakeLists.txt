@@ -1,0 +1,2 @@
+shopchimp_test(shop_loader_test loader_test.cpp)
+target_link_libraries(shop_loader_test PRIVATE sc_shop_loader)

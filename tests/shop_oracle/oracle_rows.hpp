@@ -1,0 +1,44 @@
+#pragma once
+// The rows of ../shared/oracle/shop3/results.tsv and how to run one of them with shopchimp:
+// domain_file "A + b + c" is domain A plus helper files b and c beside it (or, for the SHOP3
+// Rovers helpers that ../shared does not ship, in $SHOPCHIMP_FETCHED_DIR/rovers), then
+// problem_file, then --problem from the problem column.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sc::test {
+
+struct OracleRow {
+  std::string suite, domain_file, problem_file, status, plan_length, plan_cost, plans_found, problem, plan_file, note;
+};
+
+std::vector<OracleRow> read_oracle_rows(const std::string& tsv_path);
+
+// One step of a .plan file: the action as printed and its cost.
+struct PlanStep {
+  std::string action;
+  std::string cost;
+};
+std::vector<PlanStep> read_oracle_plan(const std::string& path);
+
+struct RunOutput {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+// Runs a command line through /bin/sh, capturing stdout and stderr.
+RunOutput run_command(const std::string& command);
+std::string shell_quote(const std::string& s);
+
+// What shopchimp printed in its default text format for one problem.
+struct ShopText {
+  std::vector<std::vector<std::string>> plans;  // actions of each plan
+  std::vector<std::string> costs;               // total cost of each plan
+  std::optional<size_t> plans_reported;         // from the --stats line
+};
+ShopText parse_shop_text(const std::string& out);
+
+std::string lowercase(std::string s);
+
+}  // namespace sc::test
