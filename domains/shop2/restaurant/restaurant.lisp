@@ -478,6 +478,7 @@
       (put_object ?object ?arm ?toArea)))
 
    (:method (unload_tray ?object ?arm ?tray)
+     ()
      ((:unordered (adapt_torso TorsoUpPosture) (arms_to_side))
       (!pick_from_tray ?object ?arm ?tray)))
 
