@@ -2,7 +2,7 @@
 ;;; north side of table1; the robot parks on the open floor.  Everything goes to the
 ;;; restaurant counter.
 ;;;
-;;; Expected plan shape (20 steps):
+;;; Expected first plan (20 steps, expected/clear-table-1.plan):
 ;;;   drive to table1 north, manipulation pose, observe + pick mug1 (left arm: both
 ;;;   arms are bound in the method precondition, whose solutions come in state order),
 ;;;   observe + pick mug2 (right arm) -> back out, carry posture, torso middle, drive to

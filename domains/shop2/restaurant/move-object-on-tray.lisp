@@ -2,7 +2,7 @@
 ;;; parks on the open floor; pepperMill1 stands on the counter and has to go to
 ;;; placingAreaWestRightTable2.
 ;;;
-;;; Expected plan shape (21 steps):
+;;; Expected first plan (21 steps, expected/move-object-on-tray.plan):
 ;;;   imagine the drive to table2 at slow and fast speed -> drive to the counter,
 ;;;   manipulation pose, observe + pick with the left arm -> back out, put the mill on
 ;;;   the tray -> tuck arms, lower the torso, drive to table2 south -> torso up, both

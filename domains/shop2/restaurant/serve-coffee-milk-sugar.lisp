@@ -5,7 +5,7 @@
 ;;; :sort-by in serve_coffee_with_milk_and_sugar orders the candidates by driving time,
 ;;; so sugarPot2 is used although sugarPot1 comes first in the state.
 ;;;
-;;; Expected plan shape (41 steps):
+;;; Expected first plan (41 steps, expected/serve-coffee-milk-sugar.plan):
 ;;;   drive to the counter, manipulation pose, observe + pick mug1 (left arm, the
 ;;;   first free arm in state order), observe + pick milkPot1 (right arm) -> carry both
 ;;;   to table2 south, manipulation pose, place mug1, place milkPot1 -> back out, tuck

@@ -4,7 +4,7 @@
 ;;; step counter, 0 when the method is applied), which is then served; at execution the
 ;;; observation in the grasp binds it to a mug actually seen.
 ;;;
-;;; Expected plan shape (21 steps):
+;;; Expected first plan (21 steps, expected/serve-lifted-coffee.plan):
 ;;;   create the placeholder on the counter area, lift mug1, lift mug2 -> then the 18
 ;;;   steps of serve-coffee-1 with LIFTEDMUG0 in place of mug1.
 (defproblem serve-lifted-coffee restaurant
