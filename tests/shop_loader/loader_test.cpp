@@ -67,7 +67,9 @@ TEST(ShopLoader, MethodLabelsAndBranches) {
   EXPECT_EQ(print(d.methods[0].branches[1].precondition), "NIL");
   ASSERT_EQ(d.methods[1].branches.size(), 2u);
   EXPECT_EQ(print(d.methods[1].branches[1].precondition), "((Q))");
-  EXPECT_EQ(print(d.methods[2].branches[0].name), "MY-LABEL");  // singleton: the method id
+  // SHOP3 counts a label-less precondition/task-list pair as a branch of its own, so even a
+  // labelled method with one pair gets a generated branch name <label>0--<n>.
+  EXPECT_EQ(print(d.methods[2].branches[0].name).rfind("#:MY-LABEL0--", 0), 0u);
   EXPECT_EQ(print(d.methods[3].branches[0].name), "ONLY");
 }
 
@@ -189,7 +191,7 @@ TEST(ShopLoader, ChecksArityUndefinedTasksAndUnboundEffects) {
                   (:operator (!c ?x) ((q ?y)) () ((forall (?z) ((r ?z)) ((p ?x ?y ?z)))))))
     (defproblem ok d () ((!a 1)))
     (defproblem arity d () ((!a 1 2)))
-    (defproblem undefined d () ((nothing)))");
+    (defproblem undefined d () ((nothing))))");
   const Domain& d = only_domain(l);
   const auto& probs = l.problems();
   try {
