@@ -18,6 +18,22 @@
 
 namespace sc::parsers::chimp {
 namespace {
+struct keyword_parser;
+}
+}  // namespace sc::parsers::chimp
+
+// Error messages name what was expected: a semantic action is described by the parser it
+// wraps (X3 would print its mangled type), a keyword by its spelling.
+namespace boost::spirit::x3 {
+template <typename Subject, typename Action>
+struct get_info<action<Subject, Action>> {
+  using result_type = std::string;
+  std::string operator()(const action<Subject, Action>& p) const { return what(p.subject); }
+};
+}  // namespace boost::spirit::x3
+
+namespace sc::parsers::chimp {
+namespace {
 
 namespace x3 = boost::spirit::x3;
 using Iterator = const char*;
@@ -71,10 +87,30 @@ struct assign_constant_f {
 template <auto Member, auto Value>
 inline constexpr assign_constant_f<Member, Value> mark{};
 
-// A keyword as a whole word: "Fluent" must not match the start of "FluentResourceUsage".
-auto kw(const char* word) {
-  return x3::lexeme[x3::lit(word) >> !(x3::alnum | x3::char_("!_-"))];
+bool is_name_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '!' || c == '_' || c == '-';
 }
+
+// A keyword as a whole word: "Fluent" must not match the start of "FluentResourceUsage".
+struct keyword_parser : x3::parser<keyword_parser> {
+  using attribute_type = x3::unused_type;
+  static const bool has_attribute = false;
+  const char* word;
+  explicit constexpr keyword_parser(const char* w) : word(w) {}
+
+  template <typename Context, typename RContext, typename Attribute>
+  bool parse(Iterator& first, const Iterator& last, const Context& context, RContext&,
+             Attribute&) const {
+    x3::skip_over(first, last, context);
+    Iterator at = first;
+    for (const char* w = word; *w != '\0'; ++w, ++at)
+      if (at == last || *at != *w) return false;
+    if (at != last && is_name_char(*at)) return false;
+    first = at;
+    return true;
+  }
+};
+keyword_parser kw(const char* word) { return keyword_parser(word); }
 
 const auto skipper = x3::space | x3::lexeme['#' >> *(x3::char_ - x3::eol)];
 
@@ -89,6 +125,7 @@ SC_RULE(variable, Term, "variable (?name)")
 SC_RULE(term, Term, "argument (?variable or constant)")
 SC_RULE(integer_term, Term, "integer argument (?variable or integer)")
 SC_RULE(atom, Atom, "fluent Name(args...)")
+SC_RULE(integer_args, std::vector<Term>, "integer arguments (...)")
 SC_RULE(bound, Bound, "bound (integer or INF)")
 SC_RULE(bound_pair, BoundPair, "bounds [lo,hi]")
 SC_RULE(constraint, Constraint, "(Constraint ...)")
@@ -160,12 +197,13 @@ const auto term_def = here >> (variable[([](auto& ctx) { x3::_val(ctx) = x3::_at
 const auto integer_term_def = here >> (variable[([](auto& ctx) { x3::_val(ctx) = x3::_attr(ctx); })] |
                               (x3::long_long[store<&Term::value>] >>
                                x3::eps[mark<&Term::kind, Term::Kind::Integer>]));
-const auto atom_def = here >> name[store<&Atom::predicate>] >> '(' > *term[append<&Atom::args>] > ')' >
-                      -(x3::lit('(') >
-                        x3::eps[([](auto& ctx) { x3::_val(ctx).integer_args.emplace(); })] >
-                        *integer_term[([](auto& ctx) {
-                          x3::_val(ctx).integer_args->push_back(x3::_attr(ctx));
-                        })] > ')');
+// The integer argument list is optional and does not commit: `P(?a)` followed by another
+// element's '(' backtracks, so the error names the missing ')' of the enclosing element.
+const auto integer_args_def =
+    x3::lit('(') >> *integer_term[([](auto& ctx) { x3::_val(ctx).push_back(x3::_attr(ctx)); })] >>
+    ')';
+const auto atom_def = here >> name[store<&Atom::predicate>] >> '(' > *term[append<&Atom::args>] >
+                      ')' > -integer_args[store<&Atom::integer_args>];
 
 // ---- temporal constraints ----------------------------------------------------------------
 const auto bound_def = here >> (x3::long_long[store<&Bound::value>] |
@@ -296,7 +334,7 @@ const auto problem_item =
     ordering[append<&ProblemFile::orderings>] | (x3::lit('(') > problem_element);
 const auto problem_def = here >> x3::lit('(') > kw("Problem") > *problem_item > ')' > problem_end;
 
-BOOST_SPIRIT_DEFINE(name, number, variable, term, integer_term, atom, bound, bound_pair,
+BOOST_SPIRIT_DEFINE(name, number, variable, term, integer_term, atom, integer_args, bound, bound_pair,
                     constraint, relation_args, pre, add, sub, del, ordering, restriction,
                     var_different, param, usage, resource_usage, fluent_resource_usage,
                     integer_constraint, relation_operator, arithmetic_operator, head, schema,
@@ -318,10 +356,8 @@ Iterator skip_blanks(Iterator where, Iterator end) {
   return where;
 }
 
-bool is_word_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '!' || c == '_' || c == '-' ||
-         c == '?' || c == ':';
-}
+// Characters of a token for "but found ...": names, variables and keywords like :method.
+bool is_word_char(char c) { return is_name_char(c) || c == '?' || c == ':'; }
 
 // The token at `where`, for "but found ...".
 std::string describe_found(Iterator where, Iterator end) {
@@ -353,6 +389,19 @@ void run(uint32_t file, const Grammar& grammar, Ast& ast) {
 }
 
 }  // namespace
+}  // namespace sc::parsers::chimp
+
+namespace boost::spirit::x3 {
+template <>
+struct get_info<sc::parsers::chimp::keyword_parser> {
+  using result_type = std::string;
+  std::string operator()(const sc::parsers::chimp::keyword_parser& p) const {
+    return std::string("'") + p.word + "'";
+  }
+};
+}  // namespace boost::spirit::x3
+
+namespace sc::parsers::chimp {
 
 DomainFile parse_domain(uint32_t file) {
   DomainFile ast;
