@@ -2,11 +2,13 @@
 // resolves, and every bound group written there is accepted.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "chimp/temporal/allen.hpp"
 
@@ -15,16 +17,47 @@ namespace {
 
 namespace fs = std::filesystem;
 
-Time bound_value(const std::string& text) { return text == "INF" ? kInf : std::stoll(text); }
+struct Use {
+  std::string name;
+  std::vector<Bounds> groups;
+};
+
+Time bound_value(std::string text) {
+  std::erase(text, ' ');
+  return text == "INF" ? kInf : std::stoll(text);
+}
+
+// "(Constraint Name[lo,hi][lo,hi](args" -> name and bound groups; spaces may precede a group
+// and stand inside it ("Release [0,0]", "[4000 ,INF]"). Commented-out lines are skipped.
+std::vector<Use> constraint_uses(const std::string& text) {
+  std::vector<Use> uses;
+  const std::string key = "(Constraint";
+  for (size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + 1)) {
+    const size_t line_start = text.rfind('\n', at) + 1;  // npos + 1 == 0 on the first line
+    if (text.find('#', line_start) < at) continue;
+    size_t i = at + key.size();
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    Use use;
+    while (i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]))) use.name += text[i++];
+    for (;;) {
+      while (i < text.size() && text[i] == ' ') ++i;
+      if (i >= text.size() || text[i] != '[') break;
+      const size_t close = text.find(']', i);
+      const std::string inside = text.substr(i + 1, close - i - 1);
+      const size_t comma = inside.find(',');
+      use.groups.push_back({bound_value(inside.substr(0, comma)), bound_value(inside.substr(comma + 1))});
+      i = close + 1;
+    }
+    uses.push_back(std::move(use));
+  }
+  return uses;
+}
 
 TEST(RelationFiles, EveryConstraintInTheSharedFilesResolves) {
   const fs::path shared(SHOPCHIMP_SHARED_DIR);
   if (!fs::exists(shared / "spec")) GTEST_SKIP() << "no shared folder";
-  // (Constraint Name[lo,hi][lo,hi](args): names and bound groups; "Release [0,0]" has a space.
-  const std::regex constraint(R"(\(Constraint\s+([A-Za-z]+)\s*((?:\[[^\]]*\]\s*)*)\()");
-  const std::regex group(R"(\[\s*(-?\d+|INF)\s*,\s*(-?\d+|INF)\s*\])");
   std::set<std::string> names;
-  size_t uses = 0;
+  size_t count = 0;
   for (const fs::path& root : {shared / "spec" / "thesis-listings", shared / "oracle" / "chimp" / "inputs"}) {
     if (!fs::exists(root)) continue;
     for (const auto& entry : fs::recursive_directory_iterator(root)) {
@@ -33,26 +66,15 @@ TEST(RelationFiles, EveryConstraintInTheSharedFilesResolves) {
       std::ifstream in(entry.path());
       std::stringstream text;
       text << in.rdbuf();
-      const std::string content = text.str();
-      for (std::sregex_iterator it(content.begin(), content.end(), constraint), end; it != end; ++it) {
-        const std::string name = (*it)[1];
-        // Commented-out experiments (e.g. "#(Constraint Deadline[INF,INF]") are not input.
-        const auto line_start = content.rfind('\n', static_cast<size_t>(it->position())) + 1;
-        if (content.find('#', line_start) < static_cast<size_t>(it->position())) continue;
-        SCOPED_TRACE(entry.path().string() + ": " + it->str());
-        const Relation relation = relation_named(name);
-        std::vector<Bounds> groups;
-        const std::string bounds_text = (*it)[2];
-        for (std::sregex_iterator g(bounds_text.begin(), bounds_text.end(), group), gend; g != gend; ++g) {
-          groups.push_back({bound_value((*g)[1]), bound_value((*g)[2])});
-        }
-        EXPECT_NO_THROW((void)make_relation(relation, groups));
-        names.insert(name);
-        ++uses;
+      for (const Use& use : constraint_uses(text.str())) {
+        SCOPED_TRACE(entry.path().string() + ": " + use.name);
+        EXPECT_NO_THROW((void)make_relation(relation_named(use.name), use.groups));
+        names.insert(use.name);
+        ++count;
       }
     }
   }
-  EXPECT_GT(uses, 1000u);
+  EXPECT_GT(count, 1000u);
   for (const char* expected : {"Before", "BeforeOrMeets", "Meets", "During", "Starts", "Finishes",
                                "Equals", "Overlaps", "OverlappedBy", "Duration", "Release", "Deadline"}) {
     EXPECT_EQ(names.count(expected), 1u) << expected;

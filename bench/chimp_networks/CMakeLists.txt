@@ -1,0 +1,3 @@
+add_executable(chimp_networks_bench stn_bench.cpp)
+target_link_libraries(chimp_networks_bench PRIVATE sc_chimp benchmark::benchmark_main)
+shopchimp_warnings(chimp_networks_bench)
