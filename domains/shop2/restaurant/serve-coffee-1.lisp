@@ -9,6 +9,9 @@
 ;;;   recently asserted (Instance Arm ...) atom first: rightArm1) -> back out, carry
 ;;;   posture, torso middle, drive to table2 south -> torso up, both arms to the side,
 ;;;   blind approach -> place mug1 -> look at the guest.
+;;;
+;;; This problem is self-contained (a plain defproblem with the whole world); the
+;;; others share world.lisp and are built with make-problem.
 (defproblem serve-coffee-1 restaurant
   (
    ;; --- the robot: two arms, torso, a tray mounted on the base
