@@ -171,7 +171,8 @@ Value Heap::hash_table(HashTable::Test test) {
 Value Heap::bignum(int128 n) {
   auto* b = new (allocate(sizeof(Bignum))) Bignum{};
   b->kind = Kind::Bignum;
-  b->value = n;
+  b->low = static_cast<uint64_t>(n);
+  b->high = static_cast<int64_t>(n >> 64);
   return Value::object(b);
 }
 

@@ -22,6 +22,7 @@ enum class Kind : uint8_t { Cons, String, Double, Ratio, Vector, HashTable, Func
 // for SBCL's most-positive-fixnum (2^62-1) and sums of it, which SHOP helper code uses as
 // "infinity". Arithmetic beyond 127 bits is an error, never a silent wraparound.
 __extension__ typedef __int128 int128;
+__extension__ typedef unsigned __int128 uint128;
 
 struct Object {
   Kind kind;
@@ -95,10 +96,14 @@ struct Ratio : Object {  // normalised: den > 1, gcd(num, den) == 1
   int64_t den;
 };
 struct Bignum : Object {  // always outside the fixnum range (smaller values are fixnums)
-  int128 value;
+  // Two halves rather than an int128 member: arena objects are only 8-byte aligned.
+  uint64_t low;
+  int64_t high;
+  [[nodiscard]] int128 value() const { return static_cast<int128>((static_cast<uint128>(high) << 64) | low); }
 };
 struct Vector : Object {
-  std::vector<Value> items;
+  std::vector<Value> items;       // row-major
+  std::vector<size_t> dimensions;  // empty for a one-dimensional vector
 };
 struct Function : Object {
   SymbolId name;  // the named function (#'name), resolved by the evaluator; LAMBDA for closures
@@ -227,7 +232,7 @@ Value make_integer(int64_t n);
 Value make_integer(int128 n);
 inline bool is_integer(Value v) { return v.is_fixnum() || v.is_kind(Kind::Bignum); }
 inline int128 integer_value(Value v) {  // precondition: is_integer(v)
-  return v.is_fixnum() ? int128{v.as_fixnum()} : static_cast<const Bignum*>(v.as_object())->value;
+  return v.is_fixnum() ? int128{v.as_fixnum()} : static_cast<const Bignum*>(v.as_object())->value();
 }
 
 // Convenience accessors (precondition: the value has that kind).

@@ -1,0 +1,153 @@
+#pragma once
+// Internal: the interpreter's tables (function cells and global values, vectors indexed by
+// SymbolId), the value stack that holds frames and call arguments, and the calling
+// convention shared by the compiler's nodes and the builtins.
+#include <iosfwd>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "lisp/compiled.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::lisp {
+
+// The marker of an unbound global (bits 0: a null object pointer, never a real value).
+inline constexpr Value kUnbound = Value::from_bits(0);
+inline constexpr uint16_t kVarArgs = 0xffff;
+
+struct Interpreter::State {
+  using NativeFn = Value (*)(State&, std::span<const Value>, SourceLoc);
+  struct FunctionCell {
+    enum class Kind : uint8_t { Undefined, Native, Host, Lambda, HostSpecial, Macro };
+    Kind kind = Kind::Undefined;
+    bool standard = false;  // a Common Lisp function of the subset (package-locked in SBCL)
+    uint16_t min_args = 0;
+    uint16_t max_args = kVarArgs;
+    NativeFn native = nullptr;
+    Builtin host;
+    Special special;
+    const Lambda* lambda = nullptr;  // defun'd functions and macro expanders
+    const Function* closure = nullptr;  // their closure (DEFUN inside a LET)
+  };
+  enum VarFlag : uint8_t { kSpecial = 1, kConstant = 2 };
+
+  explicit State(Interpreter& owner);
+
+  Interpreter& self;
+  std::vector<FunctionCell> cells;
+  std::vector<Value> globals;
+  std::vector<uint8_t> var_flags;
+  std::ostream* out;
+  bool at_line_start = true;  // for ~& and FRESH-LINE on the output stream
+  std::vector<std::unique_ptr<Lambda>> lambdas;      // every compiled lambda, alive with us
+  std::vector<std::unique_ptr<BlockTag>> block_tags;
+
+  // ---- value stack: frames of running lambdas and argument vectors
+  std::unique_ptr<Value[]> stack;
+  size_t stack_capacity;
+  size_t sp = 0;
+  uint32_t depth = 0;
+  static constexpr uint32_t kMaxDepth = 3000;
+
+  Value* push(size_t n, SourceLoc loc) {
+    if (sp + n > stack_capacity) throw Error("Lisp stack exhausted (recursion too deep)", loc);
+    Value* base = &stack[sp];
+    for (size_t i = 0; i < n; ++i) base[i] = NIL;
+    sp += n;
+    return base;
+  }
+
+  FunctionCell& cell(SymbolId id) {
+    if (id >= cells.size()) cells.resize(static_cast<size_t>(id) + 1);
+    return cells[id];
+  }
+  [[nodiscard]] const FunctionCell* find_cell(SymbolId id) const {
+    return id < cells.size() && cells[id].kind != FunctionCell::Kind::Undefined ? &cells[id] : nullptr;
+  }
+
+  // Registers a native function of the subset.
+  void native(const char* name, NativeFn fn, uint16_t min_args, uint16_t max_args = kVarArgs);
+
+  // ---- calls
+  Value call(SymbolId fn, std::span<const Value> args, SourceLoc loc);
+  Value call_cell(const FunctionCell& c, SymbolId fn, std::span<const Value> args, SourceLoc loc);
+  Value funcall(Value designator, std::span<const Value> args, SourceLoc loc);
+  Value call_lambda(const Lambda& fn, const Function* closure, std::span<const Value> args, SourceLoc loc);
+
+  // ---- variables
+  [[nodiscard]] bool is_special(SymbolId id) const { return id < var_flags.size() && (var_flags[id] & kSpecial); }
+  [[nodiscard]] bool is_constant(SymbolId id) const { return id < var_flags.size() && (var_flags[id] & kConstant); }
+  void declare(SymbolId id, uint8_t flags);
+  Value global_value(SymbolId id, SourceLoc loc) const;
+  void set_global_value(SymbolId id, Value v, SourceLoc loc);
+  Value& global_cell(SymbolId id) {
+    if (id >= globals.size()) globals.resize(static_cast<size_t>(id) + 1, kUnbound);
+    return globals[id];
+  }
+
+  // SHOP substitution semantics: evaluate a bound value as a form.
+  Value eval_datum(Value v, SourceLoc loc);
+  // Compile `form` in the global environment and run it.
+  Value eval_form(Value form, SourceLoc loc);
+  void write(const std::string& text);
+};
+
+// Restores the value stack pointer when a frame or argument vector goes out of scope.
+class StackMark {
+ public:
+  explicit StackMark(State& st) : st_(st), saved_(st.sp) {}
+  ~StackMark() { st_.sp = saved_; }
+  StackMark(const StackMark&) = delete;
+  StackMark& operator=(const StackMark&) = delete;
+
+ private:
+  State& st_;
+  size_t saved_;
+};
+
+// A dynamic binding of a special variable for the extent of a scope.
+class DynamicBinding {
+ public:
+  DynamicBinding(State& st, SymbolId id, Value v) : st_(st), id_(id), old_(st.global_cell(id)) {
+    st.global_cell(id) = v;
+  }
+  ~DynamicBinding() { st_.global_cell(id_) = old_; }
+  DynamicBinding(const DynamicBinding&) = delete;
+  DynamicBinding& operator=(const DynamicBinding&) = delete;
+
+ private:
+  State& st_;
+  SymbolId id_;
+  Value old_;
+};
+
+// Error helpers with SBCL's wording.
+[[noreturn]] void type_error(Value v, const char* type, SourceLoc loc);
+[[noreturn]] void arg_count_error(SymbolId fn, size_t given, SourceLoc loc);
+// "(head ...)" abbreviation of a form for messages.
+std::string describe_form(Value form);
+
+// Builtin registration, one function per builtins_*.cpp file.
+void register_number_builtins(State& st);
+void register_list_builtins(State& st);
+void register_sequence_builtins(State& st);
+void register_data_builtins(State& st);
+void register_format_builtins(State& st);
+
+// Keyword arguments of sequence functions (:test :test-not :key :from-end :count ...).
+struct KeyArgs {
+  Value test = NIL;
+  Value test_not = NIL;
+  Value key = NIL;
+  Value initial_value = kUnbound;
+  bool from_end = false;
+  std::span<const Value> rest;  // unparsed keywords (for functions with their own)
+};
+KeyArgs parse_keys(std::span<const Value> args, SymbolId fn, SourceLoc loc);
+// Applies :key and compares with :test / :test-not (default EQL).
+bool key_matches(State& st, const KeyArgs& k, Value item, Value element, SourceLoc loc);
+Value apply_key(State& st, const KeyArgs& k, Value element, SourceLoc loc);
+
+}  // namespace sc::lisp

@@ -1,0 +1,183 @@
+#pragma once
+// Internal: the node classes shared by the compiler files (variables, calls, closures,
+// sequencing). Control-flow and place nodes live next to their special-form compilers.
+#include <vector>
+
+#include "lisp/compiler.hpp"
+
+namespace sc::lisp {
+
+struct ConstNode final : Node {
+  ConstNode(Value v, SourceLoc l) : Node(l), value(v) {}
+  Value eval(State&, Ctx&) const override { return value; }
+  Value value;
+};
+
+struct LocalRef final : Node {
+  LocalRef(const VarInfo* v, SourceLoc l) : Node(l), var(v) {}
+  Value eval(State&, Ctx& cx) const override {
+    Value v = cx.frame[var->slot];
+    return var->boxed ? as_cons(v).car : v;
+  }
+  const VarInfo* var;
+};
+
+struct CapturedRef final : Node {
+  CapturedRef(uint32_t i, SourceLoc l) : Node(l), index(i) {}
+  Value eval(State&, Ctx& cx) const override { return as_cons(cx.closure->captured[index]).car; }
+  uint32_t index;
+};
+
+// A SHOP slot in an evaluated position: the slot's value is evaluated as a form.
+struct ShopEval final : Node {
+  ShopEval(uint32_t s, SourceLoc l) : Node(l), slot(s) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value v = cx.shop[slot];
+    if (v.is_fixnum() || v.is_single() || v.is_nil()) return v;
+    return st.eval_datum(v, loc);
+  }
+  uint32_t slot;
+};
+// The raw value of a SHOP slot (inside quoted data).
+struct ShopRaw final : Node {
+  ShopRaw(uint32_t s, SourceLoc l) : Node(l), slot(s) {}
+  Value eval(State&, Ctx& cx) const override { return cx.shop[slot]; }
+  uint32_t slot;
+};
+// Evaluates the value of `inner` as a form (SHOP slots captured by a closure).
+struct DatumEval final : Node {
+  DatumEval(NodePtr i, SourceLoc l) : Node(l), inner(std::move(i)) {}
+  Value eval(State& st, Ctx& cx) const override { return st.eval_datum(inner->eval(st, cx), loc); }
+  NodePtr inner;
+};
+
+struct GlobalRef final : Node {
+  GlobalRef(SymbolId n, SourceLoc l) : Node(l), name(n) {}
+  Value eval(State& st, Ctx&) const override { return st.global_value(name, loc); }
+  SymbolId name;
+};
+
+struct LocalSet final : Node {
+  LocalSet(const VarInfo* v, NodePtr x, SourceLoc l) : Node(l), var(v), value(std::move(x)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value v = value->eval(st, cx);
+    if (var->boxed) as_cons_mut(cx.frame[var->slot]).car = v;
+    else cx.frame[var->slot] = v;
+    return v;
+  }
+  const VarInfo* var;
+  NodePtr value;
+};
+
+struct CapturedSet final : Node {
+  CapturedSet(uint32_t i, NodePtr x, SourceLoc l) : Node(l), index(i), value(std::move(x)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value v = value->eval(st, cx);
+    as_cons_mut(cx.closure->captured[index]).car = v;
+    return v;
+  }
+  uint32_t index;
+  NodePtr value;
+};
+
+struct GlobalSet final : Node {
+  GlobalSet(SymbolId n, NodePtr x, SourceLoc l) : Node(l), name(n), value(std::move(x)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value v = value->eval(st, cx);
+    st.global_cell(name) = v;
+    return v;
+  }
+  SymbolId name;
+  NodePtr value;
+};
+
+struct PrognNode final : Node {
+  PrognNode(std::vector<NodePtr> f, SourceLoc l) : Node(l), forms(std::move(f)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value v = NIL;
+    for (const auto& f : forms) v = f->eval(st, cx);
+    return v;
+  }
+  std::vector<NodePtr> forms;
+};
+
+struct BlockNode final : Node {
+  BlockNode(const BlockTag* t, NodePtr b, SourceLoc l) : Node(l), tag(t), body(std::move(b)) {}
+  Value eval(State& st, Ctx& cx) const override;
+  const BlockTag* tag;
+  NodePtr body;
+};
+
+// Creates a closure of a compiled lambda, filling its captured boxes.
+struct MakeClosure final : Node {
+  MakeClosure(const Lambda* f, SourceLoc l) : Node(l), fn(f) {}
+  Value eval(State& st, Ctx& cx) const override;
+  const Lambda* fn;
+};
+
+// Evaluated arguments on the value stack for the duration of a call.
+template <typename F>
+Value with_args(State& st, Ctx& cx, const std::vector<NodePtr>& args, SourceLoc loc, F&& f) {
+  StackMark mark(st);
+  Value* base = st.push(args.size(), loc);
+  for (size_t i = 0; i < args.size(); ++i) base[i] = args[i]->eval(st, cx);
+  return f(std::span<const Value>(base, args.size()));
+}
+
+struct CallNamed final : Node {
+  CallNamed(SymbolId f, std::vector<NodePtr> a, SourceLoc l) : Node(l), fn(f), args(std::move(a)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    return with_args(st, cx, args, loc, [&](std::span<const Value> a) { return st.call(fn, a, loc); });
+  }
+  SymbolId fn;
+  std::vector<NodePtr> args;
+};
+
+// A call of a standard native function, resolved at compile time.
+struct CallNative final : Node {
+  CallNative(SymbolId f, const State::FunctionCell& c, std::vector<NodePtr> a, SourceLoc l)
+      : Node(l), fn(f), native(c.native), min_args(c.min_args), max_args(c.max_args), args(std::move(a)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    if (args.size() < min_args || args.size() > max_args) arg_count_error(fn, args.size(), loc);
+    return with_args(st, cx, args, loc, [&](std::span<const Value> a) { return native(st, a, loc); });
+  }
+  SymbolId fn;
+  State::NativeFn native;
+  uint16_t min_args, max_args;
+  std::vector<NodePtr> args;
+};
+
+// Calls the function value of `fn` (FUNCALL, local functions, ((lambda ...) ...)).
+struct CallValue final : Node {
+  CallValue(NodePtr f, std::vector<NodePtr> a, SourceLoc l) : Node(l), fn(std::move(f)), args(std::move(a)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value f = fn->eval(st, cx);
+    return with_args(st, cx, args, loc, [&](std::span<const Value> a) { return st.funcall(f, a, loc); });
+  }
+  NodePtr fn;
+  std::vector<NodePtr> args;
+};
+
+struct HostSpecialNode final : Node {
+  HostSpecialNode(SymbolId f, Value fm, SourceLoc l) : Node(l), fn(f), form(fm) {}
+  Value eval(State& st, Ctx&) const override;
+  SymbolId fn;
+  Value form;
+};
+
+// A quoted datum containing SHOP variables: rebuilt with the slot values at run time.
+struct QuoteTemplate final : Node {
+  // Returns null when the datum holds no SHOP slot (then it is a plain constant).
+  static NodePtr build(Compiler& c, Value datum, SourceLoc loc);
+  QuoteTemplate(Value d, SourceLoc l) : Node(l), datum(d) {}
+  Value eval(State& st, Ctx& cx) const override;
+  Value instantiate(State& st, Ctx& cx, Value d, size_t& next) const;
+  Value datum;
+  std::vector<SymbolId> hole_names;  // the SHOP variables, in depth-first order of occurrence
+  std::vector<NodePtr> holes;        // their raw slot readers
+};
+
+// Specialised nodes for arithmetic and comparisons with fixnum fast paths (null if none).
+NodePtr make_fast_call(SymbolId fn, const State::FunctionCell& cell, std::vector<NodePtr> args, SourceLoc loc);
+
+}  // namespace sc::lisp
