@@ -1,5 +1,6 @@
 #include "chimp/temporal/stn.hpp"
 
+#include <algorithm>
 #include <functional>
 #include <queue>
 #include <stdexcept>
@@ -21,7 +22,7 @@ PointId Stn::add_point() {
   dist_[kToOrigin].push_back(0);
   adjacency_[kFromOrigin].emplace_back();
   adjacency_[kToOrigin].emplace_back();
-  queued_.push_back(0);
+  settled_.push_back(0);
   return id;
 }
 
@@ -63,47 +64,45 @@ bool Stn::insert_edge(PointId from, PointId to, Time weight) {
   adjacency_[kFromOrigin][from].push_back({to, weight});
   adjacency_[kToOrigin][to].push_back({from, weight});
   edges_.push_back({from, to});
-  const bool ok =
-      propagate(kFromOrigin, from, to, weight) && propagate(kToOrigin, to, from, weight);
-  clear_queue();
-  return ok;
+  return propagate(kFromOrigin, from, to, weight) && propagate(kToOrigin, to, from, weight);
 }
 
-// Label-correcting shortest paths (FIFO queue) from the head of the new edge u -> v. Without
-// a negative cycle no shortest path to u uses the new edge (it leaves u), so a change at u
-// proves a cycle; so does a point whose two bounds cross (earliest > latest).
+// Dijkstra from the head v of the new edge u -> v. Before the edge, `dist` is a fixpoint, so
+// every old edge has a reduced cost dist[x] + w - dist[y] >= 0 and the amount by which a
+// point's distance drops can be settled in increasing order, each point exactly once.
+// Without a negative cycle no shortest path to u uses the new edge (it leaves u), so reaching
+// u proves a cycle; so does a point whose two bounds cross (earliest > latest).
 bool Stn::propagate(Side side, PointId u, PointId v, Time w) {
   std::vector<Time>& dist = dist_[side];
   const std::vector<Time>& opposite = dist_[1 - side];
   const Time first = dist[u] + w;
   if (first >= dist[v]) return true;
   ++stats_.propagations;
-  set_distance(side, v, first);
-  if (first + opposite[v] < 0) return false;
-  queue_.push_back(v);
-  queued_[v] = 1;
-  for (size_t head = 0; head < queue_.size(); ++head) {
-    const PointId x = queue_[head];
-    queued_[x] = 0;
+  const auto later = std::greater<>{};
+  heap_.push_back({first - dist[v], v});
+  bool ok = true;
+  while (ok && !heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), later);
+    const auto [drop, x] = heap_.back();
+    heap_.pop_back();
+    if (settled_[x]) continue;
+    settled_[x] = 1;
+    touched_.push_back(x);
+    const Time value = dist[x] + drop;
+    ok = x != u && value + opposite[x] >= 0;
+    if (!ok) break;
+    set_distance(side, x, value);
     for (const Edge& e : adjacency_[side][x]) {
-      const Time candidate = dist[x] + e.weight;
-      if (candidate >= dist[e.other]) continue;
-      if (e.other == u) return false;
-      set_distance(side, e.other, candidate);
-      if (candidate + opposite[e.other] < 0) return false;
-      if (!queued_[e.other]) {
-        queued_[e.other] = 1;
-        queue_.push_back(e.other);
-      }
+      const Time candidate = value + e.weight;
+      if (settled_[e.other] || candidate >= dist[e.other]) continue;
+      heap_.push_back({candidate - dist[e.other], e.other});
+      std::push_heap(heap_.begin(), heap_.end(), later);
     }
   }
-  queue_.clear();
-  return true;
-}
-
-void Stn::clear_queue() {
-  for (const PointId p : queue_) queued_[p] = 0;
-  queue_.clear();
+  heap_.clear();
+  for (const PointId p : touched_) settled_[p] = 0;
+  touched_.clear();
+  return ok;
 }
 
 void Stn::set_distance(Side side, PointId point, Time value) {
@@ -139,7 +138,7 @@ void Stn::rollback(const Checkpoint& cp) {
     dist_[side].resize(cp.points);
     adjacency_[side].resize(cp.points);
   }
-  queued_.resize(cp.points);
+  settled_.resize(cp.points);
 }
 
 Time Stn::max_distance(PointId a, PointId b) const {

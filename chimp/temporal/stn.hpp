@@ -10,11 +10,13 @@
 // - Each point keeps its bounds relative to the origin: earliest(p) = -d(p, origin) and
 //   latest(p) = d(origin, p), d being shortest-path distance.
 //
-// Propagation is incremental (Cesta & Oddi style): a new edge u -> v relaxes latest bounds
-// forwards from v and earliest bounds backwards from u, with a FIFO queue, touching only
-// points whose bounds change. A negative cycle must run through the new edge, so it shows as
-// the latest bound of u (or the earliest bound of v) changing, or as earliest > latest; either
-// stops propagation at once.
+// Propagation is incremental (in the spirit of Cesta & Oddi, settled Dijkstra-style): a new
+// edge u -> v lowers latest bounds forwards from v and raises earliest bounds backwards from
+// u. The old bounds are a fixpoint, so every old edge has a non-negative reduced cost and the
+// changed bounds can be settled in order of their change, each exactly once; points whose
+// bounds do not change are never touched. A negative cycle must run through the new edge, so
+// it shows as the latest bound of u (or the earliest bound of v) changing, or as
+// earliest > latest; either stops propagation at once.
 //
 // The network is therefore always consistent: an addition that would make it inconsistent is
 // refused (returns false) and the network is left exactly as before the call.
@@ -28,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "chimp/model/relation.hpp"
@@ -127,7 +130,6 @@ class Stn {
   // Relaxes `side` from the new edge u -> v (as seen on that side) with weight w.
   bool propagate(Side side, PointId u, PointId v, Time w);
   void set_distance(Side side, PointId point, Time value);
-  void clear_queue();
 
   Time horizon_;
   std::vector<Time> dist_[2];
@@ -137,8 +139,9 @@ class Stn {
   std::vector<TrailEntry> trail_;
   StnStats stats_;
   // Propagation scratch, kept between calls to avoid reallocation.
-  std::vector<PointId> queue_;
-  std::vector<uint8_t> queued_;
+  std::vector<std::pair<Time, PointId>> heap_;  // (drop of distance, point), min-heap
+  std::vector<PointId> touched_;
+  std::vector<uint8_t> settled_;
 };
 
 }  // namespace sc::chimp
