@@ -13,5 +13,7 @@ inline int exit_code = kPlanFound;
 
 void add_parallelize_command(CLI::App& app);
 void add_chimp_command(CLI::App& app);
+void add_shop_command(CLI::App& app);
+void add_validate_command(CLI::App& app);
 
 }  // namespace sc::cli
