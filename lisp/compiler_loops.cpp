@@ -24,7 +24,7 @@ struct DolistNode final : Node {
     Value l = list_form->eval(st, cx);
     if (!l.is_list()) type_error(l, "LIST", loc);
     for (; l.is_cons(); l = as_cons(l).cdr) {
-      store(cx.frame, var, as_cons(l).car);  // a fresh binding per iteration (closures see their own)
+      store(cx.frame, var, as_cons(l).car);  // a fresh binding per iteration, as in SBCL's DOLIST
       body->eval(st, cx);
     }
     store(cx.frame, var, NIL);
@@ -40,11 +40,13 @@ struct DotimesNode final : Node {
   Value eval(State& st, Ctx& cx) const override {
     Value n = count->eval(st, cx);
     if (!n.is_fixnum()) type_error(n, "INTEGER", loc);
+    // One binding stepped in place, as SBCL's DOTIMES (a DO loop) does.
+    store(cx.frame, var, Value::fixnum(0));
     for (int64_t i = 0; i < n.as_fixnum(); ++i) {
-      store(cx.frame, var, Value::fixnum(i));
+      assign(cx.frame, var, Value::fixnum(i));
       body->eval(st, cx);
     }
-    store(cx.frame, var, n);
+    assign(cx.frame, var, n);
     return result->eval(st, cx);
   }
   const VarInfo* var;
