@@ -143,7 +143,9 @@ class Compiler {
   uint32_t element(Value e, Frame& f, SourceLoc loc) {
     if (e.is_cons() && car(e).is_list()) {
       if (lisp::length(e) == 1) return goal(car(e), f, loc);
-      return sub_query(list_of_goals(e, f, loc), e, f, loc);
+      std::vector<uint32_t> slots;
+      uint32_t body = collecting(f, slots, [&] { return list_of_goals(e, f, loc); });
+      return sub_query(body, e, f, loc, std::move(slots));
     }
     if (e.is_nil()) return sub_query(d_.true_seq, e, f, loc);
     return goal(e, f, loc);
@@ -161,9 +163,9 @@ class Compiler {
 
   // Compiles `fn` while collecting the slots it references.
   template <class Fn>
-  auto collecting(Frame& f, std::vector<uint32_t>& slots, Fn fn) {
+  uint32_t collecting(Frame& f, std::vector<uint32_t>& slots, Fn fn) {
     f.open(&slots);
-    auto r = fn();
+    uint32_t r = fn();
     f.close();
     return r;
   }
@@ -211,7 +213,7 @@ class Compiler {
       uint32_t body = collecting(f, slots, [&] {
         Goal neg;
         neg.kind = GoalKind::Not;
-        neg.seqs = {goals(cdr(g), f, loc)};  // (not A) seeks (A)
+        neg.seqs = {goals(lisp::list({nth(g, 1)}), f, loc)};  // (not A) seeks (A)
         neg.source = nth(g, 1);
         neg.loc = loc;
         uint32_t antecedent = neg.seqs[0];

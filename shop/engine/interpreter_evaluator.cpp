@@ -47,4 +47,7 @@ std::unique_ptr<Evaluator> make_interpreter_evaluator(lisp::Interpreter& interpr
   return std::make_unique<InterpreterEvaluator>(interpreter);
 }
 
+Planner::Planner(const Domain& domain, lisp::Interpreter& interpreter)
+    : Planner(domain, make_interpreter_evaluator(interpreter)) {}
+
 }  // namespace sc::shop

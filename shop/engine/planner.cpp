@@ -77,8 +77,8 @@ Planner::Planner(const Domain& domain, Evaluator& evaluator) : impl_(std::make_u
   impl_->compiled = engine::compile_domain(domain, evaluator);
 }
 
-Planner::Planner(const Domain& domain, lisp::Interpreter& interpreter) : impl_(std::make_unique<Impl>()) {
-  impl_->owned = make_interpreter_evaluator(interpreter);
+Planner::Planner(const Domain& domain, std::unique_ptr<Evaluator> owned) : impl_(std::make_unique<Impl>()) {
+  impl_->owned = std::move(owned);
   impl_->evaluator = impl_->owned.get();
   impl_->compiled = engine::compile_domain(domain, *impl_->evaluator);
 }

@@ -98,6 +98,7 @@ class Planner {
   ReplayResult replay(const Problem& problem, const std::vector<Value>& actions);
 
  private:
+  Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
