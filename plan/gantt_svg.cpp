@@ -171,6 +171,26 @@ class SvgPainter {
     out_ += "</g>\n";
   }
 
+  // Colour key of the operators, wrapped to the chart width; returns its height.
+  double legend(const std::map<std::string, std::string>& operators, double y) {
+    double x = kMargin;
+    double row_y = y;
+    double right = x0_ + kChartWidth;
+    for (const auto& [key, name] : operators) {
+      double width = 16 + static_cast<double>(name.size()) * kCharWidth + 14;
+      if (x > kMargin && x + width > right) {
+        x = kMargin;
+        row_y += kRowHeight;
+      }
+      out_ += fmt::format(
+          "<rect class=\"legend\" x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" stroke=\"#555555\" stroke-width=\"0.5\"/>\n"
+          "<text class=\"legend-label\" x=\"{}\" y=\"{}\">{}</text>\n",
+          num(x), num(row_y + 2), colour_of(name), num(x + 16), num(row_y + 12), xml_escape(name));
+      x += width;
+    }
+    return operators.empty() ? 0 : row_y - y + kRowHeight;
+  }
+
   [[nodiscard]] std::string finish(double height) const {
     double width = x0_ + kChartWidth + 3 * kMargin;
     return fmt::format(
@@ -254,10 +274,13 @@ std::string gantt_comparison_svg(const std::vector<const Plan*>& plans, const st
     painter.title(title, y);
     y += kTitleHeight;
   }
+  std::map<std::string, std::string> operators;  // operator_key -> first spelling seen
   for (const auto& section : sections) {
     painter.section(section, y);
     y += section.height() + kSectionGap;
+    for (const auto& action : section.plan.actions) operators.try_emplace(operator_key(action.name), action.name);
   }
+  y += painter.legend(operators, y);
   return painter.finish(y + kMargin);
 }
 

@@ -3,8 +3,9 @@
 // state variable, in order of first use; an action is drawn in every lane it occupies, and
 // actions without resources share the lane "unassigned" at the bottom. Actions that overlap
 // within one lane get stacked rows, so nothing hides anything. Colours follow the operator
-// name. Plans without time windows are drawn with their serial unit-duration schedule.
-// Every action rectangle has class="action" and a <title> tooltip. Same input, same bytes.
+// name, with a colour key below the charts. Plans without time windows are drawn with their
+// serial unit-duration schedule. Every action rectangle has class="action" and a <title>
+// tooltip. Same input, same bytes.
 #include <string>
 #include <vector>
 

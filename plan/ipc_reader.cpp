@@ -50,13 +50,16 @@ class IpcReader {
     for (; k < lines.size(); ++k) compounds.emplace_back(&lines[k], arrow_of(lines[k]));
     for (const auto& [line, arrow] : compounds) add_compound_node(*line, arrow);
     for (const auto& [line, arrow] : compounds) link_children(*line, arrow);
+    std::vector<int> roots;
     for (size_t r = 1; r < root_line.tokens.size(); ++r) {
       int node = node_of(root_line.tokens[r]);
       if (plan_.tree[node].parent != -1)
         fail(root_line.tokens[r].offset, fmt::format("root {} is also a child of task {}",
                                                      root_line.tokens[r].text, plan_.tree[node].parent));
+      roots.push_back(node);
     }
     check_plan(plan_);  // e.g. a task that is its own ancestor
+    order_compounds_from(roots);
     return std::move(plan_);
   }
 
@@ -155,6 +158,38 @@ class IpcReader {
       plan_.tree[child].parent = parent;
       plan_.tree[parent].children.push_back(child);
     }
+  }
+
+  // The model orders root tasks by tree index, so the compound tasks are renumbered in
+  // depth-first order from the roots as the root line lists them (unreachable ones last).
+  // Action nodes keep their indices 0..n-1.
+  void order_compounds_from(const std::vector<int>& roots) {
+    const auto first_compound = static_cast<int>(plan_.actions.size());
+    std::vector<int> order;
+    std::vector<bool> placed(plan_.tree.size(), false);
+    std::vector<int> stack(roots.rbegin(), roots.rend());
+    while (!stack.empty()) {
+      int node = stack.back();
+      stack.pop_back();
+      if (node < first_compound || placed[node]) continue;
+      placed[node] = true;
+      order.push_back(node);
+      const auto& children = plan_.tree[node].children;
+      stack.insert(stack.end(), children.rbegin(), children.rend());
+    }
+    for (auto node = first_compound; node < static_cast<int>(plan_.tree.size()); ++node)
+      if (!placed[node]) order.push_back(node);
+    std::vector<int> new_index(plan_.tree.size());
+    for (int node = 0; node < first_compound; ++node) new_index[node] = node;
+    for (size_t k = 0; k < order.size(); ++k) new_index[order[k]] = first_compound + static_cast<int>(k);
+    std::vector<TaskNode> tree(plan_.tree.size());
+    for (size_t node = 0; node < plan_.tree.size(); ++node) {
+      TaskNode moved = std::move(plan_.tree[node]);
+      if (moved.parent >= 0) moved.parent = new_index[moved.parent];
+      for (int& child : moved.children) child = new_index[child];
+      tree[new_index[node]] = std::move(moved);
+    }
+    plan_.tree = std::move(tree);
   }
 
   uint32_t file_;

@@ -12,3 +12,4 @@ shopchimp_test(plan_tests
   test_support.cpp
 )
 target_link_libraries(plan_tests PRIVATE sc_plan)
+add_dependencies(plan_tests shopchimp)  # the CLI tests run the program

@@ -136,6 +136,12 @@ TEST(IpcWriter, RoundTripsEveryOraclePlan) {
   }
 }
 
+TEST(IpcReader, KeepsTheOrderOfTheRootLine) {
+  Plan plan = read_ipc_plan(test::add_source("roots.ipc", "==>\n0 a\n1 b\nroot 3 2\n2 t -> m 0\n3 u -> n 1\n<==\n"));
+  EXPECT_EQ(canonical(plan), "a\nb\nroot (u -> n b)\nroot (t -> m a)\n");
+  EXPECT_EQ(ipc_plan(plan), "==>\n0 a\n1 b\nroot 2 3\n2 u -> n 1\n3 t -> m 0\n<==\n");
+}
+
 TEST(IpcReader, ReportsMalformedPlans) {
   auto error_of = [](const std::string& text) {
     try {
