@@ -59,14 +59,14 @@ std::string fit(std::string_view text, size_t room) {
   return std::string(text.substr(0, room - 1)) + "~";
 }
 
-std::string_view colour_of(const std::string& name) {
-  uint32_t hash = 2166136261u;  // FNV-1a: stable across runs and platforms
-  for (char c : operator_key(name)) {
-    hash ^= static_cast<unsigned char>(c);
-    hash *= 16777619u;
-  }
-  return kPalette[hash % kPalette.size()];
-}
+// Operators of all pictured plans by operator_key, with the first spelling seen and a
+// colour: palette entries in name order, so the colours of a picture are distinct as long
+// as the palette lasts and the same operator has one colour in every section.
+struct OperatorKey {
+  std::string name;
+  std::string_view colour;
+};
+using OperatorColours = std::map<std::string, OperatorKey>;
 
 struct Lane {
   std::string name;
@@ -143,9 +143,9 @@ int64_t tick_step(int64_t horizon) {
 
 class SvgPainter {
  public:
-  SvgPainter(double label_width, int64_t horizon)
+  SvgPainter(double label_width, int64_t horizon, OperatorColours colours)
       : x0_(kMargin + label_width), scale_(kChartWidth / static_cast<double>(horizon)),
-        horizon_(horizon) {}
+        horizon_(horizon), colours_(std::move(colours)) {}
 
   void title(const std::string& text, double y) {
     out_ += fmt::format("<text class=\"title\" x=\"{}\" y=\"{}\" font-size=\"14\">{}</text>\n",
@@ -172,11 +172,12 @@ class SvgPainter {
   }
 
   // Colour key of the operators, wrapped to the chart width; returns its height.
-  double legend(const std::map<std::string, std::string>& operators, double y) {
+  double legend(double y) {
     double x = kMargin;
     double row_y = y;
     double right = x0_ + kChartWidth;
-    for (const auto& [key, name] : operators) {
+    for (const auto& [key, entry] : colours_) {
+      const std::string& name = entry.name;
       double width = 16 + static_cast<double>(name.size()) * kCharWidth + 14;
       if (x > kMargin && x + width > right) {
         x = kMargin;
@@ -185,10 +186,10 @@ class SvgPainter {
       out_ += fmt::format(
           "<rect class=\"legend\" x=\"{}\" y=\"{}\" width=\"12\" height=\"12\" fill=\"{}\" stroke=\"#555555\" stroke-width=\"0.5\"/>\n"
           "<text class=\"legend-label\" x=\"{}\" y=\"{}\">{}</text>\n",
-          num(x), num(row_y + 2), colour_of(name), num(x + 16), num(row_y + 12), xml_escape(name));
+          num(x), num(row_y + 2), entry.colour, num(x + 16), num(row_y + 12), xml_escape(name));
       x += width;
     }
-    return operators.empty() ? 0 : row_y - y + kRowHeight;
+    return colours_.empty() ? 0 : row_y - y + kRowHeight;
   }
 
   [[nodiscard]] std::string finish(double height) const {
@@ -226,7 +227,7 @@ class SvgPainter {
     out_ += fmt::format(
         "<rect class=\"action\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
         "stroke=\"#555555\" stroke-width=\"0.5\"><title>{}</title></rect>\n",
-        num(x), num(y + 1), num(width), num(kRowHeight - 2), colour_of(a.name), xml_escape(tooltip));
+        num(x), num(y + 1), num(width), num(kRowHeight - 2), colours_.at(operator_key(a.name)).colour, xml_escape(tooltip));
     std::string_view name = a.name;
     while (!name.empty() && name.front() == '!') name.remove_prefix(1);
     auto room = static_cast<size_t>(std::max(0.0, (width - 4) / kCharWidth));
@@ -253,6 +254,7 @@ class SvgPainter {
   double x0_;
   double scale_;
   int64_t horizon_;
+  OperatorColours colours_;
   std::string out_;
 };
 
@@ -268,19 +270,23 @@ std::string gantt_comparison_svg(const std::vector<const Plan*>& plans, const st
     for (const auto& lane : sections.back().lanes)
       label_chars = std::max(label_chars, std::min(lane.name.size(), kMaxLaneLabelChars));
   }
-  SvgPainter painter(static_cast<double>(label_chars) * kCharWidth + 12, horizon);
+  OperatorColours colours;
+  for (const auto& section : sections)
+    for (const auto& action : section.plan.actions)
+      colours.try_emplace(operator_key(action.name), OperatorKey{action.name, {}});
+  size_t next_colour = 0;
+  for (auto& [key, entry] : colours) entry.colour = kPalette[next_colour++ % kPalette.size()];
+  SvgPainter painter(static_cast<double>(label_chars) * kCharWidth + 12, horizon, std::move(colours));
   double y = kMargin;
   if (!title.empty()) {
     painter.title(title, y);
     y += kTitleHeight;
   }
-  std::map<std::string, std::string> operators;  // operator_key -> first spelling seen
   for (const auto& section : sections) {
     painter.section(section, y);
     y += section.height() + kSectionGap;
-    for (const auto& action : section.plan.actions) operators.try_emplace(operator_key(action.name), action.name);
   }
-  y += painter.legend(operators, y);
+  y += painter.legend(y);
   return painter.finish(y + kMargin);
 }
 
