@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 #include <string>
 
 #include "chimp/model/load.hpp"
@@ -42,7 +43,18 @@ TEST(RestaurantDomain, LoadsWithoutWarnings) {
   EXPECT_EQ(d.methods.size(), 24u);    // (:method lines
   EXPECT_EQ(d.resources.size(), 6u);
   EXPECT_EQ(d.state_variables.size(), 5u);
-  EXPECT_EQ(d.fluent_resource_usages.size(), 2u);
+  EXPECT_TRUE(d.fluent_resource_usages.empty());
+  std::set<SymbolId> actions, tasks;
+  for (const auto& op : d.operators) actions.insert(op.name());
+  for (const auto& m : d.methods) tasks.insert(m.name());
+  EXPECT_EQ(actions.size(), 8u);
+  EXPECT_EQ(tasks.size(), 12u);
+  // Grasping with the left arm uses leftArm: (Param 2 leftArm1) on !pick_up_object(?o ?arm).
+  const Schema& pick = d.operators[d.operators_for(d.symbols->intern("!pick_up_object"))[0]];
+  ASSERT_EQ(pick.resource_usages.size(), 4u);
+  EXPECT_EQ(text(d, d.resources[pick.resource_usages[2].resource].name), "leftArm");
+  ASSERT_EQ(pick.resource_usages[2].params.size(), 1u);
+  EXPECT_EQ(pick.resource_usages[2].params[0].position, 2u);
   EXPECT_EQ(d.operators_for(d.symbols->intern("!move_base")).size(), 2u);
   EXPECT_EQ(d.methods_for(d.symbols->intern("drive_robot")).size(), 3u);
 }
@@ -63,8 +75,8 @@ TEST(RestaurantDomain, SubtasksMatchHeadArities) {
   }
 }
 
-// The far drive is what keeps the kitchen sugar out of a 20 minute plan: two far drives alone
-// use the whole deadline.
+// The far drive is what keeps the kitchen sugar out of a 20 minute plan: one far drive alone
+// fills the whole deadline.
 TEST(RestaurantDomain, FarDrivesExceedTheDeadline) {
   const Domain& d = restaurant();
   const auto& drives = d.operators_for(d.symbols->intern("!move_base"));
@@ -72,8 +84,7 @@ TEST(RestaurantDomain, FarDrivesExceedTheDeadline) {
   const Schema& far = d.operators[drives[1]];
   const auto& duration = far.temporal.back();
   ASSERT_EQ(duration.relation, Relation::Duration);
-  EXPECT_EQ(duration.bounds, (std::vector<Bounds>{{600000, kInf}}));
-  EXPECT_GE(2 * duration.bounds[0].lo, 1200000);
+  EXPECT_EQ(duration.bounds, (std::vector<Bounds>{{1200000, kInf}}));
   // Its Route precondition is restricted to `far`.
   ASSERT_EQ(far.preconditions.size(), 2u);
   EXPECT_EQ(text(d, far.preconditions[1].fluent.predicate), "Route");
@@ -97,6 +108,14 @@ TEST(RestaurantProblems, ServeCoffeeWithMilkAndSugar) {
   EXPECT_TRUE(on(p, "milkPot1", "placingAreaCounter1"));
   EXPECT_TRUE(on(p, "sugarPot2", "placingAreaTable1"));
   EXPECT_TRUE(on(p, "sugarPot1", "placingAreaCounter2"));
+  // The sugar pot is chosen through the Sugar type, bound late by move_object.
+  EXPECT_EQ(p.instances_of(p.symbols->intern("Sugar")),
+            (std::vector<SymbolId>{p.symbols->intern("sugarPot1"), p.symbols->intern("sugarPot2")}));
+  const Domain& d = restaurant();
+  const Schema& serve = d.methods[d.methods_for(d.symbols->intern("serve_coffee_to_guest"))[0]];
+  auto by_type = std::count_if(serve.restrictions.begin(), serve.restrictions.end(),
+                               [](const ValueRestriction& r) { return r.by_type(); });
+  EXPECT_EQ(by_type, 2);  // ?sugar Sugar, ?placingArea GuestPlacingArea
   // Every fluent is released at 0.
   for (uint32_t i = 0; i < p.fluents.size(); ++i) {
     auto on_fluent = p.constraints_on({ProblemRef::Kind::Fluent, i});
@@ -112,7 +131,8 @@ TEST(RestaurantProblems, FarSugarVariant) {
   EXPECT_FALSE(on(p, "sugarPot2", "placingAreaTable1"));
   const auto* deadline = constraint_on_task(p, Relation::Deadline);
   ASSERT_NE(deadline, nullptr);
-  EXPECT_EQ(deadline->bounds, (std::vector<Bounds>{{0, 2400000}}));
+  EXPECT_EQ(deadline->bounds, (std::vector<Bounds>{{0, 3000000}}));  // 50 minutes
+  EXPECT_EQ(p.instances_of(p.symbols->intern("Sugar")).size(), 1u);
 }
 
 TEST(RestaurantProblems, MilkTaskAddedDuringExecution) {

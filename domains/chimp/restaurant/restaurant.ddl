@@ -10,7 +10,7 @@
 #    in front of a table or counter, and there reaches the placing areas of that furniture.
 #    Connected(placingArea manipulationArea preManipulationArea) links the three.
 #  - Route(from to near|far): the drives the robot can make. The kitchen counter2 lies down a
-#    corridor: a far drive takes at least 10 minutes, so a 20 minute deadline rules it out
+#    corridor: a far drive takes at least 20 minutes, so a 20 minute deadline rules it out
 #    (the thesis gets this from its move-duration meta-constraint; here the domain says it).
 #  - Robot-wide fluents carry the robot as first argument (RobotAt(pr2 area),
 #    HasTorsoPosture(pr2 posture)) so that they form state variables without padding.
@@ -34,7 +34,7 @@
 (Resource navigation 1)        # one base
 (Resource arms 1)              # arm motions are not run in parallel
 (Resource objectManipulation 1) # one grasp or placement at a time
-(Resource leftArm 1)           # placing with a particular arm
+(Resource leftArm 1)           # grasping or placing with a particular arm
 (Resource rightArm 1)
 (Resource carrying 2)          # two hands: at most two move_object at a time
 
@@ -43,10 +43,6 @@
 (StateVariable HasArmPosture 1 leftArm1 rightArm1)
 (StateVariable Holding 1 leftArm1 rightArm1)
 (StateVariable On 1 coffeeJug1 milkPot1 sugarPot1 sugarPot2)
-
-# A hand that holds an object is busy for the whole time it holds it.
-(FluentResourceUsage (Usage leftArm 1) (Fluent Holding) (Param 1 leftArm1))
-(FluentResourceUsage (Usage rightArm 1) (Fluent Holding) (Param 1 rightArm1))
 
 ######################################################################## operators
 
@@ -78,7 +74,7 @@
   (Constraint OverlappedBy(task,p1))
   (Constraint During(task,p2))
   (Constraint Meets(p1,e1))
-  (Constraint Duration[600000,INF](task))
+  (Constraint Duration[1200000,INF](task))
   (ResourceUsage navigation 1)
 )
 
@@ -219,6 +215,8 @@
   (Constraint Duration[4000,INF](task))
   (ResourceUsage arms 1)
   (ResourceUsage objectManipulation 1)
+  (ResourceUsage (Usage leftArm 1) (Param 2 leftArm1))
+  (ResourceUsage (Usage rightArm 1) (Param 2 rightArm1))
 )
 
 (:operator
@@ -557,10 +555,11 @@
   (Head serve_coffee_to_guest(?placingArea))
   (Pre p1 Type(?coffeeType ?coffee))
   (Pre p2 Type(?milkType ?milk))
-  (Pre p3 Type(?sugarType ?sugar))
   (Values ?coffeeType Coffee)
   (Values ?milkType Milk)
-  (Values ?sugarType Sugar)
+  # Any sugar pot will do; it is chosen only when s3 is planned (by the On precondition of
+  # move_object), after coffee and milk, so a pot that turns out too far away costs little.
+  (Type ?sugar Sugar)
   (Type ?placingArea GuestPlacingArea)
   (Sub s1 move_object(?coffee ?placingArea))
   (Sub s2 move_object(?milk ?placingArea))
