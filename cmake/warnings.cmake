@@ -1,7 +1,12 @@
 # Every target of the project compiles with warnings as errors.
+# -Wno-restrict: GCC 12 reports a false -Wrestrict overlap inside std::string's operator+
+# at -O2 (GCC bug 105329), on correct code such as `"?" + name`.
 function(shopchimp_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
     -Wno-sign-conversion -Werror)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
 endfunction()
 
 # A project library: sources, public include root at the repository top.
