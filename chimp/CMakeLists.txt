@@ -21,6 +21,7 @@ shopchimp_library(sc_chimp
   network/network.cpp
   search/plan_export.cpp
   search/planner.cpp
+  search/run_problem.cpp
   search/search.cpp
   symbolic/symbolic_network.cpp
   temporal/allen.cpp

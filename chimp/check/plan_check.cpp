@@ -40,7 +40,11 @@ class Checker {
   [[nodiscard]] Span span(FluentId f) const {
     const network::Fluent& fl = net_.fluent(f);
     Time end = earliest_[fl.end];
-    if (fl.kind == network::FluentKind::State && fl.closed_by == network::kNoFluent) end = net_.horizon();
+    // A state fluent that nothing closes and that may last until the horizon holds until then.
+    if (fl.kind == network::FluentKind::State && fl.closed_by == network::kNoFluent &&
+        earliest_[fl.start] + net_.temporal().max_distance(fl.start, fl.end) >= net_.horizon()) {
+      end = net_.horizon();
+    }
     return {earliest_[fl.start], end};
   }
 

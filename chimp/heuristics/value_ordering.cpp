@@ -81,7 +81,7 @@ int ValueOrdering::compare(const ValueKeys& a, const ValueKeys& b) const {
     }
     if (c != 0) return c;
   }
-  return 0;
+  return order(a.task_latest_start, b.task_latest_start);
 }
 
 std::string ValueOrdering::describe() const {

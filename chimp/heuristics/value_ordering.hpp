@@ -11,7 +11,9 @@
 //   deepest   5  deeper task in the decomposition tree (depth-first flavour)
 //   shallowest   shallower task (breadth-first flavour)
 //   weight    6  higher method/operator weight
-// The default is the original CLI's UnifyDeepestWeightNewestbindings.
+// The default is the original CLI's UnifyDeepestWeightNewestbindings. Values the criteria
+// cannot separate are ordered by the task's latest start (the most urgent task first), then
+// by generation order.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,6 +25,7 @@ struct ValueKeys {
   bool unification = false;
   int32_t subtasks = 0;
   int64_t task_earliest_start = 0;
+  int64_t task_latest_start = 0;
   int64_t precondition_start_sum = 0;
   int32_t depth = 0;
   int64_t weight = 0;

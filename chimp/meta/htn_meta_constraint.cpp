@@ -179,6 +179,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
         keys.unification = true;
         keys.depth = t.depth;
         keys.task_earliest_start = net.est(task);
+        keys.task_latest_start = net.lst(task);
         candidates.push_back({keys, std::make_unique<UnifyResolver>(task, other)});
       }
     }
@@ -196,7 +197,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
     }
     for (uint32_t s : schemas) {
       const CompiledSchema& schema = domain_.schemas[s];
-      if (schema.head.size() != t.args.size()) continue;
+      if (schema.head.size() > t.args.size()) continue;  // extra task arguments stay unbound, as in the original
       std::vector<std::vector<FluentId>> supports(schema.preconditions.size());
       bool possible = true;
       for (size_t k = 0; k < schema.preconditions.size() && possible; ++k) {
@@ -215,6 +216,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
         heuristics::ValueKeys keys;
         keys.subtasks = schema.is_operator ? 0 : static_cast<int32_t>(schema.outputs.size());
         keys.task_earliest_start = task_est;
+        keys.task_latest_start = task_lst;
         keys.depth = t.depth;
         keys.weight = schema.weight;
         for (FluentId f : chosen) keys.precondition_start_sum += net.est(f);

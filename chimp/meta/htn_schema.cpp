@@ -114,7 +114,11 @@ CompiledDomain compile_domain(const Domain& domain, const Problem& problem) {
     }
   }
   for (const GroundFluent& f : problem.fluents) universe.insert(f.args.begin(), f.args.end());
-  for (const GroundFluent& f : problem.tasks) universe.insert(f.args.begin(), f.args.end());
+  for (const GroundFluent& f : problem.tasks) {
+    for (size_t i = 0; i < f.args.size(); ++i) {
+      if (std::find(f.variable_args.begin(), f.variable_args.end(), i) == f.variable_args.end()) universe.insert(f.args[i]);
+    }
+  }
   for (const StateVariable& sv : domain.state_variables) universe.insert(sv.values.begin(), sv.values.end());
   for (const FluentResourceUsage& u : domain.fluent_resource_usages) {
     for (const ParamFilter& p : u.params) universe.insert(p.value);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <map>
 
 #include "chimp/meta/guess_ordering.hpp"
 #include "chimp/meta/htn_meta_constraint.hpp"
@@ -33,9 +34,20 @@ void Planner::load_problem() {
   network::Network& net = *net_;
   std::vector<network::FluentId> fluents;
   std::vector<network::FluentId> tasks;
+  // Goal tasks may leave arguments open (?x); one variable per name, shared by all tasks.
+  std::map<SymbolId, VarId> open_arguments;
   auto ground = [&](const GroundFluent& g) {
     std::vector<VarId> args;
-    for (SymbolId s : g.args) args.push_back(net.constant(s));
+    for (size_t i = 0; i < g.args.size(); ++i) {
+      bool open = std::find(g.variable_args.begin(), g.variable_args.end(), i) != g.variable_args.end();
+      if (!open) {
+        args.push_back(net.constant(g.args[i]));
+        continue;
+      }
+      auto [it, fresh] = open_arguments.emplace(g.args[i], 0);
+      if (fresh) it->second = net.new_variable();
+      args.push_back(it->second);
+    }
     return args;
   };
   for (const GroundFluent& g : problem_.fluents) {
