@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <queue>
 #include <stdexcept>
 #include <utility>
 
@@ -141,40 +140,68 @@ void Stn::rollback(const Checkpoint& cp) {
   settled_.resize(cp.points);
 }
 
+// Dijkstra from `a` over the explicit edges with reduced costs w + latest[x] - latest[y] >= 0
+// (latest is a feasible potential because propagation reached a fixpoint). Calls
+// settle(x, reduced distance) in settling order, i.e. by increasing reduced distance; the real
+// distance is reduced - latest[a] + latest[x]. Stops early when settle returns false. Paths
+// through the origin's implicit edges (p -> origin weight 0, origin -> p weight H) are left
+// to the callers, which know them as latest[b] - earliest[a].
+template <class Settle>
+void Stn::explore_from(PointId a, Settle settle) const {
+  const std::vector<Time>& latest = dist_[kFromOrigin];
+  if (query_reduced_.size() < point_count()) query_reduced_.resize(point_count(), kInf);
+  const auto later = std::greater<>{};
+  query_reduced_[a] = 0;
+  query_touched_.push_back(a);
+  query_heap_.push_back({0, a});
+  while (!query_heap_.empty()) {
+    std::pop_heap(query_heap_.begin(), query_heap_.end(), later);
+    const auto [d, x] = query_heap_.back();
+    query_heap_.pop_back();
+    if (d != query_reduced_[x]) continue;
+    if (!settle(x, d)) break;
+    for (const Edge& e : adjacency_[kFromOrigin][x]) {
+      const Time next = d + e.weight + latest[x] - latest[e.other];
+      if (next >= query_reduced_[e.other]) continue;
+      if (query_reduced_[e.other] == kInf) query_touched_.push_back(e.other);
+      query_reduced_[e.other] = next;
+      query_heap_.push_back({next, e.other});
+      std::push_heap(query_heap_.begin(), query_heap_.end(), later);
+    }
+  }
+  for (const PointId p : query_touched_) query_reduced_[p] = kInf;
+  query_touched_.clear();
+  query_heap_.clear();
+}
+
 Time Stn::max_distance(PointId a, PointId b) const {
   if (a >= point_count() || b >= point_count()) {
     throw std::out_of_range("STN distance query names a point that does not exist");
   }
   if (a == b) return 0;
-  const std::vector<Time>& latest = dist_[kFromOrigin];
-  // Paths through the origin's implicit edges (p -> origin weight 0, origin -> p weight H)
-  // are summarised by the bounds themselves.
-  Time best = latest[b] - earliest(a);
-  // Dijkstra over the explicit edges with reduced costs w + latest[x] - latest[y] >= 0
-  // (latest is a feasible potential because propagation reached a fixpoint).
-  std::vector<Time> reduced(point_count(), kInf);
-  using Item = std::pair<Time, PointId>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> frontier;
-  reduced[a] = 0;
-  frontier.push({0, a});
-  // A reduced distance to b equals the real one plus latest[a] - latest[b]; anything popped
-  // at or beyond the reduced value of `best` cannot improve it.
-  const Time cutoff = best + latest[a] - latest[b];
-  while (!frontier.empty()) {
-    const auto [d, x] = frontier.top();
-    frontier.pop();
-    if (d != reduced[x]) continue;
-    if (d >= cutoff) break;
-    if (x == b) return d - latest[a] + latest[b];
-    for (const Edge& e : adjacency_[kFromOrigin][x]) {
-      const Time next = d + e.weight + latest[x] - latest[e.other];
-      if (next < reduced[e.other]) {
-        reduced[e.other] = next;
-        frontier.push({next, e.other});
-      }
-    }
-  }
+  Time best = latest(b) - earliest(a);
+  // For the target alone reduced and real distance differ by a constant, so the search stops
+  // once b is settled or the reduced distances pass that of best.
+  const Time cutoff = best + latest(a) - latest(b);
+  explore_from(a, [&](PointId x, Time reduced) {
+    if (reduced >= cutoff) return false;
+    if (x != b) return true;
+    best = reduced - latest(a) + latest(b);
+    return false;
+  });
   return best;
+}
+
+std::vector<Time> Stn::max_distances_from(PointId a) const {
+  if (a >= point_count()) throw std::out_of_range("STN distance query names a point that does not exist");
+  std::vector<Time> result(point_count());
+  for (PointId b = 0; b < point_count(); ++b) result[b] = latest(b) - earliest(a);
+  result[a] = 0;
+  explore_from(a, [&](PointId x, Time reduced) {
+    result[x] = std::min(result[x], reduced - latest(a) + latest(x));
+    return true;
+  });
+  return result;
 }
 
 }  // namespace sc::chimp

@@ -94,9 +94,12 @@ class Stn {
   [[nodiscard]] Time latest(PointId point) const { return dist_[kFromOrigin][point]; }
 
   // The tightest implied upper bound on t_b - t_a (shortest path a -> b), by a Dijkstra run
-  // over reduced costs: O(E log V) per call, for occasional queries, not for inner loops.
-  // The implied lower bound on t_b - t_a is -max_distance(b, a).
+  // over reduced costs that stops at b: O(E log V) at worst, usually far less. The implied
+  // lower bound on t_b - t_a is -max_distance(b, a). Uses internal scratch buffers: not safe
+  // to call concurrently on one network.
   [[nodiscard]] Time max_distance(PointId a, PointId b) const;
+  // max_distance(a, b) for every point b, with one Dijkstra run (for pairwise loops).
+  [[nodiscard]] std::vector<Time> max_distances_from(PointId a) const;
 
   // Always true: inconsistent additions are refused. Kept for readability at call sites.
   [[nodiscard]] static constexpr bool consistent() { return true; }
@@ -130,6 +133,8 @@ class Stn {
   // Relaxes `side` from the new edge u -> v (as seen on that side) with weight w.
   bool propagate(Side side, PointId u, PointId v, Time w);
   void set_distance(Side side, PointId point, Time value);
+  template <class Settle>
+  void explore_from(PointId a, Settle settle) const;
 
   Time horizon_;
   std::vector<Time> dist_[2];
@@ -142,6 +147,10 @@ class Stn {
   std::vector<std::pair<Time, PointId>> heap_;  // (drop of distance, point), min-heap
   std::vector<PointId> touched_;
   std::vector<uint8_t> settled_;
+  // Distance-query scratch: reduced distances (kInf when untouched), touched points, heap.
+  mutable std::vector<Time> query_reduced_;
+  mutable std::vector<PointId> query_touched_;
+  mutable std::vector<std::pair<Time, PointId>> query_heap_;
 };
 
 }  // namespace sc::chimp

@@ -117,9 +117,12 @@ class RandomStn {
 
   void check_distances(const Stn& stn) {
     const auto d = floyd_warshall(stn);
-    for (PointId a = 0; a < stn.point_count(); ++a)
-      for (PointId b = 0; b < stn.point_count(); ++b)
+    for (PointId a = 0; a < stn.point_count(); ++a) {
+      for (PointId b = 0; b < stn.point_count(); ++b) {
         ASSERT_EQ(stn.max_distance(a, b), d[a][b]) << a << " -> " << b;
+      }
+      ASSERT_EQ(stn.max_distances_from(a), d[a]) << "from " << a;
+    }
   }
 
   std::mt19937 rng_;
