@@ -3,11 +3,13 @@
 ;;; restaurant counter.
 ;;;
 ;;; Expected first plan (20 steps, expected/clear-table-1.plan):
-;;;   drive to table1 north, manipulation pose, observe + pick mug1 (left arm: both
-;;;   arms are bound in the method precondition, whose solutions come in state order),
-;;;   observe + pick mug2 (right arm) -> back out, carry posture, torso middle, drive to
-;;;   the counter, manipulation pose, place mug1, place mug2 -> nothing is left on the
-;;;   table, the recursion ends.
+;;;   drive to table1 north, manipulation pose, observe + pick mug2 with the right arm,
+;;;   observe + pick mug1 with the left arm -> back out, carry posture, torso middle,
+;;;   drive to the counter, manipulation pose, place mug2, place mug1 -> nothing is left
+;;;   on the table, the recursion ends.  Objects and arms are bound in method
+;;;   preconditions through axioms with several conjuncts (object_on_table, hand_free):
+;;;   SHOP3 solves such a body as an AND and prepends the answers of each solution, so
+;;;   the enumeration runs against state order: mug2 before mug1, rightArm1 first.
 ;;;
 ;;; Needs world.lisp loaded first: the state is the shared world followed by the
 ;;; atoms below, in this order.

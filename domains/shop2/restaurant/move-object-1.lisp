@@ -4,7 +4,7 @@
 ;;;
 ;;; Expected first plan (16 steps, expected/move-object-1.plan):
 ;;;   already near: torso up, untuck, both arms to the side, blind approach -> observe,
-;;;   pick with the right arm -> back out, carry posture, torso middle, drive to table2
+;;;   pick with the left arm -> back out, carry posture, torso middle, drive to table2
 ;;;   south -> torso up, both arms to the side, blind approach -> place.
 ;;;
 ;;; Needs world.lisp loaded first: the state is the shared world followed by the

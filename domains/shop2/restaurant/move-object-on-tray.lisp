@@ -4,7 +4,8 @@
 ;;;
 ;;; Expected first plan (21 steps, expected/move-object-on-tray.plan):
 ;;;   imagine the drive to table2 at slow and fast speed -> drive to the counter,
-;;;   manipulation pose, observe + pick with the left arm -> back out, put the mill on
+;;;   manipulation pose, observe + pick with the right arm (bound in the method
+;;;   precondition, see clear-table-1) -> back out, put the mill on
 ;;;   the tray -> tuck arms, lower the torso, drive to table2 south -> torso up, both
 ;;;   arms to the side, take the mill from the tray -> blind approach, place it.
 ;;;

@@ -4,11 +4,12 @@
 ;;;
 ;;; Expected first plan (18 steps, expected/serve-coffee-1.plan):
 ;;;   drive to the counter (no pose change needed) -> torso up, untuck, both arms to
-;;;   the side, blind approach -> observe the counter area, pick mug1 with the right
-;;;   arm (move_object takes the first free arm with :first, and SHOP tries the most
-;;;   recently asserted (Instance Arm ...) atom first: rightArm1) -> back out, carry
-;;;   posture, torso middle, drive to table2 south -> torso up, both arms to the side,
-;;;   blind approach -> place mug1 -> look at the guest.
+;;;   the side, blind approach -> observe the counter area, pick mug1 with the left
+;;;   arm (move_object takes the first free arm with :first; hand_free is an axiom
+;;;   with two conjuncts, which SHOP3 solves as an AND, all solutions in state order,
+;;;   so leftArm1 comes first) -> back out, carry posture, torso middle, drive to
+;;;   table2 south -> torso up, both arms to the side, blind approach -> place mug1 ->
+;;;   look at the guest.
 ;;;
 ;;; This problem is self-contained (a plain defproblem with the whole world); the
 ;;; others share world.lisp and are built with make-problem.

@@ -6,11 +6,11 @@
 ;;; so sugarPot2 is used although sugarPot1 comes first in the state.
 ;;;
 ;;; Expected first plan (41 steps, expected/serve-coffee-milk-sugar.plan):
-;;;   drive to the counter, manipulation pose, observe + pick mug1 (left arm, the
-;;;   first free arm in state order), observe + pick milkPot1 (right arm) -> carry both
+;;;   drive to the counter, manipulation pose, observe + pick mug1 (right arm: see
+;;;   clear-table-1), observe + pick milkPot1 (left arm) -> carry both
 ;;;   to table2 south, manipulation pose, place mug1, place milkPot1 -> back out, tuck
 ;;;   arms and lower the torso (hands empty), drive to table1 south, manipulation pose,
-;;;   observe + pick sugarPot2 (right arm) -> carry it to table2, place it -> look at
+;;;   observe + pick sugarPot2 (left arm, :first) -> carry it to table2, place it -> look at
 ;;;   the guest.
 ;;;
 ;;; Needs world.lisp loaded first: the state is the shared world followed by the

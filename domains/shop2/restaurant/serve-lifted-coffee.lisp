@@ -5,8 +5,9 @@
 ;;; observation in the grasp binds it to a mug actually seen.
 ;;;
 ;;; Expected first plan (21 steps, expected/serve-lifted-coffee.plan):
-;;;   create the placeholder on the counter area, lift mug1, lift mug2 -> then the 18
-;;;   steps of serve-coffee-1 with LIFTEDMUG0 in place of mug1.
+;;;   create the placeholder on the counter area, lift mug2, lift mug1 (object_at is
+;;;   an axiom with several conjuncts: against state order, see clear-table-1) -> then
+;;;   the 18 steps of serve-coffee-1 with LIFTEDMUG0 in place of mug1.
 ;;;
 ;;; Needs world.lisp loaded first: the state is the shared world followed by the
 ;;; atoms below, in this order.
