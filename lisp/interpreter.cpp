@@ -87,8 +87,12 @@ Value Interpreter::State::funcall(Value f, std::span<const Value> args, SourceLo
 }
 
 Value Interpreter::State::call_lambda(const Lambda& fn, const Function* closure, std::span<const Value> args, SourceLoc loc) {
-  if (depth >= kMaxDepth)
-    throw Error(fmt::format("Lisp control stack exhausted (more than {} nested calls)", kMaxDepth), loc);
+  // The C++ stack is the Lisp control stack: measure how much of it the nested calls use.
+  char here;
+  auto address = reinterpret_cast<uintptr_t>(&here);
+  if (depth == 0) stack_base = address;
+  if ((stack_base > address && stack_base - address > kStackBudget) || depth >= kMaxDepth)
+    throw Error(fmt::format("Lisp control stack exhausted after {} nested calls", depth), loc);
   struct Depth {
     uint32_t& d;
     explicit Depth(uint32_t& x) : d(x) { ++d; }

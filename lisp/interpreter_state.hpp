@@ -49,7 +49,9 @@ struct Interpreter::State {
   size_t stack_capacity;
   size_t sp = 0;
   uint32_t depth = 0;
-  static constexpr uint32_t kMaxDepth = 3000;
+  uintptr_t stack_base = 0;                          // C++ stack address at depth 0
+  static constexpr uintptr_t kStackBudget = 2 << 20;  // bytes of C++ stack for Lisp calls
+  static constexpr uint32_t kMaxDepth = 100000;
 
   Value* push(size_t n, SourceLoc loc) {
     if (sp + n > stack_capacity) throw Error("Lisp stack exhausted (recursion too deep)", loc);

@@ -46,3 +46,9 @@ TEST(LispErrors, RunawayRecursionIsAnErrorNotACrash) {
   // The interpreter is still usable afterwards.
   EXPECT_EQ(sc::lisp::testing::eval_text(in, "(+ 1 2)"), "3");
 }
+
+TEST(LispErrors, ModerateRecursionDepthWorks) {
+  Interpreter in;
+  // Far deeper than any recursion in the SHOP corpora (the Rovers helpers recurse once per waypoint).
+  EXPECT_EQ(sc::lisp::testing::eval_text(in, "(defun depth (n) (if (= n 0) 0 (1+ (depth (1- n))))) (depth 300)"), "300");
+}

@@ -26,6 +26,12 @@ inline std::string eval_error(Interpreter& in, const std::string& source, const 
   return "";
 }
 
+// Evaluates `source` in a fresh interpreter.
+inline std::string ev(const std::string& source) {
+  Interpreter in;
+  return eval_text(in, source);
+}
+
 inline Value read_one(const std::string& source) { return parsers::read_lisp_string("form.lisp", source).at(0).value; }
 
 }  // namespace sc::lisp::testing

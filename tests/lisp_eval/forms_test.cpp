@@ -9,12 +9,7 @@ using sc::lisp::Interpreter;
 using sc::lisp::testing::eval_error;
 using sc::lisp::testing::eval_text;
 
-namespace {
-std::string ev(const std::string& source) {
-  Interpreter in;
-  return eval_text(in, source);
-}
-}  // namespace
+using sc::lisp::testing::ev;
 
 TEST(LispForms, QuoteFunctionLambda) {
   EXPECT_EQ(ev("'(a b)"), "(A B)");

@@ -7,12 +7,7 @@ using namespace sc::lisp;
 using sc::lisp::testing::eval_error;
 using sc::lisp::testing::eval_text;
 
-namespace {
-std::string ev(const std::string& source) {
-  Interpreter in;
-  return eval_text(in, source);
-}
-}  // namespace
+using sc::lisp::testing::ev;
 
 TEST(LispFunctions, Lists) {
   EXPECT_EQ(ev("(list (car '(1 2)) (cdr '(1 2)) (cadr '(1 2 3)) (caddr '(1 2 3)) (car nil))"), "(1 (2) 2 3 NIL)");
