@@ -30,14 +30,18 @@ bool Stn::add_constraint(const DistanceConstraint& c) {
     throw std::out_of_range("STN constraint names a point that does not exist");
   }
   // Every point lies in [0, H], so |t_to - t_from| <= H: bounds beyond +-H are either
-  // redundant (no edge) or unsatisfiable (refused before anything changes).
+  // redundant (no edge) or unsatisfiable (refused before anything changes). Against the
+  // origin, t_p >= 0 is implied too: no edge for it either.
   bool ok = c.lo <= c.hi && c.lo <= horizon_ && c.hi >= -horizon_ &&
             (c.from != c.to || (c.lo <= 0 && c.hi >= 0));
+  const bool upper_implied = c.from == c.to || c.hi >= horizon_ || (c.to == kOrigin && c.hi >= 0);
+  const bool lower_implied =
+      c.from == c.to || c.lo <= -horizon_ || (c.from == kOrigin && c.lo <= 0);
   const Checkpoint before = checkpoint();
   if (ok) {
     constraints_.push_back(c);
-    if (c.from != c.to && c.hi < horizon_) ok = insert_edge(c.from, c.to, c.hi);
-    if (ok && c.from != c.to && c.lo > -horizon_) ok = insert_edge(c.to, c.from, -c.lo);
+    if (!upper_implied) ok = insert_edge(c.from, c.to, c.hi);
+    if (ok && !lower_implied) ok = insert_edge(c.to, c.from, -c.lo);
   }
   if (ok) {
     ++stats_.constraints_added;
