@@ -77,6 +77,22 @@ void BM_FromScratchRecompute(benchmark::State& state) {
   }
 }
 
+// A search branch: post 20 orderings one after another (as successive meta-values would),
+// then backtrack to the root in one rollback.
+void BM_BranchOf20ThenBacktrack(benchmark::State& state) {
+  PlanNetwork net(static_cast<size_t>(state.range(0)));
+  const auto candidates = net.random_precedences(1020);
+  size_t next = 0;
+  for (auto _ : state) {
+    const Stn::Checkpoint root = net.stn.checkpoint();
+    for (int depth = 0; depth < 20; ++depth) {
+      benchmark::DoNotOptimize(net.stn.add_constraint(candidates[next++ % candidates.size()]));
+    }
+    net.stn.rollback(root);
+  }
+}
+
+BENCHMARK(BM_BranchOf20ThenBacktrack)->Arg(1000)->Arg(5000);
 BENCHMARK(BM_IncrementalAddRollback)->Arg(1000)->Arg(2000)->Arg(5000);
 BENCHMARK(BM_FromScratchRecompute)->Arg(1000)->Arg(2000)->Arg(5000)->Unit(benchmark::kMillisecond);
 
