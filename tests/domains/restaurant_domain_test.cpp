@@ -1,9 +1,8 @@
-// The bundled restaurant domain (domains/shop2/restaurant) as data: every problem loads and
-// passes the static checks, the domain has exactly the operators the thesis lists (3.4.3),
-// the resource map covers them, every expected plan replays step by step against the
-// domain, and the post-pass gives the parallelism the thesis reports for the PR2 (Listing
-// 6.3). Whether the search finds these plans is checked where the engine's outputs are
-// compared with expectations.
+// The bundled restaurant domain (domains/shop2/restaurant): every problem loads and passes
+// the static checks, the domain has exactly the operators the thesis lists (3.4.3), the
+// resource map covers them, every expected plan replays step by step, the engine finds
+// exactly the expected first plans, and the post-pass gives the parallelism the thesis
+// reports for the PR2 (Listing 6.3).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -145,6 +144,26 @@ TEST(RestaurantDomain, EveryExpectedPlanReplaysAgainstTheDomain) {
     const shop::ReplayResult r = planner.replay(*l.problem, actions);
     EXPECT_TRUE(r.ok) << f.stem() << ": step " << r.failed_step + 1 << " "
                       << (r.ok ? "" : lisp::print(actions[r.failed_step])) << ": " << r.reason;
+  }
+}
+
+// The expected plans follow SHOP3's rules (see domains/shop2/restaurant/expected/README.md);
+// the engine must find exactly them first.
+TEST(RestaurantDomain, EngineFindsTheExpectedFirstPlans) {
+  for (const auto& f : problem_files()) {
+    Loaded l;
+    ASSERT_NO_FATAL_FAILURE(load(l, f));
+    lisp::Interpreter interpreter;
+    shop::Planner planner(*l.domain, interpreter);
+    shop::PlanOptions options;
+    options.limits.nodes = 1000000;  // the bundled problems need well under 1000 expansions
+    const shop::PlanResult result = planner.plan(*l.problem, options);
+    ASSERT_EQ(result.plans.size(), 1u) << f.stem();
+    std::string found;
+    for (const auto& step : result.plans[0].steps) found += lisp::print(step.action) + "\n";
+    std::ifstream in(kDir / "expected" / (f.stem().string() + ".plan"));
+    const std::string expected((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(found, expected) << f.stem();
   }
 }
 
