@@ -9,6 +9,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <stdexcept>
 #include <set>
@@ -51,6 +52,15 @@ struct Loaded {
   const shop::Domain* domain = nullptr;
 };
 
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+fs::path expected_plan(const fs::path& problem_file) {
+  return kDir / "expected" / (problem_file.stem().string() + ".plan");
+}
+
 // The problem as a plain defproblem. SHOP3's make-problem evaluates its arguments, here
 // (append *restaurant-world* '(...)); the loader takes only quoted data so far, so the test
 // evaluates them with the project's Lisp interpreter after loading world.lisp.
@@ -58,10 +68,7 @@ std::string as_defproblem(const fs::path& problem_file) {
   const auto forms = parsers::read_lisp_file(problem_file.string());
   if (forms.size() != 1) throw std::runtime_error(problem_file.string() + ": expected one form");
   lisp::Value form = forms[0].value;
-  if (lisp::symbol_name(lisp::car(form)) != "MAKE-PROBLEM") {
-    std::ifstream in(problem_file);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  if (lisp::symbol_name(lisp::car(form)) != "MAKE-PROBLEM") return read_text(problem_file);
   lisp::Interpreter interpreter;
   for (const auto& w : parsers::read_lisp_file((kDir / "world.lisp").string())) interpreter.load_toplevel(w.value, w.loc);
   std::string text = "(defproblem";
@@ -90,7 +97,7 @@ TEST(RestaurantDomain, EightProblemsEachWithAnExpectedPlan) {
     EXPECT_EQ(name(l.problem->name), stem);  // each problem is named after its file
     EXPECT_NO_THROW(shop::check_domain(*l.domain));
     EXPECT_NO_THROW(shop::check_problem(*l.domain, *l.problem)) << f;
-    EXPECT_TRUE(fs::exists(kDir / "expected" / (f.stem().string() + ".plan"))) << f;
+    EXPECT_TRUE(fs::exists(expected_plan(f))) << f;
   }
 }
 
@@ -131,40 +138,40 @@ TEST(RestaurantDomain, ResourceMapCoversEveryOperatorWithValidArguments) {
   }
 }
 
-TEST(RestaurantDomain, EveryExpectedPlanReplaysAgainstTheDomain) {
+// Runs `body` with a planner for each problem.
+void for_each_problem(const std::function<void(const fs::path&, const Loaded&, shop::Planner&)>& body) {
   for (const auto& f : problem_files()) {
     Loaded l;
     ASSERT_NO_FATAL_FAILURE(load(l, f));
     lisp::Interpreter interpreter;
     shop::Planner planner(*l.domain, interpreter);
+    body(f, l, planner);
+  }
+}
+
+TEST(RestaurantDomain, EveryExpectedPlanReplaysAgainstTheDomain) {
+  for_each_problem([](const fs::path& f, const Loaded& l, shop::Planner& planner) {
     std::vector<lisp::Value> actions;
-    for (const auto& form : parsers::read_lisp_file((kDir / "expected" / (f.stem().string() + ".plan")).string()))
-      actions.push_back(form.value);
+    for (const auto& form : parsers::read_lisp_file(expected_plan(f).string())) actions.push_back(form.value);
     ASSERT_FALSE(actions.empty()) << f;
     const shop::ReplayResult r = planner.replay(*l.problem, actions);
     EXPECT_TRUE(r.ok) << f.stem() << ": step " << r.failed_step + 1 << " "
                       << (r.ok ? "" : lisp::print(actions[r.failed_step])) << ": " << r.reason;
-  }
+  });
 }
 
 // The expected plans follow SHOP3's rules (see domains/shop2/restaurant/expected/README.md);
 // the engine must find exactly them first.
 TEST(RestaurantDomain, EngineFindsTheExpectedFirstPlans) {
-  for (const auto& f : problem_files()) {
-    Loaded l;
-    ASSERT_NO_FATAL_FAILURE(load(l, f));
-    lisp::Interpreter interpreter;
-    shop::Planner planner(*l.domain, interpreter);
+  for_each_problem([](const fs::path& f, const Loaded& l, shop::Planner& planner) {
     shop::PlanOptions options;
     options.limits.nodes = 1000000;  // the bundled problems need well under 1000 expansions
     const shop::PlanResult result = planner.plan(*l.problem, options);
     ASSERT_EQ(result.plans.size(), 1u) << f.stem();
     std::string found;
     for (const auto& step : result.plans[0].steps) found += lisp::print(step.action) + "\n";
-    std::ifstream in(kDir / "expected" / (f.stem().string() + ".plan"));
-    const std::string expected((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_EQ(found, expected) << f.stem();
-  }
+    EXPECT_EQ(found, read_text(expected_plan(f))) << f.stem();
+  });
 }
 
 TEST(RestaurantDomain, PostPassRunsTorsoBesideArmsButKeepsDrivesAndGraspsInOrder) {
