@@ -1,12 +1,14 @@
 add_executable(shopchimp
   chimp_command.cpp
+  compare_command.cpp
   main.cpp
   parallelize_command.cpp
   shop_command.cpp
   shop_output.cpp
   shop_session.cpp
+  translate_command.cpp
   validate_command.cpp
 )
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shopchimp PRIVATE sc_shop sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan CLI11::CLI11 fmt::fmt)
+target_link_libraries(shopchimp PRIVATE sc_shop sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)

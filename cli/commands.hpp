@@ -12,8 +12,10 @@ enum ExitCode : int { kPlanFound = 0, kNoPlan = 1, kBadInput = 2, kLimitReached 
 inline int exit_code = kPlanFound;
 
 void add_parallelize_command(CLI::App& app);
+void add_compare_command(CLI::App& app);
 void add_chimp_command(CLI::App& app);
 void add_shop_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
+void add_translate_command(CLI::App& app);
 
 }  // namespace sc::cli

@@ -11,9 +11,11 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "shopchimp 0.1.0");
   sc::cli::add_parallelize_command(app);
+  sc::cli::add_compare_command(app);
   sc::cli::add_chimp_command(app);
   sc::cli::add_shop_command(app);
   sc::cli::add_validate_command(app);
+  sc::cli::add_translate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

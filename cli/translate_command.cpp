@@ -1,0 +1,68 @@
+// shopchimp translate FILE... [--problem NAME] [--resources MAP] -o OUT
+// Translates a SHOP2 domain and one of its problems into a CHIMP domain (OUT.ddl) and
+// problem (OUT.pdl). What CHIMP cannot express is listed as warnings on stderr and as
+// comments at the top of the .ddl.
+#include <fmt/format.h>
+
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "cli/commands.hpp"
+#include "cli/shop_session.hpp"
+#include "support/diagnostic.hpp"
+#include "translators/shop_to_chimp.hpp"
+
+namespace sc::cli {
+namespace {
+
+struct TranslateOptions {
+  std::vector<std::string> files;
+  std::string problem;
+  std::string resources;
+  std::string output;
+};
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw Error(fmt::format("{}: cannot write file", path));
+}
+
+int run(const TranslateOptions& o) {
+  auto session = std::make_unique<ShopSession>();
+  session->load(o.files);
+  auto problems = session->select(o.problem);
+  if (problems.empty()) throw Error("no problem is defined in the given files");
+  if (problems.size() > 1 && o.problem.empty())
+    throw Error(fmt::format("the files define {} problems: choose one with --problem", problems.size()));
+  const shop::Problem& problem = *problems.front();
+  std::optional<plan::ResourceMap> map;
+  translators::TranslationOptions options;
+  if (!o.resources.empty()) {
+    map = plan::ResourceMap::load(o.resources);
+    options.resources = &*map;
+  }
+  auto result = translators::translate_shop_to_chimp(session->domain_for(problem, ""), problem, options);
+  for (const auto& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
+  write_file(o.output + ".ddl", result.domain_text);
+  write_file(o.output + ".pdl", result.problem_text);
+  fmt::print("wrote {0}.ddl and {0}.pdl ({1} warnings)\n", o.output, result.warnings.size());
+  return kPlanFound;
+}
+
+}  // namespace
+
+void add_translate_command(CLI::App& app) {
+  auto options = std::make_shared<TranslateOptions>();
+  CLI::App* cmd = app.add_subcommand("translate", "Translate a SHOP2 domain and problem into CHIMP .ddl/.pdl files");
+  cmd->add_option("files", options->files, "SHOP files loaded in order: domain, helpers, problems")->required();
+  cmd->add_option("--problem", options->problem, "problem to translate (read like a Lisp symbol)");
+  cmd->add_option("--resources", options->resources,
+                  "operator -> resources/duration map (plan/resource_map.hpp format) for ResourceUsage and Duration");
+  cmd->add_option("-o,--output", options->output, "output path without extension (writes OUT.ddl and OUT.pdl)")
+      ->required();
+  cmd->callback([options] { exit_code = run(*options); });
+}
+
+}  // namespace sc::cli

@@ -1,0 +1,2 @@
+shopchimp_test(translator_tests shop_to_chimp_test.cpp)
+target_link_libraries(translator_tests PRIVATE sc_translators sc_shop sc_shop_loader sc_chimp sc_lisp sc_parsers sc_plan)
