@@ -35,6 +35,7 @@ struct ChimpArgs {
   std::string gantt;
   std::string tree;
   std::string insert_task;
+  std::string insert_problem;
   double time_limit = 0;
   uint64_t node_limit = 0;
   uint64_t memory_limit = 0;
@@ -112,13 +113,16 @@ void run_chimp(const ChimpArgs& args) {
   bool found = planner.plan();
   double seconds = planner.last_plan_seconds();
   std::FILE* info = args.format == "json" ? stderr : stdout;
-  if (found && !args.insert_task.empty()) {
+  std::optional<chimp::Problem> extra;
+  if (!args.insert_problem.empty()) extra = chimp::load_problem(args.insert_problem, domain);
+  if (found && (!args.insert_task.empty() || extra)) {
     auto before = chimp::search::count_plan(planner.network());
-    planner.insert_task(args.insert_task);
+    if (!args.insert_task.empty()) planner.insert_task(args.insert_task);
+    if (extra) planner.insert_problem(*extra);
     found = planner.plan();
     auto after = chimp::search::count_plan(planner.network());
     fmt::print(info, "Inserted {}: {} in {:.3f} ms, {} new actions, {} new compound tasks, {} unified tasks\n",
-               args.insert_task, found ? "merged" : "not merged", planner.last_plan_seconds() * 1000.0,
+               args.insert_task.empty() ? args.insert_problem : args.insert_task, found ? "merged" : "not merged", planner.last_plan_seconds() * 1000.0,
                after.operators - before.operators, after.compound_tasks - before.compound_tasks,
                after.unified - before.unified);
     seconds += planner.last_plan_seconds();
@@ -176,6 +180,8 @@ void add_chimp_command(CLI::App& app) {
   cmd->add_option("--gantt", args->gantt, "Write the earliest-start schedule as SVG");
   cmd->add_option("--tree", args->tree, "Write the decomposition tree as DOT");
   cmd->add_option("--insert-task", args->insert_task, "After planning, add this goal task, e.g. \"move_object(a b)\", and merge it");
+  cmd->add_option("--insert-problem", args->insert_problem,
+                  "After planning, add this problem's tasks and constraints to the running network and merge them");
   cmd->add_option("--time-limit", args->time_limit, "Search time limit in seconds");
   cmd->add_option("--node-limit", args->node_limit, "Search node limit");
   cmd->add_option("--memory-limit", args->memory_limit, "Memory limit in MB");

@@ -21,7 +21,7 @@ Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions op
     : domain_(domain), problem_(problem), options_(std::move(options)), compiled_(meta::compile_domain(domain, problem)) {
   net_ = std::make_unique<network::Network>(domain.symbols, compiled_.universe, options_.horizon);
   search_ = std::make_unique<MetaSearch>(build_constraints(), options_.limits);
-  load_problem();
+  initial_consistent_ = add_problem(problem_);
 }
 
 void Planner::add_state_fluent_usages(network::FluentId f) {
@@ -30,7 +30,7 @@ void Planner::add_state_fluent_usages(network::FluentId f) {
   }
 }
 
-void Planner::load_problem() {
+bool Planner::add_problem(const Problem& problem) {
   network::Network& net = *net_;
   std::vector<network::FluentId> fluents;
   std::vector<network::FluentId> tasks;
@@ -50,11 +50,11 @@ void Planner::load_problem() {
     }
     return args;
   };
-  for (const GroundFluent& g : problem_.fluents) {
+  for (const GroundFluent& g : problem.fluents) {
     fluents.push_back(net.add_fluent(network::FluentKind::State, g.predicate, ground(g)));
     add_state_fluent_usages(fluents.back());
   }
-  for (const GroundFluent& g : problem_.tasks) {
+  for (const GroundFluent& g : problem.tasks) {
     auto kind = domain_.is_operator_name(g.predicate) ? network::FluentKind::Primitive : network::FluentKind::Compound;
     tasks.push_back(net.add_fluent(kind, g.predicate, ground(g)));
   }
@@ -62,12 +62,33 @@ void Planner::load_problem() {
     return ref.kind == ProblemRef::Kind::Fluent ? fluents.at(ref.index) : tasks.at(ref.index);
   };
   bool ok = true;
-  for (const ProblemConstraint& c : problem_.constraints) {
+  for (const ProblemConstraint& c : problem.constraints) {
     TemporalRelation relation = make_relation(c.relation, c.bounds, c.loc);
     ok = net.relate(relation, id_of(c.from), id_of(c.to)) && ok;
   }
-  for (const Ordering& o : problem_.orderings) net.add_ordering(tasks.at(o.first), tasks.at(o.second));
-  initial_consistent_ = ok && net.consistent();
+  for (const Ordering& o : problem.orderings) net.add_ordering(tasks.at(o.first), tasks.at(o.second));
+  return ok && net.consistent();
+}
+
+void Planner::insert_problem(const Problem& extra) {
+  for (const GroundFluent& g : extra.fluents) {
+    for (SymbolId s : g.args) {
+      if (!std::binary_search(compiled_.universe.begin(), compiled_.universe.end(), s)) {
+        throw Error(fmt::format("inserted fluent uses '{}', which is not a symbol of the running problem",
+                                domain_.text(s)), g.loc);
+      }
+    }
+  }
+  for (const GroundFluent& g : extra.tasks) {
+    for (size_t i = 0; i < g.args.size(); ++i) {
+      bool open = std::find(g.variable_args.begin(), g.variable_args.end(), i) != g.variable_args.end();
+      if (!open && !std::binary_search(compiled_.universe.begin(), compiled_.universe.end(), g.args[i])) {
+        throw Error(fmt::format("inserted task uses '{}', which is not a symbol of the running problem",
+                                domain_.text(g.args[i])), g.loc);
+      }
+    }
+  }
+  if (!add_problem(extra)) initial_consistent_ = false;
 }
 
 std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {

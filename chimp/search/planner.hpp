@@ -47,6 +47,9 @@ class Planner {
   network::FluentId insert_task(SymbolId name, const std::vector<SymbolId>& args);
   // The same from text "name(a b c)"; throws sc::Error for unknown names.
   network::FluentId insert_task(const std::string& text);
+  // Adds a second problem's fluents, tasks, constraints and orderings to the network (its
+  // symbols must be symbols of the first problem); plan() again to merge them.
+  void insert_problem(const Problem& extra);
 
   [[nodiscard]] const network::Network& network() const { return *net_; }
   [[nodiscard]] const MetaSearch& search() const { return *search_; }
@@ -57,7 +60,8 @@ class Planner {
   [[nodiscard]] bool initial_state_consistent() const { return initial_consistent_; }
 
  private:
-  void load_problem();
+  // Adds a problem's content; false if its constraints are inconsistent with the network.
+  bool add_problem(const Problem& problem);
   void add_state_fluent_usages(network::FluentId f);
   std::vector<std::unique_ptr<MetaConstraint>> build_constraints();
 

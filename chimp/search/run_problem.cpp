@@ -24,18 +24,25 @@ PlannerOptions oracle_options(const std::string& config, const std::string& move
 }
 
 RunResult run_problem(const std::string& domain_path, const std::string& problem_path, PlannerOptions options,
-                      bool check, const std::optional<std::string>& insert_task) {
+                      bool check, const Insertion& insertion) {
   Domain domain = load_domain(domain_path);
   Problem problem = load_problem(problem_path, domain);
+  std::optional<Problem> extra;
+  if (insertion.problem_path) extra = load_problem(*insertion.problem_path, domain);
   Planner planner(domain, problem, std::move(options));
   RunResult result;
   try {
     result.found = planner.plan();
     result.seconds = planner.last_plan_seconds();
-    if (result.found && insert_task) {
-      planner.insert_task(*insert_task);
+    if (result.found && insertion.any()) {
+      PlanCounts before = count_plan(planner.network());
+      result.operators_before_insertion = before.operators;
+      result.compound_tasks_before_insertion = before.compound_tasks;
+      if (insertion.task) planner.insert_task(*insertion.task);
+      if (extra) planner.insert_problem(*extra);
       result.found = planner.plan();
-      result.seconds += planner.last_plan_seconds();
+      result.insertion_seconds = planner.last_plan_seconds();
+      result.seconds += result.insertion_seconds;
     }
   } catch (const LimitReached&) {
     result.limit_reached = true;

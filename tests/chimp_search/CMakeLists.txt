@@ -1,0 +1,10 @@
+shopchimp_test(chimp_search_test
+  coffee_test.cpp
+  insertion_test.cpp
+  meta_constraints_test.cpp
+  oracle_test.cpp
+  search_units_test.cpp
+  test_paths.cpp
+)
+target_link_libraries(chimp_search_test PRIVATE sc_chimp sc_plan)
+target_include_directories(chimp_search_test PRIVATE ${PROJECT_SOURCE_DIR})

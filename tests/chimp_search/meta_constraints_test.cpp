@@ -1,0 +1,226 @@
+// Each meta-constraint on hand-made networks: resource peaks, state variables, move
+// durations, route planning and guess-ordering.
+#include <gtest/gtest.h>
+
+#include "chimp/meta/guess_ordering.hpp"
+#include "chimp/meta/move_duration.hpp"
+#include "chimp/meta/resource_scheduler.hpp"
+#include "chimp/meta/route_planning.hpp"
+#include "chimp/meta/state_variable_scheduler.hpp"
+#include "support/diagnostic.hpp"
+#include "tests/chimp_search/test_paths.hpp"
+
+namespace sc::chimp {
+namespace {
+
+using meta::Activity;
+using meta::first_peak;
+using network::FluentId;
+using network::FluentKind;
+using network::Network;
+
+TEST(ResourcePeaks, NoPeakWithinCapacity) {
+  std::vector<Activity> acts{{0, 0, 10, 1}, {1, 10, 20, 1}, {2, 5, 15, 1}};
+  EXPECT_TRUE(first_peak(acts, 2).empty());
+}
+
+TEST(ResourcePeaks, ThreeOverlappingOnCapacityTwo) {
+  // 0:[0,10) 1:[2,8) 2:[4,12): all three share [4,8) -> usage 3 > 2.
+  std::vector<Activity> acts{{0, 0, 10, 1}, {1, 2, 8, 1}, {2, 4, 12, 1}};
+  EXPECT_EQ(first_peak(acts, 2), (std::vector<FluentId>{0, 1, 2}));
+}
+
+TEST(ResourcePeaks, TouchingIntervalsDoNotOverlap) {
+  std::vector<Activity> acts{{0, 0, 10, 1}, {1, 10, 20, 1}};
+  EXPECT_TRUE(first_peak(acts, 1).empty());
+}
+
+TEST(ResourcePeaks, PeakIsTheSampledIntersectionNotAnyOverlap) {
+  // 0 overlaps 1 and 2, but 1 and 2 are disjoint: with capacity 2 there is no peak.
+  std::vector<Activity> acts{{0, 0, 20, 1}, {1, 0, 5, 1}, {2, 10, 15, 1}};
+  EXPECT_TRUE(first_peak(acts, 2).empty());
+  // A heavy usage alone is a peak of one.
+  std::vector<Activity> heavy{{7, 0, 5, 3}};
+  EXPECT_EQ(first_peak(heavy, 2), (std::vector<FluentId>{7}));
+}
+
+struct Fixture {
+  std::shared_ptr<SymbolTable> symbols = std::make_shared<SymbolTable>();
+  SymbolId at = symbols->intern("RobotAt");
+  SymbolId hold = symbols->intern("Holding");
+  SymbolId move_base = symbols->intern("!move_base");
+  SymbolId grasp = symbols->intern("!grasp");
+  SymbolId connected = symbols->intern("connected");
+  SymbolId navigate = symbols->intern("navigate");
+  SymbolId move = symbols->intern("!move");
+  SymbolId r1 = symbols->intern("r1");
+  SymbolId a = symbols->intern("a");
+  SymbolId b = symbols->intern("b");
+  SymbolId c = symbols->intern("c");
+  SymbolId d = symbols->intern("d");
+  SymbolId left = symbols->intern("left");
+  SymbolId mug = symbols->intern("mug");
+  SymbolId nothing = symbols->intern("nothing");
+  Network net{symbols, {r1, a, b, c, d, left, mug, nothing}, 10'000};
+
+  FluentId state(SymbolId predicate, std::vector<SymbolId> args, Time start, Time end) {
+    std::vector<VarId> vars;
+    for (SymbolId s : args) vars.push_back(net.constant(s));
+    FluentId f = net.add_fluent(FluentKind::State, predicate, vars);
+    Bounds at_start{start, start};
+    Bounds at_end{end, end};
+    EXPECT_TRUE(net.unary(Relation::Release, {&at_start, 1}, f));
+    EXPECT_TRUE(net.unary(Relation::Deadline, {&at_end, 1}, f));
+    return f;
+  }
+};
+
+TEST(ResourceScheduler, OrdersTwoActivitiesOnAUnitResource) {
+  Fixture f;
+  Network& net = f.net;
+  FluentId x = net.add_fluent(FluentKind::Primitive, f.grasp, {});
+  FluentId y = net.add_fluent(FluentKind::Primitive, f.grasp, {});
+  Bounds dur{10, 10};
+  ASSERT_TRUE(net.unary(Relation::Duration, {&dur, 1}, x));
+  ASSERT_TRUE(net.unary(Relation::Duration, {&dur, 1}, y));
+  net.add_usage({x, 0, 1, {}});
+  net.add_usage({y, 0, 1, {}});
+  meta::ResourceScheduler scheduler("arm", 0, 1);
+  auto resolvers = scheduler.conflict(net);
+  ASSERT_TRUE(resolvers.has_value());
+  ASSERT_EQ(resolvers->size(), 2u);
+  auto mark = net.checkpoint();
+  ASSERT_TRUE((*resolvers)[0]->apply(net));
+  EXPECT_FALSE(scheduler.conflict(net).has_value());
+  EXPECT_TRUE(net.est(y) >= net.eet(x) || net.est(x) >= net.eet(y));
+  net.rollback(mark);
+  EXPECT_TRUE(scheduler.conflict(net).has_value());
+}
+
+TEST(ResourceScheduler, ParamFilteredUsageAppliesOnlyToMatchingArguments) {
+  Fixture f;
+  Network& net = f.net;
+  FluentId x = net.add_fluent(FluentKind::Primitive, f.grasp, {net.constant(f.mug), net.constant(f.left)});
+  FluentId y = net.add_fluent(FluentKind::Primitive, f.grasp, {net.constant(f.mug), net.constant(f.nothing)});
+  net.add_usage({x, 0, 1, {ParamFilter{2, f.left, {}}}});
+  net.add_usage({y, 0, 1, {ParamFilter{2, f.left, {}}}});
+  EXPECT_TRUE(net.usage_applies(net.usages()[0]));
+  EXPECT_FALSE(net.usage_applies(net.usages()[1]));
+  meta::ResourceScheduler scheduler("leftArm", 0, 1);
+  EXPECT_FALSE(scheduler.conflict(net).has_value());
+}
+
+TEST(StateVariableScheduler, TwoValuesAtOnceConflict) {
+  Fixture f;
+  Network& net = f.net;
+  FluentId x = f.state(f.hold, {f.left, f.mug}, 0, 100);
+  FluentId y = f.state(f.hold, {f.left, f.nothing}, 50, 200);
+  static_cast<void>(x);
+  static_cast<void>(y);
+  meta::StateVariableScheduler holding("Holding left", f.hold, 1, f.left, false);
+  auto resolvers = holding.conflict(net);
+  ASSERT_TRUE(resolvers.has_value());
+  // Fixed intervals cannot be reordered: every resolver fails, the conflict is a dead end.
+  for (const auto& r : *resolvers) {
+    auto mark = net.checkpoint();
+    EXPECT_FALSE(r->apply(net) && net.consistent());
+    net.rollback(mark);
+  }
+}
+
+TEST(StateVariableScheduler, SameValueMayOverlapAndPaddingSelectsAll) {
+  Fixture f;
+  Network& net = f.net;
+  f.state(f.at, {f.a}, 0, 100);
+  f.state(f.at, {f.a}, 50, 200);
+  meta::StateVariableScheduler robot_at("RobotAt 2 n", f.at, 2, f.nothing, true);
+  EXPECT_FALSE(robot_at.conflict(net).has_value());
+  f.state(f.at, {f.b}, 60, 70);
+  EXPECT_TRUE(robot_at.conflict(net).has_value());
+}
+
+TEST(MoveDuration, TableBoundsTheDriveAndMissingPairsFail) {
+  Fixture f;
+  Network& net = f.net;
+  std::string path = test::write_temp("moves.tsv", "from\tto\tmin\tmax\n# comment\na\tb\t4000\tINF\n");
+  meta::MoveDurationTable table = meta::MoveDurationTable::load(path);
+  EXPECT_EQ(table.size(), 1u);
+  FluentId from = f.state(f.at, {f.a}, 0, 10);
+  FluentId drive = net.add_fluent(FluentKind::Primitive, f.move_base, {net.constant(f.b)});
+  net.add_pre(from, drive);
+  net.set_planned(drive, network::PlannedBy::Schema, 0);
+  meta::MoveDurationMetaConstraint mc(table, f.move_base, f.at);
+  auto resolvers = mc.conflict(net);
+  ASSERT_TRUE(resolvers.has_value());
+  ASSERT_EQ(resolvers->size(), 1u);
+  ASSERT_TRUE((*resolvers)[0]->apply(net));
+  EXPECT_GE(net.eet(drive) - net.est(drive), 4000);
+  EXPECT_FALSE(mc.conflict(net).has_value());
+
+  FluentId other = net.add_fluent(FluentKind::Primitive, f.move_base, {net.constant(f.c)});
+  net.add_pre(from, other);
+  net.set_planned(other, network::PlannedBy::Schema, 0);
+  auto none = mc.conflict(net);
+  ASSERT_TRUE(none.has_value());
+  EXPECT_TRUE(none->empty());
+}
+
+TEST(MoveDuration, MalformedTableIsReportedWithItsLine) {
+  std::string path = test::write_temp("bad_moves.tsv", "from\tto\tmin\tmax\na\tb\tfast\tINF\n");
+  try {
+    meta::MoveDurationTable::load(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(":2:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RoutePlanning, ShortestHopPathBecomesAChainOfMoves) {
+  Fixture f;
+  Network& net = f.net;
+  // a-b, b-c, c-d and a shortcut a-c.
+  for (auto [x, y] : std::vector<std::pair<SymbolId, SymbolId>>{{f.a, f.b}, {f.b, f.c}, {f.c, f.d}, {f.a, f.c}}) {
+    f.state(f.connected, {x, y}, 0, 10'000);
+  }
+  auto path = meta::RoutePlanningMetaConstraint::route(net, f.connected, f.a, f.d);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(*path, (std::vector<std::pair<SymbolId, SymbolId>>{{f.a, f.c}, {f.c, f.d}}));
+  EXPECT_FALSE(meta::RoutePlanningMetaConstraint::route(net, f.connected, f.d, f.a).has_value());
+
+  FluentId nav = net.add_fluent(FluentKind::Compound, f.navigate,
+                                {net.constant(f.r1), net.constant(f.a), net.constant(f.d)});
+  meta::RoutePlanningMetaConstraint routes(f.navigate, f.connected, f.move);
+  auto resolvers = routes.conflict(net);
+  ASSERT_TRUE(resolvers.has_value());
+  ASSERT_EQ(resolvers->size(), 1u);
+  ASSERT_TRUE((*resolvers)[0]->apply(net));
+  const auto& children = net.fluent(nav).children;
+  ASSERT_EQ(children.size(), 2u);
+  EXPECT_EQ(net.show(children[0]), "!move(r1 a c)");
+  EXPECT_EQ(net.show(children[1]), "!move(r1 c d)");
+  EXPECT_GE(net.est(children[1]), net.eet(children[0]) + 1);  // Before
+  EXPECT_FALSE(routes.conflict(net).has_value());
+}
+
+TEST(GuessOrdering, EachReadySetIsGuessedOnOnceWithTheEmptyValueLast) {
+  Fixture f;
+  Network& net = f.net;
+  FluentId t1 = net.add_fluent(FluentKind::Compound, f.navigate, {});
+  FluentId t2 = net.add_fluent(FluentKind::Compound, f.navigate, {});
+  FluentId t3 = net.add_fluent(FluentKind::Compound, f.navigate, {});
+  meta::GuessOrderingMetaConstraint guess;
+  auto resolvers = guess.conflict(net);
+  ASSERT_TRUE(resolvers.has_value());
+  ASSERT_EQ(resolvers->size(), 4u);
+  auto mark = net.checkpoint();
+  ASSERT_TRUE((*resolvers)[1]->apply(net));  // t2 first
+  EXPECT_EQ(net.fluent(t1).predecessors, (std::vector<FluentId>{t2}));
+  EXPECT_EQ(net.fluent(t3).predecessors, (std::vector<FluentId>{t2}));
+  net.rollback(mark);
+  ASSERT_TRUE((*resolvers)[3]->apply(net));  // the empty value
+  EXPECT_TRUE(net.fluent(t1).predecessors.empty());
+  EXPECT_FALSE(guess.conflict(net).has_value());  // the same set again: not guessed twice
+}
+
+}  // namespace
+}  // namespace sc::chimp

@@ -1,0 +1,115 @@
+// Every problem the Java CHIMP ran (../shared/oracle/chimp/results.tsv), in the configuration
+// it was run with: where Java found a plan we must find one that passes the independent check,
+// with no more operators and no larger makespan (largest earliest end). Deviations are listed
+// below with their reason and checked for what they are.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "chimp/search/run_problem.hpp"
+#include "support/diagnostic.hpp"
+#include "tests/chimp_search/test_paths.hpp"
+
+namespace sc::chimp {
+namespace {
+
+using test::kInputs;
+using test::kOracle;
+
+struct Row {
+  std::string domain, problem, config, status;
+  long ops = -1, makespan = -1;
+};
+
+std::vector<Row> rows() {
+  std::vector<Row> out;
+  std::ifstream in(kOracle + "/results.tsv");
+  std::string line;
+  std::getline(in, line);
+  std::map<std::string, size_t> col;
+  {
+    std::stringstream h(line);
+    std::string name;
+    for (size_t i = 0; std::getline(h, name, '\t'); ++i) col[name] = i;
+  }
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream s(line);
+    std::string field;
+    while (std::getline(s, field, '\t')) f.push_back(field);
+    f.resize(col.size());
+    Row r{f[col["domain"]], f[col["problem"]], f[col["config"]], f[col["status"]]};
+    if (!f[col["ops"]].empty()) r.ops = std::stol(f[col["ops"]]);
+    if (!f[col["makespan"]].empty()) r.makespan = std::stol(f[col["makespan"]]);
+    out.push_back(r);
+  }
+  return out;
+}
+
+// Equal-ranked meta-values: Java's order comes from identity hashing, ours from creation
+// order, and here Java's happened to pick the no-op rendezvous method. Ours is a valid plan.
+const std::set<std::string> kTieOrderDeviations = {
+    "problems/transterra_problems_v1/test_m_rendezvous_meet.pdl",
+    "problems/transterra_problems_v1/test_m_rendezvous_meet2.pdl",
+};
+// Plain depth-first search without route planning or guess-ordering gets lost in the
+// recursive navigate methods; Java's hash order was lucky on this one (13.6 s). With
+// guess-ordering (the thesis' remedy, §6.1.3) it is solved quickly.
+const std::set<std::string> kSearchDeviations = {
+    "domains/dwr/dwr_test_examples/bring/dwr_abb63_bring_c11_c21.pdl",
+};
+
+search::RunResult run(const Row& row, double limit, bool guess = false) {
+  auto options = search::oracle_options(row.config, kOracle + "/move_duration_lookup.tsv");
+  options.limits.time_seconds = limit;
+  options.guess_ordering |= guess;
+  return search::run_problem(kInputs + "/" + row.domain, kInputs + "/" + row.problem, std::move(options), true);
+}
+
+TEST(Oracle, EveryJavaPlanIsMatched) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  size_t compared = 0;
+  for (const Row& row : rows()) {
+    if (row.status != "plan") continue;
+    SCOPED_TRACE(row.config + " " + row.problem);
+    bool search_deviation = row.config == "cli" && kSearchDeviations.count(row.problem);
+    search::RunResult r = run(row, 20, search_deviation);
+    ASSERT_TRUE(r.found);
+    EXPECT_TRUE(r.check.ok()) << (r.check.problems.empty() ? "" : r.check.problems.front());
+    if (kTieOrderDeviations.count(row.problem) || search_deviation) continue;
+    EXPECT_LE(static_cast<long>(r.operators), row.ops);
+    if (row.makespan >= 0) {
+      EXPECT_LE(r.makespan, row.makespan);
+    }
+    ++compared;
+  }
+  EXPECT_GE(compared, 90u);
+}
+
+TEST(Oracle, ProblemsJavaCouldNotSolve) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  for (const Row& row : rows()) {
+    SCOPED_TRACE(row.config + " " + row.problem);
+    if (row.status == "no_plan") {
+      // test_same_negative_effects: two actions would delete the same fluent; exhausted.
+      search::RunResult r = run(row, 20);
+      EXPECT_FALSE(r.found);
+      EXPECT_FALSE(r.limit_reached);
+    } else if (row.status == "error") {
+      // The problem file itself is malformed (Java: StringIndexOutOfBoundsException).
+      EXPECT_THROW(run(row, 20), Error);
+    } else if (row.status == "timeout" || row.status == "aborted") {
+      // Java gave up after 120 s; with guess-ordering every one is solved within 10 s.
+      search::RunResult r = run(row, 10, true);
+      EXPECT_TRUE(r.found);
+      EXPECT_TRUE(r.check.ok());
+      EXPECT_LT(r.seconds, 10.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sc::chimp

@@ -1,0 +1,22 @@
+#pragma once
+// Paths of the oracle data and the bundled inputs, and a helper for writing variants.
+#include <filesystem>
+#include <string>
+
+namespace sc::test {
+
+inline const std::string kShared = SHOPCHIMP_SHARED_DIR;
+inline const std::string kOracle = kShared + "/oracle/chimp";
+inline const std::string kInputs = kOracle + "/inputs";
+inline const std::string kListings = kShared + "/spec/thesis-listings";
+inline const std::string kRestaurant = std::string(SHOPCHIMP_SOURCE_DIR) + "/domains/chimp/restaurant";
+
+inline bool have_shared() { return std::filesystem::exists(kOracle + "/results.tsv"); }
+
+std::string read_text(const std::string& path);
+// Writes `text` to a fresh file in the test's temporary folder and returns its path.
+std::string write_temp(const std::string& name, const std::string& text);
+// `text` with the first occurrence of `from` replaced by `to` (fails the test if absent).
+std::string replace_once(std::string text, const std::string& from, const std::string& to);
+
+}  // namespace sc::test
