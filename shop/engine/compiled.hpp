@@ -21,7 +21,8 @@ struct Term {
   Kind kind = Const;
   uint32_t slot = 0;    // Var: frame slot
   uint32_t first = 0;   // List: first element in CompiledDomain::terms
-  uint32_t count = 0;   // List: number of elements (proper list)
+  uint32_t count = 0;   // List: number of elements
+  bool dotted = false;  // List: terms[first + count] is the tail (?x . ?rest)
   Value value;          // Const: the datum; Var: the variable symbol (printed when unbound)
 };
 
@@ -54,6 +55,7 @@ struct GoalSeq {
 struct Goal {
   GoalKind kind = GoalKind::True;
   SymbolId predicate = 0;      // Atom
+  bool has_axioms = false;     // Atom: some axiom concludes this predicate
   TermRange args;              // Atom: arguments; Setof/Bagof: [term]; Enforce: error args
   std::vector<uint32_t> seqs;  // children (GoalSeq ids): SubQuery [body]; Or: disjuncts;
                                // Not [g]; Forall/Exists [bounds, conds]; Setof [g]; Enforce [g]
@@ -93,13 +95,15 @@ struct TaskTemplate {
 };
 
 struct Effect {
-  enum Kind : uint8_t { Atom, Protection, Forall };
+  enum Kind : uint8_t { Atom, Protection, Forall, Splice };  // Splice: a variable bound to a list of atoms
   Kind kind = Atom;
   SymbolId predicate = 0;
   TermRange args;               // Atom / Protection atom
   uint32_t bounds = 0;          // Forall: GoalSeq of the bounds
   std::vector<uint32_t> query_slots;
   std::vector<uint32_t> atoms;  // Forall: Effect ids (atoms / protections)
+  Term list;                    // Splice: the variable
+  bool protected_atom = false;  // Splice of (:protection ?g): the value is one atom
   SourceLoc loc;
 };
 

@@ -77,10 +77,13 @@ class Compiler {
       std::vector<Term> items;
       Value cell = v;
       for (; cell.is_cons(); cell = cdr(cell)) items.push_back(term(car(cell), f));
-      if (!cell.is_nil()) throw Error("dotted list with variables in a term: " + brief(v), where(v, {}));
       t.kind = Term::List;
-      t.first = static_cast<uint32_t>(d_.terms.size());
       t.count = static_cast<uint32_t>(items.size());
+      if (!cell.is_nil()) {
+        t.dotted = true;
+        items.push_back(term(cell, f));
+      }
+      t.first = static_cast<uint32_t>(d_.terms.size());
       d_.terms.insert(d_.terms.end(), items.begin(), items.end());
       return t;
     }
@@ -397,6 +400,13 @@ class Compiler {
       for (Value cell = atoms; cell.is_cons(); cell = cdr(cell)) e.atoms.push_back(effect(car(cell), f, loc));
     } else if (named(car(item), ":PROTECTION")) {
       Value atom = nth(item, 1);
+      if (is_var(atom)) {
+        e.kind = Effect::Splice;
+        e.protected_atom = true;
+        e.list = term(atom, f);
+        d_.effects.push_back(std::move(e));
+        return static_cast<uint32_t>(d_.effects.size() - 1);
+      }
       if (!atom.is_cons() || !car(atom).is_symbol()) throw Error("expected (:protection atom), found " + brief(item), loc);
       e.kind = Effect::Protection;
       e.predicate = car(atom).as_symbol();
@@ -412,6 +422,14 @@ class Compiler {
 
   std::vector<uint32_t> effects(Value list, Frame& f, SourceLoc loc) {
     std::vector<uint32_t> out;
+    if (is_var(list)) {  // (:operator (!!assert ?g) () ?g 0): the effects are ?g's value
+      Effect e;
+      e.kind = Effect::Splice;
+      e.list = term(list, f);
+      e.loc = loc;
+      d_.effects.push_back(std::move(e));
+      return {static_cast<uint32_t>(d_.effects.size() - 1)};
+    }
     if (!list.is_list()) throw Error("expected a list of effects, found " + brief(list), loc);
     for (Value cell = list; cell.is_cons(); cell = cdr(cell)) out.push_back(effect(car(cell), f, where(cell, loc)));
     return out;
@@ -539,6 +557,7 @@ CompiledDomain compile_domain(const Domain& domain, Evaluator& evaluator) {
   }
   for (const Method& m : domain.methods) c.method(m);
   for (const Axiom& a : domain.axioms) c.axiom(a);
+  for (Goal& g : d.goals) g.has_axioms = g.kind == GoalKind::Atom && d.axioms_of.count(g.predicate) != 0;
   return d;
 }
 

@@ -86,6 +86,7 @@ bool Terms::unify(const Term& t, uint32_t base, Value v) {
         if (!unify(d_.terms[t.first + i], base, lisp::car(cell))) return false;
         cell = lisp::cdr(cell);
       }
+      if (t.dotted) return unify(d_.terms[t.first + t.count], base, cell);
       return cell.is_nil();
     }
   }
@@ -112,13 +113,14 @@ bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b
     }
     return lisp::equal(va, vb);
   }
-  if (a.kind == Term::List && b.kind == Term::List) {
+  if (a.kind == Term::List && b.kind == Term::List && !a.dotted && !b.dotted) {
     if (a.count != b.count) return false;
     for (uint32_t i = 0; i < a.count; ++i) {
       if (!unify(d_.terms[a.first + i], base_a, d_.terms[b.first + i], base_b)) return false;
     }
     return true;
   }
+  if (a.kind == Term::List && b.kind == Term::List) return unify(a, base_a, materialize(b, base_b));
   if (b.kind == Term::Var || b.kind == Term::Const) {
     if (b.kind == Term::Var) {
       Value vb = b_.value(base_b + b.slot);
@@ -149,7 +151,7 @@ Value Terms::materialize(const Term& t, uint32_t base) const {
       std::vector<Value> items;
       items.reserve(t.count);
       for (uint32_t i = 0; i < t.count; ++i) items.push_back(materialize(d_.terms[t.first + i], base));
-      return lisp::list_from(items);
+      return lisp::list_from(items, t.dotted ? materialize(d_.terms[t.first + t.count], base) : lisp::NIL);
     }
   }
   return t.value;
@@ -173,7 +175,7 @@ bool Terms::ground(const Term& t, uint32_t base) const {
     case Term::Var:
       return !is_unbound(b_.value(base + t.slot));
     case Term::List:
-      for (uint32_t i = 0; i < t.count; ++i) {
+      for (uint32_t i = 0; i < t.count + (t.dotted ? 1u : 0u); ++i) {
         if (!ground(d_.terms[t.first + i], base)) return false;
       }
       return true;
@@ -185,16 +187,14 @@ bool Terms::ground(const Term& t, uint32_t base) const {
 
 Value Prover::run_form(uint32_t handle, uint32_t base, SourceLoc) {
   const FormInfo& info = d_.forms[handle];
-  // A scratch window of the frame: bound cells give their value, unbound ones the symbol.
-  size_t start = scratch_.size();
-  scratch_.resize(start + info.width, lisp::NIL);
+  // The frame as the form sees it: bound cells give their value, unbound ones the symbol.
+  // Lisp code never re-enters the prover, so one scratch buffer serves every call.
+  if (scratch_.size() < info.width) scratch_.resize(info.width);
   for (const auto& [slot, name] : info.slots) {
     Value v = b_.value(base + slot);
-    scratch_[start + slot] = is_unbound(v) ? name : v;
+    scratch_[slot] = is_unbound(v) ? name : v;
   }
-  std::vector<Value> copy(scratch_.begin() + static_cast<std::ptrdiff_t>(start), scratch_.end());
-  scratch_.resize(start);
-  return ev_.run(handle, copy.data());
+  return ev_.run(handle, scratch_.data());
 }
 
 void Prover::emit(Scope& sc) {
@@ -541,7 +541,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
       }
     }
   }
-  if (d_.axioms_of.count(g.predicate) == 0) return any;
+  if (!g.has_axioms) return any;
   bool ax = solve_axioms(g, base, rest, sc, just1);
   return any || ax;
 }

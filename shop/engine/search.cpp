@@ -291,11 +291,7 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
   // shop-union of (list d) with the set so far: the newest item goes to the front, an equal
   // earlier item is dropped. `order` keeps the list back to front.
   std::vector<uint32_t> order;
-  auto push = [&](const Effect& e, uint32_t at) {
-    EffectAtom ea{e.kind == Effect::Protection, e.predicate, static_cast<uint32_t>(effect_args_.size()), e.args.count};
-    for (uint32_t i = 0; i < e.args.count; ++i) {
-      effect_args_.push_back(prover_.terms().materialize(d_.terms[e.args.first + i], at));
-    }
+  auto dedup_push = [&](const EffectAtom& ea) {
     for (size_t k = 0; k < order.size(); ++k) {
       const EffectAtom& o = effect_atoms_[order[k]];
       if (o.protection != ea.protection || o.predicate != ea.predicate || o.nargs != ea.nargs) continue;
@@ -309,8 +305,36 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
     effect_atoms_.push_back(ea);
     order.push_back(static_cast<uint32_t>(effect_atoms_.size() - 1));
   };
+  auto push = [&](const Effect& e, uint32_t at) {
+    EffectAtom ea{e.kind == Effect::Protection, e.predicate, static_cast<uint32_t>(effect_args_.size()), e.args.count};
+    for (uint32_t i = 0; i < e.args.count; ++i) {
+      effect_args_.push_back(prover_.terms().materialize(d_.terms[e.args.first + i], at));
+    }
+    dedup_push(ea);
+  };
+  // An effect list given as a variable: its value is a list of atoms / (:protection a).
+  auto push_value = [&](Value atom, SourceLoc loc) {
+    EffectAtom ea{false, 0, static_cast<uint32_t>(effect_args_.size()), 0};
+    if (atom.is_cons() && lisp::car(atom).is_symbol() && lisp::symbol_name(lisp::car(atom)) == ":PROTECTION") {
+      ea.protection = true;
+      atom = lisp::car(lisp::cdr(atom));
+    }
+    if (!atom.is_cons() || !lisp::car(atom).is_symbol()) {
+      throw Error("expected an atom in an effect list, found " + brief(atom), loc);
+    }
+    ea.predicate = lisp::car(atom).as_symbol();
+    for (Value a : lisp::ListRange(lisp::cdr(atom))) effect_args_.push_back(a);
+    ea.nargs = static_cast<uint32_t>(effect_args_.size()) - ea.args;
+    dedup_push(ea);
+  };
   for (uint32_t item : items) {
     const Effect& e = d_.effects[item];
+    if (e.kind == Effect::Splice) {
+      Value v = prover_.terms().materialize(e.list, base);
+      if (e.protected_atom) push_value(lisp::list({lisp::sym(":PROTECTION"), v}), e.loc);
+      else for (Value atom : lisp::ListRange(v)) push_value(atom, e.loc);
+      continue;
+    }
     if (e.kind != Effect::Forall) {
       push(e, base);
       continue;
@@ -428,6 +452,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         if (already_immediate(d_, br.tasks)) variants.push_back(~0u);
         else template_tops(d_, br.tasks, variants);
         std::vector<std::vector<Value>> seen;
+        std::unordered_multimap<size_t, size_t> seen_index;
         std::vector<Value> key;
         for (uint32_t ai = 0; ai < answers.size(); ++ai) {
           size_t amark = b_.mark();
@@ -437,10 +462,15 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
           for (uint32_t v : variants) {
             key = base_key;
             key.push_back(Value::fixnum(v == ~0u ? -1 : static_cast<int64_t>(v)));
-            bool dup = std::any_of(seen.begin(), seen.end(), [&](const std::vector<Value>& s) {
+            size_t h = key.size();
+            for (Value k : key) h = h * 1000003u ^ lisp::hash_equal(k);
+            auto [lo, hi] = seen_index.equal_range(h);
+            bool dup = std::any_of(lo, hi, [&](const auto& e) {
+              const std::vector<Value>& s = seen[e.second];
               return std::equal(s.begin(), s.end(), key.begin(), key.end(), [](Value a, Value b) { return lisp::equal(a, b); });
             });
             if (dup) continue;
+            seen_index.emplace(h, seen.size());
             seen.push_back(key);
             TaskNetwork::Mark nmark = net_.mark();
             size_t nevents = events_.size();

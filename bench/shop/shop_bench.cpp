@@ -1,0 +1,171 @@
+// Times the SHOP engine on the SHOP3 oracle problems and compares with SHOP3's recorded CPU
+// time (../shared/oracle/shop3/results.tsv, median_cpu_ms). Each benchmark also checks that
+// its first plan equals the oracle's (ignoring letter case). At the end a table gives, per
+// suite, plans matched and the median and worst speed ratio (SHOP3 time / our time).
+// Usage: shop_bench [--suites=blocks,depots,...] [google-benchmark flags]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "lisp/interpreter.hpp"
+#include "lisp/printer.hpp"
+#include "shop/engine/planner.hpp"
+#include "shop/loader/loader.hpp"
+#include "support/diagnostic.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kOracle = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/shop3";
+
+struct Row {
+  std::string suite, domain_file, problem_file, status, plan_file, problem;
+  double cpu_ms = 0;
+};
+struct Outcome {
+  bool matched = false;
+  double ours_ms = 0;
+  double shop3_ms = 0;
+};
+std::map<std::string, std::vector<Outcome>>& outcomes() {
+  static std::map<std::string, std::vector<Outcome>> o;
+  return o;
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  std::istringstream in(s);
+  while (std::getline(in, cur, sep)) out.push_back(cur);
+  return out;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::vector<Row> read_rows(const std::vector<std::string>& suites) {
+  std::vector<Row> rows;
+  std::ifstream in(kOracle + "/results.tsv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> head = split(line, '\t');
+  auto col = [&](const std::string& name) { return std::find(head.begin(), head.end(), name) - head.begin(); };
+  while (std::getline(in, line)) {
+    auto f = split(line, '\t');
+    f.resize(head.size());
+    Row r{f[col("suite")], f[col("domain_file")], f[col("problem_file")], f[col("status")], f[col("plan_file")],
+          f[col("problem")], 0};
+    if (r.status != "ok" || r.domain_file.find(" + ") != std::string::npos) continue;
+    if (!suites.empty() && std::find(suites.begin(), suites.end(), r.suite) == suites.end()) continue;
+    r.cpu_ms = std::stod(f[col("median_cpu_ms")]);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+std::vector<std::string> oracle_plan(const Row& r) {
+  std::vector<std::string> steps;
+  std::ifstream in(kOracle + "/" + r.plan_file);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line.rfind(";;", 0) == 0) continue;
+    steps.push_back(upper(line.substr(0, line.rfind(' '))));
+  }
+  return steps;
+}
+
+void run_row(benchmark::State& state, const Row& row) {
+  using namespace sc;
+  lisp::Interpreter interp;
+  shop::Loader loader;
+  try {
+    loader.load_file(kOracle + "/" + row.domain_file);
+    if (row.problem_file != row.domain_file) loader.load_file(kOracle + "/" + row.problem_file);
+    // The loader has already taken the domain out of functions like define-blocks-domain;
+    // their defdomain must not stop the evaluator from accepting the defun.
+    interp.define_special(lisp::intern("DEFDOMAIN"), [](lisp::Value, SourceLoc) { return lisp::NIL; });
+    for (const auto& form : loader.helper_forms()) interp.load_toplevel(form.value, form.loc);
+  } catch (const Error& e) {
+    state.SkipWithError(e.render().c_str());
+    return;
+  }
+  const shop::Problem* problem = loader.find_problem(shop::Loader::read_symbol(row.problem));
+  if (problem == nullptr) {
+    state.SkipWithError("problem not found");
+    return;
+  }
+  const shop::Domain& domain = loader.domain_for(*problem);
+  shop::PlanOptions options;
+  shop::PlanResult result;
+  try {
+    shop::Planner planner(domain, interp);
+    for (auto _ : state) {
+      result = planner.plan(*problem, options);
+      benchmark::DoNotOptimize(result.plans.size());
+    }
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    outcomes()[row.suite].push_back({false, 0, row.cpu_ms});
+    return;
+  }
+  std::vector<std::string> ours;
+  if (!result.plans.empty()) {
+    for (const auto& s : result.plans[0].steps) ours.push_back(upper(lisp::print(s.action)));
+  }
+  Outcome o;
+  o.matched = !result.plans.empty() && ours == oracle_plan(row);
+  o.shop3_ms = row.cpu_ms;
+  o.ours_ms = result.stats.seconds * 1000.0;
+  state.counters["shop3_ms"] = row.cpu_ms;
+  state.counters["ratio"] = o.ours_ms > 0 ? row.cpu_ms / o.ours_ms : 0;
+  state.counters["matched"] = o.matched ? 1 : 0;
+  outcomes()[row.suite].push_back(o);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> suites;
+  std::vector<char*> args;
+  for (int i = 0; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a.rfind("--suites=", 0) == 0) suites = split(a.substr(9), ',');
+    else args.push_back(argv[i]);
+  }
+  if (!fs::exists(kOracle + "/results.tsv")) {
+    std::fprintf(stderr, "no oracle data at %s\n", kOracle.c_str());
+    return 0;
+  }
+  static std::vector<Row> rows = read_rows(suites);
+  for (const Row& r : rows) {
+    benchmark::RegisterBenchmark((r.suite + "/" + r.problem_file + ":" + r.problem).c_str(),
+                                 [&r](benchmark::State& s) { run_row(s, r); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1);
+  }
+  int n = static_cast<int>(args.size());
+  benchmark::Initialize(&n, args.data());
+  benchmark::RunSpecifiedBenchmarks();
+  std::printf("\n%-40s %9s %10s %10s\n", "suite", "matched", "median x", "worst x");
+  for (auto& [suite, list] : outcomes()) {
+    std::vector<double> ratios;
+    int matched = 0;
+    for (const auto& o : list) {
+      matched += o.matched ? 1 : 0;
+      ratios.push_back(o.ours_ms > 0 ? o.shop3_ms / o.ours_ms : 0);
+    }
+    std::sort(ratios.begin(), ratios.end());
+    double median = ratios.empty() ? 0 : ratios[ratios.size() / 2];
+    std::printf("%-40s %4d/%-4zu %10.1f %10.1f\n", suite.c_str(), matched, list.size(), median,
+                ratios.empty() ? 0 : ratios.front());
+  }
+  return 0;
+}
