@@ -45,6 +45,7 @@ enum class GoalKind : uint8_t {
   Setof,      // (setof ?t g ?out)
   Bagof,      // (bagof ?t g ?out)
   Enforce,    // (enforce g fmt args...)
+  Meta,       // a variable used as a goal: its value, a ground atom, must hold
 };
 
 // A sequence of goals solved head first (an implicit conjunction).

@@ -130,7 +130,8 @@ class Compiler {
   uint32_t goals(Value gs, Frame& f, SourceLoc loc) {
     if (gs.is_nil()) return d_.true_seq;
     if (!gs.is_cons()) throw Error("expected a goal or a list of goals, found " + brief(gs), loc);
-    if (car(gs).is_list()) return list_of_goals(gs, f, loc);
+    // A leading variable is a goal that substitution will fill in (and ?g (all-true ?rest)).
+    if (car(gs).is_list() || is_var(car(gs))) return list_of_goals(gs, f, loc);
     return new_seq({goal(gs, f, loc)});
   }
 
@@ -176,6 +177,14 @@ class Compiler {
   uint32_t goal(Value g, Frame& f, SourceLoc outer) {
     SourceLoc loc = where(g, outer);
     if (g.is_nil()) return sub_query(d_.true_seq, g, f, loc);
+    if (is_var(g)) {
+      Goal meta;
+      meta.kind = GoalKind::Meta;
+      meta.var_slot = f.slot(g);
+      meta.source = g;
+      meta.loc = loc;
+      return new_goal(std::move(meta));
+    }
     if (!g.is_cons() || !car(g).is_symbol() || is_var(car(g))) {
       throw Error("expected a logical expression, found " + brief(g), loc);
     }

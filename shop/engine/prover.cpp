@@ -461,6 +461,16 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
       b_.undo_to(mark);
       return r;
     }
+    case GoalKind::Meta: {
+      Value v = b_.value(base + g.var_slot);
+      if (is_unbound(v) || !v.is_cons() || !lisp::car(v).is_symbol()) {
+        throw Error("a variable used as a goal must be bound to a ground atom, found " +
+                        (is_unbound(v) ? lisp::print(g.source) : lisp::print(v)),
+                    g.loc);
+      }
+      if (!holds(v)) return false;
+      return solve(&rest, sc, just1);
+    }
     case GoalKind::Enforce: {
       AnswerSet u;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, just1);

@@ -1,7 +1,7 @@
 #include "shop/engine/search.hpp"
 
 #include <algorithm>
-#include <chrono>
+#include <ctime>
 
 #include "lisp/printer.hpp"
 #include "support/diagnostic.hpp"
@@ -84,7 +84,10 @@ Value Search::task_value(uint32_t t) const {
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
-  auto start = std::chrono::steady_clock::now();
+  // CPU time of the search thread (comparable with SHOP3's recorded CPU times).
+  timespec cpu0{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
+  const double start_cpu = static_cast<double>(cpu0.tv_sec) + static_cast<double>(cpu0.tv_nsec) * 1e-9;
   ev_.set_state_view(this);
   uint32_t frame = b_.push_frame(tasks.nslots);
   uint32_t counter = 0;
@@ -120,7 +123,9 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   }
   ev_.set_state_view(nullptr);
   result_.stats.inferences = prover_.inferences();
-  result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  timespec cpu{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+  result_.stats.seconds = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9 - start_cpu;
   return std::move(result_);
 }
 
