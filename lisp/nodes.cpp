@@ -1,5 +1,7 @@
 #include "lisp/nodes.hpp"
 
+#include <cmath>
+
 #include "lisp/numbers.hpp"
 
 namespace sc::lisp {
@@ -104,6 +106,18 @@ struct FastNode final : Node {
       type_error(a, "LIST", loc);
     } else {
       Value b = args[1]->eval(st, cx);
+      if constexpr (op != FastOp::Eq && op != FastOp::Eql) {
+        if (a.is_single() && b.is_single()) {  // immediate single-floats: no allocation either
+          float x = a.as_single(), y = b.as_single();
+          if constexpr (op == FastOp::Lt) return boolean(x < y);
+          if constexpr (op == FastOp::Gt) return boolean(x > y);
+          if constexpr (op == FastOp::Le) return boolean(x <= y);
+          if constexpr (op == FastOp::Ge) return boolean(x >= y);
+          if constexpr (op == FastOp::NumEq) return boolean(x == y);
+          float r = op == FastOp::Add ? x + y : x - y;
+          if (std::isfinite(r)) return Value::single(r);
+        }
+      }
       bool both = a.is_fixnum() && b.is_fixnum();
       int64_t x = a.as_fixnum(), y = b.as_fixnum();
       if constexpr (op == FastOp::Add) return both ? make_integer(x + y) : num::add(a, b, loc);

@@ -46,6 +46,9 @@ void BM_AssignSum(benchmark::State& s) { run_compiled(s, "(+ ?a ?b)", Value::fix
 void BM_AssignFloatTime(benchmark::State& s) {
   run_compiled(s, "(max ?start (+ ?start ?duration 0.01L0))", Value::single(3.5f), Value::fixnum(7));
 }
+void BM_SingleFloatCompare(benchmark::State& s) {
+  run_compiled(s, "(> (+ ?start 0.01) ?duration)", Value::single(3.5f), Value::single(2.25f));
+}
 void BM_CallNested(benchmark::State& s) {
   run_compiled(s, "(call >= ?a (call * ?b (call + ?a 2)))", Value::fixnum(100), Value::fixnum(3));
 }
@@ -74,6 +77,7 @@ BENCHMARK(BM_EvalLessThan);
 BENCHMARK(BM_CallPlus);
 BENCHMARK(BM_AssignSum);
 BENCHMARK(BM_AssignFloatTime);
+BENCHMARK(BM_SingleFloatCompare);
 BENCHMARK(BM_CallNested);
 BENCHMARK(BM_MemberQuoted);
 BENCHMARK(BM_UserFunction);
