@@ -5,8 +5,9 @@
 // framework names) from the first argument A to the second B. Unary relations constrain one
 // interval: Duration (A.e - A.s), Release (A.s absolute), Deadline (A.e absolute),
 // At (A.s and A.e absolute: two bound groups), Forever (A.e = horizon, no bounds).
-// The meaning of each bound group per relation is listed in docs/chimp-input.md; the model
-// only stores the groups in file order.
+// The meaning and defaults of each bound group are documented in chimp/temporal/allen.hpp,
+// whose relation table (chimp/temporal/relation_table.cpp) also defines the functions below;
+// the model only stores the groups in file order.
 #include <cstdint>
 #include <limits>
 #include <optional>

@@ -9,9 +9,11 @@
 // the element keyword `(Type ?v T)` is told from the predicate `Type(...)` by position.
 #include <boost/spirit/home/x3.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "parsers/chimp/chimp_syntax.hpp"
 #include "support/diagnostic.hpp"
@@ -38,13 +40,32 @@ namespace {
 namespace x3 = boost::spirit::x3;
 using Iterator = const char*;
 
-// Turns parser positions into SourceLocs of the file being read.
-struct Locator {
-  uint32_t file;
-  Iterator begin;
-  [[nodiscard]] SourceLoc at(Iterator where) const {
-    return SourceManager::global().locate(file, static_cast<size_t>(where - begin));
+// Turns parser positions into SourceLocs of the file being read. Every rule asks for the
+// location of its first token, mostly at or just after the previous one, so the line of the
+// last answer is tried before a binary search.
+class Locator {
+ public:
+  Locator(uint32_t file, std::string_view text) : file_(file), begin_(text.data()) {
+    starts_.push_back(0);
+    for (size_t i = 0; i < text.size(); ++i)
+      if (text[i] == '\n') starts_.push_back(static_cast<uint32_t>(i + 1));
   }
+
+  [[nodiscard]] SourceLoc at(Iterator where) const {
+    auto offset = static_cast<uint32_t>(where - begin_);
+    bool in_hint = starts_[hint_] <= offset &&
+                   (hint_ + 1 == starts_.size() || offset < starts_[hint_ + 1]);
+    if (!in_hint)
+      hint_ = static_cast<size_t>(std::upper_bound(starts_.begin(), starts_.end(), offset) -
+                                  starts_.begin()) - 1;
+    return SourceLoc{file_, static_cast<uint32_t>(hint_ + 1), offset - starts_[hint_] + 1};
+  }
+
+ private:
+  uint32_t file_;
+  Iterator begin_;
+  std::vector<uint32_t> starts_;  // offset of the first byte of each line
+  mutable size_t hint_ = 0;
 };
 struct locator_tag;
 
@@ -112,7 +133,32 @@ struct keyword_parser : x3::parser<keyword_parser> {
 };
 keyword_parser kw(const char* word) { return keyword_parser(word); }
 
-const auto skipper = x3::space | x3::lexeme['#' >> *(x3::char_ - x3::eol)];
+// Blanks and `#` comments, consumed as one run per call (X3 calls the skipper before every
+// token, so this is the innermost loop of the reader).
+struct blank_parser : x3::parser<blank_parser> {
+  using attribute_type = x3::unused_type;
+  static const bool has_attribute = false;
+
+  template <typename Context, typename RContext, typename Attribute>
+  bool parse(Iterator& first, const Iterator& last, const Context&, RContext&,
+             Attribute&) const {
+    Iterator at = first;
+    while (at != last) {
+      char c = *at;
+      if (c == ' ' || c == '\n' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
+        ++at;
+      } else if (c == '#') {
+        while (at != last && *at != '\n') ++at;
+      } else {
+        break;
+      }
+    }
+    bool consumed = at != first;
+    first = at;
+    return consumed;
+  }
+};
+const blank_parser skipper{};
 
 // ---- rule declarations ------------------------------------------------------------------
 #define SC_RULE(name, type, description) \
@@ -344,15 +390,8 @@ BOOST_SPIRIT_DEFINE(name, number, variable, term, integer_term, atom, integer_ar
 
 // ---- error reporting ---------------------------------------------------------------------
 Iterator skip_blanks(Iterator where, Iterator end) {
-  while (where != end) {
-    if (std::isspace(static_cast<unsigned char>(*where))) {
-      ++where;
-    } else if (*where == '#') {
-      while (where != end && *where != '\n') ++where;
-    } else {
-      break;
-    }
-  }
+  x3::unused_type unused;
+  skipper.parse(where, end, unused, unused, unused);
   return where;
 }
 
@@ -373,7 +412,7 @@ void run(uint32_t file, const Grammar& grammar, Ast& ast) {
   const std::string& text = SourceManager::global().file(file).text;
   Iterator first = text.data();
   Iterator last = first + text.size();
-  Locator locator{file, first};
+  Locator locator(file, text);
   ast.file = file;
   try {
     bool ok = x3::phrase_parse(first, last, x3::with<locator_tag>(locator)[grammar], skipper,
