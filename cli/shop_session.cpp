@@ -9,7 +9,6 @@ namespace sc::cli {
 
 void ShopSession::load(const std::vector<std::string>& files) {
   for (const auto& f : files) loader.load_file(f);
-  for (const auto& form : loader.helper_forms()) interpreter.load_toplevel(form.value, form.loc);
 }
 
 std::vector<const shop::Problem*> ShopSession::select(const std::string& name) const {

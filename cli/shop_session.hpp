@@ -13,7 +13,7 @@ namespace sc::cli {
 
 struct ShopSession {
   lisp::Interpreter interpreter;
-  shop::Loader loader;
+  shop::Loader loader{&interpreter};
 
   // Throws sc::Error with the location of the first bad datum.
   void load(const std::vector<std::string>& files);

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "lisp/interpreter.hpp"
 #include "shop/loader/domain_parser.hpp"
 #include "shop/loader/forms.hpp"
 #include "shop/loader/include_search.hpp"
@@ -17,6 +18,7 @@ using loader::fail;
 using lisp::NIL;
 
 struct Loader::Impl {
+  lisp::Interpreter* interp = nullptr;
   std::vector<Domain> domains;  // definition order, a redefinition replaces in place
   lisp::SymbolId current_domain = 0;
   std::vector<Problem> problems;
@@ -52,6 +54,7 @@ struct Loader::Impl {
     // The file is read before its forms run; handing the form back lets it run in its place
     // among the top-level forms, as Lisp's read-eval-read-eval `load` would.
     if (form.is_cons() && loader::is_symbol_named(lisp::car(form), "MAKE-PROBLEM")) return form;
+    if (interp != nullptr) return interp->eval(form, loc);
     fail(loc, fmt::format("unsupported read-time evaluation #.{}: only (make-problem ...) and (merge-pathnames ...) are "
                           "supported",
                           loader::brief(form)));
@@ -139,14 +142,15 @@ struct Loader::Impl {
       return;
     if (name == "DEFDOMAIN") return define_domain(form, loc);
     if (name == "DEFPROBLEM") return add_problem(loader::parse_defproblem(form, loc));
-    if (name == "MAKE-PROBLEM") return call_make_problem(form, loc);
     if (name == "DEF-PROBLEM-SET") return define_problem_set(loader::second(form), loader::third(form), loc);
+    if (name == "DEFCLASS") return define_class(form, loc);
+    if (interp != nullptr && name != "EVAL-WHEN" && name != "PROGN") return interp->load_toplevel(form, loc);
+    if (name == "MAKE-PROBLEM") return call_make_problem(form, loc);
     if (name == "MAKE-PROBLEM-SET") {
       Elem n = literal_argument({loader::second(form), loc});
       Elem l = literal_argument({loader::third(form), loc});
       return define_problem_set(n.value, l.value, loc);
     }
-    if (name == "DEFCLASS") return define_class(form, loc);
     if (name == "EVAL-WHEN") {
       if (loads_at_load_time(loader::second(form))) body(lisp::cdr(lisp::cdr(form)), loc, depth);
       return;
@@ -168,6 +172,8 @@ struct Loader::Impl {
     helpers.push_back({form, loc});
   }
 
+  void register_host_forms();
+
   static bool contains_defdomain(Value tree) {
     if (tree.is_symbol()) return loader::is_symbol_named(tree, "DEFDOMAIN");
     while (tree.is_cons()) {
@@ -178,7 +184,36 @@ struct Loader::Impl {
   }
 };
 
-Loader::Loader() : impl_(std::make_unique<Impl>()) {}
+void Loader::Impl::register_host_forms() {
+  using lisp::intern;
+  auto special = [this](const char* name, std::function<void(Value, SourceLoc)> fn) {
+    interp->define_special(intern(name), [fn = std::move(fn)](Value form, SourceLoc loc) {
+      fn(form, loc);
+      return NIL;
+    });
+  };
+  special("DEFDOMAIN", [this](Value form, SourceLoc loc) { define_domain(form, loc); });
+  special("DEFPROBLEM", [this](Value form, SourceLoc loc) { add_problem(loader::parse_defproblem(form, loc)); });
+  special("DEF-PROBLEM-SET", [this](Value form, SourceLoc loc) { define_problem_set(loader::second(form), loader::third(form), loc); });
+  special("FIND-PLANS", [](Value, SourceLoc) {});
+  special("DO-PROBLEMS", [](Value, SourceLoc) {});
+  interp->define_function(intern("MAKE-PROBLEM"), [this](std::span<const Value> args, SourceLoc loc) {
+    std::vector<Elem> elems;
+    for (Value a : args) elems.push_back({a, loc});
+    add_problem(loader::make_problem(elems, loc));
+    return NIL;
+  });
+  interp->define_function(intern("MAKE-PROBLEM-SET"), [this](std::span<const Value> args, SourceLoc loc) {
+    if (args.size() != 2) fail(loc, "make-problem-set: expected a name and a list of problem names");
+    define_problem_set(args[0], args[1], loc);
+    return NIL;
+  });
+}
+
+Loader::Loader(lisp::Interpreter* interpreter) : impl_(std::make_unique<Impl>()) {
+  impl_->interp = interpreter;
+  if (interpreter != nullptr) impl_->register_host_forms();
+}
 Loader::~Loader() = default;
 
 void Loader::load_file(const std::string& path) {

@@ -4,8 +4,12 @@
 // defines and then calls: define-blocks-domain, logistics-domain, ...), defproblem,
 // make-problem, make-problem-set, def-problem-set, #.(make-problem ...), eval-when / progn /
 // let wrappers, defclass of domain classes; in-package, defpackage and find-plans calls are
-// skipped (the oracle runs skipped them too). Lisp helper definitions (defun, defparameter,
-// defvar, setf ...) are kept, in order, for the Lisp evaluator.
+// skipped (the oracle runs skipped them too).
+// With an interpreter, every other form runs in it as it is loaded (defdomain, defproblem,
+// make-problem, ... are registered in it as host specials / functions, so they also work
+// inside functions the file defines and calls, and make-problem's arguments are evaluated).
+// Without one, Lisp helper forms (defun, defparameter, setf ...) are only collected in order
+// (helper_forms) and make-problem takes quoted arguments only.
 #include <memory>
 #include <optional>
 #include <string>
@@ -15,11 +19,16 @@
 #include "parsers/lisp_reader.hpp"
 #include "shop/model/domain.hpp"
 
+namespace sc::lisp {
+class Interpreter;
+}
+
 namespace sc::shop {
 
 class Loader {
  public:
-  Loader();
+  // `interpreter` (may be null) must outlive the loader.
+  explicit Loader(lisp::Interpreter* interpreter = nullptr);
   ~Loader();
   Loader(const Loader&) = delete;
   Loader& operator=(const Loader&) = delete;
@@ -35,7 +44,7 @@ class Loader {
   // The domain SHOP3's find-plans uses: `explicit_domain` if given, else the problem's own
   // domain name, else the most recently defined domain. Throws when there is none.
   [[nodiscard]] const Domain& domain_for(const Problem& problem, lisp::SymbolId explicit_domain = 0) const;
-  // Lisp helper forms (defun, defparameter, ...) in load order, for the evaluator.
+  // Without an interpreter: the Lisp helper forms (defun, defparameter, ...) in load order.
   [[nodiscard]] const std::vector<parsers::LispForm>& helper_forms() const;
 
   // A name given on the command line read as the Lisp reader would read it (`foo` -> FOO).
