@@ -230,6 +230,7 @@ class Heap {
 // detects int128 overflow with __builtin_*_overflow and throws sc::Error.
 Value make_integer(int64_t n);
 Value make_integer(int128 n);
+inline Value make_integer(int n) { return make_integer(int64_t{n}); }
 inline bool is_integer(Value v) { return v.is_fixnum() || v.is_kind(Kind::Bignum); }
 inline int128 integer_value(Value v) {  // precondition: is_integer(v)
   return v.is_fixnum() ? int128{v.as_fixnum()} : static_cast<const Bignum*>(v.as_object())->value();
