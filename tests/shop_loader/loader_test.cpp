@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "lisp/interpreter.hpp"
 #include "lisp/printer.hpp"
 #include "shop/loader/checks.hpp"
 #include "shop/loader/loader.hpp"
@@ -156,6 +157,23 @@ TEST(ShopLoader, DomainDefinedInsideAFunctionThatTheFileCalls) {
     (eval-when (:load-toplevel :execute) (define-it))
     (defproblem p wrapped () ((!a))))");
   EXPECT_EQ(name(only_domain(l).name), "WRAPPED");
+}
+
+TEST(ShopLoader, WithTheInterpreterFormsRunInOrderAndArgumentsAreEvaluated) {
+  lisp::Interpreter interp;
+  Loader l(&interp);
+  l.load_text("interp.lisp", R"(
+    (defparameter *world* '((at home) (fuel 3)))
+    (defun define-it ()
+      (let ((*define-silently* t))
+        (defdomain (wrapped :redefine-ok t) ((:operator (!go ?to) () () ((at ?to)))))))
+    (eval-when (:load-toplevel :execute) (define-it))
+    (make-problem 'trip 'wrapped (append *world* (list '(extra 1))) '((!go shop))))");
+  ASSERT_EQ(l.problems().size(), 1u);
+  EXPECT_EQ(name(l.domain_for(l.problems()[0]).name), "WRAPPED");
+  EXPECT_EQ(print(lisp::list_from(l.problems()[0].state)), "((AT HOME) (FUEL 3) (EXTRA 1))");
+  EXPECT_TRUE(l.helper_forms().empty());
+  EXPECT_EQ(print(interp.eval(lisp::list({lisp::sym("LENGTH"), lisp::sym("*WORLD*")}))), "2");
 }
 
 TEST(ShopLoader, IncludeOfAPddlDomainFile) {

@@ -1,4 +1,4 @@
-; expect: 3:1 with-open-file
+; expect: 3:2 unsupported Lisp form (WITH-OPEN-FILE
 ; A helper form outside the supported Lisp subset.
 (with-open-file (s "/etc/hostname") (read-line s))
 
