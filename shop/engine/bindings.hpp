@@ -3,6 +3,7 @@
 // prover (a frame is a schema's standardisation: fresh cells, no copied terms), with a
 // trail for undo. A cell is unbound, bound to a Lisp value, or a reference to another cell.
 #include <cstdint>
+#include <functional>
 #include <unordered_map>
 #include <vector>
 
@@ -22,7 +23,11 @@ class Bindings {
   struct Cell {
     Value value = kUnbound;
     uint32_t ref = ~0u;
+    uint32_t term = ~0u;  // bound to a compound pattern (structure sharing): terms[term] in frame term_base
+    uint32_t term_base = 0;
   };
+  // Builds the datum of a structure binding (set by the prover's term helpers).
+  std::function<Value(uint32_t term, uint32_t base)> materialize_structure;
 
   uint32_t push_frame(uint32_t n) {
     auto base = static_cast<uint32_t>(cells_.size());
@@ -36,7 +41,17 @@ class Bindings {
     while (cells_[c].ref != ~0u) c = cells_[c].ref;
     return c;
   }
-  [[nodiscard]] Value value(uint32_t c) const { return cells_[deref(c)].value; }
+  [[nodiscard]] Value value(uint32_t c) const {
+    const Cell& cell = cells_[deref(c)];
+    if (cell.term != ~0u) return materialize_structure(cell.term, cell.term_base);
+    return cell.value;
+  }
+  [[nodiscard]] const Cell& cell(uint32_t c) const { return cells_[c]; }
+  void bind_structure(uint32_t c, uint32_t term, uint32_t base) {
+    cells_[c].term = term;
+    cells_[c].term_base = base;
+    trail_.push_back(c);
+  }
   void bind(uint32_t c, Value v) {
     cells_[c].value = v;
     trail_.push_back(c);

@@ -48,6 +48,7 @@ void AnswerSet::reorder(const std::vector<uint32_t>& order) {
 
 bool Terms::unify_cell(uint32_t cell, Value v) {
   uint32_t c = b_.deref(cell);
+  if (b_.cell(c).term != ~0u) return unify(d_.terms[b_.cell(c).term], b_.cell(c).term_base, v);
   Value cur = b_.value(c);
   if (!is_unbound(cur)) return lisp::equal(cur, v);
   if (v.is_symbol() && b_.has_task_vars()) {
@@ -94,6 +95,14 @@ bool Terms::unify(const Term& t, uint32_t base, Value v) {
 }
 
 bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b) {
+  if (a.kind == Term::Var && b_.cell(b_.deref(base_a + a.slot)).term != ~0u) {
+    const auto& cell = b_.cell(b_.deref(base_a + a.slot));
+    return unify(d_.terms[cell.term], cell.term_base, b, base_b);
+  }
+  if (b.kind == Term::Var && b_.cell(b_.deref(base_b + b.slot)).term != ~0u) {
+    const auto& cell = b_.cell(b_.deref(base_b + b.slot));
+    return unify(a, base_a, d_.terms[cell.term], cell.term_base);
+  }
   if (a.kind == Term::Var && b.kind == Term::Var) {
     uint32_t ca = b_.deref(base_a + a.slot);
     uint32_t cb = b_.deref(base_b + b.slot);
@@ -124,7 +133,12 @@ bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b
   if (b.kind == Term::Var || b.kind == Term::Const) {
     if (b.kind == Term::Var) {
       Value vb = b_.value(base_b + b.slot);
-      if (is_unbound(vb)) return unify(b, base_b, materialize(a, base_a));
+      if (is_unbound(vb)) {
+        // a is a compound pattern: share it instead of copying, so that its variables stay live
+        if (ground(a, base_a)) return unify(b, base_b, materialize(a, base_a));
+        b_.bind_structure(b_.deref(base_b + b.slot), term_index(a), base_a);
+        return true;
+      }
       return unify(a, base_a, vb);
     }
     return unify(a, base_a, b.value);
@@ -132,7 +146,11 @@ bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b
   // a is Var or Const, b is a List
   if (a.kind == Term::Var) {
     Value va = b_.value(base_a + a.slot);
-    if (is_unbound(va)) return unify(a, base_a, materialize(b, base_b));
+    if (is_unbound(va)) {
+      if (ground(b, base_b)) return unify(a, base_a, materialize(b, base_b));
+      b_.bind_structure(b_.deref(base_a + a.slot), term_index(b), base_b);
+      return true;
+    }
     return unify(b, base_b, va);
   }
   return unify(b, base_b, a.value);
@@ -172,8 +190,11 @@ bool Terms::ground(const Term& t, uint32_t base) const {
   switch (t.kind) {
     case Term::Const:
       return true;
-    case Term::Var:
-      return !is_unbound(b_.value(base + t.slot));
+    case Term::Var: {
+      const auto& cell = b_.cell(b_.deref(base + t.slot));
+      if (cell.term != ~0u) return ground(d_.terms[cell.term], cell.term_base);
+      return !is_unbound(cell.value);
+    }
     case Term::List:
       for (uint32_t i = 0; i < t.count + (t.dotted ? 1u : 0u); ++i) {
         if (!ground(d_.terms[t.first + i], base)) return false;
@@ -511,6 +532,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
   for (uint32_t i = 0; i < arity; ++i) {
     const Term& t = d_.terms[g.args.first + i];
     Value v = t.kind == Term::Const ? t.value : t.kind == Term::Var ? b_.value(base + t.slot) : kUnbound;
+    if (t.kind == Term::Var && !is_unbound(v) && !terms_.ground(t, base)) v = kUnbound;
     if (!is_unbound(v) && v.is_symbol() && b_.has_task_vars() && b_.cell_named(v.as_symbol()) != ~0u) v = kUnbound;
     is_bound[i] = !is_unbound(v);
     values[i] = v;

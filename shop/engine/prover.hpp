@@ -42,7 +42,9 @@ class AnswerSet {
 // Term helpers shared with the search (heads, effects, tasks).
 class Terms {
  public:
-  Terms(const CompiledDomain& d, Bindings& b) : d_(d), b_(b) {}
+  Terms(const CompiledDomain& d, Bindings& b) : d_(d), b_(b) {
+    b_.materialize_structure = [this](uint32_t term, uint32_t base) { return materialize(d_.terms[term], base); };
+  }
   // Unifies a pattern in frame `base` with a datum (task variables in the datum unify as
   // variables). Records bindings on the trail; the caller undoes on failure.
   bool unify(const Term& t, uint32_t base, Value v);
@@ -55,6 +57,7 @@ class Terms {
 
  private:
   bool unify_cell(uint32_t cell, Value v);
+  [[nodiscard]] uint32_t term_index(const Term& t) const { return static_cast<uint32_t>(&t - d_.terms.data()); }
   const CompiledDomain& d_;
   Bindings& b_;
 };
