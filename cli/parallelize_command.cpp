@@ -1,5 +1,5 @@
-// shopchimp parallelize PLAN --resources MAP [--durations FILE] [--format text|json]
-//                      [--gantt FILE.svg]
+// shopchimp parallelize PLAN --resources MAP [--durations FILE] [--plan N]
+//                      [--format text|json] [--gantt FILE.svg]
 // The resource post-pass of thesis §3.4.4 on a SHOP plan file: orders only the actions that
 // share a resource and reports the earliest-start schedule and its makespan.
 #include <fmt/format.h>
@@ -29,6 +29,7 @@ struct ParallelizeOptions {
   std::string durations;
   std::string format = "text";
   std::string gantt;
+  size_t which = 1;
 };
 
 void write_file(const std::string& path, const std::string& text) {
@@ -84,7 +85,7 @@ std::string json_report(const plan::PostpassResult& result) {
 void run(const ParallelizeOptions& options) {
   plan::ResourceMap map = plan::ResourceMap::load(options.resources);
   if (!options.durations.empty()) map.load_durations(options.durations);
-  plan::Plan serial = plan::load_shop_plan(options.plan);
+  plan::Plan serial = plan::load_shop_plan(options.plan, options.which);
   plan::PostpassResult result = plan::parallelize(serial, map);
   if (!options.gantt.empty()) {
     // The serial plan with the same resources and durations, for the picture above it.
@@ -114,6 +115,8 @@ void add_parallelize_command(CLI::App& app) {
       ->required();
   command->add_option("--durations", options->durations,
                       "durations file: lines 'operator duration' (override the map)");
+  command->add_option("--plan", options->which, "which plan of a file holding several (from 1)")
+      ->check(CLI::PositiveNumber);
   command->add_option("--format", options->format, "output format")
       ->check(CLI::IsMember({"text", "json"}));
   command->add_option("--gantt", options->gantt,

@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <queue>
 #include <string_view>
 
 #include "plan/check.hpp"
@@ -87,26 +88,34 @@ struct Section {
   [[nodiscard]] double height() const { return kHeaderHeight + lanes_height() + kAxisHeight; }
 };
 
-// Greedy interval partitioning: each action takes the first row that is free at its start.
+// Interval partitioning: each action, by start time, takes the row that frees up first if
+// that row is free at its start, else a new row. A heap keeps this O(n log n) even when
+// thousands of unassigned actions all start at 0.
 void assign_rows(Lane& lane, const Plan& plan) {
   std::vector<size_t> order(lane.actions.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto start = [&](size_t k) { return plan.actions[lane.actions[k]].time->earliest_start; };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return start(a) < start(b); });
-  std::vector<double> row_end;
+  using RowEnd = std::pair<double, size_t>;  // end time, row; ties go to the lower row
+  std::priority_queue<RowEnd, std::vector<RowEnd>, std::greater<>> free_at;
+  size_t rows = 0;
   lane.row_of.assign(lane.actions.size(), 0);
   for (size_t k : order) {
     const TimeWindow& t = *plan.actions[lane.actions[k]].time;
     // An instantaneous action still occupies its instant.
     double end = t.earliest_end > t.earliest_start ? static_cast<double>(t.earliest_end)
                                                     : static_cast<double>(t.earliest_start) + 1e-6;
-    size_t row = 0;
-    while (row < row_end.size() && row_end[row] > static_cast<double>(t.earliest_start)) ++row;
-    if (row == row_end.size()) row_end.push_back(end);
-    row_end[row] = end;
+    size_t row = rows;
+    if (!free_at.empty() && free_at.top().first <= static_cast<double>(t.earliest_start)) {
+      row = free_at.top().second;
+      free_at.pop();
+    } else {
+      ++rows;
+    }
+    free_at.emplace(end, row);
     lane.row_of[k] = row;
   }
-  lane.rows = std::max<size_t>(1, row_end.size());
+  lane.rows = std::max<size_t>(1, rows);
 }
 
 Section build_section(const Plan& input) {

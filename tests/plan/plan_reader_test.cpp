@@ -61,6 +61,29 @@ TEST(PlanReader, ReadsShopchimpOutputAndPrintedPlanLists) {
   EXPECT_TRUE(read_text(";; nothing\n").actions.empty());
 }
 
+TEST(PlanReader, SelectsOnePlanOfSeveral) {
+  uint32_t text = test::add_source("two.txt",
+                                   "; problem P\n; plan 1 of 2: length 1, cost 1.0\n(!A)\n"
+                                   "; plan 2 of 2: length 2, cost 2.0\n(!B)\n(!C X)\n");
+  EXPECT_EQ(read_shop_plan(text).actions.size(), 1u);
+  Plan second = read_shop_plan(text, 2);
+  ASSERT_EQ(second.actions.size(), 2u);
+  EXPECT_EQ(second.actions[1].args, (std::vector<std::string>{"X"}));
+  try {
+    read_shop_plan(text, 3);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.render(), "two.txt:1:1: error: plan 3 was asked for, but the file holds 2 plan(s)");
+  }
+
+  uint32_t lisp = test::add_source("plans.lisp", "(((!A X) 1.0) NIL ((!B) 1.0 (!C) 1.0))\n");
+  EXPECT_EQ(read_shop_plan(lisp, 1).actions.size(), 1u);
+  EXPECT_TRUE(read_shop_plan(lisp, 2).actions.empty());
+  EXPECT_EQ(read_shop_plan(lisp, 3).total_cost, "2.0");
+  EXPECT_THROW(read_shop_plan(lisp, 4), Error);
+  EXPECT_THROW(read_shop_plan(test::add_source("one.lisp", "((!A) 1.0)"), 2), Error);
+}
+
 TEST(PlanReader, ReportsMalformedPlansWithTheirLocation) {
   EXPECT_EQ(error_of("(!A x)\n(!B y\n", "e1.plan"),
             "e1.plan:2:1: error: list opened here is never closed: expected ')'");
