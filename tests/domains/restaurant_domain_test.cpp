@@ -11,7 +11,6 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
-#include <stdexcept>
 #include <set>
 #include <string>
 #include <vector>
@@ -46,8 +45,11 @@ std::vector<fs::path> problem_files() {
 
 std::string name(lisp::SymbolId id) { return lisp::SymbolTable::global().name(id); }
 
+// The loader runs every form in the interpreter, so make-problem's arguments
+// ((append *restaurant-world* '(...)) after world.lisp) are evaluated as in SHOP3.
 struct Loaded {
-  shop::Loader loader;
+  lisp::Interpreter interpreter;
+  shop::Loader loader{&interpreter};
   const shop::Problem* problem = nullptr;
   const shop::Domain* domain = nullptr;
 };
@@ -61,25 +63,10 @@ fs::path expected_plan(const fs::path& problem_file) {
   return kDir / "expected" / (problem_file.stem().string() + ".plan");
 }
 
-// The problem as a plain defproblem. SHOP3's make-problem evaluates its arguments, here
-// (append *restaurant-world* '(...)); the loader takes only quoted data so far, so the test
-// evaluates them with the project's Lisp interpreter after loading world.lisp.
-std::string as_defproblem(const fs::path& problem_file) {
-  const auto forms = parsers::read_lisp_file(problem_file.string());
-  if (forms.size() != 1) throw std::runtime_error(problem_file.string() + ": expected one form");
-  lisp::Value form = forms[0].value;
-  if (lisp::symbol_name(lisp::car(form)) != "MAKE-PROBLEM") return read_text(problem_file);
-  lisp::Interpreter interpreter;
-  for (const auto& w : parsers::read_lisp_file((kDir / "world.lisp").string())) interpreter.load_toplevel(w.value, w.loc);
-  std::string text = "(defproblem";
-  for (lisp::Value arg = lisp::cdr(form); arg.is_cons(); arg = lisp::cdr(arg))
-    text += " " + lisp::print(interpreter.eval(lisp::car(arg), forms[0].loc));
-  return text + ")";
-}
-
 void load(Loaded& l, const fs::path& problem_file) {
   l.loader.load_file((kDir / "restaurant.lisp").string());
-  l.loader.load_text(problem_file.string(), as_defproblem(problem_file));
+  l.loader.load_file((kDir / "world.lisp").string());  // *restaurant-world*
+  l.loader.load_file(problem_file.string());
   ASSERT_EQ(l.loader.problems().size(), 1u) << problem_file;
   l.problem = &l.loader.problems().front();
   l.domain = &l.loader.domain_for(*l.problem);
@@ -143,8 +130,7 @@ void for_each_problem(const std::function<void(const fs::path&, const Loaded&, s
   for (const auto& f : problem_files()) {
     Loaded l;
     ASSERT_NO_FATAL_FAILURE(load(l, f));
-    lisp::Interpreter interpreter;
-    shop::Planner planner(*l.domain, interpreter);
+    shop::Planner planner(*l.domain, l.interpreter);
     body(f, l, planner);
   }
 }
