@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -122,6 +123,13 @@ void run_row(benchmark::State& state, const Row& row) {
   }
   Outcome o;
   o.matched = !result.plans.empty() && ours == oracle_plan(row);
+  if (!o.matched && std::getenv("SHOP_BENCH_SHOW_MISMATCH") != nullptr) {
+    std::vector<std::string> want = oracle_plan(row);
+    for (size_t i = 0; i < std::max(ours.size(), want.size()); ++i) {
+      std::fprintf(stderr, "%s %-60s | %s\n", i < ours.size() && i < want.size() && ours[i] == want[i] ? " " : "*",
+                   i < ours.size() ? ours[i].c_str() : "-", i < want.size() ? want[i].c_str() : "-");
+    }
+  }
   o.shop3_ms = row.cpu_ms;
   o.ours_ms = result.stats.seconds * 1000.0;
   state.counters["shop3_ms"] = row.cpu_ms;
