@@ -21,10 +21,10 @@ struct Result {
   std::string err;
 };
 
-Result run_shop(const std::vector<std::string>& args) {
-  std::string cmd = std::string("'") + SHOPCHIMP_BINARY + "' shop";
+Result run_tool(const std::string& sub, const std::vector<std::string>& args, const std::string& redirect) {
+  std::string cmd = std::string("'") + SHOPCHIMP_BINARY + "' " + sub;
   for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " 2>&1 >/dev/null";
+  cmd += redirect;
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -35,6 +35,8 @@ Result run_shop(const std::vector<std::string>& args) {
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
 }
+
+Result run_shop(const std::vector<std::string>& args) { return run_tool("shop", args, " 2>&1 >/dev/null"); }
 
 std::vector<std::string> case_names() {
   std::vector<std::string> names;
@@ -78,6 +80,26 @@ TEST(ShopCli, MissingFileIsBadInput) {
 TEST(ShopCli, BadWhichIsBadInput) {
   const Result r = run_shop({(kCases / "wrong_arity.lisp").string(), "--which", "sideways"});
   EXPECT_EQ(r.code, 2) << r.err;
+}
+
+// validate: replays a plan and names the first operator whose precondition fails.
+TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
+  const auto dir = fs::temp_directory_path() / "shopchimp-validate-test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "d.lisp") << "(defdomain swap ((:operator (!pickup ?a) () () ((have ?a)))\n"
+                                   "  (:operator (!drop ?a) ((have ?a)) ((have ?a)) ())))\n";
+  std::ofstream(dir / "p.lisp") << "(defproblem p swap ((have banjo)) ((!drop banjo)))\n";
+  std::ofstream(dir / "good.plan") << "(!DROP BANJO) 1.0\n(!PICKUP KIWI) 1.0\n";
+  std::ofstream(dir / "bad.plan") << "; a comment\n(!drop banjo)\n(!drop banjo)\n";
+  const auto args = [&](const char* plan) {
+    return std::vector<std::string>{(dir / "d.lisp").string(), (dir / "p.lisp").string(), (dir / plan).string()};
+  };
+  const Result good = run_tool("validate", args("good.plan"), " 2>&1");
+  EXPECT_EQ(good.code, 0) << good.err;
+  EXPECT_NE(good.err.find("valid: 2 steps, cost 2.0"), std::string::npos) << good.err;
+  const Result bad = run_tool("validate", args("bad.plan"), " 2>&1");
+  EXPECT_EQ(bad.code, 1) << bad.err;
+  EXPECT_NE(bad.err.find("invalid: step 2 (!DROP BANJO)"), std::string::npos) << bad.err;
 }
 
 }  // namespace
