@@ -1,47 +1,12 @@
 // `shopchimp parallelize` end to end: files in, report and SVG out, exit codes.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <filesystem>
-#include <fstream>
-
-#include "test_support.hpp"
+#include "cli_test.hpp"
 
 namespace sc::plan {
 namespace {
 
-namespace fs = std::filesystem;
-
-class ParallelizeCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("shopchimp-parallelize-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  std::string write(const std::string& name, const std::string& text) {
-    std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-
-  // Runs shopchimp with `args`; returns the exit code, fills out_ and err_.
-  int run(const std::string& args) {
-    std::string out = (dir_ / "stdout").string();
-    std::string err = (dir_ / "stderr").string();
-    int status = std::system((std::string(SHOPCHIMP_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
-    out_ = test::read_file(out);
-    err_ = test::read_file(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  fs::path dir_;
-  std::string out_;
-  std::string err_;
-};
+class ParallelizeCli : public test::CliTest {};
 
 const char* const kPlan =
     ";; five actions\n(!A) 1.0\n(!B) 1.0\n(!C) 1.0\n(!D) 1.0\n(!E) 1.0\n";
