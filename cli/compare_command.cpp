@@ -1,12 +1,12 @@
 // shopchimp compare [--shop-domain FILE... --shop-problem FILE --resources MAP
-//                    [--durations FILE] [--problem NAME]]
+//                    [--durations FILE] [--problem NAME] [--shop-ms-per-unit N]]
 //                   [--chimp-domain DDL --chimp-problem PDL] [--format text|markdown|json]
 //                   [--gantt FILE.svg] [--time-limit S]
 // Side by side on one problem: SHOP's totally ordered plan (scheduled serially with the
 // resource map's durations), the same plan after the resource post-pass, and CHIMP's plan.
 // Prints plan length, makespan, lanes, maximal parallelism and cost of each, and with
-// --gantt draws them stacked on one time axis. The SHOP plans' time unit is the map's; CHIMP's
-// is ms (the table says so).
+// --gantt draws them stacked on one time axis. The SHOP plans' time unit is the map's
+// (--shop-ms-per-unit converts it to CHIMP's ms; the table names the units).
 #include <fmt/format.h>
 
 #include <fstream>
@@ -36,6 +36,7 @@ struct CompareOptions {
   std::string resources;
   std::string durations;
   std::string shop_time_unit;
+  int64_t shop_ms_per_unit = 0;
   std::string chimp_domain;
   std::string chimp_problem;
   std::string format = "text";
@@ -105,6 +106,10 @@ void run(const CompareOptions& o) {
       plan::Plan serial_timed = parallel.plan;  // same resources, one action at a time
       serial_timed.planner = "shop";
       plan::schedule_serially(serial_timed, [&](const plan::Action& a) { return map.duration_of(a); });
+      if (o.shop_ms_per_unit > 0) {
+        plan::scale_times(serial_timed, o.shop_ms_per_unit, "ms");
+        plan::scale_times(parallel.plan, o.shop_ms_per_unit, "ms");
+      }
       plans.push_back(std::move(serial_timed));
       plans.push_back(std::move(parallel.plan));
     } else {
@@ -145,6 +150,9 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--resources", o->resources, "post-pass resource map (see `parallelize --help`)");
   command->add_option("--durations", o->durations, "durations file overriding the map's");
   command->add_option("--shop-time-unit", o->shop_time_unit, "label of the map's duration unit, e.g. s");
+  command->add_option("--shop-ms-per-unit", o->shop_ms_per_unit,
+                      "convert the map's durations to ms (e.g. 1000 for seconds) for one axis with CHIMP")
+      ->check(CLI::PositiveNumber);
   command->add_option("--chimp-domain", o->chimp_domain, "CHIMP domain (.ddl)");
   command->add_option("--chimp-problem", o->chimp_problem, "CHIMP problem (.pdl)");
   command->add_option("--format", o->format, "text | markdown | json")

@@ -28,6 +28,16 @@ Plan with_times(const Plan& plan) {
   return copy;
 }
 
+void scale_times(Plan& plan, int64_t factor, const std::string& unit) {
+  for (auto& action : plan.actions) {
+    if (!action.time) continue;
+    TimeWindow& t = *action.time;
+    t = TimeWindow{t.earliest_start * factor, t.latest_start * factor, t.earliest_end * factor,
+                   t.latest_end * factor};
+  }
+  plan.time_unit = unit;
+}
+
 int64_t makespan(const Plan& plan) {
   int64_t end = 0;
   for (const auto& action : plan.actions)

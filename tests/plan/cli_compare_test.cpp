@@ -32,12 +32,12 @@ TEST_F(CompareCli, PostpassOfTheExpectedServeCoffeePlan) {
 TEST_F(CompareCli, ShopSerialPostpassAndChimpSideBySide) {
   std::string svg = (dir_ / "compare.svg").string();
   int code = run("compare --shop-domain " + shop_dir + "/restaurant.lisp --shop-problem " + shop_dir +
-                 "/serve-coffee-1.lisp --resources " + shop_dir + "/resources.tsv --shop-time-unit s" +
+                 "/serve-coffee-1.lisp --resources " + shop_dir + "/resources.tsv --shop-ms-per-unit 1000" +
                  " --chimp-domain " + chimp_dir + "/restaurant.ddl --chimp-problem " + chimp_dir +
                  "/serve_coffee.pdl --format markdown --gantt " + svg);
   ASSERT_EQ(code, 0) << out_ << err_;
-  EXPECT_NE(out_.find("| shop | 18 | 165 s |"), std::string::npos) << out_;
-  EXPECT_NE(out_.find("| shop+postpass | 18 | 138 s |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| shop | 18 | 165000 ms | 5 | 1 | 18.0 |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| shop+postpass | 18 | 138000 ms | 5 | 3 | 18.0 |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("| chimp | "), std::string::npos) << out_;
   std::string picture = test::read_file(svg);
   EXPECT_EQ(test::xml_syntax_error(picture), "");

@@ -37,6 +37,15 @@ TEST(Schedule, UntimedPlansGetUnitSerialTimes) {
   EXPECT_EQ(makespan(with_times(plan)), 2);
 }
 
+TEST(Schedule, ScalingTimesScalesTheMakespan) {
+  Plan plan = timed({{0, 1, 2, 3}, {2, 3, 5, 6}});
+  scale_times(plan, 1000, "ms");
+  EXPECT_EQ(plan.time_unit, "ms");
+  EXPECT_EQ(makespan(plan), 5000);
+  EXPECT_EQ(plan.actions[0].time->latest_start, 1000);
+  EXPECT_EQ(plan.actions[1].time->latest_end, 6000);
+}
+
 TEST(Schedule, MaxParallelismTreatsIntervalsAsHalfOpen) {
   // [0,2) [2,4) touch but do not overlap; [1,3) overlaps both.
   EXPECT_EQ(max_parallelism(timed({{0, 0, 2, 2}, {2, 2, 4, 4}})), 1u);
