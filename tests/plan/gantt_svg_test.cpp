@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
 #include <set>
 
 #include "plan/postpass.hpp"
@@ -23,12 +22,19 @@ Plan timed_plan() {
   return plan;
 }
 
+// Values of `attribute` in every tag that starts with `element_start`, in document order.
+// (Plain scanning: <regex> trips GCC 12's -Wmaybe-uninitialized under the sanitizers.)
 std::vector<std::string> attribute_values(const std::string& svg, const std::string& element_start,
                                           const std::string& attribute) {
   std::vector<std::string> values;
-  std::regex pattern(element_start + "[^>]* " + attribute + "=\"([^\"]*)\"");
-  for (auto it = std::sregex_iterator(svg.begin(), svg.end(), pattern); it != std::sregex_iterator(); ++it)
-    values.push_back((*it)[1]);
+  std::string key = " " + attribute + "=\"";
+  for (size_t at = svg.find(element_start); at != std::string::npos; at = svg.find(element_start, at + 1)) {
+    size_t tag_end = svg.find('>', at);
+    size_t value = svg.find(key, at);
+    if (value == std::string::npos || value > tag_end) continue;
+    value += key.size();
+    values.push_back(svg.substr(value, svg.find('"', value) - value));
+  }
   return values;
 }
 
