@@ -46,6 +46,7 @@ enum class GoalKind : uint8_t {
   Bagof,      // (bagof ?t g ?out)
   Enforce,    // (enforce g fmt args...)
   Meta,       // a variable used as a goal: its value, a ground atom, must hold
+  Malformed,  // not a logical expression: an error only when the prover reaches it (as SHOP3)
 };
 
 // A sequence of goals solved head first (an implicit conjunction).
@@ -105,6 +106,7 @@ struct Effect {
   std::vector<uint32_t> atoms;  // Forall: Effect ids (atoms / protections)
   Term list;                    // Splice: the variable
   bool protected_atom = false;  // Splice of (:protection ?g): the value is one atom
+  bool single_atom = false;     // Splice of an item ?g: the value is one atom (or (:protection a))
   SourceLoc loc;
 };
 
@@ -115,6 +117,7 @@ struct CompiledOperator {
   Precondition pre;
   std::vector<uint32_t> deletes;  // Effect ids
   std::vector<uint32_t> adds;
+  bool written_order = false;  // PDDL action: effects apply in written order (SHOP3 appends them)
   bool constant_cost = true;
   Value cost;          // when constant
   uint32_t cost_form = 0;

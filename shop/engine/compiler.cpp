@@ -186,7 +186,11 @@ class Compiler {
       return new_goal(std::move(meta));
     }
     if (!g.is_cons() || !car(g).is_symbol() || is_var(car(g))) {
-      throw Error("expected a logical expression, found " + brief(g), loc);
+      Goal bad;  // SHOP3 rejects it only when a branch actually tries it
+      bad.kind = GoalKind::Malformed;
+      bad.source = g;
+      bad.loc = loc;
+      return new_goal(std::move(bad));
     }
     Value head = car(g);
     Goal out;
@@ -397,6 +401,13 @@ class Compiler {
     SourceLoc loc = where(item, outer);
     Effect e;
     e.loc = loc;
+    if (is_var(item)) {  // :add (?fact): the atom ?fact is bound to when the operator applies
+      e.kind = Effect::Splice;
+      e.single_atom = true;
+      e.list = term(item, f);
+      d_.effects.push_back(std::move(e));
+      return static_cast<uint32_t>(d_.effects.size() - 1);
+    }
     if (!item.is_cons() || !car(item).is_symbol()) throw Error("expected an atom in an effect list, found " + brief(item), loc);
     if (named(car(item), "FORALL")) {
       if (lisp::length(item) != 4) throw Error("expected (forall (vars) bounds atoms), found " + brief(item), loc);
@@ -444,6 +455,35 @@ class Compiler {
     return out;
   }
 
+  // A PDDL :effect split into SHOP add and delete lists (SHOP3 extract-adds-and-deletes):
+  // `and` concatenates, (not a) deletes a, (forall vars bounds e) and (when c e) put the adds
+  // and the deletes of e under the same bounds, kept in written order.
+  static void split_pddl_effect(Value e, std::vector<Value>& adds, std::vector<Value>& dels) {
+    if (!e.is_cons()) {
+      if (!e.is_nil()) adds.push_back(e);  // compiled as an atom, which reports the error
+      return;
+    }
+    Value head = car(e);
+    if (named(head, "AND")) {
+      for (Value cell = cdr(e); cell.is_cons(); cell = cdr(cell)) split_pddl_effect(car(cell), adds, dels);
+    } else if (named(head, "NOT")) {
+      dels.push_back(nth(e, 1));
+    } else if ((named(head, "FORALL") && lisp::length(e) == 4) || (named(head, "WHEN") && lisp::length(e) == 3)) {
+      const bool forall = named(head, "FORALL");
+      Value vars = forall ? nth(e, 1) : NIL;
+      Value bounds = nth(e, forall ? 2 : 1);
+      std::vector<Value> inner_adds, inner_dels;
+      split_pddl_effect(nth(e, forall ? 3 : 2), inner_adds, inner_dels);
+      auto quantified = [&](const std::vector<Value>& atoms) {
+        return lisp::list({lisp::sym("FORALL"), vars, bounds, lisp::list_from(atoms)});
+      };
+      if (!inner_adds.empty()) adds.push_back(quantified(inner_adds));
+      if (!inner_dels.empty()) dels.push_back(quantified(inner_dels));
+    } else {
+      adds.push_back(e);  // an atom or (:protection a)
+    }
+  }
+
   void check_head(Value head, SourceLoc loc, const char* what) {
     if (!head.is_cons() || !car(head).is_symbol() || car(head).is_nil()) {
       throw Error(fmt::format("expected a {} head (name args...), found {}", what, brief(head)), loc);
@@ -459,8 +499,16 @@ class Compiler {
     c.head = terms(cdr(o.head), f, o.loc);
     c.pre = precondition(o.precondition, f, o.loc);
     c.pre_source = o.precondition;
-    c.deletes = effects(o.delete_list, f, o.loc);
-    c.adds = effects(o.add_list, f, o.loc);
+    if (o.pddl_action) {
+      std::vector<Value> adds, dels;
+      split_pddl_effect(o.effect, adds, dels);
+      c.deletes = effects(lisp::list_from(dels), f, o.loc);
+      c.adds = effects(lisp::list_from(adds), f, o.loc);
+      c.written_order = true;
+    } else {
+      c.deletes = effects(o.delete_list, f, o.loc);
+      c.adds = effects(o.add_list, f, o.loc);
+    }
     Value cost = o.cost;
     if (cost.is_nil()) cost = Value::single(1.0f);
     if (cost.is_fixnum() || cost.is_single() || cost.is_kind(lisp::Kind::Double) || cost.is_kind(lisp::Kind::Ratio)) {

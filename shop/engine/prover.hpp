@@ -29,7 +29,8 @@ class AnswerSet {
   void add(const Value* tuple);
   [[nodiscard]] uint32_t size() const { return count_; }
   [[nodiscard]] uint32_t width() const { return width_; }
-  [[nodiscard]] const Value* operator[](uint32_t i) const { return &values_[size_t{i} * width_]; }
+  // data(), not values_[...]: answers of a query without variables have width 0 (PDDL when).
+  [[nodiscard]] const Value* operator[](uint32_t i) const { return values_.data() + size_t{i} * width_; }
   void reorder(const std::vector<uint32_t>& order);
 
  private:

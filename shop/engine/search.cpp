@@ -235,8 +235,8 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   std::vector<uint32_t> dels, adds;
   effect_atoms_.clear();
   effect_args_.clear();
-  compute_effects(op.deletes, frame, dels);
-  compute_effects(op.adds, frame, adds);
+  compute_effects(op.deletes, frame, op.written_order, dels);
+  compute_effects(op.adds, frame, op.written_order, adds);
   for (uint32_t e : dels) {
     const EffectAtom& ea = effect_atoms_[e];
     if (ea.protection) {
@@ -292,7 +292,19 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   return out;
 }
 
-void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, std::vector<uint32_t>& out) {
+namespace {
+// The value of an effect item written as a variable: SHOP3 adds or deletes it as is, and
+// refuses one that is not a ground atom.
+Value bound_atom(Value v, SourceLoc loc) {
+  if (!v.is_cons() || !lisp::car(v).is_symbol()) {
+    throw Error("Attempting to add non-ground literal " + brief(v) + " to state", loc);
+  }
+  return v;
+}
+}  // namespace
+
+void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order,
+                             std::vector<uint32_t>& out) {
   // shop-union of (list d) with the set so far: the newest item goes to the front, an equal
   // earlier item is dropped. `order` keeps the list back to front.
   std::vector<uint32_t> order;
@@ -332,28 +344,31 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
     ea.nargs = static_cast<uint32_t>(effect_args_.size()) - ea.args;
     dedup_push(ea);
   };
-  for (uint32_t item : items) {
-    const Effect& e = d_.effects[item];
+  // Foralls nest in PDDL effects ((forall ... (when c e)) becomes a forall in a forall).
+  auto collect = [&](auto& self, const Effect& e) -> void {
     if (e.kind == Effect::Splice) {
       Value v = prover_.terms().materialize(e.list, base);
       if (e.protected_atom) push_value(lisp::list({lisp::sym(":PROTECTION"), v}), e.loc);
+      else if (e.single_atom) push_value(bound_atom(v, e.loc), e.loc);
       else for (Value atom : lisp::ListRange(v)) push_value(atom, e.loc);
-      continue;
+      return;
     }
     if (e.kind != Effect::Forall) {
       push(e, base);
-      continue;
+      return;
     }
     AnswerSet u;
     prover_.find_all(e.bounds, base, e.query_slots, u);
     for (uint32_t i = 0; i < u.size(); ++i) {
       size_t mark = b_.mark();
       prover_.apply(u[i], base, e.query_slots.data(), u.width());
-      for (uint32_t a : e.atoms) push(d_.effects[a], base);
+      for (uint32_t a : e.atoms) self(self, d_.effects[a]);
       b_.undo_to(mark);
     }
-  }
-  out.assign(order.rbegin(), order.rend());
+  };
+  for (uint32_t item : items) collect(collect, d_.effects[item]);
+  if (written_order) out.assign(order.begin(), order.end());
+  else out.assign(order.rbegin(), order.rend());
 }
 
 namespace {

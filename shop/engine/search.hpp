@@ -63,7 +63,7 @@ class Search : public StateView {
   [[nodiscard]] bool done() const;
 
   Applied apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why);
-  void compute_effects(const std::vector<uint32_t>& items, uint32_t base, std::vector<uint32_t>& out);
+  void compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order, std::vector<uint32_t>& out);
   uint32_t instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter);
   void reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key);
   Value task_value(uint32_t task) const;
