@@ -492,6 +492,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
       if (!holds(v)) return false;
       return solve(&rest, sc, just1);
     }
+    case GoalKind::Malformed:
+      throw Error("expected a logical expression, found " + lisp::print(g.source), g.loc);
     case GoalKind::Enforce: {
       AnswerSet u;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, just1);
