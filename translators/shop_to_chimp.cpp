@@ -32,6 +32,12 @@ std::string term_text(Value v) {
 
 bool is_variable(Value v) { return v.is_symbol() && lisp::symbol_info(v).variable; }
 
+// An add/delete item CHIMP can express: an atom, not a (forall ...) or (:protection ...).
+bool is_plain_atom(Value item) {
+  return item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword &&
+         lisp::symbol_name(lisp::car(item)) != "FORALL";
+}
+
 // One schema (operator or method) being written: its variables and value restrictions.
 class SchemaWriter {
  public:
@@ -144,8 +150,7 @@ class Translator {
     std::vector<Value> pre_atoms = pre.atoms;
     std::vector<size_t> deleted;
     for (Value item : ListRange(op.delete_list)) {
-      if (!item.is_cons() || !lisp::car(item).is_symbol() || lisp::symbol_info(lisp::car(item)).keyword ||
-          lisp::symbol_name(lisp::car(item)) == "FORALL") {
+      if (!is_plain_atom(item)) {
         warn(fmt::format("{}: delete {} dropped", name, lisp::print(item)));
         continue;
       }
@@ -165,8 +170,7 @@ class Translator {
     for (size_t i : deleted) out += fmt::format("  (Del p{})\n", i + 1);
     size_t effects = 0;
     for (Value item : ListRange(op.add_list)) {
-      if (!item.is_cons() || !lisp::car(item).is_symbol() || lisp::symbol_info(lisp::car(item)).keyword ||
-          lisp::symbol_name(lisp::car(item)) == "FORALL") {
+      if (!is_plain_atom(item)) {
         warn(fmt::format("{}: add {} dropped", name, lisp::print(item)));
         continue;
       }
