@@ -138,7 +138,14 @@ class Compiler {
   uint32_t list_of_goals(Value list, Frame& f, SourceLoc loc) {
     std::vector<uint32_t> out;
     for (Value cell = list; cell.is_cons(); cell = cdr(cell)) {
-      out.push_back(element(car(cell), f, where(cell, loc)));
+      // SHOP3 reads a goal list whose next element is a symbol as one atom made of the rest:
+      // ((different ?a ?b) hoist ?h) is (different ?a ?b) followed by (hoist ?h).
+      Value e = car(cell);
+      if (e.is_symbol() && !e.is_nil() && !is_var(e)) {
+        out.push_back(goal(cell, f, where(cell, loc)));
+        break;
+      }
+      out.push_back(element(e, f, where(cell, loc)));
     }
     return new_seq(std::move(out));
   }
