@@ -1,0 +1,280 @@
+// shop3_same_run: shopchimp's SHOP engine against the real SHOP3 (Lisp), both measured in the
+// same run on the same machine. For each row of ../shared/oracle/shop3/results.tsv (rows
+// SHOP3 never answered, `not-run`/`timeout`, are left out) it plans the problem with SHOP3
+// through bench/shop3/shop3-driver.lisp and with our engine in process, checks that the first
+// plans are identical (ignoring letter case) with equal cost, and prints per suite the rows,
+// identical plans, and the median and worst speed ratio (SHOP3 CPU ms / ours).
+//
+// Fair measurement: both sides time only the planning call (loading and domain compilation
+// excluded), as CPU time, with the same repeat rule: a first call (its plan is compared); if
+// under 1 s, repeats until they add up to --budget seconds (at least 3), median reported;
+// 1-20 s: one warm repeat; longer: the first call.
+//
+// Needs SBCL on PATH and SHOP3_DIR (a SHOP3 source tree with shop3/shop3.asd; SHOP3_LISP_PATH
+// may list further ASDF trees for its dependencies); without them it says so and exits 0.
+// Helper files the oracle does not ship (Rovers) and openstacks' PDDL file are looked up in
+// $SHOPCHIMP_FETCHED_DIR (default /work/fetched), as tests/shop_oracle does.
+//
+// Usage: shop3_same_run [--suites=a,b] [--budget=S] [--timeout=S] [--rows=N]
+//   --suites  exact suite names (default all)   --budget  repeat budget per problem (1 s)
+//   --timeout per side and problem (300 s)      --rows    at most N rows per suite
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "lisp/interpreter.hpp"
+#include "lisp/printer.hpp"
+#include "shop/engine/planner.hpp"
+#include "shop/loader/loader.hpp"
+#include "support/diagnostic.hpp"
+#include "support/limits.hpp"
+#include "tests/shop3_diff/shop3_client.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sc::test::lowercase;
+const std::string kOracle = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/shop3";
+
+struct Options {
+  std::vector<std::string> suites;
+  double budget = 1.0;
+  int timeout = 300;
+  size_t rows_per_suite = 0;
+};
+
+std::string fetched_dir() {
+  const char* env = std::getenv("SHOPCHIMP_FETCHED_DIR");
+  return env != nullptr ? env : "/work/fetched";
+}
+
+// "A + b + c": domain A, then helper files b and c beside A (or among the fetched Rovers
+// helpers), then the problem file. Empty when a helper is absent.
+std::vector<std::string> inputs_of(const sc::test::OracleRow& row) {
+  std::vector<std::string> names;
+  for (size_t start = 0;;) {
+    const size_t plus = row.domain_file.find(" + ", start);
+    names.push_back(row.domain_file.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (plus == std::string::npos) break;
+    start = plus + 3;
+  }
+  const fs::path domain = fs::path(kOracle) / names.front();
+  std::vector<std::string> files{domain.string()};
+  for (auto it = names.begin() + 1; it != names.end(); ++it) {
+    const fs::path candidates[] = {domain.parent_path() / *it, fs::path(fetched_dir()) / "rovers" / *it};
+    const auto found = std::find_if(std::begin(candidates), std::end(candidates), [](const fs::path& p) { return fs::exists(p); });
+    if (found == std::end(candidates)) return {};
+    files.push_back(found->string());
+  }
+  files.push_back(kOracle + "/" + row.problem_file);
+  return files;
+}
+
+// What one side produced for one problem.
+struct Outcome {
+  std::string status;  // ok | noplan | error
+  std::vector<std::string> steps;
+  std::string cost;
+  double cpu_ms = 0;
+  std::string error;
+};
+
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
+}
+
+// The repeat rule of shop3-driver.lisp, on our side.
+template <class PlanOnce>
+double measured_ms(double first_ms, double budget_seconds, PlanOnce&& plan_once) {
+  if (first_ms >= 20000) return first_ms;
+  if (first_ms >= 1000) return plan_once();
+  std::vector<double> times;
+  double spent = 0;
+  while (times.size() < 200 && (times.size() < 3 || spent < budget_seconds * 1000)) {
+    times.push_back(plan_once());
+    spent += times.back();
+  }
+  std::sort(times.begin(), times.end());
+  return times[times.size() / 2];
+}
+
+Outcome run_ours(const std::vector<std::string>& files, const std::string& problem_name, const Options& opt) {
+  using namespace sc;
+  Outcome o;
+  try {
+    lisp::Interpreter interpreter;
+    shop::Loader loader{&interpreter};
+    for (const auto& f : files) loader.load_file(f);
+    const shop::Problem* problem = loader.find_problem(shop::Loader::read_symbol(problem_name));
+    if (problem == nullptr) throw Error("no problem named " + problem_name);
+    shop::Planner planner(loader.domain_for(*problem), interpreter);
+    shop::PlanOptions options;
+    options.limits.time_seconds = opt.timeout;
+    shop::PlanResult result;
+    auto plan_once = [&] {
+      const double start = process_cpu_ms();
+      result = planner.plan(*problem, options);
+      return process_cpu_ms() - start;
+    };
+    const double first = plan_once();
+    const shop::PlanResult first_result = result;
+    o.cpu_ms = measured_ms(first, opt.budget, plan_once);
+    if (first_result.plans.empty()) {
+      o.status = "noplan";
+    } else {
+      o.status = "ok";
+      for (const auto& s : first_result.plans[0].steps) o.steps.push_back(lisp::print(s.action));
+      o.cost = lisp::print(first_result.plans[0].total_cost);
+    }
+  } catch (const LimitReached& e) {
+    o.status = "error";
+    o.error = std::string("limit: ") + e.what();
+  } catch (const Error& e) {
+    o.status = "error";
+    o.error = e.render();
+  } catch (const std::exception& e) {
+    o.status = "error";
+    o.error = e.what();
+  }
+  return o;
+}
+
+Outcome run_theirs(const sc::test::Shop3Setup& setup, const std::vector<std::string>& files, const std::string& problem,
+                   const Options& opt, std::string& sbcl_version) {
+  sc::test::Shop3Request request;
+  request.files = files;
+  request.problems = {problem};
+  request.budget_seconds = opt.budget;
+  request.include_dir = fetched_dir() + "/openstacks-adl";
+  request.timeout_seconds = opt.timeout + 60;  // SBCL start and loading on top of planning
+  const sc::test::Shop3Run run = sc::test::run_shop3(setup, request);
+  if (!run.sbcl_version.empty()) sbcl_version = run.sbcl_version;
+  Outcome o;
+  if (run.reports.empty()) {
+    o.status = "error";
+    o.error = run.error.empty() ? "no report" : run.error;
+    return o;
+  }
+  const auto& r = run.reports.front();
+  o.status = r.status;
+  o.error = r.error;
+  o.cpu_ms = r.cpu_ms;
+  o.cost = r.cost;
+  for (const auto& s : r.steps) o.steps.push_back(s.action);
+  return o;
+}
+
+// Empty when both sides agree, else what differs.
+std::string difference(const Outcome& ours, const Outcome& theirs) {
+  if (ours.status != theirs.status)
+    return fmt::format("status: ours {} {}, SHOP3 {} {}", ours.status, ours.error, theirs.status, theirs.error);
+  if (ours.status == "error") return "";
+  for (size_t i = 0; i < std::min(ours.steps.size(), theirs.steps.size()); ++i)
+    if (lowercase(ours.steps[i]) != lowercase(theirs.steps[i]))
+      return fmt::format("step {}: ours {}, SHOP3 {}", i + 1, ours.steps[i], theirs.steps[i]);
+  if (ours.steps.size() != theirs.steps.size())
+    return fmt::format("length: ours {}, SHOP3 {}", ours.steps.size(), theirs.steps.size());
+  if (lowercase(ours.cost) != lowercase(theirs.cost)) return fmt::format("cost: ours {}, SHOP3 {}", ours.cost, theirs.cost);
+  return "";
+}
+
+struct SuiteTally {
+  int rows = 0, identical = 0;
+  std::vector<double> ratios;  // SHOP3 ms / our ms, rows where both answered
+  std::vector<std::string> mismatches;
+};
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&a](const char* flag) { return a.substr(std::string(flag).size()); };
+    if (a.rfind("--suites=", 0) == 0) o.suites = split_commas(value("--suites="));
+    else if (a.rfind("--budget=", 0) == 0) o.budget = std::stod(value("--budget="));
+    else if (a.rfind("--timeout=", 0) == 0) o.timeout = std::stoi(value("--timeout="));
+    else if (a.rfind("--rows=", 0) == 0) o.rows_per_suite = std::stoul(value("--rows="));
+    else throw std::runtime_error("unknown argument " + a + " (expected --suites= --budget= --timeout= --rows=)");
+  }
+  return o;
+}
+
+void print_table(const std::map<std::string, SuiteTally>& tallies, const std::string& sbcl_version) {
+  fmt::print("\nSHOP3 vs shopchimp, same run (SBCL {}); ratio = SHOP3 CPU ms / ours\n", sbcl_version);
+  fmt::print("{:<42} {:>5} {:>10} {:>9} {:>9}\n", "suite", "rows", "identical", "median x", "worst x");
+  int rows = 0, identical = 0;
+  for (const auto& [suite, t] : tallies) {
+    std::vector<double> r = t.ratios;
+    std::sort(r.begin(), r.end());
+    const std::string median = r.empty() ? "-" : fmt::format("{:.1f}", r[r.size() / 2]);
+    const std::string worst = r.empty() ? "-" : fmt::format("{:.2f}", r.front());
+    fmt::print("{:<42} {:>5} {:>10} {:>9} {:>9}\n", suite, t.rows, t.identical, median, worst);
+    rows += t.rows, identical += t.identical;
+  }
+  fmt::print("{:<42} {:>5} {:>10}\n", "TOTAL", rows, identical);
+  for (const auto& [suite, t] : tallies)
+    for (const auto& m : t.mismatches) fmt::print("mismatch {}: {}\n", suite, m);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  try {
+    opt = parse_options(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  std::string why;
+  const auto setup = sc::test::find_shop3(why);
+  if (!setup) {
+    fmt::print("shop3_same_run: skipped, SHOP3 is not available: {}\n", why);
+    return 0;
+  }
+  if (!fs::exists(kOracle + "/results.tsv")) {
+    fmt::print("shop3_same_run: skipped, no oracle data at {}\n", kOracle);
+    return 0;
+  }
+  if (std::getenv("SHOPCHIMP_INCLUDE_PATH") == nullptr)
+    setenv("SHOPCHIMP_INCLUDE_PATH", (fetched_dir() + "/openstacks-adl").c_str(), 0);
+  std::map<std::string, SuiteTally> tallies;
+  std::string sbcl_version = "?";
+  for (const auto& row : sc::test::read_oracle_rows(kOracle + "/results.tsv")) {
+    if (row.status == "not-run" || row.status == "timeout") continue;
+    if (!opt.suites.empty() && std::find(opt.suites.begin(), opt.suites.end(), row.suite) == opt.suites.end()) continue;
+    SuiteTally& t = tallies[row.suite];
+    if (opt.rows_per_suite > 0 && static_cast<size_t>(t.rows) >= opt.rows_per_suite) continue;
+    const auto files = inputs_of(row);
+    if (files.empty()) continue;  // a helper file is not available here
+    const Outcome theirs = run_theirs(*setup, files, row.problem, opt, sbcl_version);
+    const Outcome ours = run_ours(files, row.problem, opt);
+    const std::string diff = difference(ours, theirs);
+    ++t.rows;
+    if (diff.empty()) ++t.identical;
+    else t.mismatches.push_back(row.problem_file + " " + row.problem + ": " + diff);
+    const bool both_answered = ours.status != "error" && theirs.status != "error" && ours.cpu_ms > 0;
+    if (both_answered) t.ratios.push_back(theirs.cpu_ms / ours.cpu_ms);
+    fmt::print("{:<42} {:<44} {:<9} SHOP3 {:>10.3f} ms  ours {:>10.3f} ms  x{:.1f}\n", row.suite,
+               row.problem_file + ":" + row.problem, diff.empty() ? "identical" : "DIFFERENT", theirs.cpu_ms, ours.cpu_ms,
+               both_answered ? theirs.cpu_ms / ours.cpu_ms : 0.0);
+    std::fflush(stdout);
+  }
+  print_table(tallies, sbcl_version);
+  return 0;
+}

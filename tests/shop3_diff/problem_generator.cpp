@@ -1,0 +1,260 @@
+#include "tests/shop3_diff/problem_generator.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+
+namespace sc::test {
+namespace {
+
+// splitmix64: small, fast, and the same sequence everywhere (std distributions are not).
+class Random {
+ public:
+  explicit Random(uint64_t seed) : state_(seed) {}
+  uint64_t next() {
+    uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  }
+  // Uniform in [lo, hi].
+  int between(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<uint64_t>(hi - lo + 1)); }
+  bool chance(int percent) { return between(1, 100) <= percent; }
+  template <class T>
+  const T& pick(const std::vector<T>& v) {
+    return v[static_cast<size_t>(between(0, static_cast<int>(v.size()) - 1))];
+  }
+  template <class T>
+  void shuffle(std::vector<T>& v) {
+    for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[next() % i]);
+  }
+
+ private:
+  uint64_t state_;
+};
+
+std::vector<int> permutation(Random& rng, int n) {
+  std::vector<int> p(static_cast<size_t>(n));
+  std::iota(p.begin(), p.end(), 1);
+  rng.shuffle(p);
+  return p;
+}
+
+// Splits a sequence into consecutive runs (towers, stacks) at random cut points.
+std::vector<std::vector<int>> random_runs(Random& rng, const std::vector<int>& items, int cut_percent) {
+  std::vector<std::vector<int>> runs;
+  for (size_t i = 0; i < items.size(); ++i) {
+    if (runs.empty() || rng.chance(cut_percent)) runs.emplace_back();
+    runs.back().push_back(items[i]);
+  }
+  return runs;
+}
+
+std::string atoms(const std::vector<std::string>& list, const std::string& indent) {
+  std::string out;
+  for (const auto& a : list) out += indent + a + "\n";
+  return out;
+}
+
+// --- blocks world (blocks/block2.lisp, domain BLOCKS-NORMAL) -------------------------------
+
+std::vector<std::string> tower_atoms(const std::vector<std::vector<int>>& towers) {
+  std::vector<std::string> out;
+  for (const auto& t : towers) {
+    out.push_back(fmt::format("(on-table b{})", t.front()));
+    for (size_t i = 1; i < t.size(); ++i) out.push_back(fmt::format("(on b{} b{})", t[i], t[i - 1]));
+    out.push_back(fmt::format("(clear b{})", t.back()));
+  }
+  return out;
+}
+
+GeneratedProblem blocks(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int n = rng.between(3, 40);
+  std::vector<std::string> state{"(arm-empty)"};
+  for (int b = 1; b <= n; ++b) state.push_back(fmt::format("(block b{})", b));
+  for (const auto& a : tower_atoms(random_runs(rng, permutation(rng, n), rng.between(10, 50)))) state.push_back(a);
+  std::vector<std::string> goals = tower_atoms(random_runs(rng, permutation(rng, n), rng.between(10, 50)));
+  if (rng.chance(30)) {  // a partial goal: some blocks' places do not matter
+    rng.shuffle(goals);
+    goals.resize(static_cast<size_t>(rng.between(1, static_cast<int>(goals.size()))));
+  }
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(make-problem '{} 'blocks-normal\n  '(\n{}  )\n  '((achieve-goals (\n{}  ))))\n",
+                            seed, name, atoms(state, "    "), atoms(goals, "    "))};
+}
+
+// --- logistics (logistic/logistic.lisp, domain LOGISTICS) ----------------------------------
+
+GeneratedProblem logistic(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int cities = rng.between(1, 5), planes = rng.between(1, 3), packages = rng.between(1, 8);
+  std::vector<std::string> state, locations, airports;
+  std::vector<int> per_city;
+  for (int c = 1; c <= cities; ++c) per_city.push_back(rng.between(1, 3));
+  for (int c = 1; c <= cities; ++c) airports.push_back(fmt::format("LOC{}-1", c));
+  for (int p = 1; p <= planes; ++p) {
+    state.push_back(fmt::format("(AIRPLANE plane{})", p));
+    state.push_back(fmt::format("(airplane-at plane{} {})", p, rng.pick(airports)));
+  }
+  for (int c = 1; c <= cities; ++c) {
+    const int locs = per_city[static_cast<size_t>(c - 1)];
+    state.push_back(fmt::format("(CITY city{})", c));
+    state.push_back(fmt::format("(AIRPORT LOC{}-1)", c));
+    const int trucks = rng.between(1, 2);
+    for (int t = 1; t <= trucks; ++t) {
+      state.push_back(fmt::format("(TRUCK truck{}-{} city{})", c, t, c));
+      state.push_back(fmt::format("(truck-at truck{}-{} LOC{}-{})", c, t, c, rng.between(1, locs)));
+    }
+    for (int l = 1; l <= locs; ++l) {
+      locations.push_back(fmt::format("loc{}-{}", c, l));
+      state.push_back(fmt::format("(LOCATION LOC{}-{})", c, l));
+      state.push_back(fmt::format("(IN-CITY LOC{}-{} city{})", c, l, c));
+    }
+  }
+  std::vector<std::string> tasks;
+  for (int p = 1; p <= packages; ++p) {
+    state.push_back(fmt::format("(obj-at package{} {})", p, rng.pick(locations)));
+    tasks.push_back(fmt::format("(:task obj-at package{} {})", p, rng.pick(locations)));
+  }
+  const std::string order = rng.chance(75) ? ":unordered" : ":ordered";
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(defproblem {} logistics\n  (\n{}  )\n  ({}\n{}  ))\n", seed,
+                            name, atoms(state, "    "), order, atoms(tasks, "    "))};
+}
+
+// --- depots (depots/depots.lisp, domain DEPOT) ---------------------------------------------
+
+GeneratedProblem depots(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int depot_count = rng.between(1, 3), distributor_count = rng.between(1, 3), trucks = rng.between(1, 3);
+  const int crates = rng.between(1, 8);
+  std::vector<std::string> places;
+  for (int i = 0; i < depot_count; ++i) places.push_back(fmt::format("DEPOT{}", i));
+  for (int i = 0; i < distributor_count; ++i) places.push_back(fmt::format("DISTRIBUTOR{}", i));
+  // One pallet and one hoist at every place, a few more at random places.
+  std::vector<std::string> pallet_place = places, hoist_place = places;
+  for (int i = rng.between(0, 3); i > 0; --i) pallet_place.push_back(rng.pick(places));
+  for (int i = rng.between(0, 2); i > 0; --i) hoist_place.push_back(rng.pick(places));
+
+  std::vector<std::string> state;
+  for (int i = 0; i < depot_count; ++i) state.push_back(fmt::format("(DEPOT DEPOT{})", i));
+  for (int i = 0; i < distributor_count; ++i) state.push_back(fmt::format("(DISTRIBUTOR DISTRIBUTOR{})", i));
+  for (int i = 0; i < trucks; ++i) state.push_back(fmt::format("(TRUCK TRUCK{})", i));
+  for (size_t i = 0; i < pallet_place.size(); ++i) state.push_back(fmt::format("(PALLET PALLET{})", i));
+  for (int i = 0; i < crates; ++i) state.push_back(fmt::format("(CRATE CRATE{})", i));
+  for (size_t i = 0; i < hoist_place.size(); ++i) state.push_back(fmt::format("(HOIST HOIST{})", i));
+
+  // Initial stacks: every crate goes on top of a random pallet's stack.
+  std::vector<std::string> top;
+  for (size_t i = 0; i < pallet_place.size(); ++i) top.push_back(fmt::format("PALLET{}", i));
+  std::vector<std::string> placement;
+  for (int c = 0; c < crates; ++c) {
+    const size_t p = static_cast<size_t>(rng.between(0, static_cast<int>(pallet_place.size()) - 1));
+    placement.push_back(fmt::format("(AT CRATE{} {})", c, pallet_place[p]));
+    placement.push_back(fmt::format("(ON CRATE{} {})", c, top[p]));
+    top[p] = fmt::format("CRATE{}", c);
+  }
+  for (size_t i = 0; i < pallet_place.size(); ++i) {
+    state.push_back(fmt::format("(AT PALLET{} {})", i, pallet_place[i]));
+    state.push_back(fmt::format("(CLEAR {})", top[i]));
+  }
+  for (int i = 0; i < trucks; ++i) state.push_back(fmt::format("(AT TRUCK{} {})", i, rng.pick(places)));
+  for (size_t i = 0; i < hoist_place.size(); ++i) {
+    state.push_back(fmt::format("(AT HOIST{} {})", i, hoist_place[i]));
+    state.push_back(fmt::format("(AVAILABLE HOIST{})", i));
+  }
+  state.insert(state.end(), placement.begin(), placement.end());
+
+  // Goal stacks over a random subset of the crates.
+  std::vector<int> order(static_cast<size_t>(crates));
+  std::iota(order.begin(), order.end(), 0);
+  rng.shuffle(order);
+  order.resize(static_cast<size_t>(rng.between(1, crates)));
+  std::vector<std::string> goal_top(pallet_place.size());
+  std::vector<std::string> goals;
+  for (int c : order) {
+    const size_t p = static_cast<size_t>(rng.between(0, static_cast<int>(pallet_place.size()) - 1));
+    goals.push_back(fmt::format("(ON CRATE{} {})", c, goal_top[p].empty() ? fmt::format("PALLET{}", p) : goal_top[p]));
+    goal_top[p] = fmt::format("CRATE{}", c);
+  }
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(defproblem {} DEPOT\n  (\n{}  )\n  ((achieve-goals\n    (\n{}    ))))\n",
+                            seed, name, atoms(state, "    "), atoms(goals, "     "))};
+}
+
+// --- satellite, STRIPS (satellite-strips-*/adlSat-*.lisp, domain ADLSAT) ------------------
+
+GeneratedProblem satellite(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int satellites = rng.between(1, 3), modes = rng.between(1, 3), stars = rng.between(1, 3);
+  const int phenomena = rng.between(1, 5);
+  std::vector<std::string> directions, mode_names;
+  for (int i = 0; i < stars; ++i) directions.push_back(fmt::format("STAR{}", i));
+  for (int i = 0; i < phenomena; ++i) directions.push_back(fmt::format("PHENOMENON{}", stars + i));
+  for (int i = 0; i < modes; ++i) mode_names.push_back(fmt::format("MODE{}", i));
+
+  std::vector<std::string> state, supported;
+  for (int s = 0; s < satellites; ++s) state.push_back(fmt::format("(SATELLITE SATELLITE{})", s));
+  for (const auto& m : mode_names) state.push_back(fmt::format("(MODE {})", m));
+  for (const auto& d : directions) state.push_back(fmt::format("(DIRECTION {})", d));
+  int instrument = 0;
+  for (int s = 0; s < satellites; ++s) {
+    for (int k = rng.between(1, 2); k > 0; --k, ++instrument) {
+      state.push_back(fmt::format("(INSTRUMENT INSTRUMENT{})", instrument));
+      std::vector<std::string> own = mode_names;
+      rng.shuffle(own);
+      own.resize(static_cast<size_t>(rng.between(1, modes)));
+      std::sort(own.begin(), own.end());
+      for (const auto& m : own) {
+        state.push_back(fmt::format("(SUPPORTS INSTRUMENT{} {})", instrument, m));
+        if (std::find(supported.begin(), supported.end(), m) == supported.end()) supported.push_back(m);
+      }
+      state.push_back(fmt::format("(CALIBRATION_TARGET INSTRUMENT{} STAR{})", instrument, rng.between(0, stars - 1)));
+      state.push_back(fmt::format("(ON_BOARD INSTRUMENT{} SATELLITE{})", instrument, s));
+    }
+    state.push_back(fmt::format("(POWER_AVAIL SATELLITE{})", s));
+    state.push_back(fmt::format("(POINTING SATELLITE{} {})", s, rng.pick(directions)));
+  }
+  // Goals: images in modes some instrument supports (so most problems are solvable), and
+  // now and then where a satellite must point at the end.
+  std::vector<std::string> wanted, goal_facts;
+  for (int g = rng.between(1, 5); g > 0; --g) {
+    const std::string image = fmt::format("{} {}", rng.pick(directions), rng.pick(supported));
+    if (std::find(wanted.begin(), wanted.end(), "(HAVE_IMAGE " + image + ")") != wanted.end()) continue;
+    wanted.push_back("(HAVE_IMAGE " + image + ")");
+    goal_facts.push_back("(GOAL-HAVE-IMAGE " + image + ")");
+  }
+  for (int s = 0; s < satellites; ++s) {
+    if (!rng.chance(25)) continue;
+    const std::string where = fmt::format("SATELLITE{} {}", s, rng.pick(directions));
+    wanted.push_back("(POINTING " + where + ")");
+    goal_facts.push_back("(GOAL-POINTING " + where + ")");
+  }
+  std::string conjunction = "(AND";
+  for (const auto& w : wanted) conjunction += " " + w;
+  state.push_back("(ORIGINAL-GOAL " + conjunction + "))");
+  state.insert(state.end(), goal_facts.begin(), goal_facts.end());
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(defproblem {}\n  (\n{}  )\n  (main))\n", seed, name,
+                            atoms(state, "    "))};
+}
+
+}  // namespace
+
+const std::vector<GeneratorDomain>& generator_domains() {
+  static const std::vector<GeneratorDomain> domains{
+      {"blocks", {"blocks/block2.lisp"}, blocks},
+      {"logistic", {"logistic/logistic.lisp"}, logistic},
+      {"depots", {"depots/depots.lisp"}, depots},
+      {"satellite-cleaned", {"satellite-strips-cleaned/adlSat-cleaned.lisp"}, satellite},
+      {"satellite-pure", {"satellite-strips-pure/adlSat-pure.lisp"}, satellite},
+  };
+  return domains;
+}
+
+uint64_t problem_seed(uint64_t base, const std::string& key, uint64_t index) {
+  uint64_t h = 1469598103934665603ULL;  // FNV-1a of the key, mixed with base and index
+  for (char c : key) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  Random mix(h ^ (base * 0x9E3779B97F4A7C15ULL) ^ (index + 1));
+  return mix.next();
+}
+
+}  // namespace sc::test
