@@ -1,7 +1,22 @@
 // Times the SHOP engine on the SHOP3 oracle problems and compares with SHOP3's recorded CPU
 // time (../shared/oracle/shop3/results.tsv, median_cpu_ms). Each benchmark also checks that
 // its first plan equals the oracle's (ignoring letter case). At the end a table gives, per
-// suite, plans matched and the median and worst speed ratio (SHOP3 time / our time).
+// suite, plans matched and the median and worst speed ratio (SHOP3 time / our time), and the
+// worst row of each suite.
+//
+// What is timed, and why it matches SHOP3's figure: SHOP3's median_cpu_ms is the process CPU
+// time of one `find-plans` call with the domain and problem already loaded (defdomain, which
+// compiles the domain, is not part of it; building the initial state and the search are).
+// Our equivalent is one Planner::plan() call on a Planner constructed beforehand (the
+// constructor compiles the domain, as defdomain does): plan() compiles the problem's tasks,
+// builds the initial state, searches and returns the plans. It is timed with
+// CLOCK_PROCESS_CPUTIME_ID (all threads, as SHOP3's clock). SHOP3 reports, for calls under
+// 1 s, the median of 2-20 warm repeats; for 1-20 s calls a second (warm) run; else the one
+// run. We do the same: after the first call, calls under 1 s are repeated in batches (a batch
+// is one clock reading around k calls, k chosen so that a batch takes about 2 ms, because a
+// process-clock reading costs about a microsecond, the order of the smallest problems) until
+// SHOP_BENCH_BUDGET_MS (default 300) of CPU time is spent, with 3 to 20 batches, and the
+// median per-call time of the batches is reported; 1-20 s calls are run once more.
 // Usage: shop_bench [--suites=blocks,depots,...] [google-benchmark flags]
 #include <benchmark/benchmark.h>
 
@@ -9,6 +24,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -30,6 +46,7 @@ struct Row {
   double cpu_ms = 0;
 };
 struct Outcome {
+  std::string row;
   bool matched = false;
   double ours_ms = 0;
   double shop3_ms = 0;
@@ -83,6 +100,39 @@ std::vector<std::string> oracle_plan(const Row& r) {
   return steps;
 }
 
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// Mean CPU time of `calls` consecutive plan() calls.
+double timed_ms(sc::shop::Planner& planner, const sc::shop::Problem& problem, const sc::shop::PlanOptions& options,
+                int calls) {
+  double t0 = cpu_ms();
+  for (int i = 0; i < calls; ++i) benchmark::DoNotOptimize(planner.plan(problem, options).plans.size());
+  return (cpu_ms() - t0) / calls;
+}
+
+// SHOP3's method for calls under 1 s: the median of warm repeats (see the header comment).
+double warm_median_ms(sc::shop::Planner& planner, const sc::shop::Problem& problem,
+                      const sc::shop::PlanOptions& options, double first_ms) {
+  const char* env = std::getenv("SHOP_BENCH_BUDGET_MS");
+  const double budget = env != nullptr ? std::atof(env) : 300.0;
+  int calls = static_cast<int>(std::clamp(2.0 / std::max(first_ms, 1e-4), 1.0, 100000.0));
+  std::vector<double> samples;
+  double spent = 0;
+  while (samples.size() < 20 && (samples.size() < 3 || spent < budget)) {
+    double per = timed_ms(planner, problem, options, calls);
+    samples.push_back(per);
+    spent += per * calls;
+    // Re-aim the batch size at 2 ms with the warm time (the first call is the coldest).
+    if (samples.size() == 1) calls = static_cast<int>(std::clamp(2.0 / std::max(per, 1e-4), 1.0, 100000.0));
+  }
+  std::sort(samples.begin(), samples.end());
+  return samples[samples.size() / 2];
+}
+
 void run_row(benchmark::State& state, const Row& row) {
   using namespace sc;
   lisp::Interpreter interp;
@@ -106,15 +156,20 @@ void run_row(benchmark::State& state, const Row& row) {
   const shop::Domain& domain = loader.domain_for(*problem);
   shop::PlanOptions options;
   shop::PlanResult result;
+  double ours_ms = 0;
   try {
     shop::Planner planner(domain, interp);
     for (auto _ : state) {
+      double t0 = cpu_ms();
       result = planner.plan(*problem, options);
+      ours_ms = cpu_ms() - t0;
+      if (ours_ms < 1000) ours_ms = warm_median_ms(planner, *problem, options, ours_ms);
+      else if (ours_ms < 20000) ours_ms = timed_ms(planner, *problem, options, 1);
       benchmark::DoNotOptimize(result.plans.size());
     }
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
-    outcomes()[row.suite].push_back({false, 0, row.cpu_ms});
+    outcomes()[row.suite].push_back({row.problem_file + ":" + row.problem, false, 0, row.cpu_ms});
     return;
   }
   std::vector<std::string> ours;
@@ -122,6 +177,7 @@ void run_row(benchmark::State& state, const Row& row) {
     for (const auto& s : result.plans[0].steps) ours.push_back(upper(lisp::print(s.action)));
   }
   Outcome o;
+  o.row = row.problem_file + ":" + row.problem;
   o.matched = !result.plans.empty() && ours == oracle_plan(row);
   if (!o.matched && std::getenv("SHOP_BENCH_SHOW_MISMATCH") != nullptr) {
     std::vector<std::string> want = oracle_plan(row);
@@ -131,7 +187,8 @@ void run_row(benchmark::State& state, const Row& row) {
     }
   }
   o.shop3_ms = row.cpu_ms;
-  o.ours_ms = result.stats.seconds * 1000.0;
+  o.ours_ms = ours_ms;
+  state.counters["ours_ms"] = ours_ms;
   state.counters["shop3_ms"] = row.cpu_ms;
   state.counters["ratio"] = o.ours_ms > 0 ? row.cpu_ms / o.ours_ms : 0;
   state.counters["matched"] = o.matched ? 1 : 0;
@@ -162,18 +219,22 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(args.size());
   benchmark::Initialize(&n, args.data());
   benchmark::RunSpecifiedBenchmarks();
-  std::printf("\n%-40s %9s %10s %10s\n", "suite", "matched", "median x", "worst x");
+  std::printf("\n%-40s %9s %10s %10s  %s\n", "suite", "matched", "median x", "worst x", "worst row (ours ms / SHOP3 ms)");
   for (auto& [suite, list] : outcomes()) {
     std::vector<double> ratios;
     int matched = 0;
+    const Outcome* worst = nullptr;
+    auto ratio = [](const Outcome& o) { return o.ours_ms > 0 ? o.shop3_ms / o.ours_ms : 0; };
     for (const auto& o : list) {
       matched += o.matched ? 1 : 0;
-      ratios.push_back(o.ours_ms > 0 ? o.shop3_ms / o.ours_ms : 0);
+      ratios.push_back(ratio(o));
+      if (worst == nullptr || ratio(o) < ratio(*worst)) worst = &o;
     }
     std::sort(ratios.begin(), ratios.end());
     double median = ratios.empty() ? 0 : ratios[ratios.size() / 2];
-    std::printf("%-40s %4d/%-4zu %10.1f %10.1f\n", suite.c_str(), matched, list.size(), median,
-                ratios.empty() ? 0 : ratios.front());
+    std::printf("%-40s %4d/%-4zu %10.1f %10.1f  %s (%.4g / %.4g)\n", suite.c_str(), matched, list.size(), median,
+                ratios.empty() ? 0 : ratios.front(), worst != nullptr ? worst->row.c_str() : "-",
+                worst != nullptr ? worst->ours_ms : 0, worst != nullptr ? worst->shop3_ms : 0);
   }
   return 0;
 }

@@ -5,6 +5,7 @@ shopchimp_library(sc_shop
   task_network.cpp
   search.cpp
   planner.cpp
+  stack_room.cpp
   interpreter_evaluator.cpp
 )
 target_link_libraries(sc_shop PUBLIC sc_lisp sc_support fmt::fmt pthread)

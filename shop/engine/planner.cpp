@@ -1,57 +1,13 @@
 #include "shop/engine/planner.hpp"
 
-#include <pthread.h>
-
 #include <algorithm>
 #include <cctype>
-#include <exception>
-#include <functional>
 
 #include "shop/engine/compiler.hpp"
 #include "shop/engine/evaluator.hpp"
 #include "shop/engine/search.hpp"
 
 namespace sc::shop {
-
-namespace {
-
-// Deep plans recurse deeply (blocks-300: ~2000 plan steps plus prover recursion); the
-// search runs on a thread with a large stack and checks its depth against it.
-constexpr size_t kSearchStack = size_t{1} << 30;
-
-struct ThreadJob {
-  std::function<void(const char*, size_t)> body;
-  std::exception_ptr error;
-};
-
-void* run_job(void* p) {
-  auto* job = static_cast<ThreadJob*>(p);
-  char base = 0;
-  try {
-    job->body(&base, kSearchStack);
-  } catch (...) {
-    job->error = std::current_exception();
-  }
-  return nullptr;
-}
-
-void run_on_big_stack(const std::function<void(const char*, size_t)>& body) {
-  ThreadJob job{body, nullptr};
-  pthread_attr_t attr;
-  pthread_attr_init(&attr);
-  pthread_attr_setstacksize(&attr, kSearchStack);
-  pthread_t thread;
-  if (pthread_create(&thread, &attr, run_job, &job) != 0) {
-    pthread_attr_destroy(&attr);
-    body(nullptr, 0);  // no thread available: run here without the depth check
-    return;
-  }
-  pthread_attr_destroy(&attr);
-  pthread_join(thread, nullptr);
-  if (job.error) std::rethrow_exception(job.error);
-}
-
-}  // namespace
 
 std::optional<PlanOptions::Which> PlanOptions::parse_which(std::string_view name) {
   std::string s(name);
@@ -87,25 +43,15 @@ Planner::~Planner() = default;
 
 PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
   engine::CompiledTasks tasks = engine::compile_problem_tasks(impl_->compiled, problem.tasks, problem.loc, *impl_->evaluator);
-  PlanResult result;
-  run_on_big_stack([&](const char* base, size_t size) {
-    engine::Search search(impl_->compiled, *impl_->evaluator, options);
-    if (base != nullptr) search.set_stack(base, size);
-    search.load_state(problem);
-    result = search.run(tasks, problem.loc);
-  });
-  return result;
+  engine::Search search(impl_->compiled, *impl_->evaluator, options);
+  search.load_state(problem);
+  return search.run(tasks, problem.loc);
 }
 
 ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions) {
-  ReplayResult result;
-  run_on_big_stack([&](const char* base, size_t size) {
-    engine::Search search(impl_->compiled, *impl_->evaluator, PlanOptions{});
-    if (base != nullptr) search.set_stack(base, size);
-    search.load_state(problem);
-    result = search.replay(actions);
-  });
-  return result;
+  engine::Search search(impl_->compiled, *impl_->evaluator, PlanOptions{});
+  search.load_state(problem);
+  return search.replay(actions);
 }
 
 }  // namespace sc::shop

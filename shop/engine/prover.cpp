@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "lisp/printer.hpp"
+#include "shop/engine/stack_room.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::shop::engine {
@@ -581,6 +582,11 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
 }
 
 bool Prover::solve_axioms(const Goal& g, uint32_t base, const Cont& rest, Scope& sc, bool just1) {
+  if (stack_room_low()) {  // recursive axioms nest as deep as their data
+    bool found = false;
+    run_on_fresh_stack([&] { found = solve_axioms(g, base, rest, sc, just1); });
+    return found;
+  }
   const std::vector<uint32_t>& list = d_.axioms_of.at(g.predicate);
   bool any = false;
   for (size_t n = 0; n < list.size(); ++n) {

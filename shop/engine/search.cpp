@@ -4,6 +4,7 @@
 #include <ctime>
 
 #include "lisp/printer.hpp"
+#include "shop/engine/stack_room.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::shop::engine {
@@ -42,13 +43,6 @@ void Search::load_state(const Problem& problem) {
   }
 }
 
-void Search::check_stack() const {
-  char here = 0;
-  if (stack_size_ == 0) return;
-  auto used = static_cast<size_t>(stack_base_ - &here);
-  if (used + (size_t{8} << 20) > stack_size_) throw LimitReached("search recursion too deep for the stack");
-}
-
 Value Search::add_cost(Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return lisp::make_integer(a.as_fixnum() + b.as_fixnum());
   if (a.is_single() && b.is_single()) return Value::single(a.as_single() + b.as_single());
@@ -84,9 +78,9 @@ Value Search::task_value(uint32_t t) const {
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
-  // CPU time of the search thread (comparable with SHOP3's recorded CPU times).
+  // CPU time of the search (comparable with SHOP3's recorded CPU times).
   timespec cpu0{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
   const double start_cpu = static_cast<double>(cpu0.tv_sec) + static_cast<double>(cpu0.tv_nsec) * 1e-9;
   ev_.set_state_view(this);
   uint32_t frame = b_.push_frame(tasks.nslots);
@@ -124,13 +118,17 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   ev_.set_state_view(nullptr);
   result_.stats.inferences = prover_.inferences();
   timespec cpu{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
   result_.stats.seconds = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9 - start_cpu;
   return std::move(result_);
 }
 
 bool Search::seek(const Node& n) {
-  check_stack();
+  if (stack_room_low()) {
+    bool found = false;
+    run_on_fresh_stack([&] { found = seek(n); });
+    return found;
+  }
   guard_.check();
   ++result_.stats.expansions;
   if (n.agenda.n == 0) return plan_found(n);

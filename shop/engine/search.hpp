@@ -21,11 +21,6 @@ class Search : public StateView {
   ~Search() override;
 
   void load_state(const Problem& problem);
-  // The stack the search runs on (for the recursion-depth check).
-  void set_stack(const char* base, size_t size) {
-    stack_base_ = base;
-    stack_size_ = size;
-  }
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
   ReplayResult replay(const std::vector<Value>& actions);
 
@@ -69,7 +64,6 @@ class Search : public StateView {
   Value task_value(uint32_t task) const;
   Value add_cost(Value a, Value b);
   bool acceptable(Value cost);
-  void check_stack() const;
 
   const CompiledDomain& d_;
   Evaluator& ev_;
@@ -100,8 +94,6 @@ class Search : public StateView {
   int64_t old_depth_ = -1;
   bool have_optimal_ = false;
   Value optimal_cost_;
-  const char* stack_base_ = nullptr;
-  size_t stack_size_ = 0;
   SymbolId inop_;
 };
 

@@ -1,0 +1,72 @@
+#include "shop/engine/stack_room.hpp"
+
+#include <pthread.h>
+
+#include <exception>
+
+#include "support/limits.hpp"
+
+namespace sc::shop::engine {
+
+namespace {
+
+// What one search level may need below a check: Lisp calls (the interpreter's own budget is
+// 2 MiB of C++ stack) plus the prover's recursion through a conjunction.
+constexpr uintptr_t kRedZone = uintptr_t{3} << 20;
+constexpr size_t kFreshStack = size_t{1} << 30;
+
+thread_local bool t_on_fresh_stack = false;
+
+struct Job {
+  const std::function<void()>* body;
+  std::exception_ptr error;
+};
+
+void* run_job(void* p) {
+  auto* job = static_cast<Job*>(p);
+  t_on_fresh_stack = true;
+  try {
+    (*job->body)();
+  } catch (...) {
+    job->error = std::current_exception();
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+namespace stack_detail {
+
+thread_local uintptr_t limit = 0;
+
+uintptr_t compute_limit() {
+  pthread_attr_t attr;
+  void* low = nullptr;
+  size_t size = 0;
+  if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+    pthread_attr_getstack(&attr, &low, &size);
+    pthread_attr_destroy(&attr);
+  }
+  auto bottom = reinterpret_cast<uintptr_t>(low);
+  // Unknown bounds or a stack smaller than the red zone: every check asks for a fresh stack.
+  limit = size > kRedZone ? bottom + kRedZone : ~uintptr_t{0};
+  return limit;
+}
+
+}  // namespace stack_detail
+
+void run_on_fresh_stack(const std::function<void()>& body) {
+  if (t_on_fresh_stack) throw LimitReached("search recursion too deep for the stack");
+  Job job{&body, nullptr};
+  pthread_attr_t attr;
+  pthread_attr_init(&attr);
+  pthread_attr_setstacksize(&attr, kFreshStack);
+  pthread_t thread;
+  int failed = pthread_create(&thread, &attr, run_job, &job);
+  pthread_attr_destroy(&attr);
+  if (failed != 0) throw LimitReached("search recursion too deep for the stack (no thread for a bigger one)");
+  pthread_join(thread, nullptr);
+  if (job.error) std::rethrow_exception(job.error);
+}
+
+}  // namespace sc::shop::engine
