@@ -18,6 +18,10 @@ using lisp::Value;
 inline constexpr Value kUnbound = Value::from_bits(0);
 inline bool is_unbound(Value v) { return v == kUnbound; }
 
+// lisp::equal with its common cases inline: the same bits, or an immediate (symbol, fixnum,
+// single-float) against anything with other bits, which `equal` never finds equal.
+inline bool same_datum(Value a, Value b) { return a == b || (a.is_object() && b.is_object() && lisp::equal(a, b)); }
+
 class Bindings {
  public:
   struct Cell {

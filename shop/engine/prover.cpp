@@ -17,23 +17,59 @@ size_t hash_tuple(const Value* t, uint32_t n) {
 }
 bool same_value(Value a, Value b) {
   if (is_unbound(a) || is_unbound(b)) return a == b;
-  return lisp::equal(a, b);
+  return same_datum(a, b);
 }
 }  // namespace
 
 // ---------------------------------------------------------------------------- AnswerSet
 
+bool AnswerSet::same_tuple(uint32_t i, const Value* tuple) const {
+  const Value* old = (*this)[i];
+  for (uint32_t k = 0; k < width_; ++k) {
+    if (!same_value(old[k], tuple[k])) return false;
+  }
+  return true;
+}
+
+void AnswerSet::index_one(uint32_t i) {
+  auto mask = static_cast<uint32_t>(table_.size() - 1);
+  for (auto b = static_cast<uint32_t>(hashes_[i]) & mask;; b = (b + 1) & mask) {
+    if (table_[b] == 0) {
+      table_[b] = i + 1;
+      return;
+    }
+  }
+}
+
+void AnswerSet::index_all() {
+  size_t buckets = 16;
+  while (buckets < size_t{count_} * 2 + 2) buckets *= 2;
+  table_.assign(buckets, 0);
+  for (uint32_t i = static_cast<uint32_t>(hashes_.size()); i < count_; ++i) hashes_.push_back(hash_tuple((*this)[i], width_));
+  for (uint32_t i = 0; i < count_; ++i) index_one(i);
+}
+
 void AnswerSet::add(const Value* tuple) {
+  if (count_ < kLinear) {
+    for (uint32_t i = 0; i < count_; ++i) {
+      if (same_tuple(i, tuple)) return;
+    }
+    values_.insert(values_.end(), tuple, tuple + width_);
+    ++count_;
+    return;
+  }
+  if (table_.empty()) index_all();
   size_t h = hash_tuple(tuple, width_);
-  auto [lo, hi] = index_.equal_range(h);
-  for (auto it = lo; it != hi; ++it) {
-    const Value* old = (*this)[it->second];
-    bool same = true;
-    for (uint32_t i = 0; i < width_ && same; ++i) same = same_value(old[i], tuple[i]);
-    if (same) return;
+  auto mask = static_cast<uint32_t>(table_.size() - 1);
+  for (auto b = static_cast<uint32_t>(h) & mask; table_[b] != 0; b = (b + 1) & mask) {
+    uint32_t i = table_[b] - 1;
+    if (hashes_[i] == h && same_tuple(i, tuple)) return;
   }
   values_.insert(values_.end(), tuple, tuple + width_);
-  index_.emplace(h, count_++);
+  hashes_.push_back(h);
+  ++count_;
+  if (size_t{count_} * 2 > table_.size()) index_all();
+  else index_one(count_ - 1);
 }
 
 void AnswerSet::reorder(const std::vector<uint32_t>& order) {
@@ -41,8 +77,8 @@ void AnswerSet::reorder(const std::vector<uint32_t>& order) {
   out.reserve(values_.size());
   for (uint32_t i : order) out.insert(out.end(), (*this)[i], (*this)[i] + width_);
   values_ = std::move(out);
-  index_.clear();
-  for (uint32_t i = 0; i < count_; ++i) index_.emplace(hash_tuple((*this)[i], width_), i);
+  hashes_.clear();
+  table_.clear();
 }
 
 // -------------------------------------------------------------------------------- Terms
@@ -51,7 +87,7 @@ bool Terms::unify_cell(uint32_t cell, Value v) {
   uint32_t c = b_.deref(cell);
   if (b_.cell(c).term != ~0u) return unify(d_.terms[b_.cell(c).term], b_.cell(c).term_base, v);
   Value cur = b_.value(c);
-  if (!is_unbound(cur)) return lisp::equal(cur, v);
+  if (!is_unbound(cur)) return same_datum(cur, v);
   if (v.is_symbol() && b_.has_task_vars()) {
     uint32_t other = b_.cell_named(v.as_symbol());
     if (other != ~0u) {
@@ -75,7 +111,7 @@ bool Terms::unify(const Term& t, uint32_t base, Value v) {
         uint32_t cell = b_.cell_named(v.as_symbol());
         if (cell != ~0u) return unify_cell(cell, t.value);
       }
-      return lisp::equal(t.value, v);
+      return same_datum(t.value, v);
     case Term::Var:
       return unify_cell(base + t.slot, v);
     case Term::List: {
@@ -121,7 +157,7 @@ bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b
       b_.bind(cb, va);
       return true;
     }
-    return lisp::equal(va, vb);
+    return same_datum(va, vb);
   }
   if (a.kind == Term::List && b.kind == Term::List && !a.dotted && !b.dotted) {
     if (a.count != b.count) return false;
@@ -549,7 +585,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
     size_t mark = b_.mark();
     bool ok = true;
     for (uint32_t i = 0; i < arity && ok; ++i) {
-      if (is_bound[i]) ok = lisp::equal(values[i], args[i]);
+      if (is_bound[i]) ok = same_datum(values[i], args[i]);
       else ok = terms_.unify(d_.terms[g.args.first + i], base, args[i]);
     }
     bool r2 = ok && solve(&rest, sc, just1);

@@ -17,13 +17,16 @@
 namespace sc::shop::engine {
 
 // Answer tuples in find-satisfiers order, duplicates (by `equal`) merged keeping the first.
+// Small sets (most preconditions have one or a few answers) are deduplicated by a linear
+// scan; larger ones through an open-addressing index built when the set grows past that.
 class AnswerSet {
  public:
   explicit AnswerSet(uint32_t width = 0) : width_(width) {}
   void reset(uint32_t width) {
     width_ = width;
     values_.clear();
-    index_.clear();
+    hashes_.clear();
+    table_.clear();
     count_ = 0;
   }
   void add(const Value* tuple);
@@ -34,10 +37,15 @@ class AnswerSet {
   void reorder(const std::vector<uint32_t>& order);
 
  private:
+  static constexpr uint32_t kLinear = 8;  // up to this many answers: no index
+  [[nodiscard]] bool same_tuple(uint32_t i, const Value* tuple) const;
+  void index_all();
+  void index_one(uint32_t i);
   uint32_t width_;
   uint32_t count_ = 0;
   std::vector<Value> values_;
-  std::unordered_multimap<size_t, uint32_t> index_;
+  std::vector<size_t> hashes_;   // per answer, once indexed
+  std::vector<uint32_t> table_;  // answer + 1 per bucket (0: empty), power-of-two size
 };
 
 // Term helpers shared with the search (heads, effects, tasks).

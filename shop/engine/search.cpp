@@ -230,7 +230,8 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     Value c = prover_.run_form(op.cost_form, frame, op.loc);
     out.cost = is_number(c) ? c : Value::fixnum(1);
   }
-  std::vector<uint32_t> dels, adds;
+  std::vector<uint32_t>& dels = dels_;
+  std::vector<uint32_t>& adds = adds_;
   effect_atoms_.clear();
   effect_args_.clear();
   compute_effects(op.deletes, frame, op.written_order, dels);
@@ -305,13 +306,14 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
                              std::vector<uint32_t>& out) {
   // shop-union of (list d) with the set so far: the newest item goes to the front, an equal
   // earlier item is dropped. `order` keeps the list back to front.
-  std::vector<uint32_t> order;
+  std::vector<uint32_t>& order = effect_order_;
+  order.clear();
   auto dedup_push = [&](const EffectAtom& ea) {
     for (size_t k = 0; k < order.size(); ++k) {
       const EffectAtom& o = effect_atoms_[order[k]];
       if (o.protection != ea.protection || o.predicate != ea.predicate || o.nargs != ea.nargs) continue;
       bool same = true;
-      for (uint32_t i = 0; i < ea.nargs && same; ++i) same = lisp::equal(effect_args_[o.args + i], effect_args_[ea.args + i]);
+      for (uint32_t i = 0; i < ea.nargs && same; ++i) same = same_datum(effect_args_[o.args + i], effect_args_[ea.args + i]);
       if (same) {
         order.erase(order.begin() + static_cast<std::ptrdiff_t>(k));
         break;
@@ -465,31 +467,40 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         prover_.find_satisfiers(br.pre, frame, m.nslots, false, answers);
         if (answers.size() == 0) continue;
         // The first satisfiable branch is committed: its reductions are unifier-major, then
-        // one variant per possible first task; equal reductions are tried once.
-        std::vector<uint32_t> variants;
-        if (already_immediate(d_, br.tasks)) variants.push_back(~0u);
-        else template_tops(d_, br.tasks, variants);
+        // one variant per possible first task; equal reductions are tried once (which only
+        // needs checking when there are several candidates).
+        const size_t vat = variants_.size();
+        if (already_immediate(d_, br.tasks)) variants_.push_back(~0u);
+        else template_tops(d_, br.tasks, variants_);
+        const size_t nvariants = variants_.size() - vat;
+        const bool dedup = size_t{answers.size()} * nvariants > 1;
         std::vector<std::vector<Value>> seen;
         std::unordered_multimap<size_t, size_t> seen_index;
         std::vector<Value> key;
+        std::vector<Value> base_key;
         for (uint32_t ai = 0; ai < answers.size(); ++ai) {
           size_t amark = b_.mark();
           prover_.apply_frame(answers[ai], frame, m.nslots);
-          std::vector<Value> base_key;
-          reduction_key(br.tasks, frame, base_key);
-          for (uint32_t v : variants) {
-            key = base_key;
-            key.push_back(Value::fixnum(v == ~0u ? -1 : static_cast<int64_t>(v)));
-            size_t h = key.size();
-            for (Value k : key) h = h * 1000003u ^ lisp::hash_equal(k);
-            auto [lo, hi] = seen_index.equal_range(h);
-            bool dup = std::any_of(lo, hi, [&](const auto& e) {
-              const std::vector<Value>& s = seen[e.second];
-              return std::equal(s.begin(), s.end(), key.begin(), key.end(), [](Value a, Value b) { return lisp::equal(a, b); });
-            });
-            if (dup) continue;
-            seen_index.emplace(h, seen.size());
-            seen.push_back(key);
+          if (dedup) {
+            base_key.clear();
+            reduction_key(br.tasks, frame, base_key);
+          }
+          for (size_t vi = 0; vi < nvariants; ++vi) {
+            const uint32_t v = variants_[vat + vi];
+            if (dedup) {
+              key = base_key;
+              key.push_back(Value::fixnum(v == ~0u ? -1 : static_cast<int64_t>(v)));
+              size_t h = key.size();
+              for (Value k : key) h = h * 1000003u ^ lisp::hash_equal(k);
+              auto [lo, hi] = seen_index.equal_range(h);
+              bool dup = std::any_of(lo, hi, [&](const auto& e) {
+                const std::vector<Value>& s = seen[e.second];
+                return std::equal(s.begin(), s.end(), key.begin(), key.end(), [](Value a, Value b) { return same_datum(a, b); });
+              });
+              if (dup) continue;
+              seen_index.emplace(h, seen.size());
+              seen.push_back(key);
+            }
             TaskNetwork::Mark nmark = net_.mark();
             size_t nevents = events_.size();
             size_t vmark = b_.mark();
@@ -504,10 +515,14 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
             b_.undo_to(vmark);
             net_.release(nmark);
             events_.resize(nevents);
-            if (r) return true;
+            if (r) {
+              variants_.resize(vat);
+              return true;
+            }
           }
           b_.undo_to(amark);
         }
+        variants_.resize(vat);
         break;
       }
     }

@@ -86,6 +86,8 @@ class Search : public StateView {
     uint32_t nargs;
   };
   std::vector<EffectAtom> effect_atoms_;
+  std::vector<uint32_t> variants_;  // first-task variants of the reductions being tried, a stack
+  std::vector<uint32_t> dels_, adds_, effect_order_;  // apply_operator scratch
   std::vector<Value> effect_args_;
 
   PlanResult result_;

@@ -1,5 +1,7 @@
 #include "shop/engine/state.hpp"
 
+#include "shop/engine/bindings.hpp"
+
 #include <algorithm>
 
 namespace sc::shop::engine {
@@ -16,7 +18,7 @@ size_t hash_atom(SymbolId predicate, const Value* args, uint32_t arity, bool by_
 
 bool same_args(const Value* a, const Value* b, uint32_t arity, bool by_equalp) {
   for (uint32_t i = 0; i < arity; ++i) {
-    if (!(by_equalp ? lisp::equalp(a[i], b[i]) : lisp::equal(a[i], b[i]))) return false;
+    if (!(by_equalp ? lisp::equalp(a[i], b[i]) : same_datum(a[i], b[i]))) return false;
   }
   return true;
 }
@@ -27,7 +29,7 @@ size_t WorldState::ChainKeyHash::operator()(const ChainKey& k) const {
   return mix(mix(std::hash<uint32_t>{}(k.predicate), k.position), lisp::hash_equal(k.value));
 }
 bool WorldState::ChainKeyEq::operator()(const ChainKey& a, const ChainKey& b) const {
-  return a.predicate == b.predicate && a.position == b.position && lisp::equal(a.value, b.value);
+  return a.predicate == b.predicate && a.position == b.position && same_datum(a.value, b.value);
 }
 
 uint32_t WorldState::find_record(SymbolId predicate, const Value* args, uint32_t arity) const {
@@ -44,11 +46,11 @@ uint32_t WorldState::find_record(SymbolId predicate, const Value* args, uint32_t
 uint32_t WorldState::chain_index(SymbolId predicate, uint32_t position, Value value) {
   if (position == kNone) {
     auto [it, fresh] = predicate_chain_.try_emplace(predicate, static_cast<uint32_t>(chains_.size()));
-    if (fresh) chains_.emplace_back();
+    if (fresh) chains_.push_back(Chain{kNone, kNone, 0, 0});
     return it->second;
   }
   auto [it, fresh] = arg_chain_.try_emplace(ChainKey{predicate, position, value}, static_cast<uint32_t>(chains_.size()));
-  if (fresh) chains_.emplace_back();
+  if (fresh) chains_.push_back(Chain{kNone, kNone, 0, position + 1});
   return it->second;
 }
 
@@ -153,22 +155,6 @@ const Chain* WorldState::best_chain(SymbolId predicate, uint32_t arity, const Va
     if (c->size < best->size) best = c;
   }
   return best;
-}
-
-uint32_t WorldState::link_slot(const Chain* chain, uint32_t record) const {
-  auto index = static_cast<uint32_t>(chain - chains_.data());
-  const AtomRecord& r = records_[record];
-  for (uint32_t k = 0; k <= r.arity; ++k) {
-    if (chain_of_[r.chains_begin + k] == index) return k;
-  }
-  return 0;
-}
-
-uint32_t WorldState::next_in(const Chain* chain, uint32_t record) const {
-  return links_[records_[record].links_begin + 2 * link_slot(chain, record) + 1];
-}
-uint32_t WorldState::prev_in(const Chain* chain, uint32_t record) const {
-  return links_[records_[record].links_begin + 2 * link_slot(chain, record)];
 }
 
 std::vector<Value> WorldState::atoms_of(SymbolId predicate) const {

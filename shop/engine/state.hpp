@@ -23,6 +23,7 @@ struct Chain {
   uint32_t head = kNone;  // front of the list (most recently inserted)
   uint32_t tail = kNone;
   uint32_t size = 0;
+  uint32_t slot = 0;  // link slot of this chain in its records: 0 predicate, 1 + i argument i
 };
 
 struct AtomRecord {
@@ -50,8 +51,12 @@ class WorldState {
                                         const bool* bound) const;
   [[nodiscard]] const Chain* predicate_chain(SymbolId predicate) const;
   // Walking a chain: link slot of the chain inside each record.
-  [[nodiscard]] uint32_t next_in(const Chain* chain, uint32_t record) const;
-  [[nodiscard]] uint32_t prev_in(const Chain* chain, uint32_t record) const;
+  [[nodiscard]] uint32_t next_in(const Chain* chain, uint32_t record) const {
+    return links_[records_[record].links_begin + 2 * chain->slot + 1];
+  }
+  [[nodiscard]] uint32_t prev_in(const Chain* chain, uint32_t record) const {
+    return links_[records_[record].links_begin + 2 * chain->slot];
+  }
 
   [[nodiscard]] const AtomRecord& record(uint32_t r) const { return records_[r]; }
   [[nodiscard]] const Value* args(uint32_t r) const { return &args_[records_[r].args_begin]; }
@@ -87,7 +92,6 @@ class WorldState {
   uint32_t chain_index(SymbolId predicate, uint32_t position, Value value);
   void link_front(uint32_t r);
   void unlink(uint32_t r);
-  [[nodiscard]] uint32_t link_slot(const Chain* chain, uint32_t record) const;
 
   std::vector<AtomRecord> records_;
   std::vector<Value> args_;

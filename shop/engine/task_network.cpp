@@ -1,5 +1,7 @@
 #include "shop/engine/task_network.hpp"
 
+#include "shop/engine/bindings.hpp"
+
 namespace sc::shop::engine {
 
 uint32_t TaskNetwork::add_task(TaskInst t) {
@@ -42,7 +44,7 @@ bool TaskNetwork::same_task(uint32_t node_a, uint32_t node_b) const {
   const TaskInst& b = tasks[nodes[node_b].task];
   if (a.name != b.name || a.immediate != b.immediate || a.nargs != b.nargs) return false;
   for (uint32_t i = 0; i < a.nargs; ++i) {
-    if (!lisp::equal(args[a.args + i], args[b.args + i])) return false;
+    if (!same_datum(args[a.args + i], args[b.args + i])) return false;
   }
   return true;
 }
@@ -63,7 +65,8 @@ bool TaskNetwork::find_path(uint32_t node, uint32_t task_node, std::vector<Step>
 
 uint32_t TaskNetwork::with_child(uint32_t node, uint32_t child, uint32_t replacement) {
   const TaskNode n = nodes[node];
-  std::vector<uint32_t> children;
+  std::vector<uint32_t>& children = children_;
+  children.clear();
   for (uint32_t i = 0; i < n.nkids; ++i) {
     if (i != child) children.push_back(kids[n.kids + i]);
     else if (replacement != kEmpty) children.push_back(replacement);
@@ -89,11 +92,11 @@ TaskNetwork::Slice TaskNetwork::agenda_without(Slice old, uint32_t task_node) {
 
 uint32_t TaskNetwork::replace(uint32_t root, uint32_t task_node, uint32_t reduction, Slice old, Slice& out) {
   out = agenda_without(old, task_node);
-  std::vector<uint32_t> tops;
-  top_tasks(reduction, tops);
-  agenda.insert(agenda.end(), tops.begin(), tops.end());
-  out.n += static_cast<uint32_t>(tops.size());
-  std::vector<Step> path;
+  size_t before = agenda.size();
+  top_tasks(reduction, agenda);
+  out.n += static_cast<uint32_t>(agenda.size() - before);
+  std::vector<Step>& path = path_;
+  path.clear();
   if (root == kEmpty || !find_path(root, task_node, path)) return root;
   uint32_t node = reduction;
   for (size_t i = path.size(); i-- > 0;) node = with_child(path[i].node, path[i].child, node);
@@ -102,19 +105,19 @@ uint32_t TaskNetwork::replace(uint32_t root, uint32_t task_node, uint32_t reduct
 
 uint32_t TaskNetwork::remove(uint32_t root, uint32_t task_node, Slice old, Slice& out) {
   out = agenda_without(old, task_node);
-  std::vector<Step> path;
+  std::vector<Step>& path = path_;
+  path.clear();
   if (root == kEmpty || !find_path(root, task_node, path)) return root;
   // find-next-main-list: climb while the container holds only the finished part; an
   // :ordered container with more elements enables the top tasks of its next element.
-  std::vector<uint32_t> enabled;
+  size_t before = agenda.size();
   for (size_t i = path.size(); i-- > 0;) {
     const TaskNode& n = nodes[path[i].node];
     if (n.nkids <= 1) continue;
-    if (n.kind == TaskNode::Ordered) top_tasks(kids[n.kids + 1], enabled);
+    if (n.kind == TaskNode::Ordered) top_tasks(kids[n.kids + 1], agenda);
     break;
   }
-  agenda.insert(agenda.end(), enabled.begin(), enabled.end());
-  out.n += static_cast<uint32_t>(enabled.size());
+  out.n += static_cast<uint32_t>(agenda.size() - before);
   uint32_t node = kEmpty;
   for (size_t i = path.size(); i-- > 0;) node = with_child(path[i].node, path[i].child, node);
   return node;

@@ -80,6 +80,8 @@ class TaskNetwork {
   bool find_path(uint32_t node, uint32_t task_node, std::vector<Step>& path) const;
   uint32_t with_child(uint32_t node, uint32_t child, uint32_t replacement);
   Slice agenda_without(Slice agenda, uint32_t task_node);
+  std::vector<Step> path_;           // scratch of replace / remove
+  std::vector<uint32_t> children_;   // scratch of with_child
 };
 
 }  // namespace sc::shop::engine
