@@ -23,6 +23,7 @@ shopchimp_library(sc_chimp
   search/planner.cpp
   search/run_problem.cpp
   search/search.cpp
+  search/state_timelines.cpp
   symbolic/symbolic_network.cpp
   temporal/allen.cpp
   temporal/relation_table.cpp

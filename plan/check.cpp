@@ -83,6 +83,26 @@ void check_tree_is_forest(const Plan& plan) {
   if (reached != plan.tree.size()) fail(plan, "the decomposition tree has a cycle");
 }
 
+// Timelines come from the same timed network as the actions, so they need timed actions.
+void check_timelines(const Plan& plan) {
+  if (!plan.timelines.empty() && !plan.actions.empty() && !plan.actions.front().time)
+    fail(plan, "state-variable timelines in a plan without time windows");
+  for (const StateTimeline& timeline : plan.timelines) {
+    if (timeline.name.empty()) fail(plan, "a state-variable timeline has no name");
+    for (size_t k = 0; k < timeline.segments.size(); ++k) {
+      const StateSegment& s = timeline.segments[k];
+      if (s.earliest_end < s.earliest_start)
+        fail(plan, fmt::format("segment {} of {} ends at {} before it starts at {}", k, timeline.name,
+                               s.earliest_end, s.earliest_start));
+      for (int action : {s.opened_by, s.closed_by}) {
+        if (action != -1 && !in_range(action, plan.actions.size()))
+          fail(plan, fmt::format("segment {} of {} refers to action {} of {}", k, timeline.name, action,
+                                 plan.actions.size()));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool has_times(const Plan& plan) {
@@ -95,6 +115,7 @@ void check_plan(const Plan& plan) {
   check_actions(plan);
   check_tree(plan);
   check_tree_is_forest(plan);
+  check_timelines(plan);
   for (const auto& [from, to] : plan.precedences) {
     if (!in_range(from, plan.actions.size()) || !in_range(to, plan.actions.size()))
       fail(plan, fmt::format("precedence {} -> {} with {} actions", from, to, plan.actions.size()));

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <set>
 #include <string_view>
 
 #include "plan/check.hpp"
@@ -26,6 +27,8 @@ constexpr double kRowHeight = 18;
 constexpr double kLanePadding = 3;
 constexpr double kAxisHeight = 26;
 constexpr double kSectionGap = 14;
+constexpr double kSubheaderHeight = 18;
+constexpr double kStripHeight = 7;  // a row of the actions that change a state variable
 constexpr double kCharWidth = 6.6;  // of the 11px monospace font
 constexpr size_t kMaxLaneLabelChars = 32;
 constexpr double kMinActionWidth = 2;
@@ -33,6 +36,10 @@ constexpr std::string_view kUnassigned = "unassigned";
 constexpr std::array<std::string_view, 12> kPalette = {
     "#8dd3c7", "#ffffb3", "#bebada", "#fb8072", "#80b1d3", "#fdb462",
     "#b3de69", "#fccde5", "#d9d9d9", "#bc80bd", "#ccebc5", "#ffed6f"};
+// Pale fills for the values of one state variable, by first appearance, so that a value
+// coming back looks the same and neighbours differ.
+constexpr std::array<std::string_view, 6> kValuePalette = {
+    "#deebf7", "#fee6ce", "#e5f5e0", "#efedf5", "#fde0ef", "#f7f7c8"};
 
 std::string xml_escape(std::string_view text) {
   std::string out;
@@ -76,16 +83,37 @@ struct Lane {
   size_t rows = 1;
 };
 
+// The lane of a state variable: a strip with the actions that open or close its values
+// (rows as in a resource lane), above the row of its values.
+struct TimelineLane {
+  size_t timeline = 0;  // index into Plan::timelines
+  Lane changes;
+  [[nodiscard]] size_t strip_rows() const { return changes.actions.empty() ? 0 : changes.rows; }
+  [[nodiscard]] double height() const {
+    return static_cast<double>(strip_rows()) * kStripHeight + kRowHeight + 2 * kLanePadding;
+  }
+};
+
 struct Section {
   Plan plan;  // with times
   std::vector<Lane> lanes;
+  std::vector<TimelineLane> timelines;
   [[nodiscard]] double lanes_height() const {
     double height = 0;
     for (const auto& lane : lanes)
       height += static_cast<double>(lane.rows) * kRowHeight + 2 * kLanePadding;
+    if (!timelines.empty()) height += kSubheaderHeight;
+    for (const auto& lane : timelines) height += lane.height();
     return height;
   }
   [[nodiscard]] double height() const { return kHeaderHeight + lanes_height() + kAxisHeight; }
+  // The makespan, or later if a state-variable value is known to last longer.
+  [[nodiscard]] int64_t end() const {
+    int64_t end = makespan(plan);
+    for (const auto& timeline : plan.timelines)
+      for (const auto& segment : timeline.segments) end = std::max(end, segment.earliest_end);
+    return end;
+  }
 };
 
 // Interval partitioning: each action, by start time, takes the row that frees up first if
@@ -120,7 +148,7 @@ void assign_rows(Lane& lane, const Plan& plan) {
 
 Section build_section(const Plan& input) {
   check_plan(input);
-  Section section{with_times(input), {}};
+  Section section{with_times(input), {}, {}};
   const Plan& plan = section.plan;
   std::map<std::string, size_t> lane_index;
   Lane unassigned{std::string(kUnassigned), {}, {}, 1};
@@ -137,6 +165,15 @@ Section build_section(const Plan& input) {
   }
   if (!unassigned.actions.empty()) section.lanes.push_back(std::move(unassigned));
   for (auto& lane : section.lanes) assign_rows(lane, plan);
+  for (size_t t = 0; t < plan.timelines.size(); ++t) {
+    std::set<int> changes;
+    for (const auto& segment : plan.timelines[t].segments)
+      for (int action : {segment.opened_by, segment.closed_by})
+        if (action >= 0) changes.insert(action);
+    TimelineLane lane{t, Lane{plan.timelines[t].name, {changes.begin(), changes.end()}, {}, 1}};
+    assign_rows(lane.changes, plan);
+    section.timelines.push_back(std::move(lane));
+  }
   return section;
 }
 
@@ -175,6 +212,16 @@ class SvgPainter {
     for (size_t l = 0; l < section.lanes.size(); ++l) {
       lane(section.lanes[l], plan, lane_y, l % 2 == 0);
       lane_y += static_cast<double>(section.lanes[l].rows) * kRowHeight + 2 * kLanePadding;
+    }
+    if (!section.timelines.empty()) {
+      out_ += fmt::format("<text class=\"subheader\" x=\"{}\" y=\"{}\" font-style=\"italic\">state variables</text>\n",
+                          num(kMargin), num(lane_y + 13));
+      lane_y += kSubheaderHeight;
+    }
+    int64_t end = section.end();
+    for (size_t l = 0; l < section.timelines.size(); ++l) {
+      timeline_lane(section.timelines[l], plan, end, lane_y, l % 2 == 0);
+      lane_y += section.timelines[l].height();
     }
     axis(top, lane_y);
     out_ += "</g>\n";
@@ -215,34 +262,93 @@ class SvgPainter {
  private:
   [[nodiscard]] double x_of(int64_t time) const { return x0_ + static_cast<double>(time) * scale_; }
 
-  void lane(const Lane& lane, const Plan& plan, double y, bool shaded) {
-    double height = static_cast<double>(lane.rows) * kRowHeight + 2 * kLanePadding;
+  void lane_background(std::string_view kind, const std::string& name, double y, double height, bool shaded) {
     out_ += fmt::format(
-        "<rect class=\"lane\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n"
+        "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\"/>\n"
         "<text class=\"lane-label\" x=\"{}\" y=\"{}\">{}</text>\n",
-        num(kMargin), num(y), num(x0_ - kMargin + kChartWidth), num(height),
+        kind, num(kMargin), num(y), num(x0_ - kMargin + kChartWidth), num(height),
         shaded ? "#f2f2f2" : "#fafafa", num(kMargin + 2), num(y + height / 2 + 4),
-        xml_escape(fit(lane.name, kMaxLaneLabelChars)));
+        xml_escape(fit(name, kMaxLaneLabelChars)));
+  }
+
+  void lane(const Lane& lane, const Plan& plan, double y, bool shaded) {
+    lane_background("lane", lane.name, y, static_cast<double>(lane.rows) * kRowHeight + 2 * kLanePadding, shaded);
     for (size_t k = 0; k < lane.actions.size(); ++k)
       action(plan, lane.actions[k], y + kLanePadding + static_cast<double>(lane.row_of[k]) * kRowHeight);
   }
 
-  void action(const Plan& plan, int index, double y) {
+  // The strip of changing actions, then the values; a value still holding at the end of the
+  // plan continues dashed to `end`.
+  void timeline_lane(const TimelineLane& lane, const Plan& plan, int64_t end, double y, bool shaded) {
+    const StateTimeline& timeline = plan.timelines[lane.timeline];
+    lane_background("state-lane", timeline.name, y, lane.height(), shaded);
+    double strip_y = y + kLanePadding;
+    for (size_t k = 0; k < lane.changes.actions.size(); ++k)
+      action_rect("change", plan, lane.changes.actions[k],
+                  strip_y + static_cast<double>(lane.changes.row_of[k]) * kStripHeight, kStripHeight);
+    double value_y = strip_y + static_cast<double>(lane.strip_rows()) * kStripHeight;
+    std::map<std::string, std::string_view> value_colours;
+    for (const StateSegment& s : timeline.segments) {
+      std::string_view colour =
+          value_colours.try_emplace(s.value, kValuePalette[value_colours.size() % kValuePalette.size()]).first->second;
+      segment(timeline.name, s, plan, end, value_y, colour);
+    }
+  }
+
+  void segment(const std::string& variable, const StateSegment& s, const Plan& plan, int64_t end, double y,
+               std::string_view colour) {
+    double x = x_of(s.earliest_start);
+    double width = std::max(kMinActionWidth, x_of(s.earliest_end) - x);
+    std::string tooltip = xml_escape(fmt::format(
+        "{} = {} [{}, {}), {}, {}", variable, s.value, s.earliest_start, s.earliest_end,
+        s.opened_by < 0 ? "initially" : "set by " + action_text(plan.actions[s.opened_by]),
+        s.closed_by < 0 ? "still holding at the end" : "ended by " + action_text(plan.actions[s.closed_by])));
+    out_ += fmt::format(
+        "<rect class=\"segment\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+        "stroke=\"#555555\" stroke-width=\"0.5\"><title>{}</title></rect>\n",
+        num(x), num(y + 1), num(width), num(kRowHeight - 2), colour, tooltip);
+    double drawn = width;
+    double tail = x_of(end) - (x + width);
+    if (s.closed_by < 0 && tail > 0) {
+      out_ += fmt::format(
+          "<rect class=\"segment-open\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+          "fill-opacity=\"0.5\" stroke=\"#555555\" stroke-width=\"0.5\" stroke-dasharray=\"3,2\">"
+          "<title>{}</title></rect>\n",
+          num(x + width), num(y + 1), num(tail), num(kRowHeight - 2), colour, tooltip);
+      drawn += tail;
+    }
+    label("segment-label", s.value, x, drawn, y);
+  }
+
+  // The rectangle of an action, coloured by its operator; returns its left edge and width.
+  std::pair<double, double> action_rect(std::string_view kind, const Plan& plan, int index, double y, double height) {
     const Action& a = plan.actions[index];
     const TimeWindow& t = *a.time;
     double x = x_of(t.earliest_start);
     double width = std::max(kMinActionWidth, x_of(t.earliest_end) - x);
     std::string tooltip = fmt::format("{} [{}, {})", action_text(a), t.earliest_start, t.earliest_end);
     out_ += fmt::format(
-        "<rect class=\"action\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
+        "<rect class=\"{}\" x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"{}\" "
         "stroke=\"#555555\" stroke-width=\"0.5\"><title>{}</title></rect>\n",
-        num(x), num(y + 1), num(width), num(kRowHeight - 2), colours_.at(operator_key(a.name)).colour, xml_escape(tooltip));
-    std::string_view name = a.name;
-    while (!name.empty() && name.front() == '!') name.remove_prefix(1);
+        kind, num(x), num(y + 1), num(width), num(height - 2), colours_.at(operator_key(a.name)).colour,
+        xml_escape(tooltip));
+    return {x, width};
+  }
+
+  // Text inside a rectangle of a row, cut to fit; nothing when fewer than 3 characters fit.
+  void label(std::string_view kind, std::string_view text, double x, double width, double y) {
     auto room = static_cast<size_t>(std::max(0.0, (width - 4) / kCharWidth));
     if (room >= 3)
-      out_ += fmt::format("<text class=\"action-label\" x=\"{}\" y=\"{}\">{}</text>\n", num(x + 2),
-                          num(y + kRowHeight - 5), xml_escape(fit(name, room)));
+      out_ += fmt::format("<text class=\"{}\" x=\"{}\" y=\"{}\">{}</text>\n", kind, num(x + 2),
+                          num(y + kRowHeight - 5), xml_escape(fit(text, room)));
+  }
+
+  void action(const Plan& plan, int index, double y) {
+    const Action& a = plan.actions[index];
+    auto [x, width] = action_rect("action", plan, index, y, kRowHeight);
+    std::string_view name = a.name;
+    while (!name.empty() && name.front() == '!') name.remove_prefix(1);
+    label("action-label", name, x, width, y);
   }
 
   void axis(double top, double bottom) {
@@ -275,9 +381,11 @@ std::string gantt_comparison_svg(const std::vector<const Plan*>& plans, const st
   size_t label_chars = kUnassigned.size();
   for (const Plan* plan : plans) {
     sections.push_back(build_section(*plan));
-    horizon = std::max(horizon, makespan(sections.back().plan));
+    horizon = std::max(horizon, sections.back().end());
     for (const auto& lane : sections.back().lanes)
       label_chars = std::max(label_chars, std::min(lane.name.size(), kMaxLaneLabelChars));
+    for (const auto& timeline : sections.back().plan.timelines)
+      label_chars = std::max(label_chars, std::min(timeline.name.size(), kMaxLaneLabelChars));
   }
   OperatorColours colours;
   for (const auto& section : sections)

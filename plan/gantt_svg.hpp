@@ -1,11 +1,15 @@
 #pragma once
-// Gantt charts of the earliest-start schedule as standalone SVG. One lane per resource or
-// state variable, in order of first use; an action is drawn in every lane it occupies, and
-// actions without resources share the lane "unassigned" at the bottom. Actions that overlap
-// within one lane get stacked rows, so nothing hides anything. Colours follow the operator
-// name, with a colour key below the charts. Plans without time windows are drawn with their
-// serial unit-duration schedule. Every action rectangle has class="action" and a <title>
-// tooltip. Same input, same bytes.
+// Gantt charts of the earliest-start schedule as standalone SVG. One lane per resource, in
+// order of first use; an action is drawn in every lane it occupies, and actions without
+// resources share the lane "unassigned" at the bottom. Actions that overlap within one lane
+// get stacked rows, so nothing hides anything. Colours follow the operator name, with a
+// colour key below the charts. Plans without time windows are drawn with their serial
+// unit-duration schedule. Every action rectangle has class="action" and a <title> tooltip.
+// Plans with state-variable timelines (CHIMP) get a section "state variables" below the
+// resource lanes, on the same axis: one lane (class="state-lane") per variable, whose
+// values are labelled rectangles (class="segment", dashed class="segment-open" past their
+// earliest end while they still hold at the end of the plan) under a thin strip of the
+// actions that set or end them (class="change"). Same input, same bytes.
 #include <string>
 #include <vector>
 

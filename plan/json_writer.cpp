@@ -43,6 +43,23 @@ std::string node_json(size_t id, const TaskNode& node) {
       index_or_null(node.parent), children, index_or_null(node.action));
 }
 
+std::string segment_json(const StateSegment& s) {
+  return fmt::format(
+      "{{\"value\": {}, \"earliest_start\": {}, \"earliest_end\": {}, \"opened_by\": {}, "
+      "\"closed_by\": {}}}",
+      json_quote(s.value), s.earliest_start, s.earliest_end, index_or_null(s.opened_by),
+      index_or_null(s.closed_by));
+}
+
+// One segment a line below its timeline's name.
+std::string timeline_json(const StateTimeline& timeline) {
+  std::string out = "{\"name\": " + json_quote(timeline.name) + ", \"segments\": [";
+  for (size_t i = 0; i < timeline.segments.size(); ++i)
+    out += (i > 0 ? ",\n      " : "\n      ") + segment_json(timeline.segments[i]);
+  out += timeline.segments.empty() ? "]}" : "\n    ]}";
+  return out;
+}
+
 // "[\n    item,\n    item\n  ]" or "[]".
 template <typename Items, typename Render>
 std::string json_block(const Items& items, Render render) {
@@ -78,7 +95,12 @@ std::string plan_json(const Plan& plan) {
                     }) +
          ",\n";
   out += "  \"tree\": " +
-         json_block(plan.tree, [](size_t i, const TaskNode& n) { return node_json(i, n); }) + "\n";
+         json_block(plan.tree, [](size_t i, const TaskNode& n) { return node_json(i, n); });
+  // Only plans with timelines (CHIMP) have the key, so other plans keep their bytes.
+  if (!plan.timelines.empty())
+    out += ",\n  \"timelines\": " +
+           json_block(plan.timelines, [](size_t, const StateTimeline& t) { return timeline_json(t); });
+  out += "\n";
   out += "}\n";
   return out;
 }

@@ -29,6 +29,25 @@ struct Action {
   int task = -1;                       // index of its node in Plan::tree, -1 if no tree
 };
 
+// One value of a state variable over time: the state fluent that held it, with its
+// earliest start and earliest end in the network, and the actions that made it hold and
+// ended it (indices into Plan::actions, -1 for the initial state / a value still holding at
+// the end of the plan).
+struct StateSegment {
+  std::string value;  // printed arguments other than the variable's key, e.g. "counter1"
+  int64_t earliest_start = 0;
+  int64_t earliest_end = 0;
+  int opened_by = -1;
+  int closed_by = -1;
+};
+
+// A state variable (CHIMP's (StateVariable P i v): the fluents P(...) with v at argument
+// i), e.g. "RobotAt(pr2)", and the values it takes in earliest-start order.
+struct StateTimeline {
+  std::string name;
+  std::vector<StateSegment> segments;
+};
+
 // A node of the decomposition tree: a compound task with its method, or a primitive task
 // pointing at its action.
 struct TaskNode {
@@ -51,6 +70,8 @@ struct Plan {
   // plan/schedule.hpp (schedule_serially) then gives it the chain and the serial schedule.
   std::vector<std::pair<int, int>> precedences;
   std::string total_cost;  // printed, empty if none
+  // State-variable timelines in declaration order; only CHIMP plans have them (needs times).
+  std::vector<StateTimeline> timelines;
 };
 
 }  // namespace sc::plan

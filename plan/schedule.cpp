@@ -35,6 +35,12 @@ void scale_times(Plan& plan, int64_t factor, const std::string& unit) {
     t = TimeWindow{t.earliest_start * factor, t.latest_start * factor, t.earliest_end * factor,
                    t.latest_end * factor};
   }
+  for (auto& timeline : plan.timelines) {
+    for (auto& segment : timeline.segments) {
+      segment.earliest_start *= factor;
+      segment.earliest_end *= factor;
+    }
+  }
   plan.time_unit = unit;
 }
 

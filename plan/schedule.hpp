@@ -20,9 +20,9 @@ void schedule_serially(Plan& plan, const DurationOf& duration = unit_duration);
 // with unit durations (a plan without times is taken to be totally ordered).
 Plan with_times(const Plan& plan);
 
-// Multiplies every time window by `factor` (> 0) and relabels the unit, e.g. a post-passed
-// plan in seconds to ms for a common axis with CHIMP. Schedules scale linearly with their
-// durations, so the result is the schedule of the scaled durations.
+// Multiplies every time window and timeline segment by `factor` (> 0) and relabels the unit,
+// e.g. a post-passed plan in seconds to ms for a common axis with CHIMP. Schedules scale
+// linearly with their durations, so the result is the schedule of the scaled durations.
 void scale_times(Plan& plan, int64_t factor, const std::string& unit);
 
 // Largest earliest end (0 for an empty plan or one without times).

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <set>
 
+#include "chimp/search/state_timelines.hpp"
+
 namespace sc::chimp::search {
 
 using network::FluentId;
@@ -82,6 +84,7 @@ plan::Plan export_plan(const Planner& planner, bool with_precedences) {
     for (FluentId c : f.children) node.children.push_back(node_of[static_cast<size_t>(c)]);
     node.action = action_of[i];
   }
+  out.timelines = export_timelines(net, domain, action_of);
   if (with_precedences) {
     const Stn& stn = net.temporal();
     for (size_t a = 0; a < actions.size(); ++a) {

@@ -2,7 +2,8 @@
 // The solved network as the project's one plan model: actions (operators applied, not the
 // ones unified with another) in earliest-start order (ties: creation order) with their
 // [[est,lst],[eet,let]] windows and the resources they use, the decomposition tree of every
-// task fluent, and the precedences the network forces between actions.
+// task fluent, the precedences the network forces between actions, and the state-variable
+// timelines (chimp/search/state_timelines.hpp).
 #include "chimp/search/planner.hpp"
 #include "plan/plan.hpp"
 

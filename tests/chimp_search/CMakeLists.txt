@@ -4,6 +4,7 @@ shopchimp_test(chimp_search_test
   meta_constraints_test.cpp
   oracle_test.cpp
   search_units_test.cpp
+  state_timelines_test.cpp
   test_paths.cpp
 )
 target_link_libraries(chimp_search_test PRIVATE sc_chimp sc_plan)

@@ -94,6 +94,51 @@ TEST(GanttSvg, ComparisonStacksPlansOnOneTimeAxis) {
   EXPECT_EQ(test::count(svg, "text-anchor=\"middle\">9</text>"), 3u);
 }
 
+// timed_plan() with a state variable: "pos" starts at A (initial), MOVE sets it to B, which
+// still holds at the end; "hand" is empty until PICK ends it at 6 and never gets a value.
+Plan plan_with_timelines() {
+  Plan plan = timed_plan();
+  plan.planner = "chimp";
+  plan.timelines = {StateTimeline{"pos(robot)", {StateSegment{"A", 0, 2, -1, 0}, StateSegment{"B", 4, 5, 0, -1}}},
+                    StateTimeline{"hand(<arm>)", {StateSegment{"empty", 0, 6, -1, 1}}}};
+  return plan;
+}
+
+TEST(GanttSvg, StateVariablesGetTheirOwnLanesBelowTheResources) {
+  std::string svg = gantt_svg(plan_with_timelines());
+  EXPECT_EQ(test::xml_syntax_error(svg), "") << svg;
+  EXPECT_EQ(test::count(svg, "<rect class=\"lane\""), 3u);  // resources as before
+  EXPECT_EQ(test::count(svg, "<rect class=\"state-lane\""), 2u);
+  EXPECT_EQ(test::count(svg, ">hand(&lt;arm&gt;)</text>"), 1u);
+  EXPECT_EQ(test::count(svg, "<rect class=\"segment\""), 3u);
+  // Only B still holds at the end: it continues dashed from its earliest end to the makespan.
+  std::vector<std::string> open_x = attribute_values(svg, "<rect class=\"segment-open\"", "x");
+  std::vector<std::string> segment_x = attribute_values(svg, "<rect class=\"segment\"", "x");
+  std::vector<std::string> segment_width = attribute_values(svg, "<rect class=\"segment\"", "width");
+  ASSERT_EQ(open_x.size(), 1u);
+  ASSERT_EQ(segment_x.size(), 3u);
+  EXPECT_DOUBLE_EQ(std::stod(open_x[0]), std::stod(segment_x[1]) + std::stod(segment_width[1]));
+  EXPECT_NE(svg.find("pos(robot) = B [4, 5), set by (!MOVE A), still holding at the end</title>"), std::string::npos);
+  // The changing actions in the lanes' strips: MOVE ends A and sets B (once), PICK ends "empty".
+  EXPECT_EQ(test::count(svg, "<rect class=\"change\""), 2u);
+  // Segments share the actions' time axis: A starts with MOVE, B with PICK.
+  std::vector<std::string> action_x = attribute_values(svg, "<rect class=\"action\"", "x");
+  EXPECT_EQ(segment_x[0], action_x[0]);
+  EXPECT_EQ(segment_x[1], action_x[1]);
+  // The state lanes come after the resource lanes.
+  EXPECT_LT(svg.rfind("<rect class=\"lane\""), svg.find("<rect class=\"state-lane\""));
+}
+
+TEST(GanttSvg, PlansWithoutTimelinesHaveNoStateVariableSection) {
+  std::string svg = gantt_svg(timed_plan());
+  EXPECT_EQ(svg.find("state variables"), std::string::npos);
+  EXPECT_EQ(svg.find("state-lane"), std::string::npos);
+  // The section grows by the state lanes only.
+  double plain = std::stod(attribute_values(svg, "<svg", "height").at(0));
+  double with = std::stod(attribute_values(gantt_svg(plan_with_timelines()), "<svg", "height").at(0));
+  EXPECT_GT(with, plain);
+}
+
 TEST(GanttSvg, EmptyPlanStillDrawsAnAxis) {
   Plan empty;
   std::string svg = gantt_svg(empty);

@@ -76,6 +76,36 @@ TEST(PlanJson, WritesTheDocumentedLayout) {
   EXPECT_EQ(plan_json(small_plan()), expected);
 }
 
+TEST(PlanJson, TimelinesFollowTheTreeOnlyWhenThePlanHasThem) {
+  Plan plan = small_plan();
+  plan.timelines = {StateTimeline{"At(r)", {StateSegment{"a", 0, 1, -1, 0}, StateSegment{"b", 2, 3, 0, -1}}},
+                    StateTimeline{"Idle", {}}};
+  std::string text = plan_json(plan);
+  EXPECT_EQ(test::json_syntax_error(text), "") << text;
+  std::string expected_tail = R"json(    {"id": 1, "name": "!PICK", "args": ["\"a b\"", "X"], "method": null, "parent": 0, "children": [], "action": 0}
+  ],
+  "timelines": [
+    {"name": "At(r)", "segments": [
+      {"value": "a", "earliest_start": 0, "earliest_end": 1, "opened_by": null, "closed_by": 0},
+      {"value": "b", "earliest_start": 2, "earliest_end": 3, "opened_by": 0, "closed_by": null}
+    ]},
+    {"name": "Idle", "segments": []}
+  ]
+}
+)json";
+  ASSERT_GE(text.size(), expected_tail.size());
+  EXPECT_EQ(text.substr(text.size() - expected_tail.size()), expected_tail);
+  EXPECT_EQ(plan_json(small_plan()).find("timelines"), std::string::npos);
+}
+
+TEST(PlanJson, RejectsTimelinesNamingMissingActions) {
+  Plan plan = small_plan();
+  plan.timelines = {StateTimeline{"At(r)", {StateSegment{"a", 0, 1, -1, 2}}}};
+  EXPECT_THROW(plan_json(plan), Error);
+  plan.timelines = {StateTimeline{"At(r)", {StateSegment{"a", 3, 1, -1, -1}}}};
+  EXPECT_THROW(plan_json(plan), Error);
+}
+
 TEST(PlanJson, EmptyAndUntimedPlansAreValidJson) {
   Plan empty;
   std::string text = plan_json(empty);
