@@ -237,6 +237,130 @@ GeneratedProblem satellite(uint64_t seed, const std::string& name) {
                             atoms(state, "    "))};
 }
 
+// --- rovers, STRIPS (rovers-strips/domain.lisp, domain ROVER) ------------------------------
+
+// A connected undirected graph on n vertices: a random spanning tree plus a few extra edges.
+std::vector<std::pair<int, int>> connected_edges(Random& rng, int n, int extra_percent) {
+  std::vector<std::pair<int, int>> edges;
+  for (int v = 1; v < n; ++v) edges.emplace_back(rng.between(0, v - 1), v);
+  for (int a = 0; a < n; ++a)
+    for (int b = a + 1; b < n; ++b)
+      if (std::find(edges.begin(), edges.end(), std::make_pair(a, b)) == edges.end() && rng.chance(extra_percent))
+        edges.emplace_back(a, b);
+  return edges;
+}
+
+GeneratedProblem rovers(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int waypoints = rng.between(3, 7), rover_count = rng.between(1, 2), objectives = rng.between(1, 3);
+  const std::vector<std::string> modes{"COLOUR", "HIGH_RES", "LOW_RES"};
+  std::vector<std::string> state;
+  for (int o = 0; o < objectives; ++o) state.push_back(fmt::format("(OBJECTIVE OBJECTIVE{})", o));
+  for (int w = 0; w < waypoints; ++w) state.push_back(fmt::format("(WAYPOINT WAYPOINT{})", w));
+  for (const auto& m : modes) state.push_back(fmt::format("(MODE {})", m));
+  state.push_back("(LANDER GENERAL)");
+  const auto visible = connected_edges(rng, waypoints, 40);
+  for (const auto& [a, b] : visible) {
+    state.push_back(fmt::format("(VISIBLE WAYPOINT{} WAYPOINT{})", a, b));
+    state.push_back(fmt::format("(VISIBLE WAYPOINT{} WAYPOINT{})", b, a));
+  }
+  std::vector<int> soil, rock;
+  for (int w = 0; w < waypoints; ++w) {
+    if (rng.chance(50)) soil.push_back(w), state.push_back(fmt::format("(AT_SOIL_SAMPLE WAYPOINT{})", w));
+    if (rng.chance(50)) rock.push_back(w), state.push_back(fmt::format("(AT_ROCK_SAMPLE WAYPOINT{})", w));
+  }
+  state.push_back(fmt::format("(AT_LANDER GENERAL WAYPOINT{})", rng.between(0, waypoints - 1)));
+  state.push_back("(CHANNEL_FREE GENERAL)");
+  bool any_soil = false, any_rock = false;
+  std::vector<std::string> image_modes;
+  int camera = 0;
+  for (int r = 0; r < rover_count; ++r) {
+    state.push_back(fmt::format("(ROVER ROVER{})", r));
+    state.push_back(fmt::format("(STORE ROVER{}STORE)", r));
+    state.push_back(fmt::format("(AT ROVER{} WAYPOINT{})", r, rng.between(0, waypoints - 1)));
+    state.push_back(fmt::format("(AVAILABLE ROVER{})", r));
+    state.push_back(fmt::format("(STORE_OF ROVER{}STORE ROVER{})", r, r));
+    state.push_back(fmt::format("(EMPTY ROVER{}STORE)", r));
+    // The last rover has every piece of equipment, so every kind of goal can be met.
+    const bool last = r == rover_count - 1;
+    if (last || rng.chance(50)) any_soil = true, state.push_back(fmt::format("(EQUIPPED_FOR_SOIL_ANALYSIS ROVER{})", r));
+    if (last || rng.chance(50)) any_rock = true, state.push_back(fmt::format("(EQUIPPED_FOR_ROCK_ANALYSIS ROVER{})", r));
+    if (last || rng.chance(50)) {
+      state.push_back(fmt::format("(EQUIPPED_FOR_IMAGING ROVER{})", r));
+      state.push_back(fmt::format("(CAMERA CAMERA{})", camera));
+      state.push_back(fmt::format("(ON_BOARD CAMERA{} ROVER{})", camera, r));
+      state.push_back(fmt::format("(CALIBRATION_TARGET CAMERA{} OBJECTIVE{})", camera, rng.between(0, objectives - 1)));
+      for (const auto& m : modes)
+        if (rng.chance(60) || (m == modes.back() && image_modes.empty())) {
+          state.push_back(fmt::format("(SUPPORTS CAMERA{} {})", camera, m));
+          if (std::find(image_modes.begin(), image_modes.end(), m) == image_modes.end()) image_modes.push_back(m);
+        }
+      ++camera;
+    }
+    // Each rover drives over a connected part of the visibility graph: its spanning tree
+    // (the first waypoints-1 edges) and some of the other edges.
+    for (size_t e = 0; e < visible.size(); ++e)
+      if (e + 1 < static_cast<size_t>(waypoints) || rng.chance(60)) {
+        const auto [a, b] = visible[e];
+        state.push_back(fmt::format("(CAN_TRAVERSE ROVER{} WAYPOINT{} WAYPOINT{})", r, a, b));
+        state.push_back(fmt::format("(CAN_TRAVERSE ROVER{} WAYPOINT{} WAYPOINT{})", r, b, a));
+      }
+  }
+  for (int o = 0; o < objectives; ++o)
+    for (int w = 0; w < waypoints; ++w)
+      if (rng.chance(50) || w == o % waypoints) state.push_back(fmt::format("(VISIBLE_FROM OBJECTIVE{} WAYPOINT{})", o, w));
+  std::vector<std::string> wanted, rewritten;
+  if (any_soil)
+    for (int w : soil)
+      if (rng.chance(60)) wanted.push_back(fmt::format("SOIL_DATA WAYPOINT{}", w));
+  if (any_rock)
+    for (int w : rock)
+      if (rng.chance(60)) wanted.push_back(fmt::format("ROCK_DATA WAYPOINT{}", w));
+  for (int o = 0; o < objectives && !image_modes.empty(); ++o)
+    if (rng.chance(60)) wanted.push_back(fmt::format("IMAGE_DATA OBJECTIVE{} {}", o, rng.pick(image_modes)));
+  if (wanted.empty()) wanted.push_back(fmt::format("IMAGE_DATA OBJECTIVE0 {}", image_modes.front()));
+  std::string conjunction = "(AND";
+  for (const auto& w : wanted) conjunction += " (COMMUNICATED_" + w + ")";
+  state.push_back("(:ORIGINAL-GOAL " + conjunction + "))");
+  for (const auto& w : wanted) state.push_back("(COMMUNICATE_" + w + ")");
+  return {name, fmt::format("(in-package :shop2-rovers)\n;; seed {}\n(defproblem {} ROVER\n  (\n{}  )\n  (:task achieve-goals))\n",
+                            seed, name, atoms(state, "    "))};
+}
+
+// --- openstacks, ADL (openstacks-adl/domain.lisp, domain ...-ADL-INCLUDED) -----------------
+
+GeneratedProblem openstacks(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const int orders = rng.between(2, 7), products = rng.between(2, 7);
+  std::vector<std::string> state;
+  for (int c = 0; c < orders; ++c) state.push_back(fmt::format("(NEXT-COUNT N{} N{})", c, c + 1));
+  state.push_back("(STACKS-AVAIL N0)");
+  std::vector<bool> used(static_cast<size_t>(products + 1), false);
+  for (int o = 1; o <= orders; ++o) {
+    state.push_back(fmt::format("(WAITING O{})", o));
+    std::vector<int> own = permutation(rng, products);
+    own.resize(static_cast<size_t>(rng.between(1, std::min(products, 3))));
+    // The last order takes every product no order has taken yet, so each one is wanted.
+    if (o == orders)
+      for (int p = 1; p <= products; ++p)
+        if (!used[static_cast<size_t>(p)] && std::find(own.begin(), own.end(), p) == own.end()) own.push_back(p);
+    std::sort(own.begin(), own.end());
+    for (int p : own) {
+      used[static_cast<size_t>(p)] = true;
+      state.push_back(fmt::format("(INCLUDES O{} P{})", o, p));
+    }
+  }
+  state.push_back("(= (TOTAL-COST) 0)");
+  for (int c = 0; c <= orders; ++c) state.push_back(fmt::format("(COUNT N{})", c));
+  for (int o = 1; o <= orders; ++o) state.push_back(fmt::format("(ORDER O{})", o));
+  for (int p = 1; p <= products; ++p) state.push_back(fmt::format("(PRODUCT P{})", p));
+  std::string goal = "(:GOAL (AND";
+  for (int o = 1; o <= orders; ++o) goal += fmt::format(" (SHIPPED O{})", o);
+  state.push_back(goal + "))");
+  return {name, fmt::format("(in-package :shop-openstacks)\n;; seed {}\n(make-problem '{} 'OPENSTACKS-SEQUENCEDSTRIPS-ADL-INCLUDED\n  '(\n{}  )\n  '(:task plan))\n",
+                            seed, name, atoms(state, "    "))};
+}
+
 }  // namespace
 
 const std::vector<GeneratorDomain>& generator_domains() {
@@ -246,6 +370,8 @@ const std::vector<GeneratorDomain>& generator_domains() {
       {"depots", {"depots/depots.lisp"}, depots},
       {"satellite-cleaned", {"satellite-strips-cleaned/adlSat-cleaned.lisp"}, satellite},
       {"satellite-pure", {"satellite-strips-pure/adlSat-pure.lisp"}, satellite},
+      {"rovers", {"rovers-strips/domain.lisp"}, rovers},
+      {"openstacks", {"openstacks-adl/domain.lisp"}, openstacks, "shop3/examples/openstacks-adl"},
   };
   return domains;
 }

@@ -17,6 +17,9 @@ struct GeneratorDomain {
   std::string key;                        // blocks, logistic, depots, satellite-cleaned, ...
   std::vector<std::string> domain_files;  // relative to ../shared/oracle/shop3, loaded first
   GeneratedProblem (*generate)(uint64_t seed, const std::string& name);
+  // Where a file the domain reads at load time lives, relative to $SHOP3_DIR (openstacks'
+  // PDDL domain); empty when it needs none.
+  std::string include_dir = {};
 };
 
 // The domains with generators, in a fixed order.

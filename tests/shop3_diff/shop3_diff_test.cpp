@@ -53,10 +53,21 @@ const GeneratorDomain& domain_named(const std::string& key) {
   throw std::runtime_error("no generator for " + key);
 }
 
-std::string join_files(const std::vector<std::string>& files) {
-  std::string out;
-  for (const auto& f : files) out += " " + shell_quote(f);
-  return out;
+// The folder holding the files a domain reads at load time, or "" when it needs none or
+// $SHOP3_DIR (which ships them) is not set.
+std::string include_dir_of(const GeneratorDomain& d) {
+  const char* shop3 = std::getenv("SHOP3_DIR");
+  if (d.include_dir.empty() || shop3 == nullptr) return "";
+  return (fs::path(shop3) / d.include_dir).string();
+}
+
+// `shopchimp shop FILES --problem NAME` with the domain's include folder.
+std::string shopchimp_command(const GeneratorDomain& d, const std::vector<std::string>& files, const std::string& problem) {
+  std::string cmd;
+  if (!include_dir_of(d).empty()) cmd = "SHOPCHIMP_INCLUDE_PATH=" + shell_quote(include_dir_of(d)) + " ";
+  cmd += shell_quote(SHOPCHIMP_BINARY) + " shop";
+  for (const auto& f : files) cmd += " " + shell_quote(f);
+  return cmd + " --problem " + problem + " --time-limit 120";
 }
 
 // Empty when our run agrees with SHOP3's report, else the difference.
@@ -92,6 +103,7 @@ TEST(Shop3Generator, ProblemsLoadInShopchimp) {
   const fs::path dir = fs::path(SHOP3_DIFF_WORK_DIR) / "load-check";
   fs::create_directories(dir);
   for (const auto& d : generator_domains()) {
+    if (!d.include_dir.empty() && include_dir_of(d).empty()) continue;  // needs SHOP3's files
     for (uint64_t i = 0; i < 3; ++i) {
       const GeneratedProblem p = d.generate(problem_seed(7, d.key, i), "GEN-CHECK");
       const fs::path file = dir / (d.key + "-" + std::to_string(i) + ".lisp");
@@ -99,8 +111,7 @@ TEST(Shop3Generator, ProblemsLoadInShopchimp) {
       std::vector<std::string> files;
       for (const auto& f : d.domain_files) files.push_back(kOracle + "/" + f);
       files.push_back(file.string());
-      const RunOutput r = run_command(shell_quote(SHOPCHIMP_BINARY) + " shop" + join_files(files) +
-                                      " --problem GEN-CHECK --time-limit 60");
+      const RunOutput r = run_command(shopchimp_command(d, files, "GEN-CHECK"));
       EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << d.key << " " << file << ": exit " << r.exit_code << "\n" << r.err;
     }
   }
@@ -141,6 +152,7 @@ TEST_P(Shop3Differential, FirstPlansEqualShop3OnGeneratedProblems) {
   Shop3Request request;
   request.files = domain_files;
   request.budget_seconds = 0;
+  request.include_dir = include_dir_of(domain);
   request.timeout_seconds = static_cast<int>(120 + 30 * count);
   std::vector<std::string> problem_files;
   for (uint64_t i = 0; i < count; ++i) {
@@ -168,8 +180,7 @@ TEST_P(Shop3Differential, FirstPlansEqualShop3OnGeneratedProblems) {
     }
     std::vector<std::string> files = domain_files;
     files.push_back(problem_files[i]);
-    const std::string command = shell_quote(SHOPCHIMP_BINARY) + " shop" + join_files(files) + " --problem " +
-                                request.problems[i] + " --time-limit 120";
+    const std::string command = shopchimp_command(domain, files, request.problems[i]);
     const std::string diff = compare(theirs, run_command(command));
     ++compared;
     if (diff.empty()) ++identical;
