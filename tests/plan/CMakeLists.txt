@@ -1,5 +1,6 @@
 shopchimp_test(plan_tests
   check_test.cpp
+  cli_chimp_gantt_test.cpp
   cli_compare_test.cpp
   cli_parallelize_test.cpp
   compare_test.cpp
