@@ -1,11 +1,14 @@
 // Benchmarks the CHIMP search on every problem of the oracle's results.tsv in its recorded
 // configuration. `--oracle-table` instead prints one line per problem with our result next
-// to Java's (status, operators, makespan, time, speed-up) and the median speed-up.
+// to Java's (status, operators, makespan, time, speed-up) and the median speed-up:
+//   chimp_search_bench --oracle-table [LIMIT_SECONDS [FILTER]]
+// FILTER keeps the rows whose "config problem" contains it.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cstring>
+#include <string_view>
 
 #include "bench/chimp/oracle_rows.hpp"
 #include "chimp/search/run_problem.hpp"
@@ -33,9 +36,10 @@ std::string status_of(const sc::bench::OracleRow& row, double time_limit, sc::ch
   }
 }
 
-int print_table(double time_limit) {
+int print_table(double time_limit, std::string_view filter) {
   std::vector<double> speedups;
   for (const auto& row : sc::bench::read_oracle_rows(kOracle + "/results.tsv")) {
+    if (!filter.empty() && (row.config + " " + row.problem).find(filter) == std::string::npos) continue;
     sc::chimp::search::RunResult r;
     std::string status = status_of(row, time_limit, r);
     std::string java_ms = row.median_ms ? fmt::format("{:.0f}", *row.median_ms) : "-";
@@ -90,7 +94,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--oracle-table") == 0) {
       double limit = i + 1 < argc ? std::atof(argv[i + 1]) : 60.0;
-      return print_table(limit > 0 ? limit : 60.0);
+      std::string_view filter = i + 2 < argc ? argv[i + 2] : "";
+      return print_table(limit > 0 ? limit : 60.0, filter);
     }
   }
   register_benchmarks();

@@ -81,6 +81,8 @@ int ValueOrdering::compare(const ValueKeys& a, const ValueKeys& b) const {
     }
     if (c != 0) return c;
   }
+  if (int c = order(a.repeats_ancestor, b.repeats_ancestor); c != 0) return c;
+  if (int c = order(a.new_fluents, b.new_fluents); c != 0) return c;
   return order(a.task_latest_start, b.task_latest_start);
 }
 

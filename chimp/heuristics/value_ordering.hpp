@@ -12,8 +12,13 @@
 //   shallowest   shallower task (breadth-first flavour)
 //   weight    6  higher method/operator weight
 // The default is the original CLI's UnifyDeepestWeightNewestbindings. Values the criteria
-// cannot separate are ordered by the task's latest start (the most urgent task first), then
-// by generation order.
+// cannot separate are ordered by the tie-breaks below, then by generation order:
+//   - a method whose new subtask repeats one of the task's ancestors (same name, same ground
+//     arguments, e.g. navigate(r a b) -> move(r a c), navigate(r c b) under navigate(r c b))
+//     comes after the ones that do not: it is a detour back to a state already being planned;
+//   - fewer new fluents (subtasks or effects) first: the value that commits the network to
+//     the least, e.g. a method that finds its task already achieved;
+//   - the task's latest start, the most urgent task first.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -29,6 +34,8 @@ struct ValueKeys {
   int64_t precondition_start_sum = 0;
   int32_t depth = 0;
   int64_t weight = 0;
+  bool repeats_ancestor = false;
+  int32_t new_fluents = 0;
 };
 
 enum class Criterion : uint8_t { Unify, FewestSubs, Earliest, Newest, Oldest, Deepest, Shallowest, Weight };

@@ -1,5 +1,7 @@
 #include "chimp/meta/guess_ordering.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace sc::chimp::meta {
@@ -14,6 +16,9 @@ class OrderFirstResolver : public search::Resolver {
     for (FluentId other : others_) net.add_ordering(first_, other);
     return true;
   }
+  std::string describe(const network::Network& net) const override {
+    return fmt::format("{}#{} before the other top-level tasks", net.show(first_), first_);
+  }
 
  private:
   FluentId first_;
@@ -23,6 +28,7 @@ class OrderFirstResolver : public search::Resolver {
 class NoOrderingResolver : public search::Resolver {
  public:
   bool apply(network::Network&) const override { return true; }
+  std::string describe(const network::Network&) const override { return "no ordering"; }
 };
 
 }  // namespace

@@ -131,6 +131,7 @@ struct Expansion {
       if (!e.has_explicit && !net.relate(default_relation(Relation::DuringOrEqualsOrStartsOrFinishes), s, task)) {
         return false;
       }
+      if (!constrain_new_task(net, domain, s)) return false;
     }
     std::vector<bool> has_successor(outs.size(), false);
     for (auto [a, b] : schema.orderings) {
@@ -161,6 +162,12 @@ bool expand_task(Network& net, const CompiledDomain& domain, const CompiledSchem
                  std::span<const FluentId> preconditions) {
   Expansion e{net, domain, schema, task, preconditions, {}, {}};
   return e.run();
+}
+
+bool constrain_new_task(Network& net, const CompiledDomain& domain, FluentId task) {
+  SymbolId name = net.fluent(task).predicate;
+  if (name >= domain.implied_duration_by_task.size() || !domain.implied_duration_by_task[name]) return true;
+  return net.relate(*domain.implied_duration_by_task[name], task, task);
 }
 
 bool unify_task(Network& net, FluentId task, FluentId target) {

@@ -1,6 +1,8 @@
 // Generating and ranking the HTN meta-values (Alg. 5.1 lines 1-8 and 17-19).
 #include "chimp/meta/htn_meta_constraint.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace sc::chimp::meta {
@@ -15,6 +17,12 @@ class SchemaResolver : public search::Resolver {
                  std::vector<FluentId> pre)
       : domain_(domain), schema_(schema), task_(task), pre_(std::move(pre)) {}
   bool apply(Network& net) const override { return expand_task(net, domain_, schema_, task_, pre_); }
+  std::string describe(const Network& net) const override {
+    std::string out = fmt::format("{} #{} [{},{}][{},{}] by {} {}", net.show(task_), task_, net.est(task_), net.lst(task_),
+                                  net.eet(task_), net.let(task_), schema_.is_operator ? "op" : "method", schema_.index);
+    for (FluentId p : pre_) out += fmt::format(" {}#{}", net.show(p), p);
+    return out;
+  }
 
  private:
   const CompiledDomain& domain_;
@@ -27,6 +35,9 @@ class UnifyResolver : public search::Resolver {
  public:
   UnifyResolver(FluentId task, FluentId target) : task_(task), target_(target) {}
   bool apply(Network& net) const override { return unify_task(net, task_, target_); }
+  std::string describe(const Network& net) const override {
+    return fmt::format("{} #{} unify #{}", net.show(task_), task_, target_);
+  }
 
  private:
   FluentId task_;
@@ -100,7 +111,7 @@ class CombinationBuilder {
   template <typename Emit>
   void recurse(size_t k, Emit& emit) {
     if (k == schema_.preconditions.size()) {
-      if (differences_hold()) emit(chosen_);
+      if (differences_hold()) emit(chosen_, domains_);
       return;
     }
     const auto& args = schema_.preconditions[k].args;
@@ -125,6 +136,32 @@ class CombinationBuilder {
   std::vector<FluentId> chosen_;
 };
 
+// True if a subtask of `schema`, ground under `domains`, has the name and arguments of `task`
+// or of one of its ancestors.
+bool repeats_ancestor(const Network& net, const CompiledSchema& schema, const std::vector<LocalDomain>& domains,
+                      FluentId task) {
+  auto ground = [&](const Term& term) -> std::optional<SymbolId> {
+    if (term.kind == Term::Kind::Constant) return term.id;
+    if (term.kind != Term::Kind::Variable) return std::nullopt;
+    const LocalDomain& d = domains[term.id];
+    if (d && d->size() == 1) return d->front();
+    return std::nullopt;
+  };
+  for (const CompiledElement& sub : schema.outputs) {
+    for (FluentId a = task; a != network::kNoFluent; a = net.fluent(a).parent) {
+      const network::Fluent& ancestor = net.fluent(a);
+      if (ancestor.predicate != sub.predicate || ancestor.args.size() != sub.args.size()) continue;
+      bool same = true;
+      for (size_t i = 0; i < sub.args.size() && same; ++i) {
+        std::optional<SymbolId> v = ground(sub.args[i]);
+        same = v && v == net.value(ancestor.args[i]);
+      }
+      if (same) return true;
+    }
+  }
+  return false;
+}
+
 bool same_domains(const Network& net, FluentId a, FluentId b) {
   const auto& fa = net.fluent(a).args;
   const auto& fb = net.fluent(b).args;
@@ -147,6 +184,108 @@ bool times_compatible(const Network& net, FluentId a, FluentId b) {
          net.eet(a) <= net.let(b);
 }
 
+// False when no schema of the task can ever be applied because the task's own temporal
+// constraints in that schema (e.g. its duration) no longer fit its window. The network only
+// tightens, so this stays false below this search node.
+bool some_schema_fits(Network& net, const CompiledDomain& domain, FluentId task) {
+  const network::Fluent& t = net.fluent(task);
+  for (uint32_t s : domain.schemas_for(t.predicate)) {
+    const CompiledSchema& schema = domain.schemas[s];
+    if (schema.head.size() > t.args.size()) continue;
+    network::Checkpoint mark = net.checkpoint();
+    bool ok = true;
+    for (const LocalRelation& r : schema.relations) {
+      if (r.from.kind != ElementRef::Kind::Task || r.to.kind != ElementRef::Kind::Task) continue;
+      if (!net.relate(r.relation, task, task)) {
+        ok = false;
+        break;
+      }
+    }
+    net.rollback(mark);
+    if (ok) return true;
+  }
+  return false;
+}
+
+bool applies(Network& net, const Candidate& c) {
+  network::Checkpoint mark = net.checkpoint();
+  bool ok = c.resolver->apply(net) && net.consistent();
+  net.rollback(mark);
+  return ok;
+}
+
+// Removes the candidates from index `first` on that are inconsistent with the network now.
+void drop_failing(Network& net, std::vector<Candidate>& candidates, size_t first) {
+  candidates.erase(std::remove_if(candidates.begin() + static_cast<std::ptrdiff_t>(first), candidates.end(),
+                                  [&](const Candidate& c) { return !applies(net, c); }),
+                   candidates.end());
+}
+
+// Unifications of `task` with planned tasks of the same name, arguments and compatible times.
+void add_unification_candidates(const Network& net, FluentId task, std::vector<Candidate>& out) {
+  const network::Fluent& t = net.fluent(task);
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto other = static_cast<FluentId>(i);
+    const network::Fluent& o = net.fluent(other);
+    if (other == task || o.kind != t.kind || o.predicate != t.predicate || !o.planned()) continue;
+    if (!times_compatible(net, task, other) || !same_domains(net, task, other)) continue;
+    heuristics::ValueKeys keys;
+    keys.unification = true;
+    keys.depth = t.depth;
+    keys.task_earliest_start = net.est(task);
+    keys.task_latest_start = net.lst(task);
+    out.push_back({keys, std::make_unique<UnifyResolver>(task, other)});
+  }
+}
+
+// Applications of the task's operators or methods, one per precondition combination.
+void add_schema_candidates(const Network& net, const CompiledDomain& domain, FluentId task,
+                           std::vector<Candidate>& out) {
+  const network::Fluent& t = net.fluent(task);
+  std::span<const uint32_t> schemas = domain.schemas_for(t.predicate);
+  if (schemas.empty()) return;
+  // Active state fluents: may start before the task's latest start, may end after its
+  // earliest start.
+  std::vector<FluentId> active;
+  Time task_lst = net.lst(task);
+  Time task_est = net.est(task);
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto f = static_cast<FluentId>(i);
+    if (net.fluent(f).kind != network::FluentKind::State) continue;
+    if (net.est(f) < task_lst && net.let(f) >= task_est) active.push_back(f);
+  }
+  for (uint32_t s : schemas) {
+    const CompiledSchema& schema = domain.schemas[s];
+    if (schema.head.size() > t.args.size()) continue;  // extra task arguments stay unbound, as in the original
+    std::vector<std::vector<FluentId>> supports(schema.preconditions.size());
+    bool possible = true;
+    for (size_t k = 0; k < schema.preconditions.size() && possible; ++k) {
+      const CompiledElement& p = schema.preconditions[k];
+      for (FluentId f : active) {
+        const network::Fluent& fluent = net.fluent(f);
+        if (fluent.predicate != p.predicate || fluent.args.size() != p.args.size()) continue;
+        if (p.deleted && schema.is_operator && fluent.closed_by != network::kNoFluent) continue;
+        supports[k].push_back(f);
+      }
+      possible = !supports[k].empty();
+    }
+    if (!possible) continue;
+    CombinationBuilder builder(net, schema, task, supports);
+    builder.run([&](const std::vector<FluentId>& chosen, const std::vector<LocalDomain>& domains) {
+      heuristics::ValueKeys keys;
+      keys.subtasks = schema.is_operator ? 0 : static_cast<int32_t>(schema.outputs.size());
+      keys.new_fluents = static_cast<int32_t>(schema.outputs.size());
+      keys.task_earliest_start = task_est;
+      keys.task_latest_start = task_lst;
+      keys.depth = t.depth;
+      keys.weight = schema.weight;
+      keys.repeats_ancestor = !schema.is_operator && repeats_ancestor(net, schema, domains, task);
+      for (FluentId f : chosen) keys.precondition_start_sum += net.est(f);
+      out.push_back({keys, std::make_unique<SchemaResolver>(domain, schema, task, chosen)});
+    });
+  }
+}
+
 }  // namespace
 
 std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
@@ -166,62 +305,17 @@ std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
 std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
+  if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<Candidate> candidates;
   for (FluentId task : ready) {
-    const network::Fluent& t = net.fluent(task);
-    if (options_.unification) {
-      for (size_t i = 0; i < net.fluent_count(); ++i) {
-        auto other = static_cast<FluentId>(i);
-        const network::Fluent& o = net.fluent(other);
-        if (other == task || o.kind != t.kind || o.predicate != t.predicate || !o.planned()) continue;
-        if (!times_compatible(net, task, other) || !same_domains(net, task, other)) continue;
-        heuristics::ValueKeys keys;
-        keys.unification = true;
-        keys.depth = t.depth;
-        keys.task_earliest_start = net.est(task);
-        keys.task_latest_start = net.lst(task);
-        candidates.push_back({keys, std::make_unique<UnifyResolver>(task, other)});
-      }
-    }
-    std::span<const uint32_t> schemas = domain_.schemas_for(t.predicate);
-    if (schemas.empty()) continue;
-    // Active state fluents: may start before the task's latest start, may end after its
-    // earliest start.
-    std::vector<FluentId> active;
-    Time task_lst = net.lst(task);
-    Time task_est = net.est(task);
-    for (size_t i = 0; i < net.fluent_count(); ++i) {
-      auto f = static_cast<FluentId>(i);
-      if (net.fluent(f).kind != network::FluentKind::State) continue;
-      if (net.est(f) < task_lst && net.let(f) >= task_est) active.push_back(f);
-    }
-    for (uint32_t s : schemas) {
-      const CompiledSchema& schema = domain_.schemas[s];
-      if (schema.head.size() > t.args.size()) continue;  // extra task arguments stay unbound, as in the original
-      std::vector<std::vector<FluentId>> supports(schema.preconditions.size());
-      bool possible = true;
-      for (size_t k = 0; k < schema.preconditions.size() && possible; ++k) {
-        const CompiledElement& p = schema.preconditions[k];
-        for (FluentId f : active) {
-          const network::Fluent& fluent = net.fluent(f);
-          if (fluent.predicate != p.predicate || fluent.args.size() != p.args.size()) continue;
-          if (p.deleted && schema.is_operator && fluent.closed_by != network::kNoFluent) continue;
-          supports[k].push_back(f);
-        }
-        possible = !supports[k].empty();
-      }
-      if (!possible) continue;
-      CombinationBuilder builder(net, schema, task, supports);
-      builder.run([&](const std::vector<FluentId>& chosen) {
-        heuristics::ValueKeys keys;
-        keys.subtasks = schema.is_operator ? 0 : static_cast<int32_t>(schema.outputs.size());
-        keys.task_earliest_start = task_est;
-        keys.task_latest_start = task_lst;
-        keys.depth = t.depth;
-        keys.weight = schema.weight;
-        for (FluentId f : chosen) keys.precondition_start_sum += net.est(f);
-        candidates.push_back({keys, std::make_unique<SchemaResolver>(domain_, schema, task, chosen)});
-      });
+    if (options_.unification) add_unification_candidates(net, task, candidates);
+    size_t first = candidates.size();
+    add_schema_candidates(net, domain_, task, candidates);
+    if (!options_.unification && domain_.has_static_preconditions(net.fluent(task).predicate)) {
+      // Its applications only ever shrink (see has_static_preconditions): keep the ones that
+      // apply now; with none the task can never be planned below this node.
+      drop_failing(net, candidates, first);
+      if (candidates.size() == first) return search::Resolvers{};
     }
   }
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
@@ -231,6 +325,30 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   out.reserve(candidates.size());
   for (Candidate& c : candidates) out.push_back(std::move(c.resolver));
   return out;
+}
+
+// Without unification every unplanned task must eventually be planned by one of its schemas.
+// A task none of whose schemas fits its window any more, or (for tasks reading only static
+// predicates) none of whose current applications is consistent, can never be planned in an
+// extension of this network (it only tightens).
+bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const FluentId> ready) const {
+  std::vector<Candidate> candidates;
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto id = static_cast<FluentId>(i);
+    const network::Fluent& f = net.fluent(id);
+    if (!f.is_task() || f.planned()) continue;
+    if (!some_schema_fits(net, domain_, id)) return true;
+    // Ready tasks are filtered with their candidates in conflict().
+    if (!domain_.has_static_preconditions(f.predicate) || std::find(ready.begin(), ready.end(), id) != ready.end()) {
+      continue;
+    }
+    candidates.clear();
+    add_schema_candidates(net, domain_, id, candidates);
+    if (std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace sc::chimp::meta

@@ -31,6 +31,8 @@ class HtnMetaConstraint : public search::MetaConstraint {
   static std::vector<network::FluentId> ready_tasks(const network::Network& net);
 
  private:
+  [[nodiscard]] bool some_task_is_unplannable(network::Network& net, std::span<const network::FluentId> ready) const;
+
   const CompiledDomain& domain_;
   HtnOptions options_;
 };
@@ -39,6 +41,10 @@ class HtnMetaConstraint : public search::MetaConstraint {
 // precondition, in order): bindings, links, new fluents, constraints, usages.
 bool expand_task(network::Network& net, const CompiledDomain& domain, const CompiledSchema& schema,
                  network::FluentId task, std::span<const network::FluentId> preconditions);
+
+// Posts on a newly created task what every one of its schemas implies (its duration bounds);
+// false if that is inconsistent.
+bool constrain_new_task(network::Network& net, const CompiledDomain& domain, network::FluentId task);
 
 // Unifies `task` with the planned task `target` (matches: equal intervals and arguments).
 bool unify_task(network::Network& net, network::FluentId task, network::FluentId target);

@@ -103,6 +103,41 @@ CompiledDomain compile_domain(const Domain& domain, const Problem& problem) {
   for (size_t i = 0; i < out.schemas.size(); ++i) {
     out.schemas_by_task[out.schemas[i].task].push_back(static_cast<uint32_t>(i));
   }
+  std::set<SymbolId> added;  // predicates some operator adds
+  for (const CompiledSchema& s : out.schemas) {
+    if (!s.is_operator) continue;
+    for (const CompiledElement& e : s.outputs) added.insert(e.predicate);
+  }
+  out.static_preconditions_by_task.assign(domain.symbols->size(), false);
+  for (SymbolId task = 0; task < out.schemas_by_task.size(); ++task) {
+    const auto& schemas = out.schemas_by_task[task];
+    out.static_preconditions_by_task[task] =
+        !schemas.empty() && std::all_of(schemas.begin(), schemas.end(), [&](uint32_t i) {
+          const auto& pre = out.schemas[i].preconditions;
+          return std::none_of(pre.begin(), pre.end(), [&](const CompiledElement& e) { return added.count(e.predicate); });
+        });
+  }
+  out.implied_duration_by_task.resize(domain.symbols->size());
+  for (SymbolId task = 0; task < out.schemas_by_task.size(); ++task) {
+    if (out.schemas_by_task[task].empty()) continue;
+    Bounds implied{kInf, 0};  // lo = min over schemas, hi = max over schemas
+    for (uint32_t i : out.schemas_by_task[task]) {
+      Bounds own{0, kInf};  // lo = max over the schema's Duration constraints, hi = min
+      for (const LocalRelation& r : out.schemas[i].relations) {
+        if (r.relation.relation != Relation::Duration || r.from.kind != ElementRef::Kind::Task ||
+            r.to.kind != ElementRef::Kind::Task) {
+          continue;
+        }
+        own.lo = std::max(own.lo, r.relation.bounds[0].lo);
+        own.hi = std::min(own.hi, r.relation.bounds[0].hi);
+      }
+      implied.lo = std::min(implied.lo, own.lo);
+      implied.hi = std::max(implied.hi, own.hi);
+    }
+    if (implied.lo <= implied.hi && (implied.lo > 0 || implied.hi < kInf)) {
+      out.implied_duration_by_task[task] = make_relation(Relation::Duration, {&implied, 1});
+    }
+  }
   std::set<SymbolId> universe(problem.argument_symbols.begin(), problem.argument_symbols.end());
   for (const CompiledSchema& s : out.schemas) {
     collect_terms(s.head, universe);

@@ -53,6 +53,19 @@ struct CompiledDomain {
   std::vector<std::vector<uint32_t>> schemas_by_task;    // SymbolId -> schema indices
   // The symbols any variable may take: the problem's arguments plus the domain's constants.
   std::vector<SymbolId> universe;
+  // SymbolId -> true when every schema of that task reads only predicates that no operator
+  // adds. Such a task's applications can never gain a new supporting fluent, and the network
+  // only tightens, so an application that fails now fails in every extension of the network.
+  std::vector<bool> static_preconditions_by_task;
+
+  // SymbolId -> the duration bounds every schema of that task implies (the loosest of their
+  // own Duration constraints), when tighter than [0, INF]. Posted on a task as soon as it is
+  // created, so that windows shrink before the task is planned.
+  std::vector<std::optional<TemporalRelation>> implied_duration_by_task;
+
+  [[nodiscard]] bool has_static_preconditions(SymbolId task) const {
+    return task < static_preconditions_by_task.size() && static_preconditions_by_task[task];
+  }
 
   [[nodiscard]] std::span<const uint32_t> schemas_for(SymbolId task) const {
     if (task >= schemas_by_task.size()) return {};

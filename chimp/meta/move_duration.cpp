@@ -20,6 +20,9 @@ class DurationResolver : public search::Resolver {
     Bounds b{bounds_.lo, std::min(bounds_.hi, net.horizon())};
     return net.unary(Relation::Duration, {&b, 1}, action_);
   }
+  std::string describe(const network::Network& net) const override {
+    return fmt::format("{}#{} duration [{},{}]", net.show(action_), action_, bounds_.lo, bounds_.hi);
+  }
 
  private:
   network::FluentId action_;

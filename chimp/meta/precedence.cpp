@@ -1,11 +1,17 @@
 #include "chimp/meta/precedence.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace sc::chimp::meta {
 
 bool PrecedenceResolver::apply(network::Network& net) const {
   return net.relate(Relation::BeforeOrMeets, {}, first_, second_);
+}
+
+std::string PrecedenceResolver::describe(const network::Network& net) const {
+  return fmt::format("{}#{} before {}#{}", net.show(first_), first_, net.show(second_), second_);
 }
 
 bool is_open_state(const network::Network& net, network::FluentId f) {

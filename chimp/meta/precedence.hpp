@@ -10,6 +10,7 @@ class PrecedenceResolver : public search::Resolver {
  public:
   PrecedenceResolver(network::FluentId first, network::FluentId second) : first_(first), second_(second) {}
   bool apply(network::Network& net) const override;
+  [[nodiscard]] std::string describe(const network::Network& net) const override;
   [[nodiscard]] network::FluentId first() const { return first_; }
   [[nodiscard]] network::FluentId second() const { return second_; }
 

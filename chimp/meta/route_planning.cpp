@@ -1,5 +1,7 @@
 #include "chimp/meta/route_planning.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <deque>
 #include <map>
@@ -32,6 +34,9 @@ class RouteResolver : public search::Resolver {
       for (FluentId succ : successors) net.add_ordering(previous, succ);
     }
     return true;
+  }
+  std::string describe(const network::Network& net) const override {
+    return fmt::format("{}#{} by a route of {} moves", net.show(task_), task_, path_.size());
   }
 
  private:

@@ -19,6 +19,8 @@ class Resolver {
   // Adds the resolver's fluents and constraints; false when the network became inconsistent
   // (the caller rolls back in both cases when the branch is abandoned).
   virtual bool apply(network::Network& net) const = 0;
+  // One line for search traces (MetaSearch::trace_to).
+  [[nodiscard]] virtual std::string describe(const network::Network& /*net*/) const { return {}; }
 };
 
 using Resolvers = std::vector<std::unique_ptr<Resolver>>;

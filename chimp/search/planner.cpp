@@ -21,6 +21,7 @@ Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions op
     : domain_(domain), problem_(problem), options_(std::move(options)), compiled_(meta::compile_domain(domain, problem)) {
   net_ = std::make_unique<network::Network>(domain.symbols, compiled_.universe, options_.horizon);
   search_ = std::make_unique<MetaSearch>(build_constraints(), options_.limits);
+  if (options_.trace) search_->trace_to(stderr);
   initial_consistent_ = add_problem(problem_);
 }
 
@@ -58,10 +59,11 @@ bool Planner::add_problem(const Problem& problem) {
     auto kind = domain_.is_operator_name(g.predicate) ? network::FluentKind::Primitive : network::FluentKind::Compound;
     tasks.push_back(net.add_fluent(kind, g.predicate, ground(g)));
   }
+  bool ok = true;
+  for (network::FluentId t : tasks) ok = meta::constrain_new_task(net, compiled_, t) && ok;
   auto id_of = [&](ProblemRef ref) {
     return ref.kind == ProblemRef::Kind::Fluent ? fluents.at(ref.index) : tasks.at(ref.index);
   };
-  bool ok = true;
   for (const ProblemConstraint& c : problem.constraints) {
     TemporalRelation relation = make_relation(c.relation, c.bounds, c.loc);
     ok = net.relate(relation, id_of(c.from), id_of(c.to)) && ok;
@@ -154,7 +156,9 @@ network::FluentId Planner::insert_task(SymbolId name, const std::vector<SymbolId
   std::vector<VarId> vars;
   for (SymbolId s : args) vars.push_back(net_->constant(s));
   auto kind = domain_.is_operator_name(name) ? network::FluentKind::Primitive : network::FluentKind::Compound;
-  return net_->add_fluent(kind, name, std::move(vars));
+  network::FluentId task = net_->add_fluent(kind, name, std::move(vars));
+  if (!meta::constrain_new_task(*net_, compiled_, task)) initial_consistent_ = false;
+  return task;
 }
 
 network::FluentId Planner::insert_task(const std::string& text) {

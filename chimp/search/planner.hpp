@@ -36,6 +36,7 @@ struct PlannerOptions {
   Time horizon = 3'600'000;
   SearchLimits limits;
   std::vector<std::string> order = default_order();
+  bool trace = false;  // every meta-value tried, to stderr
 };
 
 class Planner {

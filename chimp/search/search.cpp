@@ -1,5 +1,7 @@
 #include "chimp/search/search.hpp"
 
+#include <fmt/format.h>
+
 namespace sc::chimp::search {
 
 MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits)
@@ -20,11 +22,19 @@ bool MetaSearch::backtrack(network::Network& net) {
     ++stats_.meta_variables;
     ++stats_.conflicts_per_constraint[i];
     if (resolvers->empty()) ++stats_.dead_ends;
+    size_t index = 0;
     for (const auto& resolver : *resolvers) {
       ++stats_.meta_values;
+      if (trace_ != nullptr) {
+        fmt::print(trace_, "{:>4} {} {}/{} {}\n", depth_, constraints_[i]->name(), ++index, resolvers->size(),
+                   resolver->describe(net));
+      }
       network::Checkpoint mark = net.checkpoint();
       if (resolver->apply(net) && net.consistent()) {
-        if (backtrack(net)) return true;
+        ++depth_;
+        bool found = backtrack(net);
+        --depth_;
+        if (found) return true;
         ++stats_.backtracks;
       } else {
         ++stats_.inconsistent;

@@ -4,6 +4,7 @@
 // configured order, for a conflict; the first one found is branched on. A branch is undone
 // by rolling the network back to the checkpoint taken before the resolver was applied.
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -29,6 +30,8 @@ class MetaSearch {
   // Throws LimitReached when a limit is hit.
   bool solve(network::Network& net);
   [[nodiscard]] const SearchStats& stats() const { return stats_; }
+  // Writes one line per meta-value tried (search depth, meta-constraint, rank, what it does).
+  void trace_to(std::FILE* out) { trace_ = out; }
   [[nodiscard]] const std::vector<std::unique_ptr<MetaConstraint>>& constraints() const { return constraints_; }
   [[nodiscard]] const LimitGuard& guard() const { return guard_; }
 
@@ -38,6 +41,8 @@ class MetaSearch {
   std::vector<std::unique_ptr<MetaConstraint>> constraints_;
   LimitGuard guard_;
   SearchStats stats_;
+  size_t depth_ = 0;
+  std::FILE* trace_ = nullptr;
 };
 
 }  // namespace sc::chimp::search

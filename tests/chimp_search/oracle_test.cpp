@@ -1,12 +1,11 @@
 // Every problem the Java CHIMP ran (../shared/oracle/chimp/results.tsv), in the configuration
 // it was run with: where Java found a plan we must find one that passes the independent check,
-// with no more operators and no larger makespan (largest earliest end). Deviations are listed
-// below with their reason and checked for what they are.
+// with no more operators and no larger makespan (largest earliest end); where Java gave up we
+// must succeed within 10 s.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <map>
-#include <set>
 #include <sstream>
 
 #include "chimp/search/run_problem.hpp"
@@ -49,23 +48,9 @@ std::vector<Row> rows() {
   return out;
 }
 
-// Equal-ranked meta-values: Java's order comes from identity hashing, ours from creation
-// order, and here Java's happened to pick the no-op rendezvous method. Ours is a valid plan.
-const std::set<std::string> kTieOrderDeviations = {
-    "problems/transterra_problems_v1/test_m_rendezvous_meet.pdl",
-    "problems/transterra_problems_v1/test_m_rendezvous_meet2.pdl",
-};
-// Plain depth-first search without route planning or guess-ordering gets lost in the
-// recursive navigate methods; Java's hash order was lucky on this one (13.6 s). With
-// guess-ordering (the thesis' remedy, §6.1.3) it is solved quickly.
-const std::set<std::string> kSearchDeviations = {
-    "domains/dwr/dwr_test_examples/bring/dwr_abb63_bring_c11_c21.pdl",
-};
-
-search::RunResult run(const Row& row, double limit, bool guess = false) {
+search::RunResult run(const Row& row, double limit) {
   auto options = search::oracle_options(row.config, kOracle + "/move_duration_lookup.tsv");
   options.limits.time_seconds = limit;
-  options.guess_ordering |= guess;
   return search::run_problem(kInputs + "/" + row.domain, kInputs + "/" + row.problem, std::move(options), true);
 }
 
@@ -75,18 +60,16 @@ TEST(Oracle, EveryJavaPlanIsMatched) {
   for (const Row& row : rows()) {
     if (row.status != "plan") continue;
     SCOPED_TRACE(row.config + " " + row.problem);
-    bool search_deviation = row.config == "cli" && kSearchDeviations.count(row.problem);
-    search::RunResult r = run(row, 20, search_deviation);
+    search::RunResult r = run(row, 20);
     ASSERT_TRUE(r.found);
     EXPECT_TRUE(r.check.ok()) << (r.check.problems.empty() ? "" : r.check.problems.front());
-    if (kTieOrderDeviations.count(row.problem) || search_deviation) continue;
     EXPECT_LE(static_cast<long>(r.operators), row.ops);
     if (row.makespan >= 0) {
       EXPECT_LE(r.makespan, row.makespan);
     }
     ++compared;
   }
-  EXPECT_GE(compared, 90u);
+  EXPECT_GE(compared, 105u);
 }
 
 TEST(Oracle, ProblemsJavaCouldNotSolve) {
@@ -102,8 +85,8 @@ TEST(Oracle, ProblemsJavaCouldNotSolve) {
       // The problem file itself is malformed (Java: StringIndexOutOfBoundsException).
       EXPECT_THROW(run(row, 20), Error);
     } else if (row.status == "timeout" || row.status == "aborted") {
-      // Java gave up after 120 s; with guess-ordering every one is solved within 10 s.
-      search::RunResult r = run(row, 10, true);
+      // Java gave up after 120 s; in the same configuration every one is solved within 10 s.
+      search::RunResult r = run(row, 10);
       EXPECT_TRUE(r.found);
       EXPECT_TRUE(r.check.ok());
       EXPECT_LT(r.seconds, 10.0);
