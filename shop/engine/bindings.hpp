@@ -33,6 +33,11 @@ class Bindings {
   // Builds the datum of a structure binding (set by the prover's term helpers).
   std::function<Value(uint32_t term, uint32_t base)> materialize_structure;
 
+  void clear() {
+    cells_.clear();
+    trail_.clear();
+    task_vars_.clear();
+  }
   uint32_t push_frame(uint32_t n) {
     auto base = static_cast<uint32_t>(cells_.size());
     cells_.resize(cells_.size() + n);

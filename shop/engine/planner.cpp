@@ -26,6 +26,13 @@ struct Planner::Impl {
   Evaluator* evaluator = nullptr;
   std::unique_ptr<Evaluator> owned;
   engine::CompiledDomain compiled;
+  // One search workspace for every plan() and replay(): its buffers keep their capacity.
+  std::unique_ptr<engine::Search> workspace;
+  engine::Search& search(const PlanOptions& options) {
+    if (!workspace) workspace = std::make_unique<engine::Search>(compiled, *evaluator, options);
+    else workspace->reset(options);
+    return *workspace;
+  }
 };
 
 Planner::Planner(const Domain& domain, Evaluator& evaluator) : impl_(std::make_unique<Impl>()) {
@@ -42,14 +49,25 @@ Planner::Planner(const Domain& domain, std::unique_ptr<Evaluator> owned) : impl_
 Planner::~Planner() = default;
 
 PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
-  engine::CompiledTasks tasks = engine::compile_problem_tasks(impl_->compiled, problem.tasks, problem.loc, *impl_->evaluator);
-  engine::Search search(impl_->compiled, *impl_->evaluator, options);
+  // The problem's task templates are appended to the compiled domain for this call only.
+  engine::CompiledDomain& d = impl_->compiled;
+  const size_t nterms = d.terms.size(), ntemplates = d.task_templates.size();
+  struct Truncate {
+    engine::CompiledDomain& d;
+    size_t nterms, ntemplates;
+    ~Truncate() {
+      d.terms.resize(nterms);
+      d.task_templates.resize(ntemplates);
+    }
+  } truncate{d, nterms, ntemplates};
+  engine::CompiledTasks tasks = engine::compile_problem_tasks(d, problem.tasks, problem.loc, *impl_->evaluator);
+  engine::Search& search = impl_->search(options);
   search.load_state(problem);
   return search.run(tasks, problem.loc);
 }
 
 ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions) {
-  engine::Search search(impl_->compiled, *impl_->evaluator, PlanOptions{});
+  engine::Search& search = impl_->search(PlanOptions{});
   search.load_state(problem);
   return search.replay(actions);
 }

@@ -257,13 +257,9 @@ Value Prover::run_form(uint32_t handle, uint32_t base, SourceLoc) {
 
 void Prover::emit(Scope& sc) {
   if (sc.answers == nullptr) return;
-  Value tuple[64];
-  std::vector<Value> big;
-  Value* t = tuple;
-  if (sc.width > 64) {
-    big.resize(sc.width);
-    t = big.data();
-  }
+  // Lisp code never re-enters the prover, and add() copies the tuple: one buffer serves all.
+  if (tuple_.size() < sc.width) tuple_.resize(sc.width);
+  Value* t = tuple_.data();
   for (uint32_t i = 0; i < sc.width; ++i) {
     uint32_t slot = sc.slots == nullptr ? i : sc.slots[i];
     t[i] = b_.value(sc.base + slot);

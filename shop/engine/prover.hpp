@@ -91,6 +91,7 @@ class Prover {
   Terms& terms() { return terms_; }
   [[nodiscard]] const Terms& terms() const { return terms_; }
   [[nodiscard]] uint64_t inferences() const { return inferences_; }
+  void reset() { inferences_ = 0; }
 
  private:
   struct Cont {
@@ -122,6 +123,7 @@ class Prover {
   Terms terms_;
   uint64_t inferences_ = 0;
   std::vector<Value> scratch_;
+  std::vector<Value> tuple_;  // emit's answer tuple
 };
 
 }  // namespace sc::shop::engine

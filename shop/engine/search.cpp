@@ -1,7 +1,7 @@
 #include "shop/engine/search.hpp"
 
 #include <algorithm>
-#include <ctime>
+#include <chrono>
 
 #include "lisp/printer.hpp"
 #include "shop/engine/stack_room.hpp"
@@ -31,6 +31,28 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
 
 Search::~Search() { ev_.set_state_view(nullptr); }
 
+void Search::reset(const PlanOptions& options) {
+  options_ = options;
+  state_.clear();
+  b_.clear();
+  prover_.reset();
+  net_.clear();
+  guard_ = LimitGuard(options.limits);
+  steps_.clear();
+  step_args_.clear();
+  events_.clear();
+  protections_.clear();
+  effect_atoms_.clear();
+  effect_args_.clear();
+  variants_.clear();
+  result_ = PlanResult{};
+  has_cutoff_ = false;
+  depth_cutoff_ = 0;
+  old_depth_ = -1;
+  have_optimal_ = false;
+  optimal_cost_ = lisp::NIL;
+}
+
 void Search::load_state(const Problem& problem) {
   for (size_t i = 0; i < problem.state.size(); ++i) {
     Value atom = problem.state[i];
@@ -38,8 +60,9 @@ void Search::load_state(const Problem& problem) {
     if (!atom.is_cons() || !lisp::car(atom).is_symbol() || lisp::car(atom).is_nil()) {
       throw Error("expected a ground atom (predicate args...) in the initial state, found " + brief(atom), loc);
     }
-    std::vector<Value> args = lisp::to_vector(lisp::cdr(atom));
-    state_.insert(lisp::car(atom).as_symbol(), args.data(), static_cast<uint32_t>(args.size()));
+    atom_args_.clear();
+    for (Value a : lisp::ListRange(lisp::cdr(atom))) atom_args_.push_back(a);
+    state_.insert(lisp::car(atom).as_symbol(), atom_args_.data(), static_cast<uint32_t>(atom_args_.size()));
   }
 }
 
@@ -78,11 +101,14 @@ Value Search::task_value(uint32_t t) const {
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
-  // CPU time of the search (comparable with SHOP3's recorded CPU times).
-  timespec cpu0{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
-  const double start_cpu = static_cast<double>(cpu0.tv_sec) + static_cast<double>(cpu0.tv_nsec) * 1e-9;
+  // Elapsed time by the steady clock: a CPU clock is a system call, which costs as much as a
+  // whole small problem.
+  const auto start = std::chrono::steady_clock::now();
   ev_.set_state_view(this);
+  struct ClearView {
+    Evaluator& ev;
+    ~ClearView() { ev.set_state_view(nullptr); }
+  } clear_view{ev_};
   uint32_t frame = b_.push_frame(tasks.nslots);
   uint32_t counter = 0;
   uint32_t root = instantiate(tasks.root, frame, ~0u, ~0u, counter);
@@ -115,11 +141,8 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   } else {
     seek(top);
   }
-  ev_.set_state_view(nullptr);
   result_.stats.inferences = prover_.inferences();
-  timespec cpu{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu);
-  result_.stats.seconds = static_cast<double>(cpu.tv_sec) + static_cast<double>(cpu.tv_nsec) * 1e-9 - start_cpu;
+  result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return std::move(result_);
 }
 

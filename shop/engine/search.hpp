@@ -20,6 +20,9 @@ class Search : public StateView {
   Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOptions& options);
   ~Search() override;
 
+  // Back to the state after construction, keeping every buffer's capacity (the planner
+  // reuses one Search for all its plan() calls).
+  void reset(const PlanOptions& options);
   void load_state(const Problem& problem);
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
   ReplayResult replay(const std::vector<Value>& actions);
@@ -89,6 +92,7 @@ class Search : public StateView {
   std::vector<uint32_t> variants_;  // first-task variants of the reductions being tried, a stack
   std::vector<uint32_t> dels_, adds_, effect_order_;  // apply_operator scratch
   std::vector<Value> effect_args_;
+  std::vector<Value> atom_args_;  // load_state scratch
 
   PlanResult result_;
   bool has_cutoff_ = false;

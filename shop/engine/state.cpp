@@ -1,8 +1,8 @@
 #include "shop/engine/state.hpp"
 
-#include "shop/engine/bindings.hpp"
-
 #include <algorithm>
+
+#include "shop/engine/bindings.hpp"
 
 namespace sc::shop::engine {
 
@@ -10,9 +10,10 @@ namespace {
 
 size_t mix(size_t seed, size_t h) { return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2)); }
 
-size_t hash_atom(SymbolId predicate, const Value* args, uint32_t arity, bool by_equalp) {
+// By equalp, so that equal atoms (which are also equalp) hash alike too.
+size_t hash_atom(SymbolId predicate, const Value* args, uint32_t arity) {
   size_t h = std::hash<uint32_t>{}(predicate);
-  for (uint32_t i = 0; i < arity; ++i) h = mix(h, by_equalp ? lisp::hash_equalp(args[i]) : lisp::hash_equal(args[i]));
+  for (uint32_t i = 0; i < arity; ++i) h = mix(h, lisp::hash_equalp(args[i]));
   return h;
 }
 
@@ -23,50 +24,47 @@ bool same_args(const Value* a, const Value* b, uint32_t arity, bool by_equalp) {
   return true;
 }
 
+size_t chain_hash(SymbolId predicate, uint32_t position, Value value) {
+  size_t h = mix(std::hash<uint32_t>{}(predicate), position);
+  return position == kNone ? h : mix(h, lisp::hash_equal(value));
+}
+
 }  // namespace
 
-size_t WorldState::ChainKeyHash::operator()(const ChainKey& k) const {
-  return mix(mix(std::hash<uint32_t>{}(k.predicate), k.position), lisp::hash_equal(k.value));
-}
-bool WorldState::ChainKeyEq::operator()(const ChainKey& a, const ChainKey& b) const {
-  return a.predicate == b.predicate && a.position == b.position && same_datum(a.value, b.value);
+void WorldState::clear() {
+  records_.clear();
+  args_.clear();
+  links_.clear();
+  chain_of_.clear();
+  chains_.clear();
+  record_table_.clear();
+  chain_table_.clear();
+  trail_.clear();
 }
 
-uint32_t WorldState::find_record(SymbolId predicate, const Value* args, uint32_t arity) const {
-  auto [lo, hi] = by_equal_.equal_range(hash_atom(predicate, args, arity, false));
-  for (auto it = lo; it != hi; ++it) {
-    const AtomRecord& r = records_[it->second];
-    if (r.predicate == predicate && r.arity == arity && same_args(&args_[r.args_begin], args, arity, false)) {
-      return it->second;
-    }
-  }
-  return kNone;
+uint32_t WorldState::find_record(SymbolId predicate, const Value* args, uint32_t arity, size_t hash) const {
+  return record_table_.find(hash, [&](uint32_t id) {
+    const AtomRecord& r = records_[id];
+    return r.hash == hash && r.predicate == predicate && r.arity == arity &&
+           same_args(&args_[r.args_begin], args, arity, false);
+  });
+}
+
+uint32_t WorldState::find_chain(SymbolId predicate, uint32_t position, Value value, size_t hash) const {
+  return chain_table_.find(hash, [&](uint32_t id) {
+    const Chain& c = chains_[id];
+    return c.hash == hash && c.predicate == predicate && c.position == position &&
+           (position == kNone || same_datum(c.value, value));
+  });
 }
 
 uint32_t WorldState::chain_index(SymbolId predicate, uint32_t position, Value value) {
-  if (position == kNone) {
-    auto [it, fresh] = predicate_chain_.try_emplace(predicate, static_cast<uint32_t>(chains_.size()));
-    if (fresh) chains_.push_back(Chain{kNone, kNone, 0, 0});
-    return it->second;
-  }
-  auto [it, fresh] = arg_chain_.try_emplace(ChainKey{predicate, position, value}, static_cast<uint32_t>(chains_.size()));
-  if (fresh) chains_.push_back(Chain{kNone, kNone, 0, position + 1});
-  return it->second;
-}
-
-uint32_t WorldState::intern_record(SymbolId predicate, const Value* args, uint32_t arity) {
-  uint32_t found = find_record(predicate, args, arity);
+  size_t h = chain_hash(predicate, position, value);
+  uint32_t found = find_chain(predicate, position, value, h);
   if (found != kNone) return found;
-  auto id = static_cast<uint32_t>(records_.size());
-  AtomRecord r{predicate, static_cast<uint32_t>(args_.size()), arity, false,
-               static_cast<uint32_t>(links_.size()), static_cast<uint32_t>(chain_of_.size())};
-  args_.insert(args_.end(), args, args + arity);
-  chain_of_.push_back(chain_index(predicate, kNone, Value()));
-  for (uint32_t i = 0; i < arity; ++i) chain_of_.push_back(chain_index(predicate, i, args[i]));
-  links_.resize(links_.size() + 2 * (arity + 1), kNone);
-  records_.push_back(r);
-  by_equal_.emplace(hash_atom(predicate, args, arity, false), id);
-  by_equalp_.emplace(hash_atom(predicate, args, arity, true), id);
+  auto id = static_cast<uint32_t>(chains_.size());
+  chains_.push_back(Chain{kNone, kNone, 0, position == kNone ? 0 : position + 1, predicate, position, value, h});
+  chain_table_.add(id, h, [this](uint32_t c) { return chains_[c].hash; });
   return id;
 }
 
@@ -101,16 +99,31 @@ void WorldState::unlink(uint32_t id) {
 }
 
 bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
-  // pushnew :test equalp -- an equalp atom already present blocks the insertion.
-  auto [lo, hi] = by_equalp_.equal_range(hash_atom(predicate, args, arity, true));
-  for (auto it = lo; it != hi; ++it) {
-    const AtomRecord& r = records_[it->second];
-    if (r.present && r.predicate == predicate && r.arity == arity &&
-        same_args(&args_[r.args_begin], args, arity, true)) {
-      return false;
-    }
+  // pushnew :test equalp -- an equalp atom already present blocks the insertion; an equal
+  // record that is absent is linked again.
+  const size_t h = hash_atom(predicate, args, arity);
+  uint32_t absent_equal = kNone;
+  const uint32_t blocking = record_table_.find(h, [&](uint32_t id) {
+    const AtomRecord& r = records_[id];
+    if (r.hash != h || r.predicate != predicate || r.arity != arity) return false;
+    const Value* have = &args_[r.args_begin];
+    if (r.present) return same_args(have, args, arity, true);
+    if (absent_equal == kNone && same_args(have, args, arity, false)) absent_equal = id;
+    return false;
+  });
+  if (blocking != kNone) return false;
+  uint32_t id = absent_equal;
+  if (id == kNone) {
+    id = static_cast<uint32_t>(records_.size());
+    AtomRecord r{predicate, static_cast<uint32_t>(args_.size()), arity, false,
+                 static_cast<uint32_t>(links_.size()), static_cast<uint32_t>(chain_of_.size()), h};
+    args_.insert(args_.end(), args, args + arity);
+    chain_of_.push_back(chain_index(predicate, kNone, Value()));
+    for (uint32_t i = 0; i < arity; ++i) chain_of_.push_back(chain_index(predicate, i, args[i]));
+    links_.resize(links_.size() + 2 * (arity + 1), kNone);
+    records_.push_back(r);
+    record_table_.add(id, h, [this](uint32_t rec) { return records_[rec].hash; });
   }
-  uint32_t id = intern_record(predicate, args, arity);
   link_front(id);
   trail_.push_back({id, true});
   return true;
@@ -125,7 +138,7 @@ bool WorldState::remove(SymbolId predicate, const Value* args, uint32_t arity) {
 }
 
 uint32_t WorldState::find_present(SymbolId predicate, const Value* args, uint32_t arity) const {
-  uint32_t id = find_record(predicate, args, arity);
+  uint32_t id = find_record(predicate, args, arity, hash_atom(predicate, args, arity));
   return (id != kNone && records_[id].present) ? id : kNone;
 }
 
@@ -139,8 +152,8 @@ void WorldState::undo_to(size_t mark) {
 }
 
 const Chain* WorldState::predicate_chain(SymbolId predicate) const {
-  auto it = predicate_chain_.find(predicate);
-  return it == predicate_chain_.end() ? nullptr : &chains_[it->second];
+  uint32_t c = find_chain(predicate, kNone, Value(), chain_hash(predicate, kNone, Value()));
+  return c == kNone ? nullptr : &chains_[c];
 }
 
 const Chain* WorldState::best_chain(SymbolId predicate, uint32_t arity, const Value* values,
@@ -149,9 +162,9 @@ const Chain* WorldState::best_chain(SymbolId predicate, uint32_t arity, const Va
   if (best == nullptr) return nullptr;
   for (uint32_t i = 0; i < arity && best->size > 4; ++i) {
     if (!bound[i]) continue;
-    auto it = arg_chain_.find(ChainKey{predicate, i, values[i]});
-    if (it == arg_chain_.end()) return nullptr;
-    const Chain* c = &chains_[it->second];
+    uint32_t id = find_chain(predicate, i, values[i], chain_hash(predicate, i, values[i]));
+    if (id == kNone) return nullptr;
+    const Chain* c = &chains_[id];
     if (c->size < best->size) best = c;
   }
   return best;
@@ -172,8 +185,8 @@ std::vector<Value> WorldState::atoms_of(SymbolId predicate) const {
 
 std::vector<SymbolId> WorldState::predicates() const {
   std::vector<SymbolId> out;
-  for (const auto& [p, chain] : predicate_chain_) {
-    if (chains_[chain].size > 0) out.push_back(p);
+  for (const Chain& c : chains_) {
+    if (c.position == kNone && c.size > 0) out.push_back(c.predicate);
   }
   std::sort(out.begin(), out.end());
   return out;

@@ -5,9 +5,12 @@
 // Atoms are interned records; every record sits on intrusive doubly linked chains (one per
 // predicate, one per (predicate, argument position, value)) so that candidates for a goal
 // are enumerated front-to-back (DFS) or back-to-front (ALL) in list order from the
-// shortest chain. Changes go to an undo trail, never a state copy.
+// shortest chain. Changes go to an undo trail, never a state copy. Records and chains are
+// found through open-addressing tables of their hashes (insert-only until clear(), which
+// keeps every buffer's capacity for the next problem).
+#include <algorithm>
+#include <bit>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "lisp/value.hpp"
@@ -24,6 +27,11 @@ struct Chain {
   uint32_t tail = kNone;
   uint32_t size = 0;
   uint32_t slot = 0;  // link slot of this chain in its records: 0 predicate, 1 + i argument i
+  // Its key: the predicate, and for an argument chain the position and the value there.
+  SymbolId predicate = 0;
+  uint32_t position = kNone;  // kNone: the predicate chain
+  Value value;
+  size_t hash = 0;
 };
 
 struct AtomRecord {
@@ -34,10 +42,62 @@ struct AtomRecord {
   // links[0] on the predicate chain, links[1 + i] on argument i's chain
   uint32_t links_begin;  // into WorldState::links_ (pairs prev/next)
   uint32_t chains_begin;  // into WorldState::chain_of_ (chain index per link)
+  size_t hash;            // hash_equalp of the atom (equal atoms are equalp: one table serves both tests)
+};
+
+// Open addressing over ids whose hashes the owner keeps: each bucket holds id + 1 (0 empty).
+class IdTable {
+ public:
+  void clear() {
+    std::fill(buckets_.begin(), buckets_.end(), 0u);
+    count_ = 0;
+  }
+  // Calls visit(id) for each id stored under hash h (and others colliding with it) until it
+  // returns true; returns that id or kNone.
+  template <class Visit>
+  [[nodiscard]] uint32_t find(size_t h, Visit&& visit) const {
+    if (buckets_.empty()) return kNone;
+    const size_t mask = buckets_.size() - 1;
+    for (size_t b = bucket(h); buckets_[b] != 0; b = (b + 1) & mask) {
+      if (visit(buckets_[b] - 1)) return buckets_[b] - 1;
+    }
+    return kNone;
+  }
+  template <class HashOf>
+  void add(uint32_t id, size_t h, HashOf&& hash_of) {
+    if ((size_t{count_} + 1) * 2 > buckets_.size()) grow(hash_of);
+    place(id, h);
+    ++count_;
+  }
+
+ private:
+  // Fibonacci hashing: the top bits of h * 2^64/phi, so that hashes that differ only in
+  // their high bits (symbol ids are small shifted integers) still spread.
+  [[nodiscard]] size_t bucket(size_t h) const { return static_cast<size_t>((h * 0x9e3779b97f4a7c15ULL) >> shift_); }
+  void place(uint32_t id, size_t h) {
+    const size_t mask = buckets_.size() - 1;
+    size_t b = bucket(h);
+    while (buckets_[b] != 0) b = (b + 1) & mask;
+    buckets_[b] = id + 1;
+  }
+  template <class HashOf>
+  void grow(HashOf&& hash_of) {
+    std::vector<uint32_t> old = std::move(buckets_);
+    buckets_.assign(std::max<size_t>(64, old.size() * 2), 0u);
+    shift_ = 64 - static_cast<unsigned>(std::countr_zero(buckets_.size()));
+    for (uint32_t e : old) {
+      if (e != 0) place(e - 1, hash_of(e - 1));
+    }
+  }
+  std::vector<uint32_t> buckets_;  // power-of-two size
+  unsigned shift_ = 64;
+  uint32_t count_ = 0;
 };
 
 class WorldState {
  public:
+  // The empty state, keeping capacity.
+  void clear();
   // Inserts at the front unless an equalp atom is present. Returns true if changed.
   bool insert(SymbolId predicate, const Value* args, uint32_t arity);
   // Removes an equal atom if present. Returns true if changed.
@@ -70,25 +130,8 @@ class WorldState {
   [[nodiscard]] std::vector<SymbolId> predicates() const;
 
  private:
-  struct Key {
-    SymbolId predicate;
-    const Value* args;
-    uint32_t arity;
-  };
-  struct ChainKey {
-    SymbolId predicate;
-    uint32_t position;
-    Value value;
-  };
-  struct ChainKeyHash {
-    size_t operator()(const ChainKey& k) const;
-  };
-  struct ChainKeyEq {
-    bool operator()(const ChainKey& a, const ChainKey& b) const;
-  };
-
-  uint32_t intern_record(SymbolId predicate, const Value* args, uint32_t arity);
-  uint32_t find_record(SymbolId predicate, const Value* args, uint32_t arity) const;
+  uint32_t find_record(SymbolId predicate, const Value* args, uint32_t arity, size_t hash) const;
+  uint32_t find_chain(SymbolId predicate, uint32_t position, Value value, size_t hash) const;
   uint32_t chain_index(SymbolId predicate, uint32_t position, Value value);
   void link_front(uint32_t r);
   void unlink(uint32_t r);
@@ -98,10 +141,8 @@ class WorldState {
   std::vector<uint32_t> links_;     // prev,next per link
   std::vector<uint32_t> chain_of_;  // chain index per link
   std::vector<Chain> chains_;
-  std::unordered_multimap<size_t, uint32_t> by_equal_;   // hash_equal of atom -> record
-  std::unordered_multimap<size_t, uint32_t> by_equalp_;  // hash_equalp of atom -> record
-  std::unordered_map<SymbolId, uint32_t> predicate_chain_;
-  std::unordered_map<ChainKey, uint32_t, ChainKeyHash, ChainKeyEq> arg_chain_;
+  IdTable record_table_;  // records by AtomRecord::hash
+  IdTable chain_table_;   // chains by Chain::hash
   struct Change {
     uint32_t record;
     bool added;

@@ -48,6 +48,7 @@ class TaskNetwork {
     agenda.resize(m.agenda);
   }
 
+  void clear() { release(Mark{}); }
   uint32_t add_task(TaskInst t);
   uint32_t task_node(uint32_t task);
   // A container; returns the only child when there is one (collapse).
