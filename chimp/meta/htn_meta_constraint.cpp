@@ -214,13 +214,6 @@ bool applies(Network& net, const Candidate& c) {
   return ok;
 }
 
-// Removes the candidates from index `first` on that are inconsistent with the network now.
-void drop_failing(Network& net, std::vector<Candidate>& candidates, size_t first) {
-  candidates.erase(std::remove_if(candidates.begin() + static_cast<std::ptrdiff_t>(first), candidates.end(),
-                                  [&](const Candidate& c) { return !applies(net, c); }),
-                   candidates.end());
-}
-
 // Unifications of `task` with planned tasks of the same name, arguments and compatible times.
 void add_unification_candidates(const Network& net, FluentId task, std::vector<Candidate>& out) {
   const network::Fluent& t = net.fluent(task);
@@ -313,8 +306,17 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
     add_schema_candidates(net, domain_, task, candidates);
     if (!options_.unification && domain_.has_static_preconditions(net.fluent(task).predicate)) {
       // Its applications only ever shrink (see has_static_preconditions): keep the ones that
-      // apply now; with none the task can never be planned below this node.
-      drop_failing(net, candidates, first);
+      // apply now and leave every task plannable; with none the task can never be planned
+      // below this node.
+      auto leads_nowhere = [&](const Candidate& c) {
+        network::Checkpoint mark = net.checkpoint();
+        bool dead = !(c.resolver->apply(net) && net.consistent()) || some_task_is_unplannable(net, {});
+        net.rollback(mark);
+        return dead;
+      };
+      candidates.erase(std::remove_if(candidates.begin() + static_cast<std::ptrdiff_t>(first), candidates.end(),
+                                      leads_nowhere),
+                       candidates.end());
       if (candidates.size() == first) return search::Resolvers{};
     }
   }
@@ -330,7 +332,8 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
 // Without unification every unplanned task must eventually be planned by one of its schemas.
 // A task none of whose schemas fits its window any more, or (for tasks reading only static
 // predicates) none of whose current applications is consistent, can never be planned in an
-// extension of this network (it only tightens).
+// extension of this network (it only tightens). The tasks in `ready` skip the second test
+// (conflict() filters their applications itself).
 bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const FluentId> ready) const {
   std::vector<Candidate> candidates;
   for (size_t i = 0; i < net.fluent_count(); ++i) {

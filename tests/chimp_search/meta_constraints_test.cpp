@@ -1,5 +1,7 @@
 // Each meta-constraint on hand-made networks: resource peaks, state variables, move
-// durations, route planning and guess-ordering.
+// durations, route planning and guess-ordering; the HTN meta-constraint's dead-task pruning on
+// a small domain.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "chimp/meta/guess_ordering.hpp"
@@ -7,6 +9,8 @@
 #include "chimp/meta/resource_scheduler.hpp"
 #include "chimp/meta/route_planning.hpp"
 #include "chimp/meta/state_variable_scheduler.hpp"
+#include "chimp/model/load.hpp"
+#include "chimp/search/run_problem.hpp"
 #include "support/diagnostic.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
@@ -220,6 +224,90 @@ TEST(GuessOrdering, EachReadySetIsGuessedOnOnceWithTheEmptyValueLast) {
   ASSERT_TRUE((*resolvers)[3]->apply(net));  // the empty value
   EXPECT_TRUE(net.fluent(t1).predecessors.empty());
   EXPECT_FALSE(guess.conflict(net).has_value());  // the same set again: not guessed twice
+}
+
+// Trips over static roads: !go takes exactly 10 ms, a trip of more than one road at most
+// `limit` ms. Two independent look tasks with 20 choices each come first in the ranking
+// (fewer new fluents), so a search that notices the dead trip only when it is ready would try
+// all 400 of their combinations.
+std::string trips_domain(int limit) {
+  return fmt::format(R"((HybridHTNDomain Trips)
+(MaxArgs 2)
+(PredicateSymbols road mark !go trip look)
+(:operator
+ (Head !go(?a ?b))
+ (Pre p0 road(?a ?b))
+ (Constraint Duration[10,10](task)))
+(:method
+ (Head trip(?a ?b))
+ (Pre p0 road(?a ?b))
+ (Sub s1 !go(?a ?b)))
+(:method 5
+ (Head trip(?a ?b))
+ (Pre p0 road(?a ?c))
+ (VarDifferent ?c ?b)
+ (Sub s1 !go(?a ?c))
+ (Sub s2 trip(?c ?b))
+ (Constraint BeforeOrMeets(s1,s2))
+ (Ordering s1 s2)
+ (Constraint Duration[1,{}](task)))
+(:method
+ (Head look(?k))
+ (Pre p0 mark(?k ?x)))
+)",
+                     limit);
+}
+
+std::string trips_problem() {
+  std::string marks;
+  std::string fluents = "(Fluent r0 road(a b))\n(Fluent r1 road(b c))\n";
+  for (int i = 0; i < 20; ++i) {
+    marks += fmt::format(" x{}", i);
+    fluents += fmt::format("(Fluent m{0} mark(k1 x{0}))\n(Fluent n{0} mark(k2 x{0}))\n", i);
+  }
+  return fmt::format("(Problem\n(ArgumentSymbols a b c k1 k2{})\n{}(Task t0 trip(a c))\n(Task t1 look(k1))\n"
+                     "(Task t2 look(k2))\n)\n",
+                     marks, fluents);
+}
+
+search::RunResult run_trips(int limit) {
+  std::string ddl = test::write_temp(fmt::format("trips_{}.ddl", limit), trips_domain(limit));
+  std::string pdl = test::write_temp("trips.pdl", trips_problem());
+  search::PlannerOptions options;
+  options.limits.time_seconds = 20;
+  return search::run_problem(ddl, pdl, std::move(options), true);
+}
+
+TEST(HtnPruning, ATripThatCannotFitIsADeadEndBeforeAnyOtherTaskIsTried) {
+  // a-b-c takes 20 ms; with 15 ms allowed the inner trip(b c) is dead as soon as it exists
+  // (its !go already has its 10 ms), so trip(a c) has no usable application at all.
+  search::RunResult r = run_trips(15);
+  EXPECT_FALSE(r.found);
+  EXPECT_FALSE(r.limit_reached);
+  EXPECT_LE(r.meta_values, 2u);
+}
+
+TEST(HtnPruning, AFittingTripIsStillPlanned) {
+  search::RunResult r = run_trips(25);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.check.ok());
+  EXPECT_EQ(r.operators, 2u);
+  EXPECT_EQ(r.makespan, 21);  // two 10 ms moves, the first starting at 1 (after the origin)
+}
+
+TEST(HtnPruning, NewTasksCarryTheDurationAllTheirSchemasImply) {
+  std::string ddl = test::write_temp("trips_25.ddl", trips_domain(25));
+  std::string pdl = test::write_temp("go.pdl", "(Problem\n(ArgumentSymbols a b)\n(Fluent r0 road(a b))\n"
+                                               "(Task t0 !go(a b))\n(Task t1 trip(a b))\n)\n");
+  Domain domain = load_domain(ddl);
+  Problem problem = load_problem(pdl, domain);
+  search::Planner planner(domain, problem, {});
+  const network::Network& net = planner.network();
+  FluentId go = static_cast<FluentId>(net.fluent_count() - 2);
+  FluentId trip = static_cast<FluentId>(net.fluent_count() - 1);
+  ASSERT_EQ(net.show(go), "!go(a b)");
+  EXPECT_EQ(net.eet(go) - net.est(go), 10);  // !go: exactly 10 ms, before it is planned
+  EXPECT_EQ(net.eet(trip) - net.est(trip), 0);  // trip: one method has no duration bound
 }
 
 }  // namespace

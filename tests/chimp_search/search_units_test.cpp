@@ -154,6 +154,19 @@ TEST(ValueOrdering, ParsesNamesAndDigitsInTheGivenOrder) {
   EXPECT_THROW(heuristics::ValueOrdering::parse("deepest,cheapest"), Error);
 }
 
+TEST(ValueOrdering, TiesAvoidDetoursThenPreferLeastCommitment) {
+  heuristics::ValueOrdering ordering;
+  heuristics::ValueKeys detour{.subtasks = 2, .task_latest_start = 5, .repeats_ancestor = true, .new_fluents = 2};
+  heuristics::ValueKeys onward{.subtasks = 2, .task_latest_start = 500, .new_fluents = 2};
+  heuristics::ValueKeys nothing{.task_latest_start = 500};
+  EXPECT_TRUE(ordering.prefers(onward, detour));   // before urgency
+  EXPECT_TRUE(ordering.prefers(nothing, onward));  // fewer new fluents
+  EXPECT_TRUE(ordering.prefers(nothing, detour));
+  heuristics::ValueKeys heavy_detour = detour;
+  heavy_detour.weight = 1;
+  EXPECT_TRUE(ordering.prefers(heavy_detour, onward));  // the configured criteria come first
+}
+
 TEST(ValueOrdering, TiesGoToTheMostUrgentTask) {
   heuristics::ValueOrdering ordering;
   heuristics::ValueKeys urgent{.task_latest_start = 5};
