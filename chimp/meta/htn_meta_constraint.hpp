@@ -10,6 +10,14 @@
 //     argument domains and compatible time bounds.
 // They are ranked by the configured value ordering (stable: task creation order, then
 // unifications, then schemas in file order, then precondition fluents in creation order).
+//
+// Without unification every task must end up planned by one of its own schemas, and the
+// network only tightens, so the meta-variable is reported as a dead end (no values) when some
+// unplanned task, ready or not, can never be planned: none of its schemas' task constraints
+// fits its window, or it reads only static predicates (no operator adds them, so its
+// applications only ever shrink) and none of its applications is consistent. Such a ready
+// task keeps only the applications after which no task is in that state. This is what the
+// original lacks: it would go on planning every other goal before noticing.
 #include "chimp/heuristics/value_ordering.hpp"
 #include "chimp/meta/htn_schema.hpp"
 #include "chimp/search/meta_constraint.hpp"
