@@ -36,8 +36,20 @@ std::string status_of(const sc::bench::OracleRow& row, double time_limit, sc::ch
   }
 }
 
+// What the closing summary counts.
+struct Tally {
+  int java_plans = 0;      // rows where Java found a plan
+  int matched = 0;         // ... and we found one that passes the check
+  int more_operators = 0;  // ... with more operators than Java's
+  int longer = 0;          // ... with a larger makespan
+  int java_gave_up = 0;    // timeout or aborted rows
+  int gave_up_solved = 0;  // ... that we solve (checked)
+  double gave_up_worst_ms = 0;
+};
+
 int print_table(double time_limit, std::string_view filter) {
   std::vector<double> speedups;
+  Tally tally;
   for (const auto& row : sc::bench::read_oracle_rows(kOracle + "/results.tsv")) {
     if (!filter.empty() && (row.config + " " + row.problem).find(filter) == std::string::npos) continue;
     sc::chimp::search::RunResult r;
@@ -51,10 +63,25 @@ int print_table(double time_limit, std::string_view filter) {
       speed = fmt::format("{:.0f}x", s);
     }
     std::string flags;
-    if (row.status == "plan" && status != "plan") flags += " MISSING";
+    if (row.status == "plan") {
+      ++tally.java_plans;
+      if (status != "plan") flags += " MISSING";
+    }
     if (row.status == "plan" && status == "plan") {
-      if (row.ops && static_cast<long>(r.operators) > *row.ops) flags += " MORE-OPS";
-      if (row.makespan && r.makespan > *row.makespan) flags += " LONGER";
+      ++tally.matched;
+      if (row.ops && static_cast<long>(r.operators) > *row.ops) {
+        flags += " MORE-OPS";
+        ++tally.more_operators;
+      }
+      if (row.makespan && r.makespan > *row.makespan) {
+        flags += " LONGER";
+        ++tally.longer;
+      }
+    }
+    if (row.status == "timeout" || row.status == "aborted") {
+      ++tally.java_gave_up;
+      if (status == "plan") ++tally.gave_up_solved;
+      tally.gave_up_worst_ms = std::max(tally.gave_up_worst_ms, ours_ms);
     }
     fmt::print("{:8} {:60} java {:8} ops {:>3} mk {:>7} {:>6}ms | ours {:8} ops {:>3} mk {:>7} {:>9.3f}ms {:>7} "
                "mv {} bt {}{}\n",
@@ -62,6 +89,10 @@ int print_table(double time_limit, std::string_view filter) {
                row.makespan ? std::to_string(*row.makespan) : "-", java_ms, status, r.operators, r.makespan, ours_ms,
                speed, r.meta_values, r.backtracks, flags);
   }
+  fmt::print("Java plans: {} | ours solved and checked: {} | more operators: {} | larger makespan: {}\n",
+             tally.java_plans, tally.matched, tally.more_operators, tally.longer);
+  fmt::print("Java gave up: {} | ours solved and checked: {} | slowest: {:.1f} ms\n", tally.java_gave_up,
+             tally.gave_up_solved, tally.gave_up_worst_ms);
   if (!speedups.empty()) {
     std::sort(speedups.begin(), speedups.end());
     fmt::print("median speed-up over Java: {:.0f}x (min {:.1f}x, {} problems)\n", speedups[speedups.size() / 2],
