@@ -344,6 +344,9 @@ class Compiler {
   }
 
   uint32_t task_list(Value tl, Frame& f, SourceLoc outer) {
+    // Interned once: problem task lists are compiled on every plan() call.
+    static const Value kOrdered = lisp::sym(":ORDERED"), kUnordered = lisp::sym(":UNORDERED"),
+                       kTask = lisp::sym(":TASK"), kImmediate = lisp::sym(":IMMEDIATE"), kCall = lisp::sym("CALL");
     SourceLoc loc = where(tl, outer);
     TaskTemplate t;
     t.loc = loc;
@@ -357,8 +360,8 @@ class Compiler {
     }
     if (!tl.is_cons()) throw Error("expected a task or a task list, found " + brief(tl), loc);
     Value head = car(tl);
-    if (named(head, ":ORDERED") || named(head, ":UNORDERED")) {
-      t.kind = named(head, ":ORDERED") ? TaskTemplate::Ordered : TaskTemplate::Unordered;
+    if (head == kOrdered || head == kUnordered) {
+      t.kind = head == kOrdered ? TaskTemplate::Ordered : TaskTemplate::Unordered;
       for (Value cell = cdr(tl); cell.is_cons(); cell = cdr(cell)) {
         t.children.push_back(task_list(car(cell), f, where(cell, loc)));
       }
@@ -366,8 +369,8 @@ class Compiler {
     }
     if (head.is_symbol()) {
       Value body = tl;
-      if (named(head, ":TASK")) body = cdr(body);
-      if (named(car(body), ":IMMEDIATE")) {
+      if (head == kTask) body = cdr(body);
+      if (car(body) == kImmediate) {
         t.immediate = true;
         body = cdr(body);
       }
@@ -380,7 +383,7 @@ class Compiler {
       std::vector<Term> items;
       for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell)) {
         Value arg = car(cell);
-        if (arg.is_cons() && named(car(arg), "CALL")) {
+        if (arg.is_cons() && car(arg) == kCall) {
           t.arg_forms.push_back(static_cast<int32_t>(form(cdr(arg), f, where(cell, loc)) + 1));
           items.push_back(Term{});
         } else {

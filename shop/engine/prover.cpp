@@ -379,7 +379,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
     case GoalKind::Atom:
       return solve_atom(g, base, rest, sc, just1);
     case GoalKind::SubQuery: {
-      AnswerSet u;
+      AnswerPool::Lease lease(pool_);
+      AnswerSet& u = *lease;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
       return continue_with(u, base, g.query_slots.data(), rest, sc, just1);
     }
@@ -396,7 +397,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
         auto [seq, at] = parts[just1 ? n : parts.size() - 1 - n];
         const uint32_t* slots = g.query_slots.data() + at + 1;
         uint32_t width = g.query_slots[at];
-        AnswerSet u;
+        AnswerPool::Lease lease(pool_);
+      AnswerSet& u = *lease;
         collect(seq, base, slots, width, u, false);
         bool r = continue_with(u, base, slots, rest, sc, just1);
         if (r && just1) return true;
@@ -405,7 +407,6 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
       return any;
     }
     case GoalKind::Not: {
-      AnswerSet none;
       Scope probe{base, nullptr, 0, nullptr};
       const GoalSeq& s = d_.seqs[g.seqs[0]];
       Cont body{s.goals.data(), static_cast<uint32_t>(s.goals.size()), base, nullptr, nullptr};
@@ -417,7 +418,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
     }
     case GoalKind::Forall:
     case GoalKind::Exists: {
-      AnswerSet u;
+      AnswerPool::Lease lease(pool_);
+      AnswerSet& u = *lease;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
       const GoalSeq& conds = d_.seqs[g.seqs[1]];
       bool forall = g.kind == GoalKind::Forall;
@@ -486,7 +488,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
     }
     case GoalKind::Setof:
     case GoalKind::Bagof: {
-      AnswerSet u;
+      AnswerPool::Lease lease(pool_);
+      AnswerSet& u = *lease;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
       if (u.size() == 0) return false;
       std::vector<Value> items;
@@ -528,7 +531,8 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
     case GoalKind::Malformed:
       throw Error("expected a logical expression, found " + lisp::print(g.source), g.loc);
     case GoalKind::Enforce: {
-      AnswerSet u;
+      AnswerPool::Lease lease(pool_);
+      AnswerSet& u = *lease;
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, just1);
       if (u.size() == 0) {
         std::string message;

@@ -6,6 +6,7 @@
 // first. Sub-queries (and, or, imply, setof, forall bounds) are materialised exactly as
 // find-satisfiers returns them.
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -46,6 +47,34 @@ class AnswerSet {
   std::vector<Value> values_;
   std::vector<size_t> hashes_;   // per answer, once indexed
   std::vector<uint32_t> table_;  // answer + 1 per bucket (0: empty), power-of-two size
+};
+
+// AnswerSets reused in stack order, so that their buffers keep their capacity: a query
+// leases one for as long as it needs its answers.
+class AnswerPool {
+ public:
+  class Lease {
+   public:
+    explicit Lease(AnswerPool& pool) : pool_(pool), set_(pool.take()) {}
+    ~Lease() { --pool_.top_; }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    AnswerSet& operator*() const { return *set_; }
+
+   private:
+    AnswerPool& pool_;
+    AnswerSet* set_;
+  };
+
+ private:
+  AnswerSet* take() {
+    if (top_ == sets_.size()) sets_.push_back(std::make_unique<AnswerSet>());
+    AnswerSet* s = sets_[top_++].get();
+    s->reset(0);
+    return s;
+  }
+  std::vector<std::unique_ptr<AnswerSet>> sets_;
+  size_t top_ = 0;
 };
 
 // Term helpers shared with the search (heads, effects, tasks).
@@ -89,6 +118,7 @@ class Prover {
 
   Value run_form(uint32_t handle, uint32_t base, SourceLoc loc);
   Terms& terms() { return terms_; }
+  AnswerPool& answer_pool() { return pool_; }
   [[nodiscard]] const Terms& terms() const { return terms_; }
   [[nodiscard]] uint64_t inferences() const { return inferences_; }
   void reset() { inferences_ = 0; }
@@ -124,6 +154,7 @@ class Prover {
   uint64_t inferences_ = 0;
   std::vector<Value> scratch_;
   std::vector<Value> tuple_;  // emit's answer tuple
+  AnswerPool pool_;
 };
 
 }  // namespace sc::shop::engine

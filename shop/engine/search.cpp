@@ -45,6 +45,7 @@ void Search::reset(const PlanOptions& options) {
   effect_atoms_.clear();
   effect_args_.clear();
   variants_.clear();
+  kid_stack_.clear();
   result_ = PlanResult{};
   has_cutoff_ = false;
   depth_cutoff_ = 0;
@@ -114,10 +115,9 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   uint32_t root = instantiate(tasks.root, frame, ~0u, ~0u, counter);
   (void)loc;
   // The problem's tasks are not forced immediate; the agenda is their top tasks.
-  std::vector<uint32_t> tops;
-  net_.top_tasks(root, tops);
-  TaskNetwork::Slice agenda{static_cast<uint32_t>(net_.agenda.size()), static_cast<uint32_t>(tops.size())};
-  net_.agenda.insert(net_.agenda.end(), tops.begin(), tops.end());
+  TaskNetwork::Slice agenda{static_cast<uint32_t>(net_.agenda.size()), 0};
+  net_.top_tasks(root, net_.agenda);
+  agenda.n = static_cast<uint32_t>(net_.agenda.size()) - agenda.at;
   Node top{root, agenda, 0, Value::fixnum(0)};
   using W = PlanOptions::Which;
   if (options_.which == W::IdFirst || options_.which == W::IdAll) {
@@ -239,7 +239,8 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     }
   }
   if (!op.pre.empty) {
-    AnswerSet answers;
+    AnswerPool::Lease lease(prover_.answer_pool());
+    AnswerSet& answers = *lease;
     prover_.find_satisfiers(op.pre, frame, op.nslots, true, answers);
     if (answers.size() == 0) {
       if (why != nullptr) *why = "precondition not satisfied: " + brief(op.pre_source);
@@ -380,7 +381,8 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
       push(e, base);
       return;
     }
-    AnswerSet u;
+    AnswerPool::Lease lease(prover_.answer_pool());
+    AnswerSet& u = *lease;
     prover_.find_all(e.bounds, base, e.query_slots, u);
     for (uint32_t i = 0; i < u.size(); ++i) {
       size_t mark = b_.mark();
@@ -460,9 +462,16 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
     }
     return net_.task_node(net_.add_task(inst));
   }
-  std::vector<uint32_t> kids;
-  for (uint32_t c : t.children) kids.push_back(instantiate(c, base, marked, parent, counter));
-  return net_.container(t.kind == TaskTemplate::Ordered ? TaskNode::Ordered : TaskNode::Unordered, kids);
+  // The children's nodes on a stack shared by the nested calls (each pops what it pushed).
+  const size_t at = kid_stack_.size();
+  for (uint32_t c : t.children) {
+    uint32_t kid = instantiate(c, base, marked, parent, counter);
+    kid_stack_.push_back(kid);
+  }
+  uint32_t node = net_.container(t.kind == TaskTemplate::Ordered ? TaskNode::Ordered : TaskNode::Unordered,
+                                 kid_stack_.data() + at, static_cast<uint32_t>(kid_stack_.size() - at));
+  kid_stack_.resize(at);
+  return node;
 }
 
 bool Search::seek_compound(const Node& n, uint32_t task_node) {
@@ -486,7 +495,8 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
     }
     if (unified) {
       for (const CompiledBranch& br : m.branches) {
-        AnswerSet answers;
+        AnswerPool::Lease lease(prover_.answer_pool());
+    AnswerSet& answers = *lease;
         prover_.find_satisfiers(br.pre, frame, m.nslots, false, answers);
         if (answers.size() == 0) continue;
         // The first satisfiable branch is committed: its reductions are unifier-major, then
@@ -592,14 +602,16 @@ bool Search::plan_found(const Node& n) {
     FoundPlan plan;
     plan.total_cost = cost;
     plan.depth = n.depth;
-    std::vector<int> step_index(steps_.size(), -1);
+    std::vector<int> step_index(options_.record_tree ? steps_.size() : 0, -1);
+    plan.steps.reserve(steps_.size());
+    lisp::Heap& heap = lisp::Heap::global();
     for (size_t i = 0; i < steps_.size(); ++i) {
       const Step& s = steps_[i];
       if (s.name == inop_) continue;
-      std::vector<Value> items{Value::symbol(s.name)};
-      for (uint32_t k = 0; k < s.nargs; ++k) items.push_back(prover_.terms().value_of(step_args_[s.args + k]));
-      step_index[i] = static_cast<int>(plan.steps.size());
-      plan.steps.push_back({lisp::list_from(items), s.cost});
+      Value action = lisp::NIL;
+      for (uint32_t k = s.nargs; k-- > 0;) action = heap.cons(prover_.terms().value_of(step_args_[s.args + k]), action);
+      if (options_.record_tree) step_index[i] = static_cast<int>(plan.steps.size());
+      plan.steps.push_back({heap.cons(Value::symbol(s.name), action), s.cost});
     }
     if (options_.record_tree) {
       std::unordered_map<uint32_t, uint32_t> node_of;  // task instance -> tree node

@@ -93,6 +93,7 @@ class Search : public StateView {
   std::vector<uint32_t> dels_, adds_, effect_order_;  // apply_operator scratch
   std::vector<Value> effect_args_;
   std::vector<Value> atom_args_;  // load_state scratch
+  std::vector<uint32_t> kid_stack_;  // instantiate scratch
 
   PlanResult result_;
   bool has_cutoff_ = false;

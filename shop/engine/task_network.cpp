@@ -14,11 +14,11 @@ uint32_t TaskNetwork::task_node(uint32_t task) {
   return static_cast<uint32_t>(nodes.size() - 1);
 }
 
-uint32_t TaskNetwork::container(TaskNode::Kind kind, const std::vector<uint32_t>& children) {
-  if (children.size() == 1) return children[0];
+uint32_t TaskNetwork::container(TaskNode::Kind kind, const uint32_t* children, uint32_t n) {
+  if (n == 1) return children[0];
   auto at = static_cast<uint32_t>(kids.size());
-  kids.insert(kids.end(), children.begin(), children.end());
-  nodes.push_back(TaskNode{kind, at, static_cast<uint32_t>(children.size()), 0});
+  kids.insert(kids.end(), children, children + n);
+  nodes.push_back(TaskNode{kind, at, n, 0});
   return static_cast<uint32_t>(nodes.size() - 1);
 }
 

@@ -52,7 +52,10 @@ class TaskNetwork {
   uint32_t add_task(TaskInst t);
   uint32_t task_node(uint32_t task);
   // A container; returns the only child when there is one (collapse).
-  uint32_t container(TaskNode::Kind kind, const std::vector<uint32_t>& children);
+  uint32_t container(TaskNode::Kind kind, const uint32_t* children, uint32_t n);
+  uint32_t container(TaskNode::Kind kind, const std::vector<uint32_t>& children) {
+    return container(kind, children.data(), static_cast<uint32_t>(children.size()));
+  }
 
   // The agenda lives in `agenda` as (offset, length) slices.
   struct Slice {
