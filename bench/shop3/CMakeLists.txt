@@ -6,7 +6,10 @@ add_executable(shop3_same_run
   ${PROJECT_SOURCE_DIR}/tests/shop_oracle/oracle_rows.cpp)
 target_include_directories(shop3_same_run PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shop3_same_run PRIVATE sc_shop sc_shop_loader sc_lisp sc_support fmt::fmt)
+if(NOT SHOPCHIMP_SHARED_DIR)  # tests/CMakeLists.txt sets it (cache) when tests are built
+  set(SHOPCHIMP_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
+endif()
 target_compile_definitions(shop3_same_run PRIVATE
-  SHOPCHIMP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+  SHOPCHIMP_SHARED_DIR="${SHOPCHIMP_SHARED_DIR}"
   SHOPCHIMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 shopchimp_warnings(shop3_same_run)

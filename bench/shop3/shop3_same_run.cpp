@@ -5,6 +5,7 @@
 // plans are identical (ignoring letter case) with equal cost, and prints per suite the rows,
 // identical plans, and the median and worst speed ratio (SHOP3 CPU ms / ours).
 //
+// Rows sharing a domain are planned by SHOP3 in one SBCL process (at most 25 per process).
 // Fair measurement: both sides time only the planning call (loading and domain compilation
 // excluded), as CPU time, with the same repeat rule: a first call (its plan is compared); if
 // under 1 s, repeats until they add up to --budget seconds (at least 3), median reported;
@@ -147,29 +148,69 @@ Outcome run_ours(const std::vector<std::string>& files, const std::string& probl
   return o;
 }
 
-Outcome run_theirs(const sc::test::Shop3Setup& setup, const std::vector<std::string>& files, const std::string& problem,
-                   const Options& opt, std::string& sbcl_version) {
-  sc::test::Shop3Request request;
-  request.files = files;
-  request.problems = {problem};
-  request.budget_seconds = opt.budget;
-  request.include_dir = fetched_dir() + "/openstacks-adl";
-  request.timeout_seconds = opt.timeout + 60;  // SBCL start and loading on top of planning
-  const sc::test::Shop3Run run = sc::test::run_shop3(setup, request);
-  if (!run.sbcl_version.empty()) sbcl_version = run.sbcl_version;
+Outcome outcome_of(const sc::test::Shop3Report& r) {
   Outcome o;
-  if (run.reports.empty()) {
-    o.status = "error";
-    o.error = run.error.empty() ? "no report" : run.error;
-    return o;
-  }
-  const auto& r = run.reports.front();
   o.status = r.status;
   o.error = r.error;
   o.cpu_ms = r.cpu_ms;
   o.cost = r.cost;
   for (const auto& s : r.steps) o.steps.push_back(s.action);
   return o;
+}
+
+// A row to run: the row and its files in load order.
+struct Job {
+  sc::test::OracleRow row;
+  std::vector<std::string> files;
+};
+
+// SHOP3's outcomes for a batch of rows sharing one domain, planned in one SBCL process (its
+// start and SHOP3's loading would otherwise dominate small rows). Rows the batch process did
+// not answer (it died or timed out) are run again alone.
+std::vector<Outcome> run_theirs(const sc::test::Shop3Setup& setup, const std::vector<Job>& batch, const Options& opt,
+                                std::string& sbcl_version) {
+  auto run = [&](const std::vector<const Job*>& jobs) {
+    sc::test::Shop3Request request;
+    for (const Job* job : jobs) {
+      for (const auto& f : job->files)
+        if (std::find(request.files.begin(), request.files.end(), f) == request.files.end()) request.files.push_back(f);
+      request.problems.push_back(job->row.problem);
+    }
+    request.budget_seconds = opt.budget;
+    request.include_dir = fetched_dir() + "/openstacks-adl";
+    request.timeout_seconds = 60 + (opt.timeout + 30) * static_cast<int>(jobs.size());
+    const sc::test::Shop3Run result = sc::test::run_shop3(setup, request);
+    if (!result.sbcl_version.empty()) sbcl_version = result.sbcl_version;
+    return result;
+  };
+  std::vector<const Job*> all;
+  for (const Job& j : batch) all.push_back(&j);
+  const sc::test::Shop3Run together = run(all);
+  std::vector<Outcome> out;
+  for (size_t i = 0; i < batch.size(); ++i) {
+    if (i < together.reports.size() && together.reports[i].status != "") {
+      out.push_back(outcome_of(together.reports[i]));
+      continue;
+    }
+    const sc::test::Shop3Run alone = batch.size() > 1 ? run({&batch[i]}) : together;
+    if (!alone.reports.empty()) out.push_back(outcome_of(alone.reports.front()));
+    else out.push_back({"error", {}, "", 0, alone.error.empty() ? "no report" : alone.error});
+  }
+  return out;
+}
+
+// Consecutive jobs with the same domain files and distinct problem names, at most 25.
+std::vector<std::vector<Job>> batches_of(const std::vector<Job>& jobs) {
+  std::vector<std::vector<Job>> batches;
+  for (const Job& job : jobs) {
+    const bool fits = !batches.empty() && batches.back().size() < 25 &&
+                      batches.back().front().row.domain_file == job.row.domain_file &&
+                      std::none_of(batches.back().begin(), batches.back().end(),
+                                   [&job](const Job& other) { return lowercase(other.row.problem) == lowercase(job.row.problem); });
+    if (!fits) batches.emplace_back();
+    batches.back().push_back(job);
+  }
+  return batches;
 }
 
 // Empty when both sides agree, else what differs.
@@ -253,27 +294,36 @@ int main(int argc, char** argv) {
   }
   if (std::getenv("SHOPCHIMP_INCLUDE_PATH") == nullptr)
     setenv("SHOPCHIMP_INCLUDE_PATH", (fetched_dir() + "/openstacks-adl").c_str(), 0);
-  std::map<std::string, SuiteTally> tallies;
-  std::string sbcl_version = "?";
+  std::vector<Job> jobs;
+  std::map<std::string, size_t> per_suite;
   for (const auto& row : sc::test::read_oracle_rows(kOracle + "/results.tsv")) {
     if (row.status == "not-run" || row.status == "timeout") continue;
     if (!opt.suites.empty() && std::find(opt.suites.begin(), opt.suites.end(), row.suite) == opt.suites.end()) continue;
-    SuiteTally& t = tallies[row.suite];
-    if (opt.rows_per_suite > 0 && static_cast<size_t>(t.rows) >= opt.rows_per_suite) continue;
-    const auto files = inputs_of(row);
+    if (opt.rows_per_suite > 0 && per_suite[row.suite] >= opt.rows_per_suite) continue;
+    auto files = inputs_of(row);
     if (files.empty()) continue;  // a helper file is not available here
-    const Outcome theirs = run_theirs(*setup, files, row.problem, opt, sbcl_version);
-    const Outcome ours = run_ours(files, row.problem, opt);
-    const std::string diff = difference(ours, theirs);
-    ++t.rows;
-    if (diff.empty()) ++t.identical;
-    else t.mismatches.push_back(row.problem_file + " " + row.problem + ": " + diff);
-    const bool both_answered = ours.status != "error" && theirs.status != "error" && ours.cpu_ms > 0;
-    if (both_answered) t.ratios.push_back(theirs.cpu_ms / ours.cpu_ms);
-    fmt::print("{:<42} {:<44} {:<9} SHOP3 {:>10.3f} ms  ours {:>10.3f} ms  x{:.1f}\n", row.suite,
-               row.problem_file + ":" + row.problem, diff.empty() ? "identical" : "DIFFERENT", theirs.cpu_ms, ours.cpu_ms,
-               both_answered ? theirs.cpu_ms / ours.cpu_ms : 0.0);
-    std::fflush(stdout);
+    ++per_suite[row.suite];
+    jobs.push_back({row, std::move(files)});
+  }
+  std::map<std::string, SuiteTally> tallies;
+  std::string sbcl_version = "?";
+  for (const auto& batch : batches_of(jobs)) {
+    const std::vector<Outcome> theirs = run_theirs(*setup, batch, opt, sbcl_version);
+    for (size_t i = 0; i < batch.size(); ++i) {
+      const auto& row = batch[i].row;
+      const Outcome ours = run_ours(batch[i].files, row.problem, opt);
+      const std::string diff = difference(ours, theirs[i]);
+      SuiteTally& t = tallies[row.suite];
+      ++t.rows;
+      if (diff.empty()) ++t.identical;
+      else t.mismatches.push_back(row.problem_file + " " + row.problem + ": " + diff);
+      const bool both_answered = ours.status != "error" && theirs[i].status != "error" && ours.cpu_ms > 0;
+      if (both_answered) t.ratios.push_back(theirs[i].cpu_ms / ours.cpu_ms);
+      fmt::print("{:<42} {:<44} {:<9} SHOP3 {:>10.3f} ms  ours {:>10.3f} ms  x{:.1f}\n", row.suite,
+                 row.problem_file + ":" + row.problem, diff.empty() ? "identical" : "DIFFERENT", theirs[i].cpu_ms,
+                 ours.cpu_ms, both_answered ? theirs[i].cpu_ms / ours.cpu_ms : 0.0);
+      std::fflush(stdout);
+    }
   }
   print_table(tallies, sbcl_version);
   return 0;

@@ -11,7 +11,8 @@ namespace {
 // splitmix64: small, fast, and the same sequence everywhere (std distributions are not).
 class Random {
  public:
-  explicit Random(uint64_t seed) : state_(seed) {}
+  // One problem in four is big: the counts drawn with count() then range up to big_hi.
+  explicit Random(uint64_t seed) : state_(seed) { big_ = chance(25); }
   uint64_t next() {
     uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
     z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -21,6 +22,7 @@ class Random {
   // Uniform in [lo, hi].
   int between(int lo, int hi) { return lo + static_cast<int>(next() % static_cast<uint64_t>(hi - lo + 1)); }
   bool chance(int percent) { return between(1, 100) <= percent; }
+  int count(int lo, int hi, int big_hi) { return between(lo, big_ ? big_hi : hi); }
   template <class T>
   const T& pick(const std::vector<T>& v) {
     return v[static_cast<size_t>(between(0, static_cast<int>(v.size()) - 1))];
@@ -32,6 +34,7 @@ class Random {
 
  private:
   uint64_t state_;
+  bool big_ = false;
 };
 
 std::vector<int> permutation(Random& rng, int n) {
@@ -71,7 +74,7 @@ std::vector<std::string> tower_atoms(const std::vector<std::vector<int>>& towers
 
 GeneratedProblem blocks(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int n = rng.between(3, 40);
+  const int n = rng.count(3, 40, 120);
   std::vector<std::string> state{"(arm-empty)"};
   for (int b = 1; b <= n; ++b) state.push_back(fmt::format("(block b{})", b));
   for (const auto& a : tower_atoms(random_runs(rng, permutation(rng, n), rng.between(10, 50)))) state.push_back(a);
@@ -88,7 +91,7 @@ GeneratedProblem blocks(uint64_t seed, const std::string& name) {
 
 GeneratedProblem logistic(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int cities = rng.between(1, 5), planes = rng.between(1, 3), packages = rng.between(1, 8);
+  const int cities = rng.count(1, 5, 10), planes = rng.count(1, 3, 5), packages = rng.count(1, 8, 25);
   std::vector<std::string> state, locations, airports;
   std::vector<int> per_city;
   for (int c = 1; c <= cities; ++c) per_city.push_back(rng.between(1, 3));
@@ -126,8 +129,8 @@ GeneratedProblem logistic(uint64_t seed, const std::string& name) {
 
 GeneratedProblem depots(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int depot_count = rng.between(1, 3), distributor_count = rng.between(1, 3), trucks = rng.between(1, 3);
-  const int crates = rng.between(1, 8);
+  const int depot_count = rng.count(1, 3, 5), distributor_count = rng.count(1, 3, 5), trucks = rng.count(1, 3, 5);
+  const int crates = rng.count(1, 8, 20);
   std::vector<std::string> places;
   for (int i = 0; i < depot_count; ++i) places.push_back(fmt::format("DEPOT{}", i));
   for (int i = 0; i < distributor_count; ++i) places.push_back(fmt::format("DISTRIBUTOR{}", i));
@@ -185,8 +188,8 @@ GeneratedProblem depots(uint64_t seed, const std::string& name) {
 
 GeneratedProblem satellite(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int satellites = rng.between(1, 3), modes = rng.between(1, 3), stars = rng.between(1, 3);
-  const int phenomena = rng.between(1, 5);
+  const int satellites = rng.count(1, 3, 5), modes = rng.count(1, 3, 5), stars = rng.count(1, 3, 5);
+  const int phenomena = rng.count(1, 5, 12);
   std::vector<std::string> directions, mode_names;
   for (int i = 0; i < stars; ++i) directions.push_back(fmt::format("STAR{}", i));
   for (int i = 0; i < phenomena; ++i) directions.push_back(fmt::format("PHENOMENON{}", stars + i));
@@ -217,7 +220,7 @@ GeneratedProblem satellite(uint64_t seed, const std::string& name) {
   // Goals: images in modes some instrument supports (so most problems are solvable), and
   // now and then where a satellite must point at the end.
   std::vector<std::string> wanted, goal_facts;
-  for (int g = rng.between(1, 5); g > 0; --g) {
+  for (int g = rng.count(1, 5, 15); g > 0; --g) {
     const std::string image = fmt::format("{} {}", rng.pick(directions), rng.pick(supported));
     if (std::find(wanted.begin(), wanted.end(), "(HAVE_IMAGE " + image + ")") != wanted.end()) continue;
     wanted.push_back("(HAVE_IMAGE " + image + ")");
@@ -252,7 +255,7 @@ std::vector<std::pair<int, int>> connected_edges(Random& rng, int n, int extra_p
 
 GeneratedProblem rovers(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int waypoints = rng.between(3, 7), rover_count = rng.between(1, 2), objectives = rng.between(1, 3);
+  const int waypoints = rng.count(3, 7, 14), rover_count = rng.count(1, 2, 4), objectives = rng.count(1, 3, 6);
   const std::vector<std::string> modes{"COLOUR", "HIGH_RES", "LOW_RES"};
   std::vector<std::string> state;
   for (int o = 0; o < objectives; ++o) state.push_back(fmt::format("(OBJECTIVE OBJECTIVE{})", o));
@@ -331,7 +334,7 @@ GeneratedProblem rovers(uint64_t seed, const std::string& name) {
 
 GeneratedProblem openstacks(uint64_t seed, const std::string& name) {
   Random rng(seed);
-  const int orders = rng.between(2, 7), products = rng.between(2, 7);
+  const int orders = rng.count(2, 7, 10), products = rng.count(2, 7, 10);
   std::vector<std::string> state;
   for (int c = 0; c < orders; ++c) state.push_back(fmt::format("(NEXT-COUNT N{} N{})", c, c + 1));
   state.push_back("(STACKS-AVAIL N0)");
@@ -361,6 +364,99 @@ GeneratedProblem openstacks(uint64_t seed, const std::string& name) {
                             seed, name, atoms(state, "    "))};
 }
 
+// --- ZenoTravel, IPC-2002 (SimpleTime: fuel levels; Time: numeric fuel and durations) -----
+
+struct Zeno {
+  int cities, planes, persons;
+  std::vector<int> plane_city, person_city, person_goal;
+  std::vector<int> aircraft_goals;  // planes that must end in a given city (-1: none)
+};
+
+Zeno zeno_world(Random& rng) {
+  Zeno z{rng.count(2, 5, 8), rng.count(1, 3, 5), rng.count(1, 6, 15), {}, {}, {}, {}};
+  for (int p = 0; p < z.planes; ++p) z.plane_city.push_back(rng.between(0, z.cities - 1));
+  for (int p = 0; p < z.persons; ++p) {
+    z.person_city.push_back(rng.between(0, z.cities - 1));
+    z.person_goal.push_back(rng.between(0, z.cities - 1));
+  }
+  for (int p = 0; p < z.planes; ++p) z.aircraft_goals.push_back(rng.chance(40) ? rng.between(0, z.cities - 1) : -1);
+  return z;
+}
+
+// Types, goals and time stamps, in the order the IPC-2002 converters write them.
+std::vector<std::string> zeno_header(const Zeno& z) {
+  std::vector<std::string> out{"(MAXTIME 0)"};
+  for (int p = 1; p <= z.planes; ++p) {
+    out.push_back(fmt::format("(AIRCRAFT PLANE{})", p));
+    out.push_back(fmt::format("(TIMESTAMP PLANE{} 0)", p));
+    out.push_back(fmt::format("(PTIMESTAMP PLANE{} 0)", p));
+  }
+  for (int p = 1; p <= z.persons; ++p) {
+    out.push_back(fmt::format("(PERSON PERSON{})", p));
+    out.push_back(fmt::format("(GOAL PERSON{} CITY{})", p, z.person_goal[static_cast<size_t>(p - 1)]));
+  }
+  for (int c = 0; c < z.cities; ++c) out.push_back(fmt::format("(CITY CITY{})", c));
+  return out;
+}
+
+std::string zeno_tasks(const Zeno& z, const std::string& preprocessing) {
+  std::string out = "(:ordered\n" + preprocessing + "  (:unordered\n";
+  for (int p = 1; p <= z.persons; ++p)
+    out += fmt::format("    (:task transport-person PERSON{} CITY{})\n", p, z.person_goal[static_cast<size_t>(p - 1)]);
+  out += "  )\n  (:unordered\n";
+  for (int p = 1; p <= z.planes; ++p)
+    if (z.aircraft_goals[static_cast<size_t>(p - 1)] >= 0)
+      out += fmt::format("    (:task transport-aircraft PLANE{} CITY{})\n", p, z.aircraft_goals[static_cast<size_t>(p - 1)]);
+  return out + "  ))";
+}
+
+GeneratedProblem zeno_simple_time(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const Zeno z = zeno_world(rng);
+  std::vector<std::string> state = zeno_header(z);
+  for (int l = 0; l <= 6; ++l) state.push_back(fmt::format("(FLEVEL FL{})", l));
+  for (int p = 1; p <= z.planes; ++p) {
+    state.push_back(fmt::format("(AT PLANE{} CITY{})", p, z.plane_city[static_cast<size_t>(p - 1)]));
+    state.push_back(fmt::format("(FUEL-LEVEL PLANE{} FL{})", p, rng.between(0, 6)));
+  }
+  for (int p = 1; p <= z.persons; ++p) state.push_back(fmt::format("(AT PERSON{} CITY{})", p, z.person_city[static_cast<size_t>(p - 1)]));
+  for (int l = 0; l < 6; ++l) state.push_back(fmt::format("(NEXT FL{} FL{})", l, l + 1));
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(defproblem {} ZENOTRAVEL\n  (\n{}  )\n  {})\n", seed, name,
+                            atoms(state, "    "), zeno_tasks(z, ""))};
+}
+
+GeneratedProblem zeno_time(uint64_t seed, const std::string& name) {
+  Random rng(seed);
+  const Zeno z = zeno_world(rng);
+  std::vector<std::string> state{fmt::format("(TOTALTIME-COEFF {})", rng.between(1, 4)),
+                                 fmt::format("(FUELUSED-COEFF 0.00{})", rng.between(1, 5))};
+  for (const auto& a : zeno_header(z)) state.push_back(a);
+  for (int p = 1; p <= z.planes; ++p) {
+    const int capacity = rng.between(1000, 12000), slow_burn = rng.between(1, 5);
+    state.push_back(fmt::format("(AT PLANE{} CITY{})", p, z.plane_city[static_cast<size_t>(p - 1)]));
+    state.push_back(fmt::format("(SLOW-SPEED PLANE{} {})", p, rng.between(100, 300)));
+    state.push_back(fmt::format("(FAST-SPEED PLANE{} {})", p, rng.between(300, 600)));
+    state.push_back(fmt::format("(CAPACITY PLANE{} {})", p, capacity));
+    state.push_back(fmt::format("(FUEL PLANE{} {})", p, rng.between(0, capacity)));
+    state.push_back(fmt::format("(SLOW-BURN PLANE{} {})", p, slow_burn));
+    state.push_back(fmt::format("(FAST-BURN PLANE{} {})", p, slow_burn * rng.between(2, 4)));
+    state.push_back(fmt::format("(REFUEL-RATE PLANE{} {})", p, rng.between(500, 3000)));
+  }
+  for (int p = 1; p <= z.persons; ++p) state.push_back(fmt::format("(AT PERSON{} CITY{})", p, z.person_city[static_cast<size_t>(p - 1)]));
+  std::vector<int> distance(static_cast<size_t>(z.cities * z.cities), 0);
+  for (int a = 0; a < z.cities; ++a)
+    for (int b = a + 1; b < z.cities; ++b)
+      distance[static_cast<size_t>(a * z.cities + b)] = distance[static_cast<size_t>(b * z.cities + a)] = rng.between(100, 1000);
+  for (int a = 0; a < z.cities; ++a)
+    for (int b = 0; b < z.cities; ++b)
+      state.push_back(fmt::format("(DISTANCE CITY{} CITY{} {})", a, b, distance[static_cast<size_t>(a * z.cities + b)]));
+  state.push_back("(TOTAL-FUEL-USED 0)");
+  state.push_back("(BOARDING-TIME 0.3)");
+  state.push_back("(DEBARKING-TIME 0.6)");
+  return {name, fmt::format("(in-package :shop-user)\n;; seed {}\n(defproblem {} ZENOTRAVEL\n  (\n{}  )\n  {})\n", seed, name,
+                            atoms(state, "    "), zeno_tasks(z, fmt::format("  (:task !!preprocessing \"./{}.lisp\")\n", name)))};
+}
+
 }  // namespace
 
 const std::vector<GeneratorDomain>& generator_domains() {
@@ -372,6 +468,8 @@ const std::vector<GeneratorDomain>& generator_domains() {
       {"satellite-pure", {"satellite-strips-pure/adlSat-pure.lisp"}, satellite},
       {"rovers", {"rovers-strips/domain.lisp"}, rovers},
       {"openstacks", {"openstacks-adl/domain.lisp"}, openstacks, "shop3/examples/openstacks-adl"},
+      {"zeno-simpletime", {"IPC-2002/ZenoTravel/SimpleTime/zenotravelSimpleTime.lisp"}, zeno_simple_time},
+      {"zeno-time", {"IPC-2002/ZenoTravel/Time/zenotravelTime.lisp"}, zeno_time},
   };
   return domains;
 }
