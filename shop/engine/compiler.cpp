@@ -590,7 +590,6 @@ class Compiler {
     CompiledTasks out;
     out.root = task_list(tasks, f, loc);
     out.nslots = f.size();
-    out.slot_names = f.names();
     return out;
   }
 

@@ -14,7 +14,6 @@ CompiledDomain compile_domain(const Domain& domain, Evaluator& evaluator);
 struct CompiledTasks {
   uint32_t root = 0;
   uint32_t nslots = 0;
-  std::vector<Value> slot_names;
 };
 CompiledTasks compile_problem_tasks(CompiledDomain& compiled, Value tasks, SourceLoc loc, Evaluator& evaluator);
 

@@ -46,6 +46,8 @@ void Search::reset(const PlanOptions& options) {
   effect_args_.clear();
   variants_.clear();
   kid_stack_.clear();
+  seen_.clear();
+  seen_keys_.clear();
   result_ = PlanResult{};
   has_cutoff_ = false;
   depth_cutoff_ = 0;
@@ -507,32 +509,32 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         else template_tops(d_, br.tasks, variants_);
         const size_t nvariants = variants_.size() - vat;
         const bool dedup = size_t{answers.size()} * nvariants > 1;
-        std::vector<std::vector<Value>> seen;
-        std::unordered_multimap<size_t, size_t> seen_index;
-        std::vector<Value> key;
-        std::vector<Value> base_key;
+        // Reductions tried so far by this call, as spans of seen_keys_ (nested calls push
+        // above these and pop what they push).
+        const size_t seen_at = seen_.size(), keys_at = seen_keys_.size();
         for (uint32_t ai = 0; ai < answers.size(); ++ai) {
           size_t amark = b_.mark();
           prover_.apply_frame(answers[ai], frame, m.nslots);
+          const auto base_at = static_cast<uint32_t>(seen_keys_.size());
+          size_t base_hash = 0;
           if (dedup) {
-            base_key.clear();
-            reduction_key(br.tasks, frame, base_key);
+            reduction_key(br.tasks, frame, seen_keys_);
+            for (size_t k = base_at; k < seen_keys_.size(); ++k) base_hash = base_hash * 1000003u ^ lisp::hash_equal(seen_keys_[k]);
           }
+          const auto base_n = static_cast<uint32_t>(seen_keys_.size() - base_at);
           for (size_t vi = 0; vi < nvariants; ++vi) {
             const uint32_t v = variants_[vat + vi];
             if (dedup) {
-              key = base_key;
-              key.push_back(Value::fixnum(v == ~0u ? -1 : static_cast<int64_t>(v)));
-              size_t h = key.size();
-              for (Value k : key) h = h * 1000003u ^ lisp::hash_equal(k);
-              auto [lo, hi] = seen_index.equal_range(h);
-              bool dup = std::any_of(lo, hi, [&](const auto& e) {
-                const std::vector<Value>& s = seen[e.second];
-                return std::equal(s.begin(), s.end(), key.begin(), key.end(), [](Value a, Value b) { return same_datum(a, b); });
-              });
+              const size_t h = base_hash * 1000003u ^ v;
+              bool dup = false;
+              for (size_t k = seen_at; k < seen_.size() && !dup; ++k) {
+                const SeenReduction& o = seen_[k];
+                dup = o.hash == h && o.variant == v && o.n == base_n &&
+                      std::equal(seen_keys_.begin() + o.at, seen_keys_.begin() + o.at + o.n, seen_keys_.begin() + base_at,
+                                 [](Value a, Value b) { return same_datum(a, b); });
+              }
               if (dup) continue;
-              seen_index.emplace(h, seen.size());
-              seen.push_back(key);
+              seen_.push_back({h, base_at, base_n, v});
             }
             TaskNetwork::Mark nmark = net_.mark();
             size_t nevents = events_.size();
@@ -550,12 +552,16 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
             events_.resize(nevents);
             if (r) {
               variants_.resize(vat);
+              seen_.resize(seen_at);
+              seen_keys_.resize(keys_at);
               return true;
             }
           }
           b_.undo_to(amark);
         }
         variants_.resize(vat);
+        seen_.resize(seen_at);
+        seen_keys_.resize(keys_at);
         break;
       }
     }

@@ -94,6 +94,13 @@ class Search : public StateView {
   std::vector<Value> effect_args_;
   std::vector<Value> atom_args_;  // load_state scratch
   std::vector<uint32_t> kid_stack_;  // instantiate scratch
+  struct SeenReduction {
+    size_t hash;
+    uint32_t at, n;    // its reduction key: seen_keys_[at, at + n)
+    uint32_t variant;  // first-task variant
+  };
+  std::vector<SeenReduction> seen_;  // reductions tried by the seek_compound calls on the stack
+  std::vector<Value> seen_keys_;
 
   PlanResult result_;
   bool has_cutoff_ = false;
