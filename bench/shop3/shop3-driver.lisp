@@ -11,8 +11,9 @@
 ;;;;   - top-level FIND-PLANS / DO-PROBLEMS calls are skipped (we plan ourselves);
 ;;;;   - a DEFUN of no arguments whose body contains DEFDOMAIN (define-blocks-domain & co.)
 ;;;;     is called once after its file is loaded;
-;;;;   - IN-PACKAGE of a package that does not exist creates it, using CL and SHOP3 and
-;;;;     importing SHOP3::QUERY-CURRENT-STATE (the Rovers helpers call it unqualified).
+;;;;   - files are read in SHOP3-USER until they say IN-PACKAGE; IN-PACKAGE of a package that
+;;;;     does not exist creates it, using CL and SHOP3; both import SHOP3::QUERY-CURRENT-STATE
+;;;;     (the Rovers helpers call it unqualified).
 ;;;; --include-dir DIR makes read-time file references of the form
 ;;;; (merge-pathnames "x" (or *compile-file-truename* *load-truename* ...)) resolve in DIR.
 ;;;; SHOP3_LISP_PATH lists further ASDF source trees (SHOP3's dependencies that Debian does
@@ -86,6 +87,13 @@
         (let ((p (make-package name :use (list :common-lisp :shop3))))
           (import (list (shop3-symbol "QUERY-CURRENT-STATE")) p)
           p))))
+
+(defun default-package ()
+  "SHOP3-USER, where files without IN-PACKAGE are read (as when SHOP3's examples are loaded
+by hand), with QUERY-CURRENT-STATE imported as in packages the driver creates."
+  (let ((p (or (find-package "SHOP3-USER") (fail "SHOP3 has no package SHOP3-USER"))))
+    (import (list (shop3-symbol "QUERY-CURRENT-STATE")) p)
+    p))
 
 (defun head-named-p (form &rest names)
   (and (consp form) (symbolp (car form))
@@ -180,7 +188,7 @@
     (handler-case
         (progn
           (load-shop3)
-          (let ((*package* (ensure-package "SHOP3-DRIVER-USER")))
+          (let ((*package* (default-package)))
             (handler-bind ((warning #'muffle-warning))
               (dolist (f files) (setf *package* (load-file f include-dir))))
             (format t "~&@sbcl ~a~%" (lisp-implementation-version))
