@@ -92,7 +92,10 @@ struct TaskTemplate {
   SymbolId name = 0;               // Task
   bool immediate = false;
   TermRange args;
-  std::vector<int32_t> arg_forms;  // per argument: evaluator handle + 1 for (call ...), 0 = term
+  // Per argument: evaluator handle + 1 for (call ...), 0 = term; empty when no argument is
+  // a call (the common case, and problem task lists are compiled on every plan).
+  std::vector<int32_t> arg_forms;
+  [[nodiscard]] int32_t arg_form(uint32_t i) const { return arg_forms.empty() ? 0 : arg_forms[i]; }
   SourceLoc loc;
 };
 

@@ -380,19 +380,25 @@ class Compiler {
       }
       t.kind = TaskTemplate::Task;
       t.name = name.as_symbol();
-      std::vector<Term> items;
-      for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell)) {
+      // The argument terms on a scratch stack first: a compound argument's own elements go
+      // to d_.terms while it is compiled.
+      const size_t at = arg_terms_.size();
+      uint32_t n = 0;
+      for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell), ++n) {
         Value arg = car(cell);
         if (arg.is_cons() && car(arg) == kCall) {
+          t.arg_forms.resize(n, 0);
           t.arg_forms.push_back(static_cast<int32_t>(form(cdr(arg), f, where(cell, loc)) + 1));
-          items.push_back(Term{});
+          arg_terms_.push_back(Term{});
         } else {
-          t.arg_forms.push_back(0);
-          items.push_back(term(arg, f));
+          if (!t.arg_forms.empty()) t.arg_forms.push_back(0);
+          Term a = term(arg, f);
+          arg_terms_.push_back(a);
         }
       }
-      t.args = TermRange{static_cast<uint32_t>(d_.terms.size()), static_cast<uint32_t>(items.size())};
-      d_.terms.insert(d_.terms.end(), items.begin(), items.end());
+      t.args = TermRange{static_cast<uint32_t>(d_.terms.size()), n};
+      d_.terms.insert(d_.terms.end(), arg_terms_.begin() + static_cast<std::ptrdiff_t>(at), arg_terms_.end());
+      arg_terms_.resize(at);
       return add_template(std::move(t));
     }
     t.kind = TaskTemplate::Ordered;
@@ -603,6 +609,7 @@ class Compiler {
   CompiledDomain& d_;
   Evaluator& ev_;
   uint32_t imply_antecedent_ = 0;
+  std::vector<Term> arg_terms_;  // task_list scratch
 };
 
 }  // namespace

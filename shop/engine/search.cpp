@@ -434,7 +434,7 @@ void Search::reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& ke
     return;
   }
   for (uint32_t i = 0; i < t.args.count; ++i) {
-    if (t.arg_forms[i] != 0) key.push_back(prover_.run_form(static_cast<uint32_t>(t.arg_forms[i] - 1), base, t.loc));
+    if (t.arg_form(i) != 0) key.push_back(prover_.run_form(static_cast<uint32_t>(t.arg_form(i) - 1), base, t.loc));
     else key.push_back(prover_.terms().materialize(d_.terms[t.args.first + i], base));
   }
 }
@@ -447,8 +447,8 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
     for (uint32_t i = 0; i < t.args.count; ++i) {
       const Term& term = d_.terms[t.args.first + i];
       Value v;
-      if (t.arg_forms[i] != 0) {
-        v = prover_.run_form(static_cast<uint32_t>(t.arg_forms[i] - 1), base, t.loc);
+      if (t.arg_form(i) != 0) {
+        v = prover_.run_form(static_cast<uint32_t>(t.arg_form(i) - 1), base, t.loc);
       } else if (term.kind == Term::Var && is_unbound(b_.value(base + term.slot))) {
         // A variable the reduction leaves unbound becomes a task variable: a fresh symbol
         // standing for the frame cell, so that a later operator can bind it.

@@ -1,6 +1,7 @@
 #include "shop/engine/state.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "shop/engine/bindings.hpp"
 
@@ -10,10 +11,29 @@ namespace {
 
 size_t mix(size_t seed, size_t h) { return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2)); }
 
+// A hash consistent with equalp. Numbers are equalp when their values are equal as long
+// doubles (lisp::equalp): hash that value, rounded to a double, by its bits (cheaper than
+// lisp::hash_equalp's std::hash<long double>). Symbols hash by identity.
+size_t hash_equalp_arg(Value v) {
+  long double x;
+  if (v.is_symbol()) return std::hash<uint64_t>{}(v.bits());
+  if (v.is_fixnum()) x = static_cast<long double>(v.as_fixnum());
+  else if (v.is_single()) x = v.as_single();
+  else if (v.is_kind(lisp::Kind::Double)) x = lisp::as_double(v);
+  else if (v.is_kind(lisp::Kind::Ratio)) x = static_cast<long double>(lisp::as_ratio(v).num) / static_cast<long double>(lisp::as_ratio(v).den);
+  else if (v.is_kind(lisp::Kind::Bignum)) x = static_cast<long double>(lisp::integer_value(v));
+  else return lisp::hash_equalp(v);
+  auto d = static_cast<double>(x);
+  if (d == 0) d = 0;  // -0.0 is equalp to 0
+  uint64_t bits;
+  std::memcpy(&bits, &d, sizeof bits);
+  return std::hash<uint64_t>{}(bits ^ 0x5bd1e995u);
+}
+
 // By equalp, so that equal atoms (which are also equalp) hash alike too.
 size_t hash_atom(SymbolId predicate, const Value* args, uint32_t arity) {
   size_t h = std::hash<uint32_t>{}(predicate);
-  for (uint32_t i = 0; i < arity; ++i) h = mix(h, lisp::hash_equalp(args[i]));
+  for (uint32_t i = 0; i < arity; ++i) h = mix(h, hash_equalp_arg(args[i]));
   return h;
 }
 
