@@ -1,6 +1,9 @@
 #include "shop/engine/stack_room.hpp"
 
 #include <pthread.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <exception>
 
@@ -39,15 +42,36 @@ namespace stack_detail {
 
 thread_local uintptr_t limit = 0;
 
+namespace {
+// The main thread's stack grows down to its rlimit from near the top of the address space.
+// pthread_getattr_np would find its bounds by reading /proc/self/maps, which costs more than
+// a small problem; the frame of the first check, less a margin for the frames above it
+// (main, the caller), is a close enough top.
+bool main_thread_bounds(uintptr_t& bottom, size_t& size) {
+  if (static_cast<pid_t>(syscall(SYS_gettid)) != getpid()) return false;
+  rlimit lim{};
+  if (getrlimit(RLIMIT_STACK, &lim) != 0 || lim.rlim_cur == RLIM_INFINITY) return false;
+  constexpr size_t kAbove = size_t{256} << 10;
+  auto here = reinterpret_cast<uintptr_t>(__builtin_frame_address(0));
+  if (lim.rlim_cur <= kAbove || here < lim.rlim_cur) return false;
+  size = lim.rlim_cur - kAbove;
+  bottom = here - size;
+  return true;
+}
+}  // namespace
+
 uintptr_t compute_limit() {
-  pthread_attr_t attr;
-  void* low = nullptr;
+  uintptr_t bottom = 0;
   size_t size = 0;
-  if (pthread_getattr_np(pthread_self(), &attr) == 0) {
-    pthread_attr_getstack(&attr, &low, &size);
-    pthread_attr_destroy(&attr);
+  if (!main_thread_bounds(bottom, size)) {
+    pthread_attr_t attr;
+    void* low = nullptr;
+    if (pthread_getattr_np(pthread_self(), &attr) == 0) {
+      pthread_attr_getstack(&attr, &low, &size);
+      pthread_attr_destroy(&attr);
+    }
+    bottom = reinterpret_cast<uintptr_t>(low);
   }
-  auto bottom = reinterpret_cast<uintptr_t>(low);
   // Unknown bounds or a stack smaller than the red zone: every check asks for a fresh stack.
   limit = size > kRedZone ? bottom + kRedZone : ~uintptr_t{0};
   return limit;
