@@ -18,6 +18,13 @@ using lisp::Value;
 inline constexpr Value kUnbound = Value::from_bits(0);
 inline bool is_unbound(Value v) { return v == kUnbound; }
 
+// Backtracking truncation of an arena: erase-at-end inlines to a pointer move, where
+// resize() is an out-of-line call that also handles growth.
+template <class T>
+inline void truncate(std::vector<T>& v, size_t n) {
+  v.erase(v.begin() + static_cast<std::ptrdiff_t>(n), v.end());
+}
+
 // lisp::equal with its common cases inline: the same bits, or an immediate (symbol, fixnum,
 // single-float) against anything with other bits, which `equal` never finds equal.
 inline bool same_datum(Value a, Value b) { return a == b || (a.is_object() && b.is_object() && lisp::equal(a, b)); }
@@ -43,7 +50,7 @@ class Bindings {
     cells_.resize(cells_.size() + n);
     return base;
   }
-  void pop_to(uint32_t size) { cells_.resize(size); }
+  void pop_to(uint32_t size) { truncate(cells_, size); }
   [[nodiscard]] uint32_t top() const { return static_cast<uint32_t>(cells_.size()); }
 
   [[nodiscard]] uint32_t deref(uint32_t c) const {

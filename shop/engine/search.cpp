@@ -194,9 +194,9 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
     b_.undo_to(bmark);
     b_.pop_to(btop);
     net_.release(nmark);
-    steps_.resize(nsteps);
-    step_args_.resize(nstep_args);
-    events_.resize(nevents);
+    truncate(steps_, nsteps);
+    truncate(step_args_, nstep_args);
+    truncate(events_, nevents);
     protections_ = std::move(saved_protections);
   };
   uint32_t frame = b_.top();
@@ -549,7 +549,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
             bool r = seek(child);
             b_.undo_to(vmark);
             net_.release(nmark);
-            events_.resize(nevents);
+            truncate(events_, nevents);
             if (r) {
               variants_.resize(vat);
               seen_.resize(seen_at);

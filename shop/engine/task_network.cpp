@@ -1,7 +1,5 @@
 #include "shop/engine/task_network.hpp"
 
-#include "shop/engine/bindings.hpp"
-
 namespace sc::shop::engine {
 
 uint32_t TaskNetwork::add_task(TaskInst t) {

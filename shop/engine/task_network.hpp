@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "lisp/value.hpp"
+#include "shop/engine/bindings.hpp"
 #include "support/source.hpp"
 
 namespace sc::shop::engine {
@@ -41,11 +42,11 @@ class TaskNetwork {
   };
   [[nodiscard]] Mark mark() const { return {tasks.size(), args.size(), nodes.size(), kids.size(), agenda.size()}; }
   void release(const Mark& m) {
-    tasks.resize(m.tasks);
-    args.resize(m.args);
-    nodes.resize(m.nodes);
-    kids.resize(m.kids);
-    agenda.resize(m.agenda);
+    truncate(tasks, m.tasks);
+    truncate(args, m.args);
+    truncate(nodes, m.nodes);
+    truncate(kids, m.kids);
+    truncate(agenda, m.agenda);
   }
 
   void clear() { release(Mark{}); }
