@@ -52,13 +52,13 @@ size_t chain_hash(SymbolId predicate, uint32_t position, Value value) {
 }  // namespace
 
 void WorldState::clear() {
-  records_.clear();
-  args_.clear();
-  links_.clear();
-  chain_of_.clear();
-  chains_.clear();
-  record_table_.clear();
-  chain_table_.clear();
+  // Records and chains stay interned (an atom seen by an earlier plan is linked again
+  // without being hashed into new chains); only their membership is emptied.
+  for (AtomRecord& r : records_) r.present = false;
+  for (Chain& c : chains_) {
+    c.head = c.tail = kNone;
+    c.size = 0;
+  }
   trail_.clear();
 }
 

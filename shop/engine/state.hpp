@@ -6,8 +6,8 @@
 // predicate, one per (predicate, argument position, value)) so that candidates for a goal
 // are enumerated front-to-back (DFS) or back-to-front (ALL) in list order from the
 // shortest chain. Changes go to an undo trail, never a state copy. Records and chains are
-// found through open-addressing tables of their hashes (insert-only until clear(), which
-// keeps every buffer's capacity for the next problem).
+// found through open-addressing tables of their hashes (insert-only; clear() empties the
+// state but keeps the interned atoms and chains for the next problem).
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -96,7 +96,7 @@ class IdTable {
 
 class WorldState {
  public:
-  // The empty state, keeping capacity.
+  // The empty state. The atom and chain tables are kept for the next problem.
   void clear();
   // Inserts at the front unless an equalp atom is present. Returns true if changed.
   bool insert(SymbolId predicate, const Value* args, uint32_t arity);
