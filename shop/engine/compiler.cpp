@@ -380,8 +380,20 @@ class Compiler {
       }
       t.kind = TaskTemplate::Task;
       t.name = name.as_symbol();
-      // The argument terms on a scratch stack first: a compound argument's own elements go
-      // to d_.terms while it is compiled.
+      // Atomic arguments (the usual case) go straight to d_.terms; otherwise the argument
+      // terms collect on a scratch stack first, as a compound argument's own elements go to
+      // d_.terms while it is compiled.
+      bool atomic = true;
+      for (Value cell = cdr(body); cell.is_cons() && atomic; cell = cdr(cell)) atomic = !car(cell).is_cons();
+      if (atomic) {
+        t.args.first = static_cast<uint32_t>(d_.terms.size());
+        for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell)) {
+          Term a = term(car(cell), f);
+          d_.terms.push_back(a);
+        }
+        t.args.count = static_cast<uint32_t>(d_.terms.size()) - t.args.first;
+        return add_template(std::move(t));
+      }
       const size_t at = arg_terms_.size();
       uint32_t n = 0;
       for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell), ++n) {
