@@ -6,7 +6,7 @@
 ;;;; Usage:
 ;;;;   SHOP3_DIR=/path/to/shop3 [SHOP3_LISP_PATH=dir:dir] \
 ;;;;     sbcl [--dynamic-space-size 6144] --script shop3-driver.lisp [--budget SECONDS] [--include-dir DIR] \
-;;;;          --problem NAME FILE...
+;;;;          [--problem-timeout S] --problem NAME [--problem NAME2 ...] FILE...
 ;;;; FILEs are loaded in order, form by form, as SHOP3's example files are meant to be used:
 ;;;;   - top-level FIND-PLANS / DO-PROBLEMS calls are skipped (we plan ourselves);
 ;;;;   - a DEFUN of no arguments whose body contains DEFDOMAIN (define-blocks-domain & co.)
@@ -24,11 +24,12 @@
 ;;;; plan is the one printed); if it took under 1 s it is repeated until the repeats add up to
 ;;;; --budget seconds (default 1, at least 3 and at most 200 repeats) and the median of the
 ;;;; repeats is reported; from 1 s to 20 s one warm repeat is reported; longer calls once.
-;;;; --budget 0 reports the first call only. --problem may be given several times: the
+;;;; --problem-timeout S stops a problem's planning and repeats after S seconds (@status
+;;;; timeout) and goes on with the next problem. --budget 0 reports the first call only. --problem may be given several times: the
 ;;;; problems are planned in that order, each report starting with @problem NAME.
 ;;;;
 ;;;; Output (every line starts with @, anything else is SHOP3's own chatter):
-;;;;   @status ok|noplan|error     @step <operator> <cost>   (one per plan step, in order)
+;;;;   @status ok|noplan|error|timeout   @step <operator> <cost>   (one per plan step, in order)
 ;;;;   @cost <total>               @cpu-ms <ms>   @first-cpu-ms <ms>   @reps <n>
 ;;;;   @error <message>            @sbcl <version> (first)    @problem <name>
 ;;;; Exit code 0 when it planned (plan or no plan), 2 on any error.
@@ -45,7 +46,7 @@
   (sb-ext:exit :code 2 :abort t))
 
 (defun parse-arguments (args)
-  (let ((files '()) (problems '()) (budget 1.0d0) (include-dir nil))
+  (let ((files '()) (problems '()) (budget 1.0d0) (include-dir nil) (limit nil))
     (loop while args
           do (let ((a (pop args)))
                (cond ((string= a "--problem") (push (pop args) problems))
@@ -53,10 +54,11 @@
                       (setf budget (let ((*read-default-float-format* 'double-float))
                                      (coerce (read-from-string (pop args)) 'double-float))))
                      ((string= a "--include-dir") (setf include-dir (pop args)))
+                     ((string= a "--problem-timeout") (setf limit (parse-integer (pop args))))
                      (t (push a files)))))
     (unless problems (fail "no --problem given"))
     (unless files (fail "no files given"))
-    (values (nreverse files) (nreverse problems) budget include-dir)))
+    (values (nreverse files) (nreverse problems) budget include-dir limit)))
 
 (defun directory-pathname (string)
   (uiop:ensure-directory-pathname (uiop:parse-native-namestring string)))
@@ -184,7 +186,7 @@ by hand), with QUERY-CURRENT-STATE imported as in packages the driver creates."
     (finish-output)))
 
 (defun main (args)
-  (multiple-value-bind (files problem-names budget include-dir) (parse-arguments args)
+  (multiple-value-bind (files problem-names budget include-dir limit) (parse-arguments args)
     (handler-case
         (progn
           (load-shop3)
@@ -196,7 +198,11 @@ by hand), with QUERY-CURRENT-STATE imported as in packages the driver creates."
               (let* ((problem (find-problem-named name))
                      (*package* (symbol-package (funcall (shop3-symbol "NAME") problem))))
                 (format t "~&@problem ~a~%" name)
-                (handler-case (multiple-value-call #'report (measure problem budget))
+                (handler-case (multiple-value-call #'report
+                                (if limit
+                                    (sb-ext:with-timeout limit (measure problem budget))
+                                    (measure problem budget)))
+                  (sb-ext:timeout () (format t "~&@status timeout~%"))
                   (serious-condition (e) (format t "~&@status error~%@error ~a~%"
                                      (substitute #\Space #\Newline (princ-to-string e)))))))))
       (serious-condition (e) (fail "~a" e))))

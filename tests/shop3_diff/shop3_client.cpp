@@ -78,6 +78,7 @@ Shop3Run run_shop3(const Shop3Setup& setup, const Shop3Request& request) {
       << " --dynamic-space-size 6144 --control-stack-size 256 --script " << shell_quote(setup.driver) << " --budget "
       << request.budget_seconds;
   if (!request.include_dir.empty()) cmd << " --include-dir " << shell_quote(request.include_dir);
+  if (request.problem_timeout_seconds > 0) cmd << " --problem-timeout " << request.problem_timeout_seconds;
   for (const auto& p : request.problems) cmd << " --problem " << shell_quote(p);
   for (const auto& f : request.files) cmd << " " << shell_quote(f);
   const RunOutput r = run_command(cmd.str());

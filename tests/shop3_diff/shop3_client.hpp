@@ -22,7 +22,7 @@ std::optional<Shop3Setup> find_shop3(std::string& why);
 // One problem's report.
 struct Shop3Report {
   std::string problem;
-  std::string status;  // ok | noplan | error
+  std::string status;  // ok | noplan | error | timeout
   std::vector<PlanStep> steps;
   std::string cost;
   double cpu_ms = 0;        // reported CPU time of find-plans (median of repeats)
@@ -45,6 +45,7 @@ struct Shop3Request {
   double budget_seconds = 1.0;        // repeat budget per problem (0 = first call only)
   std::string include_dir;            // for read-time file references (openstacks)
   int timeout_seconds = 600;          // whole SBCL process
+  int problem_timeout_seconds = 0;    // per problem, wall clock (status "timeout"); 0 = none
 };
 
 Shop3Run run_shop3(const Shop3Setup& setup, const Shop3Request& request);
