@@ -330,6 +330,10 @@ Value bound_atom(Value v, SourceLoc loc) {
 
 void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order,
                              std::vector<uint32_t>& out) {
+  if (items.empty()) {
+    out.clear();
+    return;
+  }
   // shop-union of (list d) with the set so far: the newest item goes to the front, an equal
   // earlier item is dropped. `order` keeps the list back to front.
   std::vector<uint32_t>& order = effect_order_;
