@@ -274,7 +274,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
         }
       }
     } else {
-      state_.remove(ea.predicate, &effect_args_[ea.args], ea.nargs);
+      state_.remove(ea.predicate, effect_args_.data() + ea.args, ea.nargs);
     }
   }
   for (uint32_t e : adds) {
@@ -288,7 +288,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
                     op.loc);
       }
     }
-    state_.insert(ea.predicate, &effect_args_[ea.args], ea.nargs);
+    state_.insert(ea.predicate, effect_args_.data() + ea.args, ea.nargs);
   }
   for (const auto& [atom, count] : protections_) {
     if (!prover_.holds(atom)) {

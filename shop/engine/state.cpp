@@ -66,7 +66,7 @@ uint32_t WorldState::find_record(SymbolId predicate, const Value* args, uint32_t
   return record_table_.find(hash, [&](uint32_t id) {
     const AtomRecord& r = records_[id];
     return r.hash == hash && r.predicate == predicate && r.arity == arity &&
-           same_args(&args_[r.args_begin], args, arity, false);
+           same_args(args_.data() + r.args_begin, args, arity, false);
   });
 }
 
@@ -126,7 +126,7 @@ bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
   const uint32_t blocking = record_table_.find(h, [&](uint32_t id) {
     const AtomRecord& r = records_[id];
     if (r.hash != h || r.predicate != predicate || r.arity != arity) return false;
-    const Value* have = &args_[r.args_begin];
+    const Value* have = args_.data() + r.args_begin;
     if (r.present) return same_args(have, args, arity, true);
     if (absent_equal == kNone && same_args(have, args, arity, false)) absent_equal = id;
     return false;

@@ -119,7 +119,8 @@ class WorldState {
   }
 
   [[nodiscard]] const AtomRecord& record(uint32_t r) const { return records_[r]; }
-  [[nodiscard]] const Value* args(uint32_t r) const { return &args_[records_[r].args_begin]; }
+  // data(), not args_[...]: arity-0 atoms may leave args_ empty.
+  [[nodiscard]] const Value* args(uint32_t r) const { return args_.data() + records_[r].args_begin; }
 
   // Undo trail.
   [[nodiscard]] size_t mark() const { return trail_.size(); }
