@@ -12,7 +12,7 @@ using lisp::Value;
 
 namespace {
 
-constexpr int kMaxDepth = 10000;  // deeper nesting is reported instead of overflowing the stack
+constexpr int kMaxDepth = 1000;  // deeper nesting is reported instead of overflowing the stack (SHOP files nest < 50)
 
 bool is_whitespace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f'; }
 bool is_terminating(char c) {
@@ -83,7 +83,7 @@ class Reader {
 
   // Reads one datum; returns nullopt when the datum was suppressed (#+/#- false).
   std::optional<Value> read_datum(int depth) {
-    if (depth > kMaxDepth) fail(here(), "nesting too deep (more than 10000 levels)");
+    if (depth > kMaxDepth) fail(here(), "nesting too deep (more than 1000 levels)");
     skip_atmosphere();
     SourceLoc loc = here();
     if (at_end()) fail(loc, "expected a form but found end of file");

@@ -79,5 +79,5 @@ TEST(LispReader, ErrorsNameFileLineColumn) {
   EXPECT_EQ(error_of("(x '"), "bad.lisp:1:4: error: expected a form after this prefix but found end of file");
   EXPECT_NE(error_of("#\\a").find("bad.lisp:1:1: error: unsupported reader syntax"), std::string::npos);
   EXPECT_NE(error_of("123456789012345678901234567890").find("bad.lisp:1:1: error: integer"), std::string::npos);
-  EXPECT_EQ(error_of(std::string(20000, '(')), "bad.lisp:1:10002: error: nesting too deep (more than 10000 levels)");
+  EXPECT_EQ(error_of(std::string(20000, '(')), "bad.lisp:1:1002: error: nesting too deep (more than 1000 levels)");
 }
