@@ -59,7 +59,7 @@ struct FoundPlan {
 struct PlanStats {
   uint64_t expansions = 0;  // seek-plans nodes (SHOP3's *expansions*)
   uint64_t inferences = 0;  // prover calls
-  double seconds = 0;       // elapsed time of the search (steady clock)
+  double seconds = 0;       // elapsed time from the state load to the end of the search (steady clock)
 };
 
 struct PlanResult {

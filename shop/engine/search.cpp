@@ -1,7 +1,6 @@
 #include "shop/engine/search.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 #include "lisp/printer.hpp"
 #include "shop/engine/stack_room.hpp"
@@ -104,9 +103,9 @@ Value Search::task_value(uint32_t t) const {
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
-  // Elapsed time by the steady clock: a CPU clock is a system call, which costs as much as a
-  // whole small problem.
-  const auto start = std::chrono::steady_clock::now();
+  // Elapsed time by the limit guard's steady clock, started when this plan's search was
+  // set up (a clock read costs about as much as a small problem's whole search step; a CPU
+  // clock would be a system call).
   ev_.set_state_view(this);
   struct ClearView {
     Evaluator& ev;
@@ -144,7 +143,7 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
     seek(top);
   }
   result_.stats.inferences = prover_.inferences();
-  result_.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result_.stats.seconds = guard_.elapsed_seconds();
   return std::move(result_);
 }
 
