@@ -2,12 +2,35 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <charconv>
 #include <cmath>
 
 namespace sc::lisp {
 
 namespace {
+
+// When x lies exactly halfway between two shortest digit strings, std::to_chars picks the
+// even last digit but SBCL's free-format printer the upper one (2.58203125f0 prints as
+// 2.5820313): bump a lower even choice if the upper string reads back as x too.
+template <typename F>
+void round_tie_up(F x, std::string& digits, int exp10) {
+  if ((digits.back() - '0') % 2 != 0) return;
+  std::array<char, 1200> exact;  // every float's exact decimal expansion fits
+  auto res = std::to_chars(exact.data(), exact.data() + exact.size(), x, std::chars_format::scientific, 1100);
+  std::string_view s(exact.data(), static_cast<size_t>(res.ptr - exact.data()));
+  std::string expansion;
+  for (char c : s.substr(0, s.find('e')))
+    if (c != '.') expansion.push_back(c);
+  while (expansion.size() > 1 && expansion.back() == '0') expansion.pop_back();
+  if (expansion != digits + "5") return;
+  std::string upper = digits;
+  ++upper.back();
+  std::string text = upper.substr(0, 1) + "." + upper.substr(1) + "e" + std::to_string(exp10);
+  F back{};
+  std::from_chars(text.data(), text.data() + text.size(), back);
+  if (back == x) digits = std::move(upper);
+}
 
 // Shortest round-trip digits of |x| and its decimal exponent e such that
 // |x| = 0.d1d2d3... * 10^e.
@@ -24,6 +47,7 @@ void shortest_digits(F x, std::string& digits, int& exponent) {
     if (c != '.') digits.push_back(c);
   while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
   exponent = exp10 + 1;
+  round_tie_up(std::fabs(x), digits, exp10);
 }
 
 // SBCL's FLONUM-TO-STRING style output for a finite float; `marker` is the exponent marker

@@ -18,6 +18,15 @@ TEST(LispPrinter, SingleFloatsLikeSbcl) {
   EXPECT_EQ(format_single(326.0f), "326.0");
 }
 
+// 2.58203125 is a single-float exactly halfway between the 8-digit strings 2.5820312 and
+// 2.5820313; SBCL (seen in SHOP3 plans) prints the upper one, std::to_chars the even one.
+TEST(LispPrinter, SingleFloatTiesPrintTheUpperDigitsLikeSbcl) {
+  EXPECT_EQ(format_single(2.58203125f), "2.5820313");
+  EXPECT_EQ(format_single(1.58203125f), "1.5820313");
+  EXPECT_EQ(format_single(0.5f), "0.5");
+  EXPECT_EQ(format_single(2.5820310f), "2.582031");
+}
+
 TEST(LispPrinter, DoubleFloatsLikeSbcl) {
   EXPECT_EQ(format_double(3.4), "3.4d0");
   EXPECT_EQ(format_double(0.1 + 0.2), "0.30000000000000004d0");
