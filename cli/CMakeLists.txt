@@ -2,6 +2,7 @@ add_executable(shopchimp
   chimp_command.cpp
   compare_command.cpp
   main.cpp
+  output_file.cpp
   parallelize_command.cpp
   shop_command.cpp
   shop_output.cpp

@@ -3,13 +3,13 @@
 // windows [[est, lst], [eet, let]] (ms), or "Could not find a plan" (exit code 1).
 #include <fmt/format.h>
 
-#include <fstream>
 
 #include "chimp/check/plan_check.hpp"
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "plan/dot_tree.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json_writer.hpp"
@@ -41,12 +41,6 @@ struct ChimpArgs {
   uint64_t node_limit = 0;
   uint64_t memory_limit = 0;
 };
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(fmt::format("{}: cannot write file", path));
-  out << text;
-}
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;

@@ -9,13 +9,13 @@
 // (--shop-ms-per-unit converts it to CHIMP's ms; the table names the units).
 #include <fmt/format.h>
 
-#include <fstream>
 #include <memory>
 
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
 #include "plan/compare.hpp"
@@ -43,13 +43,6 @@ struct CompareOptions {
   std::string gantt;
   double time_limit = 0;
 };
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw Error(fmt::format("{}: cannot write file", path));
-}
 
 // The first SHOP plan of the problem, or nullopt when SHOP finds none.
 std::optional<plan::Plan> shop_plan(const CompareOptions& o) {

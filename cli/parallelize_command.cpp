@@ -4,11 +4,11 @@
 // share a resource and reports the earliest-start schedule and its makespan.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <memory>
 #include <set>
 
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json.hpp"
 #include "plan/json_writer.hpp"
@@ -31,13 +31,6 @@ struct ParallelizeOptions {
   std::string gantt;
   size_t which = 1;
 };
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw Error(fmt::format("{}: cannot write file", path));
-}
 
 std::string speedup(const plan::PostpassResult& result) {
   if (result.makespan == 0) return "-";

@@ -4,11 +4,11 @@
 // comments at the top of the .ddl.
 #include <fmt/format.h>
 
-#include <fstream>
 #include <memory>
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/output_file.hpp"
 #include "cli/shop_session.hpp"
 #include "support/diagnostic.hpp"
 #include "translators/shop_to_chimp.hpp"
@@ -22,12 +22,6 @@ struct TranslateOptions {
   std::string resources;
   std::string output;
 };
-
-void write_file(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw Error(fmt::format("{}: cannot write file", path));
-}
 
 int run(const TranslateOptions& o) {
   auto session = std::make_unique<ShopSession>();
