@@ -10,6 +10,17 @@ namespace sc::lisp {
 
 namespace {
 
+// The significant digits of to_chars' scientific text "d.ddde±x" without trailing zeros;
+// returns the exponent x.
+int scientific_digits(std::string_view text, std::string& digits) {
+  auto epos = text.find('e');
+  digits.clear();
+  for (char c : text.substr(0, epos))
+    if (c != '.') digits.push_back(c);
+  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  return std::stoi(std::string(text.substr(epos + 1)));
+}
+
 // When x lies exactly halfway between two shortest digit strings, std::to_chars picks the
 // even last digit but SBCL's free-format printer the upper one (2.58203125f0 prints as
 // 2.5820313): bump a lower even choice if the upper string reads back as x too.
@@ -18,11 +29,8 @@ void round_tie_up(F x, std::string& digits, int exp10) {
   if ((digits.back() - '0') % 2 != 0) return;
   std::array<char, 1200> exact;  // every float's exact decimal expansion fits
   auto res = std::to_chars(exact.data(), exact.data() + exact.size(), x, std::chars_format::scientific, 1100);
-  std::string_view s(exact.data(), static_cast<size_t>(res.ptr - exact.data()));
   std::string expansion;
-  for (char c : s.substr(0, s.find('e')))
-    if (c != '.') expansion.push_back(c);
-  while (expansion.size() > 1 && expansion.back() == '0') expansion.pop_back();
+  scientific_digits(std::string_view(exact.data(), static_cast<size_t>(res.ptr - exact.data())), expansion);
   if (expansion != digits + "5") return;
   std::string upper = digits;
   ++upper.back();
@@ -38,14 +46,7 @@ template <typename F>
 void shortest_digits(F x, std::string& digits, int& exponent) {
   char buf[64];
   auto res = std::to_chars(buf, buf + sizeof buf, std::fabs(x), std::chars_format::scientific);
-  std::string_view s(buf, static_cast<size_t>(res.ptr - buf));
-  auto epos = s.find('e');
-  std::string_view mantissa = s.substr(0, epos);
-  int exp10 = std::stoi(std::string(s.substr(epos + 1)));
-  digits.clear();
-  for (char c : mantissa)
-    if (c != '.') digits.push_back(c);
-  while (digits.size() > 1 && digits.back() == '0') digits.pop_back();
+  int exp10 = scientific_digits(std::string_view(buf, static_cast<size_t>(res.ptr - buf)), digits);
   exponent = exp10 + 1;
   round_tie_up(std::fabs(x), digits, exp10);
 }
