@@ -19,17 +19,22 @@ search::PlannerOptions unifying() {
   return options;
 }
 
+// A merged insertion: the plan passes the check, and the new task added actions of its own
+// (its grasp and placement) while sharing the drives already planned.
+void expect_merged(const search::RunResult& r) {
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.check.ok()) << (r.check.problems.empty() ? "" : r.check.problems.front());
+  EXPECT_GT(r.operators, r.operators_before_insertion);
+  EXPECT_LT(r.operators, 2 * r.operators_before_insertion);
+  ::testing::Test::RecordProperty("insertion_ms", std::to_string(r.insertion_seconds * 1000.0));
+  ::testing::Test::RecordProperty("actions", std::to_string(r.operators));
+  ::testing::Test::RecordProperty("compound_tasks", std::to_string(r.compound_tasks));
+}
+
 TEST(OnlineInsertion, MilkTaskMergedIntoRunningCoffeePlan) {
   auto r = search::run_problem(kRestaurant + "/restaurant.ddl", kRestaurant + "/move_coffee.pdl", unifying(), true,
                                {std::nullopt, kRestaurant + "/add_milk_task.pdl"});
-  ASSERT_TRUE(r.found);
-  EXPECT_TRUE(r.check.ok()) << (r.check.problems.empty() ? "" : r.check.problems.front());
-  // The milk adds its own grasp and placement, but shares the drives with the coffee.
-  EXPECT_GT(r.operators, r.operators_before_insertion);
-  EXPECT_LT(r.operators, 2 * r.operators_before_insertion);
-  RecordProperty("insertion_ms", std::to_string(r.insertion_seconds * 1000.0));
-  RecordProperty("actions", std::to_string(r.operators));
-  RecordProperty("compound_tasks", std::to_string(r.compound_tasks));
+  expect_merged(r);
 }
 
 TEST(OnlineInsertion, ThesisScenarioOnTheRepositoryDomain) {
@@ -40,13 +45,7 @@ TEST(OnlineInsertion, ThesisScenarioOnTheRepositoryDomain) {
   std::string pdl = test::write_temp("move_coffee_only.pdl", text);
   auto r = search::run_problem(kInputs + "/domains/ordered_domain.ddl", pdl, unifying(), true,
                                {"move_object(milkPot1 placingAreaNorthLeftTable2)", std::nullopt});
-  ASSERT_TRUE(r.found);
-  EXPECT_TRUE(r.check.ok()) << (r.check.problems.empty() ? "" : r.check.problems.front());
-  EXPECT_GT(r.operators, r.operators_before_insertion);
-  EXPECT_LT(r.operators, 2 * r.operators_before_insertion);
-  RecordProperty("insertion_ms", std::to_string(r.insertion_seconds * 1000.0));
-  RecordProperty("actions", std::to_string(r.operators));
-  RecordProperty("compound_tasks", std::to_string(r.compound_tasks));
+  expect_merged(r);
 }
 
 TEST(OnlineInsertion, UnknownTaskIsBadInput) {
