@@ -1,5 +1,6 @@
 #include "lisp/value.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <new>
@@ -60,10 +61,6 @@ SymbolTable& SymbolTable::global() {
 }
 
 // ---------------------------------------------------------------------------------- heap
-namespace {
-constexpr size_t kBlockSize = 1 << 20;
-}
-
 Heap::~Heap() {
   for (Object* o : owned_) {
     switch (o->kind) {
@@ -79,7 +76,8 @@ Heap::~Heap() {
 void* Heap::allocate(size_t size) {
   size = (size + 7) & ~size_t{7};
   if (blocks_.empty() || used_in_block_ + size > block_size_) {
-    block_size_ = std::max(kBlockSize, size);
+    block_size_ = std::max(next_block_, size);
+    next_block_ = std::min(2 * next_block_, kMaxBlockBytes);
     blocks_.push_back(static_cast<char*>(::operator new(block_size_)));
     used_in_block_ = 0;
   }

@@ -195,10 +195,12 @@ inline Value boolean(bool b) { return b ? T : NIL; }
 // ---------------------------------------------------------------------------------------
 // Heap: arena allocation. Objects are never freed individually; a planning run is bounded by
 // the search limits. Vectors and hash tables own std containers and are destroyed with the
-// heap.
+// heap. Besides the process-wide heap (the reader's and the evaluator's data), short-lived
+// arenas hold results that must be freed with their owner (a plan's actions): they start
+// with a small block and double it, up to the global heap's block size.
 class Heap {
  public:
-  Heap() = default;
+  explicit Heap(size_t first_block_bytes = kMaxBlockBytes) : next_block_(first_block_bytes) {}
   Heap(const Heap&) = delete;
   Heap& operator=(const Heap&) = delete;
   ~Heap();
@@ -218,10 +220,12 @@ class Heap {
   static Heap& global();
 
  private:
+  static constexpr size_t kMaxBlockBytes = size_t{1} << 20;
   void* allocate(size_t size);
   std::vector<char*> blocks_;
   size_t used_in_block_ = 0;
   size_t block_size_ = 0;
+  size_t next_block_;
   size_t bytes_ = 0;
   std::vector<Object*> owned_;  // objects with non-trivial destructors
 };

@@ -24,6 +24,9 @@
 ;;;; plan is the one printed); if it took under 1 s it is repeated until the repeats add up to
 ;;;; --budget seconds (default 1, at least 3 and at most 200 repeats) and the median of the
 ;;;; repeats is reported; from 1 s to 20 s one warm repeat is reported; longer calls once.
+;;;; A repeat is a batch of consecutive calls timed together, as many as take about 2 ms,
+;;;; and counts as the batch's time per call: a clock reading costs about a microsecond, the
+;;;; order of the fastest planner's smallest problems. bench/shop3 times its side the same way.
 ;;;; --problem-timeout S stops a problem's planning and repeats after S seconds (@status
 ;;;; timeout) and goes on with the next problem. --budget 0 reports the first call only. --problem may be given several times: the
 ;;;; problems are planned in that order, each report starting with @problem NAME.
@@ -149,6 +152,18 @@ by hand), with QUERY-CURRENT-STATE imported as in packages the driver creates."
     (let ((plans (funcall (shop3-symbol "FIND-PLANS") problem :which :first :verbose 0 :gc nil)))
       (values plans (- (cpu-ms) start)))))
 
+(defun batch-size (ms)
+  "Calls per timed repeat for a call of MS milliseconds: enough for about 2 ms."
+  (max 1 (min 100000 (ceiling 2 (max ms 1d-4)))))
+
+(defun timed-batch (problem calls)
+  "CPU milliseconds per call over CALLS consecutive find-plans calls."
+  (let ((find-plans (shop3-symbol "FIND-PLANS"))
+        (start (cpu-ms)))
+    (dotimes (i calls)
+      (funcall find-plans problem :which :first :verbose 0 :gc nil))
+    (/ (- (cpu-ms) start) calls)))
+
 (defun median (numbers)
   (let ((sorted (sort (copy-list numbers) #'<)))
     (nth (floor (length sorted) 2) sorted)))
@@ -159,12 +174,14 @@ by hand), with QUERY-CURRENT-STATE imported as in packages the driver creates."
   (multiple-value-bind (plans first) (timed-plan problem)
     (cond ((<= budget 0) (values plans first first 0))
           ((< first 1000)
-           (let ((times '()) (spent 0))
+           (let ((times '()) (spent 0) (calls (batch-size first)))
              (loop while (and (< (length times) 200)
                               (or (< (length times) 3) (< spent (* 1000 budget))))
-                   do (let ((ms (nth-value 1 (timed-plan problem))))
+                   do (let ((ms (timed-batch problem calls)))
                         (push ms times)
-                        (incf spent ms)))
+                        (incf spent (* ms calls))
+                        ;; Re-aim at 2 ms with the warm time (the first call is the coldest).
+                        (when (= (length times) 1) (setf calls (batch-size ms)))))
              (values plans (median times) first (length times))))
           ((< first 20000) (values plans (nth-value 1 (timed-plan problem)) first 1))
           (t (values plans first first 0)))))

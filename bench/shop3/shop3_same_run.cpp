@@ -9,7 +9,9 @@
 // Fair measurement: both sides time only the planning call (loading and domain compilation
 // excluded), as CPU time, with the same repeat rule: a first call (its plan is compared); if
 // under 1 s, repeats until they add up to --budget seconds (at least 3), median reported;
-// 1-20 s: one warm repeat; longer: the first call.
+// 1-20 s: one warm repeat; longer: the first call. A repeat is a batch of consecutive calls
+// taking about 2 ms, timed together, so that a clock reading (about a microsecond) is not
+// charged to microsecond problems on either side.
 //
 // Needs SBCL on PATH and SHOP3_DIR (a SHOP3 source tree with shop3/shop3.asd; SHOP3_LISP_PATH
 // may list further ASDF trees for its dependencies); without them it says so and exits 0.
@@ -22,6 +24,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -92,16 +95,22 @@ double process_cpu_ms() {
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
 }
 
-// The repeat rule of shop3-driver.lisp, on our side.
-template <class PlanOnce>
-double measured_ms(double first_ms, double budget_seconds, PlanOnce&& plan_once) {
+// Calls per timed repeat for a call of `ms`: enough for about 2 ms (see shop3-driver.lisp).
+int batch_size(double ms) { return static_cast<int>(std::clamp(std::ceil(2.0 / std::max(ms, 1e-4)), 1.0, 100000.0)); }
+
+// The repeat rule of shop3-driver.lisp, on our side: plan_batch(k) returns the CPU ms per
+// call over k consecutive calls.
+template <class PlanBatch>
+double measured_ms(double first_ms, double budget_seconds, PlanBatch&& plan_batch) {
   if (first_ms >= 20000) return first_ms;
-  if (first_ms >= 1000) return plan_once();
+  if (first_ms >= 1000) return plan_batch(1);
   std::vector<double> times;
   double spent = 0;
+  int calls = batch_size(first_ms);
   while (times.size() < 200 && (times.size() < 3 || spent < budget_seconds * 1000)) {
-    times.push_back(plan_once());
-    spent += times.back();
+    times.push_back(plan_batch(calls));
+    spent += times.back() * calls;
+    if (times.size() == 1) calls = batch_size(times.back());  // re-aim with the warm time
   }
   std::sort(times.begin(), times.end());
   return times[times.size() / 2];
@@ -120,14 +129,14 @@ Outcome run_ours(const std::vector<std::string>& files, const std::string& probl
     shop::PlanOptions options;
     options.limits.time_seconds = opt.timeout;
     shop::PlanResult result;
-    auto plan_once = [&] {
+    auto plan_batch = [&](int calls) {
       const double start = process_cpu_ms();
-      result = planner.plan(*problem, options);
-      return process_cpu_ms() - start;
+      for (int i = 0; i < calls; ++i) result = planner.plan(*problem, options);
+      return (process_cpu_ms() - start) / calls;
     };
-    const double first = plan_once();
+    const double first = plan_batch(1);
     const shop::PlanResult first_result = result;
-    o.cpu_ms = measured_ms(first, opt.budget, plan_once);
+    o.cpu_ms = measured_ms(first, opt.budget, plan_batch);
     if (first_result.plans.empty()) {
       o.status = "noplan";
     } else {
@@ -319,7 +328,7 @@ int main(int argc, char** argv) {
       else t.mismatches.push_back(row.problem_file + " " + row.problem + ": " + diff);
       const bool both_answered = ours.status != "error" && theirs[i].status != "error" && ours.cpu_ms > 0;
       if (both_answered) t.ratios.push_back(theirs[i].cpu_ms / ours.cpu_ms);
-      fmt::print("{:<42} {:<44} {:<9} SHOP3 {:>10.3f} ms  ours {:>10.3f} ms  x{:.1f}\n", row.suite,
+      fmt::print("{:<42} {:<44} {:<9} SHOP3 {:>11.4f} ms  ours {:>11.4f} ms  x{:.1f}\n", row.suite,
                  row.problem_file + ":" + row.problem, diff.empty() ? "identical" : "DIFFERENT", theirs[i].cpu_ms,
                  ours.cpu_ms, both_answered ? theirs[i].cpu_ms / ours.cpu_ms : 0.0);
       std::fflush(stdout);

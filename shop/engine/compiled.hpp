@@ -166,6 +166,31 @@ struct FormInfo {
   uint32_t width = 0;
 };
 
+// Definitions by name in one array access (a hash lookup per task was a few percent of a
+// small problem's planning time). Symbol ids are dense; a name interned after the domain was
+// compiled is simply not found.
+template <class V>
+class BySymbol {
+ public:
+  [[nodiscard]] const V* find(SymbolId s) const {
+    return s < slot_.size() && slot_[s] != kNone ? &values_[slot_[s]] : nullptr;
+  }
+  [[nodiscard]] size_t count(SymbolId s) const { return find(s) != nullptr ? 1 : 0; }
+  V& operator[](SymbolId s) {
+    if (s >= slot_.size()) slot_.resize(size_t{s} + 1, kNone);
+    if (slot_[s] == kNone) {
+      slot_[s] = static_cast<uint32_t>(values_.size());
+      values_.emplace_back();
+    }
+    return values_[slot_[s]];
+  }
+
+ private:
+  static constexpr uint32_t kNone = ~0u;
+  std::vector<uint32_t> slot_;  // symbol -> index into values_
+  std::vector<V> values_;
+};
+
 struct CompiledDomain {
   std::vector<FormInfo> forms;  // indexed by evaluator handle
   std::vector<Term> terms;
@@ -176,9 +201,9 @@ struct CompiledDomain {
   std::vector<CompiledOperator> operators;
   std::vector<CompiledMethod> methods;
   std::vector<CompiledAxiom> axioms;
-  std::unordered_map<SymbolId, uint32_t> operator_of;                // name -> operator
-  std::unordered_map<SymbolId, std::vector<uint32_t>> methods_of;   // definition order
-  std::unordered_map<SymbolId, std::vector<uint32_t>> axioms_of;    // definition order
+  BySymbol<uint32_t> operator_of;                // name -> operator
+  BySymbol<std::vector<uint32_t>> methods_of;   // definition order
+  BySymbol<std::vector<uint32_t>> axioms_of;    // definition order
   uint32_t true_seq = 0;  // the empty goal sequence
 };
 

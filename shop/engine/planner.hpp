@@ -54,6 +54,9 @@ struct FoundPlan {
   Value total_cost;             // 0 + c1 + c2 + ... with Common Lisp number contagion
   uint32_t depth = 0;           // search depth at which the plan was found
   PlanTree tree;                // only with PlanOptions::record_tree
+  // Owns the conses of the actions and tree tasks above (shared by the plans of one result),
+  // so that repeated planning does not grow the process-wide heap; copies keep it alive.
+  std::shared_ptr<const lisp::Heap> arena;
 };
 
 struct PlanStats {

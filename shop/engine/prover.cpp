@@ -319,8 +319,7 @@ bool Prover::holds(Value atom) {
   SymbolId pred = lisp::car(atom).as_symbol();
   std::vector<Value> args = lisp::to_vector(lisp::cdr(atom));
   if (state_.find_present(pred, args.data(), static_cast<uint32_t>(args.size())) != kNone) return true;
-  auto it = d_.axioms_of.find(pred);
-  if (it == d_.axioms_of.end()) return false;
+  if (d_.axioms_of.count(pred) == 0) return false;
   // Build a throw-away goal: constants only.
   Goal g;
   g.kind = GoalKind::Atom;
@@ -623,7 +622,7 @@ bool Prover::solve_axioms(const Goal& g, uint32_t base, const Cont& rest, Scope&
     run_on_fresh_stack([&] { found = solve_axioms(g, base, rest, sc, just1); });
     return found;
   }
-  const std::vector<uint32_t>& list = d_.axioms_of.at(g.predicate);
+  const std::vector<uint32_t>& list = *d_.axioms_of.find(g.predicate);
   bool any = false;
   for (size_t n = 0; n < list.size(); ++n) {
     // just1: definition order, first success wins; all: later axioms' answers first.

@@ -48,6 +48,8 @@ void Search::reset(const PlanOptions& options) {
   seen_.clear();
   seen_keys_.clear();
   result_ = PlanResult{};
+  arena_.reset();
+  for (auto& pool : task_variables_) pool.second.used = 0;
   has_cutoff_ = false;
   depth_cutoff_ = 0;
   old_depth_ = -1;
@@ -93,11 +95,11 @@ bool Search::done() const {
   return zero;
 }
 
-Value Search::task_value(uint32_t t) const {
+Value Search::task_value(uint32_t t, lisp::Heap& heap) const {
   const TaskInst& task = net_.tasks[t];
-  std::vector<Value> items{Value::symbol(task.name)};
-  for (uint32_t i = 0; i < task.nargs; ++i) items.push_back(prover_.terms().value_of(net_.args[task.args + i]));
-  return lisp::list_from(items);
+  Value args = lisp::NIL;
+  for (uint32_t i = task.nargs; i-- > 0;) args = heap.cons(prover_.terms().value_of(net_.args[task.args + i]), args);
+  return heap.cons(Value::symbol(task.name), args);
 }
 
 // ---------------------------------------------------------------------------- the search
@@ -178,9 +180,9 @@ bool Search::seek_task(const Node& n, uint32_t task_node) {
 bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   uint32_t task = net_.nodes[task_node].task;
   TaskInst inst = net_.tasks[task];
-  auto it = d_.operator_of.find(inst.name);
-  if (it == d_.operator_of.end()) throw Error("No operator for task " + brief(task_value(task)), inst.loc);
-  const CompiledOperator& op = d_.operators[it->second];
+  const uint32_t* op_index = d_.operator_of.find(inst.name);
+  if (op_index == nullptr) throw Error("No operator for task " + brief(task_value(task)), inst.loc);
+  const CompiledOperator& op = d_.operators[*op_index];
 
   size_t bmark = b_.mark();
   uint32_t btop = b_.top();
@@ -442,6 +444,12 @@ void Search::reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& ke
   }
 }
 
+SymbolId Search::fresh_task_variable(SymbolId var) {
+  TaskVariablePool& pool = task_variables_[var];
+  if (pool.used == pool.symbols.size()) pool.symbols.push_back(lisp::SymbolTable::global().gensym(lisp::SymbolTable::global().name(var)));
+  return pool.symbols[pool.used++];
+}
+
 uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter) {
   const TaskTemplate& t = d_.task_templates[templ];
   if (t.kind == TaskTemplate::Task) {
@@ -456,7 +464,7 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
         // A variable the reduction leaves unbound becomes a task variable: a fresh symbol
         // standing for the frame cell, so that a later operator can bind it.
         uint32_t cell = b_.deref(base + term.slot);
-        SymbolId s = lisp::SymbolTable::global().gensym(lisp::symbol_name(term.value));
+        SymbolId s = fresh_task_variable(term.value.as_symbol());
         b_.name_cell(s, cell);
         v = Value::symbol(s);
         ++counter;
@@ -482,9 +490,9 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
 bool Search::seek_compound(const Node& n, uint32_t task_node) {
   uint32_t task = net_.nodes[task_node].task;
   const TaskInst inst = net_.tasks[task];
-  auto it = d_.methods_of.find(inst.name);
-  if (it == d_.methods_of.end()) throw Error("No method definition for task " + brief(task_value(task)), inst.loc);
-  for (uint32_t mi : it->second) {
+  const std::vector<uint32_t>* methods = d_.methods_of.find(inst.name);
+  if (methods == nullptr) throw Error("No method definition for task " + brief(task_value(task)), inst.loc);
+  for (uint32_t mi : *methods) {
     const CompiledMethod& m = d_.methods[mi];
     if (m.arity != inst.nargs) {
       throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", brief(task_value(task)),
@@ -613,7 +621,10 @@ bool Search::plan_found(const Node& n) {
     plan.depth = n.depth;
     std::vector<int> step_index(options_.record_tree ? steps_.size() : 0, -1);
     plan.steps.reserve(steps_.size());
-    lisp::Heap& heap = lisp::Heap::global();
+    // A toy plan needs a few hundred bytes; a first block of 1 KiB is one small malloc.
+    if (!arena_) arena_ = std::make_shared<lisp::Heap>(1024);
+    lisp::Heap& heap = *arena_;
+    plan.arena = arena_;
     for (size_t i = 0; i < steps_.size(); ++i) {
       const Step& s = steps_[i];
       if (s.name == inop_) continue;
@@ -627,7 +638,7 @@ bool Search::plan_found(const Node& n) {
       for (const TreeEvent& e : events_) {
         auto id = static_cast<uint32_t>(plan.tree.nodes.size());
         PlanTreeNode node;
-        node.task = task_value(e.task);
+        node.task = task_value(e.task, heap);
         node.method = e.label;
         node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
         plan.tree.nodes.push_back(node);
@@ -658,14 +669,14 @@ ReplayResult Search::replay(const std::vector<Value>& actions) {
       break;
     }
     SymbolId name = lisp::car(a).as_symbol();
-    auto it = d_.operator_of.find(name);
-    if (it == d_.operator_of.end()) {
+    const uint32_t* op_index = d_.operator_of.find(name);
+    if (op_index == nullptr) {
       out.ok = false;
       out.failed_step = i;
       out.reason = "no operator named " + lisp::symbol_name(lisp::car(a));
       break;
     }
-    const CompiledOperator& op = d_.operators[it->second];
+    const CompiledOperator& op = d_.operators[*op_index];
     std::vector<Value> args = lisp::to_vector(lisp::cdr(a));
     if (args.size() != op.head.count) {
       out.ok = false;

@@ -1,6 +1,7 @@
 #pragma once
 // SHOP3's seek-plans over the compiled domain (SHOP3-SEMANTICS §0-§5).
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "shop/engine/bindings.hpp"
@@ -64,7 +65,7 @@ class Search : public StateView {
   void compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order, std::vector<uint32_t>& out);
   uint32_t instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter);
   void reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key);
-  Value task_value(uint32_t task) const;
+  Value task_value(uint32_t task, lisp::Heap& heap = lisp::Heap::global()) const;
   Value add_cost(Value a, Value b);
   bool acceptable(Value cost);
 
@@ -102,7 +103,17 @@ class Search : public StateView {
   std::vector<SeenReduction> seen_;  // reductions tried by the seek_compound calls on the stack
   std::vector<Value> seen_keys_;
 
+  // Task-variable symbols per SHOP variable, reused from one plan() call to the next so that
+  // repeated planning does not grow the symbol table; within a call each is used once.
+  struct TaskVariablePool {
+    std::vector<SymbolId> symbols;
+    uint32_t used = 0;
+  };
+  std::unordered_map<SymbolId, TaskVariablePool> task_variables_;
+  SymbolId fresh_task_variable(SymbolId var);
+
   PlanResult result_;
+  std::shared_ptr<lisp::Heap> arena_;  // the found plans' conses (see FoundPlan::arena)
   bool has_cutoff_ = false;
   uint32_t depth_cutoff_ = 0;
   int64_t old_depth_ = -1;
