@@ -22,12 +22,31 @@ struct Ctx {
   const Value* shop = nullptr;         // SHOP binding slots (top-level code of a CompiledForm)
 };
 
+// Splits a value for Node::eval_integer: an integer into `out` (true), else into `other`.
+inline bool split_integer(Value v, int128& out, Value& other) {
+  if (v.is_fixnum()) {
+    out = v.as_fixnum();
+    return true;
+  }
+  other = v;
+  if (!is_integer(v)) return false;
+  out = integer_value(v);
+  return true;
+}
+
 struct Node {
   explicit Node(SourceLoc l) : loc(l) {}
   virtual ~Node() = default;
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
   virtual Value eval(State& st, Ctx& cx) const = 0;
+  // The value as an exact integer, unboxed: true with `out` set when it is an integer, false
+  // with `other` set to the value otherwise. Integer arithmetic overrides it, so that a sum
+  // beyond the fixnum range that only feeds a comparison or another sum (the shortest-path
+  // helpers add MOST-POSITIVE-FIXNUM "infinities") is never allocated as a bignum.
+  virtual bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const {
+    return split_integer(eval(st, cx), out, other);
+  }
   SourceLoc loc;
 };
 using NodePtr = std::unique_ptr<Node>;

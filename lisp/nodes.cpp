@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "lisp/numbers.hpp"
+#include "lisp/sequences.hpp"
 
 namespace sc::lisp {
 
@@ -89,49 +90,128 @@ namespace {
 
 enum class FastOp { Add, Sub, Lt, Gt, Le, Ge, NumEq, Inc, Dec, Eq, Eql, Not, Car, Cdr };
 
+constexpr bool is_arithmetic(FastOp op) {
+  return op == FastOp::Add || op == FastOp::Sub || op == FastOp::Inc || op == FastOp::Dec;
+}
+constexpr bool is_comparison(FastOp op) {
+  return op == FastOp::Lt || op == FastOp::Gt || op == FastOp::Le || op == FastOp::Ge || op == FastOp::NumEq;
+}
+
 template <FastOp op>
 struct FastNode final : Node {
-  FastNode(std::vector<NodePtr> a, SourceLoc l) : Node(l), args(std::move(a)) {}
+  FastNode(std::vector<NodePtr> a, SourceLoc l) : Node(l), args(operands(std::move(a))) {}
+
   Value eval(State& st, Ctx& cx) const override {
-    Value a = args[0]->eval(st, cx);
-    if constexpr (op == FastOp::Inc) {
-      return a.is_fixnum() ? make_integer(a.as_fixnum() + 1) : num::add(a, Value::fixnum(1), loc);
-    } else if constexpr (op == FastOp::Dec) {
-      return a.is_fixnum() ? make_integer(a.as_fixnum() - 1) : num::sub(a, Value::fixnum(1), loc);
-    } else if constexpr (op == FastOp::Not) {
-      return boolean(a.is_nil());
-    } else if constexpr (op == FastOp::Car || op == FastOp::Cdr) {
-      if (a.is_cons()) return op == FastOp::Car ? as_cons(a).car : as_cons(a).cdr;
-      if (a.is_nil()) return NIL;
-      type_error(a, "LIST", loc);
+    if constexpr (is_arithmetic(op)) {
+      int128 n = 0;
+      Value other;
+      return eval_integer(st, cx, n, other) ? make_integer(n) : other;
+    } else if constexpr (is_comparison(op)) {
+      int128 x = 0, y = 0;
+      Value a, b;
+      const bool ia = args[0].eval_integer(st, cx, x, a);
+      const bool ib = args[1].eval_integer(st, cx, y, b);
+      if (ia && ib) return boolean(compare(x, y));
+      if (!ia && !ib && a.is_single() && b.is_single()) return boolean(compare(a.as_single(), b.as_single()));
+      if (ia) a = make_integer(x);
+      if (ib) b = make_integer(y);
+      if constexpr (op == FastOp::NumEq) return boolean(num::equal(a, b, loc));
+      return boolean(compare(num::compare(a, b, loc), 0));
     } else {
-      Value b = args[1]->eval(st, cx);
-      if constexpr (op != FastOp::Eq && op != FastOp::Eql) {
-        if (a.is_single() && b.is_single()) {  // immediate single-floats: no allocation either
-          float x = a.as_single(), y = b.as_single();
-          if constexpr (op == FastOp::Lt) return boolean(x < y);
-          if constexpr (op == FastOp::Gt) return boolean(x > y);
-          if constexpr (op == FastOp::Le) return boolean(x <= y);
-          if constexpr (op == FastOp::Ge) return boolean(x >= y);
-          if constexpr (op == FastOp::NumEq) return boolean(x == y);
-          float r = op == FastOp::Add ? x + y : x - y;
-          if (std::isfinite(r)) return Value::single(r);
-        }
+      Value a = args[0].eval(st, cx);
+      if constexpr (op == FastOp::Not) return boolean(a.is_nil());
+      if constexpr (op == FastOp::Car || op == FastOp::Cdr) {
+        if (a.is_cons()) return op == FastOp::Car ? as_cons(a).car : as_cons(a).cdr;
+        if (a.is_nil()) return NIL;
+        type_error(a, "LIST", loc);
       }
-      bool both = a.is_fixnum() && b.is_fixnum();
-      int64_t x = a.as_fixnum(), y = b.as_fixnum();
-      if constexpr (op == FastOp::Add) return both ? make_integer(x + y) : num::add(a, b, loc);
-      if constexpr (op == FastOp::Sub) return both ? make_integer(x - y) : num::sub(a, b, loc);
-      if constexpr (op == FastOp::Lt) return boolean(both ? x < y : num::compare(a, b, loc) < 0);
-      if constexpr (op == FastOp::Gt) return boolean(both ? x > y : num::compare(a, b, loc) > 0);
-      if constexpr (op == FastOp::Le) return boolean(both ? x <= y : num::compare(a, b, loc) <= 0);
-      if constexpr (op == FastOp::Ge) return boolean(both ? x >= y : num::compare(a, b, loc) >= 0);
-      if constexpr (op == FastOp::NumEq) return boolean(both ? x == y : num::equal(a, b, loc));
-      if constexpr (op == FastOp::Eq) return boolean(a == b);
-      if constexpr (op == FastOp::Eql) return boolean(eql(a, b));
+      if constexpr (op == FastOp::Eq || op == FastOp::Eql) {
+        Value b = args[1].eval(st, cx);
+        return boolean(op == FastOp::Eq ? a == b : eql(a, b));
+      }
     }
   }
-  std::vector<NodePtr> args;
+
+  // Integer arithmetic in int128 without boxing; anything else (floats, ratios, an int128
+  // overflow, which num:: reports) takes the generic path.
+  bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const override {
+    if constexpr (!is_arithmetic(op)) {
+      return split_integer(eval(st, cx), out, other);
+    } else {
+      int128 x = 0, y = 0;
+      Value a, b;
+      const bool ia = args[0].eval_integer(st, cx, x, a);
+      bool ib = true;
+      if constexpr (op == FastOp::Inc || op == FastOp::Dec) y = 1;
+      else ib = args[1].eval_integer(st, cx, y, b);
+      if (ia && ib) {
+        const bool overflow = op == FastOp::Add || op == FastOp::Inc ? __builtin_add_overflow(x, y, &out)
+                                                                      : __builtin_sub_overflow(x, y, &out);
+        if (!overflow) return true;
+      }
+      if constexpr (op == FastOp::Add || op == FastOp::Sub) {
+        if (!ia && !ib && a.is_single() && b.is_single()) {  // immediate single-floats: no allocation
+          const float r = op == FastOp::Add ? a.as_single() + b.as_single() : a.as_single() - b.as_single();
+          if (std::isfinite(r)) {
+            other = Value::single(r);
+            return false;
+          }
+        }
+      }
+      a = ia ? make_integer(x) : a;
+      b = ib ? make_integer(y) : b;
+      other = op == FastOp::Add || op == FastOp::Inc ? num::add(a, b, loc) : num::sub(a, b, loc);
+      return split_integer(other, out, other);
+    }
+  }
+
+  template <class T>
+  static bool compare(T x, T y) {
+    if constexpr (op == FastOp::Lt) return x < y;
+    if constexpr (op == FastOp::Gt) return x > y;
+    if constexpr (op == FastOp::Le) return x <= y;
+    if constexpr (op == FastOp::Ge) return x >= y;
+    return x == y;
+  }
+
+  std::vector<Operand> args;
+};
+
+// (aref array i [j]): the subscripts go to array_element from a local array rather than
+// through the value stack of a native call (the all-pairs shortest-path helpers' inner loop).
+struct FastAref final : Node {
+  FastAref(std::vector<NodePtr> a, SourceLoc l) : Node(l), args(operands(std::move(a))) {}
+  Value eval(State& st, Ctx& cx) const override {
+    Value array = args[0].eval(st, cx);
+    Value subscripts[2];
+    const size_t n = args.size() - 1;
+    for (size_t i = 0; i < n; ++i) subscripts[i] = args[i + 1].eval(st, cx);
+    if (const Value* cell = in_bounds(array, subscripts, n)) return *cell;
+    return array_element(array, std::span<const Value>(subscripts, n), loc);  // or its error
+  }
+  bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const override {
+    return split_integer(eval(st, cx), out, other);
+  }
+  // The element when the subscripts are fixnums within the dimensions of an array of rank n.
+  static const Value* in_bounds(Value array, const Value* subscripts, size_t n) {
+    if (!array.is_kind(Kind::Vector)) return nullptr;
+    const auto& vec = *static_cast<const Vector*>(array.as_object());
+    size_t index = 0;
+    if (n == 1 && vec.dimensions.empty()) {
+      if (!subscripts[0].is_fixnum()) return nullptr;
+      index = static_cast<size_t>(subscripts[0].as_fixnum());
+      if (index >= vec.items.size()) return nullptr;
+    } else if (n == 2 && vec.dimensions.size() == 2) {
+      if (!subscripts[0].is_fixnum() || !subscripts[1].is_fixnum()) return nullptr;
+      const auto i = static_cast<size_t>(subscripts[0].as_fixnum()), j = static_cast<size_t>(subscripts[1].as_fixnum());
+      if (i >= vec.dimensions[0] || j >= vec.dimensions[1]) return nullptr;  // negatives wrap around too
+      index = i * vec.dimensions[1] + j;
+    } else {
+      return nullptr;
+    }
+    return &vec.items[index];
+  }
+  std::vector<Operand> args;
 };
 
 template <FastOp op>
@@ -146,7 +226,8 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
                         le = intern("<="), ge = intern(">="), numeq = intern("="), inc = intern("1+"),
                         dec = intern("1-"), eq = intern("EQ"), eqlf = intern("EQL"), notf = intern("NOT"),
                         null = intern("NULL"), carf = intern("CAR"), cdrf = intern("CDR"),
-                        first = intern("FIRST"), rest = intern("REST");
+                        first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF");
+  if (fn == aref && (args.size() == 2 || args.size() == 3)) return std::make_unique<FastAref>(std::move(args), loc);
   if (args.size() == 1) {
     if (fn == inc) return fast<FastOp::Inc>(args, loc);
     if (fn == dec) return fast<FastOp::Dec>(args, loc);

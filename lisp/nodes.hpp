@@ -19,8 +19,54 @@ struct LocalRef final : Node {
     Value v = cx.frame[var->slot];
     return var->boxed ? as_cons(v).car : v;
   }
+  bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const override {
+    return split_integer(eval(st, cx), out, other);
+  }
   const VarInfo* var;
 };
+
+// An argument of a fast node (arithmetic, comparisons, AREF), read without a virtual call
+// when it is a lexical variable or a constant: the leaves of most numeric code.
+class Operand {
+ public:
+  explicit Operand(NodePtr n) : node_(std::move(n)) {
+    if (const auto* local = dynamic_cast<const LocalRef*>(node_.get())) {
+      kind_ = Kind::Local;
+      var_ = local->var;
+    } else if (const auto* k = dynamic_cast<const ConstNode*>(node_.get())) {
+      kind_ = Kind::Const;
+      constant_ = k->value;
+    }
+  }
+  Value eval(State& st, Ctx& cx) const {
+    switch (kind_) {
+      case Kind::Local: {
+        Value v = cx.frame[var_->slot];
+        return var_->boxed ? as_cons(v).car : v;
+      }
+      case Kind::Const: return constant_;
+      case Kind::Other: break;
+    }
+    return node_->eval(st, cx);
+  }
+  bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const {
+    if (kind_ == Kind::Other) return node_->eval_integer(st, cx, out, other);
+    return split_integer(eval(st, cx), out, other);
+  }
+
+ private:
+  enum class Kind : uint8_t { Local, Const, Other };
+  NodePtr node_;
+  Kind kind_ = Kind::Other;
+  const VarInfo* var_ = nullptr;
+  Value constant_;
+};
+inline std::vector<Operand> operands(std::vector<NodePtr> nodes) {
+  std::vector<Operand> out;
+  out.reserve(nodes.size());
+  for (auto& n : nodes) out.emplace_back(std::move(n));
+  return out;
+}
 
 struct CapturedRef final : Node {
   CapturedRef(uint32_t i, SourceLoc l) : Node(l), index(i) {}

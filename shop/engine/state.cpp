@@ -196,9 +196,12 @@ std::vector<Value> WorldState::atoms_of(SymbolId predicate) const {
   if (c == nullptr) return out;
   for (uint32_t r = c->head; r != kNone; r = next_in(c, r)) {
     const AtomRecord& rec = records_[r];
-    std::vector<Value> items{Value::symbol(predicate)};
-    items.insert(items.end(), args(r), args(r) + rec.arity);
-    out.push_back(lisp::list_from(items));
+    if (rec.datum.is_nil()) {
+      Value list = lisp::NIL;
+      for (uint32_t i = rec.arity; i-- > 0;) list = lisp::Heap::global().cons(args(r)[i], list);
+      rec.datum = lisp::Heap::global().cons(Value::symbol(predicate), list);
+    }
+    out.push_back(rec.datum);
   }
   return out;
 }

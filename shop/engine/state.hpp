@@ -43,6 +43,10 @@ struct AtomRecord {
   uint32_t links_begin;  // into WorldState::links_ (pairs prev/next)
   uint32_t chains_begin;  // into WorldState::chain_of_ (chain index per link)
   size_t hash;            // hash_equalp of the atom (equal atoms are equalp: one table serves both tests)
+  // The atom as a Lisp list for query-current-state, made on the first query and kept with
+  // the record (records outlive backtracking and plans). Helpers share it as they share
+  // SHOP3's state lists.
+  mutable Value datum = lisp::NIL;
 };
 
 // Open addressing over ids whose hashes the owner keeps: each bucket holds id + 1 (0 empty).
