@@ -36,9 +36,9 @@ Value cxr(State&, Args a, SourceLoc loc) {
 }
 
 Value cons_fn(State&, Args a, SourceLoc) { return heap().cons(a[0], a[1]); }
-Value list_fn(State&, Args a, SourceLoc) { return list_from(std::vector<Value>(a.begin(), a.end())); }
+Value list_fn(State&, Args a, SourceLoc) { return list_from(a); }
 Value list_star(State&, Args a, SourceLoc) {
-  return list_from(std::vector<Value>(a.begin(), a.end() - 1), a.back());
+  return list_from(a.first(a.size() - 1), a.back());
 }
 Value nth_fn(State&, Args a, SourceLoc loc) {
   if (!a[0].is_fixnum() || a[0].as_fixnum() < 0) type_error(a[0], "UNSIGNED-BYTE", loc);
@@ -74,12 +74,27 @@ Value listp(State&, Args a, SourceLoc) { return boolean(a[0].is_list()); }
 Value atom(State&, Args a, SourceLoc) { return boolean(!a[0].is_cons()); }
 Value endp(State&, Args a, SourceLoc loc) { return boolean(list_arg(a[0], loc).is_nil()); }
 
+// A fresh copy of the proper list `l` whose last cdr is `tail` (APPEND copies all but its
+// last argument), built front to back without an intermediate vector.
+Value copy_onto(Value l, Value tail) {
+  if (!l.is_cons()) return tail;
+  Value head = Heap::global().cons(as_cons(l).car, NIL);
+  Value last = head;
+  for (l = as_cons(l).cdr; l.is_cons(); l = as_cons(l).cdr) {
+    Value cell = Heap::global().cons(as_cons(l).car, NIL);
+    as_cons_mut(last).cdr = cell;
+    last = cell;
+  }
+  as_cons_mut(last).cdr = tail;
+  return head;
+}
+
 Value append_fn(State&, Args a, SourceLoc loc) {
   if (a.empty()) return NIL;
   Value result = a.back();
   for (size_t i = a.size() - 1; i-- > 0;) {
     require_list(a[i], loc);
-    result = list_from(to_vector(a[i]), result);
+    result = copy_onto(a[i], result);
   }
   return result;
 }

@@ -1,6 +1,7 @@
 #include "lisp/nodes.hpp"
 
 #include <cmath>
+#include <optional>
 
 #include "lisp/numbers.hpp"
 #include "lisp/sequences.hpp"
@@ -177,41 +178,39 @@ struct FastNode final : Node {
   std::vector<Operand> args;
 };
 
-// (aref array i [j]): the subscripts go to array_element from a local array rather than
-// through the value stack of a native call (the all-pairs shortest-path helpers' inner loop).
+// (aref array i [j]), rank 1 or 2: the element is read in place when the subscripts are
+// fixnums within bounds, else array_element reports the error (the all-pairs shortest-path
+// helpers' inner loop is three of these).
+template <size_t rank>
 struct FastAref final : Node {
-  FastAref(std::vector<NodePtr> a, SourceLoc l) : Node(l), args(operands(std::move(a))) {}
+  FastAref(std::vector<NodePtr> a, SourceLoc l) : Node(l), array(std::move(a[0])), i(std::move(a[1])) {
+    if constexpr (rank == 2) j.emplace(std::move(a[2]));
+  }
   Value eval(State& st, Ctx& cx) const override {
-    Value array = args[0].eval(st, cx);
-    Value subscripts[2];
-    const size_t n = args.size() - 1;
-    for (size_t i = 0; i < n; ++i) subscripts[i] = args[i + 1].eval(st, cx);
-    if (const Value* cell = in_bounds(array, subscripts, n)) return *cell;
-    return array_element(array, std::span<const Value>(subscripts, n), loc);  // or its error
+    Value v = array.eval(st, cx);
+    Value sub[rank];
+    sub[0] = i.eval(st, cx);
+    if constexpr (rank == 2) sub[1] = j->eval(st, cx);
+    if (v.is_kind(Kind::Vector)) {
+      const auto& vec = *static_cast<const Vector*>(v.as_object());
+      // Negative fixnums wrap around to huge indices and fail the bounds test.
+      if constexpr (rank == 1) {
+        if (vec.dimensions.empty() && sub[0].is_fixnum() && static_cast<uint64_t>(sub[0].as_fixnum()) < vec.items.size())
+          return vec.items[static_cast<size_t>(sub[0].as_fixnum())];
+      } else {
+        if (vec.dimensions.size() == 2 && sub[0].is_fixnum() && sub[1].is_fixnum()) {
+          const auto r = static_cast<uint64_t>(sub[0].as_fixnum()), c = static_cast<uint64_t>(sub[1].as_fixnum());
+          if (r < vec.dimensions[0] && c < vec.dimensions[1]) return vec.items[r * vec.dimensions[1] + c];
+        }
+      }
+    }
+    return array_element(v, std::span<const Value>(sub, rank), loc);  // the element or its error
   }
   bool eval_integer(State& st, Ctx& cx, int128& out, Value& other) const override {
     return split_integer(eval(st, cx), out, other);
   }
-  // The element when the subscripts are fixnums within the dimensions of an array of rank n.
-  static const Value* in_bounds(Value array, const Value* subscripts, size_t n) {
-    if (!array.is_kind(Kind::Vector)) return nullptr;
-    const auto& vec = *static_cast<const Vector*>(array.as_object());
-    size_t index = 0;
-    if (n == 1 && vec.dimensions.empty()) {
-      if (!subscripts[0].is_fixnum()) return nullptr;
-      index = static_cast<size_t>(subscripts[0].as_fixnum());
-      if (index >= vec.items.size()) return nullptr;
-    } else if (n == 2 && vec.dimensions.size() == 2) {
-      if (!subscripts[0].is_fixnum() || !subscripts[1].is_fixnum()) return nullptr;
-      const auto i = static_cast<size_t>(subscripts[0].as_fixnum()), j = static_cast<size_t>(subscripts[1].as_fixnum());
-      if (i >= vec.dimensions[0] || j >= vec.dimensions[1]) return nullptr;  // negatives wrap around too
-      index = i * vec.dimensions[1] + j;
-    } else {
-      return nullptr;
-    }
-    return &vec.items[index];
-  }
-  std::vector<Operand> args;
+  Operand array, i;
+  std::optional<Operand> j;
 };
 
 template <FastOp op>
@@ -227,7 +226,8 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
                         dec = intern("1-"), eq = intern("EQ"), eqlf = intern("EQL"), notf = intern("NOT"),
                         null = intern("NULL"), carf = intern("CAR"), cdrf = intern("CDR"),
                         first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF");
-  if (fn == aref && (args.size() == 2 || args.size() == 3)) return std::make_unique<FastAref>(std::move(args), loc);
+  if (fn == aref && args.size() == 2) return std::make_unique<FastAref<1>>(std::move(args), loc);
+  if (fn == aref && args.size() == 3) return std::make_unique<FastAref<2>>(std::move(args), loc);
   if (args.size() == 1) {
     if (fn == inc) return fast<FastOp::Inc>(args, loc);
     if (fn == dec) return fast<FastOp::Dec>(args, loc);

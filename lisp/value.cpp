@@ -5,6 +5,8 @@
 #include <numeric>
 #include <new>
 
+#include <sys/mman.h>
+
 #include "support/diagnostic.hpp"
 
 namespace sc::lisp {
@@ -70,7 +72,10 @@ Heap::~Heap() {
       default: break;
     }
   }
-  for (char* b : blocks_) ::operator delete(b);
+  for (const Block& b : blocks_) {
+    if (b.huge) ::operator delete(b.data, std::align_val_t{kMaxBlockBytes});
+    else ::operator delete(b.data);
+  }
 }
 
 void* Heap::allocate(size_t size) {
@@ -78,10 +83,19 @@ void* Heap::allocate(size_t size) {
   if (blocks_.empty() || used_in_block_ + size > block_size_) {
     block_size_ = std::max(next_block_, size);
     next_block_ = std::min(2 * next_block_, kMaxBlockBytes);
-    blocks_.push_back(static_cast<char*>(::operator new(block_size_)));
+    // Full-size blocks are aligned huge pages where the kernel offers them (one fault per
+    // 2 MiB instead of per 4 KiB: a Lisp-heavy helper conses megabytes per plan, and the
+    // page faults were a tenth of its time). Small blocks serve short-lived arenas.
+    const bool huge = block_size_ == kMaxBlockBytes;
+    char* block = static_cast<char*>(huge ? ::operator new(block_size_, std::align_val_t{kMaxBlockBytes})
+                                          : ::operator new(block_size_));
+#ifdef MADV_HUGEPAGE
+    if (huge) madvise(block, block_size_, MADV_HUGEPAGE);
+#endif
+    blocks_.push_back({block, huge});
     used_in_block_ = 0;
   }
-  void* p = blocks_.back() + used_in_block_;
+  void* p = blocks_.back().data + used_in_block_;
   used_in_block_ += size;
   bytes_ += size;
   return p;
@@ -194,7 +208,7 @@ Value list(std::initializer_list<Value> items) {
   return list_from(std::vector<Value>(items));
 }
 
-Value list_from(const std::vector<Value>& items, Value tail) {
+Value list_from(std::span<const Value> items, Value tail) {
   Value result = tail;
   for (auto it = items.rbegin(); it != items.rend(); ++it) result = Heap::global().cons(*it, result);
   return result;

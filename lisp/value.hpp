@@ -6,6 +6,7 @@
 // terms, so no conversion happens between precondition matching and `eval`.
 #include <cstdint>
 #include <cstring>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -220,9 +221,13 @@ class Heap {
   static Heap& global();
 
  private:
-  static constexpr size_t kMaxBlockBytes = size_t{1} << 20;
+  static constexpr size_t kMaxBlockBytes = size_t{2} << 20;  // one huge page
   void* allocate(size_t size);
-  std::vector<char*> blocks_;
+  struct Block {
+    char* data;
+    bool huge;  // kMaxBlockBytes, aligned to it
+  };
+  std::vector<Block> blocks_;
   size_t used_in_block_ = 0;
   size_t block_size_ = 0;
   size_t next_block_;
@@ -256,7 +261,7 @@ inline const Function& as_function(Value v) { return *static_cast<const Function
 inline SourceLoc loc_of(Value list_cell) { return list_cell.is_cons() ? as_cons(list_cell).car_loc : SourceLoc{}; }
 
 Value list(std::initializer_list<Value> items);
-Value list_from(const std::vector<Value>& items, Value tail = NIL);
+Value list_from(std::span<const Value> items, Value tail = NIL);
 std::vector<Value> to_vector(Value list);
 size_t length(Value list);
 

@@ -16,6 +16,12 @@ TEST(LispFunctions, Lists) {
   EXPECT_EQ(ev("(list* 1 2 '(3))"), "(1 2 3)");
   EXPECT_EQ(ev("(cons 1 2)"), "(1 . 2)");
   EXPECT_EQ(ev("(append '(1) '(2 3) nil '(4))"), "(1 2 3 4)");
+  EXPECT_EQ(ev("(append '(1 2) 3)"), "(1 2 . 3)");
+  EXPECT_EQ(ev("(append)"), "NIL");
+  EXPECT_EQ(ev("(let* ((a (list 1 2)) (b (append a nil))) (setf (car b) 9) (list a b (eq (cdr a) (cdr b))))"),
+            "((1 2) (9 2) NIL)");  // all but the last argument are copied
+  EXPECT_EQ(ev("(let* ((tail (list 3)) (r (append '(1 2) tail))) (eq (cddr r) tail))"), "T");
+  EXPECT_EQ(ev("(list* 1)"), "1");
   EXPECT_EQ(ev("(reverse '(1 2 3))"), "(3 2 1)");
   EXPECT_EQ(ev("(list (null nil) (consp '(1)) (listp nil) (atom 'a) (symbolp 'a) (stringp \"s\"))"), "(T T T T T T)");
   EXPECT_EQ(ev("(member 2 '(1 2 3))"), "(2 3)");
