@@ -1,7 +1,12 @@
 // Times compiled SHOP expressions (the forms precondition `eval`, `call` and `assign` use)
 // against the generic path (substitute the bindings into the form, then EVAL it) that a
-// naive port would take.
+// naive port would take; and a helper-style numeric loop (all-pairs shortest paths) against
+// SBCL running the same Lisp file in the same run.
 #include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <ctime>
+#include <string>
 
 #include "lisp/interpreter.hpp"
 #include "parsers/lisp_reader.hpp"
@@ -71,8 +76,50 @@ void BM_SubstituteThenEval(benchmark::State& s) {
   for (auto _ : s) benchmark::DoNotOptimize(in.eval(subst(form, slots)));
 }
 
+double cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
+// SBCL's checksum and CPU ms per call for (all-pairs (chord-graph n) n), or false when SBCL
+// is not installed.
+bool sbcl_reference(int n, int64_t& checksum, double& ms) {
+  const std::string command = "sbcl --script " SHOPCHIMP_BENCH_DIR "/all-pairs-sbcl.lisp " + std::to_string(n) +
+                              " 50 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return false;
+  long long sum = 0;
+  const bool ok = std::fscanf(pipe, "%lld %lf", &sum, &ms) == 2;
+  checksum = sum;
+  return pclose(pipe) == 0 && ok;
+}
+
+// Floyd-Warshall on 40 waypoints with MOST-POSITIVE-FIXNUM for "no edge"
+// (bench/lisp/all-pairs.lisp). Counters: ours_ms per call, and with SBCL on PATH its
+// sbcl_ms for the same file and ratio = sbcl_ms / ours_ms (above 1: we are faster).
+void BM_AllPairsShortestPaths(benchmark::State& s) {
+  constexpr int kWaypoints = 40;
+  Interpreter& in = interpreter();
+  for (const auto& f : sc::parsers::read_lisp_file(SHOPCHIMP_BENCH_DIR "/all-pairs.lisp")) in.eval(f.value, f.loc);
+  CompiledForm form = in.compile(read("(all-pairs (chord-graph 40) 40)"), slots_of);
+  Value checksum = NIL;
+  const double start = cpu_ms();
+  for (auto _ : s) checksum = in.run(form, nullptr);
+  const double ours = (cpu_ms() - start) / static_cast<double>(s.iterations());
+  s.counters["ours_ms"] = ours;
+  int64_t sbcl_checksum = 0;
+  double sbcl_ms = 0;
+  if (sbcl_reference(kWaypoints, sbcl_checksum, sbcl_ms)) {
+    if (checksum != Value::fixnum(sbcl_checksum)) s.SkipWithError("checksum differs from SBCL's");
+    s.counters["sbcl_ms"] = sbcl_ms;
+    s.counters["ratio"] = sbcl_ms / ours;
+  }
+}
+
 }  // namespace
 
+BENCHMARK(BM_AllPairsShortestPaths)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvalLessThan);
 BENCHMARK(BM_CallPlus);
 BENCHMARK(BM_AssignSum);
