@@ -190,19 +190,15 @@ struct FastAref final : Node {
     Value v = array.eval(st, cx);
     Value sub[rank];
     sub[0] = i.eval(st, cx);
-    if constexpr (rank == 2) sub[1] = j->eval(st, cx);
-    if (v.is_kind(Kind::Vector)) {
-      const auto& vec = *static_cast<const Vector*>(v.as_object());
-      // Negative fixnums wrap around to huge indices and fail the bounds test.
-      if constexpr (rank == 1) {
-        if (vec.dimensions.empty() && sub[0].is_fixnum() && static_cast<uint64_t>(sub[0].as_fixnum()) < vec.items.size())
+    if constexpr (rank == 1) {
+      if (v.is_kind(Kind::Vector) && sub[0].is_fixnum()) {
+        const auto& vec = *static_cast<const Vector*>(v.as_object());
+        if (vec.dimensions.empty() && static_cast<uint64_t>(sub[0].as_fixnum()) < vec.items.size())
           return vec.items[static_cast<size_t>(sub[0].as_fixnum())];
-      } else {
-        if (vec.dimensions.size() == 2 && sub[0].is_fixnum() && sub[1].is_fixnum()) {
-          const auto r = static_cast<uint64_t>(sub[0].as_fixnum()), c = static_cast<uint64_t>(sub[1].as_fixnum());
-          if (r < vec.dimensions[0] && c < vec.dimensions[1]) return vec.items[r * vec.dimensions[1] + c];
-        }
       }
+    } else {
+      sub[1] = j->eval(st, cx);
+      if (const Value* e = element_in_bounds(v, sub[0], sub[1])) return *e;
     }
     return array_element(v, std::span<const Value>(sub, rank), loc);  // the element or its error
   }
@@ -219,6 +215,27 @@ NodePtr fast(std::vector<NodePtr>& args, SourceLoc loc) {
 }
 
 }  // namespace
+
+bool local_aref2(const Node* node, const VarInfo* (&vars)[3]) {
+  const auto* aref = dynamic_cast<const FastAref<2>*>(node);
+  if (aref == nullptr) return false;
+  vars[0] = aref->array.variable();
+  vars[1] = aref->i.variable();
+  vars[2] = aref->j->variable();
+  return vars[0] != nullptr && vars[1] != nullptr && vars[2] != nullptr;
+}
+
+Operand::Operand(NodePtr n) : node_(std::move(n)) {
+  if (const auto* local = dynamic_cast<const LocalRef*>(node_.get())) {
+    kind_ = Kind::Local;
+    vars_[0] = local->var;
+  } else if (const auto* k = dynamic_cast<const ConstNode*>(node_.get())) {
+    kind_ = Kind::Const;
+    constant_ = k->value;
+  } else if (local_aref2(node_.get(), vars_)) {
+    kind_ = Kind::LocalAref2;
+  }
+}
 
 NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<NodePtr> args, SourceLoc loc) {
   static const SymbolId plus = intern("+"), minus = intern("-"), lt = intern("<"), gt = intern(">"),

@@ -25,26 +25,30 @@ struct LocalRef final : Node {
   const VarInfo* var;
 };
 
+// The element (row, column) of a rank-2 array when the subscripts are fixnums within its
+// dimensions, else nullptr (negative fixnums wrap around and fail the bounds test).
+inline const Value* element_in_bounds(Value array, Value row, Value column) {
+  if (!array.is_kind(Kind::Vector) || !row.is_fixnum() || !column.is_fixnum()) return nullptr;
+  const auto& vec = *static_cast<const Vector*>(array.as_object());
+  if (vec.dimensions.size() != 2) return nullptr;
+  const auto r = static_cast<uint64_t>(row.as_fixnum()), c = static_cast<uint64_t>(column.as_fixnum());
+  if (r >= vec.dimensions[0] || c >= vec.dimensions[1]) return nullptr;
+  return &vec.items[r * vec.dimensions[1] + c];
+}
+
 // An argument of a fast node (arithmetic, comparisons, AREF), read without a virtual call
-// when it is a lexical variable or a constant: the leaves of most numeric code.
+// when it is a lexical variable, a constant, or (aref a i j) of three lexical variables:
+// the leaves of most numeric helper code.
 class Operand {
  public:
-  explicit Operand(NodePtr n) : node_(std::move(n)) {
-    if (const auto* local = dynamic_cast<const LocalRef*>(node_.get())) {
-      kind_ = Kind::Local;
-      var_ = local->var;
-    } else if (const auto* k = dynamic_cast<const ConstNode*>(node_.get())) {
-      kind_ = Kind::Const;
-      constant_ = k->value;
-    }
-  }
+  explicit Operand(NodePtr n);
   Value eval(State& st, Ctx& cx) const {
     switch (kind_) {
-      case Kind::Local: {
-        Value v = cx.frame[var_->slot];
-        return var_->boxed ? as_cons(v).car : v;
-      }
+      case Kind::Local: return local(0, cx);
       case Kind::Const: return constant_;
+      case Kind::LocalAref2:
+        if (const Value* e = element_in_bounds(local(0, cx), local(1, cx), local(2, cx))) return *e;
+        break;  // the node reports the error
       case Kind::Other: break;
     }
     return node_->eval(st, cx);
@@ -53,14 +57,22 @@ class Operand {
     if (kind_ == Kind::Other) return node_->eval_integer(st, cx, out, other);
     return split_integer(eval(st, cx), out, other);
   }
+  // The lexical variable this operand reads, or nullptr.
+  [[nodiscard]] const VarInfo* variable() const { return kind_ == Kind::Local ? vars_[0] : nullptr; }
 
  private:
-  enum class Kind : uint8_t { Local, Const, Other };
+  enum class Kind : uint8_t { Local, Const, LocalAref2, Other };
+  Value local(int k, const Ctx& cx) const {
+    Value v = cx.frame[vars_[k]->slot];
+    return vars_[k]->boxed ? as_cons(v).car : v;
+  }
   NodePtr node_;
   Kind kind_ = Kind::Other;
-  const VarInfo* var_ = nullptr;
+  const VarInfo* vars_[3] = {nullptr, nullptr, nullptr};
   Value constant_;
 };
+// The three variables of (aref a i j) when the node is that AREF of lexical variables.
+bool local_aref2(const Node* node, const VarInfo* (&vars)[3]);
 inline std::vector<Operand> operands(std::vector<NodePtr> nodes) {
   std::vector<Operand> out;
   out.reserve(nodes.size());

@@ -82,6 +82,14 @@ TEST(LispFastPaths, ArefReadsAndReportsLikeTheFunction) {
             std::string::npos);
   EXPECT_NE(error_with(in, "(aref x y)", "'(1 2)", "0").find("is not of type ARRAY"), std::string::npos);
   EXPECT_NE(error_with(in, "(aref *v* x)", "'a", "0").find("invalid index A"), std::string::npos);
+  // Array and subscripts all lexical: the operand reads the element itself.
+  EXPECT_EQ(call_with(in, "(let ((m *m*)) (list (aref m x y) (+ (aref m 0 0) (aref m x 1))))", "1", "2"), "(X 0)");
+  EXPECT_EQ(call_with(in, "(let ((m *m*)) (+ (aref m x y) 1))", "0", "1"), "1");
+  EXPECT_NE(error_with(in, "(let ((m *m*)) (+ (aref m x y) 1))", "0", "3").find("invalid index 3 for axis 1"),
+            std::string::npos);
+  EXPECT_NE(error_with(in, "(let ((m *v*)) (+ (aref m x y) 1))", "0", "0")
+                .find("wrong number of subscripts, 2, for an array of rank 1"),
+            std::string::npos);
 }
 
 }  // namespace
