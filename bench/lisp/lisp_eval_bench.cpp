@@ -82,11 +82,11 @@ double cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-// SBCL's checksum and CPU ms per call for (all-pairs (chord-graph n) n), or false when SBCL
+// SBCL's checksum and CPU ms per call for (all-pairs (GRAPH-graph n) n), or false when SBCL
 // is not installed.
-bool sbcl_reference(int n, int64_t& checksum, double& ms) {
-  const std::string command = "sbcl --script " SHOPCHIMP_BENCH_DIR "/all-pairs-sbcl.lisp " + std::to_string(n) +
-                              " 50 2>/dev/null";
+bool sbcl_reference(const std::string& graph, int n, int64_t& checksum, double& ms) {
+  const std::string command = "sbcl --script " SHOPCHIMP_BENCH_DIR "/all-pairs-sbcl.lisp " + graph + " " +
+                              std::to_string(n) + " 50 2>/dev/null";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return false;
   long long sum = 0;
@@ -96,13 +96,18 @@ bool sbcl_reference(int n, int64_t& checksum, double& ms) {
 }
 
 // Floyd-Warshall on 40 waypoints with MOST-POSITIVE-FIXNUM for "no edge"
-// (bench/lisp/all-pairs.lisp). Counters: ours_ms per call, and with SBCL on PATH its
-// sbcl_ms for the same file and ratio = sbcl_ms / ours_ms (above 1: we are faster).
-void BM_AllPairsShortestPaths(benchmark::State& s) {
+// (bench/lisp/all-pairs.lisp), on the sparse ring and on the dense graph. Counters: ours_ms
+// per call, and with SBCL on PATH its sbcl_ms for the same file and ratio = sbcl_ms / ours_ms
+// (above 1: we are faster). SBCL's time depends on the state of its heap (the sums that
+// overflow allocate): a fresh --script process is not its best case. Inside a SHOP3 image
+// planning IPC-2002 Rovers pfile14, the helper's Floyd-Warshall on 40 waypoints took 0.5 ms
+// per call, 3-4 times less than here.
+void all_pairs(benchmark::State& s, const std::string& graph) {
   constexpr int kWaypoints = 40;
   Interpreter& in = interpreter();
   for (const auto& f : sc::parsers::read_lisp_file(SHOPCHIMP_BENCH_DIR "/all-pairs.lisp")) in.eval(f.value, f.loc);
-  CompiledForm form = in.compile(read("(all-pairs (chord-graph 40) 40)"), slots_of);
+  const std::string call = "(all-pairs (" + graph + "-graph 40) 40)";
+  CompiledForm form = in.compile(read(call.c_str()), slots_of);
   Value checksum = NIL;
   const double start = cpu_ms();
   for (auto _ : s) checksum = in.run(form, nullptr);
@@ -110,16 +115,19 @@ void BM_AllPairsShortestPaths(benchmark::State& s) {
   s.counters["ours_ms"] = ours;
   int64_t sbcl_checksum = 0;
   double sbcl_ms = 0;
-  if (sbcl_reference(kWaypoints, sbcl_checksum, sbcl_ms)) {
+  if (sbcl_reference(graph, kWaypoints, sbcl_checksum, sbcl_ms)) {
     if (checksum != Value::fixnum(sbcl_checksum)) s.SkipWithError("checksum differs from SBCL's");
     s.counters["sbcl_ms"] = sbcl_ms;
     s.counters["ratio"] = sbcl_ms / ours;
   }
 }
+void BM_AllPairsSparseRing(benchmark::State& s) { all_pairs(s, "chord"); }
+void BM_AllPairsDense(benchmark::State& s) { all_pairs(s, "dense"); }
 
 }  // namespace
 
-BENCHMARK(BM_AllPairsShortestPaths)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AllPairsSparseRing)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AllPairsDense)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_EvalLessThan);
 BENCHMARK(BM_CallPlus);
 BENCHMARK(BM_AssignSum);
