@@ -24,6 +24,7 @@ struct DolistNode final : Node {
     Value l = list_form->eval(st, cx);
     if (!l.is_list()) type_error(l, "LIST", loc);
     for (; l.is_cons(); l = as_cons(l).cdr) {
+      st.tick();
       store(cx.frame, var, as_cons(l).car);  // a fresh binding per iteration, as in SBCL's DOLIST
       body->eval(st, cx);
     }
@@ -43,6 +44,7 @@ struct DotimesNode final : Node {
     // One binding stepped in place, as SBCL's DOTIMES (a DO loop) does.
     store(cx.frame, var, Value::fixnum(0));
     for (int64_t i = 0; i < n.as_fixnum(); ++i) {
+      st.tick();
       assign(cx.frame, var, Value::fixnum(i));
       body->eval(st, cx);
     }
@@ -71,6 +73,7 @@ struct DoNode final : Node {
       for (size_t i = 0; i < vars.size(); ++i) store(cx.frame, vars[i].var, tmp[i]);
     }
     while (!truthy(end_test->eval(st, cx))) {
+      st.tick();
       body->eval(st, cx);
       if (sequential) {
         for (const auto& v : vars)
@@ -226,6 +229,7 @@ struct LoopNode final : Node {
       steps[i] = iters[i].step ? iters[i].step->eval(st, cx) : Value::fixnum(1);
     }
     for (bool first = true;; first = false) {
+      st.tick();
       bool done = false;
       for (size_t i = 0; i < iters.size() && !done; ++i) {
         const Iter& it = iters[i];
@@ -270,7 +274,10 @@ struct LoopNode final : Node {
 struct SimpleLoopNode final : Node {
   SimpleLoopNode(NodePtr b, SourceLoc l) : Node(l), body(std::move(b)) {}
   Value eval(State& st, Ctx& cx) const override {
-    while (true) body->eval(st, cx);
+    while (true) {
+      st.tick();
+      body->eval(st, cx);
+    }
   }
   NodePtr body;
 };

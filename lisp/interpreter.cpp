@@ -98,6 +98,7 @@ Value Interpreter::State::call_lambda(const Lambda& fn, const Function* closure,
     explicit Depth(uint32_t& x) : d(x) { ++d; }
     ~Depth() { --d; }
   } depth_guard(depth);
+  tick();
   StackMark mark(*this);
   Value* frame = push(fn.frame_size, loc);
   Ctx cx{frame, closure, nullptr};
@@ -261,6 +262,7 @@ std::optional<Value> Interpreter::global(SymbolId name) const {
 }
 
 void Interpreter::set_output(std::ostream* out) { state_->out = out; }
+void Interpreter::set_poll(std::function<void()> poll) { state_->poll = std::move(poll); }
 
 void Interpreter::load_toplevel(Value form, SourceLoc loc) { state_->eval_form(form, loc); }
 

@@ -97,6 +97,9 @@ class Interpreter {
 
   // Where `format t`, `print`, `princ`, `terpri` write (default: std::cout).
   void set_output(std::ostream* out);
+  // Called every few thousand loop iterations and function calls while Lisp code runs, so
+  // that a host's limits can stop a helper that loops (by throwing); empty: no calls.
+  void set_poll(std::function<void()> poll);
 
   // Implementation state (function cells, global values, the value stack); defined in
   // lisp/interpreter_state.hpp.

@@ -3,6 +3,7 @@
 // SymbolId), the value stack that holds frames and call arguments, and the calling
 // convention shared by the compiler's nodes and the builtins.
 #include <iosfwd>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -52,6 +53,13 @@ struct Interpreter::State {
   uintptr_t stack_base = 0;                          // C++ stack address at depth 0
   static constexpr uintptr_t kStackBudget = 2 << 20;  // bytes of C++ stack for Lisp calls
   static constexpr uint32_t kMaxDepth = 100000;
+
+  // Interpreter::set_poll: tick() at every loop iteration and call.
+  std::function<void()> poll;
+  uint32_t ticks = 0;
+  void tick() {
+    if ((++ticks & 4095u) == 0 && poll) poll();
+  }
 
   Value* push(size_t n, SourceLoc loc) {
     if (sp + n > stack_capacity) throw Error("Lisp stack exhausted (recursion too deep)", loc);

@@ -18,7 +18,7 @@ void LimitGuard::fail_nodes() const {
   throw LimitReached(fmt::format("node limit of {} reached", limits_.nodes));
 }
 
-void LimitGuard::check_slow() const {
+void LimitGuard::check_clock_and_memory() const {
   if (limits_.time_seconds > 0 && elapsed_seconds() > limits_.time_seconds)
     throw LimitReached(fmt::format("time limit of {} s reached", limits_.time_seconds));
   if (limits_.memory_mb != 0 && resident_megabytes() > limits_.memory_mb)

@@ -20,20 +20,23 @@ class LimitReached : public std::runtime_error {
 };
 
 // Cheap per-node check: the clock and the resident set are read only every 1024 nodes.
+// Work between nodes that can run long (a precondition's join, a Lisp helper's loop) calls
+// check_clock_and_memory() itself from time to time.
 class LimitGuard {
  public:
   explicit LimitGuard(SearchLimits limits);
   void check() {
     ++nodes_;
     if (limits_.nodes != 0 && nodes_ > limits_.nodes) fail_nodes();
-    if ((nodes_ & 1023u) == 0) check_slow();
+    if ((nodes_ & 1023u) == 0) check_clock_and_memory();
   }
+  // Throws LimitReached when the time or memory limit is exceeded.
+  void check_clock_and_memory() const;
   [[nodiscard]] uint64_t nodes() const { return nodes_; }
   [[nodiscard]] double elapsed_seconds() const;
 
  private:
   [[noreturn]] void fail_nodes() const;
-  void check_slow() const;
   SearchLimits limits_;
   uint64_t nodes_ = 0;
   std::chrono::steady_clock::time_point start_;

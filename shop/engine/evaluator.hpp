@@ -39,6 +39,10 @@ class Evaluator {
   virtual Value funcall(Value function, std::span<const Value> args, SourceLoc loc) = 0;
   // The planner announces its state while planning (nullptr when done).
   virtual void set_state_view(const StateView* view) = 0;
+  // While planning, a check of the search limits that long-running evaluation calls from
+  // time to time (it throws LimitReached); empty when done. Evaluators whose forms always
+  // finish quickly may ignore it.
+  virtual void set_poll(std::function<void()> poll) { (void)poll; }
 };
 
 // The production evaluator: lisp::Interpreter, with `query-current-state` registered.

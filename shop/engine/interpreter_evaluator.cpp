@@ -34,6 +34,7 @@ class InterpreterEvaluator : public Evaluator {
     return interp_.funcall(function, args, loc);
   }
   void set_state_view(const StateView* view) override { view_ = view; }
+  void set_poll(std::function<void()> poll) override { interp_.set_poll(std::move(poll)); }
 
  private:
   lisp::Interpreter& interp_;

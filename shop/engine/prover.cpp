@@ -578,6 +578,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
   }
   bool any = false;
   auto try_record = [&](uint32_t r) -> bool {
+    if ((++records_tried_ & 4095u) == 0 && guard_ != nullptr) guard_->check_clock_and_memory();
     const AtomRecord& rec = state_.record(r);
     if (rec.arity != arity) return false;
     const Value* args = state_.args(r);

@@ -14,6 +14,7 @@
 #include "shop/engine/compiled.hpp"
 #include "shop/engine/evaluator.hpp"
 #include "shop/engine/state.hpp"
+#include "support/limits.hpp"
 
 namespace sc::shop::engine {
 
@@ -122,6 +123,9 @@ class Prover {
   [[nodiscard]] const Terms& terms() const { return terms_; }
   [[nodiscard]] uint64_t inferences() const { return inferences_; }
   void reset() { inferences_ = 0; }
+  // The search's limits, checked every few thousand state atoms tried: one precondition can
+  // join long lists without the search making a node.
+  void set_guard(const LimitGuard* guard) { guard_ = guard; }
 
  private:
   struct Cont {
@@ -152,6 +156,8 @@ class Prover {
   Evaluator& ev_;
   Terms terms_;
   uint64_t inferences_ = 0;
+  const LimitGuard* guard_ = nullptr;
+  uint32_t records_tried_ = 0;  // for the periodic limit check
   std::vector<Value> scratch_;
   std::vector<Value> tuple_;  // emit's answer tuple
   AnswerPool pool_;

@@ -26,7 +26,9 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
       prover_(domain, state_, b_, evaluator),
       guard_(options.limits),
       optimal_cost_(lisp::NIL),
-      inop_(lisp::intern("!!INOP")) {}
+      inop_(lisp::intern("!!INOP")) {
+  prover_.set_guard(&guard_);
+}
 
 Search::~Search() { ev_.set_state_view(nullptr); }
 
@@ -109,9 +111,13 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   // set up (a clock read costs about as much as a small problem's whole search step; a CPU
   // clock would be a system call).
   ev_.set_state_view(this);
+  ev_.set_poll([this] { guard_.check_clock_and_memory(); });  // a helper that loops is stopped
   struct ClearView {
     Evaluator& ev;
-    ~ClearView() { ev.set_state_view(nullptr); }
+    ~ClearView() {
+      ev.set_state_view(nullptr);
+      ev.set_poll(nullptr);
+    }
   } clear_view{ev_};
   uint32_t frame = b_.push_frame(tasks.nslots);
   uint32_t counter = 0;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <tuple>
 
 namespace {
 
@@ -21,8 +22,10 @@ struct Result {
   std::string err;
 };
 
-Result run_tool(const std::string& sub, const std::vector<std::string>& args, const std::string& redirect) {
-  std::string cmd = std::string("'") + SHOPCHIMP_BINARY + "' " + sub;
+// `wrapper` goes before the program (e.g. "timeout 60 ", so that a hang fails the test).
+Result run_tool(const std::string& sub, const std::vector<std::string>& args, const std::string& redirect,
+                const std::string& wrapper = "") {
+  std::string cmd = wrapper + "'" + SHOPCHIMP_BINARY + "' " + sub;
   for (const auto& a : args) cmd += " '" + a + "'";
   cmd += redirect;
   Result r;
@@ -101,5 +104,41 @@ TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
   EXPECT_EQ(bad.code, 1) << bad.err;
   EXPECT_NE(bad.err.find("invalid: step 2 (!DROP BANJO)"), std::string::npos) << bad.err;
 }
+
+// The limits also stop work between search nodes: a Lisp helper that loops or recurses
+// (shallowly) for ever, one precondition whose join is astronomically long, a helper that
+// conses without end. Each
+// must end with exit code 3 and the limit's message (timeout 60 turns a hang into a failure).
+class ShopLimits : public testing::TestWithParam<std::tuple<const char*, const char*, const char*, const char*>> {};
+
+TEST_P(ShopLimits, StopWorkBetweenNodes) {
+  const auto [name, precondition, limit, message] = GetParam();
+  const auto dir = fs::temp_directory_path() / "shopchimp-limits-test";
+  fs::create_directories(dir);
+  const fs::path file = dir / (std::string(name) + ".lisp");
+  std::string state;
+  for (int i = 0; i < 300; ++i) state += "(p " + std::to_string(i) + ") ";
+  std::ofstream(file) << "(defdomain d ((:operator (!a) (" << precondition << ") () ())))\n"
+                      << "(defproblem p d (" << state << ") ((!a)))\n";
+  std::string flag = limit;
+  const std::string value = flag.substr(flag.find(' ') + 1);
+  flag = flag.substr(0, flag.find(' '));
+  const Result r = run_tool("shop", {file.string(), flag, value}, " 2>&1 >/dev/null", "timeout 60 ");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Limits, ShopLimits,
+    testing::Values(
+        std::make_tuple("looping_helper", "(eval (do () (nil)))", "--time-limit 1", "time limit of 1 s reached"),
+        std::make_tuple("exponential_recursion",
+                        "(eval (labels ((fib (n) (if (< n 2) n (+ (fib (- n 1)) (fib (- n 2)))))) (fib 90)))",
+                        "--time-limit 1", "time limit of 1 s reached"),
+        std::make_tuple("long_join", "(p ?a) (p ?b) (p ?c) (p ?d) (q ?a ?b ?c ?d)", "--time-limit 1",
+                        "time limit of 1 s reached"),
+        std::make_tuple("consing_helper", "(eval (let ((l nil)) (loop (push 1 l))))", "--memory-limit 200",
+                        "memory limit of 200 MB reached")),
+    [](const auto& param_info) { return std::string(std::get<0>(param_info.param)); });
 
 }  // namespace
