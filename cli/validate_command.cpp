@@ -1,7 +1,9 @@
 // shopchimp validate DOMAIN PROBLEM PLAN [--problem NAME] [--domain NAME] [--load FILE]...
+//                   [--time-limit S] [--memory-limit MB]
 // Replays a plan (one ground operator per line, optionally followed by its cost, ';' comment
 // lines; or the list find-plans returns) from the problem's initial state and reports the
-// first operator that cannot be applied, with the reason. Exit: 0 valid, 1 invalid, 2 bad input.
+// first operator that cannot be applied, with the reason. Exit: 0 valid, 1 invalid, 2 bad input,
+// 3 a limit stopped the replay (a precondition's helper code that does not finish).
 #include <fmt/format.h>
 
 #include <memory>
@@ -12,6 +14,7 @@
 #include "parsers/lisp_reader.hpp"
 #include "shop/engine/planner.hpp"
 #include "support/diagnostic.hpp"
+#include "support/limits.hpp"
 
 namespace sc::cli {
 namespace {
@@ -23,6 +26,7 @@ struct ValidateOptions {
   std::vector<std::string> helpers;
   std::string problem;
   std::string domain;
+  SearchLimits limits;
 };
 
 bool is_action(lisp::Value v) { return v.is_cons() && lisp::car(v).is_symbol() && !lisp::car(v).is_nil(); }
@@ -67,7 +71,7 @@ int run(const ValidateOptions& o) {
   const shop::Domain& domain = session->domain_for(problem, o.domain);
   const auto actions = read_plan_actions(o.plan_file);
   shop::Planner planner(domain, session->interpreter);
-  const shop::ReplayResult r = planner.replay(problem, actions);
+  const shop::ReplayResult r = planner.replay(problem, actions, o.limits);
   if (!r.ok) {
     fmt::print("invalid: step {} {}: {}\n", r.failed_step + 1,
                r.failed_step < actions.size() ? lisp::print(actions[r.failed_step]) : std::string("?"), r.reason);
@@ -88,6 +92,8 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--load", opts->helpers, "helper Lisp files loaded after the domain");
   cmd->add_option("--problem", opts->problem, "problem name when the file defines several");
   cmd->add_option("--domain", opts->domain, "domain name (default: the problem's, else the last defined)");
+  cmd->add_option("--time-limit", opts->limits.time_seconds, "seconds (0 = none)");
+  cmd->add_option("--memory-limit", opts->limits.memory_mb, "resident megabytes (0 = none)");
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

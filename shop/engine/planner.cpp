@@ -66,8 +66,10 @@ PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
   return search.run(tasks, problem.loc);
 }
 
-ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions) {
-  engine::Search& search = impl_->search(PlanOptions{});
+ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits) {
+  PlanOptions options;
+  options.limits = limits;
+  engine::Search& search = impl_->search(options);
   search.load_state(problem);
   return search.replay(actions);
 }

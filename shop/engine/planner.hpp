@@ -98,7 +98,7 @@ class Planner {
   // Applies `actions` (ground operator instances) in order from the problem's initial
   // state: each must unify with its operator's head and satisfy its precondition (first
   // solution, as SHOP), and must not violate a protection.
-  ReplayResult replay(const Problem& problem, const std::vector<Value>& actions);
+  ReplayResult replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {});
 
  private:
   Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);

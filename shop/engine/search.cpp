@@ -104,21 +104,34 @@ Value Search::task_value(uint32_t t, lisp::Heap& heap) const {
   return heap.cons(Value::symbol(task.name), args);
 }
 
+namespace {
+// While a search or a replay runs, Lisp helpers see its state (query-current-state), and
+// long evaluations poll its time and memory limits; both are withdrawn however it ends.
+class EvaluatorScope {
+ public:
+  EvaluatorScope(Evaluator& ev, const StateView& view, const LimitGuard& guard) : ev_(ev) {
+    ev_.set_state_view(&view);
+    ev_.set_poll([&guard] { guard.check_clock_and_memory(); });
+  }
+  ~EvaluatorScope() {
+    ev_.set_state_view(nullptr);
+    ev_.set_poll(nullptr);
+  }
+  EvaluatorScope(const EvaluatorScope&) = delete;
+  EvaluatorScope& operator=(const EvaluatorScope&) = delete;
+
+ private:
+  Evaluator& ev_;
+};
+}  // namespace
+
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   // Elapsed time by the limit guard's steady clock, started when this plan's search was
   // set up (a clock read costs about as much as a small problem's whole search step; a CPU
   // clock would be a system call).
-  ev_.set_state_view(this);
-  ev_.set_poll([this] { guard_.check_clock_and_memory(); });  // a helper that loops is stopped
-  struct ClearView {
-    Evaluator& ev;
-    ~ClearView() {
-      ev.set_state_view(nullptr);
-      ev.set_poll(nullptr);
-    }
-  } clear_view{ev_};
+  EvaluatorScope scope(ev_, *this, guard_);
   uint32_t frame = b_.push_frame(tasks.nslots);
   uint32_t counter = 0;
   uint32_t root = instantiate(tasks.root, frame, ~0u, ~0u, counter);
@@ -664,7 +677,7 @@ bool Search::plan_found(const Node& n) {
 
 ReplayResult Search::replay(const std::vector<Value>& actions) {
   ReplayResult out;
-  ev_.set_state_view(this);
+  EvaluatorScope scope(ev_, *this, guard_);
   Value total = Value::fixnum(0);
   for (size_t i = 0; i < actions.size(); ++i) {
     Value a = actions[i];
@@ -706,7 +719,6 @@ ReplayResult Search::replay(const std::vector<Value>& actions) {
     total = add_cost(r.cost, total);
   }
   out.total_cost = total;
-  ev_.set_state_view(nullptr);
   return out;
 }
 

@@ -105,6 +105,20 @@ TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
   EXPECT_NE(bad.err.find("invalid: step 2 (!DROP BANJO)"), std::string::npos) << bad.err;
 }
 
+// validate replays with limits too: a precondition whose helper never returns ends with 3.
+TEST(ShopCli, ValidateStopsAtItsTimeLimit) {
+  const auto dir = fs::temp_directory_path() / "shopchimp-validate-test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "loop.lisp") << "(defdomain d ((:operator (!a) ((eval (do () (nil)))) () ())))\n"
+                                      "(defproblem p d () ((!a)))\n";
+  std::ofstream(dir / "loop.plan") << "(!A)\n";
+  const std::string file = (dir / "loop.lisp").string();
+  const Result r = run_tool("validate", {file, file, (dir / "loop.plan").string(), "--time-limit", "1"},
+                            " 2>&1 >/dev/null", "timeout 60 ");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("time limit of 1 s reached"), std::string::npos) << r.err;
+}
+
 // The limits also stop work between search nodes: a Lisp helper that loops or recurses
 // (shallowly) for ever, one precondition whose join is astronomically long, a helper that
 // conses without end. Each
