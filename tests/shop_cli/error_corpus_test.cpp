@@ -85,10 +85,16 @@ TEST(ShopCli, BadWhichIsBadInput) {
   EXPECT_EQ(r.code, 2) << r.err;
 }
 
+// A scratch directory for the tests' own input files.
+fs::path scratch_dir(const char* name) {
+  const auto dir = fs::temp_directory_path() / name;
+  fs::create_directories(dir);
+  return dir;
+}
+
 // validate: replays a plan and names the first operator whose precondition fails.
 TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
-  const auto dir = fs::temp_directory_path() / "shopchimp-validate-test";
-  fs::create_directories(dir);
+  const auto dir = scratch_dir("shopchimp-validate-test");
   std::ofstream(dir / "d.lisp") << "(defdomain swap ((:operator (!pickup ?a) () () ((have ?a)))\n"
                                    "  (:operator (!drop ?a) ((have ?a)) ((have ?a)) ())))\n";
   std::ofstream(dir / "p.lisp") << "(defproblem p swap ((have banjo)) ((!drop banjo)))\n";
@@ -107,8 +113,7 @@ TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
 
 // validate replays with limits too: a precondition whose helper never returns ends with 3.
 TEST(ShopCli, ValidateStopsAtItsTimeLimit) {
-  const auto dir = fs::temp_directory_path() / "shopchimp-validate-test";
-  fs::create_directories(dir);
+  const auto dir = scratch_dir("shopchimp-validate-test");
   std::ofstream(dir / "loop.lisp") << "(defdomain d ((:operator (!a) ((eval (do () (nil)))) () ())))\n"
                                       "(defproblem p d () ((!a)))\n";
   std::ofstream(dir / "loop.plan") << "(!A)\n";
@@ -127,8 +132,7 @@ class ShopLimits : public testing::TestWithParam<std::tuple<const char*, const c
 
 TEST_P(ShopLimits, StopWorkBetweenNodes) {
   const auto [name, precondition, limit, message] = GetParam();
-  const auto dir = fs::temp_directory_path() / "shopchimp-limits-test";
-  fs::create_directories(dir);
+  const auto dir = scratch_dir("shopchimp-limits-test");
   const fs::path file = dir / (std::string(name) + ".lisp");
   std::string state;
   for (int i = 0; i < 300; ++i) state += "(p " + std::to_string(i) + ") ";
