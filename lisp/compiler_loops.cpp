@@ -90,6 +90,34 @@ struct DoNode final : Node {
   NodePtr end_test, result, body;
 };
 
+// (do ((v init (+ v 1))) ((>= v limit)) body...), the counting loop of numeric helpers: the
+// test and the step run in place on fixnums, and through their nodes otherwise (both are
+// free of effects, so evaluating the test's nodes after reading the limit is the same).
+struct CountingDoNode final : Node {
+  CountingDoNode(DoNode::Var v, NodePtr e, const Operand* lim, NodePtr r, NodePtr b, SourceLoc l)
+      : Node(l), var(std::move(v)), end_test(std::move(e)), limit(lim), result(std::move(r)), body(std::move(b)) {}
+  Value eval(State& st, Ctx& cx) const override {
+    store(cx.frame, var.var, var.init->eval(st, cx));
+    while (true) {
+      const Value v = load(cx.frame, var.var), bound = limit->eval(st, cx);
+      const bool done = v.is_fixnum() && bound.is_fixnum() ? v.as_fixnum() >= bound.as_fixnum()
+                                                           : truthy(end_test->eval(st, cx));
+      if (done) break;
+      st.tick();
+      body->eval(st, cx);
+      const Value now = load(cx.frame, var.var);
+      assign(cx.frame, var.var,
+             now.is_fixnum() && now.as_fixnum() < Value::kFixnumMax ? Value::fixnum(now.as_fixnum() + 1)
+                                                                    : var.step->eval(st, cx));
+    }
+    return result->eval(st, cx);
+  }
+  DoNode::Var var;
+  NodePtr end_test;
+  const Operand* limit;  // inside end_test
+  NodePtr result, body;
+};
+
 // (var init [result]) header of DOLIST / DOTIMES.
 struct Header {
   const VarInfo* var;
@@ -147,7 +175,13 @@ NodePtr c_do_impl(Compiler& c, Value f, SourceLoc loc, bool sequential) {
   NodePtr body = c.body(cdr(cdr(cdr(f))), loc);
   c.pop_block();
   c.restore_visible(mark);
-  auto node = std::make_unique<DoNode>(std::move(vars), sequential, std::move(test), std::move(result), std::move(body), loc);
+  NodePtr node;
+  const Operand* limit = vars.size() == 1 && vars[0].step ? counting_loop_limit(test.get(), vars[0].step.get(), vars[0].var) : nullptr;
+  if (limit != nullptr) {
+    node = std::make_unique<CountingDoNode>(std::move(vars[0]), std::move(test), limit, std::move(result), std::move(body), loc);
+  } else {
+    node = std::make_unique<DoNode>(std::move(vars), sequential, std::move(test), std::move(result), std::move(body), loc);
+  }
   return std::make_unique<BlockNode>(tag, std::move(node), loc);
 }
 NodePtr c_do(Compiler& c, Value f, SourceLoc loc) { return c_do_impl(c, f, loc, false); }

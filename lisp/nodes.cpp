@@ -225,6 +225,20 @@ bool local_aref2(const Node* node, const VarInfo* (&vars)[3]) {
   return vars[0] != nullptr && vars[1] != nullptr && vars[2] != nullptr;
 }
 
+const Operand* counting_loop_limit(const Node* end_test, const Node* step, const VarInfo* var) {
+  const auto is_one = [](const Operand& o) { return o.constant() != nullptr && *o.constant() == Value::fixnum(1); };
+  bool increments = false;
+  if (const auto* add = dynamic_cast<const FastNode<FastOp::Add>*>(step)) {
+    increments = (add->args[0].variable() == var && is_one(add->args[1])) ||
+                 (add->args[1].variable() == var && is_one(add->args[0]));
+  } else if (const auto* inc = dynamic_cast<const FastNode<FastOp::Inc>*>(step)) {
+    increments = inc->args[0].variable() == var;
+  }
+  const auto* ge = dynamic_cast<const FastNode<FastOp::Ge>*>(end_test);
+  if (!increments || ge == nullptr || ge->args[0].variable() != var || !ge->args[1].is_pure_read()) return nullptr;
+  return &ge->args[1];
+}
+
 Operand::Operand(NodePtr n) : node_(std::move(n)) {
   if (const auto* local = dynamic_cast<const LocalRef*>(node_.get())) {
     kind_ = Kind::Local;

@@ -59,6 +59,10 @@ class Operand {
   }
   // The lexical variable this operand reads, or nullptr.
   [[nodiscard]] const VarInfo* variable() const { return kind_ == Kind::Local ? vars_[0] : nullptr; }
+  // The constant this operand is, or nullptr.
+  [[nodiscard]] const Value* constant() const { return kind_ == Kind::Const ? &constant_ : nullptr; }
+  // Reading it has no effects and gives the same value until a variable is assigned.
+  [[nodiscard]] bool is_pure_read() const { return kind_ == Kind::Local || kind_ == Kind::Const; }
 
  private:
   enum class Kind : uint8_t { Local, Const, LocalAref2, Other };
@@ -73,6 +77,9 @@ class Operand {
 };
 // The three variables of (aref a i j) when the node is that AREF of lexical variables.
 bool local_aref2(const Node* node, const VarInfo* (&vars)[3]);
+// For DO: when `step` is (+ var 1) or (1+ var) and `end_test` is (>= var limit) with `limit`
+// a lexical variable or a constant, the limit operand (owned by end_test); else nullptr.
+const Operand* counting_loop_limit(const Node* end_test, const Node* step, const VarInfo* var);
 inline std::vector<Operand> operands(std::vector<NodePtr> nodes) {
   std::vector<Operand> out;
   out.reserve(nodes.size());

@@ -92,4 +92,23 @@ TEST(LispFastPaths, ArefReadsAndReportsLikeTheFunction) {
             std::string::npos);
 }
 
+// DO loops counting a variable up to a limit run test and step in place; assignments in the
+// body, a changing limit, non-fixnum counters and the end of the fixnum range behave as in
+// the generic loop.
+TEST(LispFastPaths, CountingLoopsKeepDoSemantics) {
+  Interpreter in;
+  EXPECT_EQ(eval_text(in, "(let ((n 10)) (do ((i 0 (+ i 1))) ((>= i n) i) (setq i (+ i 2))))"), "12");
+  EXPECT_EQ(eval_text(in, "(let ((n 5) (c 0)) (do ((i 0 (1+ i))) ((>= i n) (list i c)) (setq c (1+ c)) "
+                          "(when (= i 2) (setq n 3))))"),
+            "(3 3)");
+  EXPECT_EQ(eval_text(in, "(let ((n 3)) (do ((x 0.5 (+ 1 x))) ((>= x n) x)))"), "3.5");
+  EXPECT_EQ(eval_text(in, "(let ((n (+ (expt 2 61) 2))) (do ((i (- (expt 2 61) 2) (+ i 1)) (k 0)) ((>= i n) i)))"),
+            "2305843009213693954");
+  EXPECT_EQ(eval_text(in, "(let ((n (+ (expt 2 61) 2))) (do ((i (- (expt 2 61) 2) (+ i 1))) ((>= i n) i)))"),
+            "2305843009213693954");
+  EXPECT_EQ(eval_text(in, "(let ((n 4) (s 0)) (do ((i 0 (+ i 1))) ((>= i n) s) (setq s (+ s i))))"), "6");
+  EXPECT_NE(eval_error(in, "(let ((n 'x)) (do ((i 0 (+ i 1))) ((>= i n) i)))").find("is not of type REAL"),
+            std::string::npos);
+}
+
 }  // namespace
