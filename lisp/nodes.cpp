@@ -89,7 +89,7 @@ Value QuoteTemplate::eval(State& st, Ctx& cx) const {
 // ------------------------------------------------------------------ fast arithmetic
 namespace {
 
-enum class FastOp { Add, Sub, Lt, Gt, Le, Ge, NumEq, Inc, Dec, Eq, Eql, Not, Car, Cdr };
+enum class FastOp { Add, Sub, Lt, Gt, Le, Ge, NumEq, Inc, Dec, Eq, Eql, Equal, Not, Car, Cdr, Second, Third };
 
 constexpr bool is_arithmetic(FastOp op) {
   return op == FastOp::Add || op == FastOp::Sub || op == FastOp::Inc || op == FastOp::Dec;
@@ -126,9 +126,21 @@ struct FastNode final : Node {
         if (a.is_nil()) return NIL;
         type_error(a, "LIST", loc);
       }
-      if constexpr (op == FastOp::Eq || op == FastOp::Eql) {
+      if constexpr (op == FastOp::Second || op == FastOp::Third) {
+        // (second l) is (car (cdr l)): NIL past the end, an error for a non-list cell.
+        for (int skip = op == FastOp::Second ? 1 : 2; skip > 0; --skip) {
+          if (a.is_cons()) a = as_cons(a).cdr;
+          else if (!a.is_nil()) type_error(a, "LIST", loc);
+        }
+        if (a.is_cons()) return as_cons(a).car;
+        if (a.is_nil()) return NIL;
+        type_error(a, "LIST", loc);
+      }
+      if constexpr (op == FastOp::Eq || op == FastOp::Eql || op == FastOp::Equal) {
         Value b = args[1].eval(st, cx);
-        return boolean(op == FastOp::Eq ? a == b : eql(a, b));
+        if constexpr (op == FastOp::Eq) return boolean(a == b);
+        if constexpr (op == FastOp::Eql) return boolean(eql(a, b));
+        return boolean(equal(a, b));
       }
     }
   }
@@ -256,7 +268,9 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
                         le = intern("<="), ge = intern(">="), numeq = intern("="), inc = intern("1+"),
                         dec = intern("1-"), eq = intern("EQ"), eqlf = intern("EQL"), notf = intern("NOT"),
                         null = intern("NULL"), carf = intern("CAR"), cdrf = intern("CDR"),
-                        first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF");
+                        first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF"),
+                        second = intern("SECOND"), cadr = intern("CADR"), third = intern("THIRD"),
+                        caddr = intern("CADDR"), equalf = intern("EQUAL");
   if (fn == aref && args.size() == 2) return std::make_unique<FastAref<1>>(std::move(args), loc);
   if (fn == aref && args.size() == 3) return std::make_unique<FastAref<2>>(std::move(args), loc);
   if (args.size() == 1) {
@@ -265,6 +279,8 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
     if (fn == notf || fn == null) return fast<FastOp::Not>(args, loc);
     if (fn == carf || fn == first) return fast<FastOp::Car>(args, loc);
     if (fn == cdrf || fn == rest) return fast<FastOp::Cdr>(args, loc);
+    if (fn == second || fn == cadr) return fast<FastOp::Second>(args, loc);
+    if (fn == third || fn == caddr) return fast<FastOp::Third>(args, loc);
   }
   if (args.size() == 2) {
     if (fn == plus) return fast<FastOp::Add>(args, loc);
@@ -276,6 +292,7 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
     if (fn == numeq) return fast<FastOp::NumEq>(args, loc);
     if (fn == eq) return fast<FastOp::Eq>(args, loc);
     if (fn == eqlf) return fast<FastOp::Eql>(args, loc);
+    if (fn == equalf) return fast<FastOp::Equal>(args, loc);
   }
   return nullptr;
 }

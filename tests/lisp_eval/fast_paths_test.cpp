@@ -92,6 +92,18 @@ TEST(LispFastPaths, ArefReadsAndReportsLikeTheFunction) {
             std::string::npos);
 }
 
+TEST(LispFastPaths, ListAccessorsAndEqualLikeTheFunctions) {
+  Interpreter in;
+  EXPECT_EQ(call_with(in, "(list (second x) (third x) (cadr x) (caddr x))", "'(1 2 3)", "0"), "(2 3 2 3)");
+  EXPECT_EQ(call_with(in, "(list (second x) (third x))", "'(1)", "0"), "(NIL NIL)");
+  EXPECT_EQ(call_with(in, "(list (second x) (third x))", "nil", "0"), "(NIL NIL)");
+  EXPECT_NE(error_with(in, "(second x)", "'a", "0").find("The value A is not of type LIST"), std::string::npos);
+  EXPECT_NE(error_with(in, "(third x)", "'(1 . 2)", "0").find("The value 2 is not of type LIST"), std::string::npos);
+  EXPECT_EQ(call_with(in, "(list (equal x y) (equal x '(a (b))) (equal \"s\" \"s\") (equal 1 1.0))", "'(a (b))",
+                      "(list 'a (list 'b))"),
+            "(T T T NIL)");
+}
+
 // DO loops counting a variable up to a limit run test and step in place; assignments in the
 // body, a changing limit, non-fixnum counters and the end of the fixnum range behave as in
 // the generic loop.
