@@ -308,8 +308,22 @@ size_t hash_equal(Value v) {
   }
 }
 
+namespace {
+size_t mix_integer(int64_t n) {
+  auto x = static_cast<uint64_t>(n) * 0x9e3779b97f4a7c15ull;
+  return static_cast<size_t>(x ^ (x >> 29));
+}
+}  // namespace
+
 size_t hash_equalp(Value v) {
-  if (v.is_number()) return std::hash<long double>{}(to_long_double(v) + 0.0L);
+  // EQUALP numbers are = numbers: an integral float hashes as that integer (1, 1.0 and 1.0d0
+  // alike). Fixnums, by far the most common, skip the conversion.
+  if (v.is_fixnum()) return mix_integer(v.as_fixnum());
+  if (v.is_number()) {
+    const long double x = to_long_double(v) + 0.0L;
+    if (std::trunc(x) == x && std::fabs(x) < 0x1p63L) return mix_integer(static_cast<int64_t>(x));
+    return std::hash<long double>{}(x);
+  }
   if (v.is_string()) {
     size_t h = 0xcbf29ce484222325ull;
     for (char c : as_string(v)) h = (h ^ static_cast<size_t>(std::toupper(static_cast<unsigned char>(c)))) * 0x100000001b3ull;

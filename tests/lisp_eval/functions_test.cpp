@@ -16,6 +16,9 @@ TEST(LispFunctions, Lists) {
   EXPECT_EQ(ev("(list* 1 2 '(3))"), "(1 2 3)");
   EXPECT_EQ(ev("(cons 1 2)"), "(1 . 2)");
   EXPECT_EQ(ev("(append '(1) '(2 3) nil '(4))"), "(1 2 3 4)");
+  EXPECT_EQ(ev("(let ((h (make-hash-table :test 'equalp))) (setf (gethash 1 h) 'a (gethash \"K\" h) 'b) "
+               "(list (gethash 1.0 h) (gethash 1.0d0 h) (gethash \"k\" h) (gethash 2 h)))"),
+            "(A A B NIL)");
   EXPECT_EQ(ev("(append '(1 2) 3)"), "(1 2 . 3)");
   EXPECT_EQ(ev("(append)"), "NIL");
   EXPECT_EQ(ev("(let* ((a (list 1 2)) (b (append a nil))) (setf (car b) 9) (list a b (eq (cdr a) (cdr b))))"),

@@ -51,5 +51,23 @@ TEST(WorldStateView, EachAtomIsOneListMadeOnce) {
   EXPECT_EQ(lisp::Heap::global().bytes_allocated(), heap);
 }
 
+// An atom blocks the insertion of an EQUALP one (SHOP3's pushnew :test equalp): numbers
+// that are = count as the same, beyond the fixnum range too.
+TEST(WorldStateView, EqualpNumbersAreTheSameAtom) {
+  WorldState state;
+  const SymbolId at = lisp::intern("AT");
+  const Value one[] = {Value::fixnum(1)}, one_float[] = {Value::single(1.0f)};
+  const Value big[] = {lisp::make_integer(int64_t{1} << 62)};
+  const Value big_double[] = {lisp::Heap::global().make_double(4611686018427387904.0)};
+  const Value half[] = {Value::single(0.5f)}, half_ratio[] = {lisp::Heap::global().ratio(1, 2)};
+  EXPECT_TRUE(state.insert(at, one, 1));
+  EXPECT_FALSE(state.insert(at, one_float, 1));
+  EXPECT_TRUE(state.insert(at, big, 1));
+  EXPECT_FALSE(state.insert(at, big_double, 1));
+  EXPECT_TRUE(state.insert(at, half, 1));
+  EXPECT_FALSE(state.insert(at, half_ratio, 1));
+  EXPECT_EQ(printed(state.atoms_of(at)), "(AT 0.5) (AT 4611686018427387904) (AT 1) ");
+}
+
 }  // namespace
 }  // namespace sc::shop::engine
