@@ -1,4 +1,5 @@
-add_executable(shop_bench shop_bench.cpp)
+add_executable(shop_bench shop_bench.cpp ${PROJECT_SOURCE_DIR}/tests/shop_oracle/oracle_rows.cpp)
+target_include_directories(shop_bench PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shop_bench PRIVATE sc_shop sc_shop_loader sc_lisp benchmark::benchmark)
 target_compile_definitions(shop_bench PRIVATE SHOPCHIMP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 shopchimp_warnings(shop_bench)

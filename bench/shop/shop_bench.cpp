@@ -17,6 +17,8 @@
 // process-clock reading costs about a microsecond, the order of the smallest problems) until
 // SHOP_BENCH_BUDGET_MS (default 300) of CPU time is spent, with 3 to 20 batches, and the
 // median per-call time of the batches is reported; 1-20 s calls are run once more.
+// Rows with helper files ("A + b + c") load them as tests/shop_oracle does; a row whose helpers
+// are not on this machine is left out with a message.
 // Usage: shop_bench [--suites=blocks,depots,...] [google-benchmark flags]
 #include <benchmark/benchmark.h>
 
@@ -35,6 +37,7 @@
 #include "shop/engine/planner.hpp"
 #include "shop/loader/loader.hpp"
 #include "support/diagnostic.hpp"
+#include "tests/shop_oracle/oracle_rows.hpp"
 
 namespace {
 
@@ -81,7 +84,7 @@ std::vector<Row> read_rows(const std::vector<std::string>& suites) {
     f.resize(head.size());
     Row r{f[col("suite")], f[col("domain_file")], f[col("problem_file")], f[col("status")], f[col("plan_file")],
           f[col("problem")], 0};
-    if (r.status != "ok" || r.domain_file.find(" + ") != std::string::npos) continue;
+    if (r.status != "ok") continue;
     if (!suites.empty() && std::find(suites.begin(), suites.end(), r.suite) == suites.end()) continue;
     r.cpu_ms = std::stod(f[col("median_cpu_ms")]);
     rows.push_back(r);
@@ -133,17 +136,12 @@ double warm_median_ms(sc::shop::Planner& planner, const sc::shop::Problem& probl
   return samples[samples.size() / 2];
 }
 
-void run_row(benchmark::State& state, const Row& row) {
+void run_row(benchmark::State& state, const Row& row, const std::vector<std::string>& files) {
   using namespace sc;
   lisp::Interpreter interp;
-  shop::Loader loader;
+  shop::Loader loader{&interp};
   try {
-    loader.load_file(kOracle + "/" + row.domain_file);
-    if (row.problem_file != row.domain_file) loader.load_file(kOracle + "/" + row.problem_file);
-    // The loader has already taken the domain out of functions like define-blocks-domain;
-    // their defdomain must not stop the evaluator from accepting the defun.
-    interp.define_special(lisp::intern("DEFDOMAIN"), [](lisp::Value, SourceLoc) { return lisp::NIL; });
-    for (const auto& form : loader.helper_forms()) interp.load_toplevel(form.value, form.loc);
+    for (const auto& f : files) loader.load_file(f);
   } catch (const Error& e) {
     state.SkipWithError(e.render().c_str());
     return;
@@ -210,9 +208,24 @@ int main(int argc, char** argv) {
     return 0;
   }
   static std::vector<Row> rows = read_rows(suites);
+  // Multi-file rows ("A + b + c") need the Rovers helpers that ../shared does not ship, and
+  // openstacks reads its PDDL domain at read time (see tests/shop_oracle).
+  if (std::getenv("SHOPCHIMP_INCLUDE_PATH") == nullptr)
+    setenv("SHOPCHIMP_INCLUDE_PATH", (sc::test::fetched_dir() + "/openstacks-adl").c_str(), 0);
   for (const Row& r : rows) {
+    sc::test::OracleRow oracle_row;
+    oracle_row.domain_file = r.domain_file;
+    oracle_row.problem_file = r.problem_file;
+    std::string missing;
+    std::vector<std::string> files = sc::test::row_files(oracle_row, kOracle, &missing);
+    if (files.empty()) {
+      std::fprintf(stderr, "left out %s:%s: helper file %s not found\n", r.problem_file.c_str(), r.problem.c_str(),
+                   missing.c_str());
+      continue;
+    }
+    if (files[files.size() - 2] == files.back()) files.pop_back();  // the domain file defines the problem
     benchmark::RegisterBenchmark((r.suite + "/" + r.problem_file + ":" + r.problem).c_str(),
-                                 [&r](benchmark::State& s) { run_row(s, r); })
+                                 [&r, files](benchmark::State& s) { run_row(s, r, files); })
         ->Unit(benchmark::kMillisecond)
         ->Iterations(1);
   }

@@ -53,33 +53,6 @@ struct Options {
   size_t rows_per_suite = 0;
 };
 
-std::string fetched_dir() {
-  const char* env = std::getenv("SHOPCHIMP_FETCHED_DIR");
-  return env != nullptr ? env : "/work/fetched";
-}
-
-// "A + b + c": domain A, then helper files b and c beside A (or among the fetched Rovers
-// helpers), then the problem file. Empty when a helper is absent.
-std::vector<std::string> inputs_of(const sc::test::OracleRow& row) {
-  std::vector<std::string> names;
-  for (size_t start = 0;;) {
-    const size_t plus = row.domain_file.find(" + ", start);
-    names.push_back(row.domain_file.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
-    if (plus == std::string::npos) break;
-    start = plus + 3;
-  }
-  const fs::path domain = fs::path(kOracle) / names.front();
-  std::vector<std::string> files{domain.string()};
-  for (auto it = names.begin() + 1; it != names.end(); ++it) {
-    const fs::path candidates[] = {domain.parent_path() / *it, fs::path(fetched_dir()) / "rovers" / *it};
-    const auto found = std::find_if(std::begin(candidates), std::end(candidates), [](const fs::path& p) { return fs::exists(p); });
-    if (found == std::end(candidates)) return {};
-    files.push_back(found->string());
-  }
-  files.push_back(kOracle + "/" + row.problem_file);
-  return files;
-}
-
 // What one side produced for one problem.
 struct Outcome {
   std::string status;  // ok | noplan | error
@@ -186,7 +159,7 @@ std::vector<Outcome> run_theirs(const sc::test::Shop3Setup& setup, const std::ve
       request.problems.push_back(job->row.problem);
     }
     request.budget_seconds = opt.budget;
-    request.include_dir = fetched_dir() + "/openstacks-adl";
+    request.include_dir = sc::test::fetched_dir() + "/openstacks-adl";
     request.timeout_seconds = 60 + (opt.timeout + 30) * static_cast<int>(jobs.size());
     const sc::test::Shop3Run result = sc::test::run_shop3(setup, request);
     if (!result.sbcl_version.empty()) sbcl_version = result.sbcl_version;
@@ -302,14 +275,14 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (std::getenv("SHOPCHIMP_INCLUDE_PATH") == nullptr)
-    setenv("SHOPCHIMP_INCLUDE_PATH", (fetched_dir() + "/openstacks-adl").c_str(), 0);
+    setenv("SHOPCHIMP_INCLUDE_PATH", (sc::test::fetched_dir() + "/openstacks-adl").c_str(), 0);
   std::vector<Job> jobs;
   std::map<std::string, size_t> per_suite;
   for (const auto& row : sc::test::read_oracle_rows(kOracle + "/results.tsv")) {
     if (row.status == "not-run" || row.status == "timeout") continue;
     if (!opt.suites.empty() && std::find(opt.suites.begin(), opt.suites.end(), row.suite) == opt.suites.end()) continue;
     if (opt.rows_per_suite > 0 && per_suite[row.suite] >= opt.rows_per_suite) continue;
-    auto files = inputs_of(row);
+    auto files = sc::test::row_files(row, kOracle);
     if (files.empty()) continue;  // a helper file is not available here
     ++per_suite[row.suite];
     jobs.push_back({row, std::move(files)});

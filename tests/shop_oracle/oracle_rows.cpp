@@ -5,6 +5,8 @@
 #include <array>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -125,6 +127,36 @@ ShopText parse_shop_text(const std::string& out) {
     }
   }
   return t;
+}
+
+std::string fetched_dir() {
+  const char* env = std::getenv("SHOPCHIMP_FETCHED_DIR");
+  return env != nullptr ? env : "/work/fetched";
+}
+
+std::vector<std::string> row_files(const OracleRow& row, const std::string& oracle_dir, std::string* missing) {
+  std::vector<std::string> names;
+  for (size_t start = 0;;) {
+    const size_t plus = row.domain_file.find(" + ", start);
+    names.push_back(row.domain_file.substr(start, plus == std::string::npos ? std::string::npos : plus - start));
+    if (plus == std::string::npos) break;
+    start = plus + 3;
+  }
+  const std::filesystem::path domain = std::filesystem::path(oracle_dir) / names.front();
+  std::vector<std::string> files{domain.string()};
+  for (auto it = names.begin() + 1; it != names.end(); ++it) {
+    const std::filesystem::path beside = domain.parent_path() / *it, fetched = std::filesystem::path(fetched_dir()) / "rovers" / *it;
+    if (std::filesystem::exists(beside)) {
+      files.push_back(beside.string());
+    } else if (std::filesystem::exists(fetched)) {
+      files.push_back(fetched.string());
+    } else {
+      if (missing != nullptr) *missing = *it;
+      return {};
+    }
+  }
+  files.push_back(oracle_dir + "/" + row.problem_file);
+  return files;
 }
 
 }  // namespace sc::test

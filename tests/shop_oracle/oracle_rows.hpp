@@ -15,6 +15,14 @@ struct OracleRow {
 
 std::vector<OracleRow> read_oracle_rows(const std::string& tsv_path);
 
+// $SHOPCHIMP_FETCHED_DIR (default /work/fetched): published files that ../shared does not
+// ship (the Rovers helpers in rovers/, openstacks' PDDL domain in openstacks-adl/).
+std::string fetched_dir();
+// A row's files in load order under `oracle_dir` (the results.tsv folder): the domain, its
+// helpers (beside it, else in fetched_dir()/rovers), the problem. Empty when a helper is not
+// available here; then `missing` names it.
+std::vector<std::string> row_files(const OracleRow& row, const std::string& oracle_dir, std::string* missing = nullptr);
+
 // One step of a .plan file: the action as printed and its cost.
 struct PlanStep {
   std::string action;

@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 const std::string kOracle = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/shop3";
 
-std::string fetched_dir() {
-  const char* env = std::getenv("SHOPCHIMP_FETCHED_DIR");
-  return env != nullptr ? env : "/work/fetched";
-}
-
 struct Tally {
   int matched = 0, total = 0, skipped = 0;
   int all_matched = 0, all_total = 0;
@@ -32,37 +27,6 @@ struct Tally {
 std::map<std::string, Tally>& tallies() {
   static std::map<std::string, Tally> t;
   return t;
-}
-
-std::vector<std::string> split_plus(const std::string& s) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (true) {
-    size_t p = s.find(" + ", start);
-    out.push_back(s.substr(start, p == std::string::npos ? std::string::npos : p - start));
-    if (p == std::string::npos) break;
-    start = p + 3;
-  }
-  return out;
-}
-
-// The files of a row in load order; empty when a helper is not available here.
-std::vector<std::string> row_files(const OracleRow& row, std::string& missing) {
-  auto parts = split_plus(row.domain_file);
-  std::vector<std::string> files{kOracle + "/" + parts[0]};
-  const fs::path dir = fs::path(files[0]).parent_path();
-  for (size_t i = 1; i < parts.size(); ++i) {
-    fs::path beside = dir / parts[i];
-    fs::path fetched = fs::path(fetched_dir()) / "rovers" / parts[i];
-    if (fs::exists(beside)) files.push_back(beside.string());
-    else if (fs::exists(fetched)) files.push_back(fetched.string());
-    else {
-      missing = parts[i];
-      return {};
-    }
-  }
-  files.push_back(kOracle + "/" + row.problem_file);
-  return files;
 }
 
 std::string command_for(const std::vector<std::string>& files, const OracleRow& row, const std::string& extra) {
@@ -104,7 +68,7 @@ void run_suite(const std::string& suite) {
       continue;
     }
     std::string missing;
-    const auto files = row_files(row, missing);
+    const auto files = row_files(row, kOracle, &missing);
     if (files.empty()) {
       ++t.skipped;
       continue;
