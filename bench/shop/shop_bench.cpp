@@ -16,7 +16,8 @@
 // is one clock reading around k calls, k chosen so that a batch takes about 2 ms, because a
 // process-clock reading costs about a microsecond, the order of the smallest problems) until
 // SHOP_BENCH_BUDGET_MS (default 300) of CPU time is spent, with 3 to 20 batches, and the
-// median per-call time of the batches is reported; 1-20 s calls are run once more.
+// median per-call time of the batches is reported; 1-20 s calls are run once more
+// (bench/repeat_timing.hpp, shared with bench/shop3).
 // Rows with helper files ("A + b + c") load them as tests/shop_oracle does; a row whose helpers
 // are not on this machine is left out with a message.
 // Usage: shop_bench [--suites=blocks,depots,...] [google-benchmark flags]
@@ -26,12 +27,12 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "bench/repeat_timing.hpp"
 #include "lisp/interpreter.hpp"
 #include "lisp/printer.hpp"
 #include "shop/engine/planner.hpp"
@@ -103,37 +104,12 @@ std::vector<std::string> oracle_plan(const Row& r) {
   return steps;
 }
 
-double cpu_ms() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
-// Mean CPU time of `calls` consecutive plan() calls.
-double timed_ms(sc::shop::Planner& planner, const sc::shop::Problem& problem, const sc::shop::PlanOptions& options,
+// CPU ms per call over `calls` consecutive plan() calls.
+double batch_ms(sc::shop::Planner& planner, const sc::shop::Problem& problem, const sc::shop::PlanOptions& options,
                 int calls) {
-  double t0 = cpu_ms();
+  const double t0 = sc::bench::process_cpu_ms();
   for (int i = 0; i < calls; ++i) benchmark::DoNotOptimize(planner.plan(problem, options).plans.size());
-  return (cpu_ms() - t0) / calls;
-}
-
-// SHOP3's method for calls under 1 s: the median of warm repeats (see the header comment).
-double warm_median_ms(sc::shop::Planner& planner, const sc::shop::Problem& problem,
-                      const sc::shop::PlanOptions& options, double first_ms) {
-  const char* env = std::getenv("SHOP_BENCH_BUDGET_MS");
-  const double budget = env != nullptr ? std::atof(env) : 300.0;
-  int calls = static_cast<int>(std::clamp(2.0 / std::max(first_ms, 1e-4), 1.0, 100000.0));
-  std::vector<double> samples;
-  double spent = 0;
-  while (samples.size() < 20 && (samples.size() < 3 || spent < budget)) {
-    double per = timed_ms(planner, problem, options, calls);
-    samples.push_back(per);
-    spent += per * calls;
-    // Re-aim the batch size at 2 ms with the warm time (the first call is the coldest).
-    if (samples.size() == 1) calls = static_cast<int>(std::clamp(2.0 / std::max(per, 1e-4), 1.0, 100000.0));
-  }
-  std::sort(samples.begin(), samples.end());
-  return samples[samples.size() / 2];
+  return (sc::bench::process_cpu_ms() - t0) / calls;
 }
 
 void run_row(benchmark::State& state, const Row& row, const std::vector<std::string>& files) {
@@ -157,12 +133,15 @@ void run_row(benchmark::State& state, const Row& row, const std::vector<std::str
   double ours_ms = 0;
   try {
     shop::Planner planner(domain, interp);
+    const char* env = std::getenv("SHOP_BENCH_BUDGET_MS");
+    const double budget_ms = env != nullptr ? std::atof(env) : 300.0;
     for (auto _ : state) {
-      double t0 = cpu_ms();
+      const double t0 = sc::bench::process_cpu_ms();
       result = planner.plan(*problem, options);
-      ours_ms = cpu_ms() - t0;
-      if (ours_ms < 1000) ours_ms = warm_median_ms(planner, *problem, options, ours_ms);
-      else if (ours_ms < 20000) ours_ms = timed_ms(planner, *problem, options, 1);
+      const double first_ms = sc::bench::process_cpu_ms() - t0;
+      ours_ms = sc::bench::repeat_median_ms(first_ms, budget_ms, 20, [&](int calls) {
+        return batch_ms(planner, *problem, options, calls);
+      });
       benchmark::DoNotOptimize(result.plans.size());
     }
   } catch (const std::exception& e) {

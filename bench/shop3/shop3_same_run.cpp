@@ -24,14 +24,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include "bench/repeat_timing.hpp"
 #include "lisp/interpreter.hpp"
 #include "lisp/printer.hpp"
 #include "shop/engine/planner.hpp"
@@ -62,33 +61,6 @@ struct Outcome {
   std::string error;
 };
 
-double process_cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) / 1e6;
-}
-
-// Calls per timed repeat for a call of `ms`: enough for about 2 ms (see shop3-driver.lisp).
-int batch_size(double ms) { return static_cast<int>(std::clamp(std::ceil(2.0 / std::max(ms, 1e-4)), 1.0, 100000.0)); }
-
-// The repeat rule of shop3-driver.lisp, on our side: plan_batch(k) returns the CPU ms per
-// call over k consecutive calls.
-template <class PlanBatch>
-double measured_ms(double first_ms, double budget_seconds, PlanBatch&& plan_batch) {
-  if (first_ms >= 20000) return first_ms;
-  if (first_ms >= 1000) return plan_batch(1);
-  std::vector<double> times;
-  double spent = 0;
-  int calls = batch_size(first_ms);
-  while (times.size() < 200 && (times.size() < 3 || spent < budget_seconds * 1000)) {
-    times.push_back(plan_batch(calls));
-    spent += times.back() * calls;
-    if (times.size() == 1) calls = batch_size(times.back());  // re-aim with the warm time
-  }
-  std::sort(times.begin(), times.end());
-  return times[times.size() / 2];
-}
-
 Outcome run_ours(const std::vector<std::string>& files, const std::string& problem_name, const Options& opt) {
   using namespace sc;
   Outcome o;
@@ -103,13 +75,13 @@ Outcome run_ours(const std::vector<std::string>& files, const std::string& probl
     options.limits.time_seconds = opt.timeout;
     shop::PlanResult result;
     auto plan_batch = [&](int calls) {
-      const double start = process_cpu_ms();
+      const double start = sc::bench::process_cpu_ms();
       for (int i = 0; i < calls; ++i) result = planner.plan(*problem, options);
-      return (process_cpu_ms() - start) / calls;
+      return (sc::bench::process_cpu_ms() - start) / calls;
     };
     const double first = plan_batch(1);
     const shop::PlanResult first_result = result;
-    o.cpu_ms = measured_ms(first, opt.budget, plan_batch);
+    o.cpu_ms = sc::bench::repeat_median_ms(first, opt.budget * 1000, 200, plan_batch);
     if (first_result.plans.empty()) {
       o.status = "noplan";
     } else {
