@@ -205,7 +205,7 @@ Value make_integer(int128 n) {
 
 // ---------------------------------------------------------------------------------- lists
 Value list(std::initializer_list<Value> items) {
-  return list_from(std::vector<Value>(items));
+  return list_from(std::span<const Value>(items.begin(), items.size()));
 }
 
 Value list_from(std::span<const Value> items, Value tail) {

@@ -128,9 +128,6 @@ class EvaluatorScope {
 // ---------------------------------------------------------------------------- the search
 
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
-  // Elapsed time by the limit guard's steady clock, started when this plan's search was
-  // set up (a clock read costs about as much as a small problem's whole search step; a CPU
-  // clock would be a system call).
   EvaluatorScope scope(ev_, *this, guard_);
   uint32_t frame = b_.push_frame(tasks.nslots);
   uint32_t counter = 0;
@@ -164,6 +161,9 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
     seek(top);
   }
   result_.stats.inferences = prover_.inferences();
+  // Elapsed time by the limit guard's steady clock, started when this plan's search was
+  // set up (a clock read costs about as much as a small problem's whole search step; a CPU
+  // clock would be a system call).
   result_.stats.seconds = guard_.elapsed_seconds();
   return std::move(result_);
 }
@@ -321,7 +321,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     if (!ea.protection) continue;
     Value atom = lisp::Heap::global().cons(
         Value::symbol(ea.predicate),
-        lisp::list_from(std::vector<Value>(effect_args_.begin() + ea.args, effect_args_.begin() + ea.args + ea.nargs)));
+        lisp::list_from(std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
     if (!prover_.holds(atom)) throw Error("Adding a protection " + brief(atom) + " that is violated in state", op.loc);
     bool found = false;
     for (auto& p : protections_) {
@@ -502,7 +502,7 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
   }
   uint32_t node = net_.container(t.kind == TaskTemplate::Ordered ? TaskNode::Ordered : TaskNode::Unordered,
                                  kid_stack_.data() + at, static_cast<uint32_t>(kid_stack_.size() - at));
-  kid_stack_.resize(at);
+  truncate(kid_stack_, at);
   return node;
 }
 
@@ -528,7 +528,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
     if (unified) {
       for (const CompiledBranch& br : m.branches) {
         AnswerPool::Lease lease(prover_.answer_pool());
-    AnswerSet& answers = *lease;
+        AnswerSet& answers = *lease;
         prover_.find_satisfiers(br.pre, frame, m.nslots, false, answers);
         if (answers.size() == 0) continue;
         // The first satisfiable branch is committed: its reductions are unifier-major, then
