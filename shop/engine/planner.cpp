@@ -74,4 +74,14 @@ ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& a
   return search.replay(actions);
 }
 
+ReplayResult Planner::replay_traced(const Problem& problem, const std::vector<Value>& actions,
+                                    std::vector<StepTrace>& trace, const SearchLimits& limits) {
+  PlanOptions options;
+  options.limits = limits;
+  engine::Search& search = impl_->search(options);
+  search.load_state(problem);
+  trace.clear();
+  return search.replay(actions, &trace);
+}
+
 }  // namespace sc::shop

@@ -79,6 +79,22 @@ struct ReplayResult {
   Value total_cost;
 };
 
+// What one replayed step read and changed, for the causal analysis of a plan
+// (plan/causal_order.hpp). A read is a state lookup of the step's precondition proof,
+// including branches that failed (they decide which satisfier comes first), the
+// protection checks after the step and the state queries of Lisp helpers.
+struct AtomPattern {
+  SymbolId predicate = 0;
+  std::vector<Value> args;  // bound argument values; entries with bound[i] false are unused
+  std::vector<bool> bound;
+  bool any_arity = false;  // a helper's query of the whole predicate
+};
+struct StepTrace {
+  std::vector<AtomPattern> reads;
+  std::vector<Value> deletes, adds;  // effect atoms as applied, (pred args...) lists
+  std::vector<Value> protections_deleted, protections_added;
+};
+
 class Planner {
  public:
   // Compiles the domain (schemas, variable slots, predicate ids). Throws sc::Error with the
@@ -99,6 +115,10 @@ class Planner {
   // state: each must unify with its operator's head and satisfy its precondition (first
   // solution, as SHOP), and must not violate a protection.
   ReplayResult replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {});
+  // The same replay, recording per applied step what it read and changed (one StepTrace per
+  // step that was applied, the failing one included).
+  ReplayResult replay_traced(const Problem& problem, const std::vector<Value>& actions, std::vector<StepTrace>& trace,
+                             const SearchLimits& limits = {});
 
  private:
   Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);

@@ -314,10 +314,18 @@ void Prover::find_satisfiers(const Precondition& pre, uint32_t base, uint32_t ns
   out.reorder(order);
 }
 
+void Prover::trace_lookup(SymbolId predicate, const Value* values, const bool* bound, uint32_t arity) {
+  AtomPattern p{predicate, std::vector<Value>(values, values + arity), std::vector<bool>(bound, bound + arity), false};
+  trace_->push_back(std::move(p));
+}
+
 bool Prover::holds(Value atom) {
   // A ground atom: state membership first, then the axioms (just1, as protection-ok does).
   SymbolId pred = lisp::car(atom).as_symbol();
   std::vector<Value> args = lisp::to_vector(lisp::cdr(atom));
+  if (trace_ != nullptr) {
+    trace_->push_back(AtomPattern{pred, args, std::vector<bool>(args.size(), true), false});
+  }
   if (state_.find_present(pred, args.data(), static_cast<uint32_t>(args.size())) != kNone) return true;
   if (d_.axioms_of.count(pred) == 0) return false;
   // Build a throw-away goal: constants only.
@@ -576,6 +584,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
     values[i] = v;
     if (!is_bound[i] || v.is_cons()) all_atomic = false;
   }
+  if (trace_ != nullptr) trace_lookup(g.predicate, values, is_bound, arity);
   bool any = false;
   auto try_record = [&](uint32_t r) -> bool {
     if ((++records_tried_ & 4095u) == 0 && guard_ != nullptr) guard_->check_clock_and_memory();

@@ -13,6 +13,7 @@
 #include "shop/engine/bindings.hpp"
 #include "shop/engine/compiled.hpp"
 #include "shop/engine/evaluator.hpp"
+#include "shop/engine/planner.hpp"
 #include "shop/engine/state.hpp"
 #include "support/limits.hpp"
 
@@ -126,6 +127,8 @@ class Prover {
   // The search's limits, checked every few thousand state atoms tried: one precondition can
   // join long lists without the search making a node.
   void set_guard(const LimitGuard* guard) { guard_ = guard; }
+  // While set, every state lookup (pattern with its bound arguments) is appended to `reads`.
+  void set_trace(std::vector<AtomPattern>* reads) { trace_ = reads; }
 
  private:
   struct Cont {
@@ -157,6 +160,8 @@ class Prover {
   Terms terms_;
   uint64_t inferences_ = 0;
   const LimitGuard* guard_ = nullptr;
+  std::vector<AtomPattern>* trace_ = nullptr;
+  void trace_lookup(SymbolId predicate, const Value* values, const bool* bound, uint32_t arity);
   uint32_t records_tried_ = 0;  // for the periodic limit check
   std::vector<Value> scratch_;
   std::vector<Value> tuple_;  // emit's answer tuple

@@ -282,6 +282,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   effect_args_.clear();
   compute_effects(op.deletes, frame, op.written_order, dels);
   compute_effects(op.adds, frame, op.written_order, adds);
+  if (trace_ != nullptr) trace_effects();
   for (uint32_t e : dels) {
     const EffectAtom& ea = effect_atoms_[e];
     if (ea.protection) {
@@ -675,9 +676,39 @@ bool Search::plan_found(const Node& n) {
 
 // ------------------------------------------------------------------------------- replay
 
-ReplayResult Search::replay(const std::vector<Value>& actions) {
+std::vector<Value> Search::atoms_of(SymbolId predicate) const {
+  if (trace_ != nullptr && !trace_->empty()) trace_->back().reads.push_back(AtomPattern{predicate, {}, {}, true});
+  return state_.atoms_of(predicate);
+}
+
+// Records the effect atoms apply_operator just computed into the current step's trace.
+void Search::trace_effects() {
+  StepTrace& step = trace_->back();
+  auto atom_of = [&](const EffectAtom& ea) {
+    return lisp::Heap::global().cons(Value::symbol(ea.predicate),
+                                     lisp::list_from(std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
+  };
+  for (uint32_t e : dels_) {
+    const EffectAtom& ea = effect_atoms_[e];
+    (ea.protection ? step.protections_deleted : step.deletes).push_back(atom_of(ea));
+  }
+  for (uint32_t e : adds_) {
+    const EffectAtom& ea = effect_atoms_[e];
+    (ea.protection ? step.protections_added : step.adds).push_back(atom_of(ea));
+  }
+}
+
+ReplayResult Search::replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace) {
   ReplayResult out;
   EvaluatorScope scope(ev_, *this, guard_);
+  trace_ = trace;
+  struct Untrace {
+    Search& s;
+    ~Untrace() {
+      s.trace_ = nullptr;
+      s.prover_.set_trace(nullptr);
+    }
+  } untrace{*this};
   Value total = Value::fixnum(0);
   for (size_t i = 0; i < actions.size(); ++i) {
     Value a = actions[i];
@@ -708,6 +739,10 @@ ReplayResult Search::replay(const std::vector<Value>& actions) {
     net_.args.insert(net_.args.end(), args.begin(), args.end());
     uint32_t task = net_.add_task(inst);
     std::string why;
+    if (trace_ != nullptr) {
+      trace_->emplace_back();
+      prover_.set_trace(&trace_->back().reads);
+    }
     Applied r = apply_operator(op, task, op.loc, &why);
     if (!r.ok) {
       out.ok = false;

@@ -26,9 +26,10 @@ class Search : public StateView {
   void reset(const PlanOptions& options);
   void load_state(const Problem& problem);
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
-  ReplayResult replay(const std::vector<Value>& actions);
+  // With `trace`, records each step's reads and effects (Planner::replay_traced).
+  ReplayResult replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace = nullptr);
 
-  std::vector<Value> atoms_of(SymbolId predicate) const override { return state_.atoms_of(predicate); }
+  std::vector<Value> atoms_of(SymbolId predicate) const override;
 
  private:
   struct Node {
@@ -111,6 +112,9 @@ class Search : public StateView {
   };
   std::unordered_map<SymbolId, TaskVariablePool> task_variables_;
   SymbolId fresh_task_variable(SymbolId var);
+
+  std::vector<StepTrace>* trace_ = nullptr;  // only while replay_traced runs
+  void trace_effects();
 
   PlanResult result_;
   std::shared_ptr<lisp::Heap> arena_;  // the found plans' conses (see FoundPlan::arena)
