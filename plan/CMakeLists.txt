@@ -9,7 +9,11 @@ shopchimp_library(sc_plan
   json_writer.cpp
   plan_reader.cpp
   plan_sexp.cpp
+  partial_order.cpp
   plan_text.cpp
+  causal_order.cpp
+  execution_model.cpp
+  execution_model_reader.cpp
   postpass.cpp
   resource_map.cpp
   schedule.cpp
