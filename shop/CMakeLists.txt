@@ -1,3 +1,4 @@
 # populated by its owners
 add_subdirectory(loader)
 add_subdirectory(engine)
+add_subdirectory(causal)

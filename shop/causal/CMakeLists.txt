@@ -1,0 +1,6 @@
+shopchimp_library(sc_shop_causal
+  bookkeeping.cpp
+  plan_replayer.cpp
+  order_check.cpp
+)
+target_link_libraries(sc_shop_causal PUBLIC sc_shop sc_plan sc_parsers sc_lisp sc_support fmt::fmt)
