@@ -1,6 +1,7 @@
 // The post-pass and `shopchimp compare` on the bundled restaurant domain. The expected
 // numbers are the hand-derived ones of domains/shop2/restaurant/README.md (serve-coffee-1:
-// 18 steps, 165 s serially, 138 s after the post-pass with resources.tsv).
+// 18 steps, 165 s serially, 138 s after the resource post-pass with restaurant.model, which
+// carries resources.tsv's numbers).
 #include <gtest/gtest.h>
 
 #include "cli_test.hpp"
@@ -15,16 +16,16 @@ class CompareCli : public test::CliTest {
 };
 
 TEST_F(CompareCli, PostpassOfTheExpectedServeCoffeePlan) {
-  ASSERT_EQ(run("parallelize " + shop_dir + "/expected/serve-coffee-1.plan --resources " + shop_dir +
-                "/resources.tsv"),
+  ASSERT_EQ(run("parallelize " + shop_dir + "/expected/serve-coffee-1.plan --model " + shop_dir +
+                "/restaurant.model"),
             0)
       << err_;
-  EXPECT_NE(out_.find("actions: 18\nserial makespan: 165\nparallel makespan: 138\n"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("actions: 18\nserial makespan: 165 s\nparallel makespan: 138 s\n"), std::string::npos) << out_;
   // Listing 6.3's parallelism: torso beside tuck_arms, the two arms beside each other.
-  EXPECT_NE(out_.find("      30     40  (!MOVE_TORSO TORSOUPPOSTURE)  TORSO\n"
-                      "      30     36  (!TUCK_ARMS ARMUNTUCKEDPOSTURE ARMUNTUCKEDPOSTURE)  LEFTARM1,RIGHTARM1\n"
-                      "      36     40  (!MOVE_ARM_TO_SIDE LEFTARM1)  LEFTARM1\n"
-                      "      36     40  (!MOVE_ARM_TO_SIDE RIGHTARM1)  RIGHTARM1\n"),
+  EXPECT_NE(out_.find("      30     40  (!MOVE_TORSO TORSOUPPOSTURE)  torso\n"
+                      "      30     36  (!TUCK_ARMS ARMUNTUCKEDPOSTURE ARMUNTUCKEDPOSTURE)  leftArm1,rightArm1\n"
+                      "      36     40  (!MOVE_ARM_TO_SIDE LEFTARM1)  leftArm1\n"
+                      "      36     40  (!MOVE_ARM_TO_SIDE RIGHTARM1)  rightArm1\n"),
             std::string::npos)
       << out_;
 }
