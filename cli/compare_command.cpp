@@ -1,28 +1,25 @@
-// shopchimp compare [--shop-domain FILE... --shop-problem FILE --resources MAP
-//                    [--durations FILE] [--problem NAME] [--shop-ms-per-unit N]]
-//                   [--chimp-domain DDL --chimp-problem PDL] [--format text|markdown|json]
-//                   [--gantt FILE.svg] [--time-limit S]
-// Side by side on one problem: SHOP's totally ordered plan (scheduled serially with the
-// resource map's durations), the same plan after the resource post-pass, and CHIMP's plan.
-// Prints plan length, makespan, lanes, maximal parallelism and cost of each, and with
-// --gantt draws them stacked on one time axis. The SHOP plans' time unit is the map's
-// (--shop-ms-per-unit converts it to CHIMP's ms; the table names the units).
+// shopchimp compare SHOP-FILE... --model MODEL [--problem NAME... | --all-problems | --manifest FILE]
+//                   [--chimp-domain DDL --chimp-problem PDL] [--time-limit S] [--memory-limit MB]
+//                   [--out DIR [--shard I/N]] [--format text|markdown|json] [--gantt FILE.svg]
+// shopchimp compare --merge DIR... --out DIR
+// Plans each problem with every pipeline (cli/compare_pipelines.hpp) under one model and
+// puts plan length, makespan (ms), planning time, maximal parallelism and validity side by
+// side. Without --out: a table per problem on stdout (and --gantt draws the plans). With
+// --out: a campaign (evaluation/campaign.hpp) with progress, resume, shards and reports.
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <memory>
 
-#include "chimp/model/load.hpp"
-#include "chimp/search/plan_export.hpp"
-#include "chimp/search/planner.hpp"
 #include "cli/commands.hpp"
+#include "cli/compare_pipelines.hpp"
 #include "cli/output_file.hpp"
-#include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
-#include "plan/compare.hpp"
+#include "evaluation/campaign.hpp"
+#include "evaluation/result_record.hpp"
 #include "plan/gantt_svg.hpp"
-#include "plan/postpass.hpp"
-#include "plan/resource_map.hpp"
-#include "plan/schedule.hpp"
+#include "plan/json.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::cli {
@@ -30,105 +27,212 @@ namespace sc::cli {
 namespace {
 
 struct CompareOptions {
-  std::vector<std::string> shop_domain;  // domain and helper files, loaded in order
-  std::string shop_problem;
-  std::string problem;
-  std::string resources;
-  std::string durations;
-  std::string shop_time_unit;
-  int64_t shop_ms_per_unit = 0;
+  std::vector<std::string> files;  // SHOP domain, helpers, problems: loaded in order
+  std::string model;
+  std::vector<std::string> problems;
+  bool all_problems = false;
+  std::string manifest;
   std::string chimp_domain;
   std::string chimp_problem;
+  SearchLimits limits;
+  std::string out;
+  std::string shard;
+  std::vector<std::string> merge;
   std::string format = "text";
   std::string gantt;
-  double time_limit = 0;
 };
 
-// The first SHOP plan of the problem, or nullopt when SHOP finds none.
-std::optional<plan::Plan> shop_plan(const CompareOptions& o) {
+// Problem names of `files` in definition order, each read from a fresh session.
+std::vector<std::string> problem_names(const std::vector<std::string>& files) {
   auto session = std::make_unique<ShopSession>();
-  std::vector<std::string> files = o.shop_domain;
-  files.push_back(o.shop_problem);
   session->load(files);
-  auto problems = session->select(o.problem);
-  if (problems.empty()) throw Error("the SHOP files define no problem");
-  if (problems.size() > 1 && o.problem.empty())
-    throw Error(fmt::format("the SHOP files define {} problems: choose one with --problem", problems.size()));
-  const shop::Problem& problem = *problems.front();
-  shop::Planner planner(session->domain_for(problem, ""), session->interpreter);
-  shop::PlanOptions options;
-  options.record_tree = true;
-  options.limits.time_seconds = o.time_limit;
-  shop::PlanResult result = planner.plan(problem, options);
-  if (result.plans.empty()) return std::nullopt;
-  return to_plan_model(result.plans.front(), lisp::SymbolTable::global().name(problem.name));
+  std::vector<std::string> out;
+  for (const auto& p : session->loader.problems()) out.push_back(lisp::SymbolTable::global().name(p.name));
+  return out;
 }
 
-std::optional<plan::Plan> chimp_plan(const CompareOptions& o) {
-  chimp::Domain domain = chimp::load_domain(o.chimp_domain);
-  chimp::Problem problem = chimp::load_problem(o.chimp_problem, domain);
-  chimp::search::PlannerOptions options;
-  options.limits.time_seconds = o.time_limit;
-  chimp::search::Planner planner(domain, problem, options);
-  if (!planner.plan()) return std::nullopt;
-  plan::Plan plan = chimp::search::export_plan(planner, true);
-  if (plan.time_unit.empty()) plan.time_unit = "ms";
-  return plan;
+std::string upper(std::string text) {
+  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return text;
 }
 
-void run(const CompareOptions& o) {
-  bool with_shop = !o.shop_domain.empty() || !o.shop_problem.empty();
-  bool with_chimp = !o.chimp_domain.empty() || !o.chimp_problem.empty();
-  if (!with_shop && !with_chimp)
-    throw Error("nothing to compare: give --shop-domain/--shop-problem and/or --chimp-domain/--chimp-problem");
-  if (with_shop && (o.shop_domain.empty() || o.shop_problem.empty()))
-    throw Error("SHOP needs both --shop-domain and --shop-problem");
-  if (with_shop && o.resources.empty())
-    throw Error("SHOP needs --resources (the post-pass's operator -> resources map)");
-  if (with_chimp && (o.chimp_domain.empty() || o.chimp_problem.empty()))
-    throw Error("CHIMP needs both --chimp-domain and --chimp-problem");
+std::vector<evaluation::ProblemEntry> command_line_problems(const CompareOptions& o) {
+  std::vector<std::string> defined = problem_names(o.files);
+  if (defined.empty()) throw Error("the SHOP files define no problem (defproblem / make-problem)");
+  std::vector<std::string> chosen;
+  if (o.all_problems) {
+    chosen = defined;
+  } else if (!o.problems.empty()) {
+    for (const auto& name : o.problems) {
+      auto it = std::find(defined.begin(), defined.end(), upper(name));
+      if (it == defined.end())
+        throw Error(fmt::format("--problem {}: the SHOP files define no such problem (defined: {})", name,
+                                fmt::join(defined, ", ")));
+      chosen.push_back(*it);
+    }
+  } else if (defined.size() == 1) {
+    chosen = defined;
+  } else {
+    throw Error(fmt::format("the SHOP files define {} problems: choose with --problem NAME... or --all-problems",
+                            defined.size()));
+  }
+  std::vector<evaluation::ProblemEntry> out;
+  for (const auto& name : chosen) out.push_back({name, o.files, {}});
+  return out;
+}
 
-  std::vector<plan::Plan> plans;
-  std::vector<std::string> missing;
-  if (with_shop) {
-    plan::ResourceMap map = plan::ResourceMap::load(o.resources);
-    if (!o.durations.empty()) map.load_durations(o.durations);
-    if (auto serial = shop_plan(o)) {
-      plan::PostpassResult parallel = plan::parallelize(*serial, map);
-      parallel.plan.time_unit = o.shop_time_unit;
-      plan::Plan serial_timed = parallel.plan;  // same resources, one action at a time
-      serial_timed.planner = "shop";
-      plan::schedule_serially(serial_timed, [&](const plan::Action& a) { return map.duration_of(a); });
-      if (o.shop_ms_per_unit > 0) {
-        plan::scale_times(serial_timed, o.shop_ms_per_unit, "ms");
-        plan::scale_times(parallel.plan, o.shop_ms_per_unit, "ms");
-      }
-      plans.push_back(std::move(serial_timed));
-      plans.push_back(std::move(parallel.plan));
-    } else {
-      missing.emplace_back("shop");
+std::vector<evaluation::ProblemEntry> manifest_problems(const CompareOptions& o) {
+  const size_t shared = problem_names(o.files).size();
+  std::vector<evaluation::ProblemEntry> out;
+  for (const auto& line : evaluation::load_manifest(o.manifest)) {
+    std::vector<std::string> files = o.files;
+    files.push_back(line.file);
+    std::vector<std::string> all = problem_names(files);
+    // The problem file's own problems come after those of the shared files.
+    std::vector<std::string> own(all.begin() + static_cast<std::ptrdiff_t>(std::min(shared, all.size())), all.end());
+    if (line.names.empty()) {
+      if (own.empty()) throw Error(fmt::format("{} defines no problem", line.file), line.file_loc);
+      for (const auto& name : own) out.push_back({name, files, line.file_loc});
+      continue;
+    }
+    for (size_t i = 0; i < line.names.size(); ++i) {
+      auto it = std::find(own.begin(), own.end(), upper(line.names[i]));
+      if (it == own.end())
+        throw Error(fmt::format("{} defines no problem {} (it defines: {})", line.file, line.names[i],
+                                own.empty() ? std::string("none") : fmt::format("{}", fmt::join(own, ", "))),
+                    line.name_locs[i]);
+      out.push_back({*it, files, line.name_locs[i]});
     }
   }
-  if (with_chimp) {
-    if (auto plan = chimp_plan(o))
-      plans.push_back(std::move(*plan));
-    else
-      missing.emplace_back("chimp");
-  }
+  return out;
+}
 
-  std::vector<plan::PlanSummary> rows;
-  for (const auto& plan : plans) rows.push_back(plan::summarize(plan));
-  if (o.format == "json")
-    fmt::print("{}", plan::comparison_json(rows));
-  else
-    fmt::print("{}", o.format == "markdown" ? plan::comparison_markdown(rows) : plan::comparison_text(rows));
-  for (const auto& planner : missing) fmt::print(stderr, "{}: no plan found\n", planner);
-  if (!o.gantt.empty()) {
-    std::vector<const plan::Plan*> pictured;
-    for (const auto& plan : plans) pictured.push_back(&plan);
-    write_file(o.gantt, plan::gantt_comparison_svg(pictured, plans.empty() ? "" : plans.front().problem));
+// Plain table of one problem's rows for the terminal.
+std::string text_table(const evaluation::ProblemRecord& record) {
+  std::vector<std::vector<std::string>> table{
+      {"pipeline", "actions", "makespan (ms)", "planning (ms)", "max parallelism", "valid", "status"}};
+  for (const auto& r : record.rows)
+    table.push_back({r.pipeline, r.actions, r.makespan_ms, r.planning_ms, r.max_parallelism, r.valid, r.status});
+  std::vector<size_t> width(table[0].size(), 0);
+  for (const auto& line : table)
+    for (size_t c = 0; c + 1 < line.size(); ++c) width[c] = std::max(width[c], line[c].size());
+  std::string out;
+  for (const auto& line : table) {
+    std::string text = fmt::format("{:<{}}", line[0], width[0]);
+    for (size_t c = 1; c + 1 < line.size(); ++c) text += fmt::format("  {:>{}}", line[c], width[c]);
+    out += text + "  " + line.back() + "\n";
   }
-  exit_code = missing.empty() ? kPlanFound : kNoPlan;
+  return out;
+}
+
+std::string markdown_table(const evaluation::ProblemRecord& record) {
+  std::string out = "| pipeline | actions | makespan (ms) | planning (ms) | max parallelism | valid | status |\n"
+                    "|---|---:|---:|---:|---:|---:|---|\n";
+  for (const auto& r : record.rows)
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.pipeline, r.actions, r.makespan_ms, r.planning_ms,
+                       r.max_parallelism, r.valid, r.status);
+  return out;
+}
+
+std::string json_rows(const evaluation::ProblemRecord& record) {
+  std::string out;
+  for (size_t i = 0; i < record.rows.size(); ++i) {
+    const auto& r = record.rows[i];
+    auto num = [](const std::string& v) { return v == "-" ? std::string("null") : v; };
+    out += fmt::format(
+        "  {{\"problem\": {}, \"pipeline\": {}, \"actions\": {}, \"makespan_ms\": {}, \"planning_ms\": {}, "
+        "\"max_parallelism\": {}, \"valid\": {}, \"status\": {}, \"detail\": {}}}",
+        plan::json_quote(record.problem), plan::json_quote(r.pipeline), num(r.actions), num(r.makespan_ms),
+        num(r.planning_ms), num(r.max_parallelism), plan::json_quote(r.valid), plan::json_quote(r.status),
+        plan::json_quote(r.detail));
+    out += i + 1 < record.rows.size() ? ",\n" : "\n";
+  }
+  return out;
+}
+
+// One problem or a few, printed: no campaign folder.
+int print_comparison(const std::vector<evaluation::ProblemEntry>& problems, evaluation::Pipelines& pipelines,
+                     const CompareOptions& o, const TimingModel& model) {
+  if (!o.gantt.empty() && problems.size() != 1)
+    throw Error("--gantt draws one problem: choose it with --problem, or use --out for a campaign report");
+  std::string json;
+  bool all_planned = true;
+  for (size_t i = 0; i < problems.size(); ++i) {
+    evaluation::ProblemResult result = pipelines.run(problems[i], [](const std::string&) {});
+    evaluation::ProblemRecord record = evaluation::make_record(result);
+    for (const auto& r : result.pipelines)
+      all_planned = all_planned && (r.plan.has_value() || r.outcome == evaluation::Outcome::Unavailable);
+    if (o.format == "json") {
+      json += json_rows(record);
+      if (i + 1 < problems.size() && !json.empty()) json.insert(json.size() - 1, ",");
+      continue;
+    }
+    if (i > 0) fmt::print("\n");
+    fmt::print("problem {} (size {}), model {} (durations in {}, shown in ms)\n", record.problem, record.size,
+               model.path, model.unit);
+    fmt::print("{}", o.format == "markdown" ? markdown_table(record) : text_table(record));
+    for (const auto& r : record.rows)
+      if (r.status == "ok" && !r.detail.empty()) fmt::print("  {}: {}\n", r.pipeline, r.detail);
+    if (!o.gantt.empty()) {
+      std::vector<const plan::Plan*> plans;
+      for (const auto& r : result.pipelines)
+        if (r.plan) plans.push_back(&*r.plan);
+      write_file(o.gantt, plan::gantt_comparison_svg(plans, record.problem));
+    }
+  }
+  if (o.format == "json") fmt::print("[\n{}]\n", json);
+  return all_planned ? kPlanFound : kNoPlan;
+}
+
+int run(const CompareOptions& o) {
+  if (!o.merge.empty()) {
+    if (o.out.empty()) throw Error("--merge needs --out DIR for the joined campaign");
+    if (!o.files.empty() || !o.model.empty())
+      throw Error("--merge joins finished shard folders: give no SHOP files or --model");
+    std::vector<std::string> missing = evaluation::merge_campaigns(o.merge, o.out);
+    fmt::print("merged {} folders into {}; report: {}/report.html\n", o.merge.size(), o.out, o.out);
+    if (!missing.empty()) fmt::print(stderr, "not finished in any shard: {}\n", fmt::join(missing, " "));
+    return missing.empty() ? kPlanFound : kNoPlan;
+  }
+  if (o.files.empty()) throw Error("nothing to compare: give the SHOP files (domain, helpers, problems)");
+  if (o.model.empty()) throw Error("compare needs --model MODEL: the durations and resources every pipeline uses");
+  if (!o.manifest.empty() && (o.all_problems || !o.problems.empty()))
+    throw Error("--manifest lists the problems: give no --problem or --all-problems with it");
+  if (o.chimp_domain.empty() != o.chimp_problem.empty())
+    throw Error("the hand-written CHIMP pipeline needs both --chimp-domain and --chimp-problem");
+  if (!o.shard.empty() && o.out.empty()) throw Error("--shard needs --out DIR");
+  TimingModel model = TimingModel::load(o.model);
+  std::vector<evaluation::ProblemEntry> problems = o.manifest.empty() ? command_line_problems(o) : manifest_problems(o);
+  evaluation::check_unique_names(problems);
+
+  PipelineSettings settings;
+  settings.model = &model;
+  settings.limits = o.limits;
+  if (!o.chimp_domain.empty()) {
+    if (problems.size() != 1)
+      throw Error("--chimp-domain/--chimp-problem belong to one SHOP problem: choose it with --problem");
+    settings.chimp.emplace_back(problems.front().name, ChimpFiles{o.chimp_domain, o.chimp_problem});
+  }
+  auto pipelines = make_compare_pipelines(settings);
+  if (o.out.empty()) return print_comparison(problems, *pipelines, o, model);
+
+  evaluation::CampaignOptions campaign;
+  campaign.out = o.out;
+  campaign.isolate = true;
+  if (!o.shard.empty()) campaign.shard = evaluation::parse_shard(o.shard);
+  campaign.settings = {{"model", model.path},
+                       {"time unit of the model", model.unit},
+                       {"time limit per pipeline", o.limits.time_seconds > 0 ? fmt::format("{} s", o.limits.time_seconds) : "none"},
+                       {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"}};
+  if (!o.chimp_domain.empty())
+    campaign.settings.emplace_back("hand-written CHIMP", o.chimp_domain + " " + o.chimp_problem);
+  size_t in_shard = 0;
+  for (size_t i = 0; i < problems.size(); ++i) in_shard += evaluation::in_shard(i, campaign.shard) ? 1 : 0;
+  evaluation::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, in_shard);
+  evaluation::CampaignRun done = evaluation::run_campaign(problems, *pipelines, campaign, progress);
+  fmt::print("{} problems in this run: {} planned, {} already finished; results: {}/results.csv, report: {}/report.html\n",
+             done.in_shard, done.planned, done.resumed, o.out, o.out);
+  return kPlanFound;
 }
 
 }  // namespace
@@ -136,23 +240,28 @@ void run(const CompareOptions& o) {
 void add_compare_command(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   CLI::App* command = app.add_subcommand(
-      "compare", "Compare SHOP's serial plan, its resource post-pass and CHIMP's plan of one problem");
-  command->add_option("--shop-domain", o->shop_domain, "SHOP domain file(s), then helper files, loaded in order");
-  command->add_option("--shop-problem", o->shop_problem, "SHOP problem file, loaded after the domain");
-  command->add_option("--problem", o->problem, "SHOP problem to plan (needed when the files define several)");
-  command->add_option("--resources", o->resources, "post-pass resource map (see `parallelize --help`)");
-  command->add_option("--durations", o->durations, "durations file overriding the map's");
-  command->add_option("--shop-time-unit", o->shop_time_unit, "label of the map's duration unit, e.g. s");
-  command->add_option("--shop-ms-per-unit", o->shop_ms_per_unit,
-                      "convert the map's durations to ms (e.g. 1000 for seconds) for one axis with CHIMP")
-      ->check(CLI::PositiveNumber);
-  command->add_option("--chimp-domain", o->chimp_domain, "CHIMP domain (.ddl)");
-  command->add_option("--chimp-problem", o->chimp_problem, "CHIMP problem (.pdl)");
-  command->add_option("--format", o->format, "text | markdown | json")
+      "compare",
+      "Compare planners under one model: SHOP2 serial, SHOP2 + post-passes, CHIMP on the translated and on a "
+      "hand-written domain; one problem as a table, or a campaign with --out");
+  command->add_option("files", o->files, "SHOP files loaded in order: domain, helpers, problems");
+  command->add_option("--model", o->model,
+                      "execution model: operator -> resources and durations (today the post-pass map format, "
+                      "durations in seconds; see `parallelize --help`)");
+  command->add_option("--problem", o->problems, "problem(s) to plan (read like Lisp symbols)");
+  command->add_flag("--all-problems", o->all_problems, "plan every problem the files define");
+  command->add_option("--manifest", o->manifest,
+                      "file listing problem files, one a line: PROBLEM-FILE [NAME...] (see docs/evaluation.md)");
+  command->add_option("--chimp-domain", o->chimp_domain, "hand-written CHIMP domain (.ddl) for the `chimp` pipeline");
+  command->add_option("--chimp-problem", o->chimp_problem, "hand-written CHIMP problem (.pdl)");
+  command->add_option("--time-limit", o->limits.time_seconds, "seconds per pipeline and problem (0 = none)");
+  command->add_option("--memory-limit", o->limits.memory_mb, "resident megabytes (0 = none)");
+  command->add_option("--out", o->out, "campaign folder: results.csv, report.md, report.html, plans; resumable");
+  command->add_option("--shard", o->shard, "I/N: plan only problems I, I+N, I+2N, ... (1-based) of the campaign");
+  command->add_option("--merge", o->merge, "join these shard folders of one campaign into --out");
+  command->add_option("--format", o->format, "without --out: text | markdown | json")
       ->check(CLI::IsMember({"text", "markdown", "json"}));
-  command->add_option("--gantt", o->gantt, "write the plans' Gantt charts, stacked, to this SVG file");
-  command->add_option("--time-limit", o->time_limit, "seconds per planner (0 = none)");
-  command->callback([o] { run(*o); });
+  command->add_option("--gantt", o->gantt, "without --out: write the plans' Gantt charts to this SVG file");
+  command->callback([o] { exit_code = run(*o); });
 }
 
 }  // namespace sc::cli

@@ -41,6 +41,8 @@ constexpr std::array<std::string_view, 12> kPalette = {
 constexpr std::array<std::string_view, 6> kValuePalette = {
     "#deebf7", "#fee6ce", "#e5f5e0", "#efedf5", "#fde0ef", "#f7f7c8"};
 
+}  // namespace
+
 std::string xml_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
@@ -57,6 +59,8 @@ std::string xml_escape(std::string_view text) {
   }
   return out;
 }
+
+namespace {
 
 std::string num(double value) { return fmt::format("{:.2f}", value); }
 

@@ -11,11 +11,15 @@
 // earliest end while they still hold at the end of the plan) under a thin strip of the
 // actions that set or end them (class="change"). Same input, same bytes.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "plan/plan.hpp"
 
 namespace sc::plan {
+
+// Text for XML/HTML: '&', '<', '>', '"' and '\'' as entities (also used by the campaign report).
+std::string xml_escape(std::string_view text);
 
 // One plan; `title` (may be empty) is printed above the chart.
 std::string gantt_svg(const Plan& plan, const std::string& title = "");

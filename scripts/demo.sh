@@ -1,18 +1,21 @@
 #!/bin/sh
-# Installs what is missing, builds, and runs the main job on the bundled default: the
-# restaurant comparison (serial SHOP2 plan, post-passed SHOP2 plan, CHIMP plan).
+# Installs what is missing, builds, and runs the main job on the bundled default: every
+# problem of the restaurant domain planned by every pipeline (SHOP2 serial, SHOP2 + post-pass,
+# CHIMP on the translated domain, ...) under one model, written as a campaign report.
 set -eu
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/install-deps.sh"
 "$root/scripts/build.sh" "$root/build" -DSHOPCHIMP_BUILD_TESTS=OFF -DSHOPCHIMP_BUILD_BENCH=OFF
 cd "$root"
 shop=domains/shop2/restaurant
-chimp=domains/chimp/restaurant
-# Serve hot coffee with milk and sugar: SHOP2 serial plan, its post-pass, and CHIMP.
-build/cli/shopchimp compare \
-  --shop-domain "$shop/restaurant.lisp" "$shop/world.lisp" \
-  --shop-problem "$shop/serve-coffee-milk-sugar.lisp" \
-  --resources "$shop/resources.tsv" --shop-ms-per-unit 1000 \
-  --chimp-domain "$chimp/restaurant.ddl" --chimp-problem "$chimp/serve_coffee.pdl" \
-  --gantt restaurant-comparison.svg
-echo "Gantt chart: $root/restaurant-comparison.svg"
+out=restaurant-comparison
+# A fresh report each time (a kept folder would be resumed, not replanned).
+rm -rf "$out"
+build/cli/shopchimp compare "$shop/restaurant.lisp" "$shop/world.lisp" \
+  "$shop/serve-coffee-unknown.lisp" "$shop/serve-coffee-held-blocked.lisp" "$shop/move-object-1.lisp" \
+  "$shop/serve-coffee-1.lisp" "$shop/clear-table-1.lisp" "$shop/serve-lifted-coffee.lisp" \
+  "$shop/move-object-on-tray.lisp" "$shop/serve-coffee-milk-sugar.lisp" \
+  --all-problems --model "$shop/resources.tsv" --time-limit 60 --out "$out"
+echo
+echo "Table: $root/$out/results.csv"
+echo "Report: $root/$out/report.html (also $out/report.md; plans as JSON in $out/problems/)"

@@ -1,0 +1,50 @@
+#pragma once
+// The planners `shopchimp compare` measures, as evaluation pipelines:
+//   shop              SHOP2's first plan, scheduled serially under the model
+//   shop+postpass     that plan after the resource-only post-pass (the thesis's)
+//   shop+causal       that plan after the causally safe post-pass
+//   chimp-translated  CHIMP on the SHOP2 domain translated by translators/ (strict)
+//   chimp-parallel    the same with the translation's --parallel ordering
+//   chimp             CHIMP on a hand-written domain and problem, when given
+// Every SHOP-side duration and resource comes from one model; the translation takes its
+// Duration/ResourceUsage from the same model, so the makespans compare planners. Only the
+// hand-written CHIMP domain brings its own durations (the report says so).
+// Validity: SHOP2's plan and the earliest-start order of each post-passed or translated plan
+// are replayed in SHOP2 (shop::Planner::replay); CHIMP plans are also re-verified by
+// chimp/check (--check).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "evaluation/pipeline.hpp"
+#include "plan/resource_map.hpp"
+#include "support/limits.hpp"
+
+namespace sc::cli {
+
+// Durations and resources of every pipeline. Today: a post-pass resource map (durations in
+// seconds, plan/resource_map.hpp).
+struct TimingModel {
+  std::string path;
+  plan::ResourceMap map;
+  int64_t ms_per_unit = 1000;
+  std::string unit = "s";
+  static TimingModel load(const std::string& path);
+};
+
+struct ChimpFiles {
+  std::string domain;   // .ddl
+  std::string problem;  // .pdl
+};
+
+struct PipelineSettings {
+  const TimingModel* model = nullptr;
+  SearchLimits limits;  // per pipeline and problem
+  // The hand-written CHIMP input per problem name (the `chimp` pipeline runs when non-empty).
+  std::vector<std::pair<std::string, ChimpFiles>> chimp;
+};
+
+std::unique_ptr<evaluation::Pipelines> make_compare_pipelines(const PipelineSettings& settings);
+
+}  // namespace sc::cli
