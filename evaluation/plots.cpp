@@ -18,7 +18,7 @@ constexpr std::array<const char*, 8> kColours = {"#4e79a7", "#f28e2b", "#59a14f"
 constexpr double kLeft = 80;  // room for the y tick labels
 constexpr double kTop = 40;   // room for the legend
 constexpr double kPlotHeight = 240;
-constexpr double kBottom = 110;  // room for rotated problem names / the x label
+constexpr double kBottom = 190;  // room for rotated problem names / the x label
 
 // The pipeline's row when it has a plan.
 const RecordRow* row_of(const ProblemRecord& record, const std::string& pipeline) {
@@ -101,7 +101,7 @@ std::string makespan_plot_svg(const std::vector<ProblemRecord>& records, const s
     double cx = x0 + group / 2 - 7;
     double cy = kTop + kPlotHeight + 10;
     out += fmt::format("<text x=\"{0:.1f}\" y=\"{1:.1f}\" font-size=\"11\" text-anchor=\"end\" "
-                       "transform=\"rotate(-40 {0:.1f} {1:.1f})\">{2}</text>\n",
+                       "transform=\"rotate(-60 {0:.1f} {1:.1f})\">{2}</text>\n",
                        cx, cy, plan::xml_escape(records[r].problem));
   }
   out += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{2:.1f}\" y2=\"{1:.1f}\" stroke=\"black\"/>\n", kLeft,

@@ -101,6 +101,11 @@ std::string markdown_table(const std::vector<std::string>& header, const std::ve
   return out;
 }
 
+// Numbers (and the '-' of a missing one) are right-aligned, text left-aligned.
+bool is_number_cell(const std::string& text) {
+  return text == "-" || (!text.empty() && text.find_first_not_of("0123456789./") == std::string::npos);
+}
+
 std::string html_table(const std::string& css_class, const std::vector<std::string>& header,
                        const std::vector<std::vector<std::string>>& rows) {
   std::string out = fmt::format("<table class=\"{}\">\n<tr>", css_class);
@@ -109,7 +114,7 @@ std::string html_table(const std::string& css_class, const std::vector<std::stri
   for (const auto& row : rows) {
     out += "<tr>";
     for (size_t i = 0; i < row.size(); ++i)
-      out += (i == 0 ? "<td>" : "<td class=\"n\">") + plan::xml_escape(row[i]) + "</td>";
+      out += (is_number_cell(row[i]) ? "<td class=\"n\">" : "<td>") + plan::xml_escape(row[i]) + "</td>";
     out += "</tr>\n";
   }
   return out + "</table>\n";
@@ -161,7 +166,7 @@ std::string report_markdown(const ReportInput& input) {
     out += markdown_table(kResultColumns, rows);
     std::string notes;
     for (const auto& row : record.rows)
-      if (!row.detail.empty()) notes += fmt::format("- {}: {}\n", row.pipeline, row.detail);
+      if (row.status == "ok" && !row.detail.empty()) notes += fmt::format("- {}: {}\n", row.pipeline, row.detail);
     if (!notes.empty()) out += "\n" + notes;
     if (input.plan_files.count(record.problem) != 0)
       out += fmt::format("\n![Gantt charts of {0}]({1}/gantt.svg)\n", record.problem, input.plan_files.at(record.problem));
@@ -202,7 +207,7 @@ std::string report_html(const ReportInput& input) {
     for (const auto& row : record.rows) rows.push_back(result_cells(row));
     out += html_table("results", kResultColumns, rows);
     for (const auto& row : record.rows)
-      if (!row.detail.empty())
+      if (row.status == "ok" && !row.detail.empty())
         out += fmt::format("<p class=\"detail\">{}: {}</p>\n", plan::xml_escape(row.pipeline), plan::xml_escape(row.detail));
     auto svg = input.gantt.find(record.problem);
     if (svg != input.gantt.end() && !svg->second.empty())

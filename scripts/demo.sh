@@ -12,8 +12,8 @@ out=restaurant-comparison
 # A fresh report each time (a kept folder would be resumed, not replanned).
 rm -rf "$out"
 build/cli/shopchimp compare "$shop/restaurant.lisp" "$shop/world.lisp" \
-  "$shop/serve-coffee-unknown.lisp" "$shop/serve-coffee-held-blocked.lisp" "$shop/move-object-1.lisp" \
-  "$shop/serve-coffee-1.lisp" "$shop/clear-table-1.lisp" "$shop/serve-lifted-coffee.lisp" \
+  "$shop/serve-coffee-1.lisp" "$shop/serve-coffee-unknown.lisp" "$shop/serve-coffee-held-blocked.lisp" \
+  "$shop/move-object-1.lisp" "$shop/clear-table-1.lisp" "$shop/serve-lifted-coffee.lisp" \
   "$shop/move-object-on-tray.lisp" "$shop/serve-coffee-milk-sugar.lisp" \
   --all-problems --model "$shop/resources.tsv" --time-limit 60 --out "$out"
 echo

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Installs the Debian packages shopchimp needs, if any is missing.
 set -eu
-packages="g++ cmake make libboost-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev"
+# chromium: tests/evaluation renders the campaign report headless and checks what it shows.
+packages="g++ cmake make libboost-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev chromium"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"

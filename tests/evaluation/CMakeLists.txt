@@ -4,6 +4,7 @@ shopchimp_test(evaluation_tests
   fake_pipelines.cpp
   manifest_test.cpp
   progress_test.cpp
+  report_render_test.cpp
   report_test.cpp
   ../plan/test_support.cpp
 )
