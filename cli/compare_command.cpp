@@ -77,7 +77,7 @@ std::vector<evaluation::ProblemEntry> command_line_problems(const CompareOptions
                             defined.size()));
   }
   std::vector<evaluation::ProblemEntry> out;
-  for (const auto& name : chosen) out.push_back({name, o.files, {}});
+  for (const auto& name : chosen) out.push_back({name, o.files, {}, o.chimp_domain, o.chimp_problem});
   return out;
 }
 
@@ -92,7 +92,7 @@ std::vector<evaluation::ProblemEntry> manifest_problems(const CompareOptions& o)
     std::vector<std::string> own(all.begin() + static_cast<std::ptrdiff_t>(std::min(shared, all.size())), all.end());
     if (line.names.empty()) {
       if (own.empty()) throw Error(fmt::format("{} defines no problem", line.file), line.file_loc);
-      for (const auto& name : own) out.push_back({name, files, line.file_loc});
+      for (const auto& name : own) out.push_back({name, files, line.file_loc, line.chimp_domain, line.chimp_problem});
       continue;
     }
     for (size_t i = 0; i < line.names.size(); ++i) {
@@ -101,7 +101,7 @@ std::vector<evaluation::ProblemEntry> manifest_problems(const CompareOptions& o)
         throw Error(fmt::format("{} defines no problem {} (it defines: {})", line.file, line.names[i],
                                 own.empty() ? std::string("none") : fmt::format("{}", fmt::join(own, ", "))),
                     line.name_locs[i]);
-      out.push_back({*it, files, line.name_locs[i]});
+      out.push_back({*it, files, line.name_locs[i], line.chimp_domain, line.chimp_problem});
     }
   }
   return out;
@@ -196,8 +196,9 @@ int run(const CompareOptions& o) {
   }
   if (o.files.empty()) throw Error("nothing to compare: give the SHOP files (domain, helpers, problems)");
   if (o.model.empty()) throw Error("compare needs --model MODEL: the durations and resources every pipeline uses");
-  if (!o.manifest.empty() && (o.all_problems || !o.problems.empty()))
-    throw Error("--manifest lists the problems: give no --problem or --all-problems with it");
+  if (!o.manifest.empty() && (o.all_problems || !o.problems.empty() || !o.chimp_domain.empty()))
+    throw Error("--manifest lists the problems (and their CHIMP files): give no --problem, --all-problems or "
+                "--chimp-domain with it");
   if (o.chimp_domain.empty() != o.chimp_problem.empty())
     throw Error("the hand-written CHIMP pipeline needs both --chimp-domain and --chimp-problem");
   if (!o.shard.empty() && o.out.empty()) throw Error("--shard needs --out DIR");
@@ -208,11 +209,11 @@ int run(const CompareOptions& o) {
   PipelineSettings settings;
   settings.model = &model;
   settings.limits = o.limits;
-  if (!o.chimp_domain.empty()) {
-    if (problems.size() != 1)
-      throw Error("--chimp-domain/--chimp-problem belong to one SHOP problem: choose it with --problem");
-    settings.chimp.emplace_back(problems.front().name, ChimpFiles{o.chimp_domain, o.chimp_problem});
-  }
+  if (!o.chimp_domain.empty() && problems.size() != 1)
+    throw Error("--chimp-domain/--chimp-problem belong to one SHOP problem: choose it with --problem, or give "
+                "them per problem file in a --manifest");
+  settings.hand_written_chimp = std::any_of(problems.begin(), problems.end(),
+                                            [](const evaluation::ProblemEntry& p) { return !p.chimp_domain.empty(); });
   auto pipelines = make_compare_pipelines(settings);
   if (o.out.empty()) return print_comparison(problems, *pipelines, o, model);
 
@@ -224,8 +225,6 @@ int run(const CompareOptions& o) {
                        {"time unit of the model", model.unit},
                        {"time limit per pipeline", o.limits.time_seconds > 0 ? fmt::format("{} s", o.limits.time_seconds) : "none"},
                        {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"}};
-  if (!o.chimp_domain.empty())
-    campaign.settings.emplace_back("hand-written CHIMP", o.chimp_domain + " " + o.chimp_problem);
   size_t in_shard = 0;
   for (size_t i = 0; i < problems.size(); ++i) in_shard += evaluation::in_shard(i, campaign.shard) ? 1 : 0;
   evaluation::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, in_shard);

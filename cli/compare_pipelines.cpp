@@ -243,7 +243,7 @@ class ComparePipelines : public evaluation::Pipelines {
 
   [[nodiscard]] std::vector<std::string> names() const override {
     std::vector<std::string> out = {"shop", "shop+postpass", "shop+causal", "chimp-translated", "chimp-parallel"};
-    if (!settings_.chimp.empty()) out.emplace_back("chimp");
+    if (settings_.hand_written_chimp) out.emplace_back("chimp");
     return out;
   }
 
@@ -262,9 +262,9 @@ class ComparePipelines : public evaluation::Pipelines {
     out.pipelines.push_back(translated(shop));
     out.pipelines.push_back(
         unavailable("chimp-parallel", "the parallel translation (translate --parallel) is not built yet"));
-    if (!settings_.chimp.empty()) {
+    if (settings_.hand_written_chimp) {
       starting("chimp");
-      out.pipelines.push_back(hand_written(entry.name));
+      out.pipelines.push_back(hand_written(entry));
     }
     return out;
   }
@@ -295,20 +295,18 @@ class ComparePipelines : public evaluation::Pipelines {
     return r;
   }
 
-  PipelineResult hand_written(const std::string& problem_name) {
+  PipelineResult hand_written(const evaluation::ProblemEntry& entry) {
     PipelineResult r;
     r.pipeline = "chimp";
-    auto files = std::find_if(settings_.chimp.begin(), settings_.chimp.end(),
-                              [&](const auto& entry) { return entry.first == problem_name; });
-    if (files == settings_.chimp.end()) {
+    if (entry.chimp_domain.empty()) {
       r.outcome = Outcome::Unavailable;
       r.detail = "no hand-written CHIMP problem given for this problem";
       return r;
     }
     guarded(r, [&] {
       auto start = Clock::now();
-      chimp::Domain domain = chimp::load_domain(files->second.domain);
-      chimp::Problem problem = chimp::load_problem(files->second.problem, domain);
+      chimp::Domain domain = chimp::load_domain(entry.chimp_domain);
+      chimp::Problem problem = chimp::load_problem(entry.chimp_problem, domain);
       chimp_plan(r, domain, problem, settings_.limits, start);
       r.detail += "; durations from the hand-written domain, not the model";
     });

@@ -33,16 +33,12 @@ struct TimingModel {
   static TimingModel load(const std::string& path);
 };
 
-struct ChimpFiles {
-  std::string domain;   // .ddl
-  std::string problem;  // .pdl
-};
-
 struct PipelineSettings {
   const TimingModel* model = nullptr;
   SearchLimits limits;  // per pipeline and problem
-  // The hand-written CHIMP input per problem name (the `chimp` pipeline runs when non-empty).
-  std::vector<std::pair<std::string, ChimpFiles>> chimp;
+  // Adds the `chimp` pipeline: CHIMP on each problem's hand-written domain and problem
+  // (ProblemEntry::chimp_domain / chimp_problem; a problem without them gets "unavailable").
+  bool hand_written_chimp = false;
 };
 
 std::unique_ptr<evaluation::Pipelines> make_compare_pipelines(const PipelineSettings& settings);

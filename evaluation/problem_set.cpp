@@ -34,6 +34,18 @@ std::vector<Field> fields_of(std::string_view line, size_t line_offset) {
   return out;
 }
 
+// `text` resolved against the manifest's folder; sc::Error at `loc` unless it is a file.
+std::string existing_file(const std::filesystem::path& folder, const std::string& text, const std::string& what,
+                          SourceLoc loc) {
+  std::filesystem::path path(text);
+  if (path.is_relative()) path = folder / path;
+  std::string resolved = path.lexically_normal().string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(fmt::format("expected {} but '{}' is not a readable file", what, resolved), loc);
+  return resolved;
+}
+
 }  // namespace
 
 std::vector<ManifestLine> read_manifest(uint32_t file) {
@@ -51,15 +63,19 @@ std::vector<ManifestLine> read_manifest(uint32_t file) {
     if (fields.empty()) continue;
     ManifestLine line;
     line.file_loc = sources.locate(file, fields[0].offset);
-    std::filesystem::path path(fields[0].text);
-    if (path.is_relative()) path = folder / path;
-    line.file = path.lexically_normal().string();
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-      throw Error(fmt::format("expected a SHOP problem file but '{}' is not a readable file", line.file), line.file_loc);
+    line.file = existing_file(folder, fields[0].text, "a SHOP problem file", line.file_loc);
     std::map<std::string, SourceLoc> seen;
     for (size_t i = 1; i < fields.size(); ++i) {
       SourceLoc loc = sources.locate(file, fields[i].offset);
+      if (size_t eq = fields[i].text.find('='); eq != std::string::npos) {
+        std::string key = fields[i].text.substr(0, eq);
+        std::string* target = key == "chimp-domain" ? &line.chimp_domain : key == "chimp-problem" ? &line.chimp_problem : nullptr;
+        if (target == nullptr)
+          throw Error(fmt::format("expected chimp-domain=FILE or chimp-problem=FILE but found '{}'", fields[i].text), loc);
+        SourceLoc value_loc = sources.locate(file, fields[i].offset + eq + 1);
+        *target = existing_file(folder, fields[i].text.substr(eq + 1), "a CHIMP " + key.substr(6) + " file", value_loc);
+        continue;
+      }
       std::string key = fields[i].text;
       for (char& c : key) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
       if (auto [it, fresh] = seen.emplace(key, loc); !fresh)
@@ -69,6 +85,8 @@ std::vector<ManifestLine> read_manifest(uint32_t file) {
       line.names.push_back(fields[i].text);
       line.name_locs.push_back(loc);
     }
+    if (line.chimp_domain.empty() != line.chimp_problem.empty())
+      throw Error("expected both chimp-domain=FILE and chimp-problem=FILE, or neither", line.file_loc);
     out.push_back(std::move(line));
   }
   return out;

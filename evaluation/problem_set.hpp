@@ -4,10 +4,11 @@
 // the shard of them one run plans.
 //
 // Manifest format (text, one problem file a line, '#' to the end of a line is a comment):
-//   PROBLEM-FILE [PROBLEM-NAME...]
+//   PROBLEM-FILE [PROBLEM-NAME...] [chimp-domain=DDL chimp-problem=PDL]
 // PROBLEM-FILE is relative to the manifest's folder (or absolute) and is loaded after the
 // campaign's SHOP files; without names, every problem it defines is planned, in definition
-// order. Fields are separated by blanks.
+// order. The optional pair names a hand-written CHIMP domain and problem for the line's
+// problems (the `chimp` pipeline), relative like PROBLEM-FILE. Fields are separated by blanks.
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -20,6 +21,8 @@ struct ProblemEntry {
   std::string name;                // as printed by the loader, e.g. SERVE-COFFEE-1: the row key
   std::vector<std::string> files;  // SHOP files to load, in order
   SourceLoc loc;                   // manifest field naming it (unknown for the command line)
+  std::string chimp_domain;        // hand-written CHIMP input, both or neither
+  std::string chimp_problem;
 };
 
 // A manifest line before its problems are known.
@@ -28,10 +31,13 @@ struct ManifestLine {
   SourceLoc file_loc;
   std::vector<std::string> names;  // empty = every problem of the file
   std::vector<SourceLoc> name_locs;
+  std::string chimp_domain;  // resolved paths, both or neither
+  std::string chimp_problem;
 };
 
 // Reads a manifest registered in SourceManager::global(). sc::Error "file:line:col: ..." for a
-// problem file that does not exist or a line listing one name twice.
+// file that does not exist, a line listing one name twice, an unknown KEY=VALUE field, or
+// only one of chimp-domain / chimp-problem.
 std::vector<ManifestLine> read_manifest(uint32_t file);
 std::vector<ManifestLine> load_manifest(const std::string& path);
 

@@ -132,6 +132,24 @@ TEST_F(CompareCli, AManifestCampaignPlansItsProblems) {
   EXPECT_NE(csv.find("SERVE-COFFEE-UNKNOWN,shop,2,"), std::string::npos) << csv;
 }
 
+TEST_F(CompareCli, AManifestLineCanBringAHandWrittenChimpProblem) {
+  const std::string chimp = std::string(SHOPCHIMP_SOURCE_DIR) + "/domains/chimp/restaurant";
+  std::string manifest = write("chimp.manifest", shop + "/serve-coffee-milk-sugar.lisp chimp-domain=" + chimp +
+                                                     "/restaurant.ddl chimp-problem=" + chimp + "/serve_coffee.pdl\n" +
+                                                     shop + "/serve-coffee-unknown.lisp\n");
+  std::string out = (dir_ / "m").string();
+  ASSERT_EQ(run("compare " + files({}) + " --manifest " + manifest + " --out " + out), 0) << err_;
+  std::string csv = read_file(out + "/results.csv");
+  // The hand-written domain's own plan (37 actions, chimp --check passes) beside SHOP2's 41.
+  EXPECT_NE(csv.find("SERVE-COFFEE-MILK-SUGAR,shop,41,380000,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("SERVE-COFFEE-MILK-SUGAR,chimp,37,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",yes,ok\nSERVE-COFFEE-UNKNOWN,shop,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("SERVE-COFFEE-UNKNOWN,chimp,-,-,-,-,unavailable: no hand-written CHIMP problem"), std::string::npos)
+      << csv;
+  EXPECT_NE(read_file(out + "/report.md").find("durations from the hand-written domain, not the model"),
+            std::string::npos);
+}
+
 TEST_F(CompareCli, UsageErrors) {
   EXPECT_EQ(run("compare"), 2);
   EXPECT_NE(err_.find("nothing to compare"), std::string::npos) << err_;

@@ -46,7 +46,7 @@ ProblemResult FakePipelines::run(const ProblemEntry& problem, const std::functio
 
 std::vector<ProblemEntry> fake_problems(int count) {
   std::vector<ProblemEntry> out;
-  for (int i = 1; i <= count; ++i) out.push_back({"P" + std::to_string(i), {}, {}});
+  for (int i = 1; i <= count; ++i) out.push_back({"P" + std::to_string(i), {}, {}, {}, {}});
   return out;
 }
 

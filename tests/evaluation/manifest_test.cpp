@@ -63,6 +63,25 @@ TEST_F(ManifestTest, AMissingProblemFileIsReportedAtItsField) {
   EXPECT_NE(error_of("problems\n").find(":1:1: error: expected a SHOP problem file"), std::string::npos);
 }
 
+TEST_F(ManifestTest, HandWrittenChimpFilesPerLine) {
+  std::ofstream(dir_ / "problems/a.ddl") << "";
+  std::ofstream(dir_ / "problems/a.pdl") << "";
+  auto lines = read_manifest(manifest("problems/a.lisp A chimp-domain=problems/a.ddl chimp-problem=problems/a.pdl\n"));
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].names, (std::vector<std::string>{"A"}));
+  EXPECT_EQ(lines[0].chimp_domain, (dir_ / "problems/a.ddl").string());
+  EXPECT_EQ(lines[0].chimp_problem, (dir_ / "problems/a.pdl").string());
+  EXPECT_NE(error_of("problems/a.lisp chimp-domain=problems/a.ddl\n")
+                .find(":1:1: error: expected both chimp-domain=FILE and chimp-problem=FILE, or neither"),
+            std::string::npos);
+  EXPECT_NE(error_of("problems/a.lisp chimp-domain=problems/a.ddl chimp-problem=nope.pdl\n")
+                .find(":1:59: error: expected a CHIMP problem file but '"),
+            std::string::npos)
+      << error_of("problems/a.lisp chimp-domain=problems/a.ddl chimp-problem=nope.pdl\n");
+  EXPECT_NE(error_of("problems/a.lisp colour=red\n").find(":1:17: error: expected chimp-domain=FILE or chimp-problem=FILE but found 'colour=red'"),
+            std::string::npos);
+}
+
 TEST_F(ManifestTest, ANameListedTwiceOnALineIsReportedAtTheSecond) {
   std::string error = error_of("problems/a.lisp x y X\n");
   EXPECT_NE(error.find("campaign.manifest:1:21: error: problem X is listed twice on this line (first at column 17)"),
@@ -74,7 +93,7 @@ TEST_F(ManifestTest, TwoEntriesWithOneNameAreRefusedAtTheSecond) {
   uint32_t file = manifest("problems/a.lisp\nproblems/b.lisp\n");
   SourceLoc first{file, 1, 1};
   SourceLoc second{file, 2, 1};
-  std::vector<ProblemEntry> entries = {{"A", {}, first}, {"A", {}, second}};
+  std::vector<ProblemEntry> entries = {{"A", {}, first, {}, {}}, {"A", {}, second, {}, {}}};
   try {
     check_unique_names(entries);
     FAIL() << "duplicate accepted";
@@ -84,8 +103,8 @@ TEST_F(ManifestTest, TwoEntriesWithOneNameAreRefusedAtTheSecond) {
         << e.render();
   }
   // Names that would share a plan folder count as the same.
-  EXPECT_THROW(check_unique_names({{"A/B", {}, {}}, {"A_B", {}, {}}}), Error);
-  EXPECT_NO_THROW(check_unique_names({{"A", {}, {}}, {"B", {}, {}}}));
+  EXPECT_THROW(check_unique_names({{"A/B", {}, {}, {}, {}}, {"A_B", {}, {}, {}, {}}}), Error);
+  EXPECT_NO_THROW(check_unique_names({{"A", {}, {}, {}, {}}, {"B", {}, {}, {}, {}}}));
 }
 
 TEST(FileStem, KeepsSafeCharactersOnly) {
