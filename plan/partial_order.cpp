@@ -132,7 +132,7 @@ size_t for_each_linearisation(size_t n, const Edges& edges, const std::function<
   return visited;
 }
 
-std::vector<int> earliest_start_order(const Plan& plan) {
+std::vector<int> order_by_earliest_start(const Plan& plan) {
   std::vector<int> order(plan.actions.size());
   std::iota(order.begin(), order.end(), 0);
   auto start = [&](int i) { return plan.actions[static_cast<size_t>(i)].time ? plan.actions[static_cast<size_t>(i)].time->earliest_start : 0; };

@@ -8,7 +8,7 @@ namespace sc::shop {
 
 OrderCheck check_order(PlanReplayer& replayer, const plan::Plan& parallel, size_t samples, uint64_t seed) {
   OrderCheck check;
-  check.earliest_start_replays = replayer.replays(plan::earliest_start_order(parallel), &check.earliest_start_failure);
+  check.earliest_start_replays = replayer.replays(plan::order_by_earliest_start(parallel), &check.earliest_start_failure);
   std::mt19937_64 rng(seed);
   for (size_t k = 0; k < samples; ++k) {
     std::string why;
