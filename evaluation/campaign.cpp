@@ -151,6 +151,7 @@ std::string plan_problem_isolated(const ProblemEntry& entry, Pipelines& pipeline
     r.pipeline = name;
     r.outcome = Outcome::Error;
     r.detail = "the planning process " + how;
+    r.measured = false;
     died.pipelines.push_back(std::move(r));
   }
   store_problem(dir, died);

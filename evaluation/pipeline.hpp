@@ -30,6 +30,7 @@ struct PipelineResult {
   std::string detail;              // why it failed, or how validity was decided; one line
   std::optional<plan::Plan> plan;  // times in ms, present when outcome == Plan
   double planning_ms = 0;          // measured, including the stages it builds on
+  bool measured = true;            // false: no planning time to report (unavailable, crashed)
   Validity valid = Validity::Unchecked;
   // "ok" or "<word>: <detail>" for the other outcomes.
   [[nodiscard]] std::string status() const;

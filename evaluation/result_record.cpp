@@ -78,7 +78,7 @@ ProblemRecord make_record(const ProblemResult& result) {
     row.status = one_line(r.status());
     row.detail = one_line(r.detail);
     row.valid = validity_word(r.valid);
-    if (r.outcome != Outcome::Unavailable) row.planning_ms = fmt::format("{:.1f}", r.planning_ms);
+    if (r.measured && r.outcome != Outcome::Unavailable) row.planning_ms = fmt::format("{:.1f}", r.planning_ms);
     if (r.plan) {
       plan::PlanSummary summary = plan::summarize(*r.plan);
       row.actions = std::to_string(summary.actions);

@@ -32,8 +32,10 @@ class CampaignTest : public ::testing::Test {
     fs::remove_all(root_);
   }
 
-  CampaignRun run(test::FakePipelines& pipelines, const std::string& dir, int problems, Shard shard = {}) {
+  CampaignRun run(test::FakePipelines& pipelines, const std::string& dir, int problems, Shard shard = {},
+                  bool isolate = false) {
     CampaignOptions options;
+    options.isolate = isolate;
     options.out = (root_ / dir).string();
     options.shard = shard;
     options.settings = {{"model", "fake"}};
@@ -136,6 +138,23 @@ TEST_F(CampaignTest, RefusesAFolderOfAnotherCampaign) {
   test::FakePipelines c;
   run(c, "other", 3);
   EXPECT_THROW(merge_campaigns({(root_ / "out").string(), (root_ / "other").string()}, (root_ / "m").string()), Error);
+}
+
+TEST_F(CampaignTest, IsolatedProblemsAreIndependentAndACrashCostsOneProblem) {
+  test::FakePipelines reference;
+  run(reference, "fresh", 3);
+  test::FakePipelines pipelines;
+  EXPECT_EQ(run(pipelines, "isolated", 3, {}, true).planned, 3u);
+  // Planned in child processes: the parent saw none of it, and the folder is the same.
+  EXPECT_TRUE(pipelines.runs.empty());
+  EXPECT_EQ(file("isolated", "results.csv"), file("fresh", "results.csv"));
+
+  test::FakePipelines crashing;
+  crashing.crash_on = "P2";
+  EXPECT_EQ(run(crashing, "crash", 3, {}, true).planned, 3u);
+  std::string csv = file("crash", "results.csv");
+  EXPECT_NE(csv.find("P2,serial,-,-,-,-,error: the planning process killed by signal 6\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("P3,serial,3,30,3.0,yes,ok\n"), std::string::npos) << csv;
 }
 
 TEST(Shard, ParsesIOfNAndRejectsTheRest) {

@@ -1,5 +1,6 @@
 #include "fake_pipelines.hpp"
 
+#include <cstdlib>
 #include <string>
 
 namespace sc::evaluation::test {
@@ -29,17 +30,18 @@ ProblemResult FakePipelines::run(const ProblemEntry& problem, const std::functio
   int planned = 0;
   for (const auto& [name, count] : runs) planned += count;
   if (planned == interrupt_at) throw Interrupted();
+  if (problem.name == crash_on) std::abort();
   ++runs[problem.name];
   int n = std::stoi(problem.name.substr(1));
   ProblemResult out;
   out.problem = problem.name;
   out.size = static_cast<size_t>(n) * 3;
   starting("serial");
-  PipelineResult serial{"serial", Outcome::Plan, "replays", chains(n, 1), 1.0 * n, Validity::Yes};
+  PipelineResult serial{"serial", Outcome::Plan, "replays", chains(n, 1), 1.0 * n, true, Validity::Yes};
   starting("half");
-  PipelineResult half{"half", Outcome::Plan, "", chains(n, 2), 2.0 * n, n % 2 == 0 ? Validity::Yes : Validity::No};
+  PipelineResult half{"half", Outcome::Plan, "", chains(n, 2), 2.0 * n, true, n % 2 == 0 ? Validity::Yes : Validity::No};
   starting("none");
-  PipelineResult none{"none", Outcome::NoPlan, "never plans", std::nullopt, 0.5, Validity::Unchecked};
+  PipelineResult none{"none", Outcome::NoPlan, "never plans", std::nullopt, 0.5, true, Validity::Unchecked};
   out.pipelines = {serial, half, none};
   return out;
 }

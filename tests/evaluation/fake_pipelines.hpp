@@ -26,6 +26,7 @@ class FakePipelines : public Pipelines {
 
   std::map<std::string, int> runs;  // problem -> how often it was planned
   int interrupt_at = -1;            // throw Interrupted when this many problems have been planned
+  std::string crash_on;             // abort() the process while planning this problem
 };
 
 std::vector<ProblemEntry> fake_problems(int count);
