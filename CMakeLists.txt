@@ -28,6 +28,7 @@ add_subdirectory(plan)         # the one plan model + validation, Gantt, JSON, I
 add_subdirectory(shop)         # SHOP2/SHOP3-compatible HTN engine
 add_subdirectory(chimp)        # CHIMP hierarchical hybrid meta-CSP planner
 add_subdirectory(translators)  # SHOP2 -> CHIMP, plan post-pass
+add_subdirectory(generators)   # seeded RACE and DWR problems like the thesis's evaluation
 add_subdirectory(cli)          # the shopchimp program
 
 if(SHOPCHIMP_BUILD_TESTS)

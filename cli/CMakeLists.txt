@@ -1,6 +1,7 @@
 add_executable(shopchimp
   chimp_command.cpp
   compare_command.cpp
+  generate_command.cpp
   main.cpp
   output_file.cpp
   parallelize_command.cpp
@@ -11,5 +12,5 @@ add_executable(shopchimp
   validate_command.cpp
 )
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shopchimp PRIVATE sc_shop sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators CLI11::CLI11 fmt::fmt)
+target_link_libraries(shopchimp PRIVATE sc_shop sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_generators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)

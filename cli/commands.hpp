@@ -17,5 +17,6 @@ void add_chimp_command(CLI::App& app);
 void add_shop_command(CLI::App& app);
 void add_validate_command(CLI::App& app);
 void add_translate_command(CLI::App& app);
+void add_generate_command(CLI::App& app);
 
 }  // namespace sc::cli

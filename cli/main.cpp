@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   sc::cli::add_shop_command(app);
   sc::cli::add_validate_command(app);
   sc::cli::add_translate_command(app);
+  sc::cli::add_generate_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
