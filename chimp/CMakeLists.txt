@@ -4,6 +4,7 @@ shopchimp_library(sc_chimp
   heuristics/value_ordering.cpp
   meta/guess_ordering.cpp
   meta/htn_expansion.cpp
+  meta/htn_lookahead.cpp
   meta/htn_meta_constraint.cpp
   meta/htn_schema.cpp
   meta/move_duration.cpp

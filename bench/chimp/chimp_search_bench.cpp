@@ -1,8 +1,9 @@
 // Benchmarks the CHIMP search on every problem of the oracle's results.tsv in its recorded
 // configuration. `--oracle-table` instead prints one line per problem with our result next
 // to Java's (status, operators, makespan, time, speed-up) and the median speed-up:
-//   chimp_search_bench --oracle-table [LIMIT_SECONDS [FILTER]]
-// FILTER keeps the rows whose "config problem" contains it.
+//   chimp_search_bench [--no-lookahead] --oracle-table [LIMIT_SECONDS [FILTER]]
+// FILTER keeps the rows whose "config problem" contains it. --no-lookahead searches without
+// the HTN look-ahead (the state before it existed), for before/after tables in one build.
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 
@@ -17,10 +18,12 @@
 namespace {
 
 const std::string kOracle = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/chimp";
+bool lookahead = true;
 
 sc::chimp::search::PlannerOptions options_for(const sc::bench::OracleRow& row, double time_limit) {
   auto options = sc::chimp::search::oracle_options(row.config, kOracle + "/move_duration_lookup.tsv");
   options.limits.time_seconds = time_limit;
+  options.lookahead = lookahead;
   return options;
 }
 
@@ -122,6 +125,9 @@ void register_benchmarks() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--no-lookahead") == 0) lookahead = false;
+  }
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--oracle-table") == 0) {
       double limit = i + 1 < argc ? std::atof(argv[i + 1]) : 60.0;

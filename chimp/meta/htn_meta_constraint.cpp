@@ -5,6 +5,8 @@
 
 #include <algorithm>
 
+#include "chimp/meta/htn_lookahead.hpp"
+
 namespace sc::chimp::meta {
 namespace {
 
@@ -300,7 +302,9 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<Candidate> candidates;
+  bool some_ready_task_is_stuck = false;
   for (FluentId task : ready) {
+    size_t before = candidates.size();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     size_t first = candidates.size();
     add_schema_candidates(net, domain_, task, candidates);
@@ -319,7 +323,9 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
                        candidates.end());
       if (candidates.size() == first) return search::Resolvers{};
     }
+    if (candidates.size() == before) some_ready_task_is_stuck = true;
   }
+  if (some_ready_task_is_stuck && options_.lookahead && some_task_is_hopeless(net)) return search::Resolvers{};
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
     return options_.ordering.prefers(a.keys, b.keys);
   });
@@ -327,6 +333,15 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   out.reserve(candidates.size());
   for (Candidate& c : candidates) out.push_back(std::move(c.resolver));
   return out;
+}
+
+bool HtnMetaConstraint::some_task_is_hopeless(const Network& net) const {
+  HtnLookahead lookahead(net, domain_, options_.unification, options_.planned_elsewhere);
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto id = static_cast<FluentId>(i);
+    if (net.fluent(id).is_task() && !net.fluent(id).planned() && !lookahead.may_be_planned(id)) return true;
+  }
+  return false;
 }
 
 // Without unification every unplanned task must eventually be planned by one of its schemas.

@@ -18,6 +18,11 @@
 // applications only ever shrink) and none of its applications is consistent. Such a ready
 // task keeps only the applications after which no task is in that state. This is what the
 // original lacks: it would go on planning every other goal before noticing.
+//
+// In every mode, when a ready task has no meta-value at this node, the look-ahead of
+// htn_lookahead.hpp asks whether any extension of the network could still plan each
+// unplanned task; if one can never be planned the meta-variable is a dead end. The test only
+// cuts subtrees without a solution, so the first plan found is the same as without it.
 #include "chimp/heuristics/value_ordering.hpp"
 #include "chimp/meta/htn_schema.hpp"
 #include "chimp/search/meta_constraint.hpp"
@@ -27,6 +32,10 @@ namespace sc::chimp::meta {
 struct HtnOptions {
   bool unification = false;
   heuristics::ValueOrdering ordering;
+  // Task names another meta-constraint may plan (route planning's navigate); the
+  // look-ahead never declares such a task hopeless.
+  std::vector<SymbolId> planned_elsewhere;
+  bool lookahead = true;
 };
 
 class HtnMetaConstraint : public search::MetaConstraint {
@@ -40,6 +49,8 @@ class HtnMetaConstraint : public search::MetaConstraint {
 
  private:
   [[nodiscard]] bool some_task_is_unplannable(network::Network& net, std::span<const network::FluentId> ready) const;
+  // Some unplanned task can never be planned in any extension (HtnLookahead).
+  [[nodiscard]] bool some_task_is_hopeless(const network::Network& net) const;
 
   const CompiledDomain& domain_;
   HtnOptions options_;

@@ -134,8 +134,11 @@ std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
         out.push_back(std::make_unique<meta::RoutePlanningMetaConstraint>(*navigate, *connected, *move));
       }
     } else if (group == "htn") {
-      out.push_back(std::make_unique<meta::HtnMetaConstraint>(
-          compiled_, meta::HtnOptions{options_.htn_unification, options_.ordering}));
+      meta::HtnOptions htn{options_.htn_unification, options_.ordering, {}, options_.lookahead};
+      if (options_.route_planning) {
+        if (auto navigate = symbol("navigate")) htn.planned_elsewhere.push_back(*navigate);
+      }
+      out.push_back(std::make_unique<meta::HtnMetaConstraint>(compiled_, std::move(htn)));
     } else {
       throw Error(fmt::format("unknown meta-constraint group '{}': expected statevars, resources, guess, "
                               "moveduration, routes or htn",

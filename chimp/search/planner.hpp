@@ -37,6 +37,9 @@ struct PlannerOptions {
   SearchLimits limits;
   std::vector<std::string> order = default_order();
   bool trace = false;  // every meta-value tried, to stderr
+  // The HTN look-ahead (meta/htn_lookahead.hpp); off only to measure what it saves, since
+  // it never changes the plan found.
+  bool lookahead = true;
 };
 
 class Planner {

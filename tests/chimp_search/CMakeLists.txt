@@ -1,11 +1,12 @@
 shopchimp_test(chimp_search_test
   coffee_test.cpp
   insertion_test.cpp
+  lookahead_test.cpp
   meta_constraints_test.cpp
   oracle_test.cpp
   search_units_test.cpp
   state_timelines_test.cpp
   test_paths.cpp
 )
-target_link_libraries(chimp_search_test PRIVATE sc_chimp sc_plan)
+target_link_libraries(chimp_search_test PRIVATE sc_chimp sc_plan sc_generators)
 target_include_directories(chimp_search_test PRIVATE ${PROJECT_SOURCE_DIR})

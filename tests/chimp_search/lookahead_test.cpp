@@ -1,0 +1,98 @@
+// The HTN look-ahead cuts only subtrees without a plan: with and without it the search finds
+// the same plan (same actions, same windows), and on generated RACE problems without
+// guess-ordering it visits far fewer meta-values.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "chimp/model/load.hpp"
+#include "chimp/search/plan_export.hpp"
+#include "chimp/search/run_problem.hpp"
+#include "generators/race_problem.hpp"
+#include "plan/plan_text.hpp"
+#include "tests/chimp_search/test_paths.hpp"
+
+namespace sc::chimp {
+namespace {
+
+struct Outcome {
+  bool found = false;
+  std::vector<std::string> actions;  // "(!op args) [[est, lst], [eet, let]]"
+  uint64_t meta_values = 0;
+};
+
+Outcome solve(const std::string& ddl, const std::string& pdl, search::PlannerOptions options) {
+  Domain domain = load_domain(ddl);
+  Problem problem = load_problem(pdl, domain);
+  search::Planner planner(domain, problem, std::move(options));
+  Outcome out;
+  out.found = planner.plan();
+  out.meta_values = planner.search().stats().meta_values;
+  if (!out.found) return out;
+  for (const plan::Action& a : search::export_plan(planner, false).actions) {
+    out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
+                                      a.time->latest_start, a.time->earliest_end, a.time->latest_end));
+  }
+  return out;
+}
+
+search::PlannerOptions race_options(bool guess_ordering, bool lookahead) {
+  search::PlannerOptions o;
+  o.htn_unification = true;
+  o.guess_ordering = guess_ordering;
+  o.move_durations = meta::MoveDurationTable::load(test::kOracle + "/move_duration_lookup.tsv");
+  o.lookahead = lookahead;
+  o.limits.time_seconds = 60;
+  return o;
+}
+
+TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  uint64_t with = 0;
+  uint64_t without = 0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    auto problem = generators::generate_race(seed, 2);
+    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
+    for (bool guess : {true, false}) {
+      Outcome on = solve(ddl, pdl, race_options(guess, true));
+      Outcome off = solve(ddl, pdl, race_options(guess, false));
+      ASSERT_TRUE(on.found && off.found) << problem.name;
+      EXPECT_EQ(on.actions, off.actions) << problem.name << (guess ? " guess-ordering" : "");
+      EXPECT_LE(on.meta_values, off.meta_values) << problem.name;
+      if (!guess) {
+        with += on.meta_values;
+        without += off.meta_values;
+      }
+    }
+  }
+  // Measured: 137 + 157 + ... against 28205 + 28057 + ... (seeds 2 and 3 thrash without it).
+  EXPECT_LT(with * 10, without);
+}
+
+TEST(Lookahead, SamePlanOnTheOracleCoffeeAndDwrProblems) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  struct Case {
+    std::string domain, problem, config;
+  };
+  const std::vector<Case> cases = {
+      {"ordered_domain.ddl", "test_m_serve_coffee_problem_1.pdl", "cli"},
+      {"ordered_domain.ddl", "test_m_get_object_w_arm_2.pdl", "test"},
+      {"dwr/dwr_resources2.ddl", "dwr/comp_problems/dwr_problem_0.pdl", "evaldwr"},
+  };
+  for (const Case& c : cases) {
+    auto options = search::oracle_options(c.config, test::kOracle + "/move_duration_lookup.tsv");
+    options.limits.time_seconds = 60;
+    std::string ddl = test::kInputs + "/domains/" + c.domain;
+    std::string pdl = c.problem.starts_with("dwr/") ? test::kInputs + "/domains/" + c.problem
+                                                    : test::kInputs + "/problems/" + c.problem;
+    Outcome on = solve(ddl, pdl, options);
+    options.lookahead = false;
+    Outcome off = solve(ddl, pdl, options);
+    EXPECT_EQ(on.found, off.found) << c.problem;
+    EXPECT_EQ(on.actions, off.actions) << c.problem;
+    EXPECT_LE(on.meta_values, off.meta_values) << c.problem;
+  }
+}
+
+}  // namespace
+}  // namespace sc::chimp
