@@ -11,7 +11,7 @@ namespace sc::generators {
 namespace {
 
 const std::vector<std::string> kSourcePiles = {"p11", "p12", "p21", "p22"};
-constexpr size_t kMaxStack = 6;
+constexpr size_t kMaxStack = 5;
 
 // Static part of the comp_problems world: docks, waypoints, cranes, piles.
 constexpr const char* kWorld = R"((Instances Robot r1 r2)
@@ -60,8 +60,10 @@ DwrProblem generate_dwr(uint64_t seed, int tasks) {
     p.stacks.push_back({pile, std::move(stack)});
   }
   random.shuffle(all);
-  for (int i = 0; i < tasks; ++i) {
-    bool first_robot = random.below(2) == 0;
+  // The robots take turns, as in the comp_problems, so that both share the work and the
+  // plan fits the thesis's 600 s horizon.
+  bool first_robot = random.below(2) == 0;
+  for (int i = 0; i < tasks; ++i, first_robot = !first_robot) {
     p.tasks.push_back({first_robot ? "r1" : "r2", all[static_cast<size_t>(i)], first_robot ? "p3" : "p4"});
   }
   return p;

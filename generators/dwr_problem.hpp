@@ -2,9 +2,9 @@
 // Seeded DWR problems like the thesis's Table C.1 (CHIMP's comp_problems): K robot_bring
 // tasks without ordering in the dock-worker world of those problems (two robots, four docks
 // with a crane each, six waypoints, six piles). Containers start stacked on p12 (dock d1,
-// named c11, c12, ... bottom first) and p22 (dock d2, c21, ...); p11 and p21 stay empty for
-// uncovering. Robot r1 starts on d3 and brings to its pile p3, r2 starts on d4 and brings
-// to p4, as in the comp_problems. Written as a CHIMP problem for dwr_resources2.ddl (thesis
+// named c11, c12, ... bottom first) and p22 (dock d2, c21, ...), two to five each; p11 and
+// p21 stay empty for uncovering. Robot r1 starts on d3 and brings to its pile p3, r2 starts
+// on d4 and brings to p4, and the robots take turns, as in the comp_problems. Written as a CHIMP problem for dwr_resources2.ddl (thesis
 // D.2) and dwr.ddl; no SHOP2 DWR domain exists to write a SHOP2 form for.
 #include <cstdint>
 #include <string>

@@ -11,8 +11,8 @@ using network::kNoFluent;
 using Values = std::optional<std::vector<SymbolId>>;
 
 // Past these sizes the analysis stops and assumes every task may still be planned.
-constexpr size_t kMaxPatterns = 20000;
-constexpr int kMaxRounds = 64;
+constexpr size_t kMaxPatterns = 4000;
+constexpr int kMaxRounds = 16;
 
 Values intersect(const Values& a, const Values& b) {
   if (!a) return b;
@@ -42,7 +42,20 @@ bool empty(const Values& v) { return v && v->empty(); }
 
 bool contains(const Values& v, SymbolId s) { return !v || std::binary_search(v->begin(), v->end(), s); }
 
-bool overlaps(const Values& a, const Values& b) { return !empty(intersect(a, b)); }
+bool overlaps(const Values& a, const Values& b) {
+  if (!a || !b) return !empty(a) && !empty(b);
+  auto i = a->begin();
+  auto j = b->begin();
+  while (i != a->end() && j != b->end()) {
+    if (*i == *j) return true;
+    if (*i < *j) {
+      ++i;
+    } else {
+      ++j;
+    }
+  }
+  return false;
+}
 
 Values term_values(const Term& term, const std::vector<Values>& vars) {
   if (term.kind == Term::Kind::Constant) return std::vector<SymbolId>{term.id};

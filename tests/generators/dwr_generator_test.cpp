@@ -30,13 +30,14 @@ TEST(DwrGenerator, TasksBringDistinctContainersToTheOtherDocks) {
         if (pile == "p11" || pile == "p21") {
           EXPECT_TRUE(stack.empty()) << pile << " is kept free for uncovering";
         }
-        EXPECT_LE(stack.size(), 6U);
+        EXPECT_LE(stack.size(), 5U);
         for (size_t i = 0; i < stack.size(); ++i) {
           EXPECT_EQ(stack[i], "c" + std::string(1, pile[1]) + std::to_string(i + 1));
           EXPECT_TRUE(placed.insert(stack[i]).second) << stack[i] << " placed twice";
         }
       }
       EXPECT_GE(placed.size(), p.tasks.size());
+      for (size_t i = 1; i < p.tasks.size(); ++i) EXPECT_NE(p.tasks[i].robot, p.tasks[i - 1].robot);
       std::set<std::string> brought;
       for (const DwrTask& t : p.tasks) {
         EXPECT_TRUE(placed.count(t.container)) << t.container;
