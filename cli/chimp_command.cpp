@@ -26,6 +26,7 @@ struct ChimpArgs {
   bool guess_ordering = false;
   bool route_planning = false;
   bool trace = false;
+  bool no_lookahead = false;
   std::string move_durations;
   std::string heuristic;
   std::string meta_order;
@@ -96,6 +97,7 @@ void run_chimp(const ChimpArgs& args) {
   options.guess_ordering = args.guess_ordering;
   options.route_planning = args.route_planning;
   options.trace = args.trace;
+  options.lookahead = !args.no_lookahead;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -173,6 +175,8 @@ void add_chimp_command(CLI::App& app) {
   cmd->add_flag("--check", args->check, "Re-verify the plan independently");
   cmd->add_flag("--stats", args->stats, "Print search and network statistics");
   cmd->add_flag("--trace", args->trace, "Print every meta-value the search tries to stderr");
+  cmd->add_flag("--no-lookahead", args->no_lookahead,
+                "Search without the HTN look-ahead (same plan, for measuring what it saves)");
   cmd->add_option("--format", args->format, "Output format: text or json");
   cmd->add_option("--gantt", args->gantt, "Write the earliest-start schedule as SVG");
   cmd->add_option("--tree", args->tree, "Write the decomposition tree as DOT");
