@@ -1,7 +1,9 @@
-// shopchimp translate FILE... [--problem NAME] [--resources MAP] -o OUT
+// shopchimp translate FILE... [--problem NAME] [--resources MAP] [--parallel] [--strict]
+//                   [--quiet] -o OUT
 // Translates a SHOP2 domain and one of its problems into a CHIMP domain (OUT.ddl) and
-// problem (OUT.pdl). What CHIMP cannot express is listed as warnings on stderr and as
-// comments at the top of the .ddl.
+// problem (OUT.pdl). Every approximation is reported on stderr as file:line:col of the SHOP
+// form, then a one-screen summary says what was kept and whether the translation is exact.
+// --strict turns any approximation into exit code 2; --quiet prints only the summary.
 #include <fmt/format.h>
 
 #include <memory>
@@ -21,6 +23,9 @@ struct TranslateOptions {
   std::string problem;
   std::string resources;
   std::string output;
+  bool parallel = false;
+  bool strict = false;
+  bool quiet = false;
 };
 
 int run(const TranslateOptions& o) {
@@ -33,15 +38,22 @@ int run(const TranslateOptions& o) {
   const shop::Problem& problem = *problems.front();
   std::optional<plan::ResourceMap> map;
   translators::TranslationOptions options;
+  options.parallel = o.parallel;
   if (!o.resources.empty()) {
     map = plan::ResourceMap::load(o.resources);
     options.resources = &*map;
   }
   auto result = translators::translate_shop_to_chimp(session->domain_for(problem, ""), problem, options);
-  for (const auto& w : result.warnings) fmt::print(stderr, "warning: {}\n", w);
+  if (!o.quiet)
+    for (const auto& w : result.warnings) fmt::print(stderr, "{}\n", w);
+  fmt::print(stderr, "{}", result.summary);
+  if (o.strict && !result.report.exact()) {
+    fmt::print(stderr, "error: --strict: the translation is not exact; no files written\n");
+    return kBadInput;
+  }
   write_file(o.output + ".ddl", result.domain_text);
   write_file(o.output + ".pdl", result.problem_text);
-  fmt::print("wrote {0}.ddl and {0}.pdl ({1} warnings)\n", o.output, result.warnings.size());
+  if (!o.quiet) fmt::print("wrote {0}.ddl and {0}.pdl\n", o.output);
   return kPlanFound;
 }
 
@@ -54,6 +66,10 @@ void add_translate_command(CLI::App& app) {
   cmd->add_option("--problem", options->problem, "problem to translate (read like a Lisp symbol)");
   cmd->add_option("--resources", options->resources,
                   "operator -> resources/duration map (plan/resource_map.hpp format) for ResourceUsage and Duration");
+  cmd->add_flag("--parallel", options->parallel,
+                "keep only the planning order of ordered subtasks (no Before): CHIMP may run them in parallel");
+  cmd->add_flag("--strict", options->strict, "exit with code 2 when the translation is not exact");
+  cmd->add_flag("--quiet", options->quiet, "print only the summary");
   cmd->add_option("-o,--output", options->output, "output path without extension (writes OUT.ddl and OUT.pdl)")
       ->required();
   cmd->callback([options] { exit_code = run(*options); });

@@ -10,46 +10,6 @@ using lisp::Value;
 
 namespace {
 
-bool head_is(Value form, std::string_view name) {
-  return form.is_cons() && lisp::car(form).is_symbol() && lisp::symbol_name(lisp::car(form)) == name;
-}
-
-void collect(Value goal, Conjunction& out) {
-  if (goal.is_nil()) return;
-  if (!goal.is_cons()) {
-    out.dropped.push_back(lisp::print(goal));
-    return;
-  }
-  Value head = lisp::car(goal);
-  if (head.is_cons()) {  // implicit conjunction ((p ?x) (q ?y))
-    for (Value g : ListRange(goal)) collect(g, out);
-    return;
-  }
-  if (head_is(goal, "AND")) {
-    for (Value g : ListRange(lisp::cdr(goal))) collect(g, out);
-    return;
-  }
-  if (head_is(goal, ":FIRST")) {  // binding choice only: the goals themselves still hold
-    for (Value g : ListRange(lisp::cdr(goal))) collect(g, out);
-    return;
-  }
-  if (head_is(goal, ":SORT-BY")) {  // (:sort-by key [pred] goals)
-    Value rest = lisp::cdr(lisp::cdr(goal));
-    if (lisp::length(rest) == 2) rest = lisp::cdr(rest);
-    collect(lisp::car(rest), out);
-    return;
-  }
-  static constexpr std::string_view kLogical[] = {"OR", "NOT", "IMPLY", "FORALL", "EXISTS", "EVAL",
-                                                  "CALL", "ASSIGN", "ASSIGN*", "SETOF", "BAGOF", "ENFORCE"};
-  for (auto name : kLogical) {
-    if (head_is(goal, name)) {
-      out.dropped.push_back(lisp::print(goal));
-      return;
-    }
-  }
-  out.atoms.push_back(goal);
-}
-
 bool is_task_keyword(Value v, std::string_view name) { return v.is_symbol() && lisp::symbol_name(v) == name; }
 
 }  // namespace
@@ -58,12 +18,6 @@ static void read_children(Value elements, TaskTree& tree) {
   ListRange range(elements);
   for (auto it = range.begin(); it != range.end(); ++it)
     tree.children.push_back(read_task_list(*it, lisp::loc_of(it.cell())));
-}
-
-Conjunction read_conjunction(Value precondition) {
-  Conjunction out;
-  collect(precondition, out);
-  return out;
 }
 
 TaskTree read_task_list(Value list, SourceLoc loc) {

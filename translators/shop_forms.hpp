@@ -1,5 +1,5 @@
 #pragma once
-// Reading SHOP's precondition and task-list forms into the shapes the CHIMP writer needs.
+// Reading SHOP's task-list forms into the shapes the CHIMP writer needs.
 #include <string>
 #include <vector>
 
@@ -7,14 +7,6 @@
 #include "support/source.hpp"
 
 namespace sc::translators {
-
-// The atoms of a precondition that CHIMP can require. Anything else (eval, call, assign,
-// or, not, forall, ...) is listed in `dropped` as printed text.
-struct Conjunction {
-  std::vector<lisp::Value> atoms;
-  std::vector<std::string> dropped;
-};
-Conjunction read_conjunction(lisp::Value precondition);
 
 // A task network: ordered or unordered groups of tasks, as SHOP's task lists nest them.
 struct TaskTree {

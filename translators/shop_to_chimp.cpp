@@ -2,12 +2,19 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <set>
 
 #include "lisp/printer.hpp"
 #include "support/diagnostic.hpp"
+#include "translators/chimp_writer.hpp"
+#include "translators/condition_compiler.hpp"
+#include "translators/domain_analysis.hpp"
+#include "translators/resource_lines.hpp"
 #include "translators/shop_forms.hpp"
+#include "translators/shop_terms.hpp"
 
 namespace sc::translators {
 
@@ -16,297 +23,509 @@ using lisp::Value;
 
 namespace {
 
-// CHIMP names are [A-Za-z0-9!_][A-Za-z0-9!_-]*; other characters become '_'.
-std::string chimp_name(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '!' || c == '_' || (c == '-' && !out.empty());
-    out.push_back(ok ? c : '_');
-  }
-  return out.empty() ? "_" : out;
-}
-
-std::string term_text(Value v) {
-  return chimp_name(v.is_symbol() ? lisp::symbol_name(v) : lisp::print(v, lisp::PrintStyle::Princ));
-}
-
-bool is_variable(Value v) { return v.is_symbol() && lisp::symbol_info(v).variable; }
-
-// An add/delete item CHIMP can express: an atom, not a (forall ...) or (:protection ...).
-bool is_plain_atom(Value item) {
-  return item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword &&
-         lisp::symbol_name(lisp::car(item)) != "FORALL";
-}
-
-// One schema (operator or method) being written: its variables and value restrictions.
-class SchemaWriter {
- public:
-  SchemaWriter(std::set<std::string>& constants, std::string& out) : constants_(constants), out_(out) {}
-
-  // `name(arg ...)` with constants replaced by restricted variables.
-  std::string atom(Value form) {
-    std::string text = term_text(lisp::car(form)) + "(";
-    bool first = true;
-    for (Value arg : ListRange(lisp::cdr(form))) {
-      if (!first) text += ' ';
-      first = false;
-      text += argument(arg);
-    }
-    return text + ")";
-  }
-
-  void finish() {
-    for (const auto& [variable, constant] : restrictions_) out_ += fmt::format("  (Values {} {})\n", variable, constant);
-  }
-
- private:
-  std::string argument(Value arg) {
-    if (is_variable(arg)) return "?" + chimp_name(lisp::symbol_name(arg).substr(1));
-    std::string constant = term_text(arg);
-    constants_.insert(constant);
-    std::string variable = fmt::format("?const{}", restrictions_.size() + 1);
-    restrictions_.emplace_back(variable, constant);
-    return variable;
-  }
-
-  std::set<std::string>& constants_;
-  std::string& out_;
-  std::vector<std::pair<std::string, std::string>> restrictions_;
-};
-
-struct ResourceTemplate {
-  std::string prefix, suffix;  // resource = prefix + argument + suffix when param > 0
-  size_t param = 0;            // 1-based argument index; 0 = a fixed resource
-};
-
-// The map's resources of an operator as templates over its arguments: probe it with
-// placeholder arguments and see where they come out.
-std::vector<ResourceTemplate> resource_templates(const plan::ResourceMap& map, const std::string& op, size_t arity) {
-  plan::Action probe;
-  probe.name = op;
-  for (size_t i = 0; i < arity; ++i) probe.args.push_back(fmt::format("\x01{}\x02", i + 1));
-  std::vector<ResourceTemplate> out;
-  if (!map.knows(probe)) return out;
-  for (const std::string& r : map.resources_of(probe)) {
-    ResourceTemplate t;
-    auto open = r.find('\x01');
-    if (open == std::string::npos) {
-      t.prefix = r;
-    } else {
-      auto close = r.find('\x02', open);
-      t.prefix = r.substr(0, open);
-      t.param = std::stoul(r.substr(open + 1, close - open - 1));
-      t.suffix = r.substr(close + 1);
-    }
-    out.push_back(std::move(t));
-  }
+std::set<std::string> head_variables(Value head) {
+  std::set<std::string> out;
+  for (Value a : ListRange(lisp::cdr(head)))
+    if (is_variable(a)) out.insert(term_text(a));
   return out;
+}
+
+void collect_task_variables(Value form, std::vector<std::string>& out) {
+  if (is_variable(form)) out.push_back(term_text(form));
+  else if (form.is_cons())
+    for (Value x : ListRange(form)) collect_task_variables(x, out);
+}
+
+std::string describe(SourceLoc loc) { return SourceManager::global().describe(loc); }
+
+// A forall effect: (forall (vars) condition effects).
+struct ForallEffect {
+  Value condition;
+  std::vector<Value> atoms;
+  SourceLoc loc;
+};
+
+// (forall (?v ...) cond effects) with its variables renamed apart from the operator's
+// (SHOP binds them anew), deterministically: ?V becomes ?V_ALL.
+Value rename_forall(Value item) {
+  std::map<std::string, std::string> names;
+  for (Value v : ListRange(lisp::car(lisp::cdr(item))))
+    if (is_variable(v)) names[term_text(v)] = lisp::symbol_name(v) + "_ALL";
+  std::function<Value(Value)> walk = [&](Value f) -> Value {
+    if (is_variable(f)) {
+      auto it = names.find(term_text(f));
+      return it == names.end() ? f : lisp::sym(it->second);
+    }
+    if (!f.is_cons()) return f;
+    std::vector<Value> items;
+    for (Value x : ListRange(f)) items.push_back(walk(x));
+    return lisp::list_from(items);
+  };
+  return walk(item);
+}
+
+// The atoms of an effect list, and its forall effects paired by (variables, condition):
+// (delete part, add part).
+void read_effects(Value list, bool add, std::vector<Value>& atoms,
+                  std::map<std::string, std::pair<ForallEffect, ForallEffect>>& foralls) {
+  if (!list.is_cons()) return;
+  ListRange range(list);
+  for (auto it = range.begin(); it != range.end(); ++it) {
+    Value item = *it;
+    if (head_is(item, "FORALL") && lisp::length(item) == 4) {
+      item = rename_forall(item);
+      Value vars = lisp::car(lisp::cdr(item));
+      Value cond = lisp::car(lisp::cdr(lisp::cdr(item)));
+      std::string key = lisp::print(vars) + " " + lisp::print(cond);
+      auto& group = foralls[key];
+      ForallEffect& f = add ? group.second : group.first;
+      f.condition = cond;
+      f.loc = lisp::loc_of(it.cell());
+      for (Value a : ListRange(lisp::car(lisp::cdr(lisp::cdr(lisp::cdr(item)))))) f.atoms.push_back(a);
+      (add ? group.first : group.second).condition = cond;
+    } else if (item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword) {
+      atoms.push_back(item);
+    }
+  }
+}
+
+// One CHIMP operator of a SHOP operator: a precondition alternative with its effects.
+struct Variant {
+  Clause clause;
+  std::vector<Value> deletes, adds;
+};
+
+// (c1 (not c2) c3) -> (c1 c2 c3) for a top-level conjunction.
+Value without_negations(Value cond) {
+  if (!cond.is_cons() || !lisp::car(cond).is_cons()) return cond;
+  std::vector<Value> goals;
+  for (Value g : ListRange(cond)) goals.push_back(head_is(g, "NOT") && lisp::length(g) == 2 ? lisp::car(lisp::cdr(g)) : g);
+  return lisp::list_from(goals);
+}
+
+Value substitute(Value form, const std::map<std::string, std::string>& values) {
+  if (is_variable(form)) {
+    auto it = values.find(term_text(form));
+    return it == values.end() ? form : lisp::sym(it->second);
+  }
+  if (!form.is_cons()) return form;
+  std::vector<Value> items;
+  for (Value x : ListRange(form)) items.push_back(substitute(x, values));
+  return lisp::list_from(items);
 }
 
 class Translator {
  public:
-  Translator(const shop::Domain& domain, const shop::Problem& problem, const TranslationOptions& options)
-      : domain_(domain), problem_(problem), options_(options) {}
+  Translator(const shop::Domain& domain, const shop::Problem& problem, const TranslationOptions& options,
+             TranslationReport& report)
+      : domain_(domain),
+        problem_(problem),
+        options_(options),
+        report_(report),
+        analysis_(domain, problem, report),
+        compiler_(analysis_, report),
+        writer_([this](const std::string& f, size_t p) { return analysis_.values_at(f, p); }, report) {}
 
-  ChimpTranslation run() {
-    collect_problem_constants();
-    std::string body;
+  void run(ChimpTranslation& result) {
+    if (!analysis_.kinds().empty())
+      report_.note(fmt::format("{} reified record kind(s) become fluents; record names only join atoms and are dropped",
+                               analysis_.kinds().size()));
     for (const shop::Operator& op : domain_.operators)
-      if (!lisp::symbol_info(lisp::car(op.head)).internal) write_operator(op, body);
-    for (const shop::Method& m : domain_.methods) write_method(m, body);
-    if (!domain_.axioms.empty())
-      warn(fmt::format("{} axiom(s) are not translated: CHIMP has no derived predicates", domain_.axioms.size()));
-
-    ChimpTranslation result;
-    result.domain_text = domain_header() + body;
-    result.problem_text = problem_text();
-    result.warnings = std::move(warnings_);
-    return result;
+      if (!lisp::symbol_info(lisp::car(op.head)).internal) translate_operator(op);
+    for (const shop::Method& m : domain_.methods) translate_method(m);
+    finish_operator_heads();
+    collect_constants();
+    std::vector<GroundFluentText> fluents;
+    for (const InitialRecord& r : analysis_.initial_records()) {
+      fluents.push_back({analysis_.kinds()[r.kind].name, r.args});
+      writer_.declare(fluents.back().predicate, r.args.size());
+    }
+    for (const GroundAtom& g : analysis_.plain_facts()) {
+      fluents.push_back({g.predicate, g.args});
+      writer_.declare(g.predicate, g.args.size());
+    }
+    FlatTasks tasks = flatten(read_task_list(problem_.tasks, problem_.loc));
+    std::vector<Pattern> goal;
+    for (Value t : tasks.tasks) {
+      Pattern p{predicate_text(t), {}, false, problem_.loc};
+      for (Value a : ListRange(lisp::cdr(t))) {
+        if (is_variable(a))
+          throw Error(fmt::format("problem task {} has a variable argument", lisp::print(t)), problem_.loc);
+        p.args.push_back({false, term_text(a)});
+      }
+      extend_call(p);
+      goal.push_back(std::move(p));
+    }
+    for (auto& [op, drafts] : operator_drafts_)
+      for (SchemaDraft& d : drafts) writer_.add(std::move(d));
+    for (SchemaDraft& d : method_drafts_) writer_.add(std::move(d));
+    std::string name = chimp_name(lisp::symbol_name(Value::symbol(domain_.name)));
+    std::vector<std::string> comments{
+        fmt::format("Translated from the SHOP2 domain {} by shopchimp translate ({}).", name,
+                    options_.parallel ? "--parallel" : "default order"),
+        fmt::format("Translation: {}.", report_.exact() ? "exact" : "not exact, see the summary")};
+    result.domain_text = writer_.domain_text(name, comments);
+    result.problem_text = writer_.problem_text(lisp::symbol_name(Value::symbol(problem_.name)), fluents, goal,
+                                               tasks.precedences, !options_.parallel);
   }
 
  private:
-  void warn(std::string message) { warnings_.push_back(std::move(message)); }
+  // ------------------------------------------------------------------ operators
 
-  void note_predicate(Value atom, size_t arity) {
-    std::string name = term_text(lisp::car(atom));
-    if (predicate_set_.insert(name).second) predicates_.push_back(name);
-    max_args_ = std::max(max_args_, arity);
-  }
-
-  void collect_problem_constants() {
-    for (Value atom : problem_.state)
-      for (Value arg : ListRange(lisp::cdr(atom))) constants_.insert(term_text(arg));
-  }
-
-  void write_operator(const shop::Operator& op, std::string& out) {
-    std::string name = term_text(lisp::car(op.head));
-    out += fmt::format("# {}\n(:operator\n", lisp::print(op.head));
-    SchemaWriter schema(constants_, out);
-    note_predicate(op.head, lisp::length(op.head) - 1);
-    out += fmt::format("  (Head {})\n", schema.atom(op.head));
-
-    Conjunction pre = read_conjunction(op.precondition);
-    for (const auto& d : pre.dropped) warn(fmt::format("{}: precondition {} dropped", name, d));
-    std::vector<Value> pre_atoms = pre.atoms;
-    std::vector<size_t> deleted;
-    for (Value item : ListRange(op.delete_list)) {
-      if (!is_plain_atom(item)) {
-        warn(fmt::format("{}: delete {} dropped", name, lisp::print(item)));
-        continue;
-      }
-      size_t i = 0;
-      while (i < pre_atoms.size() && !lisp::equal(pre_atoms[i], item)) ++i;
-      if (i == pre_atoms.size()) {
-        warn(fmt::format("{}: deleted atom {} becomes a precondition (CHIMP closes only preconditions)", name,
-                         lisp::print(item)));
-        pre_atoms.push_back(item);
-      }
-      deleted.push_back(i);
+  void translate_operator(const shop::Operator& op) {
+    std::string name = predicate_text(op.head);
+    arity_[name] = lisp::length(op.head) - 1;
+    operator_order_.push_back(name);
+    auto& drafts = operator_drafts_[name];
+    if (op.pddl_action) {
+      report_.dropped(Construct::Effect, op.loc,
+                      fmt::format("PDDL action {} is not translated: tasks that need it have no plan in CHIMP", name));
+      return;
     }
-    for (size_t i = 0; i < pre_atoms.size(); ++i) {
-      note_predicate(pre_atoms[i], lisp::length(pre_atoms[i]) - 1);
-      out += fmt::format("  (Pre p{} {})\n", i + 1, schema.atom(pre_atoms[i]));
-    }
-    for (size_t i : deleted) out += fmt::format("  (Del p{})\n", i + 1);
-    size_t effects = 0;
-    for (Value item : ListRange(op.add_list)) {
-      if (!is_plain_atom(item)) {
-        warn(fmt::format("{}: add {} dropped", name, lisp::print(item)));
-        continue;
+    std::set<std::string> bound = head_variables(op.head);
+    std::vector<Value> deletes, adds;
+    std::map<std::string, std::pair<ForallEffect, ForallEffect>> foralls;  // (delete, add) per condition
+    read_effects(op.delete_list, false, deletes, foralls);
+    read_effects(op.add_list, true, adds, foralls);
+
+    std::vector<Clause> clauses = compiler_.compile(op.precondition, op.loc, bound);
+    // Each forall over fluents doubles the variants: it applies or it does not.
+    std::vector<Variant> variants;
+    for (Clause& c : clauses) variants.push_back({std::move(c), deletes, adds});
+    for (const auto& [key, group] : foralls) {
+      const ForallEffect& del = group.first;
+      const ForallEffect& add = group.second;
+      SourceLoc loc = del.loc.known() ? del.loc : add.loc;
+      if (expand_static_forall(del, add, bound, loc, variants)) continue;
+      std::vector<Variant> next;
+      for (const Variant& v : variants) {
+        std::set<std::string> known = bound;
+        for (const auto& [var, i] : v.clause.individual_pre) known.insert(var);
+        for (const Clause& when : compiler_.compile(del.condition, loc, known)) {
+          Variant applies = v;
+          applies.clause.merge(when);
+          applies.deletes.insert(applies.deletes.end(), del.atoms.begin(), del.atoms.end());
+          applies.adds.insert(applies.adds.end(), add.atoms.begin(), add.atoms.end());
+          next.push_back(std::move(applies));
+        }
+        // "No fluent satisfies the condition": with a test on the fluent, read as "the
+        // fluent passes the test", which assumes one such fluent at most.
+        Value positive = without_negations(del.condition);
+        std::vector<Clause> skips;
+        if (!lisp::equal(positive, del.condition)) {
+          report_.approximated(Construct::Forall, loc,
+                               "forall over fluents: 'no fluent fails the test' is read as 'the one fluent passes "
+                               "it' (exact when at most one fluent matches)");
+          skips = compiler_.compile(positive, loc, known);
+        } else {
+          skips = compiler_.compile_negation(del.condition, loc, known, v.clause);
+          report_.exact(Construct::Forall, loc);
+        }
+        for (const Clause& unless : skips) {
+          Variant skip = v;
+          skip.clause.merge(unless);
+          next.push_back(std::move(skip));
+        }
       }
-      note_predicate(item, lisp::length(item) - 1);
-      out += fmt::format("  (Add e{} {})\n", ++effects, schema.atom(item));
+      variants = std::move(next);
     }
-    if (options_.resources != nullptr) write_resources(op, out);
-    schema.finish();
-    out += ")\n\n";
+    std::set<std::string> fresh_shop = analysis_.name_variables(op.precondition);
+    bool counted = false;
+    for (Variant& v : variants) {
+      SchemaDraft d;
+      d.is_operator = true;
+      d.loc = op.loc;
+      d.comment = fmt::format("# {} at {}\n", lisp::print(op.head), describe(op.loc));
+      d.head = head_pattern(op.head, v.clause);
+      d.clause = std::move(v.clause);
+      std::set<std::string> fixed_shop;
+      for (Value a : ListRange(lisp::cdr(op.head)))
+        if (is_variable(a)) fixed_shop.insert(lisp::symbol_name(a));
+      auto del = analysis_.split_effects(v.deletes, fixed_shop, fresh_shop);
+      auto add = analysis_.split_effects(v.adds, fixed_shop, fresh_shop);
+      if (!counted && (!del.counters.empty() || !add.counters.empty())) {
+        report_.note("step counters (CNT and its increment) are dropped: CHIMP fluents need no step numbers");
+        report_.exact(Construct::Counter, op.loc);
+      }
+      if (!counted && !fresh_shop.empty()) {
+        report_.note("fresh individual names (intern/format) are dropped: a CHIMP fluent has identity of its own");
+        report_.exact(Construct::FreshName, op.loc);
+      }
+      counted = true;
+      for (const auto& r : del.records) delete_record(d, r, op.loc);
+      for (Value atom : del.plain) delete_plain(d, atom, op.loc);
+      for (const auto& r : add.records) add_record(d, r, op.loc);
+      for (Value atom : add.plain) d.adds.push_back(pattern_of(atom, d.clause));
+      if (options_.resources != nullptr) {
+        auto lines = resource_lines(*options_.resources, lisp::print(lisp::car(op.head), lisp::PrintStyle::Princ),
+                                    arity_[name], objects(), options_.milliseconds_per_duration_unit,
+                                    [&](const std::string& r) { writer_.add_resource(r, 1); });
+        d.lines.insert(d.lines.end(), lines.begin(), lines.end());
+      }
+      // Variables the exclusions compare that are not arguments extend the head.
+      for (const Exclusion& e : d.clause.exclusions) {
+        for (const Arg& a : e.pattern.args)
+          if (a.variable && !e.free.count(a.text)) extend_head(d.head, a.text);
+        for (const auto& [var, value] : e.when) extend_head(d.head, var);
+      }
+      drafts.push_back(std::move(d));
+    }
+    if (variants.empty())
+      report_.exact(Construct::Effect, op.loc);  // the precondition can never hold
   }
 
-  void write_resources(const shop::Operator& op, std::string& out) {
-    const plan::ResourceMap& map = *options_.resources;
-    std::string op_name = lisp::print(lisp::car(op.head), lisp::PrintStyle::Princ);
-    size_t arity = lisp::length(op.head) - 1;
-    plan::Action probe;
-    probe.name = op_name;
-    probe.args.assign(arity, "");
-    if (!map.knows(probe)) return;
-    int64_t duration = map.duration_of(probe) * options_.milliseconds_per_duration_unit;
-    if (duration > 0) out += fmt::format("  (Constraint Duration[{},INF](task))\n", duration);
-    for (const ResourceTemplate& t : resource_templates(map, op_name, arity)) {
-      if (t.param == 0) {
-        declare_resource(t.prefix);
-        out += fmt::format("  (ResourceUsage (Usage {} 1))\n", chimp_name(t.prefix));
-        continue;
+  // A forall whose condition only reads static facts over its own variables is expanded:
+  // its effects for every solution join every variant.
+  bool expand_static_forall(const ForallEffect& del, const ForallEffect& add, const std::set<std::string>& bound,
+                            SourceLoc loc, std::vector<Variant>& variants) {
+    auto solutions = compiler_.static_solutions(del.condition, bound);
+    if (!solutions) return false;
+    for (Variant& v : variants)
+      for (const auto& sol : *solutions) {
+        for (Value a : del.atoms) v.deletes.push_back(substitute(a, sol));
+        for (Value a : add.atoms) v.adds.push_back(substitute(a, sol));
       }
-      // A resource named by an argument: one conditional usage per object it can be.
-      for (const std::string& object : constants_) {
-        std::string resource = t.prefix + object + t.suffix;
-        declare_resource(resource);
-        out += fmt::format("  (ResourceUsage (Usage {} 1) (Param {} {}))\n", chimp_name(resource), t.param, object);
+    report_.exact(Construct::Forall, loc);
+    return true;
+  }
+
+  static void extend_head(Pattern& head, const std::string& var) {
+    for (const Arg& a : head.args)
+      if (a.variable && a.text == var) return;
+    head.args.push_back({true, var});
+  }
+
+  Pattern head_pattern(Value head, const Clause& clause) {
+    Pattern p{predicate_text(head), {}, false, {}};
+    for (Value a : ListRange(lisp::cdr(head))) p.args.push_back(is_variable(a) ? clause.resolve(term_text(a)) : Arg{false, term_text(a)});
+    return p;
+  }
+
+  static Pattern pattern_of(Value atom, const Clause& clause) {
+    Pattern p{predicate_text(atom), {}, false, {}};
+    for (Value a : ListRange(lisp::cdr(atom))) p.args.push_back(is_variable(a) ? clause.resolve(term_text(a)) : Arg{false, term_text(a)});
+    return p;
+  }
+
+  void delete_record(SchemaDraft& d, const DomainAnalysis::EffectRecord& r, SourceLoc loc) {
+    Arg who = d.clause.resolve(term_text(r.individual));
+    auto it = d.clause.individual_pre.find(who.text);
+    if (it == d.clause.individual_pre.end()) {
+      report_.approximated(Construct::Effect, loc,
+                           fmt::format("the deleted record {} is not read by the precondition: the delete is left out",
+                                       lisp::print(r.individual)));
+      return;
+    }
+    if (std::find(d.deleted.begin(), d.deleted.end(), it->second) == d.deleted.end()) d.deleted.push_back(it->second);
+    report_.exact(Construct::Effect, loc);
+  }
+
+  void delete_plain(SchemaDraft& d, Value atom, SourceLoc loc) {
+    Pattern p = pattern_of(atom, d.clause);
+    for (size_t i = 0; i < d.clause.pre.size(); ++i) {
+      const Pattern& q = d.clause.pre[i];
+      if (q.predicate == p.predicate && q.args == p.args) {
+        if (std::find(d.deleted.begin(), d.deleted.end(), i) == d.deleted.end()) d.deleted.push_back(i);
+        report_.exact(Construct::Effect, loc);
+        return;
       }
+    }
+    report_.approximated(Construct::Effect, loc,
+                         fmt::format("deleted atom {} becomes a precondition (CHIMP closes only preconditions; SHOP "
+                                     "also deletes atoms that do not hold)",
+                                     lisp::print(atom)));
+    d.deleted.push_back(d.clause.pre.size());
+    d.clause.pre.push_back(std::move(p));
+  }
+
+  void add_record(SchemaDraft& d, const DomainAnalysis::EffectRecord& r, SourceLoc loc) {
+    std::vector<Slot> slots;
+    std::map<Slot, std::string> classes;
+    for (const auto& [atom, pos] : r.atoms) {
+      Slot s{predicate_text(atom), pos, lisp::length(atom) - 1};
+      slots.push_back(s);
+      Value first = lisp::car(lisp::cdr(atom));
+      if (s.arity == 2 && s.position == 2) {
+        Arg a = is_variable(first) ? d.clause.resolve(term_text(first)) : Arg{false, term_text(first)};
+        if (!a.variable) classes[s] = a.text;
+      }
+    }
+    auto k = analysis_.kind_of(slots, classes);
+    if (!k) {
+      report_.approximated(Construct::ReifiedFluent, loc,
+                           fmt::format("the record {} matches no record kind: left out", lisp::print(r.individual)));
+      return;
+    }
+    const RecordKind& kind = analysis_.kinds()[*k];
+    Pattern p{kind.name, {}, false, loc};
+    for (auto [s, pos] : kind.args) {
+      for (const auto& [atom, at] : r.atoms) {
+        if (Slot{predicate_text(atom), at, lisp::length(atom) - 1} != kind.slots[s]) continue;
+        Value a = lisp::to_vector(lisp::cdr(atom))[pos - 1];
+        p.args.push_back(is_variable(a) ? d.clause.resolve(term_text(a)) : Arg{false, term_text(a)});
+        break;
+      }
+    }
+    d.adds.push_back(std::move(p));
+  }
+
+  // Every CHIMP operator of one SHOP operator gets the same number of head arguments.
+  void finish_operator_heads() {
+    for (auto& [name, drafts] : operator_drafts_) {
+      size_t width = arity_[name];
+      for (const SchemaDraft& d : drafts) width = std::max(width, d.head.args.size());
+      for (SchemaDraft& d : drafts)
+        while (d.head.args.size() < width) d.head.args.push_back({true, fmt::format("?unused{}", d.head.args.size() + 1)});
+      extension_[name] = width - arity_[name];
+    }
+    for (SchemaDraft& m : method_drafts_)
+      for (Pattern& s : m.subtasks) extend_call(s);
+  }
+
+  void extend_call(Pattern& task) {
+    auto it = extension_.find(task.predicate);
+    if (it == extension_.end()) return;
+    while (task.args.size() < arity_[task.predicate] + it->second)
+      task.args.push_back({true, fmt::format("?x{}", ++fresh_)});
+  }
+
+  // ------------------------------------------------------------------ methods
+
+  void translate_method(const shop::Method& m) {
+    std::set<std::string> bound = head_variables(m.head);
+    std::vector<Value> earlier;
+    for (size_t k = 0; k < m.branches.size(); ++k) {
+      const shop::Branch& br = m.branches[k];
+      SourceLoc loc = br.loc.known() ? br.loc : m.loc;
+      if (std::any_of(earlier.begin(), earlier.end(), [](Value e) { return e.is_nil(); })) {
+        report_.exact(Construct::IfThenElse, loc);  // an earlier branch always applies
+        break;
+      }
+      std::vector<std::string> task_vars;
+      collect_task_variables(br.task_list, task_vars);
+      compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
+      std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
+      compiler_.set_task_variables({});
+      for (Value e : earlier) {
+        clauses = conjoin(clauses, compiler_.compile_negation(e, loc, bound, Clause{}));
+      }
+      if (k > 0) report_.exact(Construct::IfThenElse, loc);
+      earlier.push_back(br.precondition);
+      FlatTasks tasks = flatten(read_task_list(br.task_list, loc));
+      for (Clause& c : clauses) method_draft(m, br, loc, std::move(c), tasks);
     }
   }
 
-  void declare_resource(const std::string& name) {
-    if (resource_set_.insert(chimp_name(name)).second) resources_.push_back(chimp_name(name));
-  }
-
-  void write_method(const shop::Method& method, std::string& out) {
-    std::string name = term_text(lisp::car(method.head));
-    note_predicate(method.head, lisp::length(method.head) - 1);
-    if (method.branches.size() > 1)
-      warn(fmt::format("{}: {} if-then-else branches become alternative methods", name, method.branches.size()));
-    for (const shop::Branch& branch : method.branches) {
-      out += fmt::format("# {} branch {}\n(:method\n", lisp::print(method.head), lisp::print(branch.name));
-      SchemaWriter schema(constants_, out);
-      out += fmt::format("  (Head {})\n", schema.atom(method.head));
-      Conjunction pre = read_conjunction(branch.precondition);
-      for (const auto& d : pre.dropped) warn(fmt::format("{}: precondition {} dropped", name, d));
-      for (size_t i = 0; i < pre.atoms.size(); ++i) {
-        note_predicate(pre.atoms[i], lisp::length(pre.atoms[i]) - 1);
-        out += fmt::format("  (Pre p{} {})\n", i + 1, schema.atom(pre.atoms[i]));
+  void method_draft(const shop::Method& m, const shop::Branch& br, SourceLoc loc, Clause clause, const FlatTasks& tasks) {
+    SchemaDraft d;
+    d.loc = loc;
+    d.before = !options_.parallel;
+    d.comment = fmt::format("# {} branch {} at {}\n", lisp::print(m.head), lisp::print(br.name), describe(loc));
+    d.head = head_pattern(m.head, clause);
+    size_t offset = 0;
+    if (!clause.exclusions.empty()) {
+      // The negations hold when the method starts: a helper operator checks them first.
+      SchemaDraft check;
+      check.is_operator = true;
+      check.loc = loc;
+      check.comment = fmt::format("# negated conditions of {} branch {}\n", lisp::print(m.head), lisp::print(br.name));
+      check.head = Pattern{fmt::format("!!NOT{}", ++checks_), {}, false, loc};
+      for (const Exclusion& e : clause.exclusions) {
+        for (const Arg& a : e.pattern.args)
+          if (a.variable && !e.free.count(a.text)) extend_head(check.head, a.text);
+        for (const auto& [var, value] : e.when) extend_head(check.head, var);
       }
-      FlatTasks tasks = flatten(read_task_list(branch.task_list, branch.loc));
-      for (size_t i = 0; i < tasks.tasks.size(); ++i) {
-        note_predicate(tasks.tasks[i], lisp::length(tasks.tasks[i]) - 1);
-        out += fmt::format("  (Sub s{} {})\n", i + 1, schema.atom(tasks.tasks[i]));
+      for (const Arg& a : check.head.args) {
+        auto it = clause.values.find(a.text);
+        if (it != clause.values.end()) check.clause.values[a.text] = it->second;
       }
-      for (auto [a, b] : tasks.precedences) {
-        out += fmt::format("  (Ordering s{} s{})\n", a + 1, b + 1);
-        out += fmt::format("  (Constraint Before(s{},s{}))\n", a + 1, b + 1);
-      }
-      schema.finish();
-      out += ")\n\n";
+      check.clause.exclusions = std::move(clause.exclusions);
+      clause.exclusions.clear();
+      d.subtasks.push_back(check.head);
+      method_drafts_.push_back(std::move(check));
+      offset = 1;
     }
+    for (Value t : tasks.tasks) {
+      Pattern p = pattern_of(t, clause);
+      for (const Arg& a : p.args)
+        if (a.variable && clause.individual_pre.count(a.text))
+          report_.approximated(Construct::TaskList, loc,
+                               fmt::format("task {} passes a record's name, which the translation drops", lisp::print(t)));
+      d.subtasks.push_back(std::move(p));
+    }
+    if (offset == 1)
+      for (size_t i = 1; i < d.subtasks.size(); ++i) {
+        d.orderings.emplace_back(0, i);
+      }
+    for (auto [a, b] : tasks.precedences) d.orderings.emplace_back(a + offset, b + offset);
+    if (offset == 1 && options_.parallel)  // the check still runs before the subtasks
+      for (size_t i = 1; i < d.subtasks.size(); ++i) d.lines.push_back(fmt::format("  (Constraint Before(s1,s{}))", i + 1));
+    d.clause = std::move(clause);
+    method_drafts_.push_back(std::move(d));
+    report_.exact(Construct::TaskList, loc);
   }
 
-  std::string domain_header() const {
-    std::string out = fmt::format("# Translated from the SHOP2 domain {} by shopchimp translate.\n",
-                                  lisp::symbol_name(Value::symbol(domain_.name)));
-    for (const auto& w : warnings_) out += fmt::format("# warning: {}\n", w);
-    out += fmt::format("(HybridHTNDomain {})\n(MaxArgs {})\n\n(PredicateSymbols\n",
-                       chimp_name(lisp::symbol_name(Value::symbol(domain_.name))), std::max<size_t>(max_args_, 1));
-    for (const auto& p : predicates_) out += fmt::format("  {}\n", p);
-    out += ")\n\n";
-    for (const auto& r : resources_) out += fmt::format("(Resource {} 1)\n", r);
-    if (!resources_.empty()) out += "\n";
+  // ------------------------------------------------------------------ constants
+
+  std::set<std::string> objects() {
+    std::set<std::string> out;
+    for (const GroundAtom& g : analysis_.plain_facts()) out.insert(g.args.begin(), g.args.end());
+    for (const InitialRecord& r : analysis_.initial_records()) out.insert(r.args.begin(), r.args.end());
     return out;
   }
 
-  std::string problem_text() {
-    std::string out = fmt::format("# Translated from the SHOP2 problem {} by shopchimp translate.\n(Problem\n\n",
-                                  lisp::symbol_name(Value::symbol(problem_.name)));
+  void collect_constants() {
+    std::set<std::string> out = objects();
+    auto from = [&](const Pattern& p) {
+      for (const Arg& a : p.args)
+        if (!a.variable) out.insert(a.text);
+    };
+    auto scan = [&](const SchemaDraft& d) {
+      from(d.head);
+      for (const Pattern& p : d.clause.pre) from(p);
+      for (const Pattern& p : d.adds) from(p);
+      for (const Pattern& p : d.subtasks) from(p);
+      for (const auto& [v, s] : d.clause.values) out.insert(s.begin(), s.end());
+      for (const auto& [v, s] : d.clause.not_values) out.insert(s.begin(), s.end());
+      for (const auto& [x, y] : d.clause.different) {
+        if (!x.variable) out.insert(x.text);
+        if (!y.variable) out.insert(y.text);
+      }
+    };
+    for (const auto& [op, drafts] : operator_drafts_)
+      for (const SchemaDraft& d : drafts) scan(d);
+    for (const SchemaDraft& d : method_drafts_) scan(d);
     FlatTasks tasks = flatten(read_task_list(problem_.tasks, problem_.loc));
-    for (Value task : tasks.tasks)
-      for (Value arg : ListRange(lisp::cdr(task))) {
-        if (is_variable(arg))
-          throw Error(fmt::format("problem task {} has a variable argument", lisp::print(task)), problem_.loc);
-        constants_.insert(term_text(arg));
-      }
-    out += "(ArgumentSymbols\n ";
-    for (const auto& c : constants_) out += " " + c;
-    out += "\n  n)\n\n";
-    size_t id = 0;
-    for (Value atom : problem_.state) {
-      ++id;
-      out += fmt::format("(Fluent f{} {}({}))\n(Constraint Release[0,0](f{}))\n", id, term_text(lisp::car(atom)),
-                         ground_args(atom), id);
-    }
-    out += "\n";
-    for (size_t i = 0; i < tasks.tasks.size(); ++i)
-      out += fmt::format("(Task t{} {}({}))\n", i + 1, term_text(lisp::car(tasks.tasks[i])), ground_args(tasks.tasks[i]));
-    for (auto [a, b] : tasks.precedences)
-      out += fmt::format("(Ordering t{} t{})\n(Constraint Before(t{},t{}))\n", a + 1, b + 1, a + 1, b + 1);
-    out += ")\n";
-    return out;
-  }
-
-  static std::string ground_args(Value atom) {
-    std::string out;
-    for (Value arg : ListRange(lisp::cdr(atom))) {
-      if (!out.empty()) out += ' ';
-      out += term_text(arg);
-    }
-    return out;
+    for (Value t : tasks.tasks)
+      for (Value a : ListRange(lisp::cdr(t))) out.insert(term_text(a));
+    writer_.set_constants(std::move(out));
   }
 
   const shop::Domain& domain_;
   const shop::Problem& problem_;
   const TranslationOptions& options_;
-  std::vector<std::string> warnings_;
-  std::vector<std::string> predicates_;
-  std::set<std::string> predicate_set_;
-  std::vector<std::string> resources_;
-  std::set<std::string> resource_set_;
-  std::set<std::string> constants_;  // sorted: deterministic ArgumentSymbols
-  size_t max_args_ = 0;
+  TranslationReport& report_;
+  DomainAnalysis analysis_;
+  ConditionCompiler compiler_;
+  ChimpWriter writer_;
+  std::map<std::string, size_t> arity_;
+  std::map<std::string, size_t> extension_;
+  std::vector<std::string> operator_order_;
+  std::map<std::string, std::vector<SchemaDraft>> operator_drafts_;
+  std::vector<SchemaDraft> method_drafts_;
+  size_t fresh_ = 0;
+  size_t checks_ = 0;
 };
 
 }  // namespace
 
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options) {
-  return Translator(domain, problem, options).run();
+  ChimpTranslation result;
+  Translator(domain, problem, options, result.report).run(result);
+  result.warnings = result.report.warning_lines();
+  result.summary = result.report.summary(options.parallel);
+  return result;
 }
 
 }  // namespace sc::translators

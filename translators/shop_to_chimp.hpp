@@ -1,39 +1,45 @@
 #pragma once
-// SHOP2 -> CHIMP translation of the fragment both formalisms share: STRIPS-like operators
-// (conjunctions of atoms as preconditions, atom add and delete lists) and methods whose
-// branches are conjunctions of atoms with ordered / unordered task lists. What CHIMP cannot
-// express is reported, never silently changed:
-//  - Lisp evaluation (eval, call, assign), or, not, forall, axioms in preconditions: dropped
-//    with a warning (the CHIMP domain is then more permissive than the SHOP domain);
-//  - if-then-else branches become alternative methods (SHOP tries branch n+1 only when
-//    branch n's precondition fails; CHIMP chooses freely): a warning per method with several
-//    guarded branches;
-//  - a deleted atom that is not a precondition becomes one (CHIMP closes only preconditions).
-// Ordered task lists become Ordering (planning order) plus Before (execution order)
-// constraints between consecutive subtasks. Constants in atoms become variables restricted
-// with Values, as CHIMP domains write them. A resource map (the post-pass's, see
-// plan/resource_map.hpp) adds capacity-1 Resources, ResourceUsages and Duration bounds.
+// SHOP2 -> CHIMP translation (docs/translation.md). The translation keeps SHOP's meaning
+// where CHIMP can state it and reports, at the SHOP form's file:line:col, what it
+// approximates or drops; the summary says whether the result is exact (every CHIMP plan is
+// a SHOP2 plan).
+//  - Reified records (Instance C ?i) + (p ?i v) become one fluent per record kind
+//    (translators/domain_analysis.hpp); step counters and fresh names are dropped.
+//  - Preconditions: axioms unfolded, static facts compiled into Values, negations into
+//    NotValues / VarDifferent / exclusions (translators/condition_compiler.hpp).
+//  - If-then-else: branch k carries the negation of branches 1..k-1.
+//  - Effects: deletes close the matching precondition; forall over static facts is
+//    expanded, forall over fluents splits the operator into "applies" / "does not apply".
+//  - Ordered task lists: Ordering + Before (default) or Ordering only (parallel).
+//  - Exclusions an operator needs over variables that are not its arguments extend its
+//    CHIMP head by those variables; callers pass fresh variables. Method negations run as
+//    a helper operator !!NOT<n> before the method's subtasks. translators/plan_mapping.hpp
+//    maps CHIMP plans back to SHOP2 actions.
 #include <string>
 #include <vector>
 
 #include "plan/resource_map.hpp"
 #include "shop/model/domain.hpp"
+#include "translators/translation_report.hpp"
 
 namespace sc::translators {
 
 struct ChimpTranslation {
   std::string domain_text;   // a .ddl file
   std::string problem_text;  // a .pdl file
-  std::vector<std::string> warnings;
+  TranslationReport report;
+  std::vector<std::string> warnings;  // report.warning_lines()
+  std::string summary;                // report.summary(parallel)
 };
 
 struct TranslationOptions {
-  const plan::ResourceMap* resources = nullptr;  // optional
+  const plan::ResourceMap* resources = nullptr;   // optional
   int64_t milliseconds_per_duration_unit = 1000;  // map durations are in seconds
+  bool parallel = false;                          // Ordering only, no Before between subtasks
 };
 
 // Throws sc::Error (with the location of the offending form) for SHOP forms that are not
-// well-formed; everything well-formed but untranslatable is a warning.
+// well-formed; everything well-formed but untranslatable is reported.
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options = {});
 

@@ -1,0 +1,199 @@
+// One test per translated construct, on small hand-made SHOP2 domains: the expected CHIMP
+// text, and where it matters, that CHIMP plans exactly what SHOP2 plans.
+#include <gtest/gtest.h>
+
+#include "tests/translators/translation_harness.hpp"
+
+using namespace sc;
+using sc::testing::count;
+
+namespace {
+
+// A RACE-style robot: the position is a reified record renamed with a step counter.
+const char* kRecords = R"(
+(defdomain records (
+  (:- (new_constant ?name ?prefix ?cnt) ((assign ?name (intern (format nil "~A~A" '?prefix '?cnt)))))
+  (:- (inc_cnt ?n ?o) ((assign ?n (1+ '?o))))
+  (:operator (!move ?to)
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?from) (Instance Area ?to)
+     (CNT ?c) (new_constant ?nr RobotAt ?c) (inc_cnt ?cn ?c))
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?from) (CNT ?c))
+    ((Instance RobotAt ?nr) (HasRobot ?nr robot1) (HasArea ?nr ?to) (CNT ?cn)))
+  (:method (go ?to)
+    here ((Instance RobotAt ?r) (HasArea ?r ?to)) ()
+    away () ((!move ?to)))))
+(defproblem twice records
+  ((cnt 0) (instance robotat ra0) (hasrobot ra0 robot1) (hasarea ra0 kitchen)
+   (instance area kitchen) (instance area hall))
+  (:ordered (go hall) (go hall) (go kitchen)))
+)";
+
+TEST(TranslateConstructs, ReifiedRecordBecomesOneFluentAndCountersVanish) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "records", kRecords);
+  const auto& ddl = t.result.domain_text;
+  EXPECT_NE(ddl.find("(Pre p1 ROBOTAT(?c1 ?FROM))"), std::string::npos) << ddl;
+  EXPECT_NE(ddl.find("(Add e1 ROBOTAT(?c1 ?TO))"), std::string::npos) << ddl;
+  EXPECT_NE(ddl.find("(Del p1)"), std::string::npos);
+  EXPECT_EQ(ddl.find("CNT"), std::string::npos) << "counters are dropped";
+  EXPECT_EQ(ddl.find("HASROBOT"), std::string::npos) << "record atoms are merged";
+  // The static class (Instance Area ?to) became a Values restriction.
+  EXPECT_NE(ddl.find("(Values ?TO HALL KITCHEN)"), std::string::npos) << ddl;
+  EXPECT_NE(t.result.problem_text.find("ROBOTAT(ROBOT1 KITCHEN)"), std::string::npos) << t.result.problem_text;
+  EXPECT_NE(t.result.summary.find("step counters"), std::string::npos);
+  EXPECT_NE(t.result.summary.find("fresh individual names"), std::string::npos);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+}
+
+TEST(TranslateConstructs, IfThenElseBranchCarriesTheNegationOfEarlierBranches) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "records", kRecords);
+  // Branch "away" may only be taken when the robot is not at ?to: an exclusion checked by a
+  // helper operator before the subtasks.
+  EXPECT_NE(t.result.domain_text.find("(Head !!NOT1(?TO))"), std::string::npos) << t.result.domain_text;
+  EXPECT_NE(t.result.domain_text.find("(Fluent ROBOTAT) (Param 2 HALL))"), std::string::npos);
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value());
+  // SHOP2: the second (go hall) takes the empty branch; CHIMP must do the same.
+  ASSERT_EQ(plan->actions.size(), 2u);
+  EXPECT_EQ(plan->actions[0].name, "!MOVE");
+  EXPECT_EQ(plan->actions[0].args, std::vector<std::string>{"HALL"});
+  EXPECT_EQ(plan->actions[1].args, std::vector<std::string>{"KITCHEN"});
+  EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+  EXPECT_EQ(sc::testing::shop_plan_length(t), 2u);
+}
+
+const char* kAxioms = R"(
+(defdomain axioms (
+  (:- (same ?x ?x) ())
+  (:- (different ?x ?y) ((not (same ?x ?y))))
+  (:- (near ?a ?b) ((road ?a ?b)))
+  (:- (near ?a ?b) ((road ?b ?a)))
+  (:- (loops ?a) ((loops ?a)))
+  (:operator (!go ?a ?b) ((at ?a) (near ?a ?b) (different ?a ?b)) ((at ?a)) ((at ?b)))
+  (:operator (!spin ?a) ((at ?a) (loops ?a)) () ())
+  (:method (visit ?b) ((at ?a)) ((!go ?a ?b)))))
+(defproblem p axioms ((at x) (road x y) (road z x) (road x x)) ((visit z)))
+)";
+
+TEST(TranslateConstructs, AxiomsAreUnfoldedEqualityBecomesVarDifferent) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "axioms", kAxioms);
+  const auto& ddl = t.result.domain_text;
+  EXPECT_EQ(count(ddl, "(Head !GO(?A ?B))"), 2u) << "one operator per axiom definition";
+  EXPECT_EQ(count(ddl, "(VarDifferent ?A ?B)"), 2u) << ddl;
+  // Road facts are static: two-variable facts stay as static fluents with Values columns.
+  EXPECT_NE(ddl.find("(Pre p2 ROAD(?A ?B))"), std::string::npos);
+  EXPECT_NE(ddl.find("(Pre p2 ROAD(?B ?A))"), std::string::npos);
+  // The recursive axiom is reported, with its location.
+  bool recursive = false;
+  for (const auto& w : t.result.warnings) recursive |= w.find("recursive axiom LOOPS") != std::string::npos;
+  EXPECT_TRUE(recursive);
+  EXPECT_FALSE(t.result.report.exact());
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value());
+  ASSERT_EQ(plan->actions.size(), 1u);
+  EXPECT_EQ(plan->actions[0].args, (std::vector<std::string>{"X", "Z"}));
+  EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+}
+
+// Negations: of a static fact (NotValues), of a bound record's attribute (VarDifferent),
+// of a fluent (an exclusion). The problem has no SHOP2 plan: the hand is full after the
+// first pick.
+const char* kNegations = R"(
+(defdomain negations (
+  (:operator (!pick ?o)
+    ((on ?o ?place) (not (heavy ?o)) (not (holding ?any)))
+    ((on ?o ?place))
+    ((holding ?o)))
+  (:operator (!drop ?o ?place)
+    ((holding ?o) (Instance At ?r) (HasArea ?r ?here) (not (HasArea ?r ?place)))
+    ((holding ?o))
+    ((on ?o ?place)))
+  (:operator (!walk ?to)
+    ((Instance At ?r) (HasArea ?r ?from) (HasPhysicalEntity ?r robot))
+    ((Instance At ?r) (HasArea ?r ?from) (HasPhysicalEntity ?r robot))
+    ((Instance At ?r) (HasArea ?r ?to) (HasPhysicalEntity ?r robot)))
+  (:method (fetch-two ?a ?b) () ((!pick ?a) (!pick ?b)))
+  (:method (move ?o ?to) () ((!pick ?o) (!drop ?o ?to)))))
+(defproblem no-plan negations
+  ((on cup table) (on mug table) (on anvil table) (heavy anvil)) ((fetch-two cup mug)))
+(defproblem heavy negations
+  ((on cup table) (on anvil table) (heavy anvil)) ((move anvil floor)))
+(defproblem light negations
+  ((on cup table) (heavy anvil) (instance at at1) (hasarea at1 table) (hasphysicalentity at1 robot))
+  ((move cup floor)))
+)";
+
+TEST(TranslateConstructs, NegationsOfStaticFactsRecordsAndFluents) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "negations", kNegations, "NO-PLAN");
+  const auto& ddl = t.result.domain_text;
+  EXPECT_NE(ddl.find("(NotValues ?O ANVIL)"), std::string::npos) << ddl;
+  EXPECT_NE(ddl.find("(FluentResourceUsage (Usage not1 1) (Fluent HOLDING))"), std::string::npos) << ddl;
+  EXPECT_NE(ddl.find("(ResourceUsage (Usage not1 1000000))"), std::string::npos);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_FALSE(sc::testing::shop_plan_length(t).has_value());
+  EXPECT_FALSE(sc::testing::chimp_plan(t).has_value()) << "CHIMP must not pick with a full hand";
+
+  sc::testing::Translated heavy;
+  sc::testing::translate_text(heavy, "negations", kNegations, "HEAVY");
+  EXPECT_FALSE(sc::testing::chimp_plan(heavy).has_value());
+
+  sc::testing::Translated light;
+  sc::testing::translate_text(light, "negations", kNegations, "LIGHT");
+  EXPECT_NE(light.result.domain_text.find("VarDifferent"), std::string::npos) << light.result.domain_text;
+  auto plan = sc::testing::chimp_plan(light);
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->actions.size(), 2u);
+  EXPECT_EQ(sc::testing::shop_replay(light, *plan), "");
+}
+
+const char* kForall = R"(
+(defdomain forall (
+  (:operator (!paint-all ?colour)
+    ((brush ?colour))
+    ()
+    ((forall (?w) ((wall ?w)) ((painted ?w ?colour)))))
+  (:operator (!inspect ?w) ((painted ?w ?c) (eval (member '?c '(red blue)))) () ((inspected ?w)))
+  (:method (job) () ((!paint-all red) (!inspect w2)))))
+(defproblem p forall ((brush red) (wall w1) (wall w2)) ((job)))
+)";
+
+TEST(TranslateConstructs, ForallOverStaticFactsIsExpandedAndMemberBecomesValues) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "forall", kForall);
+  const auto& ddl = t.result.domain_text;
+  EXPECT_EQ(count(ddl, "(Add e"), 3u) << ddl;  // PAINTED(W1 ..), PAINTED(W2 ..), INSPECTED
+  EXPECT_NE(ddl.find("(Values ?C BLUE RED)"), std::string::npos) << ddl;
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->actions.size(), 2u);
+  EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+}
+
+TEST(TranslateConstructs, ParallelModeKeepsOnlyPlanningOrder) {
+  sc::testing::Translated t;
+  translators::TranslationOptions options;
+  options.parallel = true;
+  sc::testing::translate_text(t, "forall", kForall, "", options);
+  EXPECT_NE(t.result.domain_text.find("(Ordering s1 s2)"), std::string::npos);
+  EXPECT_EQ(t.result.domain_text.find("Before(s1,s2)"), std::string::npos);
+  EXPECT_NE(t.result.summary.find("--parallel"), std::string::npos);
+}
+
+TEST(TranslateConstructs, LispTestsAreReportedWithTheirLocation) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "lisp", R"(
+(defdomain lisp (
+  (:operator (!a ?x) ((p ?x) (eval (> ?x 2))) () ())))
+(defproblem p lisp ((p 3)) ((!a 3)))
+)");
+  ASSERT_FALSE(t.result.warnings.empty());
+  EXPECT_NE(t.result.warnings[0].find("lisp.lisp:3:"), std::string::npos) << t.result.warnings[0];
+  EXPECT_FALSE(t.result.report.exact());
+  EXPECT_NE(t.result.summary.find("NOT EXACT"), std::string::npos);
+}
+
+}  // namespace

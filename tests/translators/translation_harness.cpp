@@ -1,0 +1,84 @@
+#include "tests/translators/translation_harness.hpp"
+
+#include <fmt/format.h>
+
+#include "chimp/model/load.hpp"
+#include "chimp/search/plan_export.hpp"
+#include "chimp/search/planner.hpp"
+#include "lisp/interpreter.hpp"
+#include "shop/engine/planner.hpp"
+#include "support/diagnostic.hpp"
+#include "support/limits.hpp"
+#include "translators/plan_mapping.hpp"
+
+namespace sc::testing {
+
+namespace {
+
+void translate_loaded(Translated& out, const std::string& problem, const translators::TranslationOptions& options) {
+  for (const shop::Problem& p : out.loader.problems())
+    if (problem.empty() || lisp::symbol_name(lisp::Value::symbol(p.name)) == problem) {
+      out.problem = &p;
+      break;
+    }
+  if (out.problem == nullptr) throw Error("no such problem " + problem);
+  out.result = translators::translate_shop_to_chimp(out.domain(), *out.problem, options);
+}
+
+}  // namespace
+
+void translate_files(Translated& out, const std::vector<std::string>& files, const std::string& problem,
+                     const translators::TranslationOptions& options) {
+  for (const auto& f : files) out.loader.load_file(f);
+  translate_loaded(out, problem, options);
+}
+
+void translate_text(Translated& out, const std::string& name, const std::string& text, const std::string& problem,
+                    const translators::TranslationOptions& options) {
+  out.loader.load_text(name + ".lisp", text);
+  translate_loaded(out, problem, options);
+}
+
+std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds) {
+  static int serial = 0;
+  ++serial;
+  chimp::Domain domain =
+      chimp::load_domain_source(SourceManager::global().add(fmt::format("t{}.ddl", serial), t.result.domain_text));
+  chimp::Problem problem = chimp::load_problem_source(
+      SourceManager::global().add(fmt::format("t{}.pdl", serial), t.result.problem_text), domain);
+  chimp::search::PlannerOptions options;
+  options.limits.time_seconds = time_limit_seconds;
+  chimp::search::Planner planner(domain, problem, options);
+  if (!planner.plan()) return std::nullopt;
+  return translators::to_shop_plan(chimp::search::export_plan(planner, false), t.domain());
+}
+
+std::string shop_replay(const Translated& t, const plan::Plan& plan) {
+  std::vector<lisp::Value> actions;
+  for (const auto& a : plan.actions) {
+    std::vector<lisp::Value> items{lisp::sym(a.name)};
+    for (const auto& arg : a.args) items.push_back(lisp::sym(arg));
+    actions.push_back(lisp::list_from(items));
+  }
+  lisp::Interpreter interpreter;
+  shop::Planner planner(t.domain(), interpreter);
+  auto replay = planner.replay(*t.problem, actions);
+  return replay.ok ? "" : fmt::format("step {}: {}", replay.failed_step, replay.reason);
+}
+
+std::optional<size_t> shop_plan_length(const Translated& t) {
+  lisp::Interpreter interpreter;
+  shop::Planner planner(t.domain(), interpreter);
+  shop::PlanOptions options;
+  auto result = planner.plan(*t.problem, options);
+  if (result.plans.empty()) return std::nullopt;
+  return result.plans[0].steps.size();
+}
+
+size_t count(const std::string& text, const std::string& what) {
+  size_t n = 0;
+  for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
+  return n;
+}
+
+}  // namespace sc::testing

@@ -1,0 +1,40 @@
+#pragma once
+// Shared steps of the translator tests: load a SHOP2 text, translate it, plan the
+// translation with CHIMP, map the CHIMP plan back and replay it in the SHOP engine.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plan/plan.hpp"
+#include "shop/loader/loader.hpp"
+#include "translators/shop_to_chimp.hpp"
+
+namespace sc::testing {
+
+struct Translated {
+  shop::Loader loader;
+  const shop::Problem* problem = nullptr;
+  translators::ChimpTranslation result;
+  [[nodiscard]] const shop::Domain& domain() const { return loader.domain_for(*problem); }
+};
+
+// Loads files (domain first) and translates the problem named `problem` (or the first).
+void translate_files(Translated& out, const std::vector<std::string>& files, const std::string& problem,
+                     const translators::TranslationOptions& options = {});
+
+// Loads `text` (a domain and problems) and translates the problem named `problem` (or the first).
+void translate_text(Translated& out, const std::string& name, const std::string& text, const std::string& problem = "",
+                    const translators::TranslationOptions& options = {});
+
+// The CHIMP plan of the translation mapped back to SHOP2 actions; nullopt when CHIMP finds none.
+std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds = 20);
+
+// Replays a plan's actions in their order in the SHOP engine; "" when it is valid, else why not.
+std::string shop_replay(const Translated& t, const plan::Plan& plan);
+
+// SHOP's first plan's length; nullopt when SHOP has no plan.
+std::optional<size_t> shop_plan_length(const Translated& t);
+
+size_t count(const std::string& text, const std::string& what);
+
+}  // namespace sc::testing

@@ -1,0 +1,230 @@
+#include "translators/chimp_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+namespace sc::translators {
+
+namespace {
+
+constexpr size_t kMaxFilterCombinations = 512;
+
+// Variables and constants of one schema: constants become restricted variables.
+class SchemaTerms {
+ public:
+  explicit SchemaTerms(const Clause& clause) : clause_(clause) {}
+  std::string fluent(const Pattern& p) {
+    std::string out = p.predicate + "(";
+    for (size_t i = 0; i < p.args.size(); ++i) out += (i ? " " : "") + term(p.args[i]);
+    return out + ")";
+  }
+  std::string term(const Arg& a) {
+    if (a.variable) return a.text;
+    auto [it, added] = constant_vars_.try_emplace(a.text, fmt::format("?c{}", constant_vars_.size() + 1));
+    if (added) order_.push_back(a.text);
+    return it->second;
+  }
+  std::string restrictions() const {
+    std::string out;
+    for (const std::string& c : order_) out += fmt::format("  (Values {} {})\n", constant_vars_.at(c), c);
+    for (const auto& [v, set] : clause_.values) {
+      out += fmt::format("  (Values {}", v);
+      for (const auto& x : set) out += " " + x;
+      out += ")\n";
+    }
+    for (const auto& [v, set] : clause_.not_values) {
+      if (set.empty()) continue;
+      out += fmt::format("  (NotValues {}", v);
+      for (const auto& x : set) out += " " + x;
+      out += ")\n";
+    }
+    return out;
+  }
+
+ private:
+  const Clause& clause_;
+  std::map<std::string, std::string> constant_vars_;
+  std::vector<std::string> order_;
+};
+
+}  // namespace
+
+void ChimpWriter::add_resource(const std::string& name, int64_t capacity) {
+  if (resource_set_.insert(name).second) resources_.emplace_back(name, capacity);
+}
+
+void ChimpWriter::note(const std::string& predicate, size_t arity) {
+  if (predicate_set_.insert(predicate).second) predicates_.push_back(predicate);
+  max_args_ = std::max(max_args_, arity);
+}
+
+std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, const Exclusion& e) {
+  auto head_position = [&](const std::string& var) -> size_t {
+    for (size_t i = 0; i < s.head.args.size(); ++i)
+      if (s.head.args[i].variable && s.head.args[i].text == var) return i + 1;
+    return 0;
+  };
+  // Bound variables of the pattern are enumerated over their possible values.
+  std::vector<std::vector<std::pair<size_t, std::string>>> combos{{}};  // (pattern position, value)
+  for (size_t i = 0; i < e.pattern.args.size(); ++i) {
+    const Arg& a = e.pattern.args[i];
+    if (!a.variable || e.free.count(a.text)) continue;
+    std::set<std::string> domain = constants_;
+    auto it = s.clause.values.find(a.text);
+    if (it != s.clause.values.end()) domain = it->second;
+    else if (auto known = values_at_(e.pattern.predicate, i + 1)) domain = *known;
+    std::vector<std::vector<std::pair<size_t, std::string>>> next;
+    for (const auto& c : combos)
+      for (const std::string& v : domain) {
+        bool consistent = true;  // a variable repeated in the pattern takes one value
+        for (const auto& [pos, val] : c)
+          if (e.pattern.args[pos].text == a.text && val != v) consistent = false;
+        if (!consistent) continue;
+        auto d = c;
+        d.emplace_back(i, v);
+        next.push_back(std::move(d));
+      }
+    combos = std::move(next);
+    if (combos.size() > kMaxFilterCombinations) {
+      report_.approximated(Construct::Negation, e.loc,
+                           fmt::format("exclusion of {} has too many argument values: it is left out (the "
+                                       "translation is more permissive)",
+                                       e.pattern.predicate));
+      return {};
+    }
+  }
+  std::vector<std::string> lines;
+  for (const auto& combo : combos) {
+    std::string key = e.pattern.predicate;
+    std::vector<std::pair<size_t, std::string>> filters;  // fluent position -> value
+    for (size_t i = 0; i < e.pattern.args.size(); ++i) {
+      const Arg& a = e.pattern.args[i];
+      if (!a.variable) filters.emplace_back(i + 1, a.text);
+      for (const auto& [pos, val] : combo)
+        if (pos == i) filters.emplace_back(i + 1, val);
+    }
+    for (const auto& [pos, val] : filters) key += fmt::format(" {}={}", pos, val);
+    auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
+    if (added) {
+      add_resource(it->second, kExclusionCapacity);
+      std::string usage = fmt::format("(FluentResourceUsage (Usage {} 1) (Fluent {})", it->second, e.pattern.predicate);
+      for (const auto& [pos, val] : filters) usage += fmt::format(" (Param {} {})", pos, val);
+      fluent_usages_.push_back(usage + ")  # " + key);
+    }
+    std::string line = fmt::format("  (ResourceUsage (Usage {} {})", it->second, kExclusionCapacity);
+    std::map<size_t, std::string> head_filters;
+    for (const auto& [pos, val] : combo) head_filters[head_position(e.pattern.args[pos].text)] = val;
+    for (const auto& [var, val] : e.when) head_filters[head_position(var)] = val;
+    bool in_head = true;
+    for (const auto& [hp, val] : head_filters) {
+      in_head &= hp != 0;
+      line += fmt::format(" (Param {} {})", hp, val);
+    }
+    if (!in_head) {
+      report_.approximated(Construct::Negation, e.loc, "an exclusion names a variable the task head lacks: left out");
+      return {};
+    }
+    lines.push_back(line + ")");
+  }
+  return lines;
+}
+
+std::string ChimpWriter::schema_text(const SchemaDraft& s) {
+  SchemaTerms terms(s.clause);
+  std::string body;
+  note(s.head.predicate, s.head.args.size());
+  body += fmt::format("  (Head {})\n", terms.fluent(s.head));
+  for (size_t i = 0; i < s.clause.pre.size(); ++i) {
+    note(s.clause.pre[i].predicate, s.clause.pre[i].args.size());
+    body += fmt::format("  (Pre p{} {})\n", i + 1, terms.fluent(s.clause.pre[i]));
+  }
+  for (size_t i : s.deleted) body += fmt::format("  (Del p{})\n", i + 1);
+  for (size_t i = 0; i < s.adds.size(); ++i) {
+    note(s.adds[i].predicate, s.adds[i].args.size());
+    body += fmt::format("  (Add e{} {})\n", i + 1, terms.fluent(s.adds[i]));
+  }
+  for (size_t i = 0; i < s.subtasks.size(); ++i) {
+    note(s.subtasks[i].predicate, s.subtasks[i].args.size());
+    body += fmt::format("  (Sub s{} {})\n", i + 1, terms.fluent(s.subtasks[i]));
+  }
+  for (auto [a, b] : s.orderings) {
+    body += fmt::format("  (Ordering s{} s{})\n", a + 1, b + 1);
+    if (s.before) body += fmt::format("  (Constraint Before(s{},s{}))\n", a + 1, b + 1);
+  }
+  for (const auto& [x, y] : s.clause.different) body += fmt::format("  (VarDifferent {} {})\n", terms.term(x), terms.term(y));
+  std::vector<std::string> usage;
+  for (const Exclusion& e : s.clause.exclusions) {
+    auto lines = exclusion_lines(s, e);
+    usage.insert(usage.end(), lines.begin(), lines.end());
+  }
+  // Exclusions are overlaps in time: the task must last, or it would overlap nothing, and
+  // its duration must be bounded (CHIMP's resource scheduler takes a task that may last to
+  // the horizon as lasting to it, and would see it overlap every later fluent).
+  std::vector<std::string> lines = s.lines;
+  if (!usage.empty()) {
+    bool timed = false;
+    for (std::string& l : lines) {
+      auto at = l.find("Duration[");
+      if (at == std::string::npos) continue;
+      auto comma = l.find(',', at), close = l.find(']', at);
+      std::string lo = l.substr(at + 9, comma - at - 9);
+      l = l.substr(0, comma + 1) + lo + l.substr(close);
+      timed = true;
+    }
+    if (!timed) body += "  (Constraint Duration[1,1](task))\n";
+    // For the same reason its latest end must stay below the horizon (CHIMP's default).
+    body += fmt::format("  (Constraint Deadline[0,{}](task))\n", kExclusionDeadline);
+  }
+  if (!usage.empty() && s.is_operator) {
+    // The task's own deletions end as it starts and its additions begin as it ends, so that
+    // they never meet the task's exclusions.
+    for (size_t i : s.deleted) body += fmt::format("  (Constraint Meets(p{},task))\n", i + 1);
+    for (size_t i = 0; i < s.adds.size(); ++i) body += fmt::format("  (Constraint Meets(task,e{}))\n", i + 1);
+  }
+  for (const std::string& u : usage) body += u + "\n";
+  for (const std::string& l : lines) body += l + "\n";
+  body += terms.restrictions();
+  return fmt::format("{}({}\n{})\n\n", s.comment, s.is_operator ? ":operator" : ":method", body);
+}
+
+std::string ChimpWriter::domain_text(const std::string& name, const std::vector<std::string>& comments) {
+  std::string schemas;
+  for (const SchemaDraft& s : schemas_) schemas += schema_text(s);
+  std::string out;
+  for (const std::string& c : comments) out += "# " + c + "\n";
+  out += fmt::format("(HybridHTNDomain {})\n(MaxArgs {})\n\n(PredicateSymbols\n", name, max_args_);
+  for (const auto& p : predicates_) out += fmt::format("  {}\n", p);
+  out += ")\n\n";
+  for (const auto& [r, cap] : resources_) out += fmt::format("(Resource {} {})\n", r, cap);
+  for (const auto& u : fluent_usages_) out += u + "\n";
+  if (!resources_.empty()) out += "\n";
+  return out + schemas;
+}
+
+std::string ChimpWriter::problem_text(const std::string& name, const std::vector<GroundFluentText>& fluents,
+                                      const std::vector<Pattern>& tasks,
+                                      const std::vector<std::pair<size_t, size_t>>& orderings, bool before) const {
+  std::string out = fmt::format("# Translated from the SHOP2 problem {} by shopchimp translate.\n(Problem\n\n", name);
+  out += "(ArgumentSymbols\n ";
+  for (const auto& c : constants_) out += " " + c;
+  out += "\n  n)\n\n";
+  for (size_t i = 0; i < fluents.size(); ++i) {
+    std::string args;
+    for (const auto& a : fluents[i].args) args += (args.empty() ? "" : " ") + a;
+    out += fmt::format("(Fluent f{} {}({}))\n(Constraint Release[0,0](f{}))\n", i + 1, fluents[i].predicate, args, i + 1);
+  }
+  out += "\n";
+  for (size_t i = 0; i < tasks.size(); ++i) {
+    std::string args;
+    for (const Arg& a : tasks[i].args) args += (args.empty() ? "" : " ") + a.text;
+    out += fmt::format("(Task t{} {}({}))\n", i + 1, tasks[i].predicate, args);
+  }
+  for (auto [a, b] : orderings) {
+    out += fmt::format("(Ordering t{} t{})\n", a + 1, b + 1);
+    if (before) out += fmt::format("(Constraint Before(t{},t{}))\n", a + 1, b + 1);
+  }
+  return out + ")\n";
+}
+
+}  // namespace sc::translators

@@ -1,0 +1,77 @@
+#pragma once
+// Writes translated schemas and the problem as CHIMP .ddl / .pdl text (docs/chimp-input.md).
+// Constants inside fluents become variables restricted with Values, as CHIMP domains write
+// them. Exclusions ("no fluent P(...) while the task runs") become reusable resources: every
+// fluent P matching the filters uses 1 unit while it holds, and the task uses the whole
+// capacity, so the resource scheduler can only order the two apart.
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "translators/clause.hpp"
+#include "translators/translation_report.hpp"
+
+namespace sc::translators {
+
+struct SchemaDraft {
+  bool is_operator = false;
+  std::string comment;
+  Pattern head;
+  Clause clause;
+  std::vector<size_t> deleted;  // indices into clause.pre
+  std::vector<Pattern> adds;
+  std::vector<Pattern> subtasks;
+  std::vector<std::pair<size_t, size_t>> orderings;
+  bool before = true;              // orderings also constrain execution (Before)
+  std::vector<std::string> lines;  // extra lines (Duration, ResourceUsage of a resource map)
+  SourceLoc loc;
+};
+
+struct GroundFluentText {
+  std::string predicate;
+  std::vector<std::string> args;
+};
+
+class ChimpWriter {
+ public:
+  // `values_at(fluent, position)`: the constants a fluent argument can take (nullopt: any).
+  using ValueDomain = std::function<std::optional<std::set<std::string>>(const std::string&, size_t)>;
+  ChimpWriter(ValueDomain values_at, TranslationReport& report) : values_at_(std::move(values_at)), report_(report) {}
+
+  void add(SchemaDraft schema) { schemas_.push_back(std::move(schema)); }
+  void add_resource(const std::string& name, int64_t capacity);
+  void set_constants(std::set<std::string> constants) { constants_ = std::move(constants); }
+  // Declares a predicate the problem uses (the domain's PredicateSymbols list it).
+  void declare(const std::string& predicate, size_t arity) { note(predicate, arity); }
+
+  [[nodiscard]] std::string domain_text(const std::string& name, const std::vector<std::string>& comments);
+  [[nodiscard]] std::string problem_text(const std::string& name, const std::vector<GroundFluentText>& fluents,
+                                         const std::vector<Pattern>& tasks,
+                                         const std::vector<std::pair<size_t, size_t>>& orderings, bool before) const;
+
+ private:
+  std::string schema_text(const SchemaDraft& s);
+  std::vector<std::string> exclusion_lines(const SchemaDraft& s, const Exclusion& e);
+  void note(const std::string& predicate, size_t arity);
+
+  ValueDomain values_at_;
+  TranslationReport& report_;
+  std::vector<SchemaDraft> schemas_;
+  std::set<std::string> constants_;
+  std::vector<std::string> predicates_;
+  std::set<std::string> predicate_set_;
+  std::vector<std::pair<std::string, int64_t>> resources_;
+  std::set<std::string> resource_set_;
+  std::vector<std::string> fluent_usages_;
+  std::map<std::string, std::string> exclusion_resource_;  // filter key -> resource name
+  size_t max_args_ = 1;
+};
+
+// Capacity of exclusion resources: larger than any number of fluents that can hold at once.
+inline constexpr int64_t kExclusionCapacity = 1000000;
+// Latest end of a task with exclusions (ms): below CHIMP's default horizon of one hour.
+inline constexpr int64_t kExclusionDeadline = 3500000;
+
+}  // namespace sc::translators

@@ -1,0 +1,57 @@
+#pragma once
+// The CHIMP side of a translated condition: what one operator or method alternative can
+// state. A SHOP precondition becomes a disjunction of Clauses (one CHIMP schema each).
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "support/source.hpp"
+
+namespace sc::translators {
+
+// A fluent argument: a variable ("?X") or a constant.
+struct Arg {
+  bool variable = true;
+  std::string text;
+  friend bool operator==(const Arg&, const Arg&) = default;
+};
+
+struct Pattern {
+  std::string predicate;
+  std::vector<Arg> args;
+  bool is_static = false;  // a fact no operator changes
+  SourceLoc loc;
+};
+
+// "No fluent matching `pattern` holds while the task runs", applying only when every
+// variable in `when` has the given value. Variables of `pattern` that are bound by the
+// schema are compared; the others (named in `free`) match anything.
+struct Exclusion {
+  Pattern pattern;
+  std::set<std::string> free;
+  std::map<std::string, std::string> when;
+  SourceLoc loc;
+};
+
+struct Clause {
+  std::vector<Pattern> pre;
+  std::map<std::string, size_t> individual_pre;  // record individual variable -> its precondition
+  std::map<std::string, std::set<std::string>> values;  // variable -> allowed constants
+  std::map<std::string, std::set<std::string>> not_values;
+  std::vector<std::pair<Arg, Arg>> different;
+  std::vector<Exclusion> exclusions;
+  std::map<std::string, Arg> binding;  // SHOP variable -> the term it was unified with
+
+  // A SHOP variable's term under `binding` (itself when unbound).
+  [[nodiscard]] Arg resolve(const std::string& variable) const;
+
+  // True when the clause requires nothing.
+  [[nodiscard]] bool trivial() const {
+    return pre.empty() && values.empty() && not_values.empty() && different.empty() && exclusions.empty();
+  }
+  // Adds the restrictions and exclusions of `other` (its preconditions too).
+  void merge(const Clause& other);
+};
+
+}  // namespace sc::translators

@@ -1,0 +1,840 @@
+#include "translators/condition_compiler.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "lisp/printer.hpp"
+#include "translators/shop_terms.hpp"
+
+namespace sc::translators {
+
+using lisp::ListRange;
+using lisp::Value;
+
+namespace {
+
+constexpr size_t kMaxAlternatives = 256;
+
+std::string var_name(Value v) { return term_text(v); }
+
+std::vector<Value> args_of(Value atom) { return lisp::to_vector(lisp::cdr(atom)); }
+
+// A copy of `form` with variables renamed by `names` (others kept).
+Value rename(Value form, const std::map<std::string, Value>& names) {
+  if (is_variable(form)) {
+    auto it = names.find(lisp::symbol_name(form));
+    return it == names.end() ? form : it->second;
+  }
+  if (!form.is_cons()) return form;
+  std::vector<Value> items;
+  for (Value x : ListRange(form)) items.push_back(rename(x, names));
+  return lisp::list_from(items);
+}
+
+void collect_variables(Value form, std::vector<std::string>& out) {
+  if (is_variable(form)) {
+    if (std::find(out.begin(), out.end(), lisp::symbol_name(form)) == out.end()) out.push_back(lisp::symbol_name(form));
+  } else if (form.is_cons()) {
+    for (Value x : ListRange(form)) collect_variables(x, out);
+  }
+}
+
+// (member '?x '(a b c)) as variable and constants.
+bool read_member(Value expr, Value& var, std::set<std::string>& set) {
+  if (!head_is(expr, "MEMBER") || lisp::length(expr) != 3) return false;
+  auto unquote = [](Value v) { return head_is(v, "QUOTE") ? lisp::car(lisp::cdr(v)) : v; };
+  var = unquote(lisp::car(lisp::cdr(expr)));
+  Value list = unquote(lisp::car(lisp::cdr(lisp::cdr(expr))));
+  if (!list.is_cons() && !list.is_nil()) return false;
+  for (Value x : ListRange(list)) {
+    if (x.is_cons() || is_variable(x)) return false;
+    set.insert(term_text(x));
+  }
+  return true;
+}
+
+std::set<std::string> arg_variables(const std::vector<Arg>& args) {
+  std::set<std::string> out;
+  for (const Arg& a : args)
+    if (a.variable) out.insert(a.text);
+  return out;
+}
+
+}  // namespace
+
+std::vector<Clause> conjoin(const std::vector<Clause>& a, const std::vector<Clause>& b) {
+  std::vector<Clause> out;
+  for (const Clause& x : a)
+    for (const Clause& y : b) {
+      if (out.size() >= kMaxAlternatives) return out;
+      Clause c = x;
+      c.merge(y);
+      out.push_back(std::move(c));
+    }
+  return out;
+}
+
+std::string ConditionCompiler::fresh(const std::string& stem) { return fmt::format("?{}_{}", stem, ++fresh_counter_); }
+
+Arg ConditionCompiler::arg(Value term, const Binding& binding) const {
+  if (!is_variable(term)) return {false, term_text(term)};
+  std::string name = var_name(term);
+  for (int guard = 0; guard < 64; ++guard) {
+    auto it = binding.find(name);
+    if (it == binding.end()) return {true, name};
+    if (!it->second.variable) return it->second;
+    if (it->second.text == name) return {true, name};
+    name = it->second.text;
+  }
+  return {true, name};
+}
+
+// ---------------------------------------------------------------- flatten
+
+namespace {
+
+template <class T>
+std::vector<std::vector<T>> product(const std::vector<std::vector<T>>& a, const std::vector<std::vector<T>>& b) {
+  std::vector<std::vector<T>> out;
+  for (const auto& x : a)
+    for (const auto& y : b) {
+      if (out.size() >= kMaxAlternatives) return out;
+      std::vector<T> c = x;
+      c.insert(c.end(), y.begin(), y.end());
+      out.push_back(std::move(c));
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten(Value goal, SourceLoc loc) {
+  std::vector<Conj> out{Conj{}};
+  if (goal.is_nil()) return out;
+  if (!goal.is_cons()) {
+    report_.dropped(Construct::LispCall, loc, fmt::format("condition {} is not a goal", lisp::print(goal)));
+    return out;
+  }
+  auto all_of = [&](Value goals) {
+    std::vector<Conj> acc{Conj{}};
+    ListRange range(goals);
+    for (auto it = range.begin(); it != range.end(); ++it) {
+      SourceLoc l = lisp::loc_of(it.cell());
+      acc = product(acc, flatten(*it, l.known() ? l : loc));
+    }
+    return acc;
+  };
+  Value head = lisp::car(goal);
+  if (head.is_cons()) return all_of(goal);
+  std::string name = head_name(goal);
+  Value rest = lisp::cdr(goal);
+  if (name == "AND") return all_of(rest);
+  if (name == "EXISTS" && lisp::length(rest) == 2) return flatten(lisp::car(lisp::cdr(rest)), loc);
+  if (name == ":FIRST") {
+    report_.approximated(Construct::LispCall, loc, ":first keeps only SHOP's first binding; CHIMP may choose any");
+    return all_of(rest);
+  }
+  if (name == ":SORT-BY") {  // (:sort-by key [pred] goals): the order of bindings only
+    Value r = lisp::cdr(rest);
+    if (lisp::length(r) == 2) r = lisp::cdr(r);
+    return flatten(lisp::car(r), loc);
+  }
+  if (name == "OR") {
+    std::vector<Conj> alts;
+    for (Value g : ListRange(rest)) {
+      auto sub = flatten(g, loc);
+      alts.insert(alts.end(), sub.begin(), sub.end());
+    }
+    report_.exact(Construct::Disjunction, loc);
+    return alts;
+  }
+  if (name == "NOT") {
+    Value inner = lisp::length(rest) == 1 ? lisp::car(rest) : rest;
+    return {Conj{Literal{Literal::Kind::Not, inner, lisp::NIL, {}, loc}}};
+  }
+  if (name == "IMPLY" && lisp::length(rest) == 2) {  // (or (not a) b)
+    auto neg = Conj{Literal{Literal::Kind::Not, lisp::car(rest), lisp::NIL, {}, loc}};
+    std::vector<Conj> alts{neg};
+    auto b = flatten(lisp::car(lisp::cdr(rest)), loc);
+    alts.insert(alts.end(), b.begin(), b.end());
+    return alts;
+  }
+  if (name == "FORALL" && lisp::length(rest) == 3) {  // (not (cond (not test)))
+    Value cond = lisp::car(lisp::cdr(rest));
+    Value test = lisp::car(lisp::cdr(lisp::cdr(rest)));
+    Value inner = lisp::list({lisp::sym("AND"), cond, lisp::list({lisp::sym("NOT"), test})});
+    report_.exact(Construct::Forall, loc);
+    return {Conj{Literal{Literal::Kind::Not, inner, lisp::NIL, {}, loc}}};
+  }
+  if (name == "EVAL" || name == "CALL") {
+    Value var;
+    std::set<std::string> set;
+    if (name == "EVAL" && read_member(lisp::car(rest), var, set) && is_variable(var)) {
+      report_.exact(Construct::LispCall, loc);
+      return {Conj{Literal{Literal::Kind::Member, var, lisp::NIL, set, loc}}};
+    }
+    report_.dropped(Construct::LispCall, loc,
+                    fmt::format("{} is not translated (CHIMP cannot run Lisp): the CHIMP domain is more permissive",
+                                lisp::print(goal)));
+    return out;
+  }
+  if (name == "ASSIGN" || name == "ASSIGN*") {
+    Value var = lisp::car(rest);
+    Value expr = lisp::car(lisp::cdr(rest));
+    if (analysis_.name_variables(goal).count(is_variable(var) ? lisp::symbol_name(var) : "")) return out;
+    Value constant = head_is(expr, "QUOTE") ? lisp::car(lisp::cdr(expr)) : expr;
+    if (is_variable(var) && !constant.is_cons() && !is_variable(constant)) {
+      report_.exact(Construct::LispCall, loc);
+      return {Conj{Literal{Literal::Kind::Equal, var, constant, {}, loc}}};
+    }
+    report_.dropped(Construct::LispCall, loc,
+                    fmt::format("{} is not translated (CHIMP cannot run Lisp): {} is left free", lisp::print(goal),
+                                lisp::print(var)));
+    return out;
+  }
+  static const std::set<std::string> kUnsupported = {"SETOF", "BAGOF", "ENFORCE"};
+  if (kUnsupported.count(name)) {
+    report_.dropped(Construct::LispCall, loc,
+                    fmt::format("{} is not translated: the CHIMP domain is more permissive", lisp::print(goal)));
+    return out;
+  }
+  if (analysis_.is_counter(predicate_text(goal))) return out;
+  if (!analysis_.axioms_named(name).empty()) return flatten_axiom(goal, loc);
+  return {Conj{Literal{Literal::Kind::Atom, goal, lisp::NIL, {}, loc}}};
+}
+
+std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call, SourceLoc loc) {
+  std::string name = head_name(call);
+  AxiomRole role = analysis_.axiom_role(name);
+  if (role == AxiomRole::FreshName || role == AxiomRole::Counter) return {Conj{}};
+  const auto& defs = analysis_.axioms_named(name);
+  if (std::find(axiom_stack_.begin(), axiom_stack_.end(), name) != axiom_stack_.end()) {
+    report_.dropped(Construct::Axiom, loc,
+                    fmt::format("recursive axiom {} is not unfolded: the CHIMP domain is more permissive", name));
+    return {Conj{}};
+  }
+  std::vector<Value> call_args = args_of(call);
+  std::vector<Conj> alts;
+  axiom_stack_.push_back(name);
+  for (const shop::Axiom* ax : defs) {
+    std::vector<Value> head_args = args_of(ax->head);
+    if (head_args.size() != call_args.size()) continue;
+    // Rename the axiom's variables apart; head variables become the call's terms.
+    std::vector<std::string> vars;
+    collect_variables(ax->head, vars);
+    for (const shop::Branch& b : ax->branches) collect_variables(b.precondition, vars);
+    std::map<std::string, Value> names;
+    for (const std::string& v : vars) names[v] = lisp::sym(fresh("AX" + v.substr(1)));
+    Conj unify;
+    for (size_t i = 0; i < head_args.size(); ++i)
+      unify.push_back(Literal{Literal::Kind::Equal, rename(head_args[i], names), call_args[i], {}, loc});
+    std::vector<Value> earlier;  // SHOP's cut: branch k only when branches < k fail
+    for (const shop::Branch& b : ax->branches) {
+      Conj prefix = unify;
+      for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc});
+      for (Conj& c : flatten(rename(b.precondition, names), b.loc.known() ? b.loc : loc)) {
+        Conj full = prefix;
+        full.insert(full.end(), c.begin(), c.end());
+        alts.push_back(std::move(full));
+      }
+      earlier.push_back(rename(b.precondition, names));
+    }
+  }
+  axiom_stack_.pop_back();
+  report_.exact(Construct::Axiom, loc);
+  return alts;
+}
+
+// ---------------------------------------------------------------- resolve
+
+namespace {
+
+// Unifies two terms in `binding`; false when two different constants meet.
+bool unify(std::map<std::string, Arg>& binding, const Arg& a, const Arg& b) {
+  if (a == b) return true;
+  if (!a.variable && !b.variable) return false;
+  if (a.variable) binding[a.text] = b;
+  else binding[b.text] = a;
+  return true;
+}
+
+}  // namespace
+
+std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, const std::set<std::string>& bound) {
+  std::vector<Clause> out;
+  for (const Conj& conj : flatten(condition, loc)) {
+    auto clauses = resolve(conj, bound, {}, nullptr);
+    for (Clause& c : clauses) {
+      if (out.size() >= kMaxAlternatives) {
+        report_.approximated(Construct::Disjunction, loc,
+                             fmt::format("more than {} alternatives: the rest are left out", kMaxAlternatives));
+        return out;
+      }
+      out.push_back(std::move(c));
+    }
+  }
+  return out;
+}
+
+std::optional<std::vector<std::map<std::string, std::string>>> ConditionCompiler::static_solutions(
+    Value condition, const std::set<std::string>& bound) {
+  auto conjs = flatten(condition, {});
+  if (conjs.size() != 1) return std::nullopt;
+  std::vector<Pattern> statics;
+  for (const Literal& l : conjs[0]) {
+    if (l.kind != Literal::Kind::Atom || analysis_.may_change(l.form)) return std::nullopt;
+    Pattern p{predicate_text(l.form), {}, true, l.loc};
+    for (Value x : ListRange(lisp::cdr(l.form))) {
+      p.args.push_back(arg(x, {}));
+      if (p.args.back().variable && bound.count(p.args.back().text)) return std::nullopt;
+      Slot s{p.predicate, p.args.size(), lisp::length(l.form) - 1};
+      if (analysis_.is_record_slot(s) && p.args.back().variable) return std::nullopt;
+    }
+    statics.push_back(std::move(p));
+  }
+  return solve_statics(statics, {});
+}
+
+std::vector<Clause> ConditionCompiler::compile_negation(Value condition, SourceLoc loc,
+                                                        const std::set<std::string>& bound, const Clause& context) {
+  return negate(condition, loc, bound, {}, context);
+}
+
+std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<std::string>& bound0,
+                                               const Binding& outer, const Clause* context) {
+  Binding binding = outer;
+  for (const Literal& l : conj)
+    if (l.kind == Literal::Kind::Equal && !unify(binding, arg(l.form, binding), arg(l.other, binding))) return {};
+
+  // Which variables name record individuals, and the atoms about each.
+  std::set<std::string> not_individual = bound0;
+  not_individual.insert(task_variables_.begin(), task_variables_.end());
+  if (context != nullptr)
+    for (const auto& [v, i] : context->individual_pre) not_individual.insert(v);
+  for (const Literal& l : conj)
+    if (l.kind == Literal::Kind::Member) not_individual.insert(arg(l.form, binding).text);
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<size_t>> atoms_of;  // individual -> literal indices
+  std::map<size_t, std::string> owner;                  // literal index -> individual
+  std::map<std::string, std::set<Slot>> slots_of;
+  for (size_t i = 0; i < conj.size(); ++i) {
+    if (conj[i].kind != Literal::Kind::Atom) continue;
+    std::vector<Value> a = args_of(conj[i].form);
+    for (size_t p = 0; p < a.size(); ++p) {
+      Arg t = arg(a[p], binding);
+      if (!t.variable || not_individual.count(t.text)) continue;
+      Slot s{predicate_text(conj[i].form), p + 1, a.size()};
+      if (!analysis_.is_record_slot(s)) continue;
+      if (!atoms_of.count(t.text)) order.push_back(t.text);
+      atoms_of[t.text].push_back(i);
+      slots_of[t.text].insert(s);
+    }
+  }
+  // A variable is an individual only when all its atoms are record slots.
+  for (size_t i = 0; i < conj.size(); ++i) {
+    if (conj[i].kind != Literal::Kind::Atom) continue;
+    std::vector<Value> a = args_of(conj[i].form);
+    for (size_t p = 0; p < a.size(); ++p) {
+      Arg t = arg(a[p], binding);
+      if (!t.variable || !atoms_of.count(t.text)) continue;
+      if (!analysis_.is_record_slot({predicate_text(conj[i].form), p + 1, a.size()})) atoms_of.erase(t.text);
+    }
+  }
+  order.erase(std::remove_if(order.begin(), order.end(), [&](const std::string& v) { return !atoms_of.count(v); }),
+              order.end());
+
+  struct Option {
+    std::optional<size_t> kind;  // nullopt: the atoms are plain atoms
+    std::vector<std::pair<Arg, Arg>> equal;
+  };
+  std::vector<std::vector<Option>> options;
+  for (const std::string& v : order) {
+    std::vector<Option> opts;
+    std::vector<size_t> lits;
+    for (size_t i : atoms_of[v])
+      if (!owner.count(i)) lits.push_back(i);
+    atoms_of[v] = lits;
+    for (size_t i : lits) owner[i] = v;
+    for (size_t k : analysis_.kinds_with(slots_of[v])) {
+      const RecordKind& kind = analysis_.kinds()[k];
+      Option o{k, {}};
+      bool ok = true;
+      for (size_t i : lits) {
+        std::vector<Value> a = args_of(conj[i].form);
+        for (size_t p = 0; p < a.size(); ++p) {
+          if (!(arg(a[p], binding) == Arg{true, v})) continue;
+          auto s = kind.slot_index({predicate_text(conj[i].form), p + 1, a.size()});
+          auto cc = s ? kind.class_constant.find(*s) : kind.class_constant.end();
+          if (cc == kind.class_constant.end()) continue;
+          Arg cls = arg(a[0], binding);
+          if (!cls.variable && cls.text != cc->second) ok = false;
+          if (cls.variable) o.equal.emplace_back(cls, Arg{false, cc->second});
+        }
+      }
+      if (ok) opts.push_back(std::move(o));
+    }
+    bool plain_possible = std::all_of(lits.begin(), lits.end(), [&](size_t i) {
+      return analysis_.may_change(conj[i].form) || !analysis_.facts_matching(conj[i].form).empty();
+    });
+    if (plain_possible) opts.push_back(Option{});
+    if (opts.empty()) return {};
+    options.push_back(std::move(opts));
+  }
+  std::vector<std::vector<size_t>> choices{{}};
+  for (const auto& opts : options) {
+    std::vector<std::vector<size_t>> next;
+    for (const auto& c : choices)
+      for (size_t j = 0; j < opts.size() && next.size() < kMaxAlternatives; ++j) {
+        auto d = c;
+        d.push_back(j);
+        next.push_back(std::move(d));
+      }
+    choices = std::move(next);
+  }
+
+  std::vector<Clause> out;
+  for (const auto& choice : choices) {
+    Binding b = binding;
+    bool ok = true;
+    std::map<std::string, size_t> kind_of;  // individual -> kind
+    for (size_t j = 0; j < order.size() && ok; ++j) {
+      const Option& o = options[j][choice[j]];
+      for (const auto& [x, y] : o.equal) ok &= unify(b, arg(lisp::sym(x.text), b), y);
+      if (o.kind) kind_of[order[j]] = *o.kind;
+    }
+    if (!ok) continue;
+    Clause clause;
+    std::set<std::string> bound = bound0;
+    std::vector<std::pair<size_t, std::set<std::string>>> negations;  // literal, variables bound before it
+    auto note_bound = [&](const Literal& l) {
+      std::vector<std::string> vars;
+      collect_variables(l.form, vars);
+      collect_variables(l.other, vars);
+      for (const std::string& v : vars) bound.insert(arg(lisp::sym(v), b).text);
+    };
+    // Records first (in order of first mention), then the other literals in order.
+    std::set<std::string> emitted;
+    for (size_t i = 0; i < conj.size() && ok; ++i) {
+      const Literal& l = conj[i];
+      switch (l.kind) {
+        case Literal::Kind::Atom: {
+          auto own = owner.find(i);
+          if (own != owner.end() && kind_of.count(own->second)) {
+            const std::string& v = own->second;
+            if (emitted.insert(v).second) {
+              const RecordKind& kind = analysis_.kinds()[kind_of[v]];
+              Pattern p{kind.name, {}, false, l.loc};
+              for (auto [s, pos] : kind.args) {
+                std::optional<Arg> found;
+                for (size_t li : atoms_of[v]) {
+                  std::vector<Value> a = args_of(conj[li].form);
+                  for (size_t q = 0; q < a.size(); ++q) {
+                    if (!(arg(a[q], b) == Arg{true, v})) continue;
+                    if (Slot{predicate_text(conj[li].form), q + 1, a.size()} != kind.slots[s]) continue;
+                    Arg value = arg(a[pos - 1], b);
+                    if (!found) found = value;
+                    else ok &= unify(b, *found, value);
+                  }
+                }
+                p.args.push_back(found ? arg(lisp::sym(found->text), b) : Arg{true, fresh("ANY")});
+                if (found && !found->variable) p.args.back() = *found;
+              }
+              clause.individual_pre[v] = clause.pre.size();
+              clause.pre.push_back(std::move(p));
+              bound.insert(v);
+            }
+            note_bound(l);
+            break;
+          }
+          Pattern p{predicate_text(l.form), {}, false, l.loc};
+          for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, b));
+          if (!analysis_.may_change(l.form)) {
+            report_.exact(Construct::StaticFact, l.loc);
+            // Facts that match the constants; a variable repeated must repeat its value.
+            std::vector<const GroundAtom*> facts;
+            for (const GroundAtom& g : analysis_.plain_facts()) {
+              if (g.predicate != p.predicate || g.args.size() != p.args.size()) continue;
+              bool match = true;
+              std::map<std::string, std::string> seen;
+              for (size_t q = 0; q < p.args.size() && match; ++q) {
+                if (!p.args[q].variable) match = p.args[q].text == g.args[q];
+                else if (auto [it, added] = seen.emplace(p.args[q].text, g.args[q]); !added) match = it->second == g.args[q];
+              }
+              if (match) facts.push_back(&g);
+            }
+            std::set<std::string> vars = arg_variables(p.args);
+            if (facts.empty()) ok = false;
+            else if (vars.size() == 1) {
+              size_t q = 0;
+              while (!p.args[q].variable) ++q;
+              std::set<std::string> allowed;
+              for (const GroundAtom* g : facts) allowed.insert(g->args[q]);
+              Clause r;
+              r.values[p.args[q].text] = allowed;
+              clause.merge(r);
+            } else if (!vars.empty()) {
+              // A static fluent; each variable is also restricted to its column of facts.
+              Clause r;
+              for (size_t q = 0; q < p.args.size(); ++q)
+                if (p.args[q].variable)
+                  for (const GroundAtom* g : facts) r.values[p.args[q].text].insert(g->args[q]);
+              clause.merge(r);
+              p.is_static = true;
+              clause.pre.push_back(std::move(p));
+            }
+          } else {
+            clause.pre.push_back(std::move(p));
+          }
+          note_bound(l);
+          break;
+        }
+        case Literal::Kind::Member: {
+          Arg x = arg(l.form, b);
+          if (!x.variable) ok &= l.set.count(x.text) != 0;
+          else {
+            Clause r;
+            r.values[x.text] = l.set;
+            clause.merge(r);
+          }
+          note_bound(l);
+          break;
+        }
+        case Literal::Kind::Equal: note_bound(l); break;
+        case Literal::Kind::Not: negations.emplace_back(i, bound); break;
+      }
+    }
+    if (!ok) continue;
+    clause.binding = b;
+    for (const auto& [v, set] : clause.values) ok &= !set.empty();
+    if (!ok) continue;
+    std::vector<Clause> alts{clause};
+    for (const auto& [i, bound_then] : negations) {
+      Clause ctx = clause;
+      if (context != nullptr) ctx.merge(*context);  // context individuals are known too
+      std::set<std::string> known = bound_then;
+      if (context != nullptr)
+        for (const auto& [v, k] : context->individual_pre) known.insert(v);
+      auto deltas = negate(conj[i].form, conj[i].loc, known, b, ctx);
+      alts = conjoin(alts, deltas);
+      if (alts.empty()) break;
+    }
+    for (Clause& c : alts) out.push_back(std::move(c));
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------- negation
+
+std::vector<Clause> ConditionCompiler::negate(Value form, SourceLoc loc, const std::set<std::string>& bound,
+                                              const Binding& binding, const Clause& context) {
+  std::vector<Clause> result{Clause{}};
+  for (const Conj& conj : flatten(form, loc)) {
+    result = conjoin(result, negate_conj(conj, loc, bound, binding, context));
+    if (result.empty()) break;
+  }
+  return result;
+}
+
+std::vector<Clause> ConditionCompiler::attribute_differs(Value atom, const std::string& individual,
+                                                         const Binding& binding, const std::set<std::string>& bound,
+                                                         const Clause& context) {
+  const Pattern& record = context.pre[context.individual_pre.at(individual)];
+  const RecordKind* kind = nullptr;
+  for (const RecordKind& k : analysis_.kinds())
+    if (k.name == record.predicate) kind = &k;
+  std::vector<Value> a = args_of(atom);
+  size_t position = 0;
+  for (size_t p = 0; p < a.size(); ++p)
+    if (arg(a[p], binding) == Arg{true, individual}) position = p + 1;
+  auto s = kind != nullptr ? kind->slot_index({predicate_text(atom), position, a.size()}) : std::nullopt;
+  if (!s) return {Clause{}};  // such an atom never describes this record: the negation holds
+  std::vector<Clause> out;
+  for (size_t p = 1; p <= a.size(); ++p) {
+    if (p == position) continue;
+    Arg u = arg(a[p - 1], binding);
+    if (u.variable && !bound.count(u.text)) continue;  // existential: matches any value
+    Arg t;
+    auto cc = kind->class_constant.find(*s);
+    if (cc != kind->class_constant.end()) {
+      t = Arg{false, cc->second};
+    } else {
+      size_t j = 0;
+      while (j < kind->args.size() && kind->args[j] != std::make_pair(*s, p)) ++j;
+      t = record.args[j];
+    }
+    Clause c;
+    if (!t.variable && !u.variable) {
+      if (t.text != u.text) return {Clause{}};
+      continue;
+    }
+    if (!t.variable) c.not_values[u.text].insert(t.text);
+    else if (!u.variable) c.not_values[t.text].insert(u.text);
+    else if (t.text == u.text) continue;
+    else c.different.emplace_back(t, u);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<Clause> ConditionCompiler::negate_conj(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                                   const Binding& binding, const Clause& context) {
+  report_.exact(Construct::Negation, loc);
+  // Equalities between known terms are tests (not (a and b) = not a or not b); the others
+  // bind the negation's own variables.
+  auto is_bound = [&](const Arg& a) { return !a.variable || bound.count(a.text); };
+  Binding local = binding;
+  std::vector<Clause> out;
+  Conj rest;
+  for (const Literal& l : conj) {
+    if (l.kind != Literal::Kind::Equal) {
+      rest.push_back(l);
+      continue;
+    }
+    Arg x = arg(l.form, local), y = arg(l.other, local);
+    if (!is_bound(x) || !is_bound(y)) {
+      unify(local, x, y);
+      continue;
+    }
+    if (x == y) continue;
+    if (!x.variable && !y.variable) return {Clause{}};  // the conjunction is false
+    Clause c;
+    if (!x.variable) c.not_values[y.text].insert(x.text);
+    else if (!y.variable) c.not_values[x.text].insert(y.text);
+    else c.different.emplace_back(x, y);
+    out.push_back(std::move(c));
+  }
+  if (rest.empty()) return out;  // only tests (none: the conjunction is true)
+  auto r = negate_rest(rest, loc, bound, local, context);
+  out.insert(out.end(), r.begin(), r.end());
+  return out;
+}
+
+std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                                   const Binding& binding, const Clause& context) {
+  if (conj.size() == 1) {
+    const Literal& l = conj[0];
+    if (l.kind == Literal::Kind::Member) {
+      Arg x = arg(l.form, binding);
+      if (!x.variable) return l.set.count(x.text) ? std::vector<Clause>{} : std::vector<Clause>{Clause{}};
+      if (!bound.count(x.text)) return {};
+      Clause c;
+      c.not_values[x.text] = l.set;
+      return {c};
+    }
+    if (l.kind == Literal::Kind::Not) {  // not not G: G, with fresh existentials
+      std::vector<Clause> out;
+      for (const Conj& g : flatten(l.form, l.loc)) {
+        auto r = resolve(g, bound, binding, &context);
+        out.insert(out.end(), r.begin(), r.end());
+      }
+      return out;
+    }
+  }
+  // Atoms about records the context has bound: "the record's attribute differs".
+  auto individual_in = [&](const Literal& l) -> std::string {
+    if (l.kind != Literal::Kind::Atom) return "";
+    for (Value x : ListRange(lisp::cdr(l.form))) {
+      Arg t = arg(x, binding);
+      if (t.variable && bound.count(t.text) && context.individual_pre.count(t.text)) return t.text;
+    }
+    return "";
+  };
+  if (std::all_of(conj.begin(), conj.end(), [&](const Literal& l) { return !individual_in(l).empty(); })) {
+    std::vector<Clause> out;
+    for (const Literal& l : conj) {
+      auto d = attribute_differs(l.form, individual_in(l), binding, bound, context);
+      out.insert(out.end(), d.begin(), d.end());
+    }
+    return out;
+  }
+  if (std::any_of(conj.begin(), conj.end(), [&](const Literal& l) { return !individual_in(l).empty(); })) {
+    report_.approximated(Construct::Negation, loc,
+                         "negation mixes a bound record with other atoms: kept as an exclusion of the other atoms "
+                         "only (stronger than SHOP's)");
+  }
+  Conj positive;
+  for (const Literal& l : conj) {
+    if (!individual_in(l).empty()) continue;
+    if (l.kind == Literal::Kind::Not) {
+      // A nested negation that always holds (say, of a static fact no fact matches) is
+      // simply true; any other is left out, which only strengthens the exclusion.
+      std::set<std::string> everything = bound;
+      for (const Literal& other : conj) {
+        std::vector<std::string> vars;
+        if (other.kind != Literal::Kind::Not) collect_variables(other.form, vars);
+        for (const auto& v : vars) everything.insert(arg(lisp::sym(v), binding).text);
+      }
+      auto inner = negate(l.form, l.loc, everything, binding, context);
+      if (std::any_of(inner.begin(), inner.end(), [](const Clause& c) { return c.trivial(); })) continue;
+      report_.approximated(Construct::Negation, loc,
+                           fmt::format("nested negation {} inside a negation is left out (the translation is "
+                                       "stricter than SHOP's)",
+                                       lisp::print(l.form)));
+      continue;
+    }
+    positive.push_back(l);
+  }
+  std::vector<Clause> result{Clause{}};
+  for (const Clause& p : resolve(positive, bound, binding, nullptr)) {
+    result = conjoin(result, exclude(p, loc, bound));
+    if (result.empty()) break;
+  }
+  return result;
+}
+
+std::vector<std::map<std::string, std::string>> ConditionCompiler::solve_statics(
+    const std::vector<Pattern>& statics, const std::map<std::string, std::set<std::string>>& values) const {
+  std::vector<std::map<std::string, std::string>> out{{}};
+  for (const Pattern& s : statics) {
+    std::vector<std::map<std::string, std::string>> next;
+    for (const auto& sol : out)
+      for (const GroundAtom& g : analysis_.plain_facts()) {
+        if (g.predicate != s.predicate || g.args.size() != s.args.size()) continue;
+        auto ext = sol;
+        bool ok = true;
+        for (size_t q = 0; q < s.args.size() && ok; ++q) {
+          if (!s.args[q].variable) ok = s.args[q].text == g.args[q];
+          else if (auto [it, added] = ext.emplace(s.args[q].text, g.args[q]); !added) ok = it->second == g.args[q];
+          auto vr = values.find(s.args[q].text);
+          if (ok && s.args[q].variable && vr != values.end()) ok = vr->second.count(g.args[q]) != 0;
+        }
+        if (ok && next.size() < kMaxAlternatives) next.push_back(std::move(ext));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc loc,
+                                               const std::set<std::string>& bound) {
+  std::vector<Clause> out;  // a disjunction: any of these makes `positive` false
+  // Bound variables the positive side equated with a constant (a class constant) make the
+  // exclusions conditional; equated with each other, their difference is one way out.
+  std::map<std::string, std::string> when;
+  for (const auto& [var, term] : positive.binding) {
+    if (!bound.count(var)) continue;
+    Arg root = positive.resolve(var);
+    if (!root.variable) when[var] = root.text;
+    else if (root.text != var && bound.count(root.text)) {
+      Clause c;
+      c.different.emplace_back(Arg{true, var}, root);
+      out.push_back(std::move(c));
+    }
+  }
+  if (!positive.different.empty() || !positive.not_values.empty() || !positive.exclusions.empty())
+    report_.approximated(Construct::Negation, loc,
+                         "a negated condition's inequalities are left out (the translation is stricter than SHOP's)");
+  std::map<std::string, std::set<std::string>> free_values;
+  for (const auto& [v, set] : positive.values) {
+    if (bound.count(v)) {
+      Clause c;
+      c.not_values[v] = set;
+      out.push_back(std::move(c));
+    } else {
+      free_values[v] = set;
+    }
+  }
+  std::vector<Pattern> fluents, statics;
+  for (const Pattern& p : positive.pre) (p.is_static ? statics : fluents).push_back(p);
+  if (fluents.empty() && statics.empty()) {
+    bool empty_domain = std::any_of(free_values.begin(), free_values.end(), [](const auto& e) { return e.second.empty(); });
+    if (empty_domain) out.push_back(Clause{});
+    return out;
+  }
+  if (fluents.empty()) {
+    auto solutions = solve_statics(statics, free_values);
+    std::set<std::string> bound_vars;
+    for (const Pattern& s : statics)
+      for (const std::string& v : arg_variables(s.args))
+        if (bound.count(v)) bound_vars.insert(v);
+    if (solutions.empty()) {
+      out.push_back(Clause{});
+    } else if (bound_vars.size() == 1) {
+      Clause c;
+      for (const auto& sol : solutions) c.not_values[*bound_vars.begin()].insert(sol.at(*bound_vars.begin()));
+      out.push_back(std::move(c));
+    } else if (!bound_vars.empty() && statics.size() == 1) {
+      Clause c;
+      Exclusion e{statics[0], {}, when, loc};
+      for (const std::string& v : arg_variables(statics[0].args))
+        if (!bound.count(v)) e.free.insert(v);
+      c.exclusions.push_back(std::move(e));
+      out.push_back(std::move(c));
+    } else if (!bound_vars.empty()) {
+      report_.approximated(Construct::Negation, loc,
+                           "a negated join of static facts over several bound variables is left out (the "
+                           "translation is more permissive)");
+      out.push_back(Clause{});
+    }
+    return out;
+  }
+  // not (exists σ: S(σ) and F1(σ) and ... Fk(σ)) = for every solution σ of the static facts
+  // S, one of the fluents Fi(σ) is absent. Exact when the fluents share no variable that
+  // the static solutions leave free; otherwise "absent" is stronger than SHOP's meaning.
+  std::set<std::string> fluent_vars;
+  for (const Pattern& f : fluents)
+    for (const std::string& v : arg_variables(f.args)) fluent_vars.insert(v);
+  std::map<std::string, std::set<std::string>> enumerate;
+  for (const auto& [v, set] : free_values)
+    if (fluent_vars.count(v)) enumerate[v] = set;
+  std::vector<Pattern> related;
+  for (const Pattern& st : statics) {
+    auto sv = arg_variables(st.args);
+    if (std::any_of(sv.begin(), sv.end(), [&](const std::string& v) { return fluent_vars.count(v) && !bound.count(v); }))
+      related.push_back(st);
+  }
+  auto solutions = related.empty() ? std::vector<std::map<std::string, std::string>>{{}} : solve_statics(related, enumerate);
+  for (const auto& [v, set] : enumerate) {  // restricted variables the static facts leave open
+    std::vector<std::map<std::string, std::string>> next;
+    for (const auto& sol : solutions) {
+      if (sol.count(v)) {
+        next.push_back(sol);
+        continue;
+      }
+      for (const std::string& value : set) {
+        auto ext = sol;
+        ext[v] = value;
+        next.push_back(std::move(ext));
+      }
+    }
+    solutions = std::move(next);
+  }
+  bool shared = false;
+  std::vector<Clause> all{Clause{}};  // conjunction over the solutions, as alternatives
+  for (const auto& sol : solutions) {
+    std::map<std::string, size_t> uses;
+    std::vector<Clause> one_absent;
+    for (const Pattern& f : fluents) {
+      Exclusion e{f, {}, when, loc};
+      for (Arg& a : e.pattern.args) {
+        if (!a.variable) continue;
+        auto it = sol.find(a.text);
+        if (it != sol.end() && !bound.count(a.text)) a = Arg{false, it->second};
+      }
+      for (const auto& [v, value] : sol)
+        if (bound.count(v)) e.when[v] = value;
+      for (const Arg& a : e.pattern.args)
+        if (a.variable && !bound.count(a.text)) e.free.insert(a.text);
+      for (const std::string& v : e.free) ++uses[v];
+      Clause c;
+      c.exclusions.push_back(std::move(e));
+      one_absent.push_back(std::move(c));
+    }
+    for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
+    all = conjoin(all, one_absent);
+    if (all.size() >= kMaxAlternatives) {
+      report_.approximated(Construct::Negation, loc,
+                           "a negated condition has too many static solutions: the rest are left out (the "
+                           "translation is more permissive)");
+      break;
+    }
+  }
+  if (shared)
+    report_.approximated(Construct::Negation, loc,
+                         "a negated join of several fluents is kept as 'one of them is absent' (stricter than SHOP's)");
+  out.insert(out.end(), all.begin(), all.end());
+  return out;
+}
+
+}  // namespace sc::translators

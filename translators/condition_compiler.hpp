@@ -1,0 +1,89 @@
+#pragma once
+// SHOP preconditions -> CHIMP clauses, in two steps.
+//
+// 1. flatten: the logical form becomes a disjunction of literal lists. Axioms are unfolded
+//    (one alternative per axiom definition; within a definition branch k carries the
+//    negation of branches 1..k-1, SHOP's cut); (or ...) gives alternatives; equality axioms
+//    such as (same ?x ?x) unify; name and counter axioms, counter atoms and
+//    (assign ?v (intern ...)) vanish; (eval (member '?x '(a b))) restricts ?x;
+//    (imply a b) is (or (not a) b); (forall vars cond test) is (not (cond (not test))).
+// 2. resolve: the atoms about one record individual become one fluent of its kind (or a
+//    plain atom, when the atoms may also be plain facts: then both are alternatives);
+//    atoms no operator changes are compiled against the initial facts (one free variable:
+//    Values; none: evaluated now; more: a static fluent); negations become NotValues,
+//    VarDifferent, or Exclusions (no matching fluent while the task runs).
+// What cannot be kept is reported at the form's location.
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "lisp/value.hpp"
+#include "translators/clause.hpp"
+#include "translators/domain_analysis.hpp"
+#include "translators/translation_report.hpp"
+
+namespace sc::translators {
+
+class ConditionCompiler {
+ public:
+  ConditionCompiler(const DomainAnalysis& analysis, TranslationReport& report) : analysis_(analysis), report_(report) {}
+
+  // The alternatives under which `condition` holds. `bound` are the variables known before
+  // it is evaluated (task arguments); they are never record individuals.
+  std::vector<Clause> compile(lisp::Value condition, SourceLoc loc, const std::set<std::string>& bound);
+  // The alternatives under which `condition` has no solution, given `bound` variables whose
+  // records `context` describes (if-then-else: branch k carries this for branches < k).
+  std::vector<Clause> compile_negation(lisp::Value condition, SourceLoc loc, const std::set<std::string>& bound,
+                                       const Clause& context);
+  // Variables the schema passes to subtasks: they name objects, never record individuals.
+  void set_task_variables(std::set<std::string> variables) { task_variables_ = std::move(variables); }
+  // Solutions of a condition made only of static facts over variables not in `bound`
+  // (nullopt when the condition reads anything else).
+  std::optional<std::vector<std::map<std::string, std::string>>> static_solutions(lisp::Value condition,
+                                                                                  const std::set<std::string>& bound);
+
+ private:
+  struct Literal {
+    enum class Kind : uint8_t { Atom, Not, Member, Equal } kind = Kind::Atom;
+    lisp::Value form;   // Atom: the atom; Not: the negated formula; Member/Equal: first term
+    lisp::Value other;  // Equal: second term
+    std::set<std::string> set;  // Member: the allowed constants
+    SourceLoc loc;
+  };
+  using Conj = std::vector<Literal>;
+  // Variable -> term it was unified with (by text); constants are never keys.
+  using Binding = std::map<std::string, Arg>;
+
+  std::vector<Conj> flatten(lisp::Value goal, SourceLoc loc);
+  std::vector<Conj> flatten_axiom(lisp::Value call, SourceLoc loc);
+  std::vector<Clause> resolve(const Conj& conj, const std::set<std::string>& bound, const Binding& outer,
+                              const Clause* context);
+  std::vector<Clause> negate(lisp::Value form, SourceLoc loc, const std::set<std::string>& bound,
+                             const Binding& binding, const Clause& context);
+  std::vector<Clause> negate_conj(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                  const Binding& binding, const Clause& context);
+  std::vector<Clause> negate_rest(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                  const Binding& binding, const Clause& context);
+  std::vector<Clause> exclude(const Clause& positive, SourceLoc loc, const std::set<std::string>& bound);
+  std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
+                                        const std::set<std::string>& bound, const Clause& context);
+
+  Arg arg(lisp::Value term, const Binding& binding) const;
+  std::string fresh(const std::string& stem);
+  std::vector<std::map<std::string, std::string>> solve_statics(const std::vector<Pattern>& statics,
+                                                                const std::map<std::string, std::set<std::string>>& values) const;
+
+  const DomainAnalysis& analysis_;
+  TranslationReport& report_;
+  std::vector<std::string> axiom_stack_;
+  std::set<std::string> task_variables_;
+  size_t fresh_counter_ = 0;
+};
+
+// The conjunction of two disjunctions of clauses.
+std::vector<Clause> conjoin(const std::vector<Clause>& a, const std::vector<Clause>& b);
+
+}  // namespace sc::translators

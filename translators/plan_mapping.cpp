@@ -1,0 +1,48 @@
+#include "translators/plan_mapping.hpp"
+
+#include <map>
+#include <set>
+
+#include "lisp/printer.hpp"
+#include "translators/shop_terms.hpp"
+
+namespace sc::translators {
+
+plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain) {
+  std::map<std::string, size_t> arity;
+  for (const shop::Operator& op : domain.operators) arity[predicate_text(op.head)] = lisp::length(op.head) - 1;
+  plan::Plan out = chimp_plan;
+  out.actions.clear();
+  out.tree.clear();  // the tree names helper tasks; the actions are what SHOP2 checks
+  out.timelines.clear();
+  std::vector<int> index(chimp_plan.actions.size(), -1);
+  for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
+    plan::Action a = chimp_plan.actions[i];
+    if (a.name.rfind("!!", 0) == 0) continue;
+    auto it = arity.find(a.name);
+    if (it != arity.end() && a.args.size() > it->second) a.args.resize(it->second);
+    a.task = -1;
+    index[i] = static_cast<int>(out.actions.size());
+    out.actions.push_back(std::move(a));
+  }
+  // Precedences through removed helpers are bridged: a -> helper -> b gives a -> b.
+  std::map<int, std::vector<int>> succ;
+  for (auto [a, b] : chimp_plan.precedences) succ[a].push_back(b);
+  std::set<std::pair<int, int>> edges;
+  for (size_t i = 0; i < index.size(); ++i) {
+    if (index[i] < 0) continue;
+    std::vector<int> stack = succ[static_cast<int>(i)];
+    std::set<int> seen;
+    while (!stack.empty()) {
+      int b = stack.back();
+      stack.pop_back();
+      if (!seen.insert(b).second) continue;
+      if (index[b] >= 0) edges.insert({index[i], index[b]});
+      else for (int c : succ[b]) stack.push_back(c);
+    }
+  }
+  out.precedences.assign(edges.begin(), edges.end());
+  return out;
+}
+
+}  // namespace sc::translators

@@ -1,0 +1,35 @@
+#include "translators/shop_terms.hpp"
+
+#include <cctype>
+
+#include "lisp/printer.hpp"
+
+namespace sc::translators {
+
+bool is_variable(lisp::Value v) { return v.is_symbol() && lisp::symbol_info(v).variable; }
+
+bool head_is(lisp::Value form, std::string_view name) {
+  return form.is_cons() && lisp::car(form).is_symbol() && lisp::symbol_name(lisp::car(form)) == name;
+}
+
+std::string head_name(lisp::Value form) {
+  return form.is_cons() && lisp::car(form).is_symbol() ? lisp::symbol_name(lisp::car(form)) : std::string();
+}
+
+std::string chimp_name(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '!' || c == '_' || (c == '-' && !out.empty());
+    out.push_back(ok ? c : '_');
+  }
+  return out.empty() ? "_" : out;
+}
+
+std::string term_text(lisp::Value v) {
+  if (is_variable(v)) return "?" + chimp_name(lisp::symbol_name(v).substr(1));
+  return chimp_name(v.is_symbol() ? lisp::symbol_name(v) : lisp::print(v, lisp::PrintStyle::Princ));
+}
+
+std::string predicate_text(lisp::Value atom) { return term_text(lisp::car(atom)); }
+
+}  // namespace sc::translators

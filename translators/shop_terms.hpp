@@ -1,0 +1,25 @@
+#pragma once
+// Small predicates and spellings over SHOP terms (Lisp values) that every translation
+// step uses: what is a variable, what a form's head is, and how a SHOP symbol is spelled
+// as a CHIMP name.
+#include <string>
+#include <string_view>
+
+#include "lisp/value.hpp"
+
+namespace sc::translators {
+
+bool is_variable(lisp::Value v);
+// (NAME ...) with NAME a symbol spelled `name` (upper case, as the reader interns).
+bool head_is(lisp::Value form, std::string_view name);
+// The head symbol's name of a form, "" when the form has no symbol head.
+std::string head_name(lisp::Value form);
+// CHIMP names are [A-Za-z0-9!_][A-Za-z0-9!_-]*; other characters become '_'.
+std::string chimp_name(std::string_view text);
+// A constant or variable as CHIMP text: variables keep their '?', constants are printed
+// as SHOP prints them (upper-case symbols, numbers, strings without quotes).
+std::string term_text(lisp::Value v);
+// The atom's head name as a CHIMP predicate name.
+std::string predicate_text(lisp::Value atom);
+
+}  // namespace sc::translators
