@@ -17,6 +17,7 @@
 #include "plan/postpass.hpp"
 #include "plan/schedule.hpp"
 #include "support/diagnostic.hpp"
+#include "translators/plan_mapping.hpp"
 #include "translators/shop_to_chimp.hpp"
 
 namespace sc::cli {
@@ -285,6 +286,7 @@ class ComparePipelines : public evaluation::Pipelines {
           chimp::load_problem_source(sources.add("<translated " + shop.name() + ".pdl>", t.problem_text), domain);
       chimp_plan(r, domain, problem, settings_.limits, start);
       if (r.plan) {
+        *r.plan = translators::to_shop_plan(*r.plan, shop.domain());  // helper steps out, SHOP2 arguments
         std::string check = r.detail;
         shop.judge_printed(r, *r.plan, "its earliest-start order (steps only, decomposition not verified)");
         r.detail = check + "; " + r.detail;

@@ -54,6 +54,12 @@ void ChimpWriter::add_resource(const std::string& name, int64_t capacity) {
   if (resource_set_.insert(name).second) resources_.emplace_back(name, capacity);
 }
 
+void ChimpWriter::add_state_variable(const std::string& fluent, size_t position, const std::set<std::string>& values) {
+  std::string line = fmt::format("(StateVariable {} {}", fluent, position);
+  for (const auto& v : values) line += " " + v;
+  state_variables_.push_back(line + ")");
+}
+
 void ChimpWriter::note(const std::string& predicate, size_t arity) {
   if (predicate_set_.insert(predicate).second) predicates_.push_back(predicate);
   max_args_ = std::max(max_args_, arity);
@@ -176,9 +182,10 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s) {
     // For the same reason its latest end must stay below the horizon (CHIMP's default).
     body += fmt::format("  (Constraint Deadline[0,{}](task))\n", kExclusionDeadline);
   }
-  if (!usage.empty() && s.is_operator) {
-    // The task's own deletions end as it starts and its additions begin as it ends, so that
-    // they never meet the task's exclusions.
+  if (s.is_operator) {
+    // The task's deletions end as it starts and its additions begin as it ends: no reader
+    // of the old or new state overlaps the change (so every linearisation by start times
+    // replays), and the task's own effects never meet its exclusions.
     for (size_t i : s.deleted) body += fmt::format("  (Constraint Meets(p{},task))\n", i + 1);
     for (size_t i = 0; i < s.adds.size(); ++i) body += fmt::format("  (Constraint Meets(task,e{}))\n", i + 1);
   }
@@ -199,6 +206,8 @@ std::string ChimpWriter::domain_text(const std::string& name, const std::vector<
   for (const auto& [r, cap] : resources_) out += fmt::format("(Resource {} {})\n", r, cap);
   for (const auto& u : fluent_usages_) out += u + "\n";
   if (!resources_.empty()) out += "\n";
+  for (const auto& v : state_variables_) out += v + "\n";
+  if (!state_variables_.empty()) out += "\n";
   return out + schemas;
 }
 

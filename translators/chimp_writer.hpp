@@ -43,6 +43,8 @@ class ChimpWriter {
   void add(SchemaDraft schema) { schemas_.push_back(std::move(schema)); }
   void add_resource(const std::string& name, int64_t capacity);
   void set_constants(std::set<std::string> constants) { constants_ = std::move(constants); }
+  // (StateVariable fluent position values...): at most one such fluent per value at a time.
+  void add_state_variable(const std::string& fluent, size_t position, const std::set<std::string>& values);
   // Declares a predicate the problem uses (the domain's PredicateSymbols list it).
   void declare(const std::string& predicate, size_t arity) { note(predicate, arity); }
 
@@ -65,6 +67,7 @@ class ChimpWriter {
   std::vector<std::pair<std::string, int64_t>> resources_;
   std::set<std::string> resource_set_;
   std::vector<std::string> fluent_usages_;
+  std::vector<std::string> state_variables_;
   std::map<std::string, std::string> exclusion_resource_;  // filter key -> resource name
   size_t max_args_ = 1;
 };

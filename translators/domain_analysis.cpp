@@ -83,6 +83,7 @@ DomainAnalysis::DomainAnalysis(const shop::Domain& domain, const shop::Problem& 
   find_counters();
   build_kinds();
   read_initial_state();
+  find_state_variables();
 }
 
 void DomainAnalysis::classify_axioms() {
@@ -394,6 +395,59 @@ void DomainAnalysis::read_initial_state() {
   }
   for (size_t i = 0; i < atoms.size(); ++i)
     if (!consumed[i] && !is_counter(atoms[i].predicate)) plain_facts_.push_back(atoms[i]);
+}
+
+void DomainAnalysis::find_state_variables() {
+  // Each operator's created and deleted records per kind, as their fluent arguments.
+  struct Effects {
+    std::vector<std::vector<std::string>> added, deleted;
+  };
+  std::vector<std::map<size_t, Effects>> per_operator;
+  for (const shop::Operator& op : domain_.operators) {
+    if (op.pddl_action) continue;
+    std::set<std::string> fixed;
+    for (Value a : ListRange(lisp::cdr(op.head)))
+      if (is_variable(a)) fixed.insert(lisp::symbol_name(a));
+    std::set<std::string> fresh = name_variables(op.precondition);
+    std::map<size_t, Effects> effects;
+    for (Value list : {op.add_list, op.delete_list}) {
+      for (const EffectRecord& r : split_effects(effect_atoms(list), fixed, fresh).records) {
+        std::vector<Slot> slots;
+        std::map<Slot, std::string> classes;
+        for (const auto& [atom, pos] : r.atoms) {
+          slots.push_back(slot_of(atom, pos));
+          Value first = lisp::car(lisp::cdr(atom));
+          if (is_class_shaped(slots.back()) && !is_variable(first)) classes[slots.back()] = term_text(first);
+        }
+        std::optional<size_t> k = kind_of(slots, classes);
+        if (!k) continue;
+        std::vector<std::string> args;
+        for (auto [s, p] : kinds_[*k].args)
+          for (const auto& [atom, pos] : r.atoms)
+            if (slot_of(atom, pos) == kinds_[*k].slots[s]) args.push_back(term_text(lisp::to_vector(lisp::cdr(atom))[p - 1]));
+        (list == op.add_list ? effects[*k].added : effects[*k].deleted).push_back(std::move(args));
+      }
+    }
+    per_operator.push_back(std::move(effects));
+  }
+  for (size_t k = 0; k < kinds_.size(); ++k) {
+    for (size_t i = 0; i < kinds_[k].args.size(); ++i) {
+      bool key = true;
+      std::set<std::string> values;
+      for (const InitialRecord& r : initial_records_)
+        if (r.kind == k) key &= values.insert(r.args[i]).second;
+      for (const auto& effects : per_operator) {
+        auto it = effects.find(k);
+        if (it == effects.end()) continue;
+        for (const auto& added : it->second.added) {
+          key &= std::any_of(it->second.deleted.begin(), it->second.deleted.end(),
+                             [&](const auto& d) { return d.size() == added.size() && d[i] == added[i]; });
+          if (added[i].empty() || added[i][0] != '?') values.insert(added[i]);
+        }
+      }
+      if (key && !values.empty()) state_variables_.push_back({k, i + 1, values});
+    }
+  }
 }
 
 bool DomainAnalysis::may_change(Value atom) const {

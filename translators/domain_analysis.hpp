@@ -81,6 +81,16 @@ class DomainAnalysis {
                                               const std::map<Slot, std::string>& class_constants) const;
   [[nodiscard]] bool is_record_slot(const Slot& s) const { return record_slots_.count(s) != 0; }
 
+  // Kind arguments (1-based) that key a state variable: every operator that adds a record
+  // of the kind deletes one with the same term there, and initial records differ there.
+  // With the values the argument takes.
+  struct StateVariableKey {
+    size_t kind = 0;
+    size_t position = 1;
+    std::set<std::string> values;
+  };
+  [[nodiscard]] const std::vector<StateVariableKey>& state_variables() const { return state_variables_; }
+
   // Plain atoms: an atom that unifies with some plain effect pattern may change.
   [[nodiscard]] bool may_change(lisp::Value atom) const;
   // Initial plain atoms (not part of a record), in problem order, and the records.
@@ -114,6 +124,7 @@ class DomainAnalysis {
   void find_counters();
   void build_kinds();
   void read_initial_state();
+  void find_state_variables();
 
   const shop::Domain& domain_;
   const shop::Problem& problem_;
@@ -127,6 +138,7 @@ class DomainAnalysis {
   std::vector<lisp::Value> plain_effects_;
   std::vector<GroundAtom> plain_facts_;
   std::vector<InitialRecord> initial_records_;
+  std::vector<StateVariableKey> state_variables_;
   mutable std::map<std::pair<std::string, size_t>, std::optional<std::set<std::string>>> values_;  // cache
 };
 

@@ -130,6 +130,8 @@ class Translator {
     if (!analysis_.kinds().empty())
       report_.note(fmt::format("{} reified record kind(s) become fluents; record names only join atoms and are dropped",
                                analysis_.kinds().size()));
+    for (const auto& sv : analysis_.state_variables())
+      writer_.add_state_variable(analysis_.kinds()[sv.kind].name, sv.position, sv.values);
     for (const shop::Operator& op : domain_.operators)
       if (!lisp::symbol_info(lisp::car(op.head)).internal) translate_operator(op);
     for (const shop::Method& m : domain_.methods) translate_method(m);
