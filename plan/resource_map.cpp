@@ -7,6 +7,7 @@
 #include <charconv>
 #include <set>
 
+#include "plan/execution_model.hpp"
 #include "plan/plan_text.hpp"
 #include "support/diagnostic.hpp"
 
@@ -48,6 +49,8 @@ int64_t parse_duration(uint32_t file, const Field& field) {
   int64_t value = 0;
   const char* end = field.text.data() + field.text.size();
   auto [ptr, ec] = std::from_chars(field.text.data(), end, value);
+  if (ec == std::errc::result_out_of_range || (ec == std::errc{} && ptr == end && value > kMaxModelValue))
+    throw Error(fmt::format("duration '{}' is too large (at most {})", field.text, kMaxModelValue), where(file, field));
   if (ec != std::errc{} || ptr != end || value < 0)
     throw Error(fmt::format("expected a duration (a non-negative integer), found '{}'", field.text),
                 where(file, field));

@@ -1,5 +1,7 @@
 #include "plan/schedule.hpp"
 
+#include "plan/execution_model.hpp"
+
 #include <algorithm>
 #include <tuple>
 #include <vector>
@@ -13,7 +15,7 @@ void schedule_serially(Plan& plan, const DurationOf& duration) {
   plan.precedences.clear();
   for (size_t i = 0; i < plan.actions.size(); ++i) {
     Action& action = plan.actions[i];
-    int64_t end = now + duration(action);
+    int64_t end = checked_add(now, duration(action), "the serial makespan");
     action.time = TimeWindow{now, now, end, end};
     now = end;
     if (i > 0) plan.precedences.emplace_back(static_cast<int>(i - 1), static_cast<int>(i));
