@@ -230,15 +230,21 @@ Slot slot_of(Value atom, size_t pos) { return {predicate_text(atom), pos, lisp::
 
 bool is_class_shaped(const Slot& s) { return s.arity == 2 && s.position == 2; }
 
+// The variables of an operator head (never record individuals), as SHOP spells them.
+std::set<std::string> argument_names(Value head) {
+  std::set<std::string> out;
+  for (Value a : ListRange(lisp::cdr(head)))
+    if (is_variable(a)) out.insert(lisp::symbol_name(a));
+  return out;
+}
+
 }  // namespace
 
 void DomainAnalysis::build_kinds() {
   std::vector<Occurrence> occurrences;
   for (const shop::Operator& op : domain_.operators) {
     if (op.pddl_action) continue;
-    std::set<std::string> fixed;
-    for (Value a : ListRange(lisp::cdr(op.head)))
-      if (is_variable(a)) fixed.insert(lisp::symbol_name(a));
+    std::set<std::string> fixed = argument_names(op.head);
     std::set<std::string> fresh = name_variables(op.precondition);
     for (Value list : {op.add_list, op.delete_list}) {
       SplitEffects split = split_effects(effect_atoms(list), fixed, fresh);
@@ -405,9 +411,7 @@ void DomainAnalysis::find_state_variables() {
   std::vector<std::map<size_t, Effects>> per_operator;
   for (const shop::Operator& op : domain_.operators) {
     if (op.pddl_action) continue;
-    std::set<std::string> fixed;
-    for (Value a : ListRange(lisp::cdr(op.head)))
-      if (is_variable(a)) fixed.insert(lisp::symbol_name(a));
+    std::set<std::string> fixed = argument_names(op.head);
     std::set<std::string> fresh = name_variables(op.precondition);
     std::map<size_t, Effects> effects;
     for (Value list : {op.add_list, op.delete_list}) {

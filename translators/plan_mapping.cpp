@@ -1,5 +1,7 @@
 #include "translators/plan_mapping.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <map>
 #include <set>
 
@@ -7,6 +9,12 @@
 #include "translators/shop_terms.hpp"
 
 namespace sc::translators {
+
+bool is_check_helper(std::string_view name) {
+  if (name.substr(0, kCheckPrefix.size()) != kCheckPrefix || name.size() == kCheckPrefix.size()) return false;
+  return std::all_of(name.begin() + static_cast<long>(kCheckPrefix.size()), name.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+}
 
 plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain) {
   std::map<std::string, size_t> arity;
@@ -18,7 +26,7 @@ plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain
   std::vector<int> index(chimp_plan.actions.size(), -1);
   for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
     plan::Action a = chimp_plan.actions[i];
-    if (a.name.rfind("!!", 0) == 0) continue;
+    if (is_check_helper(a.name)) continue;
     auto it = arity.find(a.name);
     if (it != arity.end() && a.args.size() > it->second) a.args.resize(it->second);
     a.task = -1;

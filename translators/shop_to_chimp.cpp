@@ -12,6 +12,7 @@
 #include "translators/chimp_writer.hpp"
 #include "translators/condition_compiler.hpp"
 #include "translators/domain_analysis.hpp"
+#include "translators/plan_mapping.hpp"
 #include "translators/resource_lines.hpp"
 #include "translators/shop_forms.hpp"
 #include "translators/shop_terms.hpp"
@@ -132,8 +133,7 @@ class Translator {
                                analysis_.kinds().size()));
     for (const auto& sv : analysis_.state_variables())
       writer_.add_state_variable(analysis_.kinds()[sv.kind].name, sv.position, sv.values);
-    for (const shop::Operator& op : domain_.operators)
-      if (!lisp::symbol_info(lisp::car(op.head)).internal) translate_operator(op);
+    for (const shop::Operator& op : domain_.operators) translate_operator(op);
     for (const shop::Method& m : domain_.methods) translate_method(m);
     finish_operator_heads();
     collect_constants();
@@ -431,7 +431,7 @@ class Translator {
       check.is_operator = true;
       check.loc = loc;
       check.comment = fmt::format("# negated conditions of {} branch {}\n", lisp::print(m.head), lisp::print(br.name));
-      check.head = Pattern{fmt::format("!!NOT{}", ++checks_), {}, false, loc};
+      check.head = Pattern{fmt::format("{}{}", kCheckPrefix, ++checks_), {}, false, loc};
       for (const Exclusion& e : clause.exclusions) {
         for (const Arg& a : e.pattern.args)
           if (a.variable && !e.free.count(a.text)) extend_head(check.head, a.text);
