@@ -150,7 +150,7 @@ void run_chimp(const ChimpArgs& args) {
     fmt::print(info, "Check: {} ({} time points, {} temporal constraints, {} preconditions, {} tasks)\n",
                report.ok() ? "passed" : "FAILED", report.temporal_points, report.temporal_constraints,
                report.preconditions_checked, report.tasks_checked);
-    if (!report.ok()) exit_code = kNoPlan;
+    if (!report.ok()) exit_code = kCheckFailed;
   }
 }
 
@@ -159,12 +159,12 @@ void run_chimp(const ChimpArgs& args) {
 void add_chimp_command(CLI::App& app) {
   auto args = std::make_shared<ChimpArgs>();
   CLI::App* cmd = app.add_subcommand("chimp", "Plan with CHIMP (hierarchical hybrid meta-CSP planning)");
-  cmd->add_option("DOMAIN", args->domain, "CHIMP domain file (.ddl)")->required();
-  cmd->add_option("PROBLEM", args->problem, "CHIMP problem file (.pdl)")->required();
+  cmd->add_option("DOMAIN", args->domain, "CHIMP domain file (.ddl)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("PROBLEM", args->problem, "CHIMP problem file (.pdl)")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--htn-unification", args->unification, "Unify tasks with already planned ones");
   cmd->add_flag("--guess-ordering", args->guess_ordering, "Guess an order of the top-level tasks");
   cmd->add_flag("--route-planning", args->route_planning, "Expand navigate tasks by shortest paths (DWR)");
-  cmd->add_option("--move-durations", args->move_durations, "Table of minimal !move_base durations (TSV)");
+  cmd->add_option("--move-durations", args->move_durations, "Table of minimal !move_base durations (TSV)")->check(CLI::ExistingFile);
   cmd->add_option("--heuristic", args->heuristic,
                   "Value ordering, e.g. unify,deepest,weight,newest (also fewestsubs, earliest, oldest, shallowest)");
   cmd->add_option("--meta-order", args->meta_order,
@@ -179,9 +179,9 @@ void add_chimp_command(CLI::App& app) {
   cmd->add_option("--insert-task", args->insert_task, "After planning, add this goal task, e.g. \"move_object(a b)\", and merge it");
   cmd->add_option("--insert-problem", args->insert_problem,
                   "After planning, add this problem's tasks and constraints to the running network and merge them");
-  cmd->add_option("--time-limit", args->time_limit, "Search time limit in seconds");
-  cmd->add_option("--node-limit", args->node_limit, "Search node limit");
-  cmd->add_option("--memory-limit", args->memory_limit, "Memory limit in MB");
+  cmd->add_option("--time-limit", args->time_limit, "Search time limit in seconds")->check(kLimitValue);
+  cmd->add_option("--node-limit", args->node_limit, "Search node limit")->check(kLimitValue);
+  cmd->add_option("--memory-limit", args->memory_limit, "Memory limit in MB")->check(kLimitValue);
   cmd->callback([args] { run_chimp(*args); });
 }
 

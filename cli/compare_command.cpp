@@ -151,7 +151,7 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--format", o->format, "text | markdown | json")
       ->check(CLI::IsMember({"text", "markdown", "json"}));
   command->add_option("--gantt", o->gantt, "write the plans' Gantt charts, stacked, to this SVG file");
-  command->add_option("--time-limit", o->time_limit, "seconds per planner (0 = none)");
+  command->add_option("--time-limit", o->time_limit, "seconds per planner (0 = none)")->check(kLimitValue);
   command->callback([o] { run(*o); });
 }
 

@@ -1,21 +1,33 @@
 // shopchimp: one program, one subcommand per job. Errors in the input are reported as
 // "file:line:col: error: ..." with exit code 2; a search stopped by a limit exits with 3.
+// The codes are listed in cli/commands.hpp and the README.
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <system_error>
 
 #include "cli/commands.hpp"
 #include "support/diagnostic.hpp"
 #include "support/limits.hpp"
 
-int main(int argc, char** argv) {
-  CLI::App app{"shopchimp: hierarchical task planning for robots (SHOP2-compatible HTN planning and CHIMP hybrid planning)"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "shopchimp 0.1.0");
-  sc::cli::add_parallelize_command(app);
-  sc::cli::add_compare_command(app);
-  sc::cli::add_chimp_command(app);
-  sc::cli::add_shop_command(app);
-  sc::cli::add_validate_command(app);
-  sc::cli::add_translate_command(app);
+namespace {
+
+// Everything a subcommand printed must reach standard output: a full disk or a closed
+// descriptor is an error, not a silent success.
+int finish_output(int code) {
+  errno = 0;
+  std::cout.flush();
+  const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || std::cout.fail();
+  if (!failed) return code;
+  fmt::print(stderr, "error: cannot write standard output: {}\n", std::strerror(errno != 0 ? errno : EIO));
+  return sc::cli::kBadInput;
+}
+
+int run(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -30,6 +42,33 @@ int main(int argc, char** argv) {
   } catch (const std::bad_alloc&) {
     fmt::print(stderr, "search stopped: out of memory\n");
     return sc::cli::kLimitReached;
+  } catch (const std::system_error& e) {  // fmt::print's failed write to standard output
+    fmt::print(stderr, "error: cannot write output: {}\n", e.what());
+    return sc::cli::kBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "internal error: {} (please report this with the input that caused it)\n", e.what());
+    return sc::cli::kInternalError;
   }
   return sc::cli::exit_code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // A closed standard output would be reused by the next file opened (a Gantt chart would
+  // receive the plan): refuse to start instead.
+  if (fcntl(STDOUT_FILENO, F_GETFD) == -1) {
+    fmt::print(stderr, "error: cannot write standard output: it is closed\n");
+    return sc::cli::kBadInput;
+  }
+  CLI::App app{"shopchimp: hierarchical task planning for robots (SHOP2-compatible HTN planning and CHIMP hybrid planning)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "shopchimp 0.1.0");
+  sc::cli::add_parallelize_command(app);
+  sc::cli::add_compare_command(app);
+  sc::cli::add_chimp_command(app);
+  sc::cli::add_shop_command(app);
+  sc::cli::add_validate_command(app);
+  sc::cli::add_translate_command(app);
+  return finish_output(run(app, argc, argv));
 }

@@ -38,13 +38,38 @@ std::string render(const ShopOptions& o, const std::string& name, const shop::Pl
   if (o.format == "text") return text_plans(name, result, o.tree);
   std::string out;
   for (const auto& found : result.plans) {
-    plan::Plan p = to_plan_model(found, name);
-    out += o.format == "json" ? plan::plan_json(p) : plan::ipc_plan(p);
+    out += plan::ipc_plan(to_plan_model(found, name));
     if (!out.empty() && out.back() != '\n') out += '\n';
   }
-  if (result.plans.empty()) out += o.format == "json" ? "null\n" : fmt::format("; problem {}: no plan\n", name);
+  if (result.plans.empty()) out += fmt::format("; problem {}: no plan\n", name);
   return out;
 }
+
+// --format json prints one JSON document: the plan object (or null) when one problem is
+// planned for one plan, else an array of every plan found (each names its problem).
+class JsonPlans {
+ public:
+  JsonPlans(shop::PlanOptions::Which which, size_t problems)
+      : single_(problems == 1 && (which == shop::PlanOptions::Which::First || which == shop::PlanOptions::Which::Shallowest ||
+                                  which == shop::PlanOptions::Which::IdFirst)) {}
+  void add(const std::string& name, const shop::PlanResult& result) {
+    for (const auto& found : result.plans) {
+      std::string doc = plan::plan_json(to_plan_model(found, name));
+      while (!doc.empty() && doc.back() == '\n') doc.pop_back();
+      docs_.push_back(std::move(doc));
+    }
+  }
+  [[nodiscard]] std::string document() const {
+    if (single_) return (docs_.empty() ? std::string("null") : docs_[0]) + "\n";
+    std::string out = "[";
+    for (size_t i = 0; i < docs_.size(); ++i) out += (i > 0 ? ",\n" : "\n") + docs_[i];
+    return out + "\n]\n";
+  }
+
+ private:
+  bool single_;
+  std::vector<std::string> docs_;
+};
 
 int run(const ShopOptions& o) {
   auto which = shop::PlanOptions::parse_which(o.which);
@@ -58,9 +83,11 @@ int run(const ShopOptions& o) {
   options.record_tree = o.tree || o.format == "json" || o.format == "ipc";
 
   auto session = std::make_unique<ShopSession>();
-  session->load(o.files);
+  session->load(o.files, options.limits);
   int code = kPlanFound;
-  for (const shop::Problem* problem : session->select(o.problem)) {
+  const auto problems = session->select(o.problem);
+  JsonPlans json(options.which, problems.size());
+  for (const shop::Problem* problem : problems) {
     const std::string name = lisp::SymbolTable::global().name(problem->name);
     const shop::Domain& domain = session->domain_for(*problem, o.domain);
     shop::Planner planner(domain, session->interpreter);
@@ -72,13 +99,14 @@ int run(const ShopOptions& o) {
       code = std::max(code, static_cast<int>(kLimitReached));
       continue;
     }
-    fmt::print("{}", render(o, name, result));
+    if (o.format == "json") json.add(name, result);
+    else fmt::print("{}", render(o, name, result));
     if (o.stats)
-      fmt::print("; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s\n", name, result.plans.size(),
+      fmt::print(o.format == "json" ? stderr : stdout, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s\n", name, result.plans.size(),
                  result.stats.expansions, result.stats.inferences, result.stats.seconds);
     if (result.plans.empty() && code == kPlanFound) code = kNoPlan;
   }
-  std::fflush(stdout);
+  if (o.format == "json") fmt::print("{}", json.document());
   return code;
 }
 
@@ -87,16 +115,16 @@ int run(const ShopOptions& o) {
 void add_shop_command(CLI::App& app) {
   auto opts = std::make_shared<ShopOptions>();
   auto* cmd = app.add_subcommand("shop", "Plan SHOP2/SHOP3 problems (files loaded in order: domain, helpers, problems)");
-  cmd->add_option("files", opts->files, "Lisp files defining the domain, helper functions and problems")->required();
+  cmd->add_option("files", opts->files, "Lisp files defining the domain, helper functions and problems")->required()->check(CLI::ExistingFile);
   cmd->add_option("--problem", opts->problem, "problem to plan, read like a Lisp symbol (default: every problem in order)");
   cmd->add_option("--domain", opts->domain, "domain to use (as find-plans :domain; default: the problem's, else the last defined)");
   cmd->add_option("--which", opts->which, "first | all | shallowest | all-shallowest | id-first | id-all")->capture_default_str();
   cmd->add_flag("--optimize-cost", opts->optimize_cost, "branch and bound on plan cost");
-  cmd->add_option("--time-limit", opts->time_limit, "seconds (0 = none)");
-  cmd->add_option("--node-limit", opts->node_limit, "search nodes (0 = none)");
-  cmd->add_option("--memory-limit", opts->memory_limit, "resident megabytes (0 = none)");
+  cmd->add_option("--time-limit", opts->time_limit, "seconds (0 = none)")->check(kLimitValue);
+  cmd->add_option("--node-limit", opts->node_limit, "search nodes (0 = none)")->check(kLimitValue);
+  cmd->add_option("--memory-limit", opts->memory_limit, "resident megabytes (0 = none)")->check(kLimitValue);
   cmd->add_flag("--tree", opts->tree, "print the decomposition tree");
-  cmd->add_option("--format", opts->format, "text | lisp | json | ipc")
+  cmd->add_option("--format", opts->format, "text | lisp | json (one document: a plan, null, or an array of plans) | ipc")
       ->check(CLI::IsMember({"text", "lisp", "json", "ipc"}))
       ->capture_default_str();
   cmd->add_flag("--stats", opts->stats, "print search statistics");

@@ -15,12 +15,24 @@ void split_call(lisp::Value call, std::string& name, std::vector<std::string>& a
   for (lisp::Value a : lisp::ListRange(lisp::cdr(call))) args.push_back(print(a));
 }
 
-void tree_lines(const shop::PlanTree& tree, uint32_t node, int depth, std::string& out) {
-  const auto& n = tree.nodes[node];
-  out += fmt::format("; {:{}}{}", "", depth * 2, print(n.task));
-  if (!n.method.is_nil()) out += fmt::format("  [{}]", print(n.method));
-  out += "\n";
-  for (uint32_t c : n.children) tree_lines(tree, c, depth + 1, out);
+// Lines indent two spaces per level down to kMaxIndent levels; deeper lines keep that
+// indentation and name their level ("@41 "), so a decomposition 100000 levels deep prints in
+// space linear in its size, not in the square of its depth.
+constexpr size_t kMaxIndent = 40;
+
+// Depth-first, preorder, by an explicit stack: the tree may be deeper than the C++ stack.
+void tree_lines(const shop::PlanTree& tree, uint32_t root, std::string& out) {
+  std::vector<std::pair<uint32_t, size_t>> todo{{root, 1}};
+  while (!todo.empty()) {
+    const auto [node, depth] = todo.back();
+    todo.pop_back();
+    const auto& n = tree.nodes[node];
+    if (depth <= kMaxIndent) out += fmt::format("; {:{}}{}", "", depth * 2, print(n.task));
+    else out += fmt::format("; {:{}}@{} {}", "", kMaxIndent * 2, depth, print(n.task));
+    if (!n.method.is_nil()) out += fmt::format("  [{}]", print(n.method));
+    out += "\n";
+    for (auto c = n.children.rbegin(); c != n.children.rend(); ++c) todo.emplace_back(*c, depth + 1);
+  }
 }
 
 }  // namespace
@@ -42,7 +54,8 @@ plan::Plan to_plan_model(const shop::FoundPlan& found, const std::string& proble
     const auto& n = tree.nodes[i];
     auto& t = p.tree[i];
     split_call(n.task, t.name, t.args);
-    if (!n.method.is_nil()) t.method = print(n.method);
+    // Without the "#:" of a generated (uninterned) name: the plan formats want identifiers.
+    if (!n.method.is_nil()) t.method = print(n.method, lisp::PrintStyle::Princ);
     t.action = n.step;
     if (n.step >= 0 && static_cast<size_t>(n.step) < p.actions.size()) p.actions[static_cast<size_t>(n.step)].task = static_cast<int>(i);
     for (uint32_t c : n.children) {
@@ -89,7 +102,7 @@ std::string lisp_plans(const shop::PlanResult& result) {
 
 std::string text_tree(const shop::FoundPlan& found) {
   std::string out = "; decomposition tree:\n";
-  for (uint32_t r : found.tree.roots) tree_lines(found.tree, r, 1, out);
+  for (uint32_t r : found.tree.roots) tree_lines(found.tree, r, out);
   return out;
 }
 

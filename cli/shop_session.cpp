@@ -7,7 +7,13 @@
 
 namespace sc::cli {
 
-void ShopSession::load(const std::vector<std::string>& files) {
+void ShopSession::load(const std::vector<std::string>& files, const SearchLimits& limits) {
+  const LimitGuard guard(limits);
+  interpreter.set_poll([&guard] { guard.check_clock_and_memory(); });
+  struct Unpoll {
+    lisp::Interpreter& in;
+    ~Unpoll() { in.set_poll(nullptr); }
+  } unpoll{interpreter};
   for (const auto& f : files) loader.load_file(f);
 }
 

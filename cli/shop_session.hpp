@@ -8,6 +8,7 @@
 
 #include "lisp/interpreter.hpp"
 #include "shop/loader/loader.hpp"
+#include "support/limits.hpp"
 
 namespace sc::cli {
 
@@ -15,8 +16,9 @@ struct ShopSession {
   lisp::Interpreter interpreter;
   shop::Loader loader{&interpreter};
 
-  // Throws sc::Error with the location of the first bad datum.
-  void load(const std::vector<std::string>& files);
+  // Throws sc::Error with the location of the first bad datum. Top-level forms (and #.)
+  // run under `limits` as a search does: a file holding (loop) ends with LimitReached.
+  void load(const std::vector<std::string>& files, const SearchLimits& limits = {});
   // `name` read like a Lisp symbol; empty = every problem in definition order.
   [[nodiscard]] std::vector<const shop::Problem*> select(const std::string& name) const;
   // The domain for a problem, checked; `domain_name` (may be empty) overrides as :domain does.

@@ -55,7 +55,7 @@ void add_translate_command(CLI::App& app) {
   cmd->add_option("--resources", options->resources,
                   "operator -> resources/duration map (plan/resource_map.hpp format) for ResourceUsage and Duration");
   cmd->add_option("-o,--output", options->output, "output path without extension (writes OUT.ddl and OUT.pdl)")
-      ->required();
+      ->required()->check(kNonEmptyPath);
   cmd->callback([options] { exit_code = run(*options); });
 }
 

@@ -92,8 +92,8 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--load", opts->helpers, "helper Lisp files loaded after the domain");
   cmd->add_option("--problem", opts->problem, "problem name when the file defines several");
   cmd->add_option("--domain", opts->domain, "domain name (default: the problem's, else the last defined)");
-  cmd->add_option("--time-limit", opts->limits.time_seconds, "seconds (0 = none)");
-  cmd->add_option("--memory-limit", opts->limits.memory_mb, "resident megabytes (0 = none)");
+  cmd->add_option("--time-limit", opts->limits.time_seconds, "seconds (0 = none)")->check(kLimitValue);
+  cmd->add_option("--memory-limit", opts->limits.memory_mb, "resident megabytes (0 = none)")->check(kLimitValue);
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

@@ -1,7 +1,9 @@
 // List functions: constructors, accessors, predicates, MEMBER / ASSOC / set operations,
 // mapping, FUNCALL and APPLY.
+#include "lisp/list_walk.hpp"
 #include "lisp/printer.hpp"
 #include "lisp/sequences.hpp"
+#include "support/stack.hpp"
 
 namespace sc::lisp {
 
@@ -105,9 +107,20 @@ Value copy_list(State&, Args a, SourceLoc loc) {
   for (; l.is_cons(); l = as_cons(l).cdr) items.push_back(as_cons(l).car);
   return list_from(items, l);
 }
+// Down the cdrs by iteration, into the cars by guarded recursion.
 Value copy_tree_of(Value v) {
-  if (!v.is_cons()) return v;
-  return heap().cons(copy_tree_of(as_cons(v).car), copy_tree_of(as_cons(v).cdr), as_cons(v).car_loc);
+  std::vector<Value> items;
+  CdrCycleCheck cycle;
+  for (; v.is_cons(); v = as_cons(v).cdr) {
+    if (cycle.seen(v)) circular_list_error("COPY-TREE");
+    items.push_back(v);
+  }
+  Value result = v;
+  for (auto it = items.rbegin(); it != items.rend(); ++it) {
+    if (as_cons(*it).car.is_cons()) check_stack_room("COPY-TREE");
+    result = heap().cons(copy_tree_of(as_cons(*it).car), result, as_cons(*it).car_loc);
+  }
+  return result;
 }
 Value copy_tree(State&, Args a, SourceLoc) { return copy_tree_of(a[0]); }
 Value acons(State&, Args a, SourceLoc) { return heap().cons(heap().cons(a[0], a[1]), a[2]); }
@@ -235,7 +248,9 @@ Value getf_fn(State&, Args a, SourceLoc loc) {
 
 void require_list(Value v, SourceLoc loc) {
   Value c = v;
-  while (c.is_cons()) c = as_cons(c).cdr;
+  CdrCycleCheck cycle;
+  for (; c.is_cons(); c = as_cons(c).cdr)
+    if (cycle.seen(c)) circular_list_error("expected a proper list", loc);
   if (!c.is_nil()) type_error(v, "LIST", loc);
 }
 

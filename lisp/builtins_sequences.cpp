@@ -1,5 +1,6 @@
 // Sequence functions on lists and vectors: LENGTH, ELT, REVERSE, REMOVE / DELETE (and
 // -IF / -IF-NOT / -DUPLICATES), FIND, POSITION, COUNT, SORT, SOME / EVERY, REDUCE, SUBSEQ.
+#include "lisp/list_walk.hpp"
 #include "lisp/printer.hpp"
 #include "lisp/sequences.hpp"
 
@@ -106,8 +107,9 @@ namespace {
 Value length_fn(State&, Args a, SourceLoc loc) {
   if (a[0].is_string()) return Value::fixnum(static_cast<int64_t>(as_string(a[0]).size()));
   if (a[0].is_kind(Kind::Vector)) return Value::fixnum(static_cast<int64_t>(static_cast<const Vector*>(a[0].as_object())->items.size()));
+  const size_t n = list_length(a[0], loc);  // first, so that a circular list says LENGTH
   require_list(a[0], loc);
-  return Value::fixnum(static_cast<int64_t>(length(a[0])));
+  return Value::fixnum(static_cast<int64_t>(n));
 }
 Value elt_fn(State&, Args a, SourceLoc loc) {
   if (a[0].is_kind(Kind::Vector)) return array_element(a[0], a.subspan(1, 1), loc);

@@ -21,6 +21,8 @@ struct Directive {
 
 class Formatter {
  public:
+  static constexpr int64_t kMaxParameter = 1000000;
+
   Formatter(State& st, const std::string& control, SourceLoc loc) : st_(st), control_(control), loc_(loc) {}
 
   // Formats control_[begin, end) consuming args; returns false when ~^ stopped it.
@@ -41,21 +43,21 @@ class Formatter {
         case 'B':
         case 'O':
         case 'X': pad(out, integer(arg(args, next, start), d.op), d); break;
-        case 'F': out += fixed(arg(args, next, start), d); break;
+        case 'F': out += fixed(arg(args, next, start), d, start); break;
         case 'P': {
           Value v = d.colon && next > 0 ? args[next - 1] : arg(args, next, start);
           bool one = v == Value::fixnum(1);
           out += d.at ? (one ? "y" : "ies") : (one ? "" : "s");
           break;
         }
-        case '%': out.append(static_cast<size_t>(count(d)), '\n'); break;
+        case '%': out.append(static_cast<size_t>(count(d, start)), '\n'); break;
         case '&': {
           bool fresh = out.empty() ? st_.at_line_start : out.back() == '\n';
-          int64_t n = count(d);
+          int64_t n = count(d, start);
           if (n > 0) out.append(static_cast<size_t>(fresh ? n - 1 : n), '\n');
           break;
         }
-        case '~': out.append(static_cast<size_t>(count(d)), '~'); break;
+        case '~': out.append(static_cast<size_t>(count(d, start)), '~'); break;
         case '\n':
           while (i < end && (control_[i] == ' ' || control_[i] == '\t')) ++i;
           break;
@@ -89,10 +91,7 @@ class Formatter {
     ++i;  // '~'
     while (true) {
       if (i < control_.size() && (std::isdigit(static_cast<unsigned char>(control_[i])) || control_[i] == '-' || control_[i] == '+')) {
-        size_t j = i + 1;
-        while (j < control_.size() && std::isdigit(static_cast<unsigned char>(control_[j]))) ++j;
-        d.params.push_back(std::stoll(control_.substr(i, j - i)));
-        i = j;
+        d.params.push_back(number(i));
       } else if (i < control_.size() && control_[i] == '\'' && i + 1 < control_.size()) {
         d.params.push_back(static_cast<int64_t>(static_cast<unsigned char>(control_[i + 1])));
         i += 2;
@@ -114,13 +113,38 @@ class Formatter {
     return d;
   }
 
+  // A numeric prefix parameter at control_[i]: an optional sign and digits, at most
+  // kMaxParameter in magnitude (a column count or repeat count beyond it is a typo, not a
+  // request for gigabytes of padding).
+  int64_t number(size_t& i) {
+    const size_t start = i;
+    bool negative = control_[i] == '-';
+    if (control_[i] == '-' || control_[i] == '+') ++i;
+    int64_t value = 0;
+    size_t digits = 0;
+    for (; i < control_.size() && std::isdigit(static_cast<unsigned char>(control_[i])); ++i, ++digits)
+      if (value <= kMaxParameter) value = value * 10 + (control_[i] - '0');
+    if (digits == 0)
+      throw Error(fmt::format("FORMAT: expected digits after '{}' at index {} of \"{}\"", control_[start], start, control_), loc_);
+    if (value > kMaxParameter)
+      throw Error(fmt::format("FORMAT: parameter {} at index {} of \"{}\" exceeds {}", control_.substr(start, i - start), start,
+                              control_, kMaxParameter),
+                  loc_);
+    return negative ? -value : value;
+  }
+
   Value arg(Args args, size_t& next, size_t at) {
     if (next >= args.size())
       throw Error(fmt::format("FORMAT: no argument left for the directive at index {} of \"{}\"", at, control_), loc_);
     return args[next++];
   }
 
-  static int64_t count(const Directive& d) { return !d.params.empty() && d.params[0] ? *d.params[0] : 1; }
+  // A repeat count (~n%, ~n&, ~n~); a negative one is an error, not a huge size_t.
+  int64_t count(const Directive& d, size_t at) const {
+    int64_t n = !d.params.empty() && d.params[0] ? *d.params[0] : 1;
+    if (n < 0) throw Error(fmt::format("FORMAT: negative repeat count {} at index {} of \"{}\"", n, at, control_), loc_);
+    return n;
+  }
 
   // Column padding: ~mincolA pads on the right (~mincol@A on the left); ~mincolD on the left.
   static void pad(std::string& out, const std::string& text, const Directive& d) {
@@ -149,11 +173,13 @@ class Formatter {
     return std::string(digits.rbegin(), digits.rend());
   }
 
-  std::string fixed(Value v, const Directive& d) {
+  std::string fixed(Value v, const Directive& d, size_t at) {
     if (!v.is_number()) return print(v, PrintStyle::Princ);
     int64_t width = !d.params.empty() && d.params[0] ? *d.params[0] : 0;
     std::optional<int64_t> digits;
     if (d.params.size() > 1) digits = d.params[1];
+    if (digits && *digits < 0)
+      throw Error(fmt::format("FORMAT: negative digit count {} at index {} of \"{}\"", *digits, at, control_), loc_);
     std::string text;
     if (digits) {
       text = fmt::format("{:.{}f}", num::to_c_double(v, loc_), static_cast<int>(*digits));

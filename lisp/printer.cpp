@@ -6,6 +6,9 @@
 #include <charconv>
 #include <cmath>
 
+#include "lisp/list_walk.hpp"
+#include "support/stack.hpp"
+
 namespace sc::lisp {
 
 namespace {
@@ -154,6 +157,7 @@ void print_to(std::string& out, Value v, PrintStyle style) {
   }
   switch (v.as_object()->kind) {
     case Kind::Cons: {
+      check_stack_room("printing a list");
       const Cons& c = as_cons(v);
       if (c.car == Value::symbol(S::QUOTE) && c.cdr.is_cons() && as_cons(c.cdr).cdr.is_nil()) {
         out += '\'';
@@ -168,7 +172,9 @@ void print_to(std::string& out, Value v, PrintStyle style) {
       out += '(';
       bool first = true;
       Value cell = v;
+      CdrCycleCheck cycle;
       for (; cell.is_cons(); cell = as_cons(cell).cdr) {
+        if (cycle.seen(cell)) circular_list_error("printing a list");
         if (!first) out += ' ';
         first = false;
         print_to(out, as_cons(cell).car, style);
@@ -195,6 +201,7 @@ void print_to(std::string& out, Value v, PrintStyle style) {
     case Kind::Double: out += format_double(as_double(v)); return;
     case Kind::Ratio: out += fmt::format("{}/{}", as_ratio(v).num, as_ratio(v).den); return;
     case Kind::Vector: {
+      check_stack_room("printing a vector");
       const Vector& vec = *static_cast<const Vector*>(v.as_object());
       if (vec.dimensions.size() > 1) {
         print_array(out, vec, 0, 0, style);

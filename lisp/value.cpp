@@ -8,6 +8,8 @@
 #include <sys/mman.h>
 
 #include "support/diagnostic.hpp"
+#include "lisp/list_walk.hpp"
+#include "support/stack.hpp"
 
 namespace sc::lisp {
 
@@ -214,20 +216,29 @@ Value list_from(std::span<const Value> items, Value tail) {
   return result;
 }
 
+void circular_list_error(const char* what, SourceLoc loc) { throw Error(fmt::format("{}: the list is circular", what), loc); }
+
 std::vector<Value> to_vector(Value l) {
   std::vector<Value> out;
-  for (Value v : ListRange(l)) out.push_back(v);
+  CdrCycleCheck cycle;
+  for (; l.is_cons(); l = as_cons(l).cdr) {
+    if (cycle.seen(l)) circular_list_error("walking a list");
+    out.push_back(as_cons(l).car);
+  }
   return out;
 }
 
-size_t length(Value l) {
+size_t list_length(Value l, SourceLoc loc) {
   size_t n = 0;
-  while (l.is_cons()) {
+  CdrCycleCheck cycle;
+  for (; l.is_cons(); l = as_cons(l).cdr) {
+    if (cycle.seen(l)) circular_list_error("LENGTH", loc);
     ++n;
-    l = as_cons(l).cdr;
   }
   return n;
 }
+
+size_t length(Value l) { return list_length(l, {}); }
 
 // ------------------------------------------------------------------------------- equality
 bool eql(Value a, Value b) {
@@ -242,10 +253,13 @@ bool eql(Value a, Value b) {
 }
 
 bool equal(Value a, Value b) {
+  CdrCycleCheck cycle;
   while (true) {
     if (eql(a, b)) return true;
     if (a.is_cons() && b.is_cons()) {
+      if (as_cons(a).car.is_cons()) check_stack_room("EQUAL");
       if (!equal(as_cons(a).car, as_cons(b).car)) return false;
+      if (cycle.seen(a)) circular_list_error("EQUAL");
       a = as_cons(a).cdr;
       b = as_cons(b).cdr;
       continue;
@@ -279,9 +293,18 @@ bool equalp(Value a, Value b) {
         return false;
     return true;
   }
-  if (a.is_cons() && b.is_cons())
-    return equalp(as_cons(a).car, as_cons(b).car) && equalp(as_cons(a).cdr, as_cons(b).cdr);
+  if (a.is_cons() && b.is_cons()) {
+    // Down the cdrs by iteration, into the cars by recursion (guarded: data can nest deep).
+    CdrCycleCheck cycle;
+    for (; a.is_cons() && b.is_cons(); a = as_cons(a).cdr, b = as_cons(b).cdr) {
+      if (cycle.seen(a)) circular_list_error("EQUALP");
+      if (as_cons(a).car.is_object()) check_stack_room("EQUALP");
+      if (!equalp(as_cons(a).car, as_cons(b).car)) return false;
+    }
+    return equalp(a, b);
+  }
   if (a.is_kind(Kind::Vector) && b.is_kind(Kind::Vector)) {
+    check_stack_room("EQUALP");
     const auto& x = static_cast<const Vector*>(a.as_object())->items;
     const auto& y = static_cast<const Vector*>(b.as_object())->items;
     if (x.size() != y.size()) return false;
@@ -297,7 +320,12 @@ size_t hash_equal(Value v) {
   switch (v.as_object()->kind) {
     case Kind::Cons: {
       size_t h = 0x9e3779b97f4a7c15ull;
-      for (; v.is_cons(); v = as_cons(v).cdr) h = (h ^ hash_equal(as_cons(v).car)) * 0x100000001b3ull;
+      CdrCycleCheck cycle;
+      for (; v.is_cons(); v = as_cons(v).cdr) {
+        if (cycle.seen(v)) circular_list_error("hashing a list");
+        if (as_cons(v).car.is_cons()) check_stack_room("hashing a list");
+        h = (h ^ hash_equal(as_cons(v).car)) * 0x100000001b3ull;
+      }
       return h ^ hash_equal(v);
     }
     case Kind::String: return std::hash<std::string>{}(as_string(v));
@@ -331,10 +359,16 @@ size_t hash_equalp(Value v) {
   }
   if (v.is_cons()) {
     size_t h = 0x9e3779b97f4a7c15ull;
-    for (; v.is_cons(); v = as_cons(v).cdr) h = (h ^ hash_equalp(as_cons(v).car)) * 0x100000001b3ull;
+    CdrCycleCheck cycle;
+    for (; v.is_cons(); v = as_cons(v).cdr) {
+      if (cycle.seen(v)) circular_list_error("hashing a list");
+      if (as_cons(v).car.is_object()) check_stack_room("hashing a list");
+      h = (h ^ hash_equalp(as_cons(v).car)) * 0x100000001b3ull;
+    }
     return h ^ hash_equalp(v);
   }
   if (v.is_kind(Kind::Vector)) {
+    check_stack_room("hashing a vector");
     size_t h = 0x51ed27ull;
     for (Value item : static_cast<const Vector*>(v.as_object())->items) h = (h ^ hash_equalp(item)) * 0x100000001b3ull;
     return h;

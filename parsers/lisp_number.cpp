@@ -2,6 +2,7 @@
 
 #include <boost/spirit/home/x3.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -58,8 +59,15 @@ std::optional<lisp::Value> parse_lisp_number(std::string_view token) {
         c = 'e';
       }
     }
-    if (is_double) return lisp::Heap::global().make_double(std::strtod(normal.c_str(), nullptr));
-    return lisp::Value::single(std::strtof(normal.c_str(), nullptr));
+    // A literal beyond the format's range is a reader error in SBCL, not an infinity.
+    if (is_double) {
+      double d = std::strtod(normal.c_str(), nullptr);
+      if (std::isinf(d)) throw Error(fmt::format("floating-point number {} is too large for a DOUBLE-FLOAT", token));
+      return lisp::Heap::global().make_double(d);
+    }
+    float f = std::strtof(normal.c_str(), nullptr);
+    if (std::isinf(f)) throw Error(fmt::format("floating-point number {} is too large for a SINGLE-FLOAT", token));
+    return lisp::Value::single(f);
   }
   return std::nullopt;
 }

@@ -44,13 +44,19 @@ SourceLoc where(uint32_t file, const Field& field) {
   return SourceManager::global().locate(file, field.offset);
 }
 
+// Durations are summed along plans: with at most kMaxDuration per step a plan of a million
+// steps still fits in int64_t, where 9223372036854775807 twice would overflow.
+constexpr int64_t kMaxDuration = 1'000'000'000'000;
+
 int64_t parse_duration(uint32_t file, const Field& field) {
   int64_t value = 0;
   const char* end = field.text.data() + field.text.size();
   auto [ptr, ec] = std::from_chars(field.text.data(), end, value);
-  if (ec != std::errc{} || ptr != end || value < 0)
+  if ((ec != std::errc{} && ec != std::errc::result_out_of_range) || ptr != end || value < 0)
     throw Error(fmt::format("expected a duration (a non-negative integer), found '{}'", field.text),
                 where(file, field));
+  if (ec == std::errc::result_out_of_range || value > kMaxDuration)
+    throw Error(fmt::format("duration {} exceeds the largest supported, {}", field.text, kMaxDuration), where(file, field));
   return value;
 }
 

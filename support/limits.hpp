@@ -11,8 +11,13 @@ namespace sc {
 struct SearchLimits {
   double time_seconds = 0;   // 0 = unlimited
   uint64_t nodes = 0;        // 0 = unlimited
-  uint64_t memory_mb = 0;    // 0 = unlimited; compared against the process's resident set
+  uint64_t memory_mb = 0;    // 0 = default_memory_mb(); compared against the process's resident set
 };
+
+// The memory limit of a search that names none: half the machine's physical memory, so that
+// a search which keeps growing ends with exit code 3 before the kernel's OOM killer picks
+// a process (perhaps another one).
+uint64_t default_memory_mb();
 
 class LimitReached : public std::runtime_error {
  public:
@@ -32,12 +37,19 @@ class LimitGuard {
   }
   // Throws LimitReached when the time or memory limit is exceeded.
   void check_clock_and_memory() const;
+  // For searches whose nodes are expensive (CHIMP: a node propagates whole networks): the
+  // clock at every call (a vDSO read), the resident set at most every kMemoryPollSeconds.
+  void poll();
+  static constexpr double kMemoryPollSeconds = 0.005;
   [[nodiscard]] uint64_t nodes() const { return nodes_; }
   [[nodiscard]] double elapsed_seconds() const;
 
  private:
   [[noreturn]] void fail_nodes() const;
+  [[noreturn]] void fail_time() const;
   SearchLimits limits_;
+  bool memory_default_;  // the memory limit is default_memory_mb(), not asked for
+  double next_memory_poll_ = 0;  // elapsed seconds at which poll() reads the resident set again
   uint64_t nodes_ = 0;
   std::chrono::steady_clock::time_point start_;
 };

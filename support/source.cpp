@@ -1,6 +1,7 @@
 #include "support/source.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -8,17 +9,33 @@
 
 namespace sc {
 
+namespace {
+// The largest domain or problem known, an IPC Minecraft problem, is 5.4 MiB; /dev/zero or a
+// runaway pipe must not fill memory.
+constexpr size_t kMaxFileBytes = size_t{64} << 20;
+}  // namespace
+
 SourceManager::SourceManager() {
   files_.push_back(std::make_unique<SourceFile>());  // id 0: "no file"
   line_starts_.emplace_back();
 }
 
 uint32_t SourceManager::load(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error(fmt::format("{}: is a directory, expected a file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(fmt::format("{}: cannot open file", path));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return add(path, buffer.str());
+  // Read in blocks up to kMaxFileBytes, so that /dev/zero or a runaway pipe is an error
+  // instead of filling memory.
+  std::string text;
+  std::vector<char> block(size_t{1} << 20);
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
+    text.append(block.data(), static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxFileBytes)
+      throw Error(fmt::format("{}: larger than {} MiB, the most an input file may hold", path, kMaxFileBytes >> 20));
+  }
+  if (in.bad()) throw Error(fmt::format("{}: cannot read file", path));
+  return add(path, std::move(text));
 }
 
 uint32_t SourceManager::add(std::string path, std::string text) {

@@ -17,6 +17,7 @@ bool MetaSearch::solve(network::Network& net) {
 bool MetaSearch::backtrack(network::Network& net) {
   guard_.check();
   for (size_t i = 0; i < constraints_.size(); ++i) {
+    guard_.poll();  // finding a conflict can take as long as a propagation
     std::optional<Resolvers> resolvers = constraints_[i]->conflict(net);
     if (!resolvers) continue;
     ++stats_.meta_variables;
@@ -29,6 +30,7 @@ bool MetaSearch::backtrack(network::Network& net) {
         fmt::print(trace_, "{:>4} {} {}/{} {}\n", depth_, constraints_[i]->name(), ++index, resolvers->size(),
                    resolver->describe(net));
       }
+      guard_.poll();  // a node can try many resolvers, each propagating the whole network
       network::Checkpoint mark = net.checkpoint();
       if (resolver->apply(net) && net.consistent()) {
         ++depth_;

@@ -82,6 +82,7 @@ struct Precondition {
   Value sort_pred;         // the predicate form, evaluated once per use (default #'<)
   uint32_t sort_pred_form = 0;
   bool empty = true;       // () -- exactly one solution
+  SourceLoc loc;           // of the (:sort-by ...) form: errors of its key and predicate point there
 };
 
 // Task list templates (process-task-list normal form).

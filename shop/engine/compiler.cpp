@@ -328,6 +328,7 @@ class Compiler {
       p.seq = goals(cdr(pre), f, loc);
     } else if (pre.is_cons() && named(car(pre), ":SORT-BY")) {
       p.mode = Precondition::SortBy;
+      p.loc = loc;
       size_t n = lisp::length(pre);
       if (n != 3 && n != 4) throw Error("expected (:sort-by key [pred] goals), found " + brief(pre), loc);
       p.sort_key = form(nth(pre, 1), f, loc);

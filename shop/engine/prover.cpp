@@ -296,20 +296,30 @@ void Prover::find_satisfiers(const Precondition& pre, uint32_t base, uint32_t ns
   collect(pre.seq, base, nullptr, nslots, out, one);
   if (pre.mode != Precondition::SortBy || out.size() < 2) return;
   // :sort-by -- keys evaluated per answer, CL's stable list sort with pred (default #'<).
+  // Errors of the key or predicate (an undefined function) point at the :sort-by form.
+  try {
+    sort_answers(pre, base, nslots, out);
+  } catch (const Error& e) {
+    if (e.where().known() || !pre.loc.known()) throw;
+    throw Error(e.what(), pre.loc);
+  }
+}
+
+void Prover::sort_answers(const Precondition& pre, uint32_t base, uint32_t nslots, AnswerSet& out) {
   std::vector<Value> keys(out.size());
   for (uint32_t i = 0; i < out.size(); ++i) {
     size_t mark = b_.mark();
     apply_frame(out[i], base, nslots);
-    keys[i] = run_form(pre.sort_key, base, {});
+    keys[i] = run_form(pre.sort_key, base, pre.loc);
     b_.undo_to(mark);
   }
   Value pred = lisp::sym("<");
-  if (pre.has_pred) pred = run_form(pre.sort_pred_form, base, {});
+  if (pre.has_pred) pred = run_form(pre.sort_pred_form, base, pre.loc);
   std::vector<uint32_t> order(out.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
     Value args[2] = {keys[a], keys[b]};
-    return !ev_.funcall(pred, args, {}).is_nil();
+    return !ev_.funcall(pred, args, pre.loc).is_nil();
   });
   out.reorder(order);
 }

@@ -118,6 +118,8 @@ class Prover {
   void apply_frame(const Value* tuple, uint32_t base, uint32_t n);
 
   Value run_form(uint32_t handle, uint32_t base, SourceLoc loc);
+  // The :sort-by step of find_satisfiers: orders `out` by the key and predicate.
+  void sort_answers(const Precondition& pre, uint32_t base, uint32_t nslots, AnswerSet& out);
   Terms& terms() { return terms_; }
   AnswerPool& answer_pool() { return pool_; }
   [[nodiscard]] const Terms& terms() const { return terms_; }

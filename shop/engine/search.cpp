@@ -274,7 +274,11 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     out.cost = op.cost;
   } else {
     Value c = prover_.run_form(op.cost_form, frame, op.loc);
-    out.cost = is_number(c) ? c : Value::fixnum(1);
+    // SHOP3 adds the cost to the plan's: anything but a number is an error there too.
+    if (!is_number(c))
+      throw Error(fmt::format("the cost of operator {} is {}, not a number", lisp::SymbolTable::global().name(op.name), brief(c)),
+                  op.loc);
+    out.cost = c;
   }
   std::vector<uint32_t>& dels = dels_;
   std::vector<uint32_t>& adds = adds_;
@@ -655,6 +659,9 @@ bool Search::plan_found(const Node& n) {
     if (options_.record_tree) {
       std::unordered_map<uint32_t, uint32_t> node_of;  // task instance -> tree node
       for (const TreeEvent& e : events_) {
+        // !!INOP is left out of the plan, so also out of the tree (the IPC plan format has
+        // no place for a step that is not in the plan).
+        if (e.step >= 0 && step_index[static_cast<size_t>(e.step)] < 0) continue;
         auto id = static_cast<uint32_t>(plan.tree.nodes.size());
         PlanTreeNode node;
         node.task = task_value(e.task, heap);

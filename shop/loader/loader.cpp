@@ -38,10 +38,14 @@ struct Loader::Impl {
     return o;
   }
 
+  // Absolute, as Lisp's *load-truename* is: a relative include found through it must not
+  // depend on the working directory (nor be prefixed with the directory twice).
   [[nodiscard]] std::string current_dir() const {
-    if (file_stack.empty()) return ".";
-    auto dir = std::filesystem::path(file_stack.back()).parent_path();
-    return dir.empty() ? std::string(".") : dir.string();
+    std::error_code ec;
+    const auto here = std::filesystem::current_path(ec);
+    if (file_stack.empty()) return ec ? std::string(".") : here.string();
+    auto dir = std::filesystem::absolute(file_stack.back(), ec).parent_path();
+    return dir.empty() ? std::string(".") : dir.lexically_normal().string();
   }
 
   // #.form: the corpora use (make-problem ...) at top level and (merge-pathnames "file" <load path>).
@@ -218,10 +222,25 @@ Loader::~Loader() = default;
 
 void Loader::load_file(const std::string& path) {
   impl_->file_stack.push_back(path);
+  // *LOAD-TRUENAME* is the absolute name of the file being loaded while its forms run.
+  const lisp::SymbolId truename = lisp::intern("*LOAD-TRUENAME*");
+  std::optional<Value> outer;
+  if (impl_->interp != nullptr) {
+    outer = impl_->interp->global(truename);
+    std::error_code ec;
+    impl_->interp->set_global(truename,
+                              lisp::Heap::global().string(std::filesystem::absolute(path, ec).lexically_normal().string()));
+  }
   struct Pop {
     std::vector<std::string>& s;
-    ~Pop() { s.pop_back(); }
-  } pop{impl_->file_stack};
+    lisp::Interpreter* in;
+    lisp::SymbolId name;
+    std::optional<Value> outer;
+    ~Pop() {
+      s.pop_back();
+      if (in != nullptr) in->set_global(name, outer.value_or(lisp::NIL));
+    }
+  } pop{impl_->file_stack, impl_->interp, truename, outer};
   impl_->load_forms(parsers::read_lisp_file(path, impl_->reader_options()));
 }
 

@@ -2,44 +2,23 @@
 // `; expect: LINE:COL text`; `shopchimp shop FILE` must exit with code 2 (never crash) and
 // print "FILE:LINE:COL: error: ..." containing the text.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <tuple>
 
+#include "cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using sc::cli_test::Result;
+using sc::cli_test::run_shop;
+using sc::cli_test::run_tool;
+using sc::cli_test::scratch_dir;
 
 const fs::path kCases = fs::path(SHOPCHIMP_SOURCE_DIR) / "tests/shop_cli/cases";
-
-struct Result {
-  int code = -1;
-  std::string err;
-};
-
-// `wrapper` goes before the program (e.g. "timeout 60 ", so that a hang fails the test).
-Result run_tool(const std::string& sub, const std::vector<std::string>& args, const std::string& redirect,
-                const std::string& wrapper = "") {
-  std::string cmd = wrapper + "'" + SHOPCHIMP_BINARY + "' " + sub;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += redirect;
-  Result r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.err.append(buf.data(), n);
-  int status = pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
-}
-
-Result run_shop(const std::vector<std::string>& args) { return run_tool("shop", args, " 2>&1 >/dev/null"); }
 
 std::vector<std::string> case_names() {
   std::vector<std::string> names;
@@ -83,13 +62,6 @@ TEST(ShopCli, MissingFileIsBadInput) {
 TEST(ShopCli, BadWhichIsBadInput) {
   const Result r = run_shop({(kCases / "wrong_arity.lisp").string(), "--which", "sideways"});
   EXPECT_EQ(r.code, 2) << r.err;
-}
-
-// A scratch directory for the tests' own input files.
-fs::path scratch_dir(const char* name) {
-  const auto dir = fs::temp_directory_path() / name;
-  fs::create_directories(dir);
-  return dir;
 }
 
 // validate: replays a plan and names the first operator whose precondition fails.

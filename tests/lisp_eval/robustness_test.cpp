@@ -1,0 +1,75 @@
+// Data that would crash or hang a naive walk: FORMAT parameters that are not numbers or are
+// huge, lists nested deeper than the C++ stack, circular lists, floats beyond their range.
+// Each is an sc::Error naming what went wrong, and the interpreter stays usable.
+#include <gtest/gtest.h>
+
+#include "eval_helpers.hpp"
+
+using sc::lisp::Interpreter;
+using sc::lisp::testing::eval_error;
+using sc::lisp::testing::eval_text;
+using sc::lisp::testing::ev;
+
+TEST(LispRobustness, FormatParametersAreCheckedWithTheirIndex) {
+  Interpreter in;
+  EXPECT_EQ(eval_error(in, "(format nil \"~-D\" 1)", "f.lisp"),
+            "f.lisp:1:2: error: FORMAT: expected digits after '-' at index 1 of \"~-D\"");
+  EXPECT_EQ(eval_error(in, "(format nil \"ab~+,+D\" 1)", "f.lisp"),
+            "f.lisp:1:2: error: FORMAT: expected digits after '+' at index 3 of \"ab~+,+D\"");
+  EXPECT_EQ(eval_error(in, "(format nil \"~99999999999999999999A\" 1)", "f.lisp"),
+            "f.lisp:1:2: error: FORMAT: parameter 99999999999999999999 at index 1 of \"~99999999999999999999A\" exceeds 1000000");
+  EXPECT_EQ(eval_error(in, "(format nil \"~-3%\")", "f.lisp"),
+            "f.lisp:1:2: error: FORMAT: negative repeat count -3 at index 0 of \"~-3%\"");
+  EXPECT_EQ(eval_error(in, "(format nil \"~,-1F\" 1.5)", "f.lisp"),
+            "f.lisp:1:2: error: FORMAT: negative digit count -1 at index 0 of \"~,-1F\"");
+  // Signed and large-but-allowed parameters still work as in SBCL.
+  EXPECT_EQ(eval_text(in, "(format nil \"~+5D|~-5D|\" 42 7)"), "\"   42|7|\"");
+  EXPECT_EQ(eval_text(in, "(length (format nil \"~1000000A\" 'x))"), "1000000");
+}
+
+// (setq x (list x)) n times nests n levels deep in the car.
+constexpr const char* kDeepList = "(defun deep (n) (let ((x nil)) (dotimes (i n) (setq x (list x))) x))";
+
+TEST(LispRobustness, DeepDataIsAnErrorNotACrash) {
+  Interpreter in;
+  eval_text(in, kDeepList);
+  EXPECT_NE(eval_error(in, "(prin1-to-string (deep 1000000))").find("printing a list: data nested too deeply for the stack"),
+            std::string::npos);
+  EXPECT_NE(eval_error(in, "(equal (deep 1000000) (deep 1000000))").find("EQUAL: data nested too deeply"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(equalp (deep 1000000) (deep 1000000))").find("EQUALP: data nested too deeply"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(let ((h (make-hash-table :test 'equalp))) (setf (gethash (deep 1000000) h) 1))")
+                .find("hashing a list: data nested too deeply"),
+            std::string::npos);
+  EXPECT_NE(eval_error(in, "(copy-tree (deep 1000000))").find("COPY-TREE: data nested too deeply"), std::string::npos);
+  // Moderately deep data still works, and the interpreter is usable afterwards.
+  EXPECT_EQ(eval_text(in, "(list (equal (deep 2000) (deep 2000)) (length (prin1-to-string (deep 2000))))"), "(T 4003)");
+}
+
+TEST(LispRobustness, LongListsAreWalkedWithoutRecursion) {
+  Interpreter in;
+  EXPECT_EQ(eval_text(in, "(let ((l nil)) (dotimes (i 1000000) (push i l)) (length (copy-tree l)))"), "1000000");
+}
+
+TEST(LispRobustness, CircularListsAreErrors) {
+  Interpreter in;
+  eval_text(in, "(defun ring () (let ((x (list 1 2 3))) (setf (cdr (cddr x)) x) x))");
+  EXPECT_EQ(eval_error(in, "(length (ring))", "c.lisp"), "c.lisp:1:2: error: LENGTH: the list is circular");
+  EXPECT_NE(eval_error(in, "(prin1-to-string (ring))").find("printing a list: the list is circular"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(equal (ring) (ring))").find("EQUAL: the list is circular"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(equalp (ring) (ring))").find("EQUALP: the list is circular"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(copy-tree (ring))").find("COPY-TREE: the list is circular"), std::string::npos);
+  EXPECT_NE(eval_error(in, "(let ((h (make-hash-table :test 'equal))) (setf (gethash (ring) h) 1))")
+                .find("hashing a list: the list is circular"),
+            std::string::npos);
+  // A list that shares structure without a cycle is fine.
+  EXPECT_EQ(eval_text(in, "(let* ((a (list 1 2)) (b (cons a a))) (list (length b) (equal b (copy-tree b))))"), "(3 T)");
+}
+
+TEST(LispRobustness, FloatLiteralsBeyondTheirRangeAreReaderErrors) {
+  Interpreter in;
+  EXPECT_EQ(eval_error(in, "(+ 1 1e400)", "r.lisp"),
+            "r.lisp:1:6: error: floating-point number 1E400 is too large for a SINGLE-FLOAT");
+  EXPECT_EQ(eval_error(in, "(+ 1 -1d400)", "r.lisp"),
+            "r.lisp:1:6: error: floating-point number -1D400 is too large for a DOUBLE-FLOAT");
+  EXPECT_EQ(ev("(list 3.4e38 1.7d308)"), "(3.4e38 1.7d308)");
+}
