@@ -70,5 +70,6 @@ int main(int argc, char** argv) {
   sc::cli::add_shop_command(app);
   sc::cli::add_validate_command(app);
   sc::cli::add_translate_command(app);
+  sc::cli::add_generate_command(app);
   return finish_output(run(app, argc, argv));
 }
