@@ -252,8 +252,8 @@ void add_compare_command(CLI::App& app) {
                       "file listing problem files, one a line: PROBLEM-FILE [NAME...] (see docs/evaluation.md)");
   command->add_option("--chimp-domain", o->chimp_domain, "hand-written CHIMP domain (.ddl) for the `chimp` pipeline");
   command->add_option("--chimp-problem", o->chimp_problem, "hand-written CHIMP problem (.pdl)");
-  command->add_option("--time-limit", o->limits.time_seconds, "seconds per pipeline and problem (0 = none)");
-  command->add_option("--memory-limit", o->limits.memory_mb, "resident megabytes (0 = none)");
+  command->add_option("--time-limit", o->limits.time_seconds, "seconds per pipeline and problem (0 = none)")->check(kLimitValue);
+  command->add_option("--memory-limit", o->limits.memory_mb, "resident megabytes (0 = none)")->check(kLimitValue);
   command->add_option("--out", o->out, "campaign folder: results.csv, report.md, report.html, plans; resumable");
   command->add_option("--shard", o->shard, "I/N: plan only problems I, I+N, I+2N, ... (1-based) of the campaign");
   command->add_option("--merge", o->merge, "join these shard folders of one campaign into --out");

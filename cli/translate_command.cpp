@@ -71,7 +71,7 @@ void add_translate_command(CLI::App& app) {
   cmd->add_flag("--strict", options->strict, "exit with code 2 when the translation is not exact");
   cmd->add_flag("--quiet", options->quiet, "print only the summary");
   cmd->add_option("-o,--output", options->output, "output path without extension (writes OUT.ddl and OUT.pdl)")
-      ->required();
+      ->required()->check(kNonEmptyPath);
   cmd->callback([options] { exit_code = run(*options); });
 }
 

@@ -1,10 +1,10 @@
 #include "plan/schedule.hpp"
 
-#include "plan/execution_model.hpp"
-
 #include <algorithm>
 #include <tuple>
 #include <vector>
+
+#include "plan/execution_model.hpp"
 
 namespace sc::plan {
 
