@@ -4,6 +4,7 @@ add_executable(shopchimp
   main.cpp
   output_file.cpp
   parallelize_command.cpp
+  plan_actions.cpp
   shop_command.cpp
   shop_output.cpp
   shop_session.cpp

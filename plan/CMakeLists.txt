@@ -6,7 +6,11 @@ shopchimp_library(sc_plan
   ipc_reader.cpp
   ipc_writer.cpp
   json.cpp
+  json_reader.cpp
+  json_value.cpp
   json_writer.cpp
+  linearize.cpp
+  plan_file.cpp
   plan_reader.cpp
   plan_sexp.cpp
   plan_text.cpp

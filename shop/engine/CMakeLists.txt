@@ -4,6 +4,7 @@ shopchimp_library(sc_shop
   prover.cpp
   task_network.cpp
   search.cpp
+  search_guide.cpp
   planner.cpp
   stack_room.cpp
   interpreter_evaluator.cpp

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cctype>
 
+#include "lisp/printer.hpp"
 #include "shop/engine/compiler.hpp"
 #include "shop/engine/evaluator.hpp"
 #include "shop/engine/search.hpp"
+#include "support/diagnostic.hpp"
 
 namespace sc::shop {
 
@@ -48,22 +50,44 @@ Planner::Planner(const Domain& domain, std::unique_ptr<Evaluator> owned) : impl_
 
 Planner::~Planner() = default;
 
+namespace {
+// The problem's task templates are appended to the compiled domain for one call only.
+struct ProblemTasks {
+  engine::CompiledDomain& d;
+  size_t nterms, ntemplates;
+  engine::CompiledTasks tasks;
+  ProblemTasks(engine::CompiledDomain& domain, const Problem& problem, Evaluator& evaluator)
+      : d(domain), nterms(domain.terms.size()), ntemplates(domain.task_templates.size()),
+        tasks(engine::compile_problem_tasks(domain, problem.tasks, problem.loc, evaluator)) {}
+  ~ProblemTasks() {
+    d.terms.resize(nterms);
+    d.task_templates.resize(ntemplates);
+  }
+  ProblemTasks(const ProblemTasks&) = delete;
+  ProblemTasks& operator=(const ProblemTasks&) = delete;
+};
+}  // namespace
+
 PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
-  // The problem's task templates are appended to the compiled domain for this call only.
-  engine::CompiledDomain& d = impl_->compiled;
-  const size_t nterms = d.terms.size(), ntemplates = d.task_templates.size();
-  struct Truncate {
-    engine::CompiledDomain& d;
-    size_t nterms, ntemplates;
-    ~Truncate() {
-      d.terms.resize(nterms);
-      d.task_templates.resize(ntemplates);
-    }
-  } truncate{d, nterms, ntemplates};
-  engine::CompiledTasks tasks = engine::compile_problem_tasks(d, problem.tasks, problem.loc, *impl_->evaluator);
+  ProblemTasks tasks(impl_->compiled, problem, *impl_->evaluator);
   engine::Search& search = impl_->search(options);
   search.load_state(problem);
-  return search.run(tasks, problem.loc);
+  return search.run(tasks.tasks, problem.loc);
+}
+
+VerifyResult Planner::verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits,
+                             bool internal_steps) {
+  for (Value a : actions) {
+    if (!a.is_cons() || !lisp::car(a).is_symbol() || lisp::car(a).is_nil())
+      throw Error("expected a ground operator (name args...) in the plan, found " + lisp::print(a));
+  }
+  PlanOptions options;
+  options.limits = limits;
+  options.record_tree = true;
+  ProblemTasks tasks(impl_->compiled, problem, *impl_->evaluator);
+  engine::Search& search = impl_->search(options);
+  search.load_state(problem);
+  return search.verify(tasks.tasks, problem.loc, actions, internal_steps);
 }
 
 ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits) {

@@ -79,6 +79,18 @@ struct ReplayResult {
   Value total_cost;
 };
 
+// Verifying a given action sequence as a decomposition (for `shopchimp validate`).
+struct VerifyResult {
+  bool ok = false;
+  FoundPlan plan;  // when ok: the decomposition that produces the actions (with its tree)
+  // When !ok: the longest plan prefix that some decomposition reproduced, and why every
+  // decomposition that got that far went no further (first few, in search order).
+  size_t matched = 0;
+  std::vector<std::string> reasons;
+  bool too_short = false;  // every reason is that the plan has too few steps left
+  PlanStats stats;
+};
+
 class Planner {
  public:
   // Compiles the domain (schemas, variable slots, predicate ids). Throws sc::Error with the
@@ -99,6 +111,14 @@ class Planner {
   // state: each must unify with its operator's head and satisfy its precondition (first
   // solution, as SHOP), and must not violate a protection.
   ReplayResult replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {});
+
+  // Is `actions` (ground operator instances, !!inop left out) the plan of some decomposition
+  // of the problem's tasks? SHOP's search with every choice point (task order, methods,
+  // branch, unifiers), where each primitive applied must equal the next action and a plan
+  // must use all of them. Errors and limits as plan(). Without `internal_steps` the plan
+  // leaves out SHOP's internal !! operators (the IPC format does), as it always leaves out !!inop.
+  VerifyResult verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {},
+                      bool internal_steps = true);
 
  private:
   Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);

@@ -314,6 +314,24 @@ void Prover::find_satisfiers(const Precondition& pre, uint32_t base, uint32_t ns
   out.reorder(order);
 }
 
+const Goal* Prover::first_failing_goal(const Precondition& pre, uint32_t base) {
+  const GoalSeq* seq = &d_.seqs[pre.seq];
+  while (seq->goals.size() == 1) {
+    const Goal& g = d_.goals[seq->goals[0]];
+    if (g.kind != GoalKind::SubQuery || g.imply) break;
+    seq = &d_.seqs[g.seqs[0]];
+  }
+  for (uint32_t k = 1; k <= seq->goals.size(); ++k) {
+    Scope sc{base, nullptr, 0, nullptr};
+    Cont prefix{seq->goals.data(), k, base, nullptr, nullptr};
+    size_t mark = b_.mark();
+    bool ok = solve(&prefix, sc, true);
+    b_.undo_to(mark);
+    if (!ok) return &d_.goals[seq->goals[k - 1]];
+  }
+  return nullptr;
+}
+
 bool Prover::holds(Value atom) {
   // A ground atom: state membership first, then the axioms (just1, as protection-ok does).
   SymbolId pred = lisp::car(atom).as_symbol();

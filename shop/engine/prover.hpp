@@ -117,6 +117,10 @@ class Prover {
   void apply(const Value* tuple, uint32_t base, const uint32_t* slots, uint32_t n);
   void apply_frame(const Value* tuple, uint32_t base, uint32_t n);
 
+  // For messages: the first goal of a precondition (inside a top-level `and`) at which the
+  // conjunction of it and the goals before it has no solution; nullptr if there is none.
+  const Goal* first_failing_goal(const Precondition& pre, uint32_t base);
+
   Value run_form(uint32_t handle, uint32_t base, SourceLoc loc);
   Terms& terms() { return terms_; }
   AnswerPool& answer_pool() { return pool_; }

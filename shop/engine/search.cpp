@@ -50,6 +50,9 @@ void Search::reset(const PlanOptions& options) {
   seen_.clear();
   seen_keys_.clear();
   result_ = PlanResult{};
+  guide_ = nullptr;
+  matched_ = deepest_ = 0;
+  frontier_.clear();
   arena_.reset();
   for (auto& pool : task_variables_) pool.second.used = 0;
   has_cutoff_ = false;
@@ -177,6 +180,7 @@ bool Search::seek(const Node& n) {
   guard_.check();
   ++result_.stats.expansions;
   if (n.agenda.n == 0) return plan_found(n);
+  if (guide_ != nullptr && !guide_feasible(n.root)) return false;
   if (has_cutoff_ && n.depth >= depth_cutoff_) return false;
   // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
   for (uint32_t i = 0; i < n.agenda.n; ++i) {
@@ -202,6 +206,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   const uint32_t* op_index = d_.operator_of.find(inst.name);
   if (op_index == nullptr) throw Error("No operator for task " + brief(task_value(task)), inst.loc);
   const CompiledOperator& op = d_.operators[*op_index];
+  if (guide_ != nullptr && !guide_admits(task)) return false;
 
   size_t bmark = b_.mark();
   uint32_t btop = b_.top();
@@ -209,7 +214,10 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   TaskNetwork::Mark nmark = net_.mark();
   size_t nsteps = steps_.size(), nstep_args = step_args_.size(), nevents = events_.size();
   auto saved_protections = protections_;
+  const uint32_t nmatched = matched_;
   auto restore = [&] {
+    if (matched_ != nmatched) ++steps_left_[lisp::car((*guide_)[nmatched]).as_symbol()];
+    matched_ = nmatched;
     state_.undo_to(smark);
     b_.undo_to(bmark);
     b_.pop_to(btop);
@@ -220,8 +228,10 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
     protections_ = std::move(saved_protections);
   };
   uint32_t frame = b_.top();
-  Applied a = apply_operator(op, task, inst.loc, nullptr);
+  std::string why;
+  Applied a = apply_operator(op, task, inst.loc, guide_ != nullptr ? &why : nullptr);
   if (!a.ok) {
+    if (guide_ != nullptr) note_frontier([&] { return why; });
     restore();
     return false;
   }
@@ -235,6 +245,10 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
     step_args_.push_back(prover_.terms().materialize(d_.terms[op.head.first + i], frame));
   }
   steps_.push_back(step);
+  if (guide_ != nullptr && !guide_matches(step)) {
+    restore();
+    return false;
+  }
   if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
   Node child{};
   child.root = net_.remove(n.root, task_node, n.agenda, child.agenda);
@@ -265,7 +279,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     AnswerSet& answers = *lease;
     prover_.find_satisfiers(op.pre, frame, op.nslots, true, answers);
     if (answers.size() == 0) {
-      if (why != nullptr) *why = "precondition not satisfied: " + brief(op.pre_source);
+      if (why != nullptr) *why = failed_precondition(op, frame);
       return out;
     }
     prover_.apply_frame(answers[0], frame, op.nslots);
@@ -312,7 +326,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   }
   for (const auto& [atom, count] : protections_) {
     if (!prover_.holds(atom)) {
-      if (why != nullptr) *why = "violates the protected condition " + brief(atom);
+      if (why != nullptr) *why = "violates the protected condition " + lisp::print(atom);
       return out;
     }
   }
@@ -511,6 +525,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
   const TaskInst inst = net_.tasks[task];
   const std::vector<uint32_t>* methods = d_.methods_of.find(inst.name);
   if (methods == nullptr) throw Error("No method definition for task " + brief(task_value(task)), inst.loc);
+  bool reduced = false;  // some method had a satisfiable branch
   for (uint32_t mi : *methods) {
     const CompiledMethod& m = d_.methods[mi];
     if (m.arity != inst.nargs) {
@@ -531,6 +546,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         AnswerSet& answers = *lease;
         prover_.find_satisfiers(br.pre, frame, m.nslots, false, answers);
         if (answers.size() == 0) continue;
+        reduced = true;
         // The first satisfiable branch is committed: its reductions are unifier-major, then
         // one variant per possible first task; equal reductions are tried once (which only
         // needs checking when there are several candidates).
@@ -598,10 +614,12 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
     b_.undo_to(bmark);
     b_.pop_to(btop);
   }
+  if (guide_ != nullptr && !reduced) guide_no_method(task);
   return false;
 }
 
 bool Search::plan_found(const Node& n) {
+  if (guide_ != nullptr && !guide_used_up()) return false;
   using W = PlanOptions::Which;
   Value cost = n.cost;
   bool ok_cost = acceptable(cost);

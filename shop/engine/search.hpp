@@ -1,6 +1,8 @@
 #pragma once
 // SHOP3's seek-plans over the compiled domain (SHOP3-SEMANTICS §0-§5).
+#include <algorithm>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -27,6 +29,8 @@ class Search : public StateView {
   void load_state(const Problem& problem);
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
   ReplayResult replay(const std::vector<Value>& actions);
+  // The search guided by a plan (search_guide.cpp): see Planner::verify.
+  VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override { return state_.atoms_of(predicate); }
 
@@ -111,6 +115,43 @@ class Search : public StateView {
   };
   std::unordered_map<SymbolId, TaskVariablePool> task_variables_;
   SymbolId fresh_task_variable(SymbolId var);
+
+  // Plan verification (search_guide.cpp). `guide_` is null while planning, so planning only
+  // pays one pointer test per primitive.
+  const std::vector<Value>* guide_ = nullptr;
+  uint32_t matched_ = 0;               // guide actions reproduced on the current search path
+  uint32_t deepest_ = 0;               // the most any path reproduced
+  std::vector<std::string> frontier_;  // why the paths that reproduced deepest_ stopped
+  bool guide_internal_ = true;         // the plan lists SHOP's internal !! operators
+  [[nodiscard]] bool unguided(SymbolId name) const;  // an operator that is no plan step (!!inop)
+  bool guide_admits(uint32_t task);    // before applying: the task's name is the next action's
+  bool guide_matches(const Step& step);  // after applying: the step is the next action
+  bool guide_used_up();                // at a plan: every action reproduced
+  // Every primitive task of the network (but !!inop) must become one of the plan's steps
+  // still to come: a cheap necessary condition that cuts paths early (a truncated plan).
+  bool guide_feasible(uint32_t root);
+  std::vector<uint32_t> steps_left_;   // per operator name: plan steps still to come
+  std::vector<uint32_t> tasks_seen_;   // guide_feasible scratch, per name (kept at zero)
+  std::vector<uint32_t> walk_;         // guide_feasible scratch: nodes to visit
+  void guide_no_method(uint32_t task);
+  // Records a reason (built only when needed) for the deepest paths, the first few only.
+  // `shortfall`: the reason is that too few steps are left (guide_feasible).
+  bool frontier_short_ = true;  // every reason at deepest_ is a shortfall
+  template <class Reason>
+  void note_frontier(Reason reason, bool shortfall = false) {
+    if (matched_ < deepest_) return;
+    if (matched_ > deepest_ || frontier_.empty()) {
+      deepest_ = matched_;
+      frontier_.clear();
+      frontier_short_ = true;
+    }
+    frontier_short_ = frontier_short_ && shortfall;
+    if (frontier_.size() >= 6) return;
+    std::string why = reason();
+    if (std::find(frontier_.begin(), frontier_.end(), why) == frontier_.end()) frontier_.push_back(std::move(why));
+  }
+  // The first goal of an operator's precondition that fails, with the bindings so far.
+  std::string failed_precondition(const CompiledOperator& op, uint32_t frame);
 
   PlanResult result_;
   std::shared_ptr<lisp::Heap> arena_;  // the found plans' conses (see FoundPlan::arena)

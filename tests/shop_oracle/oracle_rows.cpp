@@ -2,6 +2,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdio>
@@ -132,6 +133,20 @@ ShopText parse_shop_text(const std::string& out) {
 std::string fetched_dir() {
   const char* env = std::getenv("SHOPCHIMP_FETCHED_DIR");
   return env != nullptr ? env : "/work/fetched";
+}
+
+std::vector<std::string> oracle_suites(const std::string& tsv_path) {
+  if (!std::filesystem::exists(tsv_path)) return {"absent"};
+  std::vector<std::string> names;
+  for (const auto& row : read_oracle_rows(tsv_path))
+    if (std::find(names.begin(), names.end(), row.suite) == names.end()) names.push_back(row.suite);
+  return names;
+}
+
+std::string test_param_name(const std::string& suite) {
+  std::string n;
+  for (char c : suite) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return n;
 }
 
 std::vector<std::string> row_files(const OracleRow& row, const std::string& oracle_dir, std::string* missing) {

@@ -14,6 +14,11 @@ struct OracleRow {
 };
 
 std::vector<OracleRow> read_oracle_rows(const std::string& tsv_path);
+// The suites of results.tsv in first-row order, or {"absent"} when the file is not there
+// (the parameter of a test that then skips).
+std::vector<std::string> oracle_suites(const std::string& tsv_path);
+// A suite name as a GoogleTest parameter name (letters and digits, others '_').
+std::string test_param_name(const std::string& suite);
 
 // $SHOPCHIMP_FETCHED_DIR (default /work/fetched): published files that ../shared does not
 // ship (the Rovers helpers in rovers/, openstacks' PDDL domain in openstacks-adl/).

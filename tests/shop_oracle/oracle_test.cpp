@@ -91,14 +91,6 @@ void run_suite(const std::string& suite) {
   }
 }
 
-std::vector<std::string> suite_names() {
-  if (!fs::exists(kOracle + "/results.tsv")) return {"absent"};
-  std::vector<std::string> names;
-  for (const auto& row : read_oracle_rows(kOracle + "/results.tsv"))
-    if (std::find(names.begin(), names.end(), row.suite) == names.end()) names.push_back(row.suite);
-  return names;
-}
-
 class Summary : public testing::Environment {
  public:
   void TearDown() override {
@@ -133,13 +125,9 @@ TEST_P(OracleSuite, FirstPlansMatchShop3) {
   EXPECT_EQ(t.all_matched, t.all_total) << "mismatches:" << list;
 }
 
-std::string test_name(const testing::TestParamInfo<std::string>& info) {
-  std::string n;
-  for (char c : info.param) n += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return n;
-}
+std::string test_name(const testing::TestParamInfo<std::string>& info) { return test_param_name(info.param); }
 
-INSTANTIATE_TEST_SUITE_P(Shop3, OracleSuite, testing::ValuesIn(suite_names()), test_name);
+INSTANTIATE_TEST_SUITE_P(Shop3, OracleSuite, testing::ValuesIn(oracle_suites(kOracle + "/results.tsv")), test_name);
 
 }  // namespace
 }  // namespace sc::test

@@ -1,0 +1,17 @@
+#pragma once
+// A read plan's actions as the SHOP engine sees them: ground Lisp forms read by the SHOP
+// reader, so that names and arguments compare as SHOP symbols (CHIMP's `!move_base` is
+// SHOP's `!MOVE_BASE`; strings and numbers keep their Lisp meaning).
+#include <string>
+#include <vector>
+
+#include "lisp/value.hpp"
+#include "plan/plan.hpp"
+
+namespace sc::cli {
+
+// One form per action, in the plan's listed order. sc::Error naming `plan_path` and the
+// action when an action does not read as one Lisp form.
+std::vector<lisp::Value> lisp_actions(const plan::Plan& plan, const std::string& plan_path);
+
+}  // namespace sc::cli

@@ -1,0 +1,110 @@
+#include "plan/json_reader.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+
+#include "plan/json_value.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::plan {
+
+namespace {
+
+const char* kind_name(JsonValue::Kind k) {
+  switch (k) {
+    case JsonValue::Null: return "null";
+    case JsonValue::Bool: return "a boolean";
+    case JsonValue::Number: return "a number";
+    case JsonValue::String: return "a string";
+    case JsonValue::Array: return "an array";
+    case JsonValue::Object: return "an object";
+  }
+  return "a value";
+}
+
+const JsonValue& want(const JsonValue& v, JsonValue::Kind kind, std::string_view what) {
+  if (v.kind != kind) throw Error(fmt::format("expected {} as {} but found {}", kind_name(kind), what, kind_name(v.kind)), v.loc);
+  return v;
+}
+
+const JsonValue& member(const JsonValue& object, std::string_view key, JsonValue::Kind kind) {
+  const JsonValue* v = object.find(key);
+  if (v == nullptr) throw Error(fmt::format("expected a member \"{}\" in this object", key), object.loc);
+  return want(*v, kind, fmt::format("\"{}\"", key));
+}
+
+// A string member that may be null or absent (then empty).
+std::string optional_string(const JsonValue& object, std::string_view key) {
+  const JsonValue* v = object.find(key);
+  if (v == nullptr || v->kind == JsonValue::Null) return "";
+  return want(*v, JsonValue::String, fmt::format("\"{}\"", key)).text;
+}
+
+int64_t integer(const JsonValue& v, std::string_view what) {
+  want(v, JsonValue::Number, what);
+  int64_t out = 0;
+  auto [end, ec] = std::from_chars(v.text.data(), v.text.data() + v.text.size(), out);
+  if (ec != std::errc() || end != v.text.data() + v.text.size())
+    throw Error(fmt::format("expected an integer as {} but found {}", what, v.text), v.loc);
+  return out;
+}
+
+Action read_action(const JsonValue& v) {
+  want(v, JsonValue::Object, "an action");
+  Action a;
+  a.name = member(v, "name", JsonValue::String).text;
+  if (a.name.empty()) throw Error("expected a non-empty action name", v.find("name")->loc);
+  for (const JsonValue& arg : member(v, "args", JsonValue::Array).items) a.args.push_back(want(arg, JsonValue::String, "an argument").text);
+  a.cost = optional_string(v, "cost");
+  if (const JsonValue* t = v.find("time"); t != nullptr && t->kind != JsonValue::Null) {
+    want(*t, JsonValue::Object, "\"time\"");
+    TimeWindow w;
+    w.earliest_start = integer(member(*t, "earliest_start", JsonValue::Number), "\"earliest_start\"");
+    w.latest_start = integer(member(*t, "latest_start", JsonValue::Number), "\"latest_start\"");
+    w.earliest_end = integer(member(*t, "earliest_end", JsonValue::Number), "\"earliest_end\"");
+    w.latest_end = integer(member(*t, "latest_end", JsonValue::Number), "\"latest_end\"");
+    a.time = w;
+  }
+  if (const JsonValue* r = v.find("resources"); r != nullptr)
+    for (const JsonValue& name : want(*r, JsonValue::Array, "\"resources\"").items) a.resources.push_back(want(name, JsonValue::String, "a resource").text);
+  return a;
+}
+
+Plan read_plan(const JsonValue& v) {
+  if (v.kind == JsonValue::Null) throw Error("this plan is null: the planner found no plan", v.loc);
+  want(v, JsonValue::Object, "a plan");
+  const std::string format = member(v, "format", JsonValue::String).text;
+  if (format != "shopchimp-plan-1")
+    throw Error(fmt::format("expected \"format\": \"shopchimp-plan-1\" but found \"{}\"", format), v.find("format")->loc);
+  Plan plan;
+  plan.planner = optional_string(v, "planner");
+  plan.problem = optional_string(v, "problem");
+  plan.time_unit = optional_string(v, "time_unit");
+  plan.total_cost = optional_string(v, "total_cost");
+  for (const JsonValue& a : member(v, "actions", JsonValue::Array).items) plan.actions.push_back(read_action(a));
+  const auto n = static_cast<int64_t>(plan.actions.size());
+  if (const JsonValue* p = v.find("precedences"); p != nullptr) {
+    for (const JsonValue& edge : want(*p, JsonValue::Array, "\"precedences\"").items) {
+      want(edge, JsonValue::Array, "a precedence [from, to]");
+      if (edge.items.size() != 2) throw Error("expected a precedence [from, to] of two action ids", edge.loc);
+      int64_t from = integer(edge.items[0], "an action id"), to = integer(edge.items[1], "an action id");
+      if (from < 0 || from >= n || to < 0 || to >= n)
+        throw Error(fmt::format("expected action ids below {} (the number of actions) in a precedence", n), edge.loc);
+      plan.precedences.emplace_back(static_cast<int>(from), static_cast<int>(to));
+    }
+  }
+  return plan;
+}
+
+}  // namespace
+
+Plan read_json_plan(uint32_t file, size_t which) {
+  const std::vector<JsonValue> values = read_json_values(file);
+  if (values.empty()) throw Error("expected a JSON plan but the file is empty", SourceLoc{file, 1, 1});
+  if (which == 0 || which > values.size())
+    throw Error(fmt::format("asked for plan {} but the file holds {}", which, values.size()), values.front().loc);
+  return read_plan(values[which - 1]);
+}
+
+}  // namespace sc::plan

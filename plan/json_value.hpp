@@ -1,0 +1,31 @@
+#pragma once
+// A small JSON reader (RFC 8259) for the plans shopchimp writes: values keep their source
+// location so that a reader of a JSON format can name file:line:col.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "support/source.hpp"
+
+namespace sc::plan {
+
+struct JsonValue {
+  enum Kind { Null, Bool, Number, String, Array, Object };
+  Kind kind = Null;
+  bool boolean = false;
+  std::string text;  // String: the decoded text; Number: the literal as written
+  std::vector<JsonValue> items;                              // Array
+  std::vector<std::pair<std::string, JsonValue>> members;   // Object, in written order
+  SourceLoc loc;
+
+  // The member named `key`, nullptr if absent (or not an object).
+  [[nodiscard]] const JsonValue* find(std::string_view key) const;
+};
+
+// Every top-level value of a file registered in SourceManager::global() (shopchimp writes one
+// object per plan, several plans one after the other). sc::Error at the offending character.
+std::vector<JsonValue> read_json_values(uint32_t file);
+
+}  // namespace sc::plan

@@ -1,0 +1,72 @@
+#include "plan/linearize.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "support/diagnostic.hpp"
+
+namespace sc::plan {
+
+namespace {
+
+// Predecessor lists: the precedences, and the pairs the time windows order.
+std::vector<std::vector<int>> predecessors(const Plan& plan) {
+  const size_t n = plan.actions.size();
+  std::vector<std::vector<int>> before(n);
+  for (const auto& [from, to] : plan.precedences) before[static_cast<size_t>(to)].push_back(from);
+  for (size_t a = 0; a < n; ++a) {
+    if (!plan.actions[a].time) continue;
+    for (size_t b = 0; b < n; ++b) {
+      if (a != b && plan.actions[b].time && plan.actions[a].time->latest_start < plan.actions[b].time->earliest_start)
+        before[b].push_back(static_cast<int>(a));
+    }
+  }
+  return before;
+}
+
+}  // namespace
+
+std::vector<int> earliest_start_order(const Plan& plan) {
+  std::vector<int> order(plan.actions.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto& ta = plan.actions[static_cast<size_t>(a)].time;
+    const auto& tb = plan.actions[static_cast<size_t>(b)].time;
+    return ta && tb && ta->earliest_start < tb->earliest_start;
+  });
+  return order;
+}
+
+std::vector<std::vector<int>> random_linearisations(const Plan& plan, size_t count, uint64_t seed) {
+  const size_t n = plan.actions.size();
+  const auto before = predecessors(plan);
+  std::vector<std::vector<int>> after(n);
+  for (size_t b = 0; b < n; ++b)
+    for (int a : before[b]) after[static_cast<size_t>(a)].push_back(static_cast<int>(b));
+  std::mt19937_64 rng(seed);  // fully specified by the standard: the same orders everywhere
+  std::vector<std::vector<int>> orders;
+  for (size_t k = 0; k < count; ++k) {
+    std::vector<size_t> waiting(n);
+    for (size_t b = 0; b < n; ++b) waiting[b] = before[b].size();
+    std::vector<int> ready;
+    for (size_t b = 0; b < n; ++b)
+      if (waiting[b] == 0) ready.push_back(static_cast<int>(b));
+    std::vector<int> order;
+    while (!ready.empty()) {
+      // The modulo of a 64-bit draw: not exactly uniform, but portable (the distributions are not).
+      const size_t pick = static_cast<size_t>(rng() % ready.size());
+      std::swap(ready[pick], ready.back());
+      const int a = ready.back();
+      ready.pop_back();
+      order.push_back(a);
+      for (int b : after[static_cast<size_t>(a)])
+        if (--waiting[static_cast<size_t>(b)] == 0) ready.push_back(b);
+    }
+    if (order.size() != n) throw Error("the plan's precedences and time windows order its actions in a cycle");
+    orders.push_back(std::move(order));
+  }
+  return orders;
+}
+
+}  // namespace sc::plan

@@ -1,0 +1,154 @@
+// Plan verification: SHOP's search guided by a given plan (docs/validate.md). Every choice
+// point of the search still backtracks; a primitive is kept only when it reproduces the next
+// action of the plan, and a plan is found only when all actions were reproduced. The paths
+// that got furthest leave their reasons in frontier_ for the message.
+#include <fmt/format.h>
+
+#include "lisp/printer.hpp"
+#include "shop/engine/search.hpp"
+
+namespace sc::shop::engine {
+
+namespace {
+
+// `form` with the variables bound in the frame replaced by their values.
+Value substitute(Value form, const std::vector<Value>& slot_names, uint32_t frame, const Bindings& b, const Terms& terms) {
+  if (form.is_symbol() && lisp::symbol_info(form).variable) {
+    for (size_t i = 0; i < slot_names.size(); ++i) {
+      if (slot_names[i] != form) continue;
+      Value v = b.value(frame + static_cast<uint32_t>(i));
+      return is_unbound(v) ? form : terms.value_of(v);
+    }
+    return form;
+  }
+  if (!form.is_cons()) return form;
+  return lisp::Heap::global().cons(substitute(lisp::car(form), slot_names, frame, b, terms),
+                                   substitute(lisp::cdr(form), slot_names, frame, b, terms));
+}
+
+}  // namespace
+
+std::string Search::failed_precondition(const CompiledOperator& op, uint32_t frame) {
+  const Goal* goal = prover_.first_failing_goal(op.pre, frame);
+  Value literal = goal != nullptr ? goal->source : op.pre_source;
+  if (goal != nullptr && goal->kind == GoalKind::Not) literal = lisp::list({lisp::sym("NOT"), literal});
+  return "precondition not satisfied: " + lisp::print(substitute(literal, op.slot_names, frame, b_, prover_.terms()));
+}
+
+bool Search::guide_admits(uint32_t task) {
+  const TaskInst& inst = net_.tasks[task];
+  if (unguided(inst.name)) return true;
+  if (matched_ < guide_->size() && lisp::car((*guide_)[matched_]).as_symbol() == inst.name) return true;
+  note_frontier([&] {
+    if (matched_ >= guide_->size())
+      return fmt::format("the plan ends, but task {} remains", lisp::print(task_value(task)));
+    return fmt::format("task {} cannot be step {} {}", lisp::print(task_value(task)), matched_ + 1,
+                       lisp::print((*guide_)[matched_]));
+  }, matched_ >= guide_->size());
+  return false;
+}
+
+bool Search::guide_matches(const Step& step) {
+  if (unguided(step.name)) return true;
+  Value expected = (*guide_)[matched_];
+  Value want = lisp::cdr(expected);
+  bool same = true;
+  for (uint32_t i = 0; i < step.nargs && same; ++i, want = lisp::cdr(want)) {
+    same = want.is_cons() && lisp::equal(prover_.terms().value_of(step_args_[step.args + i]), lisp::car(want));
+  }
+  same = same && want.is_nil();
+  if (!same) {
+    note_frontier([&] {
+      Value got = lisp::NIL;
+      for (uint32_t k = step.nargs; k-- > 0;) got = lisp::Heap::global().cons(prover_.terms().value_of(step_args_[step.args + k]), got);
+      got = lisp::Heap::global().cons(Value::symbol(step.name), got);
+      return fmt::format("step {} {}: the decomposition's operator applies as {}", matched_ + 1, lisp::print(expected),
+                         lisp::print(got));
+    });
+    return false;
+  }
+  --steps_left_[step.name];
+  ++matched_;
+  return true;
+}
+
+bool Search::guide_feasible(uint32_t root) {
+  if (root == TaskNetwork::kEmpty) return true;
+  walk_.assign(1, root);
+  std::vector<SymbolId> touched;
+  const TaskInst* short_of = nullptr;
+  while (!walk_.empty() && short_of == nullptr) {
+    const TaskNode& node = net_.nodes[walk_.back()];
+    walk_.pop_back();
+    if (node.kind != TaskNode::Task) {
+      // Reversed, so that the first short task in network order is the one named.
+      for (uint32_t k = node.nkids; k-- > 0;) walk_.push_back(net_.kids[node.kids + k]);
+      continue;
+    }
+    const TaskInst& task = net_.tasks[node.task];
+    if (!lisp::SymbolTable::global().info(task.name).primitive || unguided(task.name)) continue;
+    if (task.name >= tasks_seen_.size()) tasks_seen_.resize(size_t{task.name} + 1, 0);
+    if (tasks_seen_[task.name]++ == 0) touched.push_back(task.name);
+    const uint32_t left = task.name < steps_left_.size() ? steps_left_[task.name] : 0;
+    if (tasks_seen_[task.name] > left) short_of = &task;
+  }
+  for (SymbolId name : touched) tasks_seen_[name] = 0;
+  if (short_of == nullptr) return true;
+  note_frontier([&] {
+    const uint32_t task = static_cast<uint32_t>(short_of - net_.tasks.data());
+    if (matched_ == guide_->size()) return fmt::format("the plan ends, but task {} remains", lisp::print(task_value(task)));
+    return fmt::format("task {} has no {} step left in the plan after step {}", lisp::print(task_value(task)),
+                       lisp::symbol_name(Value::symbol(short_of->name)), matched_);
+  }, true);
+  return false;
+}
+
+bool Search::guide_used_up() {
+  if (matched_ == guide_->size()) return true;
+  note_frontier([&] {
+    return fmt::format("the decomposition is complete after {} steps, before step {} {}", matched_, matched_ + 1,
+                       lisp::print((*guide_)[matched_]));
+  });
+  return false;
+}
+
+void Search::guide_no_method(uint32_t task) {
+  note_frontier([&] { return fmt::format("no method of task {} is applicable", lisp::print(task_value(task))); });
+}
+
+bool Search::unguided(SymbolId name) const {
+  if (name == inop_) return true;
+  if (guide_internal_) return false;
+  const std::string& text = lisp::SymbolTable::global().name(name);
+  return text.size() >= 2 && text[0] == '!' && text[1] == '!';
+}
+
+VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions,
+                            bool internal_steps) {
+  struct Unguide {
+    Search& s;
+    ~Unguide() { s.guide_ = nullptr; }
+  } unguide{*this};
+  guide_ = &actions;
+  guide_internal_ = internal_steps;
+  steps_left_.assign(steps_left_.size(), 0);
+  for (Value a : actions) {
+    const SymbolId name = lisp::car(a).as_symbol();
+    if (name >= steps_left_.size()) steps_left_.resize(size_t{name} + 1, 0);
+    ++steps_left_[name];
+  }
+  matched_ = deepest_ = 0;
+  frontier_.clear();
+  PlanResult r = run(tasks, loc);
+  VerifyResult out;
+  out.stats = r.stats;
+  out.ok = !r.plans.empty();
+  if (out.ok) out.plan = std::move(r.plans.front());
+  out.matched = deepest_;
+  out.too_short = !out.ok && frontier_short_ && !frontier_.empty();
+  out.reasons = std::move(frontier_);
+  frontier_.clear();
+  return out;
+}
+
+}  // namespace sc::shop::engine

@@ -1,0 +1,69 @@
+// The JSON plan reader (plan/json_reader.hpp): what plan_json writes reads back, and broken
+// input is an error at its file:line:col.
+#include <gtest/gtest.h>
+
+#include "plan/json_reader.hpp"
+#include "plan/json_writer.hpp"
+#include "support/diagnostic.hpp"
+#include "support/source.hpp"
+
+namespace sc::plan {
+namespace {
+
+uint32_t add(const std::string& text) { return SourceManager::global().add("test.json", text); }
+
+std::string error_of(const std::string& text) {
+  try {
+    read_json_plan(add(text));
+  } catch (const Error& e) {
+    return e.render();
+  }
+  return "";
+}
+
+TEST(JsonReader, ReadsBackWhatTheWriterWrites) {
+  Plan plan;
+  plan.planner = "chimp";
+  plan.problem = "p \"1\"";
+  plan.time_unit = "ms";
+  Action a;
+  a.name = "!move_base";
+  a.args = {"trixi1", "\"a\\b\"", "é"};
+  a.time = TimeWindow{0, 5, 10, 20};
+  a.resources = {"RobotAt(trixi1)"};
+  Action b;
+  b.name = "!PICK";
+  b.cost = "1.0";
+  b.time = TimeWindow{10, 20, 30, 40};
+  plan.actions = {a, b};
+  plan.precedences = {{0, 1}};
+  const Plan back = read_json_plan(add(plan_json(plan) + plan_json(plan)), 2);
+  EXPECT_EQ(back.planner, "chimp");
+  EXPECT_EQ(back.problem, plan.problem);
+  ASSERT_EQ(back.actions.size(), 2u);
+  EXPECT_EQ(back.actions[0].name, "!move_base");
+  EXPECT_EQ(back.actions[0].args, a.args);
+  EXPECT_EQ(back.actions[0].time->latest_end, 20);
+  EXPECT_EQ(back.actions[0].resources, a.resources);
+  EXPECT_EQ(back.actions[1].cost, "1.0");
+  EXPECT_EQ(back.precedences, plan.precedences);
+}
+
+TEST(JsonReader, ErrorsNameTheirLocation) {
+  EXPECT_EQ(error_of("null\n"), "test.json:1:1: error: this plan is null: the planner found no plan");
+  EXPECT_NE(error_of("{\"format\": \"x\"}").find("test.json:1:12: error: expected \"format\": \"shopchimp-plan-1\""),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"format\": \"shopchimp-plan-1\", \"actions\": [\n {\"name\": \"!a\"}]}")
+                .find("test.json:2:2: error: expected a member \"args\""),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"format\": \"shopchimp-plan-1\",\n \"actions\": [], \"precedences\": [[0, 1]]}")
+                .find("test.json:2:33: error: expected action ids below 0 (the number of actions)"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"a\": [1, }").find("test.json:1:11: error: expected a JSON value but found '}'"), std::string::npos);
+  EXPECT_NE(error_of("{\"a\": \"x").find("expected '\"' to end the string but found the end of the file"), std::string::npos);
+  EXPECT_NE(error_of(std::string(1000, '[')).find("at most 256 nested"), std::string::npos);
+  EXPECT_NE(error_of("").find("the file is empty"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sc::plan

@@ -1,0 +1,67 @@
+// Orders of partially ordered plans (plan/linearize.hpp), checked against a brute-force
+// enumeration of the permutations that respect the same constraints.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+#include "plan/linearize.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::plan {
+namespace {
+
+Action timed(int64_t es, int64_t ls) {
+  Action a;
+  a.name = "!a";
+  a.time = TimeWindow{es, ls, es + 1, ls + 1};
+  return a;
+}
+
+bool consistent(const Plan& plan, const std::vector<int>& order) {
+  std::vector<size_t> at(order.size());
+  for (size_t i = 0; i < order.size(); ++i) at[static_cast<size_t>(order[i])] = i;
+  for (const auto& [from, to] : plan.precedences)
+    if (at[static_cast<size_t>(from)] > at[static_cast<size_t>(to)]) return false;
+  for (size_t a = 0; a < order.size(); ++a)
+    for (size_t b = 0; b < order.size(); ++b)
+      if (plan.actions[a].time->latest_start < plan.actions[b].time->earliest_start && at[a] > at[b]) return false;
+  return true;
+}
+
+TEST(Linearize, EarliestStartOrderKeepsTiesInListedOrder) {
+  Plan plan;
+  plan.actions = {timed(5, 9), timed(0, 9), timed(5, 5), timed(1, 1)};
+  EXPECT_EQ(earliest_start_order(plan), (std::vector<int>{1, 3, 0, 2}));
+}
+
+TEST(Linearize, RandomOrdersAreTheConsistentPermutations) {
+  // 0 before 2 by a precedence, 3 before 1 by the windows (3 must start by 2, 1 not before 4).
+  Plan plan;
+  plan.actions = {timed(0, 10), timed(4, 10), timed(0, 10), timed(0, 2)};
+  plan.precedences = {{0, 2}};
+  std::set<std::vector<int>> expected;
+  std::vector<int> perm(4);
+  std::iota(perm.begin(), perm.end(), 0);
+  do
+    if (consistent(plan, perm)) expected.insert(perm);
+  while (std::next_permutation(perm.begin(), perm.end()));
+  ASSERT_EQ(expected.size(), 6u);  // 4!/(2*2): two independent pairs
+  const auto orders = random_linearisations(plan, 200, 7);
+  ASSERT_EQ(orders.size(), 200u);
+  std::set<std::vector<int>> drawn(orders.begin(), orders.end());
+  EXPECT_EQ(drawn, expected);
+  EXPECT_EQ(random_linearisations(plan, 200, 7), orders);  // deterministic
+  EXPECT_NE(random_linearisations(plan, 200, 8), orders);
+}
+
+TEST(Linearize, ACycleIsAnError) {
+  Plan plan;
+  plan.actions = {timed(0, 10), timed(0, 10)};
+  plan.precedences = {{0, 1}, {1, 0}};
+  EXPECT_THROW(random_linearisations(plan, 1, 1), Error);
+}
+
+}  // namespace
+}  // namespace sc::plan
