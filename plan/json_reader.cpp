@@ -74,6 +74,8 @@ Action read_action(const JsonValue& v) {
 Plan read_plan(const JsonValue& v) {
   if (v.kind == JsonValue::Null) throw Error("this plan is null: the planner found no plan", v.loc);
   want(v, JsonValue::Object, "a plan");
+  // A report that carries the plan under "plan" (parallelize --format json).
+  if (const JsonValue* inner = v.find("plan"); inner != nullptr && v.find("format") == nullptr) return read_plan(*inner);
   const std::string format = member(v, "format", JsonValue::String).text;
   if (format != "shopchimp-plan-1")
     throw Error(fmt::format("expected \"format\": \"shopchimp-plan-1\" but found \"{}\"", format), v.find("format")->loc);

@@ -3,6 +3,7 @@
 // `shopchimp shop --format json` and `shopchimp chimp --format json`: the planner, problem,
 // time unit, total cost, the actions (name, args, cost, time window, resources) and the
 // precedences. The tree and the timelines are not read (the verifier does not need them).
+// A report object with the plan under "plan" (`parallelize --format json`) is read too.
 // A file may hold several plans one after the other (shop --which all); `which` selects one.
 #include <cstddef>
 #include <cstdint>

@@ -47,6 +47,8 @@ TEST(JsonReader, ReadsBackWhatTheWriterWrites) {
   EXPECT_EQ(back.actions[0].resources, a.resources);
   EXPECT_EQ(back.actions[1].cost, "1.0");
   EXPECT_EQ(back.precedences, plan.precedences);
+  const Plan wrapped = read_json_plan(add("{\"makespan\": 3, \"plan\": " + plan_json(plan) + "}"));
+  EXPECT_EQ(wrapped.actions.size(), 2u);
 }
 
 TEST(JsonReader, ErrorsNameTheirLocation) {
