@@ -63,18 +63,9 @@ Verdict decompose(shop::Planner& planner, const shop::Problem& problem, const st
             {}};
   }
   Verdict v{false, "", r.reasons};
-  // r.matched: the longest prefix reproduced by a decomposition that could still use up the plan.
-  if (r.too_short) {
-    v.summary = fmt::format("the plan is too short: every decomposition that reproduces its first {} of {} steps needs "
-                            "more steps",
-                            r.matched, actions.size());
-  } else if (r.matched == actions.size()) {
-    v.summary = fmt::format("decompositions reproduce all {} steps but none of them finishes", actions.size());
-  } else {
-    v.summary = fmt::format("step {} {} cannot be matched: no decomposition of the problem's tasks reproduces more than "
-                            "the first {} of the {} steps and can still use up the plan",
-                            r.matched + 1, lisp::print(actions[r.matched]), r.matched, actions.size());
-  }
+  v.summary = fmt::format("no decomposition of the problem's tasks yields this plan (the deepest search path "
+                          "reproduced the first {} of its {} steps)",
+                          r.matched, actions.size());
   return v;
 }
 

@@ -83,11 +83,11 @@ struct ReplayResult {
 struct VerifyResult {
   bool ok = false;
   FoundPlan plan;  // when ok: the decomposition that produces the actions (with its tree)
-  // When !ok: the longest plan prefix that some decomposition reproduced, and why every
-  // decomposition that got that far went no further (first few, in search order).
+  // When !ok: the longest plan prefix that a search path reproduced (paths are cut when
+  // their network needs steps the rest of the plan lacks), and why every path that got that
+  // far went no further (first few, in search order).
   size_t matched = 0;
   std::vector<std::string> reasons;
-  bool too_short = false;  // every reason is that the plan has too few steps left
   PlanStats stats;
 };
 

@@ -216,7 +216,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   auto saved_protections = protections_;
   const uint32_t nmatched = matched_;
   auto restore = [&] {
-    if (matched_ != nmatched) ++steps_left_[lisp::car((*guide_)[nmatched]).as_symbol()];
+    if (matched_ != nmatched) count_guide_step(nmatched, +1);
     matched_ = nmatched;
     state_.undo_to(smark);
     b_.undo_to(bmark);

@@ -131,21 +131,23 @@ class Search : public StateView {
   // still to come: a cheap necessary condition that cuts paths early (a truncated plan).
   bool guide_feasible(uint32_t root);
   std::vector<uint32_t> steps_left_;   // per operator name: plan steps still to come
+  // The same per hash of a whole ground action (equal actions share a hash; a collision only
+  // makes the cut weaker), for the primitive tasks whose arguments are already ground.
+  std::unordered_map<size_t, uint32_t> actions_left_, actions_seen_;
+  [[nodiscard]] size_t action_hash(SymbolId name, const Value* args, uint32_t nargs) const;
+  void count_guide_step(uint32_t index, int delta);
   std::vector<uint32_t> tasks_seen_;   // guide_feasible scratch, per name (kept at zero)
   std::vector<uint32_t> walk_;         // guide_feasible scratch: nodes to visit
+  std::vector<Value> action_args_;     // guide_feasible scratch: a task's arguments
   void guide_no_method(uint32_t task);
   // Records a reason (built only when needed) for the deepest paths, the first few only.
-  // `shortfall`: the reason is that too few steps are left (guide_feasible).
-  bool frontier_short_ = true;  // every reason at deepest_ is a shortfall
   template <class Reason>
-  void note_frontier(Reason reason, bool shortfall = false) {
+  void note_frontier(Reason reason) {
     if (matched_ < deepest_) return;
-    if (matched_ > deepest_ || frontier_.empty()) {
+    if (matched_ > deepest_) {
       deepest_ = matched_;
       frontier_.clear();
-      frontier_short_ = true;
     }
-    frontier_short_ = frontier_short_ && shortfall;
     if (frontier_.size() >= 6) return;
     std::string why = reason();
     if (std::find(frontier_.begin(), frontier_.end(), why) == frontier_.end()) frontier_.push_back(std::move(why));

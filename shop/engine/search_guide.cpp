@@ -44,7 +44,7 @@ bool Search::guide_admits(uint32_t task) {
       return fmt::format("the plan ends, but task {} remains", lisp::print(task_value(task)));
     return fmt::format("task {} cannot be step {} {}", lisp::print(task_value(task)), matched_ + 1,
                        lisp::print((*guide_)[matched_]));
-  }, matched_ >= guide_->size());
+  });
   return false;
 }
 
@@ -67,9 +67,32 @@ bool Search::guide_matches(const Step& step) {
     });
     return false;
   }
-  --steps_left_[step.name];
+  count_guide_step(matched_, -1);
   ++matched_;
   return true;
+}
+
+namespace {
+bool ground_datum(Value v) {
+  if (v.is_symbol()) return !lisp::symbol_info(v).variable;
+  if (!v.is_cons()) return true;
+  return ground_datum(lisp::car(v)) && ground_datum(lisp::cdr(v));
+}
+}  // namespace
+
+size_t Search::action_hash(SymbolId name, const Value* args, uint32_t nargs) const {
+  size_t h = name;
+  for (uint32_t i = 0; i < nargs; ++i) h = h * 1000003u ^ lisp::hash_equal(args[i]);
+  return h;
+}
+
+void Search::count_guide_step(uint32_t index, int delta) {
+  Value a = (*guide_)[index];
+  const SymbolId name = lisp::car(a).as_symbol();
+  steps_left_[name] = static_cast<uint32_t>(static_cast<int>(steps_left_[name]) + delta);
+  const std::vector<Value> args = lisp::to_vector(lisp::cdr(a));
+  uint32_t& n = actions_left_[action_hash(name, args.data(), static_cast<uint32_t>(args.size()))];
+  n = static_cast<uint32_t>(static_cast<int>(n) + delta);
 }
 
 bool Search::guide_feasible(uint32_t root) {
@@ -77,6 +100,7 @@ bool Search::guide_feasible(uint32_t root) {
   walk_.assign(1, root);
   std::vector<SymbolId> touched;
   const TaskInst* short_of = nullptr;
+  bool exact = false;  // short of an equal ground action, not of the operator's steps
   while (!walk_.empty() && short_of == nullptr) {
     const TaskNode& node = net_.nodes[walk_.back()];
     walk_.pop_back();
@@ -90,16 +114,34 @@ bool Search::guide_feasible(uint32_t root) {
     if (task.name >= tasks_seen_.size()) tasks_seen_.resize(size_t{task.name} + 1, 0);
     if (tasks_seen_[task.name]++ == 0) touched.push_back(task.name);
     const uint32_t left = task.name < steps_left_.size() ? steps_left_[task.name] : 0;
-    if (tasks_seen_[task.name] > left) short_of = &task;
+    if (tasks_seen_[task.name] > left) {
+      short_of = &task;
+      break;
+    }
+    // A task with ground arguments becomes exactly that action: the plan must still hold it.
+    action_args_.clear();
+    bool ground = true;
+    for (uint32_t i = 0; i < task.nargs && ground; ++i) {
+      action_args_.push_back(prover_.terms().value_of(net_.args[task.args + i]));
+      ground = ground_datum(action_args_.back());
+    }
+    if (!ground) continue;
+    const size_t h = action_hash(task.name, action_args_.data(), task.nargs);
+    const auto it = actions_left_.find(h);
+    if (++actions_seen_[h] > (it == actions_left_.end() ? 0 : it->second)) {
+      short_of = &task;
+      exact = true;
+    }
   }
   for (SymbolId name : touched) tasks_seen_[name] = 0;
+  actions_seen_.clear();
   if (short_of == nullptr) return true;
   note_frontier([&] {
     const uint32_t task = static_cast<uint32_t>(short_of - net_.tasks.data());
     if (matched_ == guide_->size()) return fmt::format("the plan ends, but task {} remains", lisp::print(task_value(task)));
-    return fmt::format("task {} has no {} step left in the plan after step {}", lisp::print(task_value(task)),
-                       lisp::symbol_name(Value::symbol(short_of->name)), matched_);
-  }, true);
+    return fmt::format("task {} has no {}step left in the plan after step {}", lisp::print(task_value(task)),
+                       exact ? "equal " : "", matched_);
+  });
   return false;
 }
 
@@ -132,10 +174,11 @@ VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std
   guide_ = &actions;
   guide_internal_ = internal_steps;
   steps_left_.assign(steps_left_.size(), 0);
-  for (Value a : actions) {
-    const SymbolId name = lisp::car(a).as_symbol();
+  actions_left_.clear();
+  for (uint32_t i = 0; i < actions.size(); ++i) {
+    const SymbolId name = lisp::car(actions[i]).as_symbol();
     if (name >= steps_left_.size()) steps_left_.resize(size_t{name} + 1, 0);
-    ++steps_left_[name];
+    if (!unguided(name)) count_guide_step(i, +1);
   }
   matched_ = deepest_ = 0;
   frontier_.clear();
@@ -145,7 +188,6 @@ VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std
   out.ok = !r.plans.empty();
   if (out.ok) out.plan = std::move(r.plans.front());
   out.matched = deepest_;
-  out.too_short = !out.ok && frontier_short_ && !frontier_.empty();
   out.reasons = std::move(frontier_);
   frontier_.clear();
   return out;

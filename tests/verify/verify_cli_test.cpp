@@ -61,26 +61,26 @@ TEST(Verify, AValidPlanIsADecomposition) {
 
 TEST(Verify, TruncatedAndEmptyPlansAreInvalid) {
   const ToolRun cut = validate({"(have kiwi)", "(swap banjo kiwi)", "(!drop kiwi)\n"});
-  expect_invalid(cut, {"invalid: the plan is too short: every decomposition that reproduces its first 0 of 1 steps needs more steps",
-                       "task (!PICKUP BANJO) has no !PICKUP step left in the plan after step 0"});
+  expect_invalid(cut, {"invalid: no decomposition of the problem's tasks yields this plan (the deepest search path "
+                       "reproduced the first 0 of its 1 steps)",
+                       "task (!PICKUP BANJO) has no step left in the plan after step 0"});
   const ToolRun empty = validate({"(have kiwi)", "(swap banjo kiwi)", "NIL\n"});
-  expect_invalid(empty, {"the plan is too short", "the plan ends, but task (!DROP KIWI) remains"});
+  expect_invalid(empty, {"the plan ends, but task (!DROP KIWI) remains"});
   // The same truncated plan replays step by step.
   EXPECT_EQ(validate({"(have kiwi)", "(swap banjo kiwi)", "(!drop kiwi)\n"}, {"--steps-only"}).code, 0);
 }
 
 TEST(Verify, AnExtraStepIsInvalid) {
   const ToolRun r = validate({"(have kiwi)", "(swap banjo kiwi)", "(!drop kiwi)\n(!pickup banjo)\n(!say 1)\n"});
-  expect_invalid(r, {"step 3 (!SAY 1) cannot be matched", "the decomposition is complete after 2 steps, before step 3 (!SAY 1)"});
+  expect_invalid(r, {"the first 2 of its 3 steps", "the decomposition is complete after 2 steps, before step 3 (!SAY 1)"});
 }
 
 TEST(Verify, AWrongArgumentNamesTheStep) {
   const ToolRun r = validate({"(have kiwi)", "(swap banjo kiwi)", "(!drop kiwi)\n(!pickup kiwi)\n"});
-  EXPECT_EQ(r.code, 1) << r.out;
-  EXPECT_TRUE(has(r, "step 2 (!PICKUP KIWI) cannot be matched: no decomposition of the problem's tasks reproduces more "
-                     "than the first 1 of the 2 steps"))
-      << r.out;
-  EXPECT_TRUE(has(r, "step 2 (!PICKUP KIWI): the decomposition's operator applies as (!PICKUP BANJO)")) << r.out;
+  expect_invalid(r, {"the first 0 of its 2 steps", "task (!PICKUP BANJO) has no equal step left in the plan after step 0"});
+  // A compound task none of whose methods applies is named.
+  const ToolRun late = validate({"(have kiwi)", "(any)", "(!pickup kiwi)\n"});
+  expect_invalid(late, {"the first 0 of its 1 steps", "no method of task (ANY) is applicable"});
 }
 
 TEST(Verify, ALaterBranchIsRejectedWhenAnEarlierOneApplies) {
@@ -88,7 +88,7 @@ TEST(Verify, ALaterBranchIsRejectedWhenAnEarlierOneApplies) {
   // SHOP's even though its steps replay.
   const Case later{"(have banjo) (have kiwi)", "(swap banjo kiwi)", "(!drop kiwi)\n(!pickup banjo)\n"};
   const ToolRun r = validate(later);
-  expect_invalid(r, {"step 1 (!DROP KIWI) cannot be matched", "step 1 (!DROP KIWI): the decomposition's operator applies as (!DROP BANJO)"});
+  expect_invalid(r, {"task (!DROP BANJO) has no equal step left in the plan after step 0"});
   EXPECT_EQ(validate(later, {"--steps-only"}).code, 0);
   EXPECT_EQ(validate({"(have banjo) (have kiwi)", "(swap banjo kiwi)", "(!drop banjo)\n(!pickup kiwi)\n"}).code, 0);
 }
@@ -119,7 +119,7 @@ TEST(Verify, EveryMethodUnifierIsTried) {
 TEST(Verify, LispCallsBindArguments) {
   EXPECT_EQ(validate({"", "(count)", "(!say 3)\n"}).code, 0);
   const ToolRun r = validate({"", "(count)", "(!say 4)\n"});
-  expect_invalid(r, {"step 1 (!SAY 4): the decomposition's operator applies as (!SAY 3)"});
+  expect_invalid(r, {"task (!SAY 3) has no equal step left in the plan after step 0"});
 }
 
 TEST(Verify, ProtectionsHold) {
@@ -133,7 +133,7 @@ TEST(Verify, TheWholeFailingLiteralIsNamed) {
       "precondition not satisfied: (A-RATHER-LONG-PREDICATE-NAME-THAT-THE-OLD-MESSAGE-CUT-OFF A AND-A-LONG-CONSTANT-TOO)";
   const Case c{"", "(then-take a)", "(!pickup a)\n(!take a)\n"};
   const ToolRun r = validate(c);
-  expect_invalid(r, {"step 2 (!TAKE A) cannot be matched", literal});
+  expect_invalid(r, {"the first 1 of its 2 steps", literal});
   const ToolRun steps = validate(c, {"--steps-only"});
   expect_invalid(steps, {"invalid: step 2 (!TAKE A): " + literal});
 }
