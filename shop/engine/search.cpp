@@ -231,7 +231,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   std::string why;
   Applied a = apply_operator(op, task, inst.loc, guide_ != nullptr ? &why : nullptr);
   if (!a.ok) {
-    if (guide_ != nullptr) note_frontier([&] { return why; });
+    if (guide_ != nullptr) guide_failed(task, why);
     restore();
     return false;
   }

@@ -140,6 +140,7 @@ class Search : public StateView {
   std::vector<uint32_t> walk_;         // guide_feasible scratch: nodes to visit
   std::vector<Value> action_args_;     // guide_feasible scratch: a task's arguments
   void guide_no_method(uint32_t task);
+  void guide_failed(uint32_t task, const std::string& why);  // its operator does not apply
   // Records a reason (built only when needed) for the deepest paths, the first few only.
   template <class Reason>
   void note_frontier(Reason reason) {

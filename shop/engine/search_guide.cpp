@@ -154,6 +154,13 @@ bool Search::guide_used_up() {
   return false;
 }
 
+void Search::guide_failed(uint32_t task, const std::string& why) {
+  note_frontier([&] {
+    if (unguided(net_.tasks[task].name)) return fmt::format("task {}: {}", lisp::print(task_value(task)), why);
+    return fmt::format("step {} {}: {}", matched_ + 1, lisp::print((*guide_)[matched_]), why);
+  });
+}
+
 void Search::guide_no_method(uint32_t task) {
   note_frontier([&] { return fmt::format("no method of task {} is applicable", lisp::print(task_value(task))); });
 }

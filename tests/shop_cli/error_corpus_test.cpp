@@ -92,7 +92,8 @@ fs::path scratch_dir(const char* name) {
   return dir;
 }
 
-// validate: replays a plan and names the first operator whose precondition fails.
+// validate --steps-only: replays a plan and names the first operator whose precondition fails
+// (tests/verify has the decomposition checks).
 TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
   const auto dir = scratch_dir("shopchimp-validate-test");
   std::ofstream(dir / "d.lisp") << "(defdomain swap ((:operator (!pickup ?a) () () ((have ?a)))\n"
@@ -108,7 +109,9 @@ TEST(ShopCli, ValidateReportsTheFirstFailingStep) {
   const Result good = run_tool("validate", replay, " 2>&1");
   EXPECT_EQ(good.code, 0) << good.err;
   EXPECT_NE(good.err.find("valid: 2 steps, cost 2.0"), std::string::npos) << good.err;
-  const Result bad = run_tool("validate", args("bad.plan"), " 2>&1");
+  auto bad_replay = args("bad.plan");
+  bad_replay.push_back("--steps-only");
+  const Result bad = run_tool("validate", bad_replay, " 2>&1");
   EXPECT_EQ(bad.code, 1) << bad.err;
   EXPECT_NE(bad.err.find("invalid: step 2 (!DROP BANJO)"), std::string::npos) << bad.err;
 }

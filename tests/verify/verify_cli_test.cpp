@@ -124,7 +124,7 @@ TEST(Verify, LispCallsBindArguments) {
 
 TEST(Verify, ProtectionsHold) {
   const ToolRun r = validate({"(have kiwi)", "(watch kiwi)", "(!guard kiwi)\n(!drop kiwi)\n"});
-  expect_invalid(r, {"violates the protected condition (HAVE KIWI)"});
+  expect_invalid(r, {"step 2 (!DROP KIWI): violates the protected condition (HAVE KIWI)"});
 }
 
 TEST(Verify, TheWholeFailingLiteralIsNamed) {
@@ -133,7 +133,7 @@ TEST(Verify, TheWholeFailingLiteralIsNamed) {
       "precondition not satisfied: (A-RATHER-LONG-PREDICATE-NAME-THAT-THE-OLD-MESSAGE-CUT-OFF A AND-A-LONG-CONSTANT-TOO)";
   const Case c{"", "(then-take a)", "(!pickup a)\n(!take a)\n"};
   const ToolRun r = validate(c);
-  expect_invalid(r, {"the first 1 of its 2 steps", literal});
+  expect_invalid(r, {"the first 1 of its 2 steps", "step 2 (!TAKE A): " + literal});
   const ToolRun steps = validate(c, {"--steps-only"});
   expect_invalid(steps, {"invalid: step 2 (!TAKE A): " + literal});
 }
