@@ -302,7 +302,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<Candidate> candidates;
-  bool some_ready_task_is_stuck = false;
+  std::vector<FluentId> stuck;
   for (FluentId task : ready) {
     size_t before = candidates.size();
     if (options_.unification) add_unification_candidates(net, task, candidates);
@@ -323,9 +323,14 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
                        candidates.end());
       if (candidates.size() == first) return search::Resolvers{};
     }
-    if (candidates.size() == before) some_ready_task_is_stuck = true;
+    if (candidates.size() == before) stuck.push_back(task);
   }
-  if (some_ready_task_is_stuck && options_.lookahead && some_task_is_hopeless(net)) return search::Resolvers{};
+  // The look-ahead costs a fixpoint; it runs when the stuck tasks differ from those of the
+  // previous conflict, which is when a new task got stuck (skipping it is always safe).
+  if (!stuck.empty() && options_.lookahead && stuck != last_stuck_) {
+    last_stuck_ = stuck;
+    if (some_task_is_hopeless(net)) return search::Resolvers{};
+  }
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
     return options_.ordering.prefers(a.keys, b.keys);
   });

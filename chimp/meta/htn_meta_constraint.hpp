@@ -54,6 +54,7 @@ class HtnMetaConstraint : public search::MetaConstraint {
 
   const CompiledDomain& domain_;
   HtnOptions options_;
+  std::vector<network::FluentId> last_stuck_;  // ready tasks without meta-values last time
 };
 
 // Applies schema `schema` to `task` with the given precondition fluents (one per
