@@ -12,9 +12,11 @@ endif()
 option(SHOPCHIMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHOPCHIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHOPCHIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SHOPCHIMP_FUZZ "Build the libFuzzer targets in fuzz/ (clang; a build directory of its own)" OFF)
 
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
+include(cmake/fuzz.cmake)
 
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -32,6 +34,9 @@ add_subdirectory(generators)   # seeded RACE and DWR problems like the thesis's 
 add_subdirectory(evaluation)   # comparison campaigns: resume, shards, reports
 add_subdirectory(cli)          # the shopchimp program
 
+if(SHOPCHIMP_FUZZ)
+  add_subdirectory(fuzz)           # libFuzzer targets for the readers
+endif()
 if(SHOPCHIMP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -3,7 +3,11 @@
 # at -O2 (GCC bug 105329), on correct code such as `"?" + name`.
 function(shopchimp_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-    -Wno-sign-conversion -Werror)
+    -Wno-sign-conversion)
+  # The fuzz build uses clang, whose warnings differ from the project's GCC: reported only.
+  if(NOT SHOPCHIMP_FUZZ)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
     target_compile_options(${target} PRIVATE -Wno-restrict)
   endif()

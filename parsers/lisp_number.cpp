@@ -42,6 +42,10 @@ int64_t to_int64(std::string_view digits_text) {
 
 std::optional<lisp::Value> parse_lisp_number(std::string_view token) {
   if (token.empty()) return std::nullopt;
+  // Spirit's standard character classes accept only ASCII (found by fuzz_shop_loader: a
+  // UTF-8 byte reached x3::digit's assertion); no number has other characters.
+  for (char c : token)
+    if (static_cast<unsigned char>(c) >= 0x80) return std::nullopt;
   if (matches(token, ratio_syntax)) {
     auto slash = token.find('/');
     return lisp::Heap::global().ratio(to_int64(token.substr(0, slash)), to_int64(token.substr(slash + 1)));

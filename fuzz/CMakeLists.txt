@@ -1,0 +1,10 @@
+# One libFuzzer target per reader; see docs/fuzzing.md for the seeds and the runs.
+function(shopchimp_fuzz_target name)
+  add_executable(${name} ${ARGN})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  shopchimp_warnings(${name})
+endfunction()
+shopchimp_fuzz_target(fuzz_shop_loader shop_loader_fuzz.cpp)
+target_link_libraries(fuzz_shop_loader PRIVATE sc_shop_loader sc_shop sc_parsers sc_lisp sc_support)
+shopchimp_fuzz_target(fuzz_chimp_reader chimp_reader_fuzz.cpp)
+target_link_libraries(fuzz_chimp_reader PRIVATE sc_chimp sc_parsers sc_support)
