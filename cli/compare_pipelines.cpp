@@ -260,9 +260,9 @@ class ComparePipelines : public evaluation::Pipelines {
     out.pipelines.push_back(shop.resource_postpass());
     out.pipelines.push_back(unavailable("shop+causal", "the causal post-pass (parallelize --causal) is not built yet"));
     starting("chimp-translated");
-    out.pipelines.push_back(translated(shop));
-    out.pipelines.push_back(
-        unavailable("chimp-parallel", "the parallel translation (translate --parallel) is not built yet"));
+    out.pipelines.push_back(translated(shop, false));
+    starting("chimp-parallel");
+    out.pipelines.push_back(translated(shop, true));
     if (settings_.hand_written_chimp) {
       starting("chimp");
       out.pipelines.push_back(hand_written(entry));
@@ -271,12 +271,15 @@ class ComparePipelines : public evaluation::Pipelines {
   }
 
  private:
-  PipelineResult translated(ShopProblem& shop) {
+  // CHIMP on the translation: strict (ordered subtasks also ordered in time) or parallel
+  // (only their planning order kept, `translate --parallel`).
+  PipelineResult translated(ShopProblem& shop, bool parallel) {
     PipelineResult r;
-    r.pipeline = "chimp-translated";
+    r.pipeline = parallel ? "chimp-parallel" : "chimp-translated";
     guarded(r, [&] {
       auto start = Clock::now();
       translators::TranslationOptions options;
+      options.parallel = parallel;
       options.resources = &settings_.model->map;
       options.milliseconds_per_duration_unit = settings_.model->ms_per_unit;
       translators::ChimpTranslation t = translators::translate_shop_to_chimp(shop.domain(), shop.problem(), options);

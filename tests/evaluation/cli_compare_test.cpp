@@ -22,7 +22,7 @@ class CompareCli : public plan::test::CliTest {
   std::string files(const std::vector<std::string>& problems) {
     std::string out = shop + "/restaurant.lisp " + shop + "/world.lisp";
     for (const auto& p : problems) out += " " + shop + "/" + p + ".lisp";
-    return out + " --model " + shop + "/resources.tsv --time-limit 30";
+    return out + " --model " + shop + "/resources.tsv --time-limit 3";
   }
   std::string campaign() {
     return files({"serve-coffee-1", "move-object-1", "serve-coffee-unknown"}) +
