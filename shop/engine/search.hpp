@@ -1,6 +1,8 @@
 #pragma once
 // SHOP3's seek-plans over the compiled domain (SHOP3-SEMANTICS §0-§5).
+#include <algorithm>
 #include <memory>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -28,6 +30,8 @@ class Search : public StateView {
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
   // With `trace`, records each step's reads and effects (Planner::replay_traced).
   ReplayResult replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace = nullptr);
+  // The search guided by a plan (search_guide.cpp): see Planner::verify.
+  VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
 
@@ -115,6 +119,45 @@ class Search : public StateView {
 
   std::vector<StepTrace>* trace_ = nullptr;  // only while replay_traced runs
   void trace_effects();
+  // Plan verification (search_guide.cpp). `guide_` is null while planning, so planning only
+  // pays one pointer test per primitive.
+  const std::vector<Value>* guide_ = nullptr;
+  uint32_t matched_ = 0;               // guide actions reproduced on the current search path
+  uint32_t deepest_ = 0;               // the most any path reproduced
+  std::vector<std::string> frontier_;  // why the paths that reproduced deepest_ stopped
+  bool guide_internal_ = true;         // the plan lists SHOP's internal !! operators
+  [[nodiscard]] bool unguided(SymbolId name) const;  // an operator that is no plan step (!!inop)
+  bool guide_admits(uint32_t task);    // before applying: the task's name is the next action's
+  bool guide_matches(const Step& step);  // after applying: the step is the next action
+  bool guide_used_up();                // at a plan: every action reproduced
+  // Every primitive task of the network (but !!inop) must become one of the plan's steps
+  // still to come: a cheap necessary condition that cuts paths early (a truncated plan).
+  bool guide_feasible(uint32_t root);
+  std::vector<uint32_t> steps_left_;   // per operator name: plan steps still to come
+  // The same per hash of a whole ground action (equal actions share a hash; a collision only
+  // makes the cut weaker), for the primitive tasks whose arguments are already ground.
+  std::unordered_map<size_t, uint32_t> actions_left_, actions_seen_;
+  [[nodiscard]] size_t action_hash(SymbolId name, const Value* args, uint32_t nargs) const;
+  void count_guide_step(uint32_t index, int delta);
+  std::vector<uint32_t> tasks_seen_;   // guide_feasible scratch, per name (kept at zero)
+  std::vector<uint32_t> walk_;         // guide_feasible scratch: nodes to visit
+  std::vector<Value> action_args_;     // guide_feasible scratch: a task's arguments
+  void guide_no_method(uint32_t task);
+  void guide_failed(uint32_t task, const std::string& why);  // its operator does not apply
+  // Records a reason (built only when needed) for the deepest paths, the first few only.
+  template <class Reason>
+  void note_frontier(Reason reason) {
+    if (matched_ < deepest_) return;
+    if (matched_ > deepest_) {
+      deepest_ = matched_;
+      frontier_.clear();
+    }
+    if (frontier_.size() >= 6) return;
+    std::string why = reason();
+    if (std::find(frontier_.begin(), frontier_.end(), why) == frontier_.end()) frontier_.push_back(std::move(why));
+  }
+  // The first goal of an operator's precondition that fails, with the bindings so far.
+  std::string failed_precondition(const CompiledOperator& op, uint32_t frame);
 
   PlanResult result_;
   std::shared_ptr<lisp::Heap> arena_;  // the found plans' conses (see FoundPlan::arena)
