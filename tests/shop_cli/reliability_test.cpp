@@ -135,7 +135,7 @@ TEST(Reliability, DirectoriesAndMissingFilesNameTheArgument) {
   const Result validate = run_tool("validate", {file, file, dir}, " 2>&1 >/dev/null");
   EXPECT_EQ(validate.code, 2) << validate.err;
   EXPECT_TRUE(contains(validate.err, dir + ": is a directory, expected a file")) << validate.err;
-  const Result parallelize = run_tool("parallelize", {dir, "--resources", (kRestaurant / "resources.tsv").string()},
+  const Result parallelize = run_tool("parallelize", {dir, "--model", (kRestaurant / "restaurant.model").string()},
                                       " 2>&1 >/dev/null");
   EXPECT_EQ(parallelize.code, 2) << parallelize.err;
   EXPECT_TRUE(contains(parallelize.err, "is a directory")) << parallelize.err;
@@ -186,11 +186,10 @@ TEST(Reliability, DeepDataInAStateAtomIsAnError) {
 TEST(Reliability, HugeDurationsAreRejected) {
   const auto dir = scratch_dir("shopchimp-reliability");
   const fs::path plan = write(dir / "two.plan", "(!a)\n(!a)\n");
-  const fs::path map = write(dir / "huge.tsv", "!a r 9223372036854775807\n");
-  const Result r = run_tool("parallelize", {plan.string(), "--resources", map.string()}, " 2>&1 >/dev/null");
+  const fs::path model = write(dir / "huge.model", "unit ms\nresource r\noperator !a\n  duration 9223372036854775807\n  uses r\n");
+  const Result r = run_tool("parallelize", {plan.string(), "--model", model.string()}, " 2>&1 >/dev/null");
   EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_TRUE(contains(r.err, map.string() + ":1:6: error: duration 9223372036854775807 exceeds the largest supported"))
-      << r.err;
+  EXPECT_TRUE(contains(r.err, model.string() + ":4:12: error: a duration '9223372036854775807' is too large")) << r.err;
 }
 
 // *load-truename* is absolute: an include named relative to it is found from any directory.
