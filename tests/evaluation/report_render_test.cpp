@@ -26,8 +26,10 @@ TEST_F(ReportRender, ChromiumSeesTheTableEveryGanttChartAndThePlots) {
             0)
       << err_;
   const std::string dom = (dir_ / "dom.html").string();
-  // A private profile folder: nothing of the user's browser is read or written.
-  std::string command = "chromium --headless --no-sandbox --disable-gpu --user-data-dir=" + (dir_ / "profile").string() +
+  // A private profile folder: nothing of the user's browser is read or written. A browser
+  // that does not finish (seen once on a heavily loaded machine) fails the test after 120 s
+  // instead of holding the whole suite.
+  std::string command = "timeout 120 chromium --headless --no-sandbox --disable-gpu --user-data-dir=" + (dir_ / "profile").string() +
                         " --dump-dom file://" + out + "/report.html >" + dom + " 2>/dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::string text = read_file(dom);
