@@ -27,6 +27,7 @@ struct ChimpArgs {
   bool route_planning = false;
   bool trace = false;
   bool no_lookahead = false;
+  bool no_forward_check = false;
   std::string move_durations;
   std::string heuristic;
   std::string meta_order;
@@ -98,6 +99,7 @@ void run_chimp(const ChimpArgs& args) {
   options.route_planning = args.route_planning;
   options.trace = args.trace;
   options.lookahead = !args.no_lookahead;
+  options.forward_check = !args.no_forward_check;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -177,6 +179,8 @@ void add_chimp_command(CLI::App& app) {
   cmd->add_flag("--trace", args->trace, "Print every meta-value the search tries to stderr");
   cmd->add_flag("--no-lookahead", args->no_lookahead,
                 "Search without the HTN look-ahead (same plan, for measuring what it saves)");
+  cmd->add_flag("--no-forward-check", args->no_forward_check,
+                "Search without the HTN forward check (same plan, for measuring what it saves)");
   cmd->add_option("--format", args->format, "Output format: text or json");
   cmd->add_option("--gantt", args->gantt, "Write the earliest-start schedule as SVG");
   cmd->add_option("--tree", args->tree, "Write the decomposition tree as DOT");

@@ -301,6 +301,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
+  if (options_.forward_check && some_task_is_starved(net)) return search::Resolvers{};
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
   for (FluentId task : ready) {
@@ -338,6 +339,31 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   out.reserve(candidates.size());
   for (Candidate& c : candidates) out.push_back(std::move(c.resolver));
   return out;
+}
+
+bool HtnMetaConstraint::some_task_is_starved(Network& net) {
+  if (!options_.planned_elsewhere.empty()) return false;  // route planning creates tasks too
+  if (!supply_) supply_.emplace(domain_, options_.unification, net.horizon());
+  if (!supply_->sound()) return false;
+  std::vector<FluentId> unplanned;
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto id = static_cast<FluentId>(i);
+    if (net.fluent(id).is_task() && !net.fluent(id).planned()) unplanned.push_back(id);
+  }
+  std::vector<Candidate> candidates;
+  for (FluentId task : unplanned) {
+    // Compound tasks are left out to keep the check cheap: their methods rarely all fail at
+    // once, and trying each of them at every conflict is what the check costs.
+    if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
+    if (supply_->may_gain_support(net, task, unplanned)) continue;
+    candidates.clear();
+    if (options_.unification) add_unification_candidates(net, task, candidates);
+    add_schema_candidates(net, domain_, task, candidates);
+    if (std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool HtnMetaConstraint::some_task_is_hopeless(const Network& net) const {

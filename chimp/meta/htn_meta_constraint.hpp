@@ -19,12 +19,20 @@
 // task keeps only the applications after which no task is in that state. This is what the
 // original lacks: it would go on planning every other goal before noticing.
 //
+// In every mode, an unplanned task (ready or not) none of whose meta-values applies now and
+// which no unplanned task that may start before it can supply makes the node a dead end
+// (htn_supply.hpp): that is found when the task is created, not after planning every task
+// ordered before it.
+//
 // In every mode, when a ready task has no meta-value at this node, the look-ahead of
 // htn_lookahead.hpp asks whether any extension of the network could still plan each
 // unplanned task; if one can never be planned the meta-variable is a dead end. The test only
 // cuts subtrees without a solution, so the first plan found is the same as without it.
+#include <optional>
+
 #include "chimp/heuristics/value_ordering.hpp"
 #include "chimp/meta/htn_schema.hpp"
+#include "chimp/meta/htn_supply.hpp"
 #include "chimp/search/meta_constraint.hpp"
 
 namespace sc::chimp::meta {
@@ -36,6 +44,7 @@ struct HtnOptions {
   // look-ahead never declares such a task hopeless.
   std::vector<SymbolId> planned_elsewhere;
   bool lookahead = true;
+  bool forward_check = true;  // htn_supply.hpp
 };
 
 class HtnMetaConstraint : public search::MetaConstraint {
@@ -51,10 +60,13 @@ class HtnMetaConstraint : public search::MetaConstraint {
   [[nodiscard]] bool some_task_is_unplannable(network::Network& net, std::span<const network::FluentId> ready) const;
   // Some unplanned task can never be planned in any extension (HtnLookahead).
   [[nodiscard]] bool some_task_is_hopeless(const network::Network& net) const;
+  // Some unplanned task none of whose meta-values applies now can gain no new one (TaskSupply).
+  [[nodiscard]] bool some_task_is_starved(network::Network& net);
 
   const CompiledDomain& domain_;
   HtnOptions options_;
   std::vector<network::FluentId> last_stuck_;  // ready tasks without meta-values last time
+  std::optional<TaskSupply> supply_;             // built at the first conflict (needs the horizon)
 };
 
 // Applies schema `schema` to `task` with the given precondition fluents (one per

@@ -40,6 +40,8 @@ struct PlannerOptions {
   // The HTN look-ahead (meta/htn_lookahead.hpp); off only to measure what it saves, since
   // it never changes the plan found.
   bool lookahead = true;
+  // The HTN forward check (meta/htn_supply.hpp); like the look-ahead it never changes the plan.
+  bool forward_check = true;
 };
 
 class Planner {

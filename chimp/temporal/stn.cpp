@@ -196,6 +196,25 @@ Time Stn::max_distance(PointId a, PointId b) const {
   return best;
 }
 
+bool Stn::distance_at_most(PointId a, PointId b, Time bound) const {
+  if (a >= point_count() || b >= point_count()) {
+    throw std::out_of_range("STN distance query names a point that does not exist");
+  }
+  if (a == b) return bound >= 0;
+  if (latest(b) - earliest(a) <= bound) return true;
+  // Reduced distances are settled in increasing order; b's real distance is at most `bound`
+  // exactly when its reduced one is at most this cutoff.
+  const Time cutoff = bound + latest(a) - latest(b);
+  bool found = false;
+  explore_from(a, [&](PointId x, Time reduced) {
+    if (reduced > cutoff) return false;
+    if (x != b) return true;
+    found = true;
+    return false;
+  });
+  return found;
+}
+
 std::vector<Time> Stn::max_distances_from(PointId a) const {
   if (a >= point_count()) throw std::out_of_range("STN distance query names a point that does not exist");
   std::vector<Time> result(point_count());

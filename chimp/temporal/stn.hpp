@@ -100,6 +100,9 @@ class Stn {
   [[nodiscard]] Time max_distance(PointId a, PointId b) const;
   // max_distance(a, b) for every point b, with one Dijkstra run (for pairwise loops).
   [[nodiscard]] std::vector<Time> max_distances_from(PointId a) const;
+  // max_distance(a, b) <= bound, with a search that stops as soon as distances pass the
+  // bound (cheaper than max_distance when the answer is no).
+  [[nodiscard]] bool distance_at_most(PointId a, PointId b, Time bound) const;
 
   // Always true: inconsistent additions are refused. Kept for readability at call sites.
   [[nodiscard]] static constexpr bool consistent() { return true; }

@@ -1,5 +1,6 @@
 shopchimp_test(chimp_search_test
   coffee_test.cpp
+  forward_check_test.cpp
   insertion_test.cpp
   lookahead_test.cpp
   meta_constraints_test.cpp

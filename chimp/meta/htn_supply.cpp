@@ -1,0 +1,110 @@
+#include "chimp/meta/htn_supply.hpp"
+
+#include <algorithm>
+
+namespace sc::chimp::meta {
+namespace {
+
+void add_sorted(std::vector<SymbolId>& set, SymbolId s) {
+  auto it = std::lower_bound(set.begin(), set.end(), s);
+  if (it == set.end() || *it != s) set.insert(it, s);
+}
+
+bool intersects(const std::vector<SymbolId>& a, const std::vector<SymbolId>& b) {
+  return std::any_of(a.begin(), a.end(), [&](SymbolId s) { return std::binary_search(b.begin(), b.end(), s); });
+}
+
+// On the schema's own temporal network (its explicit relations plus the defaults the
+// expansion posts): every output starts no earlier than the task and every precondition no
+// later. A schema whose relations contradict each other never applies and passes.
+bool keeps_inside(const CompiledSchema& schema, Time horizon) {
+  Stn stn(horizon);
+  Interval task = add_interval(stn);
+  std::vector<Interval> pre;
+  std::vector<Interval> out;
+  for (size_t k = 0; k < schema.preconditions.size(); ++k) pre.push_back(add_interval(stn));
+  for (size_t k = 0; k < schema.outputs.size(); ++k) out.push_back(add_interval(stn));
+  auto element = [&](ElementRef ref) {
+    switch (ref.kind) {
+      case ElementRef::Kind::Task: return task;
+      case ElementRef::Kind::Precondition: return pre[ref.index];
+      default: return out[ref.index];
+    }
+  };
+  auto relation = [](Relation r) { return make_relation(r, {}); };
+  bool consistent = true;
+  for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+    const CompiledElement& p = schema.preconditions[k];
+    if (p.has_explicit) continue;
+    consistent = consistent && post(stn, relation(Relation::MeetsOrOverlapsOrFinishedByOrContains), pre[k], task);
+    if (schema.is_operator && p.deleted) {
+      consistent = consistent && post(stn, relation(Relation::OverlappedBy), task, pre[k]);
+    }
+  }
+  for (size_t k = 0; k < schema.outputs.size(); ++k) {
+    if (schema.outputs[k].has_explicit) continue;
+    consistent = consistent && (schema.is_operator ? post(stn, relation(Relation::Overlaps), task, out[k])
+                                                   : post(stn, relation(Relation::DuringOrEqualsOrStartsOrFinishes),
+                                                          out[k], task));
+  }
+  for (const LocalRelation& r : schema.relations) {
+    consistent = consistent && post(stn, r.relation, element(r.from), element(r.to));
+  }
+  if (!consistent) return true;
+  for (Interval p : pre) {
+    if (!stn.distance_at_most(task.start, p.start, 0)) return false;
+  }
+  for (Interval o : out) {
+    if (!stn.distance_at_most(o.start, task.start, 0)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TaskSupply::TaskSupply(const CompiledDomain& domain, bool unification, Time horizon) {
+  size_t symbols = domain.domain->symbols->size();
+  creates_.assign(symbols, {});
+  reads_.assign(symbols, {});
+  for (const CompiledSchema& schema : domain.schemas) {
+    sound_ = sound_ && keeps_inside(schema, horizon);
+    for (const CompiledElement& e : schema.outputs) add_sorted(creates_[schema.task], e.predicate);
+    for (const CompiledElement& p : schema.preconditions) add_sorted(reads_[schema.task], p.predicate);
+    if (unification) add_sorted(reads_[schema.task], schema.task);
+  }
+  // Close `creates_` under subtasks (least fixpoint; the sets only grow and are bounded).
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (auto& set : creates_) {
+      for (size_t i = 0; i < set.size(); ++i) {
+        SymbolId sub = set[i];
+        for (SymbolId s : std::vector<SymbolId>(creates_[sub])) {
+          if (!std::binary_search(set.begin(), set.end(), s)) {
+            add_sorted(set, s);
+            changed = true;
+          }
+        }
+      }
+    }
+  }
+}
+
+bool TaskSupply::supplies(SymbolId producer, SymbolId consumer) const {
+  if (producer >= creates_.size() || consumer >= reads_.size()) return false;
+  return intersects(creates_[producer], reads_[consumer]);
+}
+
+bool TaskSupply::may_gain_support(const network::Network& net, network::FluentId task,
+                                  std::span<const network::FluentId> unplanned) const {
+  const network::Fluent& t = net.fluent(task);
+  for (network::FluentId u : unplanned) {
+    if (u == task) continue;
+    const network::Fluent& producer = net.fluent(u);
+    if (!supplies(producer.predicate, t.predicate)) continue;
+    // Unless the network forces u to start at least 1 ms after the task.
+    if (!net.temporal().distance_at_most(producer.start, t.start, -1)) return true;
+  }
+  return false;
+}
+
+}  // namespace sc::chimp::meta
