@@ -301,7 +301,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
-  if (options_.forward_check && some_task_is_starved(net)) return search::Resolvers{};
+  if (options_.forward_check && some_task_is_starved(net, true)) return search::Resolvers{};
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
   for (FluentId task : ready) {
@@ -341,7 +341,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   return out;
 }
 
-bool HtnMetaConstraint::some_task_is_starved(Network& net) {
+bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
   if (!options_.planned_elsewhere.empty()) return false;  // route planning creates tasks too
   if (!supply_) supply_.emplace(domain_, options_.unification, net.horizon());
   if (!supply_->sound()) return false;
@@ -359,9 +359,17 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net) {
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     add_schema_candidates(net, domain_, task, candidates);
-    if (std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
-      return true;
+    auto first = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); });
+    if (first == candidates.end()) return true;
+    if (!probe_forced || std::any_of(first + 1, candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
+      continue;
     }
+    // Every plan below this node plans the task with this one value: if that starves
+    // another task, the node is a dead end already.
+    network::Checkpoint mark = net.checkpoint();
+    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false);
+    net.rollback(mark);
+    if (starved) return true;
   }
   return false;
 }

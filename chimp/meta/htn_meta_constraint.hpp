@@ -19,10 +19,11 @@
 // task keeps only the applications after which no task is in that state. This is what the
 // original lacks: it would go on planning every other goal before noticing.
 //
-// In every mode, an unplanned task (ready or not) none of whose meta-values applies now and
-// which no unplanned task that may start before it can supply makes the node a dead end
-// (htn_supply.hpp): that is found when the task is created, not after planning every task
-// ordered before it.
+// In every mode, an unplanned primitive task (ready or not) which no unplanned task that may
+// be expanded and start before it can supply (htn_supply.hpp) has no meta-values but
+// today's: if none of them applies the node is a dead end; if exactly one does, every plan
+// below uses it, so the node is a dead end too when applying it starves another task. That
+// is found when the task is created, not after planning every task ordered before it.
 //
 // In every mode, when a ready task has no meta-value at this node, the look-ahead of
 // htn_lookahead.hpp asks whether any extension of the network could still plan each
@@ -61,7 +62,9 @@ class HtnMetaConstraint : public search::MetaConstraint {
   // Some unplanned task can never be planned in any extension (HtnLookahead).
   [[nodiscard]] bool some_task_is_hopeless(const network::Network& net) const;
   // Some unplanned task none of whose meta-values applies now can gain no new one (TaskSupply).
-  [[nodiscard]] bool some_task_is_starved(network::Network& net);
+  // With `probe_forced`, a task left with exactly one such value is probed: applying it must
+  // not starve another task.
+  [[nodiscard]] bool some_task_is_starved(network::Network& net, bool probe_forced);
 
   const CompiledDomain& domain_;
   HtnOptions options_;

@@ -60,6 +60,24 @@ bool keeps_inside(const CompiledSchema& schema, Time horizon) {
   return true;
 }
 
+// Marks every task that can become ready only after `task` is planned: its successors in
+// planning order (ordering links), transitively.
+std::vector<bool> successors_closure(const network::Network& net, network::FluentId task) {
+  std::vector<bool> seen(net.fluent_count(), false);
+  std::vector<network::FluentId> stack{task};
+  while (!stack.empty()) {
+    network::FluentId f = stack.back();
+    stack.pop_back();
+    for (network::FluentId s : net.fluent(f).successors) {
+      if (!seen[static_cast<size_t>(s)]) {
+        seen[static_cast<size_t>(s)] = true;
+        stack.push_back(s);
+      }
+    }
+  }
+  return seen;
+}
+
 }  // namespace
 
 TaskSupply::TaskSupply(const CompiledDomain& domain, bool unification, Time horizon) {
@@ -97,11 +115,15 @@ bool TaskSupply::supplies(SymbolId producer, SymbolId consumer) const {
 bool TaskSupply::may_gain_support(const network::Network& net, network::FluentId task,
                                   std::span<const network::FluentId> unplanned) const {
   const network::Fluent& t = net.fluent(task);
+  std::vector<bool> planned_after;  // the task's successors in planning order, transitively
   for (network::FluentId u : unplanned) {
     if (u == task) continue;
     const network::Fluent& producer = net.fluent(u);
     if (!supplies(producer.predicate, t.predicate)) continue;
-    // Unless the network forces u to start at least 1 ms after the task.
+    if (planned_after.empty()) planned_after = successors_closure(net, task);
+    // Unless u is expanded only after the task is planned, or the network forces u to start
+    // at least 1 ms after the task.
+    if (planned_after[static_cast<size_t>(u)]) continue;
     if (!net.temporal().distance_at_most(producer.start, t.start, -1)) return true;
   }
   return false;

@@ -10,7 +10,11 @@
 // that the temporal network forces to start after T can never supply T: whatever it creates
 // starts after T, too late for a precondition of T and for a task to unify with T (Equals).
 //
-// So when no unplanned task that may start before T can (by the names its expansions can
+// Planning order matters too: a U that becomes ready only after T is planned (T precedes it,
+// transitively, in the ordering links, as guess-ordering and method orderings make it)
+// expands after T has chosen its meta-value, so it cannot supply T either.
+//
+// So when no unplanned task that may start (and be expanded) before T can (by the names its expansions can
 // ever create, a static closure over the domain) create a fluent of a predicate T's schemas
 // read, or a task of T's name, T's meta-values in every extension of the network are among
 // today's: the active fluents only lose members (windows shrink, closed fluents stay
@@ -31,8 +35,8 @@ class TaskSupply {
   // The domain meets the conditions above (checked per schema on its own temporal network).
   [[nodiscard]] bool sound() const { return sound_; }
 
-  // True if some unplanned task other than `task` may start before it and can create a
-  // fluent or task that `task` may read or unify with.
+  // True if some unplanned task other than `task` may be expanded and start before it and
+  // can create a fluent or task that `task` may read or unify with.
   [[nodiscard]] bool may_gain_support(const network::Network& net, network::FluentId task,
                                       std::span<const network::FluentId> unplanned) const;
 

@@ -19,10 +19,25 @@ bool is_open_state(const network::Network& net, network::FluentId f) {
   return fluent.kind == network::FluentKind::State && fluent.closed_by == network::kNoFluent;
 }
 
+namespace {
+
+// A task some part of whose decomposition is still unplanned: its earliest end is only a
+// lower bound of what its subtasks will need.
+bool unfinished(const network::Network& net, network::FluentId f) {
+  const network::Fluent& fluent = net.fluent(f);
+  if (!fluent.is_task()) return false;
+  if (!fluent.planned()) return true;
+  return std::any_of(fluent.children.begin(), fluent.children.end(),
+                     [&](network::FluentId c) { return unfinished(net, c); });
+}
+
+}  // namespace
+
 search::Resolvers rank_precedences(const network::Network& net, std::span<const OrderedPair> pairs,
                                    bool skip_open_first) {
   struct Ranked {
     OrderedPair pair;
+    bool unfinished_first;
     Time slack;
   };
   std::vector<Ranked> ranked;
@@ -31,11 +46,13 @@ search::Resolvers rank_precedences(const network::Network& net, std::span<const 
       if (skip_open_first && is_open_state(net, ordering.first)) continue;
       Time slack = net.lst(ordering.second) - net.eet(ordering.first);
       if (slack < 0) continue;  // cannot hold: propagation would refuse it anyway
-      ranked.push_back({ordering, slack});
+      ranked.push_back({ordering, unfinished(net, ordering.first) && !unfinished(net, ordering.second), slack});
     }
   }
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const Ranked& a, const Ranked& b) { return a.slack > b.slack; });
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+    if (a.unfinished_first != b.unfinished_first) return b.unfinished_first;
+    return a.slack > b.slack;
+  });
   search::Resolvers out;
   out.reserve(ranked.size());
   for (const Ranked& r : ranked) out.push_back(std::make_unique<PrecedenceResolver>(r.pair.first, r.pair.second));

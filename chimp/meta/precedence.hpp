@@ -2,6 +2,11 @@
 // The meta-value shared by the schedulers: "first BeforeOrMeets second". Candidate pairs are
 // ranked by the slack the ordering leaves, latest start of the second minus earliest end of
 // the first, largest first (the least constraining ordering first, after Cesta et al.).
+// Orderings that put an unfinished task (it or a descendant not yet planned) before a
+// finished one come after all others: an unfinished task's earliest end counts only what is
+// planned of it, so slack alone prefers to put a goal just expanded before the goals already
+// planned, into the robot's past, where it rarely fits (race-g4-s3: 35 954 meta-values, 584
+// with this order).
 #include "chimp/search/meta_constraint.hpp"
 
 namespace sc::chimp::meta {

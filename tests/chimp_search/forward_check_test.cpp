@@ -1,6 +1,6 @@
 // The HTN forward check (chimp/meta/htn_supply.hpp): a task none of whose meta-values applies
-// and which only tasks forced to start after it could supply is a dead end as soon as it
-// exists. Hand-made domain: job() = look(k1), look(k2), !use(t), in planning order; the only
+// and which only tasks forced to start after it, or planned after it, could supply is a dead
+// end as soon as it exists. Hand-made domain: job() = look(k1), look(k2), !use(t), in planning order; the only
 // way to get token(t) is !make(t) under later(), which the problem puts after job() or
 // before it. The looks have 20 choices each, so a search that notices the starved !use only
 // when it is ready tries 400 combinations first.
@@ -10,9 +10,12 @@
 #include "chimp/meta/htn_schema.hpp"
 #include "chimp/meta/htn_supply.hpp"
 #include "chimp/model/load.hpp"
+#include "chimp/search/plan_export.hpp"
 #include "chimp/search/run_problem.hpp"
 #include "chimp/temporal/allen.hpp"
+#include "generators/race_problem.hpp"
 #include "generators/seeded_random.hpp"
+#include "plan/plan_text.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
 namespace sc::chimp {
@@ -69,18 +72,28 @@ search::RunResult run_errands(const char* order, const char* file, bool forward_
   return search::run_problem(ddl, pdl, std::move(options), true);
 }
 
-TEST(ForwardCheck, ATaskOnlyALaterTaskCouldSupplyIsADeadEndAtOnce) {
-  const char* order = "(Constraint Before(g1,g2))";
-  search::RunResult on = run_errands(order, "errands_after.pdl", true);
-  search::RunResult off = run_errands(order, "errands_after.pdl", false);
-  EXPECT_FALSE(on.found);
-  EXPECT_FALSE(on.limit_reached);
-  EXPECT_FALSE(off.found);
-  EXPECT_FALSE(off.limit_reached);
-  EXPECT_GE(off.meta_values, 400u);  // every pair of looks before !use is reached
-  // later, !make, job (cut), job after later alone (cut), job first (cut): every expansion of
-  // job is cut before any look is tried.
-  EXPECT_EQ(on.meta_values, 5u);
+TEST(ForwardCheck, ATaskOnlyALaterOrLaterPlannedTaskCouldSupplyIsADeadEndAtOnce) {
+  struct Case {
+    const char* order;
+    const char* file;
+    uint64_t meta_values;
+  };
+  const std::vector<Case> cases = {
+      // later() forced to start after job(): later, !make, job (cut), job after later alone
+      // (cut), job first (cut); every expansion of job is cut before any look is tried.
+      {"(Constraint Before(g1,g2))", "errands_after.pdl", 5},
+      // No temporal order, but later() is expanded only after job() and all its subtasks are
+      // planned (planning order, as guess-ordering makes it): job's expansion, cut at once.
+      {"(Ordering g1 g2)", "errands_planned_after.pdl", 1},
+  };
+  for (const Case& c : cases) {
+    search::RunResult on = run_errands(c.order, c.file, true);
+    search::RunResult off = run_errands(c.order, c.file, false);
+    EXPECT_FALSE(on.found || off.found) << c.order;
+    EXPECT_FALSE(on.limit_reached || off.limit_reached) << c.order;
+    EXPECT_GE(off.meta_values, 400u) << c.order;  // every pair of looks before !use is reached
+    EXPECT_EQ(on.meta_values, c.meta_values) << c.order;
+  }
 }
 
 TEST(ForwardCheck, ASupplierThatMayComeFirstKeepsTheTaskAlive) {
@@ -92,6 +105,45 @@ TEST(ForwardCheck, ASupplierThatMayComeFirstKeepsTheTaskAlive) {
   ASSERT_TRUE(off.found);
   EXPECT_EQ(on.makespan, off.makespan);
   EXPECT_EQ(on.meta_values, off.meta_values);  // nothing to cut
+}
+
+// Each action with its flexible window, in plan order.
+std::vector<std::string> scheduled_actions(const search::Planner& planner) {
+  std::vector<std::string> out;
+  for (const plan::Action& a : search::export_plan(planner, false).actions) {
+    out.push_back(fmt::format("{} {} {} {} {}", plan::action_text(a), a.time->earliest_start, a.time->latest_start,
+                              a.time->earliest_end, a.time->latest_end));
+  }
+  return out;
+}
+
+// On generated RACE problems in the thesis configuration the forward check cuts only
+// subtrees without a plan: the same plan (actions and windows), with fewer meta-values.
+// race-g3-s2 thrashed over old arm postures under a blind move that could never happen.
+TEST(ForwardCheck, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  auto options = [](bool forward_check) {
+    search::PlannerOptions o = test::race_thesis_options(true);
+    o.forward_check = forward_check;
+    return o;
+  };
+  for (auto [goals, seed] : {std::pair{2, 1}, std::pair{3, 2}}) {
+    auto problem = generators::generate_race(static_cast<uint64_t>(seed), goals);
+    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
+    Domain domain = load_domain(ddl);
+    Problem loaded = load_problem(pdl, domain);
+    search::Planner on(domain, loaded, options(true));
+    search::Planner off(domain, loaded, options(false));
+    ASSERT_TRUE(on.plan() && off.plan()) << problem.name;
+    EXPECT_EQ(scheduled_actions(on), scheduled_actions(off)) << problem.name;
+    uint64_t with = on.search().stats().meta_values;
+    uint64_t without = off.search().stats().meta_values;
+    EXPECT_LE(with, without) << problem.name;
+    if (goals == 3) {
+      EXPECT_LT(with * 10, without);  // measured 430 against 22213
+    }
+  }
 }
 
 // A domain whose effects may start before their action breaks the containment the test

@@ -36,12 +36,8 @@ Outcome solve(const std::string& ddl, const std::string& pdl, search::PlannerOpt
 }
 
 search::PlannerOptions race_options(bool guess_ordering, bool lookahead) {
-  search::PlannerOptions o;
-  o.htn_unification = true;
-  o.guess_ordering = guess_ordering;
-  o.move_durations = meta::MoveDurationTable::load(test::kOracle + "/move_duration_lookup.tsv");
+  search::PlannerOptions o = test::race_thesis_options(guess_ordering);
   o.lookahead = lookahead;
-  o.limits.time_seconds = 60;
   return o;
 }
 

@@ -6,6 +6,7 @@
 
 #include "chimp/meta/guess_ordering.hpp"
 #include "chimp/meta/move_duration.hpp"
+#include "chimp/meta/precedence.hpp"
 #include "chimp/meta/resource_scheduler.hpp"
 #include "chimp/meta/route_planning.hpp"
 #include "chimp/meta/state_variable_scheduler.hpp"
@@ -99,6 +100,36 @@ TEST(ResourceScheduler, OrdersTwoActivitiesOnAUnitResource) {
   EXPECT_TRUE(net.est(y) >= net.eet(x) || net.est(x) >= net.eet(y));
   net.rollback(mark);
   EXPECT_TRUE(scheduler.conflict(net).has_value());
+}
+
+// A task whose decomposition is still open looks short (its earliest end counts only its own
+// minimal duration), so slack alone would put it before the finished ones, in their past.
+// Orderings that put an unfinished task before a finished one come last.
+TEST(ResourceScheduler, UnfinishedTasksAreOrderedAfterFinishedOnesFirst) {
+  for (bool fresh_planned : {false, true}) {
+    Fixture f;
+    Network& net = f.net;
+    FluentId done = net.add_fluent(FluentKind::Compound, f.navigate, {});
+    FluentId fresh = net.add_fluent(FluentKind::Compound, f.navigate, {});
+    Bounds hundred{100, 100};
+    Bounds ten{10, kInf};
+    Bounds by{0, 5000};
+    ASSERT_TRUE(net.unary(Relation::Duration, {&hundred, 1}, done));
+    ASSERT_TRUE(net.unary(Relation::Duration, {&ten, 1}, fresh));
+    ASSERT_TRUE(net.unary(Relation::Deadline, {&by, 1}, fresh));
+    net.set_planned(done, network::PlannedBy::Schema, 0);  // no subtasks: finished
+    if (fresh_planned) net.set_planned(fresh, network::PlannedBy::Schema, 0);
+    net.add_usage({done, 0, 1, {}});
+    net.add_usage({fresh, 0, 1, {}});
+    meta::ResourceScheduler scheduler("arm", 0, 1);
+    auto resolvers = scheduler.conflict(net);
+    ASSERT_TRUE(resolvers.has_value());
+    ASSERT_EQ(resolvers->size(), 2u);
+    const auto* first = dynamic_cast<const meta::PrecedenceResolver*>((*resolvers)[0].get());
+    ASSERT_NE(first, nullptr);
+    // Slack: fresh before done 9900 - 10, done before fresh 4990 - 100.
+    EXPECT_EQ(first->first(), fresh_planned ? fresh : done) << fresh_planned;
+  }
 }
 
 TEST(ResourceScheduler, ParamFilteredUsageAppliesOnlyToMatchingArguments) {

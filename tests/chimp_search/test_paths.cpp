@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "chimp/meta/move_duration.hpp"
+
 namespace sc::test {
 
 std::string read_text(const std::string& path) {
@@ -27,6 +29,15 @@ std::string replace_once(std::string text, const std::string& from, const std::s
   EXPECT_NE(at, std::string::npos) << "'" << from << "' not found";
   if (at != std::string::npos) text.replace(at, from.size(), to);
   return text;
+}
+
+chimp::search::PlannerOptions race_thesis_options(bool guess_ordering) {
+  chimp::search::PlannerOptions o;
+  o.htn_unification = true;
+  o.guess_ordering = guess_ordering;
+  o.move_durations = chimp::meta::MoveDurationTable::load(kOracle + "/move_duration_lookup.tsv");
+  o.limits.time_seconds = 60;
+  return o;
 }
 
 }  // namespace sc::test

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <string>
 
+#include "chimp/search/planner.hpp"
+
 namespace sc::test {
 
 inline const std::string kShared = SHOPCHIMP_SHARED_DIR;
@@ -18,5 +20,8 @@ std::string read_text(const std::string& path);
 std::string write_temp(const std::string& name, const std::string& text);
 // `text` with the first occurrence of `from` replaced by `to` (fails the test if absent).
 std::string replace_once(std::string text, const std::string& from, const std::string& to);
+// The thesis's RACE configuration (unification, move-duration table; guess-ordering as
+// given), with a 60 s limit.
+chimp::search::PlannerOptions race_thesis_options(bool guess_ordering);
 
 }  // namespace sc::test
