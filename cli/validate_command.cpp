@@ -22,6 +22,7 @@
 #include "shop/engine/planner.hpp"
 #include "support/diagnostic.hpp"
 #include "support/limits.hpp"
+#include "translators/plan_mapping.hpp"
 
 namespace sc::cli {
 namespace {
@@ -88,6 +89,9 @@ int run(const ValidateOptions& o) {
 
   plan::PlanFormat format = plan::PlanFormat::Shop;
   plan::Plan plan = plan::load_plan_file(o.plan_file, o.which, &format);
+  // A CHIMP plan of a translated domain: its negation-check helpers and the arguments the
+  // translation appended to operator heads are not SHOP2's (translators/plan_mapping.hpp).
+  if (plan.planner == "chimp") plan = translators::to_shop_plan(plan, domain);
   // The IPC format writes operator names without their '!' and leaves out SHOP's internal
   // !! operators (plan/ipc_writer.hpp).
   const bool internal_steps = format != plan::PlanFormat::Ipc;

@@ -159,11 +159,13 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s) {
     if (s.before) body += fmt::format("  (Constraint Before(s{},s{}))\n", a + 1, b + 1);
   }
   for (const auto& [x, y] : s.clause.different) body += fmt::format("  (VarDifferent {} {})\n", terms.term(x), terms.term(y));
+  // One usage per line: an exclusion the clause states twice (alternatives merged into one
+  // schema often repeat one) would otherwise use the capacity twice and never fit.
   std::vector<std::string> usage;
-  for (const Exclusion& e : s.clause.exclusions) {
-    auto lines = exclusion_lines(s, e);
-    usage.insert(usage.end(), lines.begin(), lines.end());
-  }
+  std::set<std::string> seen_usage;
+  for (const Exclusion& e : s.clause.exclusions)
+    for (std::string& l : exclusion_lines(s, e))
+      if (seen_usage.insert(l).second) usage.push_back(std::move(l));
   // Exclusions are overlaps in time: the task must last, or it would overlap nothing, and
   // its duration must be bounded (CHIMP's resource scheduler takes a task that may last to
   // the horizon as lasting to it, and would see it overlap every later fluent).

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "lisp/printer.hpp"
 #include "translators/shop_terms.hpp"
@@ -232,7 +233,7 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call
     std::vector<Value> earlier;  // SHOP's cut: branch k only when branches < k fail
     for (const shop::Branch& b : ax->branches) {
       Conj prefix = unify;
-      for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc});
+      for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc, true});
       for (Conj& c : flatten(rename(b.precondition, names), b.loc.known() ? b.loc : loc)) {
         Conj full = prefix;
         full.insert(full.end(), c.begin(), c.end());
@@ -247,6 +248,18 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call
 }
 
 // ---------------------------------------------------------------- resolve
+
+bool ConditionCompiler::class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const {
+  for (size_t k = 0; k < analysis_.kinds().size(); ++k) {
+    if (k == kind) continue;
+    const RecordKind& other = analysis_.kinds()[k];
+    auto s = other.slot_index(slot);
+    if (!s) continue;
+    auto cc = other.class_constant.find(*s);
+    if (cc != other.class_constant.end() && cc->second == constant) return true;
+  }
+  return false;
+}
 
 namespace {
 
@@ -366,8 +379,12 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
           if (!(arg(a[p], binding) == Arg{true, v})) continue;
           auto s = kind.slot_index({predicate_text(conj[i].form), p + 1, a.size()});
           auto cc = s ? kind.class_constant.find(*s) : kind.class_constant.end();
-          if (cc == kind.class_constant.end()) continue;
           Arg cls = arg(a[0], binding);
+          if (cc == kind.class_constant.end()) {
+            // A class constant that names another kind, (Instance Holding ?h), is that kind's.
+            if (s && p == 1 && !cls.variable && class_of_other_kind(k, kind.slots[*s], cls.text)) ok = false;
+            continue;
+          }
           if (!cls.variable && cls.text != cc->second) ok = false;
           if (cls.variable) o.equal.emplace_back(cls, Arg{false, cc->second});
         }
@@ -587,6 +604,7 @@ std::vector<Clause> ConditionCompiler::negate_conj(const Conj& conj, SourceLoc l
   std::vector<Clause> out;
   Conj rest;
   for (const Literal& l : conj) {
+    if (l.cut) continue;  // implied: negate() also negates the earlier branch's alternative
     if (l.kind != Literal::Kind::Equal) {
       rest.push_back(l);
       continue;
@@ -631,6 +649,8 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
       return out;
     }
   }
+  if (std::any_of(conj.begin(), conj.end(), [](const Literal& l) { return l.kind == Literal::Kind::Not; }))
+    if (auto exact = negate_nested(conj, loc, bound, binding, context)) return *exact;
   // Atoms about records the context has bound: "the record's attribute differs".
   auto individual_in = [&](const Literal& l) -> std::string {
     if (l.kind != Literal::Kind::Atom) return "";
@@ -680,6 +700,163 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
     result = conjoin(result, exclude(p, loc, bound));
     if (result.empty()) break;
   }
+  return result;
+}
+
+namespace {
+
+constexpr size_t kMaxStaticSolutions = 64;
+
+}  // namespace
+
+// A conjunction with nested negations, not (P and (not B)), rewritten exactly:
+//  - parts that share no unbound variable are negated apart: not (A and B) = not A or not B;
+//  - static facts over unbound variables are solved now: one conjunct per solution;
+//  - a state-variable fluent whose key always holds one value is bound, the rest negated.
+// nullopt when none applies (the caller keeps the stricter exclusion and reports it).
+std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& conj, SourceLoc loc,
+                                                                    const std::set<std::string>& bound,
+                                                                    const Binding& binding, const Clause& context) {
+  auto free_of = [&](const Literal& l) {
+    std::vector<std::string> vars;
+    collect_variables(l.form, vars);
+    collect_variables(l.other, vars);
+    std::set<std::string> out;
+    for (const std::string& v : vars) {
+      Arg t = arg(lisp::sym(v), binding);
+      if (t.variable && !bound.count(t.text)) out.insert(t.text);
+    }
+    return out;
+  };
+  // Components of literals linked by shared unbound variables.
+  std::vector<size_t> component(conj.size());
+  for (size_t i = 0; i < conj.size(); ++i) component[i] = i;
+  std::function<size_t(size_t)> root = [&](size_t i) { return component[i] == i ? i : component[i] = root(component[i]); };
+  std::map<std::string, size_t> first_use;
+  for (size_t i = 0; i < conj.size(); ++i)
+    for (const std::string& v : free_of(conj[i])) {
+      auto [it, added] = first_use.emplace(v, i);
+      if (!added) component[root(i)] = root(it->second);
+    }
+  std::map<size_t, Conj> parts;
+  for (size_t i = 0; i < conj.size(); ++i) parts[root(i)].push_back(conj[i]);
+  if (parts.size() > 1) {
+    std::vector<Clause> out;
+    for (const auto& [r, part] : parts) {
+      auto sub = negate_rest(part, loc, bound, binding, context);
+      out.insert(out.end(), sub.begin(), sub.end());
+    }
+    return out;
+  }
+  // Static facts over unbound variables: for every solution, the rest is false.
+  Conj rest;
+  std::vector<Pattern> statics;
+  for (const Literal& l : conj) {
+    if (l.kind == Literal::Kind::Atom && !analysis_.may_change(l.form) && !free_of(l).empty()) {
+      Pattern p{predicate_text(l.form), {}, true, l.loc};
+      for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, binding));
+      statics.push_back(std::move(p));
+    } else {
+      rest.push_back(l);
+    }
+  }
+  if (!statics.empty()) {
+    auto solutions = solve_statics(statics, {});
+    if (solutions.size() > kMaxStaticSolutions) return std::nullopt;
+    if (rest.empty()) return solutions.empty() ? std::vector<Clause>{Clause{}} : std::vector<Clause>{};
+    std::vector<Clause> result{Clause{}};
+    for (const auto& solution : solutions) {
+      Binding b = binding;
+      for (const auto& [v, value] : solution) b[v] = Arg{false, value};  // constants now, not bound variables
+      result = conjoin(result, negate_rest(rest, loc, bound, b, context));
+      if (result.empty()) break;
+    }
+    return result;
+  }
+  return negate_state_variables(conj, loc, bound, binding, context);
+}
+
+// not (F(k, w) and R(w)) where exactly one fluent F(k, .) holds at every moment is
+// "F(k, w) holds and R(w) is false": the fluent is bound, its restrictions are negated, and
+// the nested negations (not B) become B.
+std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(const Conj& conj, SourceLoc loc,
+                                                                             const std::set<std::string>& bound,
+                                                                             const Binding& binding,
+                                                                             const Clause& context) {
+  Conj positive;
+  std::vector<const Literal*> nested;
+  for (const Literal& l : conj) {
+    if (l.kind == Literal::Kind::Not) nested.push_back(&l);
+    else positive.push_back(l);
+  }
+  if (positive.empty()) return std::nullopt;
+  bool unknown_key = false;
+  auto always_held = [&](const Pattern& p) {
+    if (p.is_static) return false;
+    for (size_t k = 0; k < analysis_.kinds().size(); ++k) {
+      if (analysis_.kinds()[k].name != p.predicate) continue;
+      for (const auto& sv : analysis_.state_variables()) {
+        if (sv.kind != k || sv.always_present.empty()) continue;
+        const Arg& key = p.args[sv.position - 1];
+        if (!key.variable) {
+          if (sv.always_present.count(key.text)) return true;
+          continue;
+        }
+        if (!bound.count(key.text)) continue;
+        auto known = context.values.find(key.text);
+        bool within = known != context.values.end() &&
+                      std::includes(sv.always_present.begin(), sv.always_present.end(), known->second.begin(),
+                                    known->second.end());
+        unknown_key |= !within;
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<Clause> result{Clause{}};
+  for (const Clause& c : resolve(positive, bound, binding, &context)) {
+    if (c.pre.empty() || !c.different.empty() || !c.exclusions.empty() ||
+        !std::all_of(c.pre.begin(), c.pre.end(), always_held))
+      return std::nullopt;
+    Clause held;
+    held.pre = c.pre;
+    held.individual_pre = c.individual_pre;
+    held.binding = c.binding;
+    std::vector<Clause> ways_out;  // any one makes the conjunction false
+    for (const auto& [v, set] : c.values) {
+      Clause d;
+      d.not_values[v] = set;
+      ways_out.push_back(std::move(d));
+    }
+    for (const auto& [v, set] : c.not_values) {
+      Clause d;
+      d.values[v] = set;
+      ways_out.push_back(std::move(d));
+    }
+    std::set<std::string> known = bound;
+    for (const Pattern& p : c.pre)
+      for (const std::string& v : arg_variables(p.args)) known.insert(v);
+    for (const auto& [v, i] : c.individual_pre) known.insert(v);
+    Clause ctx = context;
+    ctx.merge(held);
+    for (const Literal* n : nested)
+      for (const Conj& g : flatten(n->form, n->loc)) {
+        auto r = resolve(g, known, c.binding, &ctx);
+        ways_out.insert(ways_out.end(), r.begin(), r.end());
+      }
+    std::vector<Clause> alternatives;
+    for (const Clause& d : ways_out) {
+      Clause a = held;
+      a.merge(d);
+      alternatives.push_back(std::move(a));
+    }
+    result = conjoin(result, alternatives);
+    if (result.empty()) break;
+  }
+  if (unknown_key)
+    report_.approximated(Construct::Negation, loc,
+                         "a negated state-variable fluent is read as bound to the value its key holds; a key "
+                         "without a fluent makes the translation stricter than SHOP's");
   return result;
 }
 

@@ -52,6 +52,9 @@ class ConditionCompiler {
     lisp::Value other;  // Equal: second term
     std::set<std::string> set;  // Member: the allowed constants
     SourceLoc loc;
+    // Not: the negation of an earlier axiom branch (SHOP's cut). Under a negation of the
+    // whole disjunction it is implied by the negation of that earlier branch's alternative.
+    bool cut = false;
   };
   using Conj = std::vector<Literal>;
   // Variable -> term it was unified with (by text); constants are never keys.
@@ -67,10 +70,17 @@ class ConditionCompiler {
                                   const Binding& binding, const Clause& context);
   std::vector<Clause> negate_rest(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
                                   const Binding& binding, const Clause& context);
+  std::optional<std::vector<Clause>> negate_nested(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                                   const Binding& binding, const Clause& context);
+  std::optional<std::vector<Clause>> negate_state_variables(const Conj& conj, SourceLoc loc,
+                                                            const std::set<std::string>& bound, const Binding& binding,
+                                                            const Clause& context);
   std::vector<Clause> exclude(const Clause& positive, SourceLoc loc, const std::set<std::string>& bound);
   std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
                                         const std::set<std::string>& bound, const Clause& context);
 
+  // True when `constant`, at `slot`, is the class constant of a kind other than `kind`.
+  bool class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const;
   Arg arg(lisp::Value term, const Binding& binding) const;
   std::string fresh(const std::string& stem);
   std::vector<std::map<std::string, std::string>> solve_statics(const std::vector<Pattern>& statics,

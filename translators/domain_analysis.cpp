@@ -436,22 +436,34 @@ void DomainAnalysis::find_state_variables() {
   }
   for (size_t k = 0; k < kinds_.size(); ++k) {
     for (size_t i = 0; i < kinds_[k].args.size(); ++i) {
-      bool key = true;
+      bool key = true, replaced = true;
       std::set<std::string> values;
       for (const InitialRecord& r : initial_records_)
         if (r.kind == k) key &= values.insert(r.args[i]).second;
+      std::set<std::string> initial = values;
+      auto same_key = [i](const std::vector<std::vector<std::string>>& records, const std::vector<std::string>& r) {
+        return std::any_of(records.begin(), records.end(),
+                           [&](const auto& d) { return d.size() == r.size() && d[i] == r[i]; });
+      };
       for (const auto& effects : per_operator) {
         auto it = effects.find(k);
         if (it == effects.end()) continue;
         for (const auto& added : it->second.added) {
-          key &= std::any_of(it->second.deleted.begin(), it->second.deleted.end(),
-                             [&](const auto& d) { return d.size() == added.size() && d[i] == added[i]; });
+          key &= same_key(it->second.deleted, added);
           if (added[i].empty() || added[i][0] != '?') values.insert(added[i]);
         }
+        for (const auto& deleted : it->second.deleted) replaced &= same_key(it->second.added, deleted);
       }
-      if (key && !values.empty()) state_variables_.push_back({k, i + 1, values});
+      if (key && !values.empty())
+        state_variables_.push_back({k, i + 1, values, replaced ? initial : std::set<std::string>{}});
     }
   }
+}
+
+const DomainAnalysis::StateVariableKey* DomainAnalysis::state_variable(size_t kind, size_t position) const {
+  for (const StateVariableKey& sv : state_variables_)
+    if (sv.kind == kind && sv.position == position) return &sv;
+  return nullptr;
 }
 
 bool DomainAnalysis::may_change(Value atom) const {

@@ -88,7 +88,12 @@ class DomainAnalysis {
     size_t kind = 0;
     size_t position = 1;
     std::set<std::string> values;
+    // Keys that hold a record at every moment: the initial records' keys, when every
+    // operator that deletes a record of the kind adds one with the same key (empty if not).
+    std::set<std::string> always_present;
   };
+  // The state variable of a kind keyed at `position`, or nullptr.
+  [[nodiscard]] const StateVariableKey* state_variable(size_t kind, size_t position) const;
   [[nodiscard]] const std::vector<StateVariableKey>& state_variables() const { return state_variables_; }
 
   // Plain atoms: an atom that unifies with some plain effect pattern may change.

@@ -197,3 +197,55 @@ TEST(TranslateConstructs, LispTestsAreReportedWithTheirLocation) {
 }
 
 }  // namespace
+
+// Nested negations over a state variable (one posture record per arm, always present):
+// "every arm is safe", with "safe" an axiom of two branches (the second carries the
+// negation of the first), is "each arm's posture is Tucked, or else Carry".
+const char* kPostures = R"(
+(defdomain postures (
+  (:- (new_name ?n ?a ?b) ((assign ?n (intern (format nil "~A~A" '?a '?b)))))
+  (:- (posture ?arm ?class) ((HasPosture ?arm ?p) (Instance ?class ?p)))
+  (:- (safe ?arm) ((posture ?arm Tucked)) ((posture ?arm Carry)))
+  (:operator (!set ?arm ?class)
+    ((Arm ?arm) (eval (member '?class '(Tucked Carry Side)))
+     (HasPosture ?arm ?old) (Instance ?oc ?old) (new_name ?new ?class ?arm))
+    ((HasPosture ?arm ?old) (Instance ?oc ?old))
+    ((HasPosture ?arm ?new) (Instance ?class ?new)))
+  (:operator (!drive) ((forall (?arm) ((Arm ?arm)) ((safe ?arm)))) () ((Driven)))
+  (:method (prepare)
+    already ((not ((Arm ?a) (not (safe ?a))))) ()
+    fix () ((!set left Tucked) (!set right Tucked)))))
+(defproblem carry postures
+  ((Arm left) (Arm right) (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Carry pr))
+  (:ordered (prepare) (!drive)))
+(defproblem side postures
+  ((Arm left) (Arm right) (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Side pr))
+  (:ordered (prepare) (!drive)))
+(defproblem stuck postures
+  ((Arm left) (Arm right) (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Side pr))
+  (:ordered (!drive)))
+)";
+
+TEST(TranslateConstructs, NestedNegationsOverStateVariablesAreExact) {
+  const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
+      {"CARRY", {"!DRIVE"}}, {"SIDE", {"!SET", "!SET", "!DRIVE"}}, {"STUCK", {}}};
+  for (const auto& [problem, steps] : expected) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "postures", kPostures, problem);
+    EXPECT_EQ(count(t.result.summary, "NOT EXACT"), 0u) << t.result.summary;
+    for (const std::string& w : t.result.warnings) EXPECT_EQ(w.find("nested negation"), std::string::npos) << w;
+    auto plan = sc::testing::chimp_plan(t);
+    if (steps.empty()) {
+      EXPECT_FALSE(sc::testing::shop_plan_length(t).has_value());
+      EXPECT_FALSE(plan.has_value()) << "SHOP2 has no plan: CHIMP must not find one";
+      continue;
+    }
+    ASSERT_TRUE(plan.has_value());
+    std::vector<std::string> names;
+    for (const auto& a : plan->actions) names.push_back(a.name);
+    EXPECT_EQ(names, steps);
+    EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+    EXPECT_EQ(sc::testing::shop_plan_length(t), steps.size());
+  }
+}
