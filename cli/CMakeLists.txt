@@ -4,7 +4,6 @@ add_executable(shopchimp
   compare_pipelines.cpp
   generate_command.cpp
   main.cpp
-  output_file.cpp
   parallelize_command.cpp
   plan_actions.cpp
   shop_command.cpp

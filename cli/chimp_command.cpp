@@ -9,12 +9,12 @@
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "cli/commands.hpp"
-#include "cli/output_file.hpp"
 #include "plan/dot_tree.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json_writer.hpp"
 #include "plan/plan_text.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 
 namespace sc::cli {
 namespace {

@@ -14,13 +14,13 @@
 
 #include "cli/commands.hpp"
 #include "cli/compare_pipelines.hpp"
-#include "cli/output_file.hpp"
 #include "cli/shop_session.hpp"
 #include "evaluation/campaign.hpp"
 #include "evaluation/result_record.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 
 namespace sc::cli {
 

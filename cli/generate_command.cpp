@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "cli/commands.hpp"
-#include "cli/output_file.hpp"
 #include "generators/dwr_problem.hpp"
 #include "generators/race_problem.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 
 namespace sc::cli {
 namespace {

@@ -13,7 +13,6 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "cli/output_file.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/value.hpp"
 #include "plan/execution_model.hpp"
@@ -26,6 +25,7 @@
 #include "plan/schedule.hpp"
 #include "shop/causal/order_check.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 
 namespace sc::cli {
 

@@ -10,9 +10,9 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "cli/output_file.hpp"
 #include "cli/shop_session.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 #include "translators/shop_to_chimp.hpp"
 
 namespace sc::cli {
@@ -51,8 +51,7 @@ int run(const TranslateOptions& o) {
     fmt::print(stderr, "error: --strict: the translation is not exact; no files written\n");
     return kBadInput;
   }
-  write_file(o.output + ".ddl", result.domain_text);
-  write_file(o.output + ".pdl", result.problem_text);
+  write_files({{o.output + ".ddl", result.domain_text}, {o.output + ".pdl", result.problem_text}});
   if (!o.quiet) fmt::print("wrote {0}.ddl and {0}.pdl\n", o.output);
   return kPlanFound;
 }

@@ -18,6 +18,7 @@
 #include "plan/gantt_svg.hpp"
 #include "plan/json_writer.hpp"
 #include "support/diagnostic.hpp"
+#include "support/output_file.hpp"
 
 namespace sc::evaluation {
 
@@ -28,21 +29,9 @@ namespace {
 constexpr const char* kCampaignFile = "campaign.tsv";
 constexpr const char* kRecordFile = "result.tsv";
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw Error(fmt::format("cannot write {}", path.string()));
-}
-
-// Written under a temporary name and renamed: a reader (or a resumed run) sees the old file
-// or the whole new one, never half of it.
-void write_atomically(const fs::path& path, const std::string& text) {
-  fs::path partial = path;
-  partial += ".partial";
-  write_text(partial, text);
-  fs::rename(partial, path);
-}
+// Every file is written under a temporary name and renamed (support/output_file.hpp): a
+// reader (or a resumed run) sees the old file or the whole new one, never half of it.
+void write_text(const fs::path& path, const std::string& text) { write_file(path.string(), text); }
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -57,7 +46,7 @@ void claim_folder(const fs::path& out, const std::string& description) {
   fs::create_directories(out / "problems");
   fs::path file = out / kCampaignFile;
   if (!fs::exists(file)) {
-    write_atomically(file, description);
+    write_text(file, description);
     return;
   }
   if (read_text(file) != description)
@@ -89,7 +78,7 @@ void store_problem(const fs::path& dir, const ProblemResult& result) {
     }
   }
   write_text(dir / "gantt.svg", plan::gantt_comparison_svg(plans, result.problem));
-  write_atomically(dir / kRecordFile, record_text(make_record(result)));
+  write_text(dir / kRecordFile, record_text(make_record(result)));
 }
 
 std::string outcome_summary(const ProblemRecord& record) {
@@ -189,7 +178,7 @@ CampaignRun run_campaign(const std::vector<ProblemEntry>& problems, Pipelines& p
     ++run.planned;
     progress.finish(entry->name, summary);
     // Kept current so an interrupted campaign still leaves a usable table.
-    write_atomically(out / "results.csv", results_csv(finished_records(out, description.problems)));
+    write_text(out / "results.csv", results_csv(finished_records(out, description.problems)));
   }
   progress.close();
   write_campaign_outputs(options.out);
@@ -209,9 +198,9 @@ void write_campaign_outputs(const std::string& dir) {
     input.gantt[record.problem] = fs::exists(svg) ? read_text(svg) : std::string();
     input.plan_files[record.problem] = (fs::path("problems") / file_stem(record.problem)).string();
   }
-  write_atomically(out / "results.csv", results_csv(input.records));
-  write_atomically(out / "report.md", report_markdown(input));
-  write_atomically(out / "report.html", report_html(input));
+  write_text(out / "results.csv", results_csv(input.records));
+  write_text(out / "report.md", report_markdown(input));
+  write_text(out / "report.html", report_html(input));
 }
 
 std::vector<std::string> merge_campaigns(const std::vector<std::string>& shards, const std::string& out) {
@@ -245,9 +234,9 @@ std::vector<std::string> merge_campaigns(const std::vector<std::string>& shards,
       fs::create_directories(to);
       for (const auto& file : fs::directory_iterator(from))
         if (file.path().filename() != kRecordFile)
-          fs::copy_file(file.path(), to / file.path().filename(), fs::copy_options::overwrite_existing);
+          write_text(to / file.path().filename(), read_text(file.path()));
       // The record last: the problem counts as finished only once its plans are there.
-      write_atomically(to / kRecordFile, read_text(from / kRecordFile));
+      write_text(to / kRecordFile, read_text(from / kRecordFile));
       found = true;
       break;
     }

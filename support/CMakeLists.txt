@@ -1,2 +1,2 @@
-shopchimp_library(sc_support source.cpp diagnostic.cpp limits.cpp stack.cpp)
+shopchimp_library(sc_support source.cpp diagnostic.cpp limits.cpp output_file.cpp stack.cpp)
 target_link_libraries(sc_support PUBLIC fmt::fmt)
