@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <bit>
 #include <charconv>
 #include <cmath>
+#include <vector>
 
 #include "lisp/list_walk.hpp"
 #include "support/stack.hpp"
@@ -148,7 +150,11 @@ void print_array(std::string& out, const Vector& vec, size_t axis, size_t offset
 std::string format_single(float f) { return format_float(f, 'e', false); }
 std::string format_double(double d) { return format_float(d, 'd', true); }
 
-void print_to(std::string& out, Value v, PrintStyle style) {
+namespace {
+
+// Everything but conses and one-dimensional vectors: their printed form needs no walk into
+// other values (multi-dimensional arrays recurse per axis, a depth their rank bounds).
+void print_leaf(std::string& out, Value v, PrintStyle style) {
   switch (v.tag()) {
     case Tag::Symbol: print_symbol(out, v.as_symbol(), style); return;
     case Tag::Fixnum: out += std::to_string(v.as_fixnum()); return;
@@ -156,34 +162,10 @@ void print_to(std::string& out, Value v, PrintStyle style) {
     case Tag::Object: break;
   }
   switch (v.as_object()->kind) {
-    case Kind::Cons: {
-      check_stack_room("printing a list");
-      const Cons& c = as_cons(v);
-      if (c.car == Value::symbol(S::QUOTE) && c.cdr.is_cons() && as_cons(c.cdr).cdr.is_nil()) {
-        out += '\'';
-        print_to(out, as_cons(c.cdr).car, style);
-        return;
-      }
-      if (c.car == Value::symbol(S::FUNCTION) && c.cdr.is_cons() && as_cons(c.cdr).cdr.is_nil()) {
-        out += "#'";
-        print_to(out, as_cons(c.cdr).car, style);
-        return;
-      }
-      out += '(';
-      bool first = true;
-      Value cell = v;
-      CdrCycleCheck cycle;
-      for (; cell.is_cons(); cell = as_cons(cell).cdr) {
-        if (cycle.seen(cell)) circular_list_error("printing a list");
-        if (!first) out += ' ';
-        first = false;
-        print_to(out, as_cons(cell).car, style);
-      }
-      if (!cell.is_nil()) {
-        out += " . ";
-        print_to(out, cell, style);
-      }
-      out += ')';
+    case Kind::Cons: return;  // walked by print_to
+    case Kind::Vector: {
+      check_stack_room("printing an array");
+      print_array(out, *static_cast<const Vector*>(v.as_object()), 0, 0, style);
       return;
     }
     case Kind::String:
@@ -200,23 +182,6 @@ void print_to(std::string& out, Value v, PrintStyle style) {
       return;
     case Kind::Double: out += format_double(as_double(v)); return;
     case Kind::Ratio: out += fmt::format("{}/{}", as_ratio(v).num, as_ratio(v).den); return;
-    case Kind::Vector: {
-      check_stack_room("printing a vector");
-      const Vector& vec = *static_cast<const Vector*>(v.as_object());
-      if (vec.dimensions.size() > 1) {
-        print_array(out, vec, 0, 0, style);
-        return;
-      }
-      out += "#(";
-      bool first = true;
-      for (Value item : vec.items) {
-        if (!first) out += ' ';
-        first = false;
-        print_to(out, item, style);
-      }
-      out += ')';
-      return;
-    }
     case Kind::Bignum: {
       int128 n = integer_value(v);
       bool negative = n < 0;
@@ -236,6 +201,114 @@ void print_to(std::string& out, Value v, PrintStyle style) {
       print_symbol(out, static_cast<const Function*>(v.as_object())->name, style);
       out += '>';
       return;
+  }
+}
+
+// (QUOTE x) and (FUNCTION x) print as 'x and #'x; returns the prefix or nullptr.
+const char* reader_macro_prefix(const Cons& c) {
+  if (!c.cdr.is_cons() || !as_cons(c.cdr).cdr.is_nil()) return nullptr;
+  if (c.car == Value::symbol(S::QUOTE)) return "'";
+  if (c.car == Value::symbol(S::FUNCTION)) return "#'";
+  return nullptr;
+}
+
+const Vector* flat_vector(Value v) {
+  if (!v.is_object() || v.as_object()->kind != Kind::Vector) return nullptr;
+  const auto* vec = static_cast<const Vector*>(v.as_object());
+  return vec->dimensions.size() > 1 ? nullptr : vec;
+}
+
+// A list or vector whose opening is printed and whose rest is still to come.
+struct OpenContainer {
+  Value opened;              // the list or vector as it was opened
+  Value cell;                // list: the cons whose car was printed last
+  const Vector* vector;      // nullptr for a list
+  size_t next_item = 0;      // vector: index of the next item
+  bool dotted_tail = false;  // list: the tail after " . " is being printed
+  CdrCycleCheck cycle;
+};
+
+// A container that contains itself through cars or items makes the walk descend forever, and
+// from the first repeat on the open containers repeat with some period p. Comparing each
+// newly opened container with the one open at depth 2^k - 1 (Brent's scheme along the
+// stack) finds the repeat within about twice the depth where it starts, at one comparison
+// per opening.
+void check_not_open_inside_itself(const std::vector<OpenContainer>& open, Value container) {
+  if (open.empty()) return;
+  size_t anchor = std::bit_floor(open.size()) - 1;
+  if (open[anchor].opened == container) circular_list_error("printing a list");
+}
+
+}  // namespace
+
+// Iterative, with an explicit stack of open lists and vectors: data nested a million deep
+// prints like any other (a recursive walk would need a stack frame per level).
+void print_to(std::string& out, Value v, PrintStyle style) {
+  std::vector<OpenContainer> open;
+  for (;;) {
+    // Print the opening of v (or all of it, if it is a leaf).
+    CdrCycleCheck prefixes;  // 'x may quote itself: (setf (cadr x) x)
+    while (v.is_cons()) {
+      const Cons& c = as_cons(v);
+      const char* prefix = reader_macro_prefix(c);
+      if (prefix == nullptr) break;
+      if (prefixes.seen(v)) circular_list_error("printing a list");
+      out += prefix;
+      v = as_cons(c.cdr).car;
+    }
+    if (v.is_cons()) {
+      check_not_open_inside_itself(open, v);
+      out += '(';
+      open.push_back({v, v, nullptr, 0, false, {}});
+      if (open.back().cycle.seen(v)) circular_list_error("printing a list");
+      v = as_cons(v).car;
+      continue;
+    }
+    if (const Vector* vec = flat_vector(v); vec != nullptr && !vec->items.empty()) {
+      check_not_open_inside_itself(open, v);
+      out += "#(";
+      open.push_back({v, v, vec, 1, false, {}});
+      v = vec->items[0];
+      continue;
+    }
+    if (const Vector* vec = flat_vector(v); vec != nullptr) {
+      out += "#()";
+    } else {
+      print_leaf(out, v, style);
+    }
+    // Close what is complete; continue with the next element of the innermost open one.
+    bool descended = false;
+    while (!open.empty() && !descended) {
+      OpenContainer& top = open.back();
+      if (top.vector != nullptr) {
+        if (top.next_item < top.vector->items.size()) {
+          out += ' ';
+          v = top.vector->items[top.next_item++];
+          descended = true;
+          continue;
+        }
+      } else if (!top.dotted_tail) {
+        Value rest = as_cons(top.cell).cdr;
+        if (rest.is_cons()) {
+          if (top.cycle.seen(rest)) circular_list_error("printing a list");
+          out += ' ';
+          top.cell = rest;
+          v = as_cons(rest).car;
+          descended = true;
+          continue;
+        }
+        if (!rest.is_nil()) {
+          out += " . ";
+          top.dotted_tail = true;
+          v = rest;
+          descended = true;
+          continue;
+        }
+      }
+      out += ')';
+      open.pop_back();
+    }
+    if (!descended) return;
   }
 }
 

@@ -3,6 +3,8 @@
 // Each is an sc::Error naming what went wrong, and the interpreter stays usable.
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include "eval_helpers.hpp"
 
 using sc::lisp::Interpreter;
@@ -33,8 +35,8 @@ constexpr const char* kDeepList = "(defun deep (n) (let ((x nil)) (dotimes (i n)
 TEST(LispRobustness, DeepDataIsAnErrorNotACrash) {
   Interpreter in;
   eval_text(in, kDeepList);
-  EXPECT_NE(eval_error(in, "(prin1-to-string (deep 1000000))").find("printing a list: data nested too deeply for the stack"),
-            std::string::npos);
+  // Printing walks with an explicit stack: any depth prints, n levels as n parentheses each side.
+  EXPECT_EQ(eval_text(in, "(length (prin1-to-string (deep 1000000)))"), "2000003");
   EXPECT_NE(eval_error(in, "(equal (deep 1000000) (deep 1000000))").find("EQUAL: data nested too deeply"), std::string::npos);
   EXPECT_NE(eval_error(in, "(equalp (deep 1000000) (deep 1000000))").find("EQUALP: data nested too deeply"), std::string::npos);
   EXPECT_NE(eval_error(in, "(let ((h (make-hash-table :test 'equalp))) (setf (gethash (deep 1000000) h) 1))")
@@ -58,6 +60,18 @@ TEST(LispRobustness, CircularListsAreErrors) {
   EXPECT_NE(eval_error(in, "(equal (ring) (ring))").find("EQUAL: the list is circular"), std::string::npos);
   EXPECT_NE(eval_error(in, "(equalp (ring) (ring))").find("EQUALP: the list is circular"), std::string::npos);
   EXPECT_NE(eval_error(in, "(copy-tree (ring))").find("COPY-TREE: the list is circular"), std::string::npos);
+  // A list, vector or quotation that contains itself through its elements, not its cdrs.
+  for (const char* self_contained : {"(let ((x (list 1 2))) (setf (car x) x) x)",
+                                     "(let ((x (list 1 (list 2 3)))) (setf (car (cdr (cadr x))) x) x)",
+                                     "(let ((v (vector 1 2))) (setf (aref v 1) v) v)",
+                                     "(let ((x (list 'quote 1))) (setf (cadr x) x) x)"}) {
+    EXPECT_NE(eval_error(in, fmt::format("(prin1-to-string {})", self_contained)).find("printing a list: the list is circular"),
+              std::string::npos)
+        << self_contained;
+  }
+  // Shared but not circular structure prints each time it is reached.
+  EXPECT_EQ(eval_text(in, "(let* ((a (list 1)) (v (vector a a))) (prin1-to-string (list v a '(quote z) '(function car))))"),
+            "\"(#((1) (1)) (1) 'Z #'CAR)\"");
   EXPECT_NE(eval_error(in, "(let ((h (make-hash-table :test 'equal))) (setf (gethash (ring) h) 1))")
                 .find("hashing a list: the list is circular"),
             std::string::npos);
