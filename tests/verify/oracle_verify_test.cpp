@@ -1,11 +1,13 @@
 // Every first plan of the SHOP3 oracle (../shared/oracle/shop3, rows with status ok) must
 // verify as a decomposition of its problem with `shopchimp validate`. Two mutations of each
-// must never be accepted, and are counted as rejected (exit 1) or undecided within a 2 s
-// limit (exit 3: proving a plan invalid can need a search of every decomposition of its
-// valid prefix, see docs/validate.md): the plan without its last step (truncated), and the plan with the first
-// argument of its middle step (among the steps that have arguments) replaced by a symbol that
-// neither the domain nor the problem mentions (wrong argument), which no decomposition can
-// produce. A per-suite summary with the verification times is printed at the end.
+// must never be accepted: the plan without its last step (truncated), and the plan with the
+// first argument of its middle step (among the steps that have arguments) replaced by a
+// symbol that neither the domain nor the problem mentions (wrong argument), which no
+// decomposition can produce. Each is counted as rejected (exit 1) or undecided within
+// 50000 search nodes (exit 3): proving a plan invalid can need a search of every
+// decomposition of its valid prefix (docs/validate.md). The limit counts nodes, not
+// seconds, so the counts do not depend on the machine or its load. A per-suite summary with
+// the verification times is printed at the end.
 #include <gtest/gtest.h>
 
 #include <cctype>
@@ -25,6 +27,7 @@ namespace fs = std::filesystem;
 
 const std::string kOracle = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/shop3";
 const char* kStranger = "SHOPCHIMP-NOT-AN-OBJECT";
+const char* kMutationLimit = "--node-limit 50000";
 
 struct Tally {
   int verified = 0, total = 0, skipped = 0;
@@ -103,7 +106,7 @@ void run_suite(const std::string& suite, const fs::path& scratch) {
     ++t.truncated_total;
     auto truncated = steps;
     truncated.pop_back();
-    const Timed cut = validate(files, row, write_plan(stem + ".truncated", truncated), "--time-limit 2");
+    const Timed cut = validate(files, row, write_plan(stem + ".truncated", truncated), kMutationLimit);
     if (cut.run.exit_code == 1) ++t.truncated_rejected;
     else if (cut.run.exit_code == 3) ++t.truncated_undecided;
     else t.failures.push_back(label + " truncated: exit " + std::to_string(cut.run.exit_code) + " " + first_line(cut.run.out + cut.run.err));
@@ -116,7 +119,7 @@ void run_suite(const std::string& suite, const fs::path& scratch) {
     const size_t k = with_args[with_args.size() / 2];
     auto wrong = steps;
     replace_first_argument(wrong[k].action);
-    const Timed bad = validate(files, row, write_plan(stem + ".wrong", wrong), "--time-limit 2");
+    const Timed bad = validate(files, row, write_plan(stem + ".wrong", wrong), kMutationLimit);
     if (bad.run.exit_code == 1) ++t.wrong_rejected;
     else if (bad.run.exit_code == 3) ++t.wrong_undecided;
     else t.failures.push_back(label + " wrong argument at step " + std::to_string(k + 1) + ": exit " +
