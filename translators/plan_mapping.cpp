@@ -27,7 +27,9 @@ plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain
   for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
     plan::Action a = chimp_plan.actions[i];
     if (is_check_helper(a.name)) continue;
-    auto it = arity.find(a.name);
+    std::string upper = a.name;  // CHIMP names are read as SHOP symbols: case does not matter
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    auto it = arity.find(upper);
     if (it != arity.end() && a.args.size() > it->second) a.args.resize(it->second);
     a.task = -1;
     index[i] = static_cast<int>(out.actions.size());

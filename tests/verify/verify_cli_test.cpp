@@ -189,6 +189,24 @@ TEST(Verify, EveryLinearisationOfAPartialOrderIsChecked) {
   EXPECT_EQ(run_shopchimp("validate", {d, p, windows, "--orders", "20"}).code, 0);
 }
 
+TEST(Verify, AChimpPlanOfATranslationIsReadAsItsShop2Actions) {
+  // The translation's negation-check helper (!!NOT3) is not a SHOP2 step, and the argument
+  // it appended to an operator head (here "extra") is not a SHOP2 argument.
+  const auto dir = test_dir();
+  const std::string d = write_file(dir, "d.lisp", kDomain);
+  const std::string p = write_file(dir, "p.lisp", "(defproblem p hands () ((job)))\n");
+  std::string text = json_plan("[3, 0], [3, 1], [0, 2], [1, 2]");
+  text.replace(text.find("\"args\": [\"a\"], \"cost\": null, \"time\": {\"earliest_start\": 0"), 13, "\"args\": [\"a\", \"extra\"]");
+  const std::string helper = R"(,
+    {"id": 3, "name": "!!NOT3", "args": ["b"], "cost": null, "time": {"earliest_start": 0, "latest_start": 0, "earliest_end": 0, "latest_end": 0}, "resources": [], "task": null}
+  ])";
+  text.replace(text.find("\n  ],\n  \"precedences\""), 4, helper);
+  const std::string plan = write_file(dir, "translated.json", text);
+  const ToolRun r = run_shopchimp("validate", {d, p, plan, "--orders", "20"});
+  EXPECT_EQ(r.code, 0) << text << "\n" << r.out;
+  EXPECT_TRUE(has(r, "valid: 2 of 2 distinct orders (20 drawn, seed 1)")) << r.out;
+}
+
 TEST(Verify, AnInconsistentLinearisationIsReported) {
   const auto dir = test_dir();
   const std::string d = write_file(dir, "d.lisp", kDomain);
