@@ -649,8 +649,9 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
       return out;
     }
   }
-  if (std::any_of(conj.begin(), conj.end(), [](const Literal& l) { return l.kind == Literal::Kind::Not; }))
+  if (std::any_of(conj.begin(), conj.end(), [](const Literal& l) { return l.kind == Literal::Kind::Not; })) {
     if (auto exact = negate_nested(conj, loc, bound, binding, context)) return *exact;
+  }
   // Atoms about records the context has bound: "the record's attribute differs".
   auto individual_in = [&](const Literal& l) -> std::string {
     if (l.kind != Literal::Kind::Atom) return "";
@@ -776,9 +777,10 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
   return negate_state_variables(conj, loc, bound, binding, context);
 }
 
-// not (F(k, w) and R(w)) where exactly one fluent F(k, .) holds at every moment is
-// "F(k, w) holds and R(w) is false": the fluent is bound, its restrictions are negated, and
-// the nested negations (not B) become B.
+// not (F(k, w) and R(w)) where at most one fluent F(k, .) holds at a time (a state
+// variable keyed by k) is "no F(k, .) holds, or F(k, w) holds and R(w) is false"; when a
+// fluent is always present for k, only the second. The fluent is bound, the rest of the
+// condition negated with w known (its nested negations (not B) become B).
 std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(const Conj& conj, SourceLoc loc,
                                                                              const std::set<std::string>& bound,
                                                                              const Binding& binding,
@@ -791,66 +793,114 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
   }
   if (positive.empty()) return std::nullopt;
   bool unknown_key = false;
-  auto always_held = [&](const Pattern& p) {
-    if (p.is_static) return false;
+  // The state variable a precondition pattern reads with a known key, or nullptr.
+  auto keyed = [&](const Pattern& p) -> const DomainAnalysis::StateVariableKey* {
+    if (p.is_static) return nullptr;
     for (size_t k = 0; k < analysis_.kinds().size(); ++k) {
       if (analysis_.kinds()[k].name != p.predicate) continue;
       for (const auto& sv : analysis_.state_variables()) {
-        if (sv.kind != k || sv.always_present.empty()) continue;
+        if (sv.kind != k) continue;
         const Arg& key = p.args[sv.position - 1];
-        if (!key.variable) {
-          if (sv.always_present.count(key.text)) return true;
-          continue;
-        }
-        if (!bound.count(key.text)) continue;
-        auto known = context.values.find(key.text);
-        bool within = known != context.values.end() &&
-                      std::includes(sv.always_present.begin(), sv.always_present.end(), known->second.begin(),
-                                    known->second.end());
-        unknown_key |= !within;
-        return true;
+        if (!key.variable || bound.count(key.text)) return &sv;
       }
     }
-    return false;
+    return nullptr;
   };
+  // True when a fluent of `sv` holds for the pattern's key at every moment.
+  auto always_held = [&](const Pattern& p, const DomainAnalysis::StateVariableKey& sv) {
+    if (sv.always_present.empty()) return false;
+    const Arg& key = p.args[sv.position - 1];
+    if (!key.variable) return sv.always_present.count(key.text) != 0;
+    auto known = context.values.find(key.text);
+    bool within = known != context.values.end() &&
+                  std::includes(sv.always_present.begin(), sv.always_present.end(), known->second.begin(),
+                                known->second.end());
+    unknown_key |= !within;
+    return true;
+  };
+  const auto clauses = resolve(positive, bound, binding, &context);
+  bool any = false;
+  for (const Clause& c : clauses)
+    any |= std::any_of(c.pre.begin(), c.pre.end(), [&](const Pattern& p) { return keyed(p) != nullptr; });
+  if (!any) return std::nullopt;
   std::vector<Clause> result{Clause{}};
-  for (const Clause& c : resolve(positive, bound, binding, &context)) {
-    if (c.pre.empty() || !c.different.empty() || !c.exclusions.empty() ||
-        !std::all_of(c.pre.begin(), c.pre.end(), always_held))
-      return std::nullopt;
-    Clause held;
-    held.pre = c.pre;
-    held.individual_pre = c.individual_pre;
-    held.binding = c.binding;
+  for (const Clause& c : clauses) {
+    Clause held, rest = c;
+    rest.pre.clear();
+    rest.individual_pre.clear();
     std::vector<Clause> ways_out;  // any one makes the conjunction false
-    for (const auto& [v, set] : c.values) {
+    std::map<size_t, std::pair<bool, size_t>> moved;  // c.pre index -> (held?, new index)
+    std::set<std::string> held_values;
+    std::vector<Clause> value_tests;
+    for (size_t j = 0; j < c.pre.size(); ++j) {
+      const Pattern& p = c.pre[j];
+      const auto* sv = keyed(p);
+      if (sv == nullptr) {
+        moved[j] = {false, rest.pre.size()};
+        rest.pre.push_back(p);
+        continue;
+      }
+      moved[j] = {true, held.pre.size()};
+      // The fluent is bound with fresh variables; what the pattern required of its values
+      // (a constant, a known variable, a value shared with another argument) is a test whose
+      // failure is one way out.
+      Pattern read = p;
+      for (size_t i = 0; i < read.args.size(); ++i) {
+        if (i + 1 == sv->position) continue;
+        Arg& a = read.args[i];
+        bool test = !a.variable || bound.count(a.text) || !held_values.insert(a.text).second;
+        if (!test) continue;
+        Arg value{true, fresh("VALUE")};
+        Clause d;
+        if (!a.variable) d.not_values[value.text].insert(a.text);
+        else d.different.emplace_back(value, a);
+        value_tests.push_back(std::move(d));
+        a = value;
+      }
+      held.pre.push_back(std::move(read));
+      if (always_held(p, *sv)) continue;
+      Exclusion absent{p, {}, {}, loc};  // no fluent of this key at all
+      for (size_t i = 0; i < absent.pattern.args.size(); ++i)
+        if (i + 1 != sv->position) {
+          absent.pattern.args[i] = Arg{true, fresh("ANY")};
+          absent.free.insert(absent.pattern.args[i].text);
+        }
       Clause d;
-      d.not_values[v] = set;
+      d.exclusions.push_back(std::move(absent));
       ways_out.push_back(std::move(d));
     }
-    for (const auto& [v, set] : c.not_values) {
-      Clause d;
-      d.values[v] = set;
-      ways_out.push_back(std::move(d));
+    if (held.pre.empty()) {  // this alternative reads no state variable: exclude it as before
+      result = conjoin(result, exclude(c, loc, bound));
+      if (result.empty()) break;
+      continue;
     }
+    for (const auto& [v, i] : c.individual_pre) {
+      auto [in_held, j] = moved.at(i);
+      (in_held ? held : rest).individual_pre[v] = j;
+    }
+    held.binding = c.binding;
     std::set<std::string> known = bound;
-    for (const Pattern& p : c.pre)
+    for (const Pattern& p : held.pre)
       for (const std::string& v : arg_variables(p.args)) known.insert(v);
     for (const auto& [v, i] : c.individual_pre) known.insert(v);
+    std::vector<Clause> rest_false = value_tests;
+    if (!rest.trivial()) {
+      auto r = exclude(rest, loc, known);
+      rest_false.insert(rest_false.end(), r.begin(), r.end());
+    }
     Clause ctx = context;
     ctx.merge(held);
     for (const Literal* n : nested)
       for (const Conj& g : flatten(n->form, n->loc)) {
         auto r = resolve(g, known, c.binding, &ctx);
-        ways_out.insert(ways_out.end(), r.begin(), r.end());
+        rest_false.insert(rest_false.end(), r.begin(), r.end());
       }
-    std::vector<Clause> alternatives;
-    for (const Clause& d : ways_out) {
+    for (const Clause& d : rest_false) {
       Clause a = held;
       a.merge(d);
-      alternatives.push_back(std::move(a));
+      ways_out.push_back(std::move(a));
     }
-    result = conjoin(result, alternatives);
+    result = conjoin(result, ways_out);
     if (result.empty()) break;
   }
   if (unknown_key)
@@ -1001,9 +1051,11 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
     for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
     all = conjoin(all, one_absent);
     if (all.size() >= kMaxAlternatives) {
+      // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
       report_.approximated(Construct::Negation, loc,
-                           "a negated condition has too many static solutions: the rest are left out (the "
-                           "translation is more permissive)");
+                           "a negated condition has too many static solutions to state: it is kept as false (the "
+                           "translation is stricter than SHOP's)");
+      all.clear();
       break;
     }
   }
