@@ -169,7 +169,7 @@ int print_comparison(const std::vector<evaluation::ProblemEntry>& problems, eval
     }
     if (i > 0) fmt::print("\n");
     fmt::print("problem {} (size {}), model {} (durations in {}, shown in ms)\n", record.problem, record.size,
-               model.path, model.unit);
+               model.path, model.unit());
     fmt::print("{}", o.format == "markdown" ? markdown_table(record) : text_table(record));
     for (const auto& r : record.rows)
       if (r.status == "ok" && !r.detail.empty()) fmt::print("  {}: {}\n", r.pipeline, r.detail);
@@ -222,7 +222,7 @@ int run(const CompareOptions& o) {
   campaign.isolate = true;
   if (!o.shard.empty()) campaign.shard = evaluation::parse_shard(o.shard);
   campaign.settings = {{"model", model.path},
-                       {"time unit of the model", model.unit},
+                       {"time unit of the model", model.unit()},
                        {"time limit per pipeline", o.limits.time_seconds > 0 ? fmt::format("{} s", o.limits.time_seconds) : "none"},
                        {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"}};
   size_t in_shard = 0;
@@ -244,8 +244,7 @@ void add_compare_command(CLI::App& app) {
       "hand-written domain; one problem as a table, or a campaign with --out");
   command->add_option("files", o->files, "SHOP files loaded in order: domain, helpers, problems");
   command->add_option("--model", o->model,
-                      "execution model: operator -> resources and durations (today the post-pass map format, "
-                      "durations in seconds; see `parallelize --help`)");
+                      "execution model: resources and durations of every operator (docs/execution-model.md)");
   command->add_option("--problem", o->problems, "problem(s) to plan (read like Lisp symbols)");
   command->add_flag("--all-problems", o->all_problems, "plan every problem the files define");
   command->add_option("--manifest", o->manifest,

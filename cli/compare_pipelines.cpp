@@ -13,9 +13,11 @@
 #include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/printer.hpp"
-#include "parsers/lisp_reader.hpp"
+#include "plan/partial_order.hpp"
 #include "plan/postpass.hpp"
 #include "plan/schedule.hpp"
+#include "shop/causal/order_check.hpp"
+#include "shop/causal/plan_replayer.hpp"
 #include "support/diagnostic.hpp"
 #include "translators/plan_mapping.hpp"
 #include "translators/shop_to_chimp.hpp"
@@ -23,10 +25,11 @@
 namespace sc::cli {
 
 TimingModel TimingModel::load(const std::string& path) {
-  TimingModel model;
-  model.path = path;
-  model.map = plan::ResourceMap::load(path);
-  return model;
+  TimingModel timing{path, plan::ExecutionModel::load(path)};
+  if (timing.ms_per_unit() <= 0)
+    throw Error(fmt::format("{}: compare puts every makespan in ms: give the model's unit with its ms, e.g. `unit s 1000`",
+                            path));
+  return timing;
 }
 
 namespace {
@@ -40,30 +43,37 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Runs `body`, turning what stops a planner into the result's outcome.
+// Runs `body`, turning what stops a planner into the result's outcome. A pipeline stopped
+// by a limit or an error is charged the time it actually ran (plus `earlier_ms`, the SHOP2
+// planning a post-pass builds on), not 0.
 template <typename Body>
-void guarded(PipelineResult& result, Body&& body) {
+void guarded(PipelineResult& result, Body&& body, double earlier_ms = 0) {
+  auto start = Clock::now();
+  auto stopped = [&](Outcome outcome, std::string why) {
+    result.outcome = outcome;
+    result.detail = std::move(why);
+    result.planning_ms = earlier_ms + ms_since(start);
+  };
   try {
     body();
   } catch (const LimitReached& e) {
-    result.outcome = Outcome::Limit;
-    result.detail = e.what();
+    stopped(Outcome::Limit, e.what());
   } catch (const std::bad_alloc&) {
-    result.outcome = Outcome::Limit;
-    result.detail = "out of memory";
+    stopped(Outcome::Limit, "out of memory");
   } catch (const Error& e) {
-    result.outcome = Outcome::Error;
-    result.detail = e.render();
+    stopped(Outcome::Error, e.render());
   }
   if (result.outcome != Outcome::Plan) result.plan.reset();
 }
 
-PipelineResult unavailable(const std::string& name, const std::string& why) {
-  PipelineResult r;
-  r.pipeline = name;
-  r.outcome = Outcome::Unavailable;
-  r.detail = why;
-  return r;
+// The replay checks of a partial order (post-passed or CHIMP's) as a result's detail.
+std::string describe(const shop::OrderCheck& check) {
+  std::string out = check.earliest_start_replays
+                        ? "its earliest-start order replays in SHOP2"
+                        : "its earliest-start order fails SHOP2 replay: " + check.earliest_start_failure;
+  out += fmt::format("; {} of {} random linearisations fail replay", check.failing, check.samples);
+  if (check.failing > 0) out += " (e.g. " + check.example_failure + ")";
+  return out;
 }
 
 // Top-level tasks, looking into (:ordered ...) / (:unordered ...) groups.
@@ -76,17 +86,6 @@ size_t task_count(lisp::Value tasks) {
     n += group ? task_count(lisp::cdr(item)) : 1;
   }
   return n;
-}
-
-// Action indices in earliest-start order (ties: plan order): the order a post-passed or
-// CHIMP plan is executed in when every action starts as early as it can.
-std::vector<size_t> earliest_start_order(const plan::Plan& plan) {
-  std::vector<size_t> order(plan.actions.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
-    return plan.actions[a].time->earliest_start < plan.actions[b].time->earliest_start;
-  });
-  return order;
 }
 
 // One problem's SHOP2 side: the session, SHOP2's plan (planned once for the three SHOP
@@ -122,88 +121,77 @@ class ShopProblem {
         r.detail = "SHOP2 finds no plan";
         return;
       }
-      plan::Plan p = to_plan_model(result_.plans.front(), name());
-      const TimingModel& model = *settings_.model;
-      for (auto& a : p.actions) a.resources = model.map.resources_of(a);
-      plan::schedule_serially(p, [&](const plan::Action& a) { return model.map.duration_of(a); });
-      p.time_unit = model.unit;
-      plan::scale_times(p, model.ms_per_unit, "ms");
-      r.plan = std::move(p);
+      bare_ = to_plan_model(result_.plans.front(), name());
+      plan::Plan p = *bare_;
+      plan::schedule_serially(p, settings_.model->model);
+      replayer_ = std::make_unique<shop::PlanReplayer>(*domain_, *problem_, session_.interpreter, p, settings_.limits);
+      std::vector<int> order(p.actions.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::string why;
+      bool replays = replayer_->replays(order, &why);
+      r.valid = replays ? Validity::Yes : Validity::No;
+      r.detail = replays ? "SHOP2's plan replays in SHOP2" : "SHOP2's plan fails replay: " + why;
+      r.plan = in_ms(std::move(p));
       r.outcome = Outcome::Plan;
-      judge(r, steps(), "SHOP2's plan");
     });
     shop_ms_ = r.planning_ms;
-    serial_ = r.plan;
+    if (!r.plan) bare_.reset();
     return r;
   }
 
-  // The serial plan after the resource-only post-pass.
+  // The serial plan after the resource-only post-pass (the thesis's).
   PipelineResult resource_postpass() {
-    PipelineResult r;
-    r.pipeline = "shop+postpass";
-    if (!serial_) return no_shop_plan(r);
-    guarded(r, [&] {
-      auto start = Clock::now();
-      plan::Plan input = *serial_;
-      input.actions.clear();
-      for (const auto& a : serial_->actions) {
-        plan::Action bare = a;
-        bare.time.reset();
-        input.actions.push_back(std::move(bare));
-      }
-      input.precedences.clear();
-      plan::PostpassResult pass = plan::parallelize(input, settings_.model->map);
-      r.planning_ms = shop_ms_ + ms_since(start);
-      pass.plan.time_unit = settings_.model->unit;
-      plan::scale_times(pass.plan, settings_.model->ms_per_unit, "ms");
-      r.plan = std::move(pass.plan);
-      r.outcome = Outcome::Plan;
-      std::vector<lisp::Value> order;
-      for (size_t i : earliest_start_order(*r.plan)) order.push_back(steps()[i]);
-      judge(r, order, "its earliest-start order");
-    });
-    return r;
+    return postpass("shop+postpass", [&] { return plan::parallelize(*bare_, settings_.model->model); });
   }
 
-  // Replays actions given as printed plan actions (CHIMP's) in SHOP2.
-  void judge_printed(PipelineResult& r, const plan::Plan& plan, const std::string& what) {
-    std::string text;
-    for (size_t i : earliest_start_order(plan)) {
-      const plan::Action& a = plan.actions[i];
-      text += "(" + a.name;
-      for (const auto& arg : a.args) text += " " + arg;
-      text += ")\n";
-    }
-    std::vector<lisp::Value> actions;
-    for (const auto& form : parsers::read_lisp_string("<" + r.pipeline + " plan>", text)) actions.push_back(form.value);
-    judge(r, actions, what);
+  // The serial plan after the causally safe post-pass.
+  PipelineResult causal_postpass() {
+    return postpass("shop+causal", [&] {
+      return shop::causal_postpass(*replayer_, *domain_, *bare_, settings_.model->model).result;
+    });
+  }
+
+  // Replays a plan of another planner (CHIMP's, its actions as SHOP2 ground operators) in
+  // SHOP2: its earliest-start order and random linearisations of its precedences.
+  [[nodiscard]] shop::OrderCheck replay_check(const plan::Plan& plan) {
+    shop::PlanReplayer replayer(*domain_, *problem_, session_.interpreter, plan, settings_.limits);
+    return shop::check_order(replayer, plan, kLinearisationSamples, kLinearisationSeed);
   }
 
  private:
-  [[nodiscard]] std::vector<lisp::Value> steps() const {
-    std::vector<lisp::Value> out;
-    for (const auto& s : result_.plans.front().steps) out.push_back(s.action);
-    return out;
+  plan::Plan in_ms(plan::Plan p) const {
+    plan::scale_times(p, settings_.model->ms_per_unit(), "ms");
+    return p;
+  }
+
+  // A post-pass of SHOP2's plan: valid when its earliest-start order replays and, for the
+  // causal one (whose promise this is), every sampled linearisation replays too.
+  template <typename Pass>
+  PipelineResult postpass(const std::string& name, Pass&& pass) {
+    PipelineResult r;
+    r.pipeline = name;
+    if (!bare_ || !replayer_) return no_shop_plan(r);
+    guarded(
+        r,
+        [&] {
+          auto start = Clock::now();
+          plan::PostpassResult result = pass();
+          r.planning_ms = shop_ms_ + ms_since(start);
+          shop::OrderCheck check = shop::check_order(*replayer_, result.plan, kLinearisationSamples, kLinearisationSeed);
+          bool all = check.failing == 0;
+          r.valid = check.earliest_start_replays && (all || name != "shop+causal") ? Validity::Yes : Validity::No;
+          r.detail = describe(check);
+          r.plan = in_ms(std::move(result.plan));
+          r.outcome = Outcome::Plan;
+        },
+        shop_ms_);
+    return r;
   }
 
   PipelineResult& no_shop_plan(PipelineResult& r) const {
     r.outcome = Outcome::NoPlan;
     r.detail = "no SHOP2 plan to post-pass";
     return r;
-  }
-
-  // valid = the actions replay in SHOP2 from the initial state.
-  void judge(PipelineResult& r, const std::vector<lisp::Value>& actions, const std::string& what) {
-    shop::ReplayResult replay = planner_->replay(*problem_, actions, settings_.limits);
-    if (replay.ok) {
-      if (r.valid != Validity::No) r.valid = Validity::Yes;
-      r.detail = what + " replays in SHOP2";
-      return;
-    }
-    r.valid = Validity::No;
-    r.detail = fmt::format("{} fails SHOP2 replay at step {} {}: {}", what, replay.failed_step + 1,
-                           replay.failed_step < actions.size() ? lisp::print(actions[replay.failed_step]) : "?",
-                           replay.reason);
   }
 
   const PipelineSettings& settings_;
@@ -213,7 +201,8 @@ class ShopProblem {
   std::unique_ptr<shop::Planner> planner_;
   shop::PlanResult result_;
   double shop_ms_ = 0;
-  std::optional<plan::Plan> serial_;
+  std::optional<plan::Plan> bare_;  // SHOP2's plan without times: what the post-passes start from
+  std::unique_ptr<shop::PlanReplayer> replayer_;
 };
 
 // CHIMP on a loaded domain and problem; valid = chimp/check passes.
@@ -258,7 +247,8 @@ class ComparePipelines : public evaluation::Pipelines {
     out.pipelines.push_back(shop.serial());
     starting("shop+postpass");
     out.pipelines.push_back(shop.resource_postpass());
-    out.pipelines.push_back(unavailable("shop+causal", "the causal post-pass (parallelize --causal) is not built yet"));
+    starting("shop+causal");
+    out.pipelines.push_back(shop.causal_postpass());
     starting("chimp-translated");
     out.pipelines.push_back(translated(shop, false));
     starting("chimp-parallel");
@@ -280,8 +270,6 @@ class ComparePipelines : public evaluation::Pipelines {
       auto start = Clock::now();
       translators::TranslationOptions options;
       options.parallel = parallel;
-      options.resources = &settings_.model->map;
-      options.milliseconds_per_duration_unit = settings_.model->ms_per_unit;
       translators::ChimpTranslation t = translators::translate_shop_to_chimp(shop.domain(), shop.problem(), options);
       auto& sources = SourceManager::global();
       chimp::Domain domain = chimp::load_domain_source(sources.add("<translated " + shop.name() + ".ddl>", t.domain_text));
@@ -290,12 +278,13 @@ class ComparePipelines : public evaluation::Pipelines {
       chimp_plan(r, domain, problem, settings_.limits, start);
       if (r.plan) {
         *r.plan = translators::to_shop_plan(*r.plan, shop.domain());  // helper steps out, SHOP2 arguments
-        std::string check = r.detail;
-        shop.judge_printed(r, *r.plan, "its earliest-start order (steps only, decomposition not verified)");
-        r.detail = check + "; " + r.detail;
+        shop::OrderCheck check = shop.replay_check(*r.plan);
+        if (!check.earliest_start_replays) r.valid = Validity::No;
+        r.detail += "; " + describe(check) + " (steps only, decomposition not verified)";
       }
       if (!t.warnings.empty())
         r.detail += fmt::format("; translation: {} warnings (see `translate`)", t.warnings.size());
+      r.detail += "; the translation has no durations or resources yet (translate does not read the model)";
     });
     return r;
   }

@@ -2,7 +2,7 @@
 // The planners `shopchimp compare` measures, as evaluation pipelines:
 //   shop              SHOP2's first plan, scheduled serially under the model
 //   shop+postpass     that plan after the resource-only post-pass (the thesis's)
-//   shop+causal       that plan after the causally safe post-pass
+//   shop+causal       that plan after the causally safe post-pass (shop/causal)
 //   chimp-translated  CHIMP on the SHOP2 domain translated by translators/ (strict)
 //   chimp-parallel    the same with the translation's --parallel ordering
 //   chimp             CHIMP on a hand-written domain and problem, when given
@@ -10,28 +10,36 @@
 // Duration/ResourceUsage from the same model, so the makespans compare planners. Only the
 // hand-written CHIMP domain brings its own durations (the report says so).
 // Validity: SHOP2's plan and the earliest-start order of each post-passed or translated plan
-// are replayed in SHOP2 (shop::Planner::replay); CHIMP plans are also re-verified by
-// chimp/check (--check).
+// are replayed in SHOP2 (shop::PlanReplayer); the post-passes' details also count failing
+// random linearisations, and shop+causal is valid only when none fails. CHIMP plans are also
+// re-verified by chimp/check (--check).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "evaluation/pipeline.hpp"
-#include "plan/resource_map.hpp"
+#include "plan/execution_model.hpp"
 #include "support/limits.hpp"
 
 namespace sc::cli {
 
-// Durations and resources of every pipeline. Today: a post-pass resource map (durations in
-// seconds, plan/resource_map.hpp).
+// Durations and resources of every pipeline: the execution model (docs/execution-model.md),
+// whose unit must convert to ms.
 struct TimingModel {
   std::string path;
-  plan::ResourceMap map;
-  int64_t ms_per_unit = 1000;
-  std::string unit = "s";
+  plan::ExecutionModel model;
+  [[nodiscard]] int64_t ms_per_unit() const { return model.ms_per_unit(); }
+  [[nodiscard]] const std::string& unit() const { return model.time_unit(); }
+  // sc::Error for a malformed model or one whose unit has no ms factor.
   static TimingModel load(const std::string& path);
 };
+
+// Random linearisations of each post-passed order replayed in SHOP2 (fixed seed: the same
+// campaign reports the same counts).
+constexpr size_t kLinearisationSamples = 100;
+constexpr uint64_t kLinearisationSeed = 1;
 
 struct PipelineSettings {
   const TimingModel* model = nullptr;

@@ -15,7 +15,7 @@ build/cli/shopchimp compare "$shop/restaurant.lisp" "$shop/world.lisp" \
   "$shop/serve-coffee-1.lisp" "$shop/serve-coffee-unknown.lisp" "$shop/serve-coffee-held-blocked.lisp" \
   "$shop/move-object-1.lisp" "$shop/clear-table-1.lisp" "$shop/serve-lifted-coffee.lisp" \
   "$shop/move-object-on-tray.lisp" "$shop/serve-coffee-milk-sugar.lisp" \
-  --all-problems --model "$shop/resources.tsv" --time-limit 10 --out "$out"
+  --all-problems --model "$shop/restaurant.model" --time-limit 10 --out "$out"
 echo
 echo "Table: $root/$out/results.csv"
 echo "Report: $root/$out/report.html (also $out/report.md; plans as JSON in $out/problems/)"

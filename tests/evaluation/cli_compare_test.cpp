@@ -1,10 +1,11 @@
 // `shopchimp compare` on the bundled restaurant domain: one problem as a table, campaigns
 // with results.csv, resume, shards + merge, and manifest errors. Expected SHOP numbers are the
 // hand-derived ones of domains/shop2/restaurant/README.md (serve-coffee-1: 18 steps, 165 s
-// serially, 138 s after the resource post-pass with resources.tsv).
+// serially, 138 s after the resource post-pass with restaurant.model).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "cli_test.hpp"
@@ -22,7 +23,7 @@ class CompareCli : public plan::test::CliTest {
   std::string files(const std::vector<std::string>& problems) {
     std::string out = shop + "/restaurant.lisp " + shop + "/world.lisp";
     for (const auto& p : problems) out += " " + shop + "/" + p + ".lisp";
-    return out + " --model " + shop + "/resources.tsv --time-limit 3";
+    return out + " --model " + shop + "/restaurant.model --time-limit 3";
   }
   std::string campaign() {
     return files({"serve-coffee-1", "move-object-1", "serve-coffee-unknown"}) +
@@ -52,11 +53,73 @@ TEST_F(CompareCli, OneProblemAsATableWithEveryPipeline) {
   EXPECT_NE(out_.find(" | 1 | yes | ok |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("| shop+postpass | 18 | 138000 | "), std::string::npos) << out_;
   EXPECT_NE(out_.find(" | 3 | yes | ok |"), std::string::npos) << out_;
-  for (const char* p : {"| shop+causal |", "| chimp-translated |", "| chimp-parallel |"})
+  // The causal post-pass keeps serve-coffee-1's plan order (every step depends on the one
+  // before under the domain), so its makespan is the serial one; all its sampled orders replay.
+  EXPECT_NE(out_.find("| shop+causal | 18 | 165000 | "), std::string::npos) << out_;
+  EXPECT_NE(out_.find("shop+causal: its earliest-start order replays in SHOP2; 0 of 100 random linearisations fail"),
+            std::string::npos)
+      << out_;
+  for (const char* p : {"| chimp-translated |", "| chimp-parallel |"})
     EXPECT_NE(out_.find(p), std::string::npos) << p << "\n" << out_;
   std::string picture = read_file(svg);
   EXPECT_EQ(plan::test::xml_syntax_error(picture), "");
   EXPECT_GE(count(picture, "<g class=\"plan\">"), 2u);
+}
+
+// The resource-only post-pass (the thesis's) allows orderings that fail SHOP2 replay on the
+// legacy RACE domain (issue 8 measured 3 of 20 with the old resource map: the torso may be
+// moved after the pick-up that needs it up); the causal one allows none. Makespans: serial >=
+// causal >= resource-only, since the causal order contains the resource order.
+TEST_F(CompareCli, RaceLinearisationsFailForTheResourceOnlyPostpassOnly) {
+  const fs::path race = fs::path(plan::test::shared_dir()) / "oracle/shop3/race";
+  if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << "no " << race;
+  ASSERT_EQ(run("compare " + (race / "shop2_domain.lisp").string() + " " + (race / "race_problems_expanded.lisp").string() +
+                " --problem race-serve-coffee-1 --model " + SHOPCHIMP_SOURCE_DIR + "/examples/race/pr2.model" +
+                " --time-limit 1 --format json") <= 1,
+            true)
+      << err_;
+  std::map<std::string, std::string> rows;  // pipeline -> its JSON object
+  for (size_t at = out_.find("{\"problem\""); at != std::string::npos; at = out_.find("{\"problem\"", at + 1)) {
+    std::string row = out_.substr(at, out_.find('}', at) - at);
+    size_t p = row.find("\"pipeline\": \"") + 13;
+    rows[row.substr(p, row.find('"', p) - p)] = row;
+  }
+  auto number = [&](const std::string& pipeline, const std::string& field) {
+    const std::string& row = rows[pipeline];
+    size_t at = row.find("\"" + field + "\": ");
+    EXPECT_NE(at, std::string::npos) << pipeline << " " << field << "\n" << out_;
+    return at == std::string::npos ? -1.0 : std::stod(row.substr(at + field.size() + 4));
+  };
+  auto failing = [&](const std::string& pipeline) {
+    const std::string& row = rows[pipeline];
+    size_t at = row.find(" of 100 random linearisations fail replay");
+    EXPECT_NE(at, std::string::npos) << pipeline << "\n" << out_;
+    size_t from = row.rfind("; ", at) + 2;
+    return at == std::string::npos ? -1 : std::stoi(row.substr(from, at - from));
+  };
+  EXPECT_GT(failing("shop+postpass"), 0) << rows["shop+postpass"];
+  EXPECT_EQ(failing("shop+causal"), 0) << rows["shop+causal"];
+  EXPECT_NE(rows["shop+postpass"].find("\"valid\": \"yes\""), std::string::npos) << rows["shop+postpass"];
+  EXPECT_NE(rows["shop+causal"].find("\"valid\": \"yes\""), std::string::npos) << rows["shop+causal"];
+  EXPECT_GE(number("shop", "makespan_ms"), number("shop+causal", "makespan_ms"));
+  EXPECT_GE(number("shop+causal", "makespan_ms"), number("shop+postpass", "makespan_ms"));
+}
+
+// A pipeline stopped by its limit is charged the time it ran, not 0: CHIMP on the translated
+// restaurant domain runs to a 1 s limit (it needs far longer today).
+TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
+  std::string args = shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-1.lisp --model " + shop +
+                     "/restaurant.model --problem serve-coffee-1 --time-limit 1 --format json";
+  ASSERT_EQ(run("compare " + args) <= 1, true) << err_;
+  size_t limited = 0;
+  for (size_t at = out_.find("\"status\": \"limit"); at != std::string::npos;
+       at = out_.find("\"status\": \"limit", at + 1)) {
+    size_t p = out_.rfind("\"planning_ms\": ", at);
+    ASSERT_NE(p, std::string::npos) << out_;
+    EXPECT_GE(std::stod(out_.substr(p + 15)), 1000.0) << out_.substr(p, at - p);
+    ++limited;
+  }
+  EXPECT_GE(limited, 1U) << "no pipeline reached the 1 s limit:\n" << out_;
 }
 
 TEST_F(CompareCli, ACampaignWritesCsvReportsAndPlansAndResumes) {
@@ -159,6 +222,10 @@ TEST_F(CompareCli, UsageErrors) {
   EXPECT_NE(err_.find("choose with --problem NAME... or --all-problems"), std::string::npos) << err_;
   EXPECT_EQ(run("compare " + files({"serve-coffee-1"}) + " --shard 3/2 --out " + (dir_ / "x").string()), 2);
   EXPECT_NE(err_.find("expected I/N with 1 <= I <= N"), std::string::npos) << err_;
+  // Every makespan is shown in ms: a model whose unit has no ms factor is refused.
+  std::string model = write("no-ms.model", "unit step\nresource base\noperator !move_base ?to\n  duration 1\n");
+  EXPECT_EQ(run("compare " + shop + "/restaurant.lisp " + shop + "/serve-coffee-1.lisp --model " + model), 2);
+  EXPECT_NE(err_.find("give the model's unit with its ms, e.g. `unit s 1000`"), std::string::npos) << err_;
 }
 
 }  // namespace

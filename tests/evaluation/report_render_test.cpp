@@ -22,7 +22,7 @@ TEST_F(ReportRender, ChromiumSeesTheTableEveryGanttChartAndThePlots) {
   const std::string out = (dir_ / "campaign").string();
   ASSERT_EQ(run("compare " + shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-1.lisp " +
                 shop + "/move-object-1.lisp " + shop + "/serve-coffee-unknown.lisp --all-problems --model " + shop +
-                "/resources.tsv --time-limit 2 --out " + out),
+                "/restaurant.model --time-limit 2 --out " + out),
             0)
       << err_;
   const std::string dom = (dir_ / "dom.html").string();
