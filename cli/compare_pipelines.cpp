@@ -270,6 +270,7 @@ class ComparePipelines : public evaluation::Pipelines {
       auto start = Clock::now();
       translators::TranslationOptions options;
       options.parallel = parallel;
+      options.model = &settings_.model->model;
       translators::ChimpTranslation t = translators::translate_shop_to_chimp(shop.domain(), shop.problem(), options);
       auto& sources = SourceManager::global();
       chimp::Domain domain = chimp::load_domain_source(sources.add("<translated " + shop.name() + ".ddl>", t.domain_text));
@@ -284,7 +285,9 @@ class ComparePipelines : public evaluation::Pipelines {
       }
       if (!t.warnings.empty())
         r.detail += fmt::format("; translation: {} warnings (see `translate`)", t.warnings.size());
-      r.detail += "; the translation has no durations or resources yet (translate does not read the model)";
+      if (!t.timing_notes.empty())
+        r.detail += fmt::format("; CHIMP timing approximates the model in {} place(s), e.g. {}", t.timing_notes.size(),
+                                t.timing_notes.front());
     });
     return r;
   }

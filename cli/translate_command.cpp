@@ -1,4 +1,4 @@
-// shopchimp translate FILE... [--problem NAME] [--resources MAP] [--parallel] [--strict]
+// shopchimp translate FILE... [--problem NAME] [--model MODEL] [--parallel] [--strict]
 //                   [--quiet] -o OUT
 // Translates a SHOP2 domain and one of its problems into a CHIMP domain (OUT.ddl) and
 // problem (OUT.pdl). Every approximation is reported on stderr as file:line:col of the SHOP
@@ -21,7 +21,7 @@ namespace {
 struct TranslateOptions {
   std::vector<std::string> files;
   std::string problem;
-  std::string resources;
+  std::string model;
   std::string output;
   bool parallel = false;
   bool strict = false;
@@ -36,12 +36,12 @@ int run(const TranslateOptions& o) {
   if (problems.size() > 1 && o.problem.empty())
     throw Error(fmt::format("the files define {} problems: choose one with --problem", problems.size()));
   const shop::Problem& problem = *problems.front();
-  std::optional<plan::ResourceMap> map;
+  std::optional<plan::ExecutionModel> model;
   translators::TranslationOptions options;
   options.parallel = o.parallel;
-  if (!o.resources.empty()) {
-    map = plan::ResourceMap::load(o.resources);
-    options.resources = &*map;
+  if (!o.model.empty()) {
+    model = plan::ExecutionModel::load(o.model);
+    options.model = &*model;
   }
   auto result = translators::translate_shop_to_chimp(session->domain_for(problem, ""), problem, options);
   if (!o.quiet)
@@ -64,8 +64,8 @@ void add_translate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("translate", "Translate a SHOP2 domain and problem into CHIMP .ddl/.pdl files");
   cmd->add_option("files", options->files, "SHOP files loaded in order: domain, helpers, problems")->required();
   cmd->add_option("--problem", options->problem, "problem to translate (read like a Lisp symbol)");
-  cmd->add_option("--resources", options->resources,
-                  "operator -> resources/duration map (plan/resource_map.hpp format) for ResourceUsage and Duration");
+  cmd->add_option("--model", options->model,
+                  "execution model (docs/execution-model.md): Duration in ms and ResourceUsage of every operator");
   cmd->add_flag("--parallel", options->parallel,
                 "keep only the planning order of ordered subtasks (no Before): CHIMP may run them in parallel");
   cmd->add_flag("--strict", options->strict, "exit with code 2 when the translation is not exact");

@@ -2,64 +2,113 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+
+#include "support/diagnostic.hpp"
+#include "support/source.hpp"
 #include "translators/shop_terms.hpp"
 
 namespace sc::translators {
 
 namespace {
 
-struct ResourceTemplate {
-  std::string prefix, suffix;  // resource = prefix + argument + suffix when param > 0
-  size_t param = 0;            // 1-based argument index; 0 = a fixed resource
-};
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
 
-// The map's resources of an operator as templates over its arguments: probe it with
-// placeholder arguments and see where they come out.
-std::vector<ResourceTemplate> resource_templates(const plan::ResourceMap& map, const std::string& op, size_t arity) {
-  plan::Action probe;
-  probe.name = op;
-  for (size_t i = 0; i < arity; ++i) probe.args.push_back(fmt::format("\x01{}\x02", i + 1));
-  std::vector<ResourceTemplate> out;
-  for (const std::string& r : map.resources_of(probe)) {
-    ResourceTemplate t;
-    auto open = r.find('\x01');
-    if (open == std::string::npos) {
-      t.prefix = r;
-    } else {
-      auto close = r.find('\x02', open);
-      t.prefix = r.substr(0, open);
-      t.param = std::stoul(r.substr(open + 1, close - open - 1));
-      t.suffix = r.substr(close + 1);
-    }
-    out.push_back(std::move(t));
-  }
+std::string bound_text(const std::optional<int64_t>& bound) { return bound ? std::to_string(*bound) : "INF"; }
+
+std::string range_text(const plan::DurationRange& r) { return fmt::format("[{},{}]", r.min, bound_text(r.max)); }
+
+// The smallest range holding both.
+plan::DurationRange hull(const plan::DurationRange& a, const plan::DurationRange& b) {
+  plan::DurationRange out;
+  out.min = std::min(a.min, b.min);
+  if (a.max && b.max) out.max = std::max(*a.max, *b.max);
+  return out;
+}
+
+// A model duration in CHIMP's ms (the model's own unit when it names no ms factor).
+plan::DurationRange in_ms(plan::DurationRange r, int64_t ms_per_unit) {
+  if (ms_per_unit <= 0) return r;
+  auto scale = [&](int64_t v) {
+    if (v > plan::kMaxModelValue / ms_per_unit) throw Error(fmt::format("duration {} is too large in ms", v));
+    return v * ms_per_unit;
+  };
+  r.min = scale(r.min);
+  if (r.max) r.max = scale(*r.max);
+  return r;
+}
+
+std::string where(SourceLoc loc) { return SourceManager::global().describe(loc); }
+
+// The bounds a duration spec can give: a fixed range, or the hull of a lookup's rows.
+plan::DurationRange bounds_of(const plan::ExecutionModel& model, const plan::DurationSpec& spec) {
+  if (spec.kind == plan::DurationSpec::Kind::Fixed) return spec.range;
+  const plan::LookupTable* table = model.table(spec.table);
+  if (table == nullptr || table->rows.empty()) throw Error(fmt::format("{}: no rows in table {}", where(spec.loc), spec.table));
+  plan::DurationRange out = table->rows.front().range;
+  for (const auto& row : table->rows) out = hull(out, row.range);
   return out;
 }
 
 }  // namespace
 
-std::vector<std::string> resource_lines(const plan::ResourceMap& map, const std::string& op_name, size_t arity,
-                                        const std::set<std::string>& objects, int64_t milliseconds_per_unit,
-                                        const std::function<void(const std::string&)>& declare) {
-  plan::Action probe;
-  probe.name = op_name;
-  probe.args.assign(arity, "");
-  std::vector<std::string> out;
-  if (!map.knows(probe)) return out;
-  int64_t duration = map.duration_of(probe) * milliseconds_per_unit;
-  if (duration > 0) out.push_back(fmt::format("  (Constraint Duration[{},INF](task))", duration));
-  for (const ResourceTemplate& t : resource_templates(map, op_name, arity)) {
-    if (t.param == 0) {
-      declare(chimp_name(t.prefix));
-      out.push_back(fmt::format("  (ResourceUsage (Usage {} 1))", chimp_name(t.prefix)));
-      continue;
+ModelLines model_lines(const plan::ExecutionModel& model, const std::string& op_name, size_t arity,
+                       const std::function<void(const std::string&, int64_t)>& declare) {
+  ModelLines out;
+  std::vector<const plan::OperatorRule*> rules;
+  for (const plan::OperatorRule* r : model.rules_of(op_name))
+    if (r->args.size() == arity) rules.push_back(r);
+  if (rules.empty()) {
+    out.approximations.push_back(fmt::format("the model has no rule for {} with {} arguments: no Duration or ResourceUsage",
+                                             op_name, arity));
+    return out;
+  }
+  std::optional<plan::DurationRange> duration;
+  std::vector<const plan::OperatorRule*> timed;
+  for (const plan::OperatorRule* rule : rules) {
+    std::string params;
+    for (size_t i = 0; i < rule->args.size(); ++i)
+      if (!rule->args[i].variable) params += fmt::format(" (Param {} {})", i + 1, upper(rule->args[i].text));
+    for (const plan::ResourceUse& use : rule->uses) {
+      const plan::Resource* resource = model.resource(use.resource);
+      std::string name = chimp_name(use.resource);
+      declare(name, resource != nullptr ? resource->capacity : 1);
+      out.lines.push_back(fmt::format("  (ResourceUsage (Usage {} {}){})", name, use.amount, params));
     }
-    // A resource named by an argument: one conditional usage per object it can be.
-    for (const std::string& object : objects) {
-      std::string resource = chimp_name(t.prefix + object + t.suffix);
-      declare(resource);
-      out.push_back(fmt::format("  (ResourceUsage (Usage {} 1) (Param {} {}))", resource, t.param, object));
-    }
+    if (!rule->duration) continue;
+    plan::DurationRange b = bounds_of(model, *rule->duration);
+    duration = duration ? hull(*duration, b) : b;
+    timed.push_back(rule);
+  }
+  if (!duration) {
+    out.approximations.push_back(
+        fmt::format("{}: no rule of {} gives a duration: no Duration constraint", where(rules.front()->loc), op_name));
+    return out;
+  }
+  plan::DurationRange ms = in_ms(*duration, model.ms_per_unit());
+  if (model.ms_per_unit() <= 0)
+    out.approximations.push_back(fmt::format("the model's unit '{}' names no ms factor: CHIMP durations are in '{}'",
+                                             model.time_unit(), model.time_unit()));
+  out.lines.push_back(fmt::format("  (Constraint Duration[{},{}](task))", ms.min, bound_text(ms.max)));
+  const plan::OperatorRule& first = *timed.front();
+  bool general = std::all_of(first.args.begin(), first.args.end(), [](const plan::PatternArg& a) { return a.variable; });
+  const std::string unit = model.ms_per_unit() > 0 ? "ms" : model.time_unit();
+  if (timed.size() > 1 || !general) {
+    std::string which;
+    for (const plan::OperatorRule* r : timed) which += (which.empty() ? "" : ", ") + where(r->duration->loc);
+    out.approximations.push_back(fmt::format(
+        "{}: the durations of {} depend on its arguments ({}); CHIMP's Duration cannot, so every {} gets their hull "
+        "{} {}",
+        where(first.duration->loc), op_name, which, op_name, range_text(ms), unit));
+  } else if (first.duration->kind == plan::DurationSpec::Kind::Lookup) {
+    out.approximations.push_back(fmt::format(
+        "{}: duration lookup {} of {} becomes the bounds of all its rows, Duration{} {} (CHIMP's move-duration "
+        "reasoning only knows the thesis domain's !move_base/RobotAt)",
+        where(first.duration->loc), first.duration->table, op_name, range_text(ms), unit));
   }
   return out;
 }

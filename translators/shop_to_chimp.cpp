@@ -127,6 +127,8 @@ class Translator {
         compiler_(analysis_, report),
         writer_([this](const std::string& f, size_t p) { return analysis_.values_at(f, p); }, report) {}
 
+  [[nodiscard]] const std::vector<std::string>& timing_notes() const { return timing_notes_; }
+
   void run(ChimpTranslation& result) {
     if (!analysis_.kinds().empty())
       report_.note(fmt::format("{} reified record kind(s) become fluents; record names only join atoms and are dropped",
@@ -258,11 +260,14 @@ class Translator {
       for (Value atom : del.plain) delete_plain(d, atom, op.loc);
       for (const auto& r : add.records) add_record(d, r, op.loc);
       for (Value atom : add.plain) d.adds.push_back(pattern_of(atom, d.clause));
-      if (options_.resources != nullptr) {
-        auto lines = resource_lines(*options_.resources, lisp::print(lisp::car(op.head), lisp::PrintStyle::Princ),
-                                    arity_[name], objects(), options_.milliseconds_per_duration_unit,
-                                    [&](const std::string& r) { writer_.add_resource(r, 1); });
-        d.lines.insert(d.lines.end(), lines.begin(), lines.end());
+      if (options_.model != nullptr) {
+        ModelLines timing = model_lines(*options_.model, lisp::print(lisp::car(op.head), lisp::PrintStyle::Princ),
+                                        arity_[name], [&](const std::string& r, int64_t c) { writer_.add_resource(r, c); });
+        d.lines.insert(d.lines.end(), timing.lines.begin(), timing.lines.end());
+        for (auto& a : timing.approximations) {
+          if (std::find(timing_notes_.begin(), timing_notes_.end(), a) == timing_notes_.end()) timing_notes_.push_back(a);
+          report_.note(std::move(a));
+        }
       }
       // Variables the exclusions compare that are not arguments extend the head.
       for (const Exclusion& e : d.clause.exclusions) {
@@ -517,6 +522,7 @@ class Translator {
   std::vector<SchemaDraft> method_drafts_;
   size_t fresh_ = 0;
   size_t checks_ = 0;
+  std::vector<std::string> timing_notes_;  // ChimpTranslation::timing_notes
 };
 
 }  // namespace
@@ -524,7 +530,9 @@ class Translator {
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options) {
   ChimpTranslation result;
-  Translator(domain, problem, options, result.report).run(result);
+  Translator translator(domain, problem, options, result.report);
+  translator.run(result);
+  result.timing_notes = translator.timing_notes();
   result.warnings = result.report.warning_lines();
   result.summary = result.report.summary(options.parallel);
   return result;

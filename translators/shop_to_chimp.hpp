@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "plan/resource_map.hpp"
+#include "plan/execution_model.hpp"
 #include "shop/model/domain.hpp"
 #include "translators/translation_report.hpp"
 
@@ -30,12 +30,15 @@ struct ChimpTranslation {
   TranslationReport report;
   std::vector<std::string> warnings;  // report.warning_lines()
   std::string summary;                // report.summary(parallel)
+  // What the model's durations became in CHIMP where CHIMP cannot say the same (also among
+  // the report's notes), e.g. a travel-time lookup as the bounds of its rows.
+  std::vector<std::string> timing_notes;
 };
 
 struct TranslationOptions {
-  const plan::ResourceMap* resources = nullptr;   // optional
-  int64_t milliseconds_per_duration_unit = 1000;  // map durations are in seconds
-  bool parallel = false;                          // Ordering only, no Before between subtasks
+  // Optional: Duration (in ms) and ResourceUsage of every operator (translators/resource_lines.hpp).
+  const plan::ExecutionModel* model = nullptr;
+  bool parallel = false;  // Ordering only, no Before between subtasks
 };
 
 // Throws sc::Error (with the location of the offending form) for SHOP forms that are not
