@@ -697,9 +697,20 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
     positive.push_back(l);
   }
   std::vector<Clause> result{Clause{}};
+  bool exploded = false;
+  const bool plain = positive.size() == conj.size();  // no context record, no nested negation
   for (const Clause& p : resolve(positive, bound, binding, nullptr)) {
-    result = conjoin(result, exclude(p, loc, bound));
+    result = conjoin(result, exclude(p, loc, bound, plain ? &exploded : nullptr));
     if (result.empty()) break;
+  }
+  if (exploded) {
+    // Too many static solutions to state one exclusion each: bind a state variable the
+    // join reads first, which leaves fewer solutions to enumerate.
+    if (auto bound_first = negate_state_variables(conj, loc, bound, binding, context, true)) return *bound_first;
+    report_.approximated(Construct::Negation, loc,
+                         "a negated condition has too many static solutions to state: it is kept as false (the "
+                         "translation is stricter than SHOP's)");
+    return {};
   }
   return result;
 }
@@ -784,7 +795,8 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
 std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(const Conj& conj, SourceLoc loc,
                                                                              const std::set<std::string>& bound,
                                                                              const Binding& binding,
-                                                                             const Clause& context) {
+                                                                             const Clause& context,
+                                                                             bool joins_only) {
   Conj positive;
   std::vector<const Literal*> nested;
   for (const Literal& l : conj) {
@@ -819,6 +831,11 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
     return true;
   };
   const auto clauses = resolve(positive, bound, binding, &context);
+  // Only a join of several fluents gains from this; one fluent is excluded exactly.
+  if (joins_only && std::none_of(clauses.begin(), clauses.end(), [](const Clause& c) {
+        return std::count_if(c.pre.begin(), c.pre.end(), [](const Pattern& p) { return !p.is_static; }) > 1;
+      }))
+    return std::nullopt;
   bool any = false;
   for (const Clause& c : clauses)
     any |= std::any_of(c.pre.begin(), c.pre.end(), [&](const Pattern& p) { return keyed(p) != nullptr; });
@@ -934,7 +951,7 @@ std::vector<std::map<std::string, std::string>> ConditionCompiler::solve_statics
 }
 
 std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc loc,
-                                               const std::set<std::string>& bound) {
+                                               const std::set<std::string>& bound, bool* exploded) {
   std::vector<Clause> out;  // a disjunction: any of these makes `positive` false
   // Bound variables the positive side equated with a constant (a class constant) make the
   // exclusions conditional; equated with each other, their difference is one way out.
@@ -1050,6 +1067,11 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
     }
     for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
     all = conjoin(all, one_absent);
+    if (all.size() >= kMaxAlternatives && exploded != nullptr) {
+      *exploded = true;  // the caller tries another way
+      all.clear();
+      break;
+    }
     if (all.size() >= kMaxAlternatives) {
       // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
       report_.approximated(Construct::Negation, loc,

@@ -74,8 +74,11 @@ class ConditionCompiler {
                                                    const Binding& binding, const Clause& context);
   std::optional<std::vector<Clause>> negate_state_variables(const Conj& conj, SourceLoc loc,
                                                             const std::set<std::string>& bound, const Binding& binding,
-                                                            const Clause& context);
-  std::vector<Clause> exclude(const Clause& positive, SourceLoc loc, const std::set<std::string>& bound);
+                                                            const Clause& context, bool joins_only = false);
+  // The ways to make `positive` false. With `exploded`, a condition with too many static
+  // solutions to state sets it and yields none (else that is reported and kept as false).
+  std::vector<Clause> exclude(const Clause& positive, SourceLoc loc, const std::set<std::string>& bound,
+                              bool* exploded = nullptr);
   std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
                                         const std::set<std::string>& bound, const Clause& context);
 
