@@ -1,5 +1,5 @@
 #pragma once
-// Parallelisation of a totally ordered plan (thesis §3.4.4, DIGEST §4; docs/postpass.md).
+// Parallelisation of a totally ordered plan (thesis §3.4.4; docs/postpass.md, "Resource-only").
 //
 // Resource edges: a resource of capacity k is k unit slots; an action that uses amount a
 // takes a slots and is ordered after the previous user of each (the slots whose previous

@@ -1,6 +1,6 @@
 #pragma once
-// The hand-written map operator -> resources of the post-pass (thesis §3.4.4; every resource
-// has capacity 1), with optional durations.
+// The hand-written map operator -> resources of the post-pass (thesis §3.4.4, docs/postpass.md;
+// every resource has capacity 1), with optional durations.
 //
 // File format (text, one operator a line):
 //   # comment                      ('#' to the end of a line starts a comment anywhere)

@@ -9,8 +9,8 @@ namespace {
 using network::FluentId;
 using network::Network;
 
-// The default relations of DIGEST §7, used when the schema relates an element to the task
-// with no constraint of its own.
+// The default relations of docs/chimp-model.md §2, used when the schema relates an element to
+// the task with no constraint of its own.
 const TemporalRelation& default_relation(Relation relation) {
   static const TemporalRelation pre = make_relation(Relation::MeetsOrOverlapsOrFinishedByOrContains, {});
   static const TemporalRelation sub = make_relation(Relation::DuringOrEqualsOrStartsOrFinishes, {});

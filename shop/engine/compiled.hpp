@@ -1,8 +1,8 @@
 #pragma once
 // The domain compiled once: every schema (operator, method, axiom) gets a binding frame
 // whose slots are its variables; atoms become patterns of Terms; logical expressions become
-// Goal nodes laid out as SHOP3's prover reads them (SHOP3-SEMANTICS §3.2); task lists are
-// normalised as process-task-list does (§1.1).
+// Goal nodes laid out as SHOP3's prover reads them (docs/shop3-semantics.md §4.1); task lists
+// are normalised as process-task-list does (§2.1).
 #include <cstdint>
 #include <string>
 #include <unordered_map>

@@ -2,7 +2,7 @@
 // The SHOP planning engine: SHOP3's seek-plans search (task choice, immediate marking,
 // method/branch order, state order, operator application, protections, costs) over a
 // domain compiled once into indexed schemas. See docs/shop-engine.md and
-// ../shared/spec/SHOP3-SEMANTICS.md for the behaviour reproduced here.
+// docs/shop3-semantics.md for the behaviour reproduced here.
 #include <memory>
 #include <optional>
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // SHOP3's theorem prover over the compiled goals, reproducing the two answer orders of
-// SHOP3-SEMANTICS §3.3: with just1 the first solution in DFS order; without it the
+// docs/shop3-semantics.md §4.2: with just1 the first solution in DFS order; without it the
 // all-solutions list, which equals a traversal (candidates back to front, later axioms
 // first, sub-query answers reversed) with duplicate answer tuples dropped keeping the
 // first. Sub-queries (and, or, imply, setof, forall bounds) are materialised exactly as

@@ -1,5 +1,5 @@
 #pragma once
-// SHOP3's seek-plans over the compiled domain (SHOP3-SEMANTICS §0-§5).
+// SHOP3's seek-plans over the compiled domain (docs/shop3-semantics.md §1-§6).
 #include <algorithm>
 #include <memory>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 // The world state, reproducing SHOP3's :mixed state ORDER exactly: per predicate a list of
 // ground atoms with insertion at the FRONT, deletion keeping the order of the rest, undo of
-// a delete re-inserting at the front, and equalp-dedup on insert (SHOP3-SEMANTICS §3.1).
+// a delete re-inserting at the front, and equalp-dedup on insert (docs/shop3-semantics.md §5).
 // Atoms are interned records; every record sits on intrusive doubly linked chains (one per
 // predicate, one per (predicate, argument position, value)) so that candidates for a goal
 // are enumerated front-to-back (DFS) or back-to-front (ALL) in list order from the

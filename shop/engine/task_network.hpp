@@ -1,5 +1,5 @@
 #pragma once
-// The task network of SHOP3's search (SHOP3-SEMANTICS §1): a persistent tree of :ordered /
+// The task network of SHOP3's search (docs/shop3-semantics.md §2): a persistent tree of :ordered /
 // :unordered nodes and task instances plus the agenda (top-tasks). Trees are immutable and
 // path-copied; every array is an arena truncated when the search backtracks. Single-child
 // containers are collapsed, which is invisible to SHOP3's find-next / delete / replace rules

@@ -10,7 +10,7 @@ Problem make_problem(const std::vector<Elem>& args, SourceLoc loc) {
   Elem name = args[0], state = args[1], tasks = args[2];
   size_t next = 3;
   // SHOP3: a non-NIL extra argument that is not a keyword makes the form (name domain state
-  // tasks); a NIL fourth argument is dropped (see SHOP3-SEMANTICS.md section 5).
+  // tasks); a NIL fourth argument is dropped (docs/shop3-semantics.md §8).
   if (args.size() > 3 && !is_keyword(args[3].value) && !args[3].value.is_nil()) {
     if (!args[1].value.is_symbol() || args[1].value.is_nil())
       fail(args[1].loc, fmt::format("expected a domain name but found {}", brief(args[1].value)));

@@ -4,7 +4,7 @@
 
 using namespace sc::lisp;
 
-// Expected strings are what SBCL 2.2 prints (SHOP3-SEMANTICS.md §6).
+// Expected strings are what SBCL 2.2 prints (docs/shop3-semantics.md §9).
 TEST(LispPrinter, SingleFloatsLikeSbcl) {
   EXPECT_EQ(format_single(1.0f), "1.0");
   EXPECT_EQ(format_single(0.3f), "0.3");

@@ -1,4 +1,4 @@
-// Answer orders and logical constructs of SHOP3-SEMANTICS.md §3-§4. A method `(t)` with the
+// Answer orders and logical constructs of docs/shop3-semantics.md §4-§6. A method `(t)` with the
 // tested precondition reduces to (!out ?x); with :which all the plans list ALL(pre) in
 // order, an operator precondition shows the DFS-first (just1) answer.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
-// Search-order rules of SHOP3-SEMANTICS.md §1-§2, each on a tiny domain whose first plan
-// SHOP3 gives as stated there (experiment tags in the test names).
+// Search-order rules of docs/shop3-semantics.md §1-§3, each on a tiny domain whose first plan
+// SHOP3 gives as stated there (the test names end in the tag of the SHOP3 experiment).
 #include <gtest/gtest.h>
 
 #include "support/diagnostic.hpp"
