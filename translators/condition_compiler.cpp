@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "lisp/printer.hpp"
 #include "translators/shop_terms.hpp"
@@ -232,7 +233,7 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call
     std::vector<Value> earlier;  // SHOP's cut: branch k only when branches < k fail
     for (const shop::Branch& b : ax->branches) {
       Conj prefix = unify;
-      for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc});
+      for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc, true});
       for (Conj& c : flatten(rename(b.precondition, names), b.loc.known() ? b.loc : loc)) {
         Conj full = prefix;
         full.insert(full.end(), c.begin(), c.end());
@@ -247,6 +248,18 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call
 }
 
 // ---------------------------------------------------------------- resolve
+
+bool ConditionCompiler::class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const {
+  for (size_t k = 0; k < analysis_.kinds().size(); ++k) {
+    if (k == kind) continue;
+    const RecordKind& other = analysis_.kinds()[k];
+    auto s = other.slot_index(slot);
+    if (!s) continue;
+    auto cc = other.class_constant.find(*s);
+    if (cc != other.class_constant.end() && cc->second == constant) return true;
+  }
+  return false;
+}
 
 namespace {
 
@@ -366,8 +379,12 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
           if (!(arg(a[p], binding) == Arg{true, v})) continue;
           auto s = kind.slot_index({predicate_text(conj[i].form), p + 1, a.size()});
           auto cc = s ? kind.class_constant.find(*s) : kind.class_constant.end();
-          if (cc == kind.class_constant.end()) continue;
           Arg cls = arg(a[0], binding);
+          if (cc == kind.class_constant.end()) {
+            // A class constant that names another kind, (Instance Holding ?h), is that kind's.
+            if (s && p == 1 && !cls.variable && class_of_other_kind(k, kind.slots[*s], cls.text)) ok = false;
+            continue;
+          }
           if (!cls.variable && cls.text != cc->second) ok = false;
           if (cls.variable) o.equal.emplace_back(cls, Arg{false, cc->second});
         }
@@ -587,6 +604,7 @@ std::vector<Clause> ConditionCompiler::negate_conj(const Conj& conj, SourceLoc l
   std::vector<Clause> out;
   Conj rest;
   for (const Literal& l : conj) {
+    if (l.cut) continue;  // implied: negate() also negates the earlier branch's alternative
     if (l.kind != Literal::Kind::Equal) {
       rest.push_back(l);
       continue;
@@ -630,6 +648,9 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
       }
       return out;
     }
+  }
+  if (std::any_of(conj.begin(), conj.end(), [](const Literal& l) { return l.kind == Literal::Kind::Not; })) {
+    if (auto exact = negate_nested(conj, loc, bound, binding, context)) return *exact;
   }
   // Atoms about records the context has bound: "the record's attribute differs".
   auto individual_in = [&](const Literal& l) -> std::string {
@@ -676,10 +697,233 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
     positive.push_back(l);
   }
   std::vector<Clause> result{Clause{}};
+  bool exploded = false;
+  const bool plain = positive.size() == conj.size();  // no context record, no nested negation
   for (const Clause& p : resolve(positive, bound, binding, nullptr)) {
-    result = conjoin(result, exclude(p, loc, bound));
+    result = conjoin(result, exclude(p, loc, bound, plain ? &exploded : nullptr));
     if (result.empty()) break;
   }
+  if (exploded) {
+    // Too many static solutions to state one exclusion each: bind a state variable the
+    // join reads first, which leaves fewer solutions to enumerate.
+    if (auto bound_first = negate_state_variables(conj, loc, bound, binding, context, true)) return *bound_first;
+    report_.approximated(Construct::Negation, loc,
+                         "a negated condition has too many static solutions to state: it is kept as false (the "
+                         "translation is stricter than SHOP's)");
+    return {};
+  }
+  return result;
+}
+
+namespace {
+
+constexpr size_t kMaxStaticSolutions = 64;
+
+}  // namespace
+
+// A conjunction with nested negations, not (P and (not B)), rewritten exactly:
+//  - parts that share no unbound variable are negated apart: not (A and B) = not A or not B;
+//  - static facts over unbound variables are solved now: one conjunct per solution;
+//  - a state-variable fluent whose key always holds one value is bound, the rest negated.
+// nullopt when none applies (the caller keeps the stricter exclusion and reports it).
+std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& conj, SourceLoc loc,
+                                                                    const std::set<std::string>& bound,
+                                                                    const Binding& binding, const Clause& context) {
+  auto free_of = [&](const Literal& l) {
+    std::vector<std::string> vars;
+    collect_variables(l.form, vars);
+    collect_variables(l.other, vars);
+    std::set<std::string> out;
+    for (const std::string& v : vars) {
+      Arg t = arg(lisp::sym(v), binding);
+      if (t.variable && !bound.count(t.text)) out.insert(t.text);
+    }
+    return out;
+  };
+  // Components of literals linked by shared unbound variables.
+  std::vector<size_t> component(conj.size());
+  for (size_t i = 0; i < conj.size(); ++i) component[i] = i;
+  std::function<size_t(size_t)> root = [&](size_t i) { return component[i] == i ? i : component[i] = root(component[i]); };
+  std::map<std::string, size_t> first_use;
+  for (size_t i = 0; i < conj.size(); ++i)
+    for (const std::string& v : free_of(conj[i])) {
+      auto [it, added] = first_use.emplace(v, i);
+      if (!added) component[root(i)] = root(it->second);
+    }
+  std::map<size_t, Conj> parts;
+  for (size_t i = 0; i < conj.size(); ++i) parts[root(i)].push_back(conj[i]);
+  if (parts.size() > 1) {
+    std::vector<Clause> out;
+    for (const auto& [r, part] : parts) {
+      auto sub = negate_rest(part, loc, bound, binding, context);
+      out.insert(out.end(), sub.begin(), sub.end());
+    }
+    return out;
+  }
+  // Static facts over unbound variables: for every solution, the rest is false.
+  Conj rest;
+  std::vector<Pattern> statics;
+  for (const Literal& l : conj) {
+    if (l.kind == Literal::Kind::Atom && !analysis_.may_change(l.form) && !free_of(l).empty()) {
+      Pattern p{predicate_text(l.form), {}, true, l.loc};
+      for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, binding));
+      statics.push_back(std::move(p));
+    } else {
+      rest.push_back(l);
+    }
+  }
+  if (!statics.empty()) {
+    auto solutions = solve_statics(statics, {});
+    if (solutions.size() > kMaxStaticSolutions) return std::nullopt;
+    if (rest.empty()) return solutions.empty() ? std::vector<Clause>{Clause{}} : std::vector<Clause>{};
+    std::vector<Clause> result{Clause{}};
+    for (const auto& solution : solutions) {
+      Binding b = binding;
+      for (const auto& [v, value] : solution) b[v] = Arg{false, value};  // constants now, not bound variables
+      result = conjoin(result, negate_rest(rest, loc, bound, b, context));
+      if (result.empty()) break;
+    }
+    return result;
+  }
+  return negate_state_variables(conj, loc, bound, binding, context);
+}
+
+// not (F(k, w) and R(w)) where at most one fluent F(k, .) holds at a time (a state
+// variable keyed by k) is "no F(k, .) holds, or F(k, w) holds and R(w) is false"; when a
+// fluent is always present for k, only the second. The fluent is bound, the rest of the
+// condition negated with w known (its nested negations (not B) become B).
+std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(const Conj& conj, SourceLoc loc,
+                                                                             const std::set<std::string>& bound,
+                                                                             const Binding& binding,
+                                                                             const Clause& context,
+                                                                             bool joins_only) {
+  Conj positive;
+  std::vector<const Literal*> nested;
+  for (const Literal& l : conj) {
+    if (l.kind == Literal::Kind::Not) nested.push_back(&l);
+    else positive.push_back(l);
+  }
+  if (positive.empty()) return std::nullopt;
+  bool unknown_key = false;
+  // The state variable a precondition pattern reads with a known key, or nullptr.
+  auto keyed = [&](const Pattern& p) -> const DomainAnalysis::StateVariableKey* {
+    if (p.is_static) return nullptr;
+    for (size_t k = 0; k < analysis_.kinds().size(); ++k) {
+      if (analysis_.kinds()[k].name != p.predicate) continue;
+      for (const auto& sv : analysis_.state_variables()) {
+        if (sv.kind != k) continue;
+        const Arg& key = p.args[sv.position - 1];
+        if (!key.variable || bound.count(key.text)) return &sv;
+      }
+    }
+    return nullptr;
+  };
+  // True when a fluent of `sv` holds for the pattern's key at every moment.
+  auto always_held = [&](const Pattern& p, const DomainAnalysis::StateVariableKey& sv) {
+    if (sv.always_present.empty()) return false;
+    const Arg& key = p.args[sv.position - 1];
+    if (!key.variable) return sv.always_present.count(key.text) != 0;
+    auto known = context.values.find(key.text);
+    bool within = known != context.values.end() &&
+                  std::includes(sv.always_present.begin(), sv.always_present.end(), known->second.begin(),
+                                known->second.end());
+    unknown_key |= !within;
+    return true;
+  };
+  const auto clauses = resolve(positive, bound, binding, &context);
+  // Only a join of several fluents gains from this; one fluent is excluded exactly.
+  if (joins_only && std::none_of(clauses.begin(), clauses.end(), [](const Clause& c) {
+        return std::count_if(c.pre.begin(), c.pre.end(), [](const Pattern& p) { return !p.is_static; }) > 1;
+      }))
+    return std::nullopt;
+  bool any = false;
+  for (const Clause& c : clauses)
+    any |= std::any_of(c.pre.begin(), c.pre.end(), [&](const Pattern& p) { return keyed(p) != nullptr; });
+  if (!any) return std::nullopt;
+  std::vector<Clause> result{Clause{}};
+  for (const Clause& c : clauses) {
+    Clause held, rest = c;
+    rest.pre.clear();
+    rest.individual_pre.clear();
+    std::vector<Clause> ways_out;  // any one makes the conjunction false
+    std::map<size_t, std::pair<bool, size_t>> moved;  // c.pre index -> (held?, new index)
+    std::set<std::string> held_values;
+    std::vector<Clause> value_tests;
+    for (size_t j = 0; j < c.pre.size(); ++j) {
+      const Pattern& p = c.pre[j];
+      const auto* sv = keyed(p);
+      if (sv == nullptr) {
+        moved[j] = {false, rest.pre.size()};
+        rest.pre.push_back(p);
+        continue;
+      }
+      moved[j] = {true, held.pre.size()};
+      // The fluent is bound with fresh variables; what the pattern required of its values
+      // (a constant, a known variable, a value shared with another argument) is a test whose
+      // failure is one way out.
+      Pattern read = p;
+      for (size_t i = 0; i < read.args.size(); ++i) {
+        if (i + 1 == sv->position) continue;
+        Arg& a = read.args[i];
+        bool test = !a.variable || bound.count(a.text) || !held_values.insert(a.text).second;
+        if (!test) continue;
+        Arg value{true, fresh("VALUE")};
+        Clause d;
+        if (!a.variable) d.not_values[value.text].insert(a.text);
+        else d.different.emplace_back(value, a);
+        value_tests.push_back(std::move(d));
+        a = value;
+      }
+      held.pre.push_back(std::move(read));
+      if (always_held(p, *sv)) continue;
+      Exclusion absent{p, {}, {}, loc};  // no fluent of this key at all
+      for (size_t i = 0; i < absent.pattern.args.size(); ++i)
+        if (i + 1 != sv->position) {
+          absent.pattern.args[i] = Arg{true, fresh("ANY")};
+          absent.free.insert(absent.pattern.args[i].text);
+        }
+      Clause d;
+      d.exclusions.push_back(std::move(absent));
+      ways_out.push_back(std::move(d));
+    }
+    if (held.pre.empty()) {  // this alternative reads no state variable: exclude it as before
+      result = conjoin(result, exclude(c, loc, bound));
+      if (result.empty()) break;
+      continue;
+    }
+    for (const auto& [v, i] : c.individual_pre) {
+      auto [in_held, j] = moved.at(i);
+      (in_held ? held : rest).individual_pre[v] = j;
+    }
+    held.binding = c.binding;
+    std::set<std::string> known = bound;
+    for (const Pattern& p : held.pre)
+      for (const std::string& v : arg_variables(p.args)) known.insert(v);
+    for (const auto& [v, i] : c.individual_pre) known.insert(v);
+    std::vector<Clause> rest_false = value_tests;
+    if (!rest.trivial()) {
+      auto r = exclude(rest, loc, known);
+      rest_false.insert(rest_false.end(), r.begin(), r.end());
+    }
+    Clause ctx = context;
+    ctx.merge(held);
+    for (const Literal* n : nested)
+      for (const Conj& g : flatten(n->form, n->loc)) {
+        auto r = resolve(g, known, c.binding, &ctx);
+        rest_false.insert(rest_false.end(), r.begin(), r.end());
+      }
+    for (const Clause& d : rest_false) {
+      Clause a = held;
+      a.merge(d);
+      ways_out.push_back(std::move(a));
+    }
+    result = conjoin(result, ways_out);
+    if (result.empty()) break;
+  }
+  if (unknown_key)
+    report_.approximated(Construct::Negation, loc,
+                         "a negated state-variable fluent is read as bound to the value its key holds; a key "
+                         "without a fluent makes the translation stricter than SHOP's");
   return result;
 }
 
@@ -707,7 +951,7 @@ std::vector<std::map<std::string, std::string>> ConditionCompiler::solve_statics
 }
 
 std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc loc,
-                                               const std::set<std::string>& bound) {
+                                               const std::set<std::string>& bound, bool* exploded) {
   std::vector<Clause> out;  // a disjunction: any of these makes `positive` false
   // Bound variables the positive side equated with a constant (a class constant) make the
   // exclusions conditional; equated with each other, their difference is one way out.
@@ -823,10 +1067,17 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
     }
     for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
     all = conjoin(all, one_absent);
+    if (all.size() >= kMaxAlternatives && exploded != nullptr) {
+      *exploded = true;  // the caller tries another way
+      all.clear();
+      break;
+    }
     if (all.size() >= kMaxAlternatives) {
+      // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
       report_.approximated(Construct::Negation, loc,
-                           "a negated condition has too many static solutions: the rest are left out (the "
-                           "translation is more permissive)");
+                           "a negated condition has too many static solutions to state: it is kept as false (the "
+                           "translation is stricter than SHOP's)");
+      all.clear();
       break;
     }
   }
