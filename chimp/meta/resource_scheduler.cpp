@@ -7,10 +7,13 @@
 
 namespace sc::chimp::meta {
 
-std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int64_t capacity) {
+std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int64_t capacity,
+                                          const OrderedTest& ordered) {
   for (const Activity& a : activities) {
     if (a.usage > capacity) return {a.fluent};
   }
+  // A zero-length activity still holds the resource at its instant: it occupies [t, t + 1).
+  for (Activity& a : activities) a.end = std::max(a.end, a.start + 1);
   std::stable_sort(activities.begin(), activities.end(),
                    [](const Activity& a, const Activity& b) { return a.start < b.start; });
   for (size_t i = 0; i < activities.size(); ++i) {
@@ -23,6 +26,11 @@ std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int6
       Time new_lo = std::max(lo, activities[j].start);
       Time new_hi = std::min(hi, activities[j].end);
       if (new_lo >= new_hi) continue;
+      if (ordered && std::any_of(peak.begin(), peak.end(), [&](network::FluentId m) {
+            return ordered(m, activities[j].fluent) || ordered(activities[j].fluent, m);
+          })) {
+        continue;
+      }
       peak.push_back(activities[j].fluent);
       used += activities[j].usage;
       if (used > capacity) return peak;
@@ -50,7 +58,13 @@ std::optional<search::Resolvers> ResourceScheduler::conflict(network::Network& n
     if (is_open_state(net, fluent) || net.let(fluent) >= net.horizon()) end = net.horizon();
     activities.push_back({fluent, net.est(fluent), end, amount});
   }
-  std::vector<network::FluentId> peak = first_peak(std::move(activities), capacity_);
+  // Two activities the network already orders cannot overlap, whatever their sampled
+  // intervals say (an activity whose latest end is the horizon is sampled up to it even
+  // after it was ordered before another one).
+  auto ordered = [&](network::FluentId a, network::FluentId b) {
+    return net.temporal().distance_at_most(net.fluent(b).start, net.fluent(a).end, 0);
+  };
+  std::vector<network::FluentId> peak = first_peak(std::move(activities), capacity_, ordered);
   if (peak.empty()) return std::nullopt;
   std::vector<OrderedPair> pairs;
   for (size_t i = 0; i < peak.size(); ++i) {

@@ -10,6 +10,7 @@
 // are added until the usage exceeds the capacity. A state fluent nobody closes occupies the
 // resource up to the horizon, as does any activity whose latest end is the horizon.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -24,9 +25,15 @@ struct Activity {
   int64_t usage;
 };
 
+// True when the network forces the first fluent to end no later than the second starts.
+using OrderedTest = std::function<bool(network::FluentId, network::FluentId)>;
+
 // The first over-using peak, in sampling order; empty if the profile stays within capacity.
-// A single activity above capacity is a peak of one (unresolvable).
-std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int64_t capacity);
+// A single activity above capacity is a peak of one (unresolvable). Zero-length activities
+// count at their instant; with `ordered`, two activities ordered either way are never put in
+// one peak (so a peak always has a resolver that changes the network).
+std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int64_t capacity,
+                                          const OrderedTest& ordered = {});
 
 class ResourceScheduler : public search::MetaConstraint {
  public:

@@ -40,6 +40,20 @@ TEST(ResourcePeaks, TouchingIntervalsDoNotOverlap) {
   EXPECT_TRUE(first_peak(acts, 1).empty());
 }
 
+TEST(ResourcePeaks, ZeroLengthActivitiesCountAtTheirInstant) {
+  // 1 is a point at 5, inside 0's [0,10): on capacity 1 that is a peak; a point at 10, where
+  // 0 has ended, is not.
+  EXPECT_EQ(first_peak({{0, 0, 10, 1}, {1, 5, 5, 1}}, 1), (std::vector<FluentId>{0, 1}));
+  EXPECT_TRUE(first_peak({{0, 0, 10, 1}, {1, 10, 10, 1}}, 1).empty());
+}
+
+TEST(ResourcePeaks, OrderedActivitiesAreNeverOnePeak) {
+  std::vector<Activity> acts{{0, 0, 100, 1}, {1, 0, 100, 1}};
+  EXPECT_EQ(first_peak(acts, 1), (std::vector<FluentId>{0, 1}));
+  auto one_before_zero = [](FluentId a, FluentId b) { return a == 1 && b == 0; };
+  EXPECT_TRUE(first_peak(acts, 1, one_before_zero).empty());
+}
+
 TEST(ResourcePeaks, PeakIsTheSampledIntersectionNotAnyOverlap) {
   // 0 overlaps 1 and 2, but 1 and 2 are disjoint: with capacity 2 there is no peak.
   std::vector<Activity> acts{{0, 0, 20, 1}, {1, 0, 5, 1}, {2, 10, 15, 1}};
@@ -78,7 +92,23 @@ struct Fixture {
     EXPECT_TRUE(net.unary(Relation::Deadline, {&at_end, 1}, f));
     return f;
   }
+
+  // A task with the given duration bounds using one unit of resource 0.
+  FluentId user(FluentKind kind, SymbolId name, Bounds duration) {
+    FluentId t = net.add_fluent(kind, name, {});
+    EXPECT_TRUE(net.unary(Relation::Duration, {&duration, 1}, t));
+    net.add_usage({t, 0, 1, {}});
+    return t;
+  }
 };
+
+// The best-ranked of the two orderings the unit resource 0 offers for its one peak.
+const meta::PrecedenceResolver* best_ordering(Network& net, std::optional<search::Resolvers>& resolvers) {
+  resolvers = meta::ResourceScheduler("arm", 0, 1).conflict(net);
+  EXPECT_TRUE(resolvers.has_value() && resolvers->size() == 2u);
+  if (!resolvers || resolvers->empty()) return nullptr;
+  return dynamic_cast<const meta::PrecedenceResolver*>(resolvers->front().get());
+}
 
 TEST(ResourceScheduler, OrdersTwoActivitiesOnAUnitResource) {
   Fixture f;
@@ -102,6 +132,28 @@ TEST(ResourceScheduler, OrdersTwoActivitiesOnAUnitResource) {
   EXPECT_TRUE(scheduler.conflict(net).has_value());
 }
 
+// A zero-length task whose latest end is the horizon is sampled up to the horizon, and so is
+// the task ordered before it (its latest end is the other's latest start, the horizon too):
+// before, their peak came back after the ordering was posted, the same resolver was applied
+// again, about 9000 times, until the stack overflowed.
+TEST(ResourceScheduler, AnOrderedPairReachingTheHorizonIsNoConflictAgain) {
+  Fixture f;
+  Network& net = f.net;
+  FluentId point = f.user(FluentKind::Primitive, f.grasp, {0, 0});
+  FluentId work = f.user(FluentKind::Primitive, f.grasp, {10, 10});
+  Bounds late{50, kInf};  // the point starts at 50 or later
+  ASSERT_TRUE(net.unary(Relation::Release, {&late, 1}, point));
+  std::optional<search::Resolvers> resolvers;
+  const meta::PrecedenceResolver* first = best_ordering(net, resolvers);
+  ASSERT_NE(first, nullptr);
+  // Most slack: work before point (the point's latest start is the horizon).
+  ASSERT_EQ(first->first(), work);
+  ASSERT_TRUE(first->apply(net));
+  EXPECT_EQ(net.let(work), net.horizon());  // both still sampled up to the horizon
+  EXPECT_EQ(net.let(point), net.horizon());
+  EXPECT_FALSE(meta::ResourceScheduler("arm", 0, 1).conflict(net).has_value());
+}
+
 // A task whose decomposition is still open looks short (its earliest end counts only its own
 // minimal duration), so slack alone would put it before the finished ones, in their past.
 // Orderings that put an unfinished task before a finished one come last.
@@ -109,23 +161,14 @@ TEST(ResourceScheduler, UnfinishedTasksAreOrderedAfterFinishedOnesFirst) {
   for (bool fresh_planned : {false, true}) {
     Fixture f;
     Network& net = f.net;
-    FluentId done = net.add_fluent(FluentKind::Compound, f.navigate, {});
-    FluentId fresh = net.add_fluent(FluentKind::Compound, f.navigate, {});
-    Bounds hundred{100, 100};
-    Bounds ten{10, kInf};
+    FluentId done = f.user(FluentKind::Compound, f.navigate, {100, 100});
+    FluentId fresh = f.user(FluentKind::Compound, f.navigate, {10, kInf});
     Bounds by{0, 5000};
-    ASSERT_TRUE(net.unary(Relation::Duration, {&hundred, 1}, done));
-    ASSERT_TRUE(net.unary(Relation::Duration, {&ten, 1}, fresh));
     ASSERT_TRUE(net.unary(Relation::Deadline, {&by, 1}, fresh));
     net.set_planned(done, network::PlannedBy::Schema, 0);  // no subtasks: finished
     if (fresh_planned) net.set_planned(fresh, network::PlannedBy::Schema, 0);
-    net.add_usage({done, 0, 1, {}});
-    net.add_usage({fresh, 0, 1, {}});
-    meta::ResourceScheduler scheduler("arm", 0, 1);
-    auto resolvers = scheduler.conflict(net);
-    ASSERT_TRUE(resolvers.has_value());
-    ASSERT_EQ(resolvers->size(), 2u);
-    const auto* first = dynamic_cast<const meta::PrecedenceResolver*>((*resolvers)[0].get());
+    std::optional<search::Resolvers> resolvers;
+    const meta::PrecedenceResolver* first = best_ordering(net, resolvers);
     ASSERT_NE(first, nullptr);
     // Slack: fresh before done 9900 - 10, done before fresh 4990 - 100.
     EXPECT_EQ(first->first(), fresh_planned ? fresh : done) << fresh_planned;
