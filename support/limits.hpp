@@ -3,6 +3,7 @@
 // limit is hit it throws LimitReached, which the CLI reports with exit code 3.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -52,6 +53,23 @@ class LimitGuard {
   double next_memory_poll_ = 0;  // elapsed seconds at which poll() reads the resident set again
   uint64_t nodes_ = 0;
   std::chrono::steady_clock::time_point start_;
+};
+
+// Work inside one search node that can run long (an STN propagation, a meta-constraint's
+// loop over fluents or candidates) ticks once per small unit of work; every kEvery-th tick
+// runs the hook the search installed (LimitGuard::poll), which may throw LimitReached.
+// Without a hook a tick costs an increment and a test.
+class Ticker {
+ public:
+  static constexpr uint32_t kEvery = 256;
+  void set_hook(std::function<void()> hook) { hook_ = std::move(hook); }
+  void tick() {
+    if ((++count_ & (kEvery - 1)) == 0 && hook_) hook_();
+  }
+
+ private:
+  std::function<void()> hook_;
+  uint32_t count_ = 0;
 };
 
 // Resident set size of this process in MiB (Linux /proc; 0 if unknown).

@@ -200,6 +200,7 @@ void HtnLookahead::run_fixpoint() {
         gave_up_ = true;
         return;
       }
+      net_.tick();
       Pattern next = std::move(pending_.back());
       pending_.pop_back();
       expand(next, kNoFluent);
@@ -217,6 +218,7 @@ bool HtnLookahead::may_be_planned(FluentId task) const {
   }
   if (!unification_) return false;
   for (size_t i = 0; i < net_.fluent_count(); ++i) {
+    net_.tick();
     auto other = static_cast<FluentId>(i);
     if (other != task && net_.fluent(other).is_task() && net_.can_unify(task, other)) return true;
   }

@@ -118,6 +118,7 @@ class CombinationBuilder {
     }
     const auto& args = schema_.preconditions[k].args;
     for (FluentId f : supports_[k]) {
+      net_.tick();
       std::vector<LocalDomain> saved = domains_;
       const network::Fluent& fluent = net_.fluent(f);
       bool ok = true;
@@ -220,6 +221,7 @@ bool applies(Network& net, const Candidate& c) {
 void add_unification_candidates(const Network& net, FluentId task, std::vector<Candidate>& out) {
   const network::Fluent& t = net.fluent(task);
   for (size_t i = 0; i < net.fluent_count(); ++i) {
+    net.tick();
     auto other = static_cast<FluentId>(i);
     const network::Fluent& o = net.fluent(other);
     if (other == task || o.kind != t.kind || o.predicate != t.predicate || !o.planned()) continue;
@@ -245,6 +247,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
   Time task_lst = net.lst(task);
   Time task_est = net.est(task);
   for (size_t i = 0; i < net.fluent_count(); ++i) {
+    net.tick();
     auto f = static_cast<FluentId>(i);
     if (net.fluent(f).kind != network::FluentKind::State) continue;
     if (net.est(f) < task_lst && net.let(f) >= task_est) active.push_back(f);
@@ -257,6 +260,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
     for (size_t k = 0; k < schema.preconditions.size() && possible; ++k) {
       const CompiledElement& p = schema.preconditions[k];
       for (FluentId f : active) {
+        net.tick();
         const network::Fluent& fluent = net.fluent(f);
         if (fluent.predicate != p.predicate || fluent.args.size() != p.args.size()) continue;
         if (p.deleted && schema.is_operator && fluent.closed_by != network::kNoFluent) continue;
@@ -286,6 +290,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
 std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
   std::vector<FluentId> ready;
   for (size_t i = 0; i < net.fluent_count(); ++i) {
+    net.tick();
     auto id = static_cast<FluentId>(i);
     const network::Fluent& f = net.fluent(id);
     if (!f.is_task() || f.planned()) continue;
@@ -343,6 +348,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
 bool HtnMetaConstraint::some_task_is_hopeless(const Network& net) const {
   HtnLookahead lookahead(net, domain_, options_.unification, options_.planned_elsewhere);
   for (size_t i = 0; i < net.fluent_count(); ++i) {
+    net.tick();
     auto id = static_cast<FluentId>(i);
     if (net.fluent(id).is_task() && !net.fluent(id).planned() && !lookahead.may_be_planned(id)) return true;
   }
@@ -357,6 +363,7 @@ bool HtnMetaConstraint::some_task_is_hopeless(const Network& net) const {
 bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const FluentId> ready) const {
   std::vector<Candidate> candidates;
   for (size_t i = 0; i < net.fluent_count(); ++i) {
+    net.tick();
     auto id = static_cast<FluentId>(i);
     const network::Fluent& f = net.fluent(id);
     if (!f.is_task() || f.planned()) continue;

@@ -36,6 +36,7 @@ std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int6
 std::optional<search::Resolvers> ResourceScheduler::conflict(network::Network& net) {
   std::map<network::FluentId, int64_t> usage_of;  // ordered: deterministic activity order
   for (const network::Usage& usage : net.usages()) {
+    net.tick();
     if (usage.resource != resource_ || !net.usage_applies(usage)) continue;
     usage_of[usage.fluent] += usage.amount;
   }

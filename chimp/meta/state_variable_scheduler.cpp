@@ -22,6 +22,7 @@ std::optional<search::Resolvers> StateVariableScheduler::conflict(network::Netwo
   for (size_t i = 0; i + 1 < members.size(); ++i) {
     network::FluentId a = members[i];
     for (size_t j = i + 1; j < members.size(); ++j) {
+      net.tick();
       network::FluentId b = members[j];
       if (std::max(net.est(a), net.est(b)) >= std::min(net.eet(a), net.eet(b))) continue;
       if (net.can_unify(a, b)) continue;

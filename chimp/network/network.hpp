@@ -13,7 +13,11 @@
 //
 // Once a temporal or symbolic addition fails the network is marked inconsistent; the search
 // then rolls back. Nothing is ever removed from the middle.
+//
+// Limits: the search installs its limit check with set_poll(); the STN runs it during
+// propagation and meta-constraints tick() in their loops over fluents and candidates.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <span>
 #include <string>
@@ -156,6 +160,13 @@ class Network {
   void rollback(const Checkpoint& mark);
   [[nodiscard]] bool consistent() const { return consistent_; }
   [[nodiscard]] const NetworkCounters& counters() const { return counters_; }
+  // The hook (or none) runs every Ticker::kEvery ticks and every Ticker::kEvery points the
+  // STN settles; it may throw, leaving the network valid for rollback to earlier checkpoints.
+  void set_poll(const std::function<void()>& hook) {
+    ticker_.set_hook(hook);
+    stn_.set_poll(hook);
+  }
+  void tick() const { ticker_.tick(); }
   // Extra interval constraints posted since the start, as (relation, from, to) for output.
   struct PostedRelation {
     TemporalRelation relation;
@@ -191,6 +202,7 @@ class Network {
   std::vector<VarId> constants_;    // per SymbolId, or kNoVar
   bool consistent_ = true;
   NetworkCounters counters_;
+  mutable Ticker ticker_;
 };
 
 }  // namespace sc::chimp::network

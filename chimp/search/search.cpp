@@ -11,6 +11,13 @@ MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints,
 
 bool MetaSearch::solve(network::Network& net) {
   if (!net.consistent()) return false;
+  // Propagation and the meta-constraints' loops check the limits too: a single node can
+  // propagate a whole network or weigh thousands of candidates.
+  net.set_poll([this] { guard_.poll(); });
+  struct Unpoll {
+    network::Network& net;
+    ~Unpoll() { net.set_poll(nullptr); }
+  } unpoll{net};
   return backtrack(net);
 }
 
@@ -42,6 +49,7 @@ bool MetaSearch::backtrack(network::Network& net) {
         ++stats_.inconsistent;
       }
       net.rollback(mark);
+      guard_.poll();  // a failed subtree may unwind many levels before the next poll
     }
     return false;
   }

@@ -83,12 +83,22 @@ bool Stn::propagate(Side side, PointId u, PointId v, Time w) {
   ++stats_.propagations;
   const auto later = std::greater<>{};
   heap_.push_back({first - dist[v], v});
+  // The scratch is left clean also when the poll throws.
+  struct Cleanup {
+    Stn& stn;
+    ~Cleanup() {
+      stn.heap_.clear();
+      for (const PointId p : stn.touched_) stn.settled_[p] = 0;
+      stn.touched_.clear();
+    }
+  } cleanup{*this};
   bool ok = true;
   while (ok && !heap_.empty()) {
     std::pop_heap(heap_.begin(), heap_.end(), later);
     const auto [drop, x] = heap_.back();
     heap_.pop_back();
     if (settled_[x]) continue;
+    ticker_.tick();
     settled_[x] = 1;
     touched_.push_back(x);
     const Time value = dist[x] + drop;
@@ -102,9 +112,6 @@ bool Stn::propagate(Side side, PointId u, PointId v, Time w) {
       std::push_heap(heap_.begin(), heap_.end(), later);
     }
   }
-  heap_.clear();
-  for (const PointId p : touched_) settled_[p] = 0;
-  touched_.clear();
   return ok;
 }
 
@@ -158,11 +165,20 @@ void Stn::explore_from(PointId a, Settle settle) const {
   query_reduced_[a] = 0;
   query_touched_.push_back(a);
   query_heap_.push_back({0, a});
+  struct Cleanup {
+    const Stn& stn;
+    ~Cleanup() {
+      for (const PointId p : stn.query_touched_) stn.query_reduced_[p] = kInf;
+      stn.query_touched_.clear();
+      stn.query_heap_.clear();
+    }
+  } cleanup{*this};
   while (!query_heap_.empty()) {
     std::pop_heap(query_heap_.begin(), query_heap_.end(), later);
     const auto [d, x] = query_heap_.back();
     query_heap_.pop_back();
     if (d != query_reduced_[x]) continue;
+    ticker_.tick();
     if (!settle(x, d)) break;
     for (const Edge& e : adjacency_[kFromOrigin][x]) {
       const Time next = d + e.weight + latest[x] - latest[e.other];
@@ -173,9 +189,6 @@ void Stn::explore_from(PointId a, Settle settle) const {
       std::push_heap(query_heap_.begin(), query_heap_.end(), later);
     }
   }
-  for (const PointId p : query_touched_) query_reduced_[p] = kInf;
-  query_touched_.clear();
-  query_heap_.clear();
 }
 
 Time Stn::max_distance(PointId a, PointId b) const {

@@ -27,13 +27,21 @@
 // checkpoint. No all-pairs matrix is kept and nothing is ever recomputed from scratch.
 //
 // Point ids are dense and reused after a rollback that removed them.
+//
+// Limits: propagation and distance queries tick a Ticker per settled point (set_poll), so a
+// search notices its time or memory limit inside one long propagation. A hook that throws
+// leaves the bounds half propagated but trailed: rolling back to any checkpoint taken before
+// the interrupted call restores the network exactly.
 #include <cstddef>
 #include <cstdint>
+#include <deque>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
 
 #include "chimp/model/relation.hpp"
+#include "support/limits.hpp"
 
 namespace sc::chimp {
 
@@ -110,6 +118,8 @@ class Stn {
   // The constraints as given, in insertion order (for checkers and printing).
   [[nodiscard]] std::span<const DistanceConstraint> constraints() const { return constraints_; }
   [[nodiscard]] const StnStats& stats() const { return stats_; }
+  // Runs `hook` every Ticker::kEvery points settled by propagation or distance queries.
+  void set_poll(std::function<void()> hook) { ticker_.set_hook(std::move(hook)); }
 
  private:
   // Both bounds are shortest-path distances: latest(p) = d(origin, p) over the edges,
@@ -141,8 +151,12 @@ class Stn {
   std::vector<std::vector<Edge>> adjacency_[2];  // forward lists, reversed lists
   std::vector<EdgeRecord> edges_;
   std::vector<DistanceConstraint> constraints_;
-  std::vector<TrailEntry> trail_;
+  // The longest structure of a deep search (one entry per bound change): a deque grows by
+  // blocks, where a vector's doubling briefly holds the old and the new copy (a 32 MB
+  // trail briefly needed 64 MB), past the memory limit between two polls.
+  std::deque<TrailEntry> trail_;
   StnStats stats_;
+  mutable Ticker ticker_;
   // Propagation scratch, kept between calls to avoid reallocation.
   std::vector<std::pair<Time, PointId>> heap_;  // (drop of distance, point), min-heap
   std::vector<PointId> touched_;

@@ -1,6 +1,9 @@
 // Hand-checked STN cases: bounds, refusal of inconsistent additions, rollback, distances.
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+#include <vector>
+
 #include "chimp/temporal/stn.hpp"
 #include "chimp/temporal/stn_checker.hpp"
 
@@ -106,6 +109,43 @@ TEST(StnChecker, AgreesOnHandExample) {
   EXPECT_EQ(s.earliest, (std::vector<Time>{0, 0, 3}));
   const std::vector<DistanceConstraint> bad{{1, 2, 3, 3}, {2, 1, 0, kInf}};
   EXPECT_FALSE(solve_from_scratch(10, 3, bad).consistent);
+}
+
+// One addition that moves the bounds of a whole chain runs the poll hook as it goes; a hook
+// that throws (a limit) leaves a network that rolls back exactly.
+TEST(Stn, PropagationPollsAndRollsBackAfterAPollThrows) {
+  constexpr int kPoints = 1500;
+  Stn stn(1'000'000);
+  std::vector<PointId> chain{stn.add_point()};
+  for (int i = 1; i < kPoints; ++i) {
+    chain.push_back(stn.add_point());
+    ASSERT_TRUE(stn.add_constraint({chain[chain.size() - 2], chain.back(), 1, kInf}));
+  }
+  auto bounds = [&] {
+    std::vector<Time> out;
+    for (PointId p : chain) out.insert(out.end(), {stn.earliest(p), stn.latest(p)});
+    return out;
+  };
+  const std::vector<Time> before = bounds();
+  const Stn::Checkpoint cp = stn.checkpoint();
+  int polls = 0;
+  stn.set_poll([&] {
+    if (++polls == 2) throw std::runtime_error("limit");
+  });
+  // A deadline on the last point lowers the latest bound of every point of the chain.
+  EXPECT_THROW(stn.add_constraint({kOrigin, chain.back(), 0, 500'000}), std::runtime_error);
+  EXPECT_EQ(polls, 2);
+  EXPECT_NE(bounds(), before);  // interrupted halfway
+  stn.rollback(cp);
+  EXPECT_EQ(bounds(), before);
+  stn.set_poll(nullptr);
+  ASSERT_TRUE(stn.add_constraint({kOrigin, chain.back(), 0, 500'000}));
+  EXPECT_EQ(stn.latest(chain.front()), 500'000 - (kPoints - 1));
+  EXPECT_EQ(stn.latest(chain[kPoints / 2]), 500'000 - (kPoints - 1 - kPoints / 2));
+  // The scratch buffers were left clean: queries and further additions work.
+  EXPECT_EQ(stn.max_distance(chain.back(), chain.front()), -(kPoints - 1));
+  EXPECT_TRUE(stn.add_constraint({chain.front(), chain.back(), kPoints - 1, kPoints - 1}));
+  EXPECT_EQ(stn.earliest(chain.back()), kPoints - 1);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // The network's checkpoints and the backtracking search, on hand-made networks.
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include "chimp/heuristics/value_ordering.hpp"
 #include "chimp/search/search.hpp"
 #include "support/diagnostic.hpp"
@@ -127,6 +129,31 @@ TEST(MetaSearch, NodeLimitStopsTheSearch) {
   limits.nodes = 5;
   search::MetaSearch search(std::move(mcs), limits);
   EXPECT_THROW(search.solve(net), LimitReached);
+}
+
+// Work inside one node (a conflict() that weighs many candidates) ticks the network; the
+// search's limits are checked there, not only between nodes.
+class EndlessConflict : public search::MetaConstraint {
+ public:
+  std::string_view name() const override { return "endless"; }
+  std::optional<search::Resolvers> conflict(Network& net) override {
+    for (;;) net.tick();
+  }
+};
+
+TEST(MetaSearch, TimeLimitHoldsInsideOneNode) {
+  Fixture f;
+  std::vector<std::unique_ptr<search::MetaConstraint>> mcs;
+  mcs.push_back(std::make_unique<EndlessConflict>());
+  SearchLimits limits;
+  limits.time_seconds = 0.2;
+  search::MetaSearch search(std::move(mcs), limits);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(search.solve(f.net), LimitReached);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 0.2 + 0.1);
+  // The hook went with the search: ticking past the limit no longer throws.
+  EXPECT_NO_THROW(for (uint32_t i = 0; i < 2 * Ticker::kEvery; ++i) f.net.tick());
 }
 
 TEST(ValueOrdering, DefaultIsUnifyDeepestWeightNewest) {
