@@ -1,5 +1,7 @@
 add_executable(shopchimp
   chimp_command.cpp
+  chimp_options.cpp
+  common_options.cpp
   compare_command.cpp
   compare_pipelines.cpp
   generate_command.cpp

@@ -8,7 +8,9 @@
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
+#include "cli/chimp_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "plan/dot_tree.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json_writer.hpp"
@@ -22,15 +24,8 @@ namespace {
 struct ChimpArgs {
   std::string domain;
   std::string problem;
-  bool unification = false;
-  bool guess_ordering = false;
-  bool route_planning = false;
+  ChimpSearchArgs search;
   bool trace = false;
-  bool no_lookahead = false;
-  std::string move_durations;
-  std::string heuristic;
-  std::string meta_order;
-  int64_t horizon = 3'600'000;
   bool check = false;
   bool stats = false;
   std::string format = "text";
@@ -38,21 +33,8 @@ struct ChimpArgs {
   std::string tree;
   std::string insert_task;
   std::string insert_problem;
-  double time_limit = 0;
-  uint64_t node_limit = 0;
-  uint64_t memory_limit = 0;
+  SearchLimits limits;
 };
-
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> out;
-  size_t pos = 0;
-  while (pos <= text.size()) {
-    size_t comma = std::min(text.find(',', pos), text.size());
-    if (comma > pos) out.push_back(text.substr(pos, comma - pos));
-    pos = comma + 1;
-  }
-  return out;
-}
 
 void print_actions(const plan::Plan& plan) {
   for (const plan::Action& a : plan.actions) {
@@ -87,25 +69,11 @@ void print_stats(std::FILE* out, const chimp::search::Planner& planner, const ch
 }
 
 void run_chimp(const ChimpArgs& args) {
-  if (args.format != "text" && args.format != "json") {
-    throw Error(fmt::format("--format: expected text or json, found '{}'", args.format));
-  }
   chimp::Domain domain = chimp::load_domain(args.domain);
   chimp::Problem problem = chimp::load_problem(args.problem, domain);
-  chimp::search::PlannerOptions options;
-  options.htn_unification = args.unification;
-  options.guess_ordering = args.guess_ordering;
-  options.route_planning = args.route_planning;
+  chimp::search::PlannerOptions options = planner_options(args.search);
   options.trace = args.trace;
-  options.lookahead = !args.no_lookahead;
-  if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
-  if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
-  if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
-  if (args.horizon <= 0 || args.horizon > chimp::kMaxHorizon) {
-    throw Error(fmt::format("--horizon: expected a positive number of ms, found {}", args.horizon));
-  }
-  options.horizon = args.horizon;
-  options.limits = SearchLimits{args.time_limit, args.node_limit, args.memory_limit};
+  options.limits = args.limits;
 
   chimp::search::Planner planner(domain, problem, options);
   bool found = planner.plan();
@@ -163,29 +131,17 @@ void add_chimp_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("chimp", "Plan with CHIMP (hierarchical hybrid meta-CSP planning)");
   cmd->add_option("DOMAIN", args->domain, "CHIMP domain file (.ddl)")->required()->check(CLI::ExistingFile);
   cmd->add_option("PROBLEM", args->problem, "CHIMP problem file (.pdl)")->required()->check(CLI::ExistingFile);
-  cmd->add_flag("--htn-unification", args->unification, "Unify tasks with already planned ones");
-  cmd->add_flag("--guess-ordering", args->guess_ordering, "Guess an order of the top-level tasks");
-  cmd->add_flag("--route-planning", args->route_planning, "Expand navigate tasks by shortest paths (DWR)");
-  cmd->add_option("--move-durations", args->move_durations, "Table of minimal !move_base durations (TSV)")->check(CLI::ExistingFile);
-  cmd->add_option("--heuristic", args->heuristic,
-                  "Value ordering, e.g. unify,deepest,weight,newest (also fewestsubs, earliest, oldest, shallowest)");
-  cmd->add_option("--meta-order", args->meta_order,
-                  "Meta-constraint order, default statevars,resources,guess,moveduration,routes,htn");
-  cmd->add_option("--horizon", args->horizon, "Temporal horizon in ms (default 3600000)");
+  add_chimp_search_options(*cmd, args->search);
   cmd->add_flag("--check", args->check, "Re-verify the plan independently");
   cmd->add_flag("--stats", args->stats, "Print search and network statistics");
   cmd->add_flag("--trace", args->trace, "Print every meta-value the search tries to stderr");
-  cmd->add_flag("--no-lookahead", args->no_lookahead,
-                "Search without the HTN look-ahead (same plan, for measuring what it saves)");
-  cmd->add_option("--format", args->format, "Output format: text or json");
+  add_format_option(*cmd, args->format, {"text", "json"});
   cmd->add_option("--gantt", args->gantt, "Write the earliest-start schedule as SVG");
   cmd->add_option("--tree", args->tree, "Write the decomposition tree as DOT");
   cmd->add_option("--insert-task", args->insert_task, "After planning, add this goal task, e.g. \"move_object(a b)\", and merge it");
   cmd->add_option("--insert-problem", args->insert_problem,
                   "After planning, add this problem's tasks and constraints to the running network and merge them");
-  cmd->add_option("--time-limit", args->time_limit, "Search time limit in seconds")->check(kLimitValue);
-  cmd->add_option("--node-limit", args->node_limit, "Search node limit")->check(kLimitValue);
-  cmd->add_option("--memory-limit", args->memory_limit, "Memory limit in MB")->check(kLimitValue);
+  add_limit_options(*cmd, args->limits, "for the search");
   cmd->callback([args] { run_chimp(*args); });
 }
 

@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <memory>
 
+#include "cli/chimp_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "cli/compare_pipelines.hpp"
 #include "cli/shop_session.hpp"
 #include "evaluation/campaign.hpp"
@@ -35,6 +37,7 @@ struct CompareOptions {
   std::string chimp_domain;
   std::string chimp_problem;
   SearchLimits limits;
+  ChimpSearchArgs chimp;  // how the CHIMP pipelines search
   std::string out;
   std::string shard;
   std::vector<std::string> merge;
@@ -168,8 +171,8 @@ int print_comparison(const std::vector<evaluation::ProblemEntry>& problems, eval
       continue;
     }
     if (i > 0) fmt::print("\n");
-    fmt::print("problem {} (size {}), model {} (durations in {}, shown in ms)\n", record.problem, record.size,
-               model.path, model.unit());
+    fmt::print("problem {} (size {}), model {} (durations in {}, shown in ms), CHIMP options: {}\n", record.problem,
+               record.size, model.path, model.unit(), describe(o.chimp));
     fmt::print("{}", o.format == "markdown" ? markdown_table(record) : text_table(record));
     for (const auto& r : record.rows)
       if (r.status == "ok" && !r.detail.empty()) fmt::print("  {}: {}\n", r.pipeline, r.detail);
@@ -209,6 +212,7 @@ int run(const CompareOptions& o) {
   PipelineSettings settings;
   settings.model = &model;
   settings.limits = o.limits;
+  settings.chimp = planner_options(o.chimp);
   if (!o.chimp_domain.empty() && problems.size() != 1)
     throw Error("--chimp-domain/--chimp-problem belong to one SHOP problem: choose it with --problem, or give "
                 "them per problem file in a --manifest");
@@ -224,7 +228,9 @@ int run(const CompareOptions& o) {
   campaign.settings = {{"model", model.path},
                        {"time unit of the model", model.unit()},
                        {"time limit per pipeline", o.limits.time_seconds > 0 ? fmt::format("{} s", o.limits.time_seconds) : "none"},
-                       {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"}};
+                       {"node limit per pipeline", o.limits.nodes > 0 ? fmt::format("{}", o.limits.nodes) : "none"},
+                       {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"},
+                       {"CHIMP options", describe(o.chimp)}};
   size_t in_shard = 0;
   for (size_t i = 0; i < problems.size(); ++i) in_shard += evaluation::in_shard(i, campaign.shard) ? 1 : 0;
   evaluation::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, in_shard);
@@ -251,13 +257,12 @@ void add_compare_command(CLI::App& app) {
                       "file listing problem files, one a line: PROBLEM-FILE [NAME...] (see docs/evaluation.md)");
   command->add_option("--chimp-domain", o->chimp_domain, "hand-written CHIMP domain (.ddl) for the `chimp` pipeline");
   command->add_option("--chimp-problem", o->chimp_problem, "hand-written CHIMP problem (.pdl)");
-  command->add_option("--time-limit", o->limits.time_seconds, "seconds per pipeline and problem (0 = none)")->check(kLimitValue);
-  command->add_option("--memory-limit", o->limits.memory_mb, "resident megabytes (0 = none)")->check(kLimitValue);
+  add_limit_options(*command, o->limits, "per pipeline and problem");
+  add_chimp_search_options(*command, o->chimp);
   command->add_option("--out", o->out, "campaign folder: results.csv, report.md, report.html, plans; resumable");
   command->add_option("--shard", o->shard, "I/N: plan only problems I, I+N, I+2N, ... (1-based) of the campaign");
   command->add_option("--merge", o->merge, "join these shard folders of one campaign into --out");
-  command->add_option("--format", o->format, "without --out: text | markdown | json")
-      ->check(CLI::IsMember({"text", "markdown", "json"}));
+  add_format_option(*command, o->format, {"text", "markdown", "json"}, "without --out");
   command->add_option("--gantt", o->gantt, "without --out: write the plans' Gantt charts to this SVG file");
   command->callback([o] { exit_code = run(*o); });
 }

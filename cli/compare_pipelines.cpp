@@ -207,9 +207,9 @@ class ShopProblem {
 
 // CHIMP on a loaded domain and problem; valid = chimp/check passes.
 void chimp_plan(PipelineResult& r, const chimp::Domain& domain, const chimp::Problem& problem,
-                const SearchLimits& limits, Clock::time_point start) {
-  chimp::search::PlannerOptions options;
-  options.limits = limits;
+                const PipelineSettings& settings, Clock::time_point start) {
+  chimp::search::PlannerOptions options = settings.chimp;
+  options.limits = settings.limits;
   chimp::search::Planner planner(domain, problem, options);
   bool found = planner.plan();
   r.planning_ms = ms_since(start);
@@ -276,7 +276,7 @@ class ComparePipelines : public evaluation::Pipelines {
       chimp::Domain domain = chimp::load_domain_source(sources.add("<translated " + shop.name() + ".ddl>", t.domain_text));
       chimp::Problem problem =
           chimp::load_problem_source(sources.add("<translated " + shop.name() + ".pdl>", t.problem_text), domain);
-      chimp_plan(r, domain, problem, settings_.limits, start);
+      chimp_plan(r, domain, problem, settings_, start);
       if (r.plan) {
         *r.plan = translators::to_shop_plan(*r.plan, shop.domain());  // helper steps out, SHOP2 arguments
         shop::OrderCheck check = shop.replay_check(*r.plan);
@@ -304,7 +304,7 @@ class ComparePipelines : public evaluation::Pipelines {
       auto start = Clock::now();
       chimp::Domain domain = chimp::load_domain(entry.chimp_domain);
       chimp::Problem problem = chimp::load_problem(entry.chimp_problem, domain);
-      chimp_plan(r, domain, problem, settings_.limits, start);
+      chimp_plan(r, domain, problem, settings_, start);
       r.detail += "; durations from the hand-written domain, not the model";
     });
     return r;

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "chimp/search/planner.hpp"
 #include "evaluation/pipeline.hpp"
 #include "plan/execution_model.hpp"
 #include "support/limits.hpp"
@@ -44,6 +45,9 @@ constexpr uint64_t kLinearisationSeed = 1;
 struct PipelineSettings {
   const TimingModel* model = nullptr;
   SearchLimits limits;  // per pipeline and problem
+  // How every CHIMP pipeline searches (`chimp`'s flags, cli/chimp_options.hpp); its limits
+  // are replaced by `limits`.
+  chimp::search::PlannerOptions chimp;
   // Adds the `chimp` pipeline: CHIMP on each problem's hand-written domain and problem
   // (ProblemEntry::chimp_domain / chimp_problem; a problem without them gets "unavailable").
   bool hand_written_chimp = false;

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/value.hpp"
 #include "plan/execution_model.hpp"
@@ -42,6 +43,7 @@ struct ParallelizeOptions {
   std::string format = "text";
   std::string gantt;
   size_t which = 1;
+  SearchLimits limits;
 };
 
 // What the replay checks found (only with the SHOP files).
@@ -132,7 +134,7 @@ void run(const ParallelizeOptions& o) {
     if (problems.size() != 1)
       throw Error(fmt::format("the SHOP files define {} problems: choose one with --problem", problems.size()));
     const shop::Domain& domain = session->domain_for(*problems[0], "");
-    shop::PlanReplayer replayer(domain, *problems[0], session->interpreter, serial);
+    shop::PlanReplayer replayer(domain, *problems[0], session->interpreter, serial, o.limits);
     shop::CausalPostpass causal = shop::causal_postpass(replayer, domain, serial, model);
     result = o.causal ? causal.result : plan::parallelize(serial, model);
     checked.emplace();
@@ -169,7 +171,8 @@ void add_parallelize_command(CLI::App& app) {
   command->add_option("--samples", o->samples, "random linearisations replayed by the check (default 1000)");
   command->add_option("--seed", o->seed, "seed of the random linearisations (default 1)");
   command->add_option("--plan", o->which, "which plan of a file holding several (from 1)")->check(CLI::PositiveNumber);
-  command->add_option("--format", o->format, "output format")->check(CLI::IsMember({"text", "json"}));
+  add_format_option(*command, o->format, {"text", "json"});
+  add_limit_options(*command, o->limits, "per replay of the checks");
   command->add_option("--gantt", o->gantt, "write an SVG Gantt chart of the serial and the parallel schedule");
   command->callback([o] { run(*o); });
 }

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
 #include "plan/ipc_writer.hpp"
@@ -25,9 +26,7 @@ struct ShopOptions {
   std::string domain;
   std::string which = "first";
   bool optimize_cost = false;
-  double time_limit = 0;
-  uint64_t node_limit = 0;
-  uint64_t memory_limit = 0;
+  SearchLimits limits;
   bool tree = false;
   std::string format = "text";
   bool stats = false;
@@ -77,9 +76,7 @@ int run(const ShopOptions& o) {
   shop::PlanOptions options;
   options.which = *which;
   options.optimize_cost = o.optimize_cost;
-  options.limits.time_seconds = o.time_limit;
-  options.limits.nodes = o.node_limit;
-  options.limits.memory_mb = o.memory_limit;
+  options.limits = o.limits;
   options.record_tree = o.tree || o.format == "json" || o.format == "ipc";
 
   auto session = std::make_unique<ShopSession>();
@@ -120,13 +117,10 @@ void add_shop_command(CLI::App& app) {
   cmd->add_option("--domain", opts->domain, "domain to use (as find-plans :domain; default: the problem's, else the last defined)");
   cmd->add_option("--which", opts->which, "first | all | shallowest | all-shallowest | id-first | id-all")->capture_default_str();
   cmd->add_flag("--optimize-cost", opts->optimize_cost, "branch and bound on plan cost");
-  cmd->add_option("--time-limit", opts->time_limit, "seconds (0 = none)")->check(kLimitValue);
-  cmd->add_option("--node-limit", opts->node_limit, "search nodes (0 = none)")->check(kLimitValue);
-  cmd->add_option("--memory-limit", opts->memory_limit, "resident megabytes (0 = none)")->check(kLimitValue);
+  add_limit_options(*cmd, opts->limits, "per problem");
   cmd->add_flag("--tree", opts->tree, "print the decomposition tree");
-  cmd->add_option("--format", opts->format, "text | lisp | json (one document: a plan, null, or an array of plans) | ipc")
-      ->check(CLI::IsMember({"text", "lisp", "json", "ipc"}))
-      ->capture_default_str();
+  add_format_option(*cmd, opts->format, {"text", "lisp", "json", "ipc"},
+                    "json: one document: a plan, null, or an array of plans");
   cmd->add_flag("--stats", opts->stats, "print search statistics");
   cmd->callback([opts] { exit_code = run(*opts); });
 }

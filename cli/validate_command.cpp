@@ -14,6 +14,7 @@
 #include <memory>
 
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "cli/plan_actions.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/printer.hpp"
@@ -142,9 +143,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--orders", opts->orders, "also check N random orders consistent with the plan's precedences and time windows");
   cmd->add_option("--seed", opts->seed, "seed of the random orders (default 1)");
   cmd->add_option("--plan", opts->which, "which plan of a file that holds several (from 1)");
-  cmd->add_option("--time-limit", opts->limits.time_seconds, "seconds per order checked (0 = none)")->check(kLimitValue);
-  cmd->add_option("--node-limit", opts->limits.nodes, "search nodes per order checked (0 = none)")->check(kLimitValue);
-  cmd->add_option("--memory-limit", opts->limits.memory_mb, "resident megabytes (0 = none)")->check(kLimitValue);
+  add_limit_options(*cmd, opts->limits, "per order checked");
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

@@ -7,6 +7,7 @@ shopchimp_test(evaluation_tests
   report_render_test.cpp
   report_test.cpp
   translate_model_cli_test.cpp
+  common_options_cli_test.cpp
   ../plan/test_support.cpp
 )
 target_include_directories(evaluation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/plan)

@@ -122,6 +122,31 @@ TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
   EXPECT_GE(limited, 1U) << "no pipeline reached the 1 s limit:\n" << out_;
 }
 
+// compare's CHIMP pipelines search with `chimp`'s flags: a 1 ms horizon leaves no room for
+// the translation's 7000 ms pick-up (pr2.model), so CHIMP finds no plan where the default
+// horizon plans; the flags are named in the table's heading and in a campaign's settings.
+TEST_F(CompareCli, ChimpOptionsReachTheChimpPipelinesAndAreRecorded) {
+  const fs::path race = fs::path(plan::test::shared_dir()) / "oracle/shop3/race";
+  if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << "no " << race;
+  const std::string args = "compare " + (race / "shop2_domain.lisp").string() + " " +
+                           (race / "race_problems_expanded.lisp").string() + " --problem race-clear-table-1 --model " +
+                           SHOPCHIMP_SOURCE_DIR + "/examples/race/pr2.model --time-limit 5 --format markdown";
+  ASSERT_EQ(run(args), 0) << err_;
+  EXPECT_NE(out_.find("CHIMP options: defaults"), std::string::npos) << out_;
+  EXPECT_EQ(out_.find("| chimp-translated | - |"), std::string::npos) << out_;
+  ASSERT_EQ(run(args + " --horizon 1 --guess-ordering"), 1) << err_;
+  EXPECT_NE(out_.find("CHIMP options: --guess-ordering --horizon 1"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("| chimp-translated | - | - |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find("no-plan: CHIMP finds no plan"), std::string::npos) << out_;
+  // A campaign records them among its settings, and the report shows them.
+  const std::string out = (dir_ / "campaign").string();
+  ASSERT_EQ(run(args + " --htn-unification --out " + out), 0) << err_;
+  EXPECT_NE(read_file(out + "/report.md").find("CHIMP options: --htn-unification"), std::string::npos)
+      << read_file(out + "/report.md");
+  EXPECT_EQ(run(args + " --horizon 0"), 2);
+  EXPECT_NE(err_.find("--horizon: expected a positive number of ms, found 0"), std::string::npos) << err_;
+}
+
 TEST_F(CompareCli, ACampaignWritesCsvReportsAndPlansAndResumes) {
   std::string out = (dir_ / "campaign").string();
   ASSERT_EQ(run("compare " + campaign() + " --out " + out), 0) << err_;
