@@ -59,6 +59,8 @@ plan::DurationRange bounds_of(const plan::ExecutionModel& model, const plan::Dur
 ModelLines model_lines(const plan::ExecutionModel& model, const std::string& op_name, size_t arity,
                        const std::function<void(const std::string&, int64_t)>& declare) {
   ModelLines out;
+  // SHOP's internal operators (!!name) never appear in a plan, so the model need not time them.
+  if (op_name.starts_with("!!")) return out;
   std::vector<const plan::OperatorRule*> rules;
   for (const plan::OperatorRule* r : model.rules_of(op_name))
     if (r->args.size() == arity) rules.push_back(r);

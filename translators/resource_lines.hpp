@@ -26,7 +26,8 @@ struct ModelLines {
 };
 
 // `declare(resource, capacity)` is called for every resource a line uses. `op_name` as
-// SHOP prints it (e.g. "!MOVE_BASE"); only rules with `arity` arguments apply.
+// SHOP prints it (e.g. "!MOVE_BASE"); only rules with `arity` arguments apply. Internal
+// operators (!!name) get nothing: they are never part of a plan.
 ModelLines model_lines(const plan::ExecutionModel& model, const std::string& op_name, size_t arity,
                        const std::function<void(const std::string&, int64_t)>& declare);
 

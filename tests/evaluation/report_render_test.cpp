@@ -34,6 +34,11 @@ TEST_F(ReportRender, ChromiumSeesTheTableEveryGanttChartAndThePlots) {
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   std::string text = read_file(dom);
   EXPECT_EQ(count(text, "<table class=\"summary\">"), 1u) << text.substr(0, 2000);
+  // Every pipeline has its summary row; the causal post-pass plans all three problems (SHOP2
+  // does) and every one of its orders replays.
+  for (const char* pipeline : {"shop", "shop+postpass", "shop+causal", "chimp-translated", "chimp-parallel"})
+    EXPECT_NE(text.find("<tr><td>" + std::string(pipeline) + "</td>"), std::string::npos) << pipeline;
+  EXPECT_NE(text.find("<tr><td>shop+causal</td><td class=\"n\">3/3</td><td class=\"n\">3/3</td>"), std::string::npos);
   EXPECT_EQ(count(text, "<table class=\"results\">"), 3u);
   EXPECT_EQ(count(text, "<figure class=\"gantt\">"), 3u);
   // Each Gantt figure holds an SVG with the charts of the pipelines that planned (shop and

@@ -131,7 +131,7 @@ TEST(OutputFile, GanttAndTreeFilesOfChimpAndParallelizeAndCompare) {
       {"chimp", {ddl, pdl, "--gantt", bad}},
       {"chimp", {ddl, pdl, "--tree", bad}},
       {"parallelize", {plan, "--model", model, "--gantt", bad}},
-      {"compare", {lisp, world, problem, "--model", (kRestaurant / "resources.tsv").string(), "--time-limit", "0.3",
+      {"compare", {lisp, world, problem, "--model", (kRestaurant / "restaurant.model").string(), "--time-limit", "0.3",
                    "--gantt", bad}},
   };
   for (const auto& run : runs) {

@@ -77,6 +77,10 @@ TEST(ModelLines, OperatorsTheModelDoesNotDescribeGetNothingAndANote) {
   ASSERT_EQ(wrong_arity.out.approximations.size(), 1U);
   EXPECT_EQ(wrong_arity.out.approximations[0], "the model has no rule for !A with 2 arguments: no Duration or ResourceUsage");
   EXPECT_TRUE(lines_of(model, "!B", 0).out.lines.empty());
+  // SHOP's internal operators are never in a plan: no lines and nothing to say.
+  Lines internal = lines_of(model, "!!INOP", 0);
+  EXPECT_TRUE(internal.out.lines.empty());
+  EXPECT_TRUE(internal.out.approximations.empty());
 }
 
 TEST(ModelLines, AModelWithoutMsKeepsItsUnitAndSaysSo) {
