@@ -20,13 +20,16 @@ using plan::test::read_file;
 class CompareCli : public plan::test::CliTest {
  protected:
   const std::string shop = std::string(SHOPCHIMP_SOURCE_DIR) + "/domains/shop2/restaurant";
-  std::string files(const std::vector<std::string>& problems) {
+  std::string files(const std::vector<std::string>& problems, const std::string& limits = "--time-limit 3") {
     std::string out = shop + "/restaurant.lisp " + shop + "/world.lisp";
     for (const auto& p : problems) out += " " + shop + "/" + p + ".lisp";
-    return out + " --model " + shop + "/restaurant.model --time-limit 3";
+    return out + " --model " + shop + "/restaurant.model " + limits;
   }
+  // Campaign runs that are compared row for row must stop at the same place: a node limit
+  // (CHIMP on the translated restaurant domain needs far more than 50), not a time limit that
+  // a loaded machine reaches at a different point of the search.
   std::string campaign() {
-    return files({"serve-coffee-1", "move-object-1", "serve-coffee-unknown"}) +
+    return files({"serve-coffee-1", "move-object-1", "serve-coffee-unknown"}, "--node-limit 50 --time-limit 60") +
            " --problem serve-coffee-1 move-object-1 serve-coffee-unknown";
   }
   // results.csv without the measured planning_ms column.
