@@ -147,6 +147,17 @@ void print_array(std::string& out, const Vector& vec, size_t axis, size_t offset
 
 }  // namespace
 
+std::string brief(Value v) {
+  std::string text = print(v);
+  if (text.size() <= kBriefLength) return text;
+  size_t cut = kBriefLength - 3;
+  // Never inside a UTF-8 sequence (strings and |symbols| may hold any text).
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u) --cut;
+  text.resize(cut);
+  text += "...";
+  return text;
+}
+
 std::string format_single(float f) { return format_float(f, 'e', false); }
 std::string format_double(double d) { return format_float(d, 'd', true); }
 

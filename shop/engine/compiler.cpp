@@ -19,10 +19,6 @@ SourceLoc where(Value form, SourceLoc fallback) {
   SourceLoc l = lisp::loc_of(form);
   return l.known() ? l : fallback;
 }
-std::string brief(Value v) {
-  std::string s = lisp::print(v);
-  return s.size() > 80 ? s.substr(0, 77) + "..." : s;
-}
 Value nth(Value list, int n) {
   for (int i = 0; i < n; ++i) list = cdr(list);
   return car(list);
@@ -95,7 +91,7 @@ class Compiler {
     std::vector<Term> items;
     Value cell = list;
     for (; cell.is_cons(); cell = cdr(cell)) items.push_back(term(car(cell), f));
-    if (!cell.is_nil()) throw Error("expected a proper list of terms, found " + brief(list), loc);
+    if (!cell.is_nil()) throw Error("expected a proper list of terms, found " + lisp::brief(list), loc);
     TermRange r{static_cast<uint32_t>(d_.terms.size()), static_cast<uint32_t>(items.size())};
     d_.terms.insert(d_.terms.end(), items.begin(), items.end());
     return r;
@@ -129,7 +125,7 @@ class Compiler {
   // a list, else one goal.
   uint32_t goals(Value gs, Frame& f, SourceLoc loc) {
     if (gs.is_nil()) return d_.true_seq;
-    if (!gs.is_cons()) throw Error("expected a goal or a list of goals, found " + brief(gs), loc);
+    if (!gs.is_cons()) throw Error("expected a goal or a list of goals, found " + lisp::brief(gs), loc);
     // A leading variable is a goal that substitution will fill in (and ?g (all-true ?rest)).
     if (car(gs).is_list() || is_var(car(gs))) return list_of_goals(gs, f, loc);
     return new_seq({goal(gs, f, loc)});
@@ -206,7 +202,7 @@ class Compiler {
     const std::string& name = lisp::symbol_name(head);
     size_t n = lisp::length(g);
     auto need = [&](size_t min, size_t max) {
-      if (n < min || n > max) throw Error(fmt::format("wrong number of arguments in {}", brief(g)), loc);
+      if (n < min || n > max) throw Error(fmt::format("wrong number of arguments in {}", lisp::brief(g)), loc);
     };
     if (name == "AND") {
       std::vector<uint32_t> slots;
@@ -301,7 +297,7 @@ class Compiler {
       out.query_slots = std::move(slots);
       out.args = terms(lisp::list({nth(g, 1)}), f, loc);
       Value outvar = nth(g, 3);
-      if (!is_var(outvar)) throw Error("setof/bagof output must be a variable: " + brief(g), loc);
+      if (!is_var(outvar)) throw Error("setof/bagof output must be a variable: " + lisp::brief(g), loc);
       out.var_slot = f.slot(outvar);
       return new_goal(std::move(out));
     }
@@ -330,7 +326,7 @@ class Compiler {
       p.mode = Precondition::SortBy;
       p.loc = loc;
       size_t n = lisp::length(pre);
-      if (n != 3 && n != 4) throw Error("expected (:sort-by key [pred] goals), found " + brief(pre), loc);
+      if (n != 3 && n != 4) throw Error("expected (:sort-by key [pred] goals), found " + lisp::brief(pre), loc);
       p.sort_key = form(nth(pre, 1), f, loc);
       if (n == 4) {
         p.has_pred = true;
@@ -359,7 +355,7 @@ class Compiler {
       t.children = {add_template(std::move(inop))};
       return add_template(std::move(t));
     }
-    if (!tl.is_cons()) throw Error("expected a task or a task list, found " + brief(tl), loc);
+    if (!tl.is_cons()) throw Error("expected a task or a task list, found " + lisp::brief(tl), loc);
     Value head = car(tl);
     if (head == kOrdered || head == kUnordered) {
       t.kind = head == kOrdered ? TaskTemplate::Ordered : TaskTemplate::Unordered;
@@ -377,7 +373,7 @@ class Compiler {
       }
       Value name = car(body);
       if (!name.is_symbol() || name.is_nil() || is_var(name)) {
-        throw Error("expected a task name, found " + brief(tl), loc);
+        throw Error("expected a task name, found " + lisp::brief(tl), loc);
       }
       t.kind = TaskTemplate::Task;
       t.name = name.as_symbol();
@@ -437,9 +433,9 @@ class Compiler {
       d_.effects.push_back(std::move(e));
       return static_cast<uint32_t>(d_.effects.size() - 1);
     }
-    if (!item.is_cons() || !car(item).is_symbol()) throw Error("expected an atom in an effect list, found " + brief(item), loc);
+    if (!item.is_cons() || !car(item).is_symbol()) throw Error("expected an atom in an effect list, found " + lisp::brief(item), loc);
     if (named(car(item), "FORALL")) {
-      if (lisp::length(item) != 4) throw Error("expected (forall (vars) bounds atoms), found " + brief(item), loc);
+      if (lisp::length(item) != 4) throw Error("expected (forall (vars) bounds atoms), found " + lisp::brief(item), loc);
       e.kind = Effect::Forall;
       std::vector<uint32_t> slots;
       e.bounds = collecting(f, slots, [&] { return goals(nth(item, 2), f, loc); });
@@ -456,7 +452,7 @@ class Compiler {
         d_.effects.push_back(std::move(e));
         return static_cast<uint32_t>(d_.effects.size() - 1);
       }
-      if (!atom.is_cons() || !car(atom).is_symbol()) throw Error("expected (:protection atom), found " + brief(item), loc);
+      if (!atom.is_cons() || !car(atom).is_symbol()) throw Error("expected (:protection atom), found " + lisp::brief(item), loc);
       e.kind = Effect::Protection;
       e.predicate = car(atom).as_symbol();
       e.args = terms(cdr(atom), f, loc);
@@ -479,7 +475,7 @@ class Compiler {
       d_.effects.push_back(std::move(e));
       return {static_cast<uint32_t>(d_.effects.size() - 1)};
     }
-    if (!list.is_list()) throw Error("expected a list of effects, found " + brief(list), loc);
+    if (!list.is_list()) throw Error("expected a list of effects, found " + lisp::brief(list), loc);
     for (Value cell = list; cell.is_cons(); cell = cdr(cell)) out.push_back(effect(car(cell), f, where(cell, loc)));
     return out;
   }
@@ -515,7 +511,7 @@ class Compiler {
 
   void check_head(Value head, SourceLoc loc, const char* what) {
     if (!head.is_cons() || !car(head).is_symbol() || car(head).is_nil()) {
-      throw Error(fmt::format("expected a {} head (name args...), found {}", what, brief(head)), loc);
+      throw Error(fmt::format("expected a {} head (name args...), found {}", what, lisp::brief(head)), loc);
     }
   }
 

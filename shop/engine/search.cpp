@@ -9,10 +9,6 @@
 namespace sc::shop::engine {
 
 namespace {
-std::string brief(Value v) {
-  std::string s = lisp::print(v);
-  return s.size() > 100 ? s.substr(0, 97) + "..." : s;
-}
 bool is_number(Value v) {
   return v.is_fixnum() || v.is_single() || v.is_kind(lisp::Kind::Double) || v.is_kind(lisp::Kind::Ratio) ||
          v.is_kind(lisp::Kind::Bignum);
@@ -67,7 +63,7 @@ void Search::load_state(const Problem& problem) {
     Value atom = problem.state[i];
     SourceLoc loc = i < problem.state_locs.size() ? problem.state_locs[i] : problem.loc;
     if (!atom.is_cons() || !lisp::car(atom).is_symbol() || lisp::car(atom).is_nil()) {
-      throw Error("expected a ground atom (predicate args...) in the initial state, found " + brief(atom), loc);
+      throw Error("expected a ground atom (predicate args...) in the initial state, found " + lisp::brief(atom), loc);
     }
     atom_args_.clear();
     for (Value a : lisp::ListRange(lisp::cdr(atom))) atom_args_.push_back(a);
@@ -204,7 +200,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   uint32_t task = net_.nodes[task_node].task;
   TaskInst inst = net_.tasks[task];
   const uint32_t* op_index = d_.operator_of.find(inst.name);
-  if (op_index == nullptr) throw Error("No operator for task " + brief(task_value(task)), inst.loc);
+  if (op_index == nullptr) throw Error("No operator for task " + lisp::brief(task_value(task)), inst.loc);
   const CompiledOperator& op = d_.operators[*op_index];
   if (guide_ != nullptr && !guide_admits(task)) return false;
 
@@ -263,7 +259,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   Applied out;
   const TaskInst inst = net_.tasks[task];
   if (op.head.count != inst.nargs) {
-    throw Error(fmt::format("task {} has {} arguments but operator {} takes {}", brief(task_value(task)),
+    throw Error(fmt::format("task {} has {} arguments but operator {} takes {}", lisp::brief(task_value(task)),
                             inst.nargs, lisp::symbol_name(Value::symbol(op.name)), op.head.count),
                 loc.known() ? loc : op.loc);
   }
@@ -290,7 +286,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     Value c = prover_.run_form(op.cost_form, frame, op.loc);
     // SHOP3 adds the cost to the plan's: anything but a number is an error there too.
     if (!is_number(c))
-      throw Error(fmt::format("the cost of operator {} is {}, not a number", lisp::SymbolTable::global().name(op.name), brief(c)),
+      throw Error(fmt::format("the cost of operator {} is {}, not a number", lisp::SymbolTable::global().name(op.name), lisp::brief(c)),
                   op.loc);
     out.cost = c;
   }
@@ -341,7 +337,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     Value atom = lisp::Heap::global().cons(
         Value::symbol(ea.predicate),
         lisp::list_from(std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
-    if (!prover_.holds(atom)) throw Error("Adding a protection " + brief(atom) + " that is violated in state", op.loc);
+    if (!prover_.holds(atom)) throw Error("Adding a protection " + lisp::brief(atom) + " that is violated in state", op.loc);
     bool found = false;
     for (auto& p : protections_) {
       if (lisp::equal(p.first, atom)) {
@@ -361,7 +357,7 @@ namespace {
 // refuses one that is not a ground atom.
 Value bound_atom(Value v, SourceLoc loc) {
   if (!v.is_cons() || !lisp::car(v).is_symbol()) {
-    throw Error("Attempting to add non-ground literal " + brief(v) + " to state", loc);
+    throw Error("Attempting to add non-ground literal " + lisp::brief(v) + " to state", loc);
   }
   return v;
 }
@@ -406,7 +402,7 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
       atom = lisp::car(lisp::cdr(atom));
     }
     if (!atom.is_cons() || !lisp::car(atom).is_symbol()) {
-      throw Error("expected an atom in an effect list, found " + brief(atom), loc);
+      throw Error("expected an atom in an effect list, found " + lisp::brief(atom), loc);
     }
     ea.predicate = lisp::car(atom).as_symbol();
     for (Value a : lisp::ListRange(lisp::cdr(atom))) effect_args_.push_back(a);
@@ -529,12 +525,12 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
   uint32_t task = net_.nodes[task_node].task;
   const TaskInst inst = net_.tasks[task];
   const std::vector<uint32_t>* methods = d_.methods_of.find(inst.name);
-  if (methods == nullptr) throw Error("No method definition for task " + brief(task_value(task)), inst.loc);
+  if (methods == nullptr) throw Error("No method definition for task " + lisp::brief(task_value(task)), inst.loc);
   bool reduced = false;  // some method had a satisfiable branch
   for (uint32_t mi : *methods) {
     const CompiledMethod& m = d_.methods[mi];
     if (m.arity != inst.nargs) {
-      throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", brief(task_value(task)),
+      throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", lisp::brief(task_value(task)),
                               inst.nargs, m.arity),
                   inst.loc.known() ? inst.loc : m.loc);
     }
@@ -740,7 +736,7 @@ ReplayResult Search::replay(const std::vector<Value>& actions, std::vector<StepT
     if (!a.is_cons() || !lisp::car(a).is_symbol()) {
       out.ok = false;
       out.failed_step = i;
-      out.reason = "not an action (name args...): " + brief(a);
+      out.reason = "not an action (name args...): " + lisp::brief(a);
       break;
     }
     SymbolId name = lisp::car(a).as_symbol();

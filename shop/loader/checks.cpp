@@ -9,7 +9,6 @@
 namespace sc::shop {
 namespace {
 
-using loader::brief;
 using loader::fail;
 using loader::is_symbol_named;
 using loader::is_variable;
@@ -42,7 +41,7 @@ class TaskChecker {
       for (Value cell = tasks; cell.is_cons(); cell = lisp::cdr(cell)) task_list(lisp::car(cell), loader::loc_or(cell, at), context);
       return;
     }
-    fail(at, fmt::format("expected a task (name args...) or a task list in {} but found {}", context, brief(tasks)));
+    fail(at, fmt::format("expected a task (name args...) or a task list in {} but found {}", context, lisp::brief(tasks)));
   }
 
  private:
@@ -50,19 +49,19 @@ class TaskChecker {
     if (is_symbol_named(lisp::car(t), ":IMMEDIATE")) t = lisp::cdr(t);
     Value name = lisp::car(t);
     if (!name.is_symbol() || name.is_nil())
-      fail(at, fmt::format("expected a task name in {} but found {}", context, brief(t)));
+      fail(at, fmt::format("expected a task name in {} but found {}", context, lisp::brief(t)));
     if (is_variable(name)) return;  // second-order task: known only at planning time
     const size_t arity = lisp::length(lisp::cdr(t));
     auto it = arities_.find(name.as_symbol());
     if (it == arities_.end()) {
       if (lisp::symbol_info(name).primitive)
-        return report(at, fmt::format("undefined task {} in {}: no operator named {}", brief(t), context, lisp::symbol_name(name)));
-      return report(at, fmt::format("undefined task {} in {}: no method for task {}", brief(t), context, lisp::symbol_name(name)));
+        return report(at, fmt::format("undefined task {} in {}: no operator named {}", lisp::brief(t), context, lisp::symbol_name(name)));
+      return report(at, fmt::format("undefined task {} in {}: no method for task {}", lisp::brief(t), context, lisp::symbol_name(name)));
     }
     if (it->second.count(arity) == 0) {
       std::string expected;
       for (size_t a : it->second) expected += (expected.empty() ? "" : " or ") + std::to_string(a);
-      report(at, fmt::format("wrong number of arguments for task {} in {}: expected {} but found {}", brief(t), context,
+      report(at, fmt::format("wrong number of arguments for task {} in {}: expected {} but found {}", lisp::brief(t), context,
                              expected, arity));
     }
   }

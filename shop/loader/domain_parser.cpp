@@ -21,7 +21,7 @@ bool named_label(Value v) { return v.is_symbol() && !v.is_nil() && !is_variable(
 // A task or operator head: a non-empty list whose first element is a symbol.
 void expect_head(const Elem& head, std::string_view what) {
   if (!head.value.is_cons() || !lisp::car(head.value).is_symbol() || lisp::car(head.value).is_nil())
-    fail(head.loc, fmt::format("expected the head of {} as a list (name args...) but found {}", what, brief(head.value)));
+    fail(head.loc, fmt::format("expected the head of {} as a list (name args...) but found {}", what, lisp::brief(head.value)));
   (void)elements(head.value, head.loc, what);
 }
 
@@ -32,7 +32,7 @@ class DomainBuilder {
   void item(const Elem& it) {
     if (!it.value.is_cons() || !is_keyword(lisp::car(it.value)))
       fail(it.loc, fmt::format("expected a domain item such as (:operator ...), (:method ...) or (:- ...) but found {}",
-                               brief(it.value)));
+                               lisp::brief(it.value)));
     const std::string key = upper_name(lisp::car(it.value));
     auto el = elements(it.value, it.loc, "a domain item");
     if (key == ":OPERATOR") return operator_item(el, it.loc);
@@ -61,7 +61,7 @@ class DomainBuilder {
     auto el = elements(it.value, it.loc, "(:types ...)");
     std::vector<Elem> rest(el.begin() + 1, el.end());
     for (const auto& e : rest)
-      if (!e.value.is_symbol()) fail(e.loc, fmt::format("expected a type name in (:types ...) but found {}", brief(e.value)));
+      if (!e.value.is_symbol()) fail(e.loc, fmt::format("expected a type name in (:types ...) but found {}", lisp::brief(e.value)));
     auto typed = parse_typed_list(rest);
     types_.insert(lisp::intern("OBJECT"));
     for (const auto& t : typed) types_.insert(t.name.as_symbol());
@@ -103,7 +103,7 @@ class DomainBuilder {
 
   static void expect_primitive_name(const Elem& head) {
     if (!lisp::symbol_info(lisp::car(head.value)).primitive)
-      fail(head.loc, fmt::format("operator name {} must start with '!'", brief(lisp::car(head.value))));
+      fail(head.loc, fmt::format("operator name {} must start with '!'", lisp::brief(lisp::car(head.value))));
   }
 
   // SHOP3 process-operator: 4 = SHOP1 (head del add), 5 with numeric last = SHOP1 with cost,
@@ -136,19 +136,19 @@ class DomainBuilder {
   static Value effect_list(const Elem& e) {
     if (is_variable(e.value) || e.value.is_nil()) return e.value;
     if (!e.value.is_cons())
-      fail(e.loc, fmt::format("expected a list of atoms as delete or add list but found {}", brief(e.value)));
+      fail(e.loc, fmt::format("expected a list of atoms as delete or add list but found {}", lisp::brief(e.value)));
     for (const auto& item : elements(e.value, e.loc, "a delete or add list")) {
       if (is_variable(item.value)) continue;
       if (!item.value.is_cons() || !lisp::car(item.value).is_symbol())
-        fail(item.loc, fmt::format("expected an atom (predicate args...) in a delete or add list but found {}", brief(item.value)));
+        fail(item.loc, fmt::format("expected an atom (predicate args...) in a delete or add list but found {}", lisp::brief(item.value)));
       if (is_symbol_named(lisp::car(item.value), "FORALL")) {
         auto fa = elements(item.value, item.loc, "a forall effect");
         if (fa.size() != 4)
-          fail(item.loc, fmt::format("malformed forall effect: expected (forall (?v...) bounds atoms) but found {}", brief(item.value)));
+          fail(item.loc, fmt::format("malformed forall effect: expected (forall (?v...) bounds atoms) but found {}", lisp::brief(item.value)));
         if (!fa[1].value.is_list())
           fail(fa[1].loc, "the first argument to a forall effect should be a list of variables");
         for (const auto& v : elements(fa[1].value, fa[1].loc, "forall variables"))
-          if (!is_variable(v.value)) fail(v.loc, fmt::format("expected a variable in a forall variable list but found {}", brief(v.value)));
+          if (!is_variable(v.value)) fail(v.loc, fmt::format("expected a variable in a forall variable list but found {}", lisp::brief(v.value)));
       }
     }
     return e.value;
@@ -209,7 +209,7 @@ class DomainBuilder {
       if (named_label(tail[i].value)) {
         b.name = tail[i].value;
         ++i;
-        if (i >= tail.size()) fail(b.loc, fmt::format("method branch {} has no precondition and task list", brief(b.name)));
+        if (i >= tail.size()) fail(b.loc, fmt::format("method branch {} has no precondition and task list", lisp::brief(b.name)));
       } else if (singleton) {
         b.name = method_id;
       } else {
@@ -250,7 +250,7 @@ class DomainBuilder {
           ax.branches.push_back(Branch{generated_name(fmt::format("{}{}--", pred, counter)), el[i].value, NIL, el[i].loc});
           ++i;
         } else {
-          if (i + 1 >= el.size()) fail(el[i].loc, fmt::format("axiom branch label {} has no body", brief(el[i].value)));
+          if (i + 1 >= el.size()) fail(el[i].loc, fmt::format("axiom branch label {} has no body", lisp::brief(el[i].value)));
           ax.branches.push_back(Branch{el[i].value, el[i + 1].value, NIL, el[i].loc});
           i += 2;
         }
@@ -356,15 +356,15 @@ Domain parse_defdomain(Value form, SourceLoc loc, const DomainClasses& classes, 
     if (auto* t = keys.find(":TYPE")) {
       Value tv = t->value;
       if (tv.is_cons() && lisp::car(tv).as_symbol() == lisp::S::QUOTE) tv = second(tv);
-      if (!tv.is_symbol()) fail(t->loc, fmt::format("expected a domain class name after :type but found {}", brief(tv)));
+      if (!tv.is_symbol()) fail(t->loc, fmt::format("expected a domain class name after :type but found {}", lisp::brief(tv)));
       type = lisp::symbol_name(tv);
       d.type = tv.as_symbol();
     }
   } else {
-    fail(el[1].loc, fmt::format("expected a domain name or (name options...) but found {}", brief(el[1].value)));
+    fail(el[1].loc, fmt::format("expected a domain name or (name options...) but found {}", lisp::brief(el[1].value)));
   }
   const DomainFeatures features = classes.features(type, el[1].loc);
-  if (!el[2].value.is_list()) fail(el[2].loc, fmt::format("expected the list of domain items but found {}", brief(el[2].value)));
+  if (!el[2].value.is_list()) fail(el[2].loc, fmt::format("expected the list of domain items but found {}", lisp::brief(el[2].value)));
   std::vector<Elem> items;
   expand_includes(elements(el[2].value, el[2].loc, "the domain items"), include, items, 0);
 

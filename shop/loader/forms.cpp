@@ -12,20 +12,13 @@ std::vector<Elem> elements(Value list, SourceLoc where, std::string_view what) {
     out.push_back({c.car, c.car_loc.known() ? c.car_loc : where});
     cell = c.cdr;
   }
-  if (!cell.is_nil()) fail(where, fmt::format("expected a proper list for {} but found the dotted list {}", what, brief(list)));
+  if (!cell.is_nil()) fail(where, fmt::format("expected a proper list for {} but found the dotted list {}", what, lisp::brief(list)));
   return out;
 }
 
 SourceLoc loc_or(Value form, SourceLoc fallback) {
   SourceLoc l = lisp::loc_of(form);
   return l.known() ? l : fallback;
-}
-
-std::string brief(Value v) {
-  std::string text = lisp::print(v);
-  constexpr size_t kMax = 120;
-  if (text.size() > kMax) text = text.substr(0, kMax) + " ...";
-  return text;
 }
 
 bool is_symbol_named(Value v, std::string_view name) { return v.is_symbol() && lisp::symbol_name(v) == name; }
@@ -42,7 +35,7 @@ KeyArgs keyword_args(const std::vector<Elem>& elems, size_t start, SourceLoc whe
   KeyArgs out;
   for (size_t i = start; i < elems.size(); i += 2) {
     if (!is_keyword(elems[i].value))
-      fail(elems[i].loc, fmt::format("expected a keyword argument in {} but found {}", what, brief(elems[i].value)));
+      fail(elems[i].loc, fmt::format("expected a keyword argument in {} but found {}", what, lisp::brief(elems[i].value)));
     if (i + 1 >= elems.size())
       fail(elems[i].loc, fmt::format("keyword {} in {} has no value", lisp::symbol_name(elems[i].value), what));
     out.items.emplace_back(lisp::symbol_name(elems[i].value), elems[i + 1]);

@@ -27,9 +27,6 @@ std::vector<Elem> elements(Value list, SourceLoc where, std::string_view what);
 // Location of a form: the location recorded for its first element, else `fallback`.
 SourceLoc loc_or(Value form, SourceLoc fallback);
 
-// Short printed form for messages (truncated).
-std::string brief(Value v);
-
 [[noreturn]] inline void fail(SourceLoc loc, std::string message) { throw Error(std::move(message), loc); }
 
 bool is_symbol_named(Value v, std::string_view name);

@@ -44,7 +44,7 @@ std::vector<Elem> include_items(Value name, Value path, SourceLoc loc, const std
   std::string file;
   if (path.is_nil()) file = lower(lisp::symbol_name(name)) + ".lisp";
   else if (path.is_string()) file = lisp::as_string(path);
-  else fail(loc, fmt::format("expected the include pathname as a string but found {}", brief(path)));
+  else fail(loc, fmt::format("expected the include pathname as a string but found {}", lisp::brief(path)));
   const std::string found = find_file(file, including_dir, loc);
   for (const auto& f : parsers::read_lisp_file(found)) {
     Value form = f.value;

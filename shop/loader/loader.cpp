@@ -61,7 +61,7 @@ struct Loader::Impl {
     if (interp != nullptr) return interp->eval(form, loc);
     fail(loc, fmt::format("unsupported read-time evaluation #.{}: only (make-problem ...) and (merge-pathnames ...) are "
                           "supported",
-                          loader::brief(form)));
+                          lisp::brief(form)));
   }
 
   // Evaluates a make-problem argument: quoted data, NIL/T, keywords and strings.
@@ -69,7 +69,7 @@ struct Loader::Impl {
     Value v = e.value;
     if (v.is_cons() && lisp::car(v).is_symbol() && lisp::car(v).as_symbol() == lisp::S::QUOTE) return {loader::second(v), e.loc};
     if (v.is_nil() || v == lisp::T || loader::is_keyword(v) || v.is_string() || v.is_number()) return e;
-    fail(e.loc, fmt::format("unsupported argument {}: expected a quoted datum", loader::brief(v)));
+    fail(e.loc, fmt::format("unsupported argument {}: expected a quoted datum", lisp::brief(v)));
   }
 
   void call_make_problem(Value form, SourceLoc loc) {
@@ -139,7 +139,7 @@ struct Loader::Impl {
     if (!form.is_cons()) return;  // atoms (and the NIL left by #.(make-problem ...)) have no effect
     if (depth > 50) fail(loc, "function calls nested too deeply while loading (recursive domain definition?)");
     Value head = lisp::car(form);
-    if (!head.is_symbol()) fail(loc, fmt::format("unsupported top-level form {}", loader::brief(form)));
+    if (!head.is_symbol()) fail(loc, fmt::format("unsupported top-level form {}", lisp::brief(form)));
     const std::string& name = lisp::symbol_name(head);
     if (name == "IN-PACKAGE" || name == "DEFPACKAGE" || name == "FIND-PLANS" || name == "DO-PROBLEMS" ||
         name == "DECLAIM" || name == "PROCLAIM")

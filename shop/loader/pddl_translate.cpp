@@ -10,12 +10,12 @@ Value cons(Value a, Value b, SourceLoc loc = {}) { return lisp::Heap::global().c
 // Variables and their types of a typed parameter list; every name must be a variable and
 // every type declared (SHOP3 typed-list-vars).
 std::vector<TypedName> typed_vars(Value list, SourceLoc where, const PddlContext& ctx) {
-  if (!list.is_list()) fail(where, fmt::format("expected a typed variable list (?v - type ...) but found {}", brief(list)));
+  if (!list.is_list()) fail(where, fmt::format("expected a typed variable list (?v - type ...) but found {}", lisp::brief(list)));
   auto typed = parse_typed_list(elements(list, where, "a typed variable list"));
   for (const auto& t : typed) {
-    if (!is_variable(t.name)) fail(t.loc, fmt::format("expected a variable in a typed list but found {}", brief(t.name)));
+    if (!is_variable(t.name)) fail(t.loc, fmt::format("expected a variable in a typed list but found {}", lisp::brief(t.name)));
     if (ctx.types != nullptr && ctx.types->count(t.type.as_symbol()) == 0)
-      fail(t.loc, fmt::format("reference to undefined PDDL type {}", brief(t.type)));
+      fail(t.loc, fmt::format("reference to undefined PDDL type {}", lisp::brief(t.type)));
   }
   return typed;
 }
@@ -44,7 +44,7 @@ Value quantified_rewrite(Value expr, std::string_view quantifier, SourceLoc wher
     auto el = elements(expr, at, "a PDDL quantifier");
     if (el.size() != 3)
       fail(at, fmt::format("malformed PDDL {}: expected ({} (?v - type ...) formula) but found {}", quantifier,
-                           quantifier, brief(expr)));
+                           quantifier, lisp::brief(expr)));
     auto vars = typed_vars(el[1].value, el[1].loc, ctx);
     std::vector<Value> names;
     for (const auto& v : vars) names.push_back(v.name);
@@ -128,7 +128,7 @@ Method translate_pddl_method(const std::vector<Elem>& el, const PddlContext& ctx
   if (el.size() < 4 || el.size() > 5)
     fail(loc, "malformed pddl-method: expected (:pddl-method (task args...) [name] precondition task-network)");
   if (!el[1].value.is_cons() || !lisp::car(el[1].value).is_symbol())
-    fail(el[1].loc, fmt::format("expected the head of a pddl-method as (task args...) but found {}", brief(el[1].value)));
+    fail(el[1].loc, fmt::format("expected the head of a pddl-method as (task args...) but found {}", lisp::brief(el[1].value)));
   Method m;
   m.head = el[1].value;
   m.loc = loc;
@@ -156,7 +156,7 @@ Method translate_pddl_method(const std::vector<Elem>& el, const PddlContext& ctx
   // SHOP3's pddl-method task networks: NIL, (:ordered ...), (:task ...) or a single task.
   Value t = tasks.value;
   if (t.is_cons() && lisp::car(t).is_cons())
-    fail(tasks.loc, fmt::format("illegal task network for a pddl-method: {} (write (:ordered ...))", brief(t)));
+    fail(tasks.loc, fmt::format("illegal task network for a pddl-method: {} (write (:ordered ...))", lisp::brief(t)));
   if (t.is_cons() && is_symbol_named(lisp::car(t), ":UNORDERED"))
     fail(tasks.loc, "pddl-methods do not support :unordered task networks");
   b.task_list = t;

@@ -45,3 +45,22 @@ TEST(LispPrinter, PrincVersusPrin1) {
   EXPECT_EQ(print(lower, PrintStyle::Prin1), "|armUp|");
   EXPECT_EQ(print(list({sym("A"), make_integer(1), Heap::global().ratio(1, 2)})), "(A 1 1/2)");
 }
+
+// Messages quote values through brief(): whole up to kBriefLength characters, else cut with
+// "..." to exactly that length, never in the middle of a UTF-8 character.
+TEST(LispPrinter, BriefCutsLongValuesForMessages) {
+  EXPECT_EQ(brief(list({sym("P"), sym("A")})), "(P A)");
+  std::string exact(kBriefLength - 2, 'X');  // "XX...X" printed with its quotes
+  EXPECT_EQ(brief(Heap::global().string(exact)), "\"" + exact + "\"");
+  std::vector<Value> numbers;
+  for (int i = 0; i < 100; ++i) numbers.push_back(make_integer(i));
+  const std::string whole = print(list_from(numbers));
+  const std::string cut = brief(list_from(numbers));
+  EXPECT_EQ(cut.size(), kBriefLength);
+  EXPECT_EQ(cut, whole.substr(0, kBriefLength - 3) + "...");
+  // "é" is two bytes; after the quote and "a", byte 97 is the second byte of one, so the cut
+  // moves back to byte 96.
+  std::string accents = "a";
+  for (int i = 0; i < 60; ++i) accents += "\xC3\xA9";
+  EXPECT_EQ(brief(Heap::global().string(accents)), "\"" + accents.substr(0, 95) + "...");
+}
