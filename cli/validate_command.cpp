@@ -81,7 +81,7 @@ int run(const ValidateOptions& o) {
   std::vector<std::string> files{o.domain_file};
   files.insert(files.end(), o.helpers.begin(), o.helpers.end());
   files.push_back(o.problem_file);
-  session->load(files);
+  session->load(files, o.limits);  // a helper file holding (loop) stops at the limit too
   auto problems = session->select(o.problem);
   if (problems.size() != 1)
     throw Error(fmt::format("{} defines {} problems: choose one with --problem", o.problem_file, problems.size()));

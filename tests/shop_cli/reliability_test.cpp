@@ -161,6 +161,25 @@ TEST(Reliability, LoadingObeysTheTimeLimit) {
   }
 }
 
+// validate loads the domain, its helpers and the problem under its own limits.
+TEST(Reliability, ValidateLoadsUnderTheTimeLimit) {
+  const auto dir = scratch_dir("shopchimp-reliability");
+  const std::string domain = recursion_domain(2).string();
+  const fs::path plan = write(dir / "validate.plan", "(!a 2)\n(!a 1)\n");
+  for (const char* text : {"(loop)\n", "(defparameter *x* #.(loop))\n"}) {
+    const fs::path helper = write(dir / "validate_loops.lisp", text);
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = run_tool("validate", {domain, domain, plan.string(), "--load", helper.string(), "--time-limit", "1"},
+                              " 2>&1 >/dev/null", "timeout 60 ");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.code, 3) << text << r.err;
+    EXPECT_TRUE(contains(r.err, "time limit of 1 s reached")) << r.err;
+    EXPECT_LT(seconds, 1 + 0.5) << text;
+  }
+  const Result valid = run_tool("validate", {domain, domain, plan.string(), "--time-limit", "1"}, " 2>&1");
+  EXPECT_EQ(valid.code, 0) << valid.err;
+}
+
 TEST(Reliability, CircularListInAPreconditionIsAnError) {
   const fs::path file = write(scratch_dir("shopchimp-reliability") / "circular.lisp",
                               "(defdomain d ((:operator (!a) ((eval (let ((x (list 1))) (setf (cdr x) x) (length x)))) () ())))\n"
