@@ -1,3 +1,7 @@
+# The exception-to-exit-code mapping is a library of its own so that its unit test can call it.
+shopchimp_library(sc_cli_exit exception_exit.cpp)
+target_link_libraries(sc_cli_exit PUBLIC sc_support CLI11::CLI11 fmt::fmt)
+
 add_executable(shopchimp
   chimp_command.cpp
   chimp_options.cpp
@@ -15,5 +19,5 @@ add_executable(shopchimp
   validate_command.cpp
 )
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shopchimp PRIVATE sc_shop sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
+target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_shop sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)

@@ -8,11 +8,9 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
-#include <system_error>
 
 #include "cli/commands.hpp"
-#include "support/diagnostic.hpp"
-#include "support/limits.hpp"
+#include "cli/exception_exit.hpp"
 
 namespace {
 
@@ -33,21 +31,8 @@ int run(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     int code = app.exit(e);
     return code == 0 ? 0 : sc::cli::kBadInput;
-  } catch (const sc::Error& e) {
-    fmt::print(stderr, "{}\n", e.render());
-    return sc::cli::kBadInput;
-  } catch (const sc::LimitReached& e) {
-    fmt::print(stderr, "search stopped: {}\n", e.what());
-    return sc::cli::kLimitReached;
-  } catch (const std::bad_alloc&) {
-    fmt::print(stderr, "search stopped: out of memory\n");
-    return sc::cli::kLimitReached;
-  } catch (const std::system_error& e) {  // fmt::print's failed write to standard output
-    fmt::print(stderr, "error: cannot write output: {}\n", e.what());
-    return sc::cli::kBadInput;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "internal error: {} (please report this with the input that caused it)\n", e.what());
-    return sc::cli::kInternalError;
+  } catch (...) {
+    return sc::cli::report_exception(std::current_exception(), stderr);
   }
   return sc::cli::exit_code;
 }

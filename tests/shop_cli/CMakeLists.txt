@@ -1,2 +1,3 @@
-shopchimp_test(shop_cli_test error_corpus_test.cpp limits_test.cpp output_file_test.cpp reliability_test.cpp)
+shopchimp_test(shop_cli_test error_corpus_test.cpp exception_exit_test.cpp limits_test.cpp output_file_test.cpp reliability_test.cpp)
 add_dependencies(shop_cli_test shopchimp)
+target_link_libraries(shop_cli_test PRIVATE sc_cli_exit)
