@@ -407,6 +407,23 @@ std::string describe_found(Iterator where, Iterator end) {
   return fmt::format("'{}'", std::string_view(where, static_cast<size_t>(stop - where)));
 }
 
+// Names and numbers are ASCII, and Spirit's character classes assert on any other byte: a
+// byte >= 0x80 outside a `#` comment is refused before parsing. (No token contains '#', so
+// every '#' starts a comment.)
+void refuse_non_ascii(const std::string& text, const Locator& locator) {
+  bool comment = false;
+  for (const char& c : text) {
+    if (c == '#') comment = true;
+    if (c == '\n') comment = false;
+    const auto byte = static_cast<unsigned char>(c);
+    if (!comment && byte >= 0x80)
+      throw Error(fmt::format("unexpected non-ASCII byte 0x{:02X}: names and numbers are ASCII (other text "
+                              "belongs in # comments)",
+                              byte),
+                  locator.at(&c));
+  }
+}
+
 template <typename Grammar, typename Ast>
 void run(uint32_t file, const Grammar& grammar, Ast& ast) {
   const std::string& text = SourceManager::global().file(file).text;
@@ -414,6 +431,7 @@ void run(uint32_t file, const Grammar& grammar, Ast& ast) {
   Iterator last = first + text.size();
   Locator locator(file, text);
   ast.file = file;
+  refuse_non_ascii(text, locator);
   try {
     bool ok = x3::phrase_parse(first, last, x3::with<locator_tag>(locator)[grammar], skipper,
                                ast);

@@ -31,6 +31,19 @@ TEST(ChimpErrors, UnbalancedParentheses) {
             "atom.ddl:5:2: error: expected ')' but found '('");
 }
 
+// Found by fuzzing: a UTF-8 name reached an assertion of Spirit's ASCII character classes.
+TEST(ChimpErrors, NonAsciiBytesOutsideCommentsAreRefused) {
+  EXPECT_EQ(domain_error("utf8.ddl", kHeader + "(Resource caf\xC3\xA9 1)\n"),
+            "utf8.ddl:3:14: error: unexpected non-ASCII byte 0xC3: names and numbers are ASCII (other text belongs "
+            "in # comments)");
+  const Domain d = domain_from_text("utf8-ok.ddl", kHeader);
+  EXPECT_EQ(problem_error("utf8.pdl", "(Problem\n (Fluent f0 At(\xFF)))\n", d),
+            "utf8.pdl:2:16: error: unexpected non-ASCII byte 0xFF: names and numbers are ASCII (other text belongs "
+            "in # comments)");
+  // In a comment any byte is fine.
+  EXPECT_NO_THROW(domain_from_text("comment.ddl", kHeader + "# caf\xC3\xA9 \xFF\n(Resource cafe 1) # \xE2\x82\xAC\n"));
+}
+
 TEST(ChimpErrors, UnknownKeywords) {
   EXPECT_EQ(domain_error("kw.ddl", op(" (Head !go(?x))\n (Prec p1 At(?x))")),
             "kw.ddl:5:3: error: expected operator element (Head, Pre, Add, Del, Values, "
