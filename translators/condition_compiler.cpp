@@ -788,6 +788,42 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
   return negate_state_variables(conj, loc, bound, binding, context);
 }
 
+namespace {
+
+// Renames variables throughout a clause (its patterns, restrictions and exclusions).
+void rename_variables(Clause& c, const std::map<std::string, Arg>& names) {
+  if (names.empty()) return;
+  auto arg_of = [&](const Arg& a) {
+    auto it = a.variable ? names.find(a.text) : names.end();
+    return it == names.end() ? a : it->second;
+  };
+  auto name_of = [&](const std::string& v) { return arg_of(Arg{true, v}).text; };
+  for (Pattern& p : c.pre)
+    for (Arg& a : p.args) a = arg_of(a);
+  auto rekey = [&](std::map<std::string, std::set<std::string>>& m) {
+    std::map<std::string, std::set<std::string>> out;
+    for (auto& [v, set] : m) out[name_of(v)].insert(set.begin(), set.end());
+    m = std::move(out);
+  };
+  rekey(c.values);
+  rekey(c.not_values);
+  for (auto& [x, y] : c.different) x = arg_of(x), y = arg_of(y);
+  for (Exclusion& e : c.exclusions) {
+    for (Arg& a : e.pattern.args) a = arg_of(a);
+    std::set<std::string> free;
+    for (const std::string& v : e.free) free.insert(name_of(v));
+    e.free = std::move(free);
+    std::map<std::string, std::string> when;
+    for (const auto& [v, value] : e.when) when[name_of(v)] = value;
+    e.when = std::move(when);
+  }
+  std::map<std::string, Arg> binding;
+  for (const auto& [v, t] : c.binding) binding[name_of(v)] = arg_of(t);
+  c.binding = std::move(binding);
+}
+
+}  // namespace
+
 // not (F(k, w) and R(w)) where at most one fluent F(k, .) holds at a time (a state
 // variable keyed by k) is "no F(k, .) holds, or F(k, w) holds and R(w) is false"; when a
 // fluent is always present for k, only the second. The fluent is bound, the rest of the
@@ -847,7 +883,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
     rest.individual_pre.clear();
     std::vector<Clause> ways_out;  // any one makes the conjunction false
     std::map<size_t, std::pair<bool, size_t>> moved;  // c.pre index -> (held?, new index)
-    std::set<std::string> held_values;
+    std::map<std::string, Arg> renamed;  // the held fluents' free variables -> fresh ones
     std::vector<Clause> value_tests;
     for (size_t j = 0; j < c.pre.size(); ++j) {
       const Pattern& p = c.pre[j];
@@ -865,12 +901,17 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
       for (size_t i = 0; i < read.args.size(); ++i) {
         if (i + 1 == sv->position) continue;
         Arg& a = read.args[i];
-        bool test = !a.variable || bound.count(a.text) || !held_values.insert(a.text).second;
-        if (!test) continue;
         Arg value{true, fresh("VALUE")};
+        if (a.variable && !bound.count(a.text) && !renamed.count(a.text)) {
+          // The negation's own variable: renamed apart, so that it cannot capture a
+          // variable of the same name in the schema (SHOP branches reuse names).
+          renamed[a.text] = value;
+          a = value;
+          continue;
+        }
         Clause d;
         if (!a.variable) d.not_values[value.text].insert(a.text);
-        else d.different.emplace_back(value, a);
+        else d.different.emplace_back(value, renamed.count(a.text) ? renamed.at(a.text) : a);
         value_tests.push_back(std::move(d));
         a = value;
       }
@@ -895,7 +936,11 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
       auto [in_held, j] = moved.at(i);
       (in_held ? held : rest).individual_pre[v] = j;
     }
-    held.binding = c.binding;
+    // The negation's bindings stay inside it: they name its own variables, which the
+    // schema may use for something else.
+    Binding inside = c.binding;
+    for (const auto& [from, to] : renamed) inside[from] = to;
+    rename_variables(rest, renamed);
     std::set<std::string> known = bound;
     for (const Pattern& p : held.pre)
       for (const std::string& v : arg_variables(p.args)) known.insert(v);
@@ -909,8 +954,10 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
     ctx.merge(held);
     for (const Literal* n : nested)
       for (const Conj& g : flatten(n->form, n->loc)) {
-        auto r = resolve(g, known, c.binding, &ctx);
-        rest_false.insert(rest_false.end(), r.begin(), r.end());
+        for (Clause& r : resolve(g, known, inside, &ctx)) {
+          r.binding.clear();
+          rest_false.push_back(std::move(r));
+        }
       }
     for (const Clause& d : rest_false) {
       Clause a = held;
@@ -1022,11 +1069,25 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
   std::map<std::string, std::set<std::string>> enumerate;
   for (const auto& [v, set] : free_values)
     if (fluent_vars.count(v)) enumerate[v] = set;
+  // Static facts linked to the fluents through unbound variables, transitively: a chain
+  // (placing area -> manipulation area -> pre-manipulation area) ties a fluent's argument
+  // to a bound variable at its far end, which makes the exclusion conditional on it.
   std::vector<Pattern> related;
-  for (const Pattern& st : statics) {
-    auto sv = arg_variables(st.args);
-    if (std::any_of(sv.begin(), sv.end(), [&](const std::string& v) { return fluent_vars.count(v) && !bound.count(v); }))
-      related.push_back(st);
+  std::set<std::string> linked;
+  for (const std::string& v : fluent_vars)
+    if (!bound.count(v)) linked.insert(v);
+  std::vector<bool> taken(statics.size(), false);
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (size_t i = 0; i < statics.size(); ++i) {
+      if (taken[i]) continue;
+      auto sv = arg_variables(statics[i].args);
+      if (std::none_of(sv.begin(), sv.end(), [&](const std::string& v) { return linked.count(v) != 0; })) continue;
+      taken[i] = grew = true;
+      related.push_back(statics[i]);
+      for (const std::string& v : sv)
+        if (!bound.count(v)) linked.insert(v);
+    }
   }
   auto solutions = related.empty() ? std::vector<std::map<std::string, std::string>>{{}} : solve_statics(related, enumerate);
   for (const auto& [v, set] : enumerate) {  // restricted variables the static facts leave open
