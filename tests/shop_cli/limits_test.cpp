@@ -109,7 +109,11 @@ TEST_F(LoopingChimp, MemoryLimitHolds) {
   const Measured r = chimp({"--memory-limit", "60"});
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_TRUE(contains(r.err, "search stopped: memory limit of 60 MB reached")) << r.err;
+#if !defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer the process's resident size also holds shadow memory and the
+  // quarantine of freed blocks (95 MB seen at this stop), which the planner does not own.
   EXPECT_LE(r.peak_kib, 60 * 1024 * 11 / 10);
+#endif
 }
 
 }  // namespace
