@@ -10,6 +10,7 @@
 // the verification times is printed at the end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <filesystem>
@@ -82,10 +83,31 @@ bool replace_first_argument(std::string& action) {
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
-void run_suite(const std::string& suite, const fs::path& scratch) {
-  Tally& t = tallies()[suite];
+// One test per suite and problem file: the largest suite (logistic, 80 problems in 8 files)
+// in one test outran ctest's timeout under AddressSanitizer.
+struct ProblemGroup {
+  std::string suite, problem_file;
+};
+
+// GoogleTest names the parameter by this in ctest's listing.
+void PrintTo(const ProblemGroup& g, std::ostream* os) { *os << g.suite << " " << g.problem_file; }
+
+std::vector<ProblemGroup> problem_groups() {
+  if (oracle_suites(kOracle + "/results.tsv").front() == "absent") return {{"absent", ""}};
+  std::vector<ProblemGroup> groups;
   for (const auto& row : read_oracle_rows(kOracle + "/results.tsv")) {
-    if (row.suite != suite || row.status != "ok") continue;
+    const bool known = std::any_of(groups.begin(), groups.end(), [&](const ProblemGroup& g) {
+      return g.suite == row.suite && g.problem_file == row.problem_file;
+    });
+    if (!known) groups.push_back({row.suite, row.problem_file});
+  }
+  return groups;
+}
+
+void run_group(const ProblemGroup& group, const fs::path& scratch) {
+  Tally& t = tallies()[group.suite];
+  for (const auto& row : read_oracle_rows(kOracle + "/results.tsv")) {
+    if (row.suite != group.suite || row.problem_file != group.problem_file || row.status != "ok") continue;
     const auto files = row_files(row, kOracle);
     if (files.empty()) {
       ++t.skipped;
@@ -151,24 +173,32 @@ class Summary : public testing::Environment {
 };
 const auto* const kSummary = testing::AddGlobalTestEnvironment(new Summary);
 
-class OracleVerify : public testing::TestWithParam<std::string> {};
+class OracleVerify : public testing::TestWithParam<ProblemGroup> {};
 
 TEST_P(OracleVerify, FirstPlansAreDecompositionsAndMutationsAreNot) {
-  if (GetParam() == "absent") GTEST_SKIP() << "no oracle data at " << kOracle;
-  const fs::path scratch = fs::temp_directory_path() / ("shopchimp-verify-oracle-" + GetParam());
+  const ProblemGroup& group = GetParam();
+  if (group.suite == "absent") GTEST_SKIP() << "no oracle data at " << kOracle;
+  const fs::path scratch = fs::temp_directory_path() / ("shopchimp-verify-oracle-" + test_param_name(group.suite));
   fs::create_directories(scratch);
-  run_suite(GetParam(), scratch);
-  const Tally& t = tallies()[GetParam()];
+  const Tally before = tallies()[group.suite];
+  run_group(group, scratch);
+  const Tally& t = tallies()[group.suite];
   std::string list;
-  for (const auto& f : t.failures) list += "\n  " + f;
-  EXPECT_EQ(t.verified, t.total) << list;
-  EXPECT_EQ(t.truncated_rejected + t.truncated_undecided, t.truncated_total) << list;
-  EXPECT_EQ(t.wrong_rejected + t.wrong_undecided, t.wrong_total) << list;
+  for (size_t i = before.failures.size(); i < t.failures.size(); ++i) list += "\n  " + t.failures[i];
+  EXPECT_EQ(t.verified - before.verified, t.total - before.total) << list;
+  EXPECT_EQ(t.truncated_rejected + t.truncated_undecided - before.truncated_rejected - before.truncated_undecided,
+            t.truncated_total - before.truncated_total)
+      << list;
+  EXPECT_EQ(t.wrong_rejected + t.wrong_undecided - before.wrong_rejected - before.wrong_undecided,
+            t.wrong_total - before.wrong_total)
+      << list;
 }
 
-std::string test_name(const testing::TestParamInfo<std::string>& info) { return test_param_name(info.param); }
+std::string test_name(const testing::TestParamInfo<ProblemGroup>& info) {
+  return test_param_name(info.param.suite + "_" + fs::path(info.param.problem_file).stem().string());
+}
 
-INSTANTIATE_TEST_SUITE_P(Shop3, OracleVerify, testing::ValuesIn(oracle_suites(kOracle + "/results.tsv")), test_name);
+INSTANTIATE_TEST_SUITE_P(Shop3, OracleVerify, testing::ValuesIn(problem_groups()), test_name);
 
 }  // namespace
 }  // namespace sc::test
