@@ -21,6 +21,7 @@
 #include "evaluation/result_record.hpp"
 #include "plan/gantt_svg.hpp"
 #include "plan/json.hpp"
+#include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
 #include "support/output_file.hpp"
 
@@ -54,11 +55,6 @@ std::vector<std::string> problem_names(const std::vector<std::string>& files) {
   return out;
 }
 
-std::string upper(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return text;
-}
-
 std::vector<evaluation::ProblemEntry> command_line_problems(const CompareOptions& o) {
   std::vector<std::string> defined = problem_names(o.files);
   if (defined.empty()) throw Error("the SHOP files define no problem (defproblem / make-problem)");
@@ -67,7 +63,7 @@ std::vector<evaluation::ProblemEntry> command_line_problems(const CompareOptions
     chosen = defined;
   } else if (!o.problems.empty()) {
     for (const auto& name : o.problems) {
-      auto it = std::find(defined.begin(), defined.end(), upper(name));
+      auto it = std::find(defined.begin(), defined.end(), ascii_upper(name));
       if (it == defined.end())
         throw Error(fmt::format("--problem {}: the SHOP files define no such problem (defined: {})", name,
                                 fmt::join(defined, ", ")));
@@ -99,7 +95,7 @@ std::vector<evaluation::ProblemEntry> manifest_problems(const CompareOptions& o)
       continue;
     }
     for (size_t i = 0; i < line.names.size(); ++i) {
-      auto it = std::find(own.begin(), own.end(), upper(line.names[i]));
+      auto it = std::find(own.begin(), own.end(), ascii_upper(line.names[i]));
       if (it == own.end())
         throw Error(fmt::format("{} defines no problem {} (it defines: {})", line.file, line.names[i],
                                 own.empty() ? std::string("none") : fmt::format("{}", fmt::join(own, ", "))),

@@ -3,8 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 
+#include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
 #include "support/source.hpp"
 #include "translators/shop_terms.hpp"
@@ -12,11 +12,6 @@
 namespace sc::translators {
 
 namespace {
-
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string bound_text(const std::optional<int64_t>& bound) { return bound ? std::to_string(*bound) : "INF"; }
 
@@ -74,7 +69,7 @@ ModelLines model_lines(const plan::ExecutionModel& model, const std::string& op_
   for (const plan::OperatorRule* rule : rules) {
     std::string params;
     for (size_t i = 0; i < rule->args.size(); ++i)
-      if (!rule->args[i].variable) params += fmt::format(" (Param {} {})", i + 1, upper(rule->args[i].text));
+      if (!rule->args[i].variable) params += fmt::format(" (Param {} {})", i + 1, ascii_upper(rule->args[i].text));
     for (const plan::ResourceUse& use : rule->uses) {
       const plan::Resource* resource = model.resource(use.resource);
       std::string name = chimp_name(use.resource);

@@ -37,6 +37,7 @@
 #include "lisp/printer.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/loader/loader.hpp"
+#include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
 #include "tests/shop_oracle/oracle_rows.hpp"
 
@@ -68,11 +69,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
-
 std::vector<Row> read_rows(const std::vector<std::string>& suites) {
   std::vector<Row> rows;
   std::ifstream in(kOracle + "/results.tsv");
@@ -99,7 +95,7 @@ std::vector<std::string> oracle_plan(const Row& r) {
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line.rfind(";;", 0) == 0) continue;
-    steps.push_back(upper(line.substr(0, line.rfind(' '))));
+    steps.push_back(sc::ascii_upper(line.substr(0, line.rfind(' '))));
   }
   return steps;
 }
@@ -151,7 +147,7 @@ void run_row(benchmark::State& state, const Row& row, const std::vector<std::str
   }
   std::vector<std::string> ours;
   if (!result.plans.empty()) {
-    for (const auto& s : result.plans[0].steps) ours.push_back(upper(lisp::print(s.action)));
+    for (const auto& s : result.plans[0].steps) ours.push_back(sc::ascii_upper(lisp::print(s.action)));
   }
   Outcome o;
   o.row = row.problem_file + ":" + row.problem;

@@ -1,9 +1,10 @@
 #include "shop/causal/bookkeeping.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <optional>
 #include <vector>
+
+#include "support/ascii.hpp"
 
 namespace sc::shop {
 
@@ -61,11 +62,6 @@ bool leaks(Value form, SymbolId p, const std::set<SymbolId>& vars, const std::se
   return false;
 }
 
-std::string upper(std::string text) {
-  for (char& c : text) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return text;
-}
-
 bool is_bookkeeping(const Domain& domain, const std::vector<const Operator*>& operators, SymbolId p,
                     const std::set<SymbolId>& axioms) {
   for (const auto& axiom : domain.axioms)
@@ -101,10 +97,10 @@ std::set<std::string> bookkeeping_predicates(const Domain& domain, const std::se
   std::set<SymbolId> axioms;
   for (const auto& axiom : domain.axioms) axioms.insert(axiom.name());
   std::set<std::string> used_names;
-  for (const auto& name : used) used_names.insert(upper(name));
+  for (const auto& name : used) used_names.insert(ascii_upper(name));
   std::vector<const Operator*> operators;
   for (const auto& op : domain.operators)
-    if (used_names.empty() || used_names.count(upper(lisp::SymbolTable::global().name(op.name()))) != 0)
+    if (used_names.empty() || used_names.count(ascii_upper(lisp::SymbolTable::global().name(op.name()))) != 0)
       operators.push_back(&op);
   std::set<SymbolId> candidates;
   for (const Operator* o : operators) {
