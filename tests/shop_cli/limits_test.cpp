@@ -32,8 +32,10 @@ std::string read(const fs::path& file) {
   return s.str();
 }
 
+// One folder per test process: ctest runs this file's tests as parallel processes, and a
+// shared stderr file let one test read another's messages.
 fs::path scratch() {
-  const fs::path dir = fs::temp_directory_path() / "shopchimp-limits";
+  const fs::path dir = fs::temp_directory_path() / ("shopchimp-limits-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
