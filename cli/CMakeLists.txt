@@ -9,6 +9,7 @@ add_executable(shopchimp
   compare_command.cpp
   compare_pipelines.cpp
   generate_command.cpp
+  hddl_input.cpp
   main.cpp
   parallelize_command.cpp
   plan_actions.cpp
@@ -19,5 +20,5 @@ add_executable(shopchimp
   validate_command.cpp
 )
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_shop sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
+target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_shop sc_shop_hddl sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)

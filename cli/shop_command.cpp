@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/hddl_input.hpp"
 #include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
 #include "plan/ipc_writer.hpp"
@@ -30,6 +31,8 @@ struct ShopOptions {
   bool tree = false;
   std::string format = "text";
   bool stats = false;
+  bool no_pull_up = false;
+  bool no_cycle_avoidance = false;
 };
 
 std::string render(const ShopOptions& o, const std::string& name, const shop::PlanResult& result) {
@@ -71,6 +74,19 @@ class JsonPlans {
 };
 
 int run(const ShopOptions& o) {
+  // HDDL input (an HDDL domain and problem) goes through the HDDL front end (docs/hddl.md).
+  if (auto hddl = hddl_files(o.files)) {
+    if (o.format == "lisp" || o.tree || o.optimize_cost || o.which != "first" || !o.problem.empty() || !o.domain.empty())
+      throw Error("HDDL input plans the first plan only: --format text|json|ipc, --stats and the limits apply; "
+                  "--tree, --which, --optimize-cost, --problem and --domain do not");
+    HddlPlanOptions h;
+    h.format = o.format;
+    h.limits = o.limits;
+    h.stats = o.stats;
+    h.pull_up = !o.no_pull_up;
+    h.cycle_avoidance = !o.no_cycle_avoidance;
+    return plan_hddl(*hddl, h);
+  }
   auto which = shop::PlanOptions::parse_which(o.which);
   if (!which) throw Error(fmt::format("--which: expected first, all, shallowest, all-shallowest, id-first or id-all but found '{}'", o.which));
   shop::PlanOptions options;
@@ -111,8 +127,8 @@ int run(const ShopOptions& o) {
 
 void add_shop_command(CLI::App& app) {
   auto opts = std::make_shared<ShopOptions>();
-  auto* cmd = app.add_subcommand("shop", "Plan SHOP2/SHOP3 problems (files loaded in order: domain, helpers, problems)");
-  cmd->add_option("files", opts->files, "Lisp files defining the domain, helper functions and problems")->required()->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand("shop", "Plan SHOP2/SHOP3 problems (files loaded in order: domain, helpers, problems), or an HDDL domain and problem");
+  cmd->add_option("files", opts->files, "Lisp files defining the domain, helper functions and problems; or an HDDL domain and problem file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--problem", opts->problem, "problem to plan, read like a Lisp symbol (default: every problem in order)");
   cmd->add_option("--domain", opts->domain, "domain to use (as find-plans :domain; default: the problem's, else the last defined)");
   cmd->add_option("--which", opts->which, "first | all | shallowest | all-shallowest | id-first | id-all")->capture_default_str();
@@ -122,6 +138,8 @@ void add_shop_command(CLI::App& app) {
   add_format_option(*cmd, opts->format, {"text", "lisp", "json", "ipc"},
                     "json: one document: a plan, null, or an array of plans");
   cmd->add_flag("--stats", opts->stats, "print search statistics");
+  cmd->add_flag("--no-pull-up", opts->no_pull_up, "HDDL input: do not pull the first action's precondition up into its method");
+  cmd->add_flag("--no-cycle-avoidance", opts->no_cycle_avoidance, "HDDL input: let left-recursive task instances recur (plain SHOP search)");
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

@@ -15,6 +15,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/hddl_input.hpp"
 #include "cli/plan_actions.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/printer.hpp"
@@ -77,6 +78,7 @@ void print_verdict(const std::string& label, const Verdict& v) {
 }
 
 int run(const ValidateOptions& o) {
+  if (auto hddl = hddl_files({o.domain_file, o.problem_file})) return validate_hddl(*hddl, o.plan_file, o.steps_only, o.limits);
   auto session = std::make_unique<ShopSession>();
   std::vector<std::string> files{o.domain_file};
   files.insert(files.end(), o.helpers.begin(), o.helpers.end());

@@ -2,3 +2,4 @@
 add_subdirectory(loader)
 add_subdirectory(engine)
 add_subdirectory(causal)
+add_subdirectory(hddl)

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# The IPC 2020 total-order benchmark of ../shared/oracle/ipc (98 problems, 18 domains):
+# plans every problem with `shopchimp shop DOMAIN PROBLEM --format ipc` under a time and
+# memory limit, checks every plan with `shopchimp validate` (decomposition check), and prints
+# per domain the solved and verified counts beside HyperTensioN's and SHOP3's recorded ones,
+# then the time ratios against hyper-cpp's recorded times on the problems both solve.
+#   bench/ipc/ipc_bench.sh [SHOPCHIMP] [ORACLE_DIR] [OUT_DIR]
+# Environment: TIME_LIMIT (s, default 10), MEMORY_LIMIT (MB, default 1024),
+# VERIFY_LIMIT (s, default 60).
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+bin=${1:-$here/../../build/cli/shopchimp}
+oracle=${2:-$here/../../../shared/oracle/ipc}
+out=${3:-ipc-bench}
+time_limit=${TIME_LIMIT:-10}
+memory_limit=${MEMORY_LIMIT:-1024}
+verify_limit=${VERIFY_LIMIT:-60}
+mkdir -p "$out/plans"
+results="$out/results.tsv"
+printf 'domain\tproblem\tstatus\tplan_length\tms\tverified\n' >"$results"
+for dir in "$oracle"/*/hddl; do
+  domain=$(basename "$(dirname "$dir")")
+  for problem_file in "$dir"/*.hddl; do
+    [ "$(basename "$problem_file")" = domain.hddl ] && continue
+    problem=$(basename "$problem_file" .hddl)
+    plan="$out/plans/$domain.$problem.plan"
+    start=$(date +%s%N)
+    set +e
+    # The outer timeout only guards against a search that stops answering its own limit.
+    timeout $((time_limit + 20)) "$bin" shop "$dir/domain.hddl" "$problem_file" --format ipc \
+      --time-limit "$time_limit" --memory-limit "$memory_limit" >"$plan" 2>"$plan.err"
+    code=$?
+    set -e
+    ms=$(( ($(date +%s%N) - start) / 1000000 ))
+    case $code in
+      0) status=ok ;; 1) status=noplan ;; 3) status=limit ;; 124) status=hung ;; *) status=error ;;
+    esac
+    length=-; verified=na
+    if [ $status = ok ]; then
+      length=$(awk '/^==>/{on=1;next} /^root/{on=0} on&&NF{n++} END{print n+0}' "$plan")
+      if "$bin" validate "$dir/domain.hddl" "$problem_file" "$plan" --time-limit "$verify_limit" \
+           --memory-limit "$memory_limit" >"$plan.verdict" 2>&1; then verified=yes; else verified=no; fi
+    else
+      rm -f "$plan"
+    fi
+    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$domain" "$problem" "$status" "$length" "$ms" "$verified" | tee -a "$results"
+  done
+done
+"$here/ipc_table.sh" "$results" "$oracle/results.tsv" | tee "$out/table.md"

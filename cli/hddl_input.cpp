@@ -1,0 +1,162 @@
+#include "cli/hddl_input.hpp"
+
+#include <fmt/format.h>
+
+#include "cli/commands.hpp"
+#include "lisp/printer.hpp"
+#include "parsers/hddl/reader.hpp"
+#include "plan/ipc_writer.hpp"
+#include "plan/json_writer.hpp"
+#include "plan/plan_file.hpp"
+#include "shop/engine/planner.hpp"
+#include "shop/hddl/plan_vocabulary.hpp"
+#include "support/ascii.hpp"
+#include "support/diagnostic.hpp"
+
+namespace sc::cli {
+namespace {
+
+// Offset of the first datum: after white space, ';' comments and #| |# comments.
+size_t first_datum(const std::string& text) {
+  size_t i = 0;
+  for (;;) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t' || text[i] == '\n' || text[i] == '\r' || text[i] == '\f')) ++i;
+    if (i < text.size() && text[i] == ';') {
+      while (i < text.size() && text[i] != '\n') ++i;
+    } else if (text.compare(i, 2, "#|") == 0) {
+      const size_t end = text.find("|#", i + 2);
+      if (end == std::string::npos) return text.size();
+      i = end + 2;
+    } else {
+      return i;
+    }
+  }
+}
+
+lisp::Value symbol_of(const std::string& name) { return lisp::sym(ascii_upper(name)); }
+
+}  // namespace
+
+std::optional<HddlFiles> hddl_files(const std::vector<std::string>& files) {
+  auto& sm = SourceManager::global();
+  HddlFiles out;
+  size_t shop = 0;
+  std::string first_shop;
+  for (const auto& f : files) {
+    const uint32_t id = sm.load(f);
+    const std::string& text = sm.file(id).text;
+    switch (parsers::hddl::sniff(text)) {
+      case parsers::hddl::FileKind::Domain:
+        if (!out.domain.empty()) throw Error(fmt::format("{}: expected one HDDL domain file but {} is one too", f, out.domain));
+        out.domain = f;
+        break;
+      case parsers::hddl::FileKind::Problem:
+        if (!out.problem.empty()) throw Error(fmt::format("{}: expected one HDDL problem file but {} is one too", f, out.problem));
+        out.problem = f;
+        break;
+      case parsers::hddl::FileKind::NotHddl: {
+        const size_t at = first_datum(text);
+        if (at < text.size() && text[at] != '(' && text[at] != '#')
+          throw Error(fmt::format("neither SHOP Lisp nor HDDL: expected '(' starting a SHOP form such as (defdomain ...) or an "
+                                  "HDDL (define (domain ...)) but found '{}'",
+                                  text[at]),
+                      sm.locate(id, at));
+        if (shop++ == 0) first_shop = f;
+        break;
+      }
+    }
+  }
+  if (out.domain.empty() && out.problem.empty()) return std::nullopt;
+  if (shop > 0) throw Error(fmt::format("{}: a SHOP Lisp file among HDDL files: expected an HDDL domain and an HDDL problem only", first_shop));
+  if (out.domain.empty()) throw Error(fmt::format("{}: an HDDL problem without its domain: expected the HDDL domain file too", out.problem));
+  if (out.problem.empty()) throw Error(fmt::format("{}: an HDDL domain without a problem: expected an HDDL problem file too", out.domain));
+  return out;
+}
+
+std::unique_ptr<HddlSession> load_hddl(const HddlFiles& files, const shop::hddl::CompileOptions& options) {
+  auto s = std::make_unique<HddlSession>();
+  s->domain = parsers::hddl::read_domain_file(files.domain);
+  s->problem = parsers::hddl::read_problem_file(files.problem, s->domain);
+  s->model = shop::hddl::compile(s->domain, s->problem, options);
+  return s;
+}
+
+int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
+  shop::hddl::CompileOptions compile;
+  compile.pull_up = o.pull_up;
+  compile.cycle_avoidance = o.cycle_avoidance;
+  auto s = load_hddl(files, compile);
+  shop::PlanOptions options;
+  options.limits = o.limits;
+  options.record_tree = o.format == "json" || o.format == "ipc";
+  shop::Planner planner(s->model.domain, s->interpreter);
+  const std::string name = s->problem.name.text;
+  shop::PlanResult result;
+  try {
+    result = planner.plan(s->model.problem, options);
+  } catch (const LimitReached& e) {
+    fmt::print(stderr, "problem {}: search stopped: {}\n", name, e.what());
+    return kLimitReached;
+  }
+  std::string out;
+  if (result.plans.empty()) {
+    out = o.format == "json" ? "null\n" : fmt::format("; problem {}: no plan\n", name);
+  } else {
+    const plan::Plan p = shop::hddl::hddl_plan(result.plans[0], s->model);
+    if (o.format == "ipc") {
+      out = plan::ipc_plan(p);
+    } else if (o.format == "json") {
+      out = plan::plan_json(p);
+    } else {
+      out = fmt::format("; problem {}\n; plan: length {}\n", name, p.actions.size());
+      for (const auto& a : p.actions) {
+        out += "(" + a.name;
+        for (const auto& arg : a.args) out += " " + arg;
+        out += ")\n";
+      }
+    }
+  }
+  fmt::print("{}", out);
+  if (o.stats)
+    fmt::print(o.format == "json" ? stderr : stdout, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s\n", name,
+               result.plans.size(), result.stats.expansions, result.stats.inferences, result.stats.seconds);
+  return result.plans.empty() ? kNoPlan : kPlanFound;
+}
+
+int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool steps_only, const SearchLimits& limits) {
+  auto s = load_hddl(files);
+  const plan::Plan p = plan::load_plan_file(plan_file);
+  std::vector<lisp::Value> actions;
+  for (const auto& a : p.actions) {
+    std::string name = a.name;
+    while (!name.empty() && name[0] == '!') name.erase(0, 1);
+    std::vector<lisp::Value> items{symbol_of("!" + name)};
+    for (const auto& arg : a.args) items.push_back(symbol_of(arg));
+    actions.push_back(lisp::list_from(items));
+  }
+  shop::Planner planner(s->model.domain, s->interpreter);
+  if (steps_only) {
+    // The goal is the precondition of the compiled goal operator: replay it as a last step.
+    std::vector<lisp::Value> with_goal = actions;
+    with_goal.push_back(lisp::list({lisp::Value::symbol(s->model.goal_action)}));
+    const shop::ReplayResult r = planner.replay(s->model.problem, with_goal, limits);
+    if (r.ok) {
+      fmt::print("valid: {} steps replay and reach the goal\n", actions.size());
+      return kPlanFound;
+    }
+    if (r.failed_step == actions.size()) fmt::print("invalid: the steps replay but the goal does not hold after them\n");
+    else fmt::print("invalid: step {} ({}): {}\n", r.failed_step + 1, shop::hddl::spelled(lisp::car(actions[r.failed_step]), s->model), r.reason);
+    return kNoPlan;
+  }
+  const shop::VerifyResult r = planner.verify(s->model.problem, actions, limits, false);
+  if (r.ok) {
+    fmt::print("valid: a decomposition of the initial task network, {} steps, goal reached\n", actions.size());
+    return kPlanFound;
+  }
+  fmt::print("invalid: no decomposition of the initial task network yields this plan (the deepest search path reproduced the first {} of its {} steps)\n",
+             r.matched, actions.size());
+  for (const auto& reason : r.reasons) fmt::print("  {}\n", reason);
+  return kNoPlan;
+}
+
+}  // namespace sc::cli

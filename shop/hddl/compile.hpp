@@ -1,0 +1,41 @@
+#pragma once
+// The HDDL front end of the SHOP engine: an HDDL domain and problem (parsers/hddl) become
+// the engine's SHOP domain and problem (shop/model), so that total-order HDDL is planned by
+// the same search as SHOP files. What is compiled and why: docs/hddl.md.
+//  - types become static predicates: the state holds (%T o) for every object o of type T or
+//    of a subtype of T, and every typed variable is bound or checked by such an atom;
+//  - each HDDL method becomes a one-branch SHOP method named as in the domain, with its
+//    precondition ordered so that state atoms bind variables before type enumeration;
+//  - precondition pull-up: a method whose first subtask is an action also checks that
+//    action's precondition (the action runs in the state the method is chosen in);
+//  - cycle avoidance: a task that can recur as the first subtask of its own decomposition
+//    (left recursion) is marked while one of its instances is decomposed, until an action
+//    runs; an instance is not decomposed again while it is marked (internal !! operators);
+//  - the initial task network becomes the one method of a synthetic root task, and the goal
+//    a final internal operator !!%GOAL whose precondition is the goal.
+#include <string>
+#include <unordered_map>
+
+#include "parsers/hddl/syntax.hpp"
+#include "shop/model/domain.hpp"
+
+namespace sc::shop::hddl {
+
+struct CompileOptions {
+  bool pull_up = true;          // precondition pull-up (see above)
+  bool cycle_avoidance = true;  // left-recursive task instances are not re-entered (see below)
+};
+
+struct Compiled {
+  Domain domain;
+  Problem problem;
+  // Every symbol made from an HDDL name (operator symbols !NAME included) -> the spelling in
+  // the HDDL files (the domain's first, for names used in both).
+  std::unordered_map<lisp::SymbolId, std::string> spelling;
+  lisp::SymbolId root_task = 0;    // the synthetic root task (not part of HDDL plans)
+  lisp::SymbolId goal_action = 0;  // !!%GOAL (not part of HDDL plans)
+};
+
+Compiled compile(const parsers::hddl::Domain& domain, const parsers::hddl::Problem& problem, const CompileOptions& options = {});
+
+}  // namespace sc::shop::hddl

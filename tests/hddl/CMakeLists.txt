@@ -1,0 +1,9 @@
+shopchimp_test(hddl_tests
+  reader_test.cpp
+  errors_test.cpp
+  compile_test.cpp
+  cli_test.cpp
+  ipc_benchmark_test.cpp
+)
+target_link_libraries(hddl_tests PRIVATE sc_parsers sc_shop_hddl)
+add_dependencies(hddl_tests shopchimp)  # the CLI tests run the program

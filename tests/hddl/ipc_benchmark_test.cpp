@@ -1,0 +1,51 @@
+// On the IPC 2020 total-order problems of ../shared/oracle/ipc (skipped when absent): the
+// first problem of each domain that shopchimp solves is planned and its IPC plan, written in
+// the HDDL vocabulary, is accepted by our own decomposition check.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+int run(const std::string& args, const fs::path& out) {
+  const int status = std::system((std::string(SHOPCHIMP_BINARY) + " " + args + " >" + out.string() + " 2>/dev/null").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class IpcFirstProblems : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(IpcFirstProblems, PlanIsAcceptedByOurVerifier) {
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc" / GetParam().first / "hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-hddl-ipc-" + std::to_string(::getpid()) + ".plan");
+  const std::string files = (dir / "domain.hddl").string() + " " + (dir / GetParam().second).string();
+  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 20 --memory-limit 1024", out), 0);
+  const fs::path verdict = out.string() + ".verdict";
+  EXPECT_EQ(run("validate " + files + " " + out.string() + " --time-limit 60", verdict), 0);
+  std::ifstream in(verdict);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str().rfind("valid: a decomposition", 0), 0u) << s.str();
+  fs::remove(out);
+  fs::remove(verdict);
+}
+
+INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
+                         ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Satellite-GTOHP", "p01.hddl"},
+                                           std::pair{"Depots", "p01.hddl"}),
+                         [](const auto& info) {
+                           std::string name = std::string(info.param.first) + "_" + info.param.second;
+                           for (char& c : name)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return name;
+                         });
+
+}  // namespace
