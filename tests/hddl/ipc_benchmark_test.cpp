@@ -41,8 +41,8 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByOurVerifier) {
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
                          ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Satellite-GTOHP", "p01.hddl"},
                                            std::pair{"Depots", "p01.hddl"}),
-                         [](const auto& info) {
-                           std::string name = std::string(info.param.first) + "_" + info.param.second;
+                         [](const auto& param_info) {
+                           std::string name = std::string(param_info.param.first) + "_" + param_info.param.second;
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
