@@ -13,9 +13,17 @@ function(shopchimp_warnings target)
   endif()
 endfunction()
 
-# A project library: sources, public include root at the repository top.
+# A project library: sources, include roots at the repository top and include/ (the public
+# headers of the library API, which hold the plan model).
 function(shopchimp_library name)
   add_library(${name} STATIC ${ARGN})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
+  # Position-independent, because they are also linked into the shared library of the API
+  # (api/) and the Python module; without semantic interposition, so that calls inside a
+  # library are inlined as in the executables.
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${name} PRIVATE -fno-semantic-interposition)
+  endif()
   shopchimp_warnings(${name})
 endfunction()

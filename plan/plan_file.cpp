@@ -40,7 +40,10 @@ PlanFormat detect(std::string_view text) {
 }  // namespace
 
 Plan load_plan_file(const std::string& path, size_t which, PlanFormat* format) {
-  const uint32_t file = SourceManager::global().load(path);
+  return read_plan_source(SourceManager::global().load(path), which, format);
+}
+
+Plan read_plan_source(uint32_t file, size_t which, PlanFormat* format) {
   const PlanFormat f = detect(SourceManager::global().file(file).text);
   if (format != nullptr) *format = f;
   switch (f) {

@@ -10,7 +10,18 @@ std::string Error::render() const {
   return fmt::format("{}: error: {}", where, what());
 }
 
+namespace {
+thread_local WarningCollector* active_collector = nullptr;
+}  // namespace
+
+WarningCollector::WarningCollector() : previous_(active_collector) { active_collector = this; }
+WarningCollector::~WarningCollector() { active_collector = previous_; }
+
 void warn(SourceLoc loc, const std::string& message) {
+  if (active_collector != nullptr) {
+    active_collector->entries_.push_back({loc, message});
+    return;
+  }
   auto where = SourceManager::global().describe(loc);
   if (where.empty())
     fmt::print(stderr, "warning: {}\n", message);

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "support/source.hpp"
 
@@ -22,7 +23,28 @@ class Error : public std::runtime_error {
   SourceLoc loc_;
 };
 
-// Warnings go to stderr immediately, in the same format.
+// Warnings go to stderr immediately, in the same format, unless a WarningCollector is
+// active on this thread.
 void warn(SourceLoc loc, const std::string& message);
+
+// While it lives, warn() on this thread records warnings here instead of printing them: the
+// library API hands them to its caller. Collectors nest; the innermost one records.
+class WarningCollector {
+ public:
+  struct Entry {
+    SourceLoc loc;
+    std::string message;
+  };
+  WarningCollector();
+  ~WarningCollector();
+  WarningCollector(const WarningCollector&) = delete;
+  WarningCollector& operator=(const WarningCollector&) = delete;
+  [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+
+ private:
+  friend void warn(SourceLoc loc, const std::string& message);
+  WarningCollector* previous_;
+  std::vector<Entry> entries_;
+};
 
 }  // namespace sc

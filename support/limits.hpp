@@ -7,13 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "shopchimp/limits.hpp"
+
 namespace sc {
 
-struct SearchLimits {
-  double time_seconds = 0;   // 0 = unlimited
-  uint64_t nodes = 0;        // 0 = unlimited
-  uint64_t memory_mb = 0;    // 0 = default_memory_mb(); compared against the process's resident set
-};
+// Public (the library API's options hold it); memory 0 = default_memory_mb().
+using SearchLimits = shopchimp::Limits;
 
 // The memory limit of a search that names none: half the machine's physical memory, so that
 // a search which keeps growing ends with exit code 3 before the kernel's OOM killer picks
