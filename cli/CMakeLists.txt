@@ -11,13 +11,12 @@ add_executable(shopchimp
   generate_command.cpp
   main.cpp
   parallelize_command.cpp
-  plan_actions.cpp
   shop_command.cpp
   shop_output.cpp
-  shop_session.cpp
   translate_command.cpp
   validate_command.cpp
 )
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_shop sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
+target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_api sc_shop sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)
+install(TARGETS shopchimp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT program)

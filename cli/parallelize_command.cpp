@@ -14,7 +14,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
-#include "cli/shop_session.hpp"
+#include "api/shop_session.hpp"
 #include "lisp/value.hpp"
 #include "plan/execution_model.hpp"
 #include "plan/gantt_svg.hpp"
@@ -128,7 +128,7 @@ void run(const ParallelizeOptions& o) {
   if (o.shop.empty()) {
     result = plan::parallelize(serial, model);
   } else {
-    auto session = std::make_unique<ShopSession>();
+    auto session = std::make_unique<api::ShopSession>();
     session->load(o.shop);
     auto problems = session->select(o.problem);
     if (problems.size() != 1)

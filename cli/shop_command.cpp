@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
 #include "cli/shop_output.hpp"
-#include "cli/shop_session.hpp"
+#include "api/shop_session.hpp"
 #include "plan/ipc_writer.hpp"
 #include "plan/json_writer.hpp"
 #include "support/diagnostic.hpp"
@@ -79,7 +79,7 @@ int run(const ShopOptions& o) {
   options.limits = o.limits;
   options.record_tree = o.tree || o.format == "json" || o.format == "ipc";
 
-  auto session = std::make_unique<ShopSession>();
+  auto session = std::make_unique<api::ShopSession>();
   session->load(o.files, options.limits);
   int code = kPlanFound;
   const auto problems = session->select(o.problem);

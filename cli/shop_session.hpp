@@ -1,31 +1,8 @@
 #pragma once
-// What `shopchimp shop` and `shopchimp validate` share: loading SHOP files in order (the
-// loader collects domains and problems, the Lisp helper definitions go to the interpreter)
-// and choosing the problems to plan.
-#include <set>
-#include <string>
-#include <vector>
-
-#include "lisp/interpreter.hpp"
-#include "shop/loader/loader.hpp"
-#include "support/limits.hpp"
+// The SHOP session is api/shop_session.hpp (the library API loads files the same way);
+// compare_pipelines.cpp names it from here.
+#include "api/shop_session.hpp"
 
 namespace sc::cli {
-
-struct ShopSession {
-  lisp::Interpreter interpreter;
-  shop::Loader loader{&interpreter};
-
-  // Throws sc::Error with the location of the first bad datum. Top-level forms (and #.)
-  // run under `limits` as a search does: a file holding (loop) ends with LimitReached.
-  void load(const std::vector<std::string>& files, const SearchLimits& limits = {});
-  // `name` read like a Lisp symbol; empty = every problem in definition order.
-  [[nodiscard]] std::vector<const shop::Problem*> select(const std::string& name) const;
-  // The domain for a problem, checked; `domain_name` (may be empty) overrides as :domain does.
-  [[nodiscard]] const shop::Domain& domain_for(const shop::Problem& problem, const std::string& domain_name) const;
-
- private:
-  mutable std::set<lisp::SymbolId> checked_domains_;  // each domain's warnings are printed once
-};
-
+using api::ShopSession;
 }  // namespace sc::cli

@@ -10,7 +10,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
-#include "cli/shop_session.hpp"
+#include "api/shop_session.hpp"
 #include "support/diagnostic.hpp"
 #include "support/output_file.hpp"
 #include "translators/shop_to_chimp.hpp"
@@ -29,7 +29,7 @@ struct TranslateOptions {
 };
 
 int run(const TranslateOptions& o) {
-  auto session = std::make_unique<ShopSession>();
+  auto session = std::make_unique<api::ShopSession>();
   session->load(o.files);
   auto problems = session->select(o.problem);
   if (problems.empty()) throw Error("no problem is defined in the given files");

@@ -1,4 +1,4 @@
-#include "cli/plan_actions.hpp"
+#include "api/plan_actions.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include "plan/plan_text.hpp"
 #include "support/diagnostic.hpp"
 
-namespace sc::cli {
+namespace sc::api {
 
 std::vector<lisp::Value> lisp_actions(const plan::Plan& plan, const std::string& plan_path) {
   // One action a line of one registered text, so that a reader error names the action's line.
@@ -26,4 +26,4 @@ std::vector<lisp::Value> lisp_actions(const plan::Plan& plan, const std::string&
   return actions;
 }
 
-}  // namespace sc::cli
+}  // namespace sc::api

@@ -1,20 +1,36 @@
-#include "cli/shop_session.hpp"
+#include "api/shop_session.hpp"
 
 #include <fmt/format.h>
 
 #include "shop/loader/checks.hpp"
 #include "support/diagnostic.hpp"
 
-namespace sc::cli {
+namespace sc::api {
 
-void ShopSession::load(const std::vector<std::string>& files, const SearchLimits& limits) {
+namespace {
+
+// Runs `load` with the interpreter polling `limits`.
+template <typename Load>
+void under_limits(lisp::Interpreter& interpreter, const SearchLimits& limits, Load&& load) {
   const LimitGuard guard(limits);
   interpreter.set_poll([&guard] { guard.check_clock_and_memory(); });
   struct Unpoll {
     lisp::Interpreter& in;
     ~Unpoll() { in.set_poll(nullptr); }
   } unpoll{interpreter};
-  for (const auto& f : files) loader.load_file(f);
+  load();
+}
+
+}  // namespace
+
+void ShopSession::load(const std::vector<std::string>& files, const SearchLimits& limits) {
+  under_limits(interpreter, limits, [&] {
+    for (const auto& f : files) loader.load_file(f);
+  });
+}
+
+void ShopSession::load_text(const std::string& name, const std::string& text, const SearchLimits& limits) {
+  under_limits(interpreter, limits, [&] { loader.load_text(name, text); });
 }
 
 std::vector<const shop::Problem*> ShopSession::select(const std::string& name) const {
@@ -44,4 +60,4 @@ const shop::Domain& ShopSession::domain_for(const shop::Problem& problem, const 
   return d;
 }
 
-}  // namespace sc::cli
+}  // namespace sc::api

@@ -8,10 +8,10 @@
 #include "lisp/value.hpp"
 #include "plan/plan.hpp"
 
-namespace sc::cli {
+namespace sc::api {
 
 // One form per action, in the plan's listed order. sc::Error naming `plan_path` and the
 // action when an action does not read as one Lisp form.
 std::vector<lisp::Value> lisp_actions(const plan::Plan& plan, const std::string& plan_path);
 
-}  // namespace sc::cli
+}  // namespace sc::api
