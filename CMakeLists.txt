@@ -12,6 +12,7 @@ endif()
 option(SHOPCHIMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SHOPCHIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHOPCHIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(SHOPCHIMP_PYTHON "Build the Python module (python/; skipped with a message without pybind11)" ON)
 option(SHOPCHIMP_FUZZ "Build the libFuzzer targets in fuzz/ (clang; a build directory of its own)" OFF)
 
 include(cmake/warnings.cmake)
@@ -21,6 +22,7 @@ include(cmake/fuzz.cmake)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+include(GNUInstallDirs)
 
 # Libraries, bottom-up: each folder is one layer of the architecture.
 add_subdirectory(support)      # source files, diagnostics, search limits
@@ -32,6 +34,7 @@ add_subdirectory(chimp)        # CHIMP hierarchical hybrid meta-CSP planner
 add_subdirectory(translators)  # SHOP2 -> CHIMP, plan post-pass
 add_subdirectory(generators)   # seeded RACE and DWR problems like the thesis's evaluation
 add_subdirectory(evaluation)   # comparison campaigns: resume, shards, reports
+add_subdirectory(api)          # the library API (include/shopchimp) and what the program shares with it
 add_subdirectory(cli)          # the shopchimp program
 
 if(SHOPCHIMP_FUZZ)
@@ -41,6 +44,9 @@ if(SHOPCHIMP_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(SHOPCHIMP_PYTHON)
+  add_subdirectory(python)     # the Python module over the library API (its tests need enable_testing above)
 endif()
 if(SHOPCHIMP_BUILD_BENCH)
   find_package(benchmark QUIET)

@@ -2,7 +2,9 @@
 # Installs the Debian packages shopchimp needs, if any is missing.
 set -eu
 # chromium: tests/evaluation renders the campaign report headless and checks what it shows.
-packages="g++ cmake make libboost-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev chromium"
+# python3-pybind11, python3-dev: the Python module over the library API (python/);
+# python3-pytest: its tests, which ctest runs.
+packages="g++ cmake make libboost-dev libfmt-dev libcli11-dev libgtest-dev libbenchmark-dev chromium python3-dev python3-pybind11 python3-pytest"
 missing=""
 for p in $packages; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
