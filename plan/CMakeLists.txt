@@ -19,7 +19,6 @@ shopchimp_library(sc_plan
   execution_model.cpp
   execution_model_reader.cpp
   postpass.cpp
-  resource_map.cpp
   schedule.cpp
 )
 target_link_libraries(sc_plan PUBLIC sc_support fmt::fmt)

@@ -8,7 +8,7 @@
 #include <cctype>
 
 #include "plan/plan_text.hpp"
-#include "plan/resource_map.hpp"
+#include "plan/operator_name.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::plan {

@@ -12,7 +12,7 @@
 
 #include "plan/check.hpp"
 #include "plan/plan_text.hpp"
-#include "plan/resource_map.hpp"
+#include "plan/operator_name.hpp"
 #include "plan/schedule.hpp"
 
 namespace sc::plan {

@@ -18,7 +18,6 @@
 #include "plan/execution_model.hpp"
 #include "plan/partial_order.hpp"
 #include "plan/plan.hpp"
-#include "plan/resource_map.hpp"
 
 namespace sc::plan {
 
@@ -34,8 +33,5 @@ PostpassResult parallelize(const Plan& serial, const ExecutionModel& model);
 // Resource edges plus `required` (edges i < j that must be kept), named `planner`.
 PostpassResult parallelize(const Plan& serial, const ExecutionModel& model, const Edges& required,
                            const std::string& planner);
-// The capacity-1 resource map of the first post-pass (plan/resource_map.hpp), for the callers
-// that still read it.
-PostpassResult parallelize(const Plan& serial, const ResourceMap& resources);
 
 }  // namespace sc::plan

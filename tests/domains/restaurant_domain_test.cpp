@@ -1,6 +1,6 @@
 // The bundled restaurant domain (domains/shop2/restaurant): every problem loads and passes
 // the static checks, the domain has exactly the operators the thesis lists (3.4.3), the
-// resource map covers them, every expected plan replays step by step, the engine finds
+// execution model covers them, every expected plan replays step by step, the engine finds
 // exactly the expected first plans, and the post-pass gives the parallelism the thesis
 // reports for the PR2 (Listing 6.3).
 #include <gtest/gtest.h>
@@ -20,7 +20,7 @@
 #include "parsers/lisp_reader.hpp"
 #include "plan/plan_reader.hpp"
 #include "plan/postpass.hpp"
-#include "plan/resource_map.hpp"
+#include "plan/execution_model.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/loader/checks.hpp"
 #include "shop/loader/loader.hpp"
@@ -110,18 +110,21 @@ TEST(RestaurantDomain, HasExactlyTheThesisOperators) {
   EXPECT_EQ(defined, kThesisOperators);
 }
 
-TEST(RestaurantDomain, ResourceMapCoversEveryOperatorWithValidArguments) {
+// Every operator, with any arguments of its arity, gets a duration from restaurant.model
+// (grounding throws for an operator no rule of that arity describes).
+TEST(RestaurantDomain, ModelCoversEveryOperatorWithItsArity) {
   Loaded l;
   ASSERT_NO_FATAL_FAILURE(load(l, kPlainProblem));
-  const auto map = plan::ResourceMap::load((kDir / "resources.tsv").string());
+  const auto model = plan::ExecutionModel::load((kDir / "restaurant.model").string());
   for (const auto& op : l.domain->operators) {
     if (name(op.name()) == "!!INOP") continue;
+    plan::Plan one;
     plan::Action action;
     action.name = name(op.name());
     for (lisp::Value cell = lisp::cdr(op.head); cell.is_cons(); cell = lisp::cdr(cell))
       action.args.push_back("ARG" + std::to_string(action.args.size() + 1));
-    EXPECT_TRUE(map.knows(action)) << action.name;
-    EXPECT_NO_THROW((void)map.resources_of(action)) << action.name;  // every $N within the arity
+    one.actions.push_back(action);
+    EXPECT_NO_THROW((void)model.ground(one)) << action.name;
   }
 }
 
@@ -161,10 +164,10 @@ TEST(RestaurantDomain, EngineFindsTheExpectedFirstPlans) {
 }
 
 TEST(RestaurantDomain, PostPassRunsTorsoBesideArmsButKeepsDrivesAndGraspsInOrder) {
-  const auto map = plan::ResourceMap::load((kDir / "resources.tsv").string());
+  const auto model = plan::ExecutionModel::load((kDir / "restaurant.model").string());
   const plan::Plan serial = plan::load_shop_plan((kDir / "expected" / "serve-coffee-1.plan").string());
   ASSERT_EQ(serial.actions.size(), 18u);
-  const plan::PostpassResult r = plan::parallelize(serial, map);
+  const plan::PostpassResult r = plan::parallelize(serial, model);
   const auto start = [&](size_t i) { return r.plan.actions.at(i).time->earliest_start; };
   // Steps (0-based): 0 move_base, 1 move_torso up, 2 tuck_arms, 3/4 arm to side, 5 blind in,
   // 6 observe, 7 pick, ..., 16 place, 17 point_head.

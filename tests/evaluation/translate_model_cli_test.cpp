@@ -60,7 +60,7 @@ TEST_F(TranslateModelCli, RestaurantSecondsBecomeMsAndTheOldOptionIsGone) {
   std::string torso = schema(read_file(out + ".ddl"), "!MOVE_TORSO");
   EXPECT_NE(torso.find("(Constraint Duration[10000,10000](task))"), std::string::npos) << torso;
   EXPECT_NE(torso.find("(ResourceUsage (Usage torso 1))"), std::string::npos) << torso;
-  EXPECT_NE(run("translate " + files + " --resources " + shop + "/resources.tsv -o " + out), 0);
+  EXPECT_NE(run("translate " + files + " --resources " + shop + "/restaurant.model -o " + out), 0);
   // A malformed model is bad input at its file:line:col.
   std::string bad = write("bad.model", "unit s 1000\nresource base 0\n");
   EXPECT_EQ(run("translate " + files + " --model " + bad + " -o " + out), 2);

@@ -1,7 +1,6 @@
 // The post-pass on the bundled restaurant domain (`compare`: tests/evaluation/). The expected
 // numbers are the hand-derived ones of domains/shop2/restaurant/README.md (serve-coffee-1:
-// 18 steps, 165 s serially, 138 s after the resource post-pass with restaurant.model, which
-// carries resources.tsv's numbers).
+// 18 steps, 165 s serially, 138 s after the resource post-pass with restaurant.model).
 #include <gtest/gtest.h>
 
 #include "cli_test.hpp"

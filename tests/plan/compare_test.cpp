@@ -13,13 +13,15 @@ std::vector<PlanSummary> rows() {
   serial.planner = "shop";
   serial.actions = {test::make_action("!A"), test::make_action("!B"), test::make_action("!A")};
   for (auto& a : serial.actions) a.cost = "1.0";
-  ResourceMap map = ResourceMap::parse(test::add_source("compare-map.tsv", "!A arm 2\n!B base,cam 3\n"));
+  ExecutionModel model = ExecutionModel::parse(test::add_source(
+      "compare.model", "resource arm\nresource base\nresource cam\n"
+                       "operator !A\n duration 2\n uses arm\noperator !B\n duration 3\n uses base cam\n"));
   Plan chimp;
   chimp.planner = "chimp";
   chimp.time_unit = "ms";
   chimp.actions = {test::make_action("!move", {}, {"base"})};
   chimp.actions[0].time = TimeWindow{5, 9, 1005, 2000};
-  return {summarize(serial), summarize(parallelize(serial, map).plan), summarize(chimp)};
+  return {summarize(serial), summarize(parallelize(serial, model).plan), summarize(chimp)};
 }
 
 TEST(Compare, SummarizesPlans) {
@@ -43,13 +45,13 @@ TEST(Compare, WritesTextMarkdownAndJson) {
   EXPECT_EQ(comparison_text(summary),
             "planner        actions  makespan  lanes  max parallelism  total cost\n"
             "shop                 3         3      1                1         3.0\n"
-            "shop+postpass        3         4      3                2         3.0\n"
+            "shop+postpass        3    4 unit      3                2         3.0\n"
             "chimp                1   1005 ms      1                1           -\n");
   EXPECT_EQ(comparison_markdown(summary),
             "| planner | actions | makespan | lanes | max parallelism | total cost |\n"
             "|---|---:|---:|---:|---:|---:|\n"
             "| shop | 3 | 3 | 1 | 1 | 3.0 |\n"
-            "| shop+postpass | 3 | 4 | 3 | 2 | 3.0 |\n"
+            "| shop+postpass | 3 | 4 unit | 3 | 2 | 3.0 |\n"
             "| chimp | 1 | 1005 ms | 1 | 1 | - |\n");
   std::string json = comparison_json(summary);
   EXPECT_EQ(test::json_syntax_error(json), "") << json;

@@ -71,18 +71,19 @@ TEST(GanttSvg, ComparisonStacksPlansOnOneTimeAxis) {
   serial.planner = "shop";
   serial.actions = {test::make_action("!A", {}, {"r"}), test::make_action("!B", {}, {"s"}),
                     test::make_action("!C", {}, {"r"})};
-  ResourceMap map = ResourceMap::parse(test::add_source("gantt-map.tsv", "!A r 3\n!B s 5\n!C r 1\n"));
-  PostpassResult parallel = parallelize(serial, map);
-  Plan serial_timed = parallel.plan;
-  serial_timed.planner = "shop";
-  schedule_serially(serial_timed, [&](const Action& a) { return map.duration_of(a); });
+  ExecutionModel model = ExecutionModel::parse(test::add_source(
+      "gantt.model", "resource r\nresource s\noperator !A\n duration 3\n uses r\n"
+                     "operator !B\n duration 5\n uses s\noperator !C\n duration 1\n uses r\n"));
+  PostpassResult parallel = parallelize(serial, model);
+  Plan serial_timed = serial;
+  schedule_serially(serial_timed, model);
   Plan untimed = serial;  // drawn with unit durations
   std::string svg = gantt_comparison_svg({&serial_timed, &parallel.plan, &untimed});
   EXPECT_EQ(test::xml_syntax_error(svg), "") << svg;
   EXPECT_EQ(test::count(svg, "<g class=\"plan\">"), 3u);
   EXPECT_EQ(test::count(svg, "<rect class=\"action\""), 9u);
-  EXPECT_NE(svg.find("shop: 3 actions, makespan 9, max parallelism 1"), std::string::npos);
-  EXPECT_NE(svg.find("shop+postpass: 3 actions, makespan 5, max parallelism 2"), std::string::npos);
+  EXPECT_NE(svg.find("shop: 3 actions, makespan 9 unit, max parallelism 1"), std::string::npos);
+  EXPECT_NE(svg.find("shop+postpass: 3 actions, makespan 5 unit, max parallelism 2"), std::string::npos);
   EXPECT_NE(svg.find("shop: 3 actions, makespan 3, max parallelism 1"), std::string::npos);
   // Common axis: every section gets the same ticks 0..9 at the same x positions.
   std::vector<std::string> tick_x = attribute_values(svg, "<text class=\"tick-label\"", "x");

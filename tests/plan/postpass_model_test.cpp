@@ -116,13 +116,7 @@ TEST(PostpassModel, OverflowingTimesAreErrorsNotWrongMakespans) {
     EXPECT_NE(std::string(e.what()).find("overflows"), std::string::npos) << e.what();
   }
   EXPECT_THROW((void)checked_add(INT64_MAX, 1, "t"), Error);
-  // The former resource map and the unit-free serial schedule are range-checked too.
-  try {
-    (void)ResourceMap::parse(test::add_source("huge.tsv", "!a r 9223372036854775807\n"));
-    FAIL() << "expected a range error";
-  } catch (const Error& e) {
-    EXPECT_NE(e.render().find("huge.tsv:1:6: error: duration 9223372036854775807 exceeds"), std::string::npos) << e.render();
-  }
+  // The unit-free serial schedule is range-checked too.
   Plan two = serial_of({"!A", "!A"});
   EXPECT_THROW(schedule_serially(two, [](const Action&) { return INT64_MAX; }), Error);
   EXPECT_EQ(checked_add(INT64_MAX - 1, 1, "t"), INT64_MAX);

@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "support/diagnostic.hpp"
+#include "plan/operator_name.hpp"
 #include "test_support.hpp"
 
 namespace sc::plan {
@@ -15,8 +15,8 @@ namespace {
 
 using Edges = std::vector<std::pair<int, int>>;
 
-ResourceMap map_of(const std::string& text, const std::string& name = "map.tsv") {
-  return ResourceMap::parse(test::add_source(name, text));
+ExecutionModel model_of(const std::string& text, const std::string& name = "postpass.model") {
+  return ExecutionModel::parse(test::add_source(name, text));
 }
 
 Plan serial_of(const std::vector<std::string>& names) {
@@ -26,29 +26,21 @@ Plan serial_of(const std::vector<std::string>& names) {
   return plan;
 }
 
-std::string error_of(const std::string& text, const std::string& name) {
-  try {
-    map_of(text, name);
-  } catch (const Error& e) {
-    return e.render();
-  }
-  return "";
-}
-
 // A: r1 (2), B: r2 (3), C: r1+r2 (1), D: r3 (4), E: r1 (2).
 // Sharing pairs: A-C, A-E, C-E (r1), B-C (r2). Reduced: A->C, B->C, C->E.
 // Earliest: A [0,2) B [0,3) C [3,4) D [0,4) E [4,6); makespan 6; serial 12.
 // Latest at makespan 6: E [4,6); C ends by 4, starts by 3; A ends by 3, starts by 1;
 // B ends by 3, starts by 0; D ends by 6, starts by 2.
 TEST(Postpass, FiveActionsByHand) {
-  ResourceMap map = map_of(
+  ExecutionModel model = model_of(
       "# five operators\n"
-      "!A\tr1\t2\n"
-      "!B\tr2\t3\n"
-      "!C\tr1,r2\t1\n"
-      "!D\tr3\t4\n"
-      "!E\tr1\t2\n");
-  PostpassResult result = parallelize(serial_of({"!A", "!B", "!C", "!D", "!E"}), map);
+      "resource r1\nresource r2\nresource r3\n"
+      "operator !A\n  duration 2\n  uses r1\n"
+      "operator !B\n  duration 3\n  uses r2\n"
+      "operator !C\n  duration 1\n  uses r1 r2\n"
+      "operator !D\n  duration 4\n  uses r3\n"
+      "operator !E\n  duration 2\n  uses r1\n");
+  PostpassResult result = parallelize(serial_of({"!A", "!B", "!C", "!D", "!E"}), model);
   EXPECT_EQ(result.plan.planner, "shop+postpass");
   EXPECT_EQ(result.serial_makespan, 12);
   EXPECT_EQ(result.makespan, 6);
@@ -65,76 +57,33 @@ TEST(Postpass, FiveActionsByHand) {
   EXPECT_EQ(result.plan.actions[2].resources, (std::vector<std::string>{"r1", "r2"}));
 }
 
-TEST(Postpass, UnmappedOperatorsRunInParallelWithUnitDuration) {
-  ResourceMap map = map_of("!a base 5\n");
-  PostpassResult result = parallelize(serial_of({"!A", "!SAY", "!a"}), map);
-  EXPECT_EQ(result.serial_makespan, 11);
-  EXPECT_EQ(result.makespan, 10);
-  EXPECT_EQ(result.plan.precedences, (Edges{{0, 2}}));
-  EXPECT_EQ(result.plan.actions[1].time->earliest_start, 0);
-  EXPECT_TRUE(result.plan.actions[1].resources.empty());
-  EXPECT_FALSE(map.knows(result.plan.actions[1]));
-}
-
+// Operators are matched as SHOP prints them: case-insensitively, leading '!'s ignored; an
+// action with no resource runs beside everything.
 TEST(Postpass, MatchesOperatorsIgnoringCaseAndBangs) {
-  ResourceMap map = map_of("move_base base 3\n!!Assert - 0\n");
-  EXPECT_EQ(map.duration_of(test::make_action("!MOVE_BASE")), 3);
-  EXPECT_EQ(map.resources_of(test::make_action("!Move_Base")), (std::vector<std::string>{"base"}));
-  EXPECT_EQ(map.duration_of(test::make_action("!!ASSERT")), 0);
-  EXPECT_TRUE(map.resources_of(test::make_action("!!assert")).empty());
-  EXPECT_EQ(map.duration_of(test::make_action("!other")), 1);
+  ExecutionModel model = model_of("resource base\noperator move_base\n duration 3\n uses base\noperator !!Assert\n duration 0\n");
+  PostpassResult result = parallelize(serial_of({"!MOVE_BASE", "!!ASSERT", "!Move_Base"}), model);
+  EXPECT_EQ(result.serial_makespan, 6);
+  EXPECT_EQ(result.makespan, 6);
+  EXPECT_EQ(result.plan.precedences, (Edges{{0, 2}}));
+  EXPECT_EQ(result.plan.actions[0].resources, (std::vector<std::string>{"base"}));
+  EXPECT_TRUE(result.plan.actions[1].resources.empty());
+  EXPECT_EQ(operator_key("!!Assert"), "ASSERT");
+  EXPECT_EQ(operator_key("move_base"), operator_key("!MOVE_BASE"));
 }
 
-TEST(Postpass, SubstitutesArgumentsIntoResources) {
-  ResourceMap map = map_of("!pick_up_object $2,base,grip_$2_$1\n!place $1,$1\n");
-  Action pick = test::make_action("!PICK_UP_OBJECT", {"MUG1", "RIGHTARM1"});
-  EXPECT_EQ(map.resources_of(pick), (std::vector<std::string>{"RIGHTARM1", "base", "grip_RIGHTARM1_MUG1"}));
-  EXPECT_EQ(map.resources_of(test::make_action("!place", {"X"})), (std::vector<std::string>{"X"}));
-  try {
-    (void)map.resources_of(test::make_action("!PLACE"));
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_NE(e.render().find("map.tsv:2:1: error: resource '$1' refers to argument 1, but (!PLACE) has 0"),
-              std::string::npos)
-        << e.render();
-  }
-}
-
+// A resource named by an argument (each arm its own) is one rule per argument value.
 TEST(Postpass, ArgumentResourcesSerialiseOnlyTheSameArm) {
-  ResourceMap map = map_of("!move_arm_to_side $1 3\n");
+  ExecutionModel model = model_of(
+      "resource LEFTARM1\nresource RIGHTARM1\n"
+      "operator !move_arm_to_side ?arm\n  duration 3\n"
+      "operator !move_arm_to_side leftArm1\n  uses LEFTARM1\n"
+      "operator !move_arm_to_side rightArm1\n  uses RIGHTARM1\n");
   Plan plan = serial_of({});
   for (const char* arm : {"LEFTARM1", "RIGHTARM1", "LEFTARM1"})
     plan.actions.push_back(test::make_action("!MOVE_ARM_TO_SIDE", {arm}));
-  PostpassResult result = parallelize(plan, map);
+  PostpassResult result = parallelize(plan, model);
   EXPECT_EQ(result.makespan, 6);
   EXPECT_EQ(result.plan.precedences, (Edges{{0, 2}}));
-}
-
-TEST(Postpass, MapErrorsNameFileLineAndColumn) {
-  EXPECT_EQ(error_of("# ok\n!a base\n!b\n", "m1.tsv"),
-            "m1.tsv:3:1: error: expected 'operator resources [duration]' (2 or 3 fields), found 1 field(s)");
-  EXPECT_EQ(error_of("!a base 2\n!b  arm   x1\n", "m2.tsv"),
-            "m2.tsv:2:11: error: expected a duration (a non-negative integer), found 'x1'");
-  EXPECT_EQ(error_of("!a base -3\n", "m3.tsv"),
-            "m3.tsv:1:9: error: expected a duration (a non-negative integer), found '-3'");
-  EXPECT_EQ(error_of("!a base,,arm\n", "m4.tsv"),
-            "m4.tsv:1:9: error: expected a resource name before ',' or at the end of 'base,,arm'");
-  EXPECT_EQ(error_of("!a base\n  A arm  # again\n", "m5.tsv"),
-            "m5.tsv:2:3: error: operator 'A' is already mapped at m5.tsv:1:1");
-  EXPECT_EQ(error_of("!!! x\n", "m6.tsv"), "m6.tsv:1:1: error: expected an operator name, found '!!!'");
-}
-
-TEST(Postpass, DurationsFileOverridesTheMap) {
-  ResourceMap map = map_of("!a base 5\n!b base\n");
-  map.parse_durations(test::add_source("d.tsv", "# seconds\n!B 7\n"));
-  EXPECT_EQ(map.duration_of(test::make_action("!A")), 5);
-  EXPECT_EQ(map.duration_of(test::make_action("!B")), 7);
-  try {
-    map.parse_durations(test::add_source("d2.tsv", "!a 1\n!A 2\n"));
-    FAIL() << "expected an error";
-  } catch (const Error& e) {
-    EXPECT_EQ(e.render(), "d2.tsv:2:1: error: expected an operator not given before, found '!A'");
-  }
 }
 
 // Independent check on random plans: the full "shares a resource" relation, its transitive
@@ -145,7 +94,8 @@ TEST(Postpass, MatchesBruteForceOnRandomPlans) {
   for (int round = 0; round < 60; ++round) {
     int n = 1 + static_cast<int>(random() % 40);
     int resource_count = 1 + static_cast<int>(random() % 6);
-    std::string map_text;
+    std::string model_text;
+    for (int r = 0; r < resource_count; ++r) model_text += fmt::format("resource r{}\n", r);
     Plan plan = serial_of({});
     std::vector<std::set<int>> uses(static_cast<size_t>(n));
     std::vector<int64_t> duration(static_cast<size_t>(n));
@@ -154,13 +104,14 @@ TEST(Postpass, MatchesBruteForceOnRandomPlans) {
       for (int r = 0; r < resource_count; ++r)
         if (random() % 3 == 0) {
           uses[i].insert(r);
-          resources += (resources.empty() ? "r" : ",r") + std::to_string(r);
+          resources += fmt::format(" r{}", r);
         }
       duration[i] = static_cast<int64_t>(random() % 4);
-      map_text += fmt::format("op{} {} {}\n", i, resources.empty() ? "-" : resources, duration[i]);
+      model_text += fmt::format("operator op{}\n  duration {}\n", i, duration[i]);
+      if (!resources.empty()) model_text += "  uses" + resources + "\n";
       plan.actions.push_back(test::make_action(fmt::format("!op{}", i)));
     }
-    PostpassResult result = parallelize(plan, map_of(map_text, fmt::format("random{}.tsv", round)));
+    PostpassResult result = parallelize(plan, model_of(model_text, fmt::format("random{}.model", round)));
 
     std::vector<std::vector<bool>> edge(n, std::vector<bool>(n, false));
     for (int a = 0; a < n; ++a)
