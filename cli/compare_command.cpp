@@ -10,7 +10,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <memory>
+#include <set>
 
 #include "cli/chimp_options.hpp"
 #include "cli/commands.hpp"
@@ -109,9 +111,11 @@ std::vector<evaluation::ProblemEntry> manifest_problems(const CompareOptions& o)
 // Plain table of one problem's rows for the terminal.
 std::string text_table(const evaluation::ProblemRecord& record) {
   std::vector<std::vector<std::string>> table{
-      {"pipeline", "actions", "makespan (ms)", "planning (ms)", "max parallelism", "valid", "status"}};
+      {"pipeline", "actions", "makespan (ms)", "planning (ms)", "max parallelism", "valid", "failing linearisations",
+       "status"}};
   for (const auto& r : record.rows)
-    table.push_back({r.pipeline, r.actions, r.makespan_ms, r.planning_ms, r.max_parallelism, r.valid, r.status});
+    table.push_back({r.pipeline, r.actions, r.makespan_ms, r.planning_ms, r.max_parallelism, r.valid,
+                     r.failing_linearisations, r.status});
   std::vector<size_t> width(table[0].size(), 0);
   for (const auto& line : table)
     for (size_t c = 0; c + 1 < line.size(); ++c) width[c] = std::max(width[c], line[c].size());
@@ -125,11 +129,12 @@ std::string text_table(const evaluation::ProblemRecord& record) {
 }
 
 std::string markdown_table(const evaluation::ProblemRecord& record) {
-  std::string out = "| pipeline | actions | makespan (ms) | planning (ms) | max parallelism | valid | status |\n"
-                    "|---|---:|---:|---:|---:|---:|---|\n";
+  std::string out =
+      "| pipeline | actions | makespan (ms) | planning (ms) | max parallelism | valid | failing linearisations | status "
+      "|\n|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& r : record.rows)
-    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", r.pipeline, r.actions, r.makespan_ms, r.planning_ms,
-                       r.max_parallelism, r.valid, r.status);
+    out += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", r.pipeline, r.actions, r.makespan_ms,
+                       r.planning_ms, r.max_parallelism, r.valid, r.failing_linearisations, r.status);
   return out;
 }
 
@@ -138,15 +143,52 @@ std::string json_rows(const evaluation::ProblemRecord& record) {
   for (size_t i = 0; i < record.rows.size(); ++i) {
     const auto& r = record.rows[i];
     auto num = [](const std::string& v) { return v == "-" ? std::string("null") : v; };
+    // "F/N" as {"failing": F, "samples": N}.
+    const size_t slash = r.failing_linearisations.find('/');
+    std::string linearisations =
+        slash == std::string::npos
+            ? std::string("null")
+            : fmt::format("{{\"failing\": {}, \"samples\": {}}}", r.failing_linearisations.substr(0, slash),
+                          r.failing_linearisations.substr(slash + 1));
     out += fmt::format(
         "  {{\"problem\": {}, \"pipeline\": {}, \"actions\": {}, \"makespan_ms\": {}, \"planning_ms\": {}, "
-        "\"max_parallelism\": {}, \"valid\": {}, \"status\": {}, \"detail\": {}}}",
+        "\"max_parallelism\": {}, \"valid\": {}, \"linearisations\": {}, \"status\": {}, \"detail\": {}}}",
         plan::json_quote(record.problem), plan::json_quote(r.pipeline), num(r.actions), num(r.makespan_ms),
-        num(r.planning_ms), num(r.max_parallelism), plan::json_quote(r.valid), plan::json_quote(r.status),
-        plan::json_quote(r.detail));
+        num(r.planning_ms), num(r.max_parallelism), plan::json_quote(r.valid), linearisations,
+        plan::json_quote(r.status), plan::json_quote(r.detail));
     out += i + 1 < record.rows.size() ? ",\n" : "\n";
   }
   return out;
+}
+
+// The heading and text of a translation summary as compare shows it on stderr.
+std::string summary_text(const std::string& domain, bool parallel, const std::string& problem,
+                         const std::string& summary) {
+  return fmt::format("translation of domain {}{} (with problem {}; `shopchimp translate` lists its warnings):\n{}",
+                     domain, parallel ? " --parallel" : "", problem, summary);
+}
+
+// Printed: each domain's summary once per mode, for the first problem translated with it.
+TranslationSummarySink printed_summaries() {
+  auto shown = std::make_shared<std::set<std::pair<std::string, bool>>>();
+  return [shown](const std::string& domain, bool parallel, const std::string& problem, const std::string& summary) {
+    if (shown->insert({domain, parallel}).second)
+      fmt::print(stderr, "{}", summary_text(domain, parallel, problem, summary));
+  };
+}
+
+// A campaign plans each problem in its own process, so "once" is kept in the folder:
+// DIR/translations/DOMAIN[-parallel].txt is written, and printed, when it is not there yet.
+TranslationSummarySink campaign_summaries(const std::string& out) {
+  return [out](const std::string& domain, bool parallel, const std::string& problem, const std::string& summary) {
+    const std::filesystem::path dir = std::filesystem::path(out) / "translations";
+    const std::filesystem::path file = dir / (evaluation::file_stem(domain) + (parallel ? "-parallel" : "") + ".txt");
+    if (std::filesystem::exists(file)) return;
+    std::filesystem::create_directories(dir);
+    const std::string text = summary_text(domain, parallel, problem, summary);
+    write_file(file.string(), text);
+    fmt::print(stderr, "\n{}", text);
+  };
 }
 
 // One problem or a few, printed: no campaign folder.
@@ -214,6 +256,7 @@ int run(const CompareOptions& o) {
                 "them per problem file in a --manifest");
   settings.hand_written_chimp = std::any_of(problems.begin(), problems.end(),
                                             [](const evaluation::ProblemEntry& p) { return !p.chimp_domain.empty(); });
+  settings.translation_summary = o.out.empty() ? printed_summaries() : campaign_summaries(o.out);
   auto pipelines = make_compare_pipelines(settings);
   if (o.out.empty()) return print_comparison(problems, *pipelines, o, model);
 

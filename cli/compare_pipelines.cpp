@@ -7,12 +7,15 @@
 #include <numeric>
 
 #include "chimp/check/plan_check.hpp"
+#include "chimp/model/build_domain.hpp"
+#include "chimp/model/build_problem.hpp"
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "cli/shop_output.hpp"
 #include "cli/shop_session.hpp"
 #include "lisp/printer.hpp"
+#include "parsers/chimp/chimp_syntax.hpp"
 #include "plan/partial_order.hpp"
 #include "plan/postpass.hpp"
 #include "plan/schedule.hpp"
@@ -66,7 +69,12 @@ void guarded(PipelineResult& result, Body&& body, double earlier_ms = 0) {
   if (result.outcome != Outcome::Plan) result.plan.reset();
 }
 
-// The replay checks of a partial order (post-passed or CHIMP's) as a result's detail.
+// The replay checks of a partial order (post-passed or CHIMP's): the count of failing
+// linearisations for its column, the rest as the result's detail.
+void record_check(PipelineResult& r, const shop::OrderCheck& check) {
+  r.linearisations = evaluation::LinearisationCount{check.failing, check.samples};
+}
+
 std::string describe(const shop::OrderCheck& check) {
   std::string out = check.earliest_start_replays
                         ? "its earliest-start order replays in SHOP2"
@@ -104,6 +112,7 @@ class ShopProblem {
   [[nodiscard]] const shop::Problem& problem() const { return *problem_; }
   [[nodiscard]] const shop::Domain& domain() const { return *domain_; }
   [[nodiscard]] std::string name() const { return lisp::SymbolTable::global().name(problem_->name); }
+  [[nodiscard]] std::string domain_name() const { return lisp::SymbolTable::global().name(domain_->name); }
 
   // SHOP2's first plan scheduled serially under the model, in ms.
   PipelineResult serial() {
@@ -181,6 +190,7 @@ class ShopProblem {
           bool all = check.failing == 0;
           r.valid = check.earliest_start_replays && (all || name != "shop+causal") ? Validity::Yes : Validity::No;
           r.detail = describe(check);
+          record_check(r, check);
           r.plan = in_ms(std::move(result.plan));
           r.outcome = Outcome::Plan;
         },
@@ -272,19 +282,26 @@ class ComparePipelines : public evaluation::Pipelines {
       options.parallel = parallel;
       options.model = &settings_.model->model;
       translators::ChimpTranslation t = translators::translate_shop_to_chimp(shop.domain(), shop.problem(), options);
+      if (settings_.translation_summary) settings_.translation_summary(shop.domain_name(), parallel, shop.name(), t.summary);
+      // Built without printing the CHIMP loader's warnings: on a translated domain they repeat
+      // for every problem what the translation summary says once; the detail counts them.
       auto& sources = SourceManager::global();
-      chimp::Domain domain = chimp::load_domain_source(sources.add("<translated " + shop.name() + ".ddl>", t.domain_text));
-      chimp::Problem problem =
-          chimp::load_problem_source(sources.add("<translated " + shop.name() + ".pdl>", t.problem_text), domain);
+      chimp::Domain domain = chimp::build_domain(
+          parsers::chimp::parse_domain(sources.add("<translated " + shop.name() + ".ddl>", t.domain_text)));
+      chimp::Problem problem = chimp::build_problem(
+          parsers::chimp::parse_problem(sources.add("<translated " + shop.name() + ".pdl>", t.problem_text)), domain);
       chimp_plan(r, domain, problem, settings_, start);
       if (r.plan) {
         *r.plan = translators::to_shop_plan(*r.plan, shop.domain());  // helper steps out, SHOP2 arguments
         shop::OrderCheck check = shop.replay_check(*r.plan);
         if (!check.earliest_start_replays) r.valid = Validity::No;
         r.detail += "; " + describe(check) + " (steps only, decomposition not verified)";
+        record_check(r, check);
       }
       if (!t.warnings.empty())
         r.detail += fmt::format("; translation: {} warnings (see `translate`)", t.warnings.size());
+      if (size_t n = domain.warnings.size() + problem.warnings.size(); n > 0)
+        r.detail += fmt::format("; CHIMP's loader: {} warnings on the translated files", n);
       if (!t.timing_notes.empty())
         r.detail += fmt::format("; CHIMP timing approximates the model in {} place(s), e.g. {}", t.timing_notes.size(),
                                 t.timing_notes.front());

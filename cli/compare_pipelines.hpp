@@ -14,6 +14,7 @@
 // random linearisations, and shop+causal is valid only when none fails. CHIMP plans are also
 // re-verified by chimp/check (--check).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,12 @@ struct TimingModel {
 constexpr size_t kLinearisationSamples = 100;
 constexpr uint64_t kLinearisationSeed = 1;
 
+// Receives each translation's one-screen summary (exact or not, counts per construct kind):
+// the caller shows it once per domain and mode instead of every warning line. `domain` is
+// the SHOP2 domain's name, `problem` the problem it was translated with.
+using TranslationSummarySink = std::function<void(const std::string& domain, bool parallel, const std::string& problem,
+                                                  const std::string& summary)>;
+
 struct PipelineSettings {
   const TimingModel* model = nullptr;
   SearchLimits limits;  // per pipeline and problem
@@ -51,6 +58,7 @@ struct PipelineSettings {
   // Adds the `chimp` pipeline: CHIMP on each problem's hand-written domain and problem
   // (ProblemEntry::chimp_domain / chimp_problem; a problem without them gets "unavailable").
   bool hand_written_chimp = false;
+  TranslationSummarySink translation_summary;
 };
 
 std::unique_ptr<evaluation::Pipelines> make_compare_pipelines(const PipelineSettings& settings);

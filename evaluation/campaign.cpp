@@ -178,7 +178,9 @@ CampaignRun run_campaign(const std::vector<ProblemEntry>& problems, Pipelines& p
     ++run.planned;
     progress.finish(entry->name, summary);
     // Kept current so an interrupted campaign still leaves a usable table.
-    write_text(out / "results.csv", results_csv(finished_records(out, description.problems)));
+    const std::vector<ProblemRecord> records = finished_records(out, description.problems);
+    write_text(out / "results.csv", results_csv(records));
+    write_text(out / "linearisations.csv", linearisations_csv(records));
   }
   progress.close();
   write_campaign_outputs(options.out);
@@ -199,6 +201,7 @@ void write_campaign_outputs(const std::string& dir) {
     input.plan_files[record.problem] = (fs::path("problems") / file_stem(record.problem)).string();
   }
   write_text(out / "results.csv", results_csv(input.records));
+  write_text(out / "linearisations.csv", linearisations_csv(input.records));
   write_text(out / "report.md", report_markdown(input));
   write_text(out / "report.html", report_html(input));
 }

@@ -11,7 +11,8 @@
 //                                 "finished" means
 //   problems/<problem>/<pipeline>.json   each plan (plan/json_writer.hpp)
 //   problems/<problem>/gantt.svg  all pipelines' Gantt charts on one time axis
-//   results.csv, report.md, report.html  rebuilt from the records after every run
+//   results.csv, linearisations.csv, report.md, report.html  rebuilt from the records after
+//                                 every run
 #include <cstddef>
 #include <string>
 #include <utility>

@@ -24,6 +24,13 @@ std::string outcome_word(Outcome outcome);
 enum class Validity { Yes, No, Unchecked };
 std::string validity_word(Validity validity);
 
+// How many random linearisations of a plan's partial order were replayed in SHOP2, and how
+// many of them failed: the measure of how much a post-pass or CHIMP overlapped unsafely.
+struct LinearisationCount {
+  size_t failing = 0;
+  size_t samples = 0;
+};
+
 struct PipelineResult {
   std::string pipeline;
   Outcome outcome = Outcome::Error;
@@ -32,6 +39,7 @@ struct PipelineResult {
   double planning_ms = 0;          // measured, including the stages it builds on
   bool measured = true;            // false: no planning time to report (unavailable, crashed)
   Validity valid = Validity::Unchecked;
+  std::optional<LinearisationCount> linearisations;  // post-passed and translated plans
   // "ok" or "<word>: <detail>" for the other outcomes.
   [[nodiscard]] std::string status() const;
 };

@@ -26,7 +26,24 @@ struct SummaryLine {
   std::string makespan;  // median, ms
   std::string ratio;     // median of makespan / shop's makespan, where both have plans
   std::string planning;  // median, ms
+  std::string failing;   // failing / replayed random linearisations summed over the problems
 };
+
+// "F/N" summed over cells of that form; "-" when no cell has one.
+std::string add_counts(const std::vector<std::string>& cells) {
+  size_t failing = 0, samples = 0;
+  bool any = false;
+  for (const auto& cell : cells) {
+    size_t slash = cell.find('/');
+    auto f = cell_number(cell.substr(0, slash == std::string::npos ? 0 : slash));
+    auto n = slash == std::string::npos ? std::nullopt : cell_number(cell.substr(slash + 1));
+    if (!f || !n) continue;
+    failing += static_cast<size_t>(*f);
+    samples += static_cast<size_t>(*n);
+    any = true;
+  }
+  return any ? fmt::format("{}/{}", failing, samples) : std::string("-");
+}
 
 std::vector<SummaryLine> summary(const ReportInput& input) {
   std::vector<SummaryLine> out;
@@ -36,6 +53,7 @@ std::vector<SummaryLine> summary(const ReportInput& input) {
     std::vector<double> makespans;
     std::vector<double> ratios;
     std::vector<double> planning;
+    std::vector<std::string> failing;
     for (const auto& record : input.records) {
       const RecordRow* row = find_row(record, pipeline);
       if (row == nullptr) continue;
@@ -43,6 +61,7 @@ std::vector<SummaryLine> summary(const ReportInput& input) {
       line.valid += row->valid == "yes" ? 1 : 0;
       if (!row->has_plan()) continue;
       ++line.plans;
+      failing.push_back(row->failing_linearisations);
       std::optional<double> span = cell_number(row->makespan_ms);
       if (span) makespans.push_back(*span);
       if (auto ms = cell_number(row->planning_ms)) planning.push_back(*ms);
@@ -53,23 +72,31 @@ std::vector<SummaryLine> summary(const ReportInput& input) {
     line.makespan = optional_text(median(makespans), "{:.0f}");
     line.ratio = optional_text(median(ratios), "{:.3f}");
     line.planning = optional_text(median(planning), "{:.1f}");
+    line.failing = add_counts(failing);
     out.push_back(std::move(line));
   }
   return out;
 }
 
-const std::vector<std::string> kSummaryColumns = {"pipeline", "plans", "valid", "median makespan (ms)",
-                                                   "median makespan / shop", "median planning (ms)"};
-const std::vector<std::string> kResultColumns = {"pipeline",    "actions",         "makespan (ms)", "planning (ms)",
-                                                  "max parallelism", "valid", "status"};
+const std::vector<std::string> kSummaryColumns = {"pipeline",
+                                                   "plans",
+                                                   "valid",
+                                                   "median makespan (ms)",
+                                                   "median makespan / shop",
+                                                   "median planning (ms)",
+                                                   "failing linearisations"};
+const std::vector<std::string> kResultColumns = {
+    "pipeline", "actions", "makespan (ms)", "planning (ms)", "max parallelism", "valid", "failing linearisations",
+    "status"};
 
 std::vector<std::string> summary_cells(const SummaryLine& line) {
   return {line.pipeline, fmt::format("{}/{}", line.plans, line.problems), fmt::format("{}/{}", line.valid, line.problems),
-          line.makespan, line.ratio, line.planning};
+          line.makespan, line.ratio, line.planning, line.failing};
 }
 
 std::vector<std::string> result_cells(const RecordRow& row) {
-  return {row.pipeline, row.actions, row.makespan_ms, row.planning_ms, row.max_parallelism, row.valid, row.status};
+  return {row.pipeline,        row.actions, row.makespan_ms,           row.planning_ms,
+          row.max_parallelism, row.valid,   row.failing_linearisations, row.status};
 }
 
 std::vector<std::string> unfinished(const ReportInput& input) {
@@ -147,7 +174,8 @@ std::string report_markdown(const ReportInput& input) {
   std::string out = "# Planner comparison\n\n";
   out += fmt::format("{} of {} problems finished. {}.\n", input.records.size(), input.problems.size(), settings_line(input));
   out += "All makespans are in ms, read off the earliest-start schedule of each plan under the one model above;"
-         " planning times are measured and include the stages a pipeline builds on.\n\n";
+         " planning times are measured and include the stages a pipeline builds on. Failing linearisations: of"
+         " the random linearisations of a plan's partial order that were replayed in SHOP2, how many fail.\n\n";
   if (auto missing = unfinished(input); !missing.empty()) {
     out += "Not finished yet:";
     for (const auto& p : missing) out += " " + p;
@@ -185,7 +213,8 @@ std::string report_html(const ReportInput& input) {
   out += fmt::format("<p>{} of {} problems finished. {}.</p>\n", input.records.size(), input.problems.size(),
                      plan::xml_escape(settings_line(input)));
   out += "<p>All makespans are in ms, read off the earliest-start schedule of each plan under the one model above; "
-         "planning times are measured and include the stages a pipeline builds on.</p>\n";
+         "planning times are measured and include the stages a pipeline builds on. Failing linearisations: of the "
+         "random linearisations of a plan's partial order that were replayed in SHOP2, how many fail.</p>\n";
   if (auto missing = unfinished(input); !missing.empty()) {
     out += "<p>Not finished yet:";
     for (const auto& p : missing) out += " " + plan::xml_escape(p);

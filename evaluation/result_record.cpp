@@ -11,7 +11,7 @@ namespace sc::evaluation {
 
 namespace {
 
-constexpr size_t kRowFields = 8;
+constexpr size_t kRowFields = 9;
 
 std::string one_line(std::string text) {
   for (char& c : text)
@@ -78,6 +78,8 @@ ProblemRecord make_record(const ProblemResult& result) {
     row.status = one_line(r.status());
     row.detail = one_line(r.detail);
     row.valid = validity_word(r.valid);
+    if (r.linearisations)
+      row.failing_linearisations = fmt::format("{}/{}", r.linearisations->failing, r.linearisations->samples);
     if (r.measured && r.outcome != Outcome::Unavailable) row.planning_ms = fmt::format("{:.1f}", r.planning_ms);
     if (r.plan) {
       plan::PlanSummary summary = plan::summarize(*r.plan);
@@ -93,8 +95,9 @@ ProblemRecord make_record(const ProblemResult& result) {
 std::string record_text(const ProblemRecord& record) {
   std::string out = fmt::format("problem\t{}\t{}\n", one_line(record.problem), record.size);
   for (const auto& row : record.rows)
-    out += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", row.pipeline, row.actions, row.makespan_ms,
-                       row.planning_ms, row.max_parallelism, row.valid, row.status, row.detail);
+    out += fmt::format("{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\t{}\n", row.pipeline, row.actions, row.makespan_ms,
+                       row.planning_ms, row.max_parallelism, row.valid, row.failing_linearisations, row.status,
+                       row.detail);
   return out;
 }
 
@@ -116,7 +119,7 @@ ProblemRecord read_record(uint32_t file) {
     if (f.size() != kRowFields)
       throw Error(fmt::format("expected {} tab-separated fields of a pipeline row but found {}", kRowFields, f.size()),
                   sources.locate(file, lines[i].offset));
-    record.rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7]});
+    record.rows.push_back({f[0], f[1], f[2], f[3], f[4], f[5], f[6], f[7], f[8]});
   }
   return record;
 }
@@ -129,6 +132,18 @@ std::string results_csv(const std::vector<ProblemRecord>& records) {
     for (const auto& row : record.rows)
       out += fmt::format("{},{},{},{},{},{},{}\n", csv_field(record.problem), csv_field(row.pipeline), row.actions,
                          row.makespan_ms, row.planning_ms, row.valid, csv_field(row.status));
+  return out;
+}
+
+std::string linearisations_csv(const std::vector<ProblemRecord>& records) {
+  std::string out = "problem,pipeline,failing,samples\n";
+  for (const auto& record : records)
+    for (const auto& row : record.rows) {
+      size_t slash = row.failing_linearisations.find('/');
+      if (slash == std::string::npos) continue;
+      out += fmt::format("{},{},{},{}\n", csv_field(record.problem), csv_field(row.pipeline),
+                         row.failing_linearisations.substr(0, slash), row.failing_linearisations.substr(slash + 1));
+    }
   return out;
 }
 

@@ -6,7 +6,8 @@
 //
 // result.tsv (tab-separated, '\t' and newlines in texts replaced by blanks):
 //   problem <TAB> NAME <TAB> SIZE
-//   pipeline <TAB> ACTIONS <TAB> MAKESPAN_MS <TAB> PLANNING_MS <TAB> MAX_PARALLELISM <TAB> VALID <TAB> STATUS <TAB> DETAIL
+//   pipeline <TAB> ACTIONS <TAB> MAKESPAN_MS <TAB> PLANNING_MS <TAB> MAX_PARALLELISM <TAB> VALID <TAB>
+//     FAILING_LINEARISATIONS <TAB> STATUS <TAB> DETAIL
 //   ... one line per pipeline; '-' for numbers a pipeline without plan does not have.
 #include <cstddef>
 #include <optional>
@@ -24,6 +25,7 @@ struct RecordRow {
   std::string planning_ms = "-";  // measured, one decimal
   std::string max_parallelism = "-";
   std::string valid = "-";        // yes / no / -
+  std::string failing_linearisations = "-";  // "F/N": F of N replayed random linearisations fail
   std::string status;             // ok, no-plan: ..., limit: ..., error: ..., unavailable: ...
   std::string detail;             // how validity was decided, or nothing
   [[nodiscard]] bool has_plan() const { return actions != "-"; }
@@ -49,5 +51,9 @@ ProblemRecord load_record(const std::string& path);
 // Header exactly problem,pipeline,actions,makespan_ms,planning_ms,valid,status; one row per
 // problem and pipeline in the given order; fields with ',' or '"' quoted as RFC 4180 says.
 std::string results_csv(const std::vector<ProblemRecord>& records);
+// linearisations.csv beside it (results.csv keeps its fixed header): header
+// problem,pipeline,failing,samples; one row per problem and pipeline whose linearisations
+// were replayed, in the given order.
+std::string linearisations_csv(const std::vector<ProblemRecord>& records);
 
 }  // namespace sc::evaluation

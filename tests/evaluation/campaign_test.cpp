@@ -72,6 +72,27 @@ TEST_F(CampaignTest, ResultsCsvHasTheHeaderAndOneRowPerProblemAndPipeline) {
   EXPECT_EQ(plan::test::xml_syntax_error(file("out", "problems/P2/gantt.svg")), "");
 }
 
+// The failing-linearisation counts travel through result.tsv into linearisations.csv (only
+// pipelines whose orders were replayed) and the reports' column; results.csv keeps its header.
+TEST_F(CampaignTest, LinearisationFailuresAreCountedPerProblemAndSummed) {
+  test::FakePipelines pipelines;
+  run(pipelines, "out", 3);
+  EXPECT_EQ(file("out", "linearisations.csv"),
+            "problem,pipeline,failing,samples\n"
+            "P1,half,0,10\n"
+            "P2,half,1,10\n"
+            "P3,half,2,10\n");
+  const std::string csv = file("out", "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "problem,pipeline,actions,makespan_ms,planning_ms,valid,status");
+  const std::string md = file("out", "report.md");
+  // Summary: 0 + 1 + 2 of 3 x 10 (half: makespans 10 10 20; no "shop" row, so no ratio);
+  // serial has no count.
+  EXPECT_NE(md.find("| half | 3/3 | 1/3 | 10 | - | 4.0 | 3/30 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| serial | 3/3 | 3/3 | 20 | - | 2.0 | - |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| half | 2 | 10 | 4.0 | 2 | yes | 1/10 | ok |"), std::string::npos) << md;
+  EXPECT_NE(file("out", "report.html").find("<th>failing linearisations</th>"), std::string::npos);
+}
+
 TEST_F(CampaignTest, AnInterruptedCampaignResumesWithoutRedoingFinishedProblems) {
   test::FakePipelines reference;
   run(reference, "fresh", 5);

@@ -53,12 +53,13 @@ TEST_F(CompareCli, OneProblemAsATableWithEveryPipeline) {
   std::string svg = (dir_ / "compare.svg").string();
   ASSERT_EQ(run("compare " + files({"serve-coffee-1"}) + " --format markdown --gantt " + svg) <= 1, true) << err_;
   EXPECT_NE(out_.find("| shop | 18 | 165000 | "), std::string::npos) << out_;
-  EXPECT_NE(out_.find(" | 1 | yes | ok |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find(" | 1 | yes | - | ok |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("| shop+postpass | 18 | 138000 | "), std::string::npos) << out_;
-  EXPECT_NE(out_.find(" | 3 | yes | ok |"), std::string::npos) << out_;
+  EXPECT_NE(out_.find(" | 3 | yes | 0/100 | ok |"), std::string::npos) << out_;
   // The causal post-pass keeps serve-coffee-1's plan order (every step depends on the one
   // before under the domain), so its makespan is the serial one; all its sampled orders replay.
   EXPECT_NE(out_.find("| shop+causal | 18 | 165000 | "), std::string::npos) << out_;
+  EXPECT_NE(out_.find(" | 1 | yes | 0/100 | ok |"), std::string::npos) << out_;
   EXPECT_NE(out_.find("shop+causal: its earliest-start order replays in SHOP2; 0 of 100 random linearisations fail"),
             std::string::npos)
       << out_;
@@ -83,7 +84,7 @@ TEST_F(CompareCli, RaceLinearisationsFailForTheResourceOnlyPostpassOnly) {
       << err_;
   std::map<std::string, std::string> rows;  // pipeline -> its JSON object
   for (size_t at = out_.find("{\"problem\""); at != std::string::npos; at = out_.find("{\"problem\"", at + 1)) {
-    std::string row = out_.substr(at, out_.find('}', at) - at);
+    std::string row = out_.substr(at, out_.find('\n', at) - at);
     size_t p = row.find("\"pipeline\": \"") + 13;
     rows[row.substr(p, row.find('"', p) - p)] = row;
   }
@@ -93,12 +94,17 @@ TEST_F(CompareCli, RaceLinearisationsFailForTheResourceOnlyPostpassOnly) {
     EXPECT_NE(at, std::string::npos) << pipeline << " " << field << "\n" << out_;
     return at == std::string::npos ? -1.0 : std::stod(row.substr(at + field.size() + 4));
   };
+  // The failing-linearisations column, which must agree with the detail's words.
   auto failing = [&](const std::string& pipeline) {
     const std::string& row = rows[pipeline];
-    size_t at = row.find(" of 100 random linearisations fail replay");
+    EXPECT_NE(row.find("\"samples\": 100}"), std::string::npos) << row;
+    const std::string key = "\"linearisations\": {\"failing\": ";
+    size_t at = row.find(key);
     EXPECT_NE(at, std::string::npos) << pipeline << "\n" << out_;
-    size_t from = row.rfind("; ", at) + 2;
-    return at == std::string::npos ? -1 : std::stoi(row.substr(from, at - from));
+    if (at == std::string::npos) return -1;
+    int n = std::stoi(row.substr(at + key.size()));
+    EXPECT_NE(row.find("; " + std::to_string(n) + " of 100 random linearisations fail replay"), std::string::npos) << row;
+    return n;
   };
   EXPECT_GT(failing("shop+postpass"), 0) << rows["shop+postpass"];
   EXPECT_EQ(failing("shop+causal"), 0) << rows["shop+causal"];
@@ -110,6 +116,39 @@ TEST_F(CompareCli, RaceLinearisationsFailForTheResourceOnlyPostpassOnly) {
 
 // A pipeline stopped by its limit is charged the time it ran, not 0: CHIMP on the translated
 // restaurant domain runs to a 1 s limit (it needs far longer today).
+// The translation's warnings, and the CHIMP loader's on the translated files, are not
+// printed problem after problem: each domain's one-screen summary appears once per mode
+// (strict, --parallel), also in a campaign, where every problem is planned in its own
+// process and the summary is kept in DIR/translations/.
+TEST_F(CompareCli, TheTranslationSummaryIsShownOncePerDomainAndMode) {
+  const fs::path race = fs::path(plan::test::shared_dir()) / "oracle/shop3/race";
+  if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << "no " << race;
+  const std::string args = "compare " + (race / "shop2_domain.lisp").string() + " " +
+                           (race / "race_problems_expanded.lisp").string() +
+                           " --problem race-serve-coffee-1 race-serve-coffee-2 --model " + SHOPCHIMP_SOURCE_DIR +
+                           "/examples/race/pr2.model --node-limit 2000";
+  const std::string strict = "translation of domain RACE-DOMAIN (with problem RACE-SERVE-COFFEE-1;";
+  const std::string parallel = "translation of domain RACE-DOMAIN --parallel (with problem RACE-SERVE-COFFEE-1;";
+  auto check_once = [&](const std::string& what) {
+    EXPECT_EQ(count(err_, "translation summary\n"), 2u) << what << "\n" << err_;
+    EXPECT_EQ(count(err_, strict), 1u) << what << "\n" << err_;
+    EXPECT_EQ(count(err_, parallel), 1u) << what << "\n" << err_;
+    EXPECT_NE(err_.find("  translation: NOT EXACT"), std::string::npos) << what << "\n" << err_;
+    EXPECT_EQ(err_.find("<translated"), std::string::npos) << what << "\n" << err_;  // no loader warning lines
+  };
+  EXPECT_LE(run(args), 1) << err_;
+  check_once("table");
+  // The counts the warnings no longer print are in the rows' details.
+  EXPECT_NE(out_.find("CHIMP's loader: "), std::string::npos) << out_;
+  const std::string out = (dir_ / "summaries").string();
+  EXPECT_LE(run(args + " --out " + out), 1) << err_;
+  check_once("campaign");
+  EXPECT_NE(read_file(out + "/translations/RACE-DOMAIN.txt").find(strict), std::string::npos);
+  EXPECT_NE(read_file(out + "/translations/RACE-DOMAIN-parallel.txt").find(parallel), std::string::npos);
+  EXPECT_EQ(run(args + " --out " + out), 0) << err_;  // resumed: nothing planned, nothing shown again
+  EXPECT_EQ(err_.find("translation summary"), std::string::npos) << err_;
+}
+
 TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
   std::string args = shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-1.lisp --model " + shop +
                      "/restaurant.model --problem serve-coffee-1 --time-limit 1 --format json";

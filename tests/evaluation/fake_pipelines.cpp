@@ -37,11 +37,13 @@ ProblemResult FakePipelines::run(const ProblemEntry& problem, const std::functio
   out.problem = problem.name;
   out.size = static_cast<size_t>(n) * 3;
   starting("serial");
-  PipelineResult serial{"serial", Outcome::Plan, "replays", chains(n, 1), 1.0 * n, true, Validity::Yes};
+  PipelineResult serial{"serial", Outcome::Plan, "replays", chains(n, 1), 1.0 * n, true, Validity::Yes, std::nullopt};
   starting("half");
-  PipelineResult half{"half", Outcome::Plan, "", chains(n, 2), 2.0 * n, true, n % 2 == 0 ? Validity::Yes : Validity::No};
+  // Of 10 random linearisations of the two chains, n - 1 fail.
+  PipelineResult half{"half",  Outcome::Plan, "", chains(n, 2), 2.0 * n, true, n % 2 == 0 ? Validity::Yes : Validity::No,
+                      LinearisationCount{static_cast<size_t>(n - 1), 10}};
   starting("none");
-  PipelineResult none{"none", Outcome::NoPlan, "never plans", std::nullopt, 0.5, true, Validity::Unchecked};
+  PipelineResult none{"none", Outcome::NoPlan, "never plans", std::nullopt, 0.5, true, Validity::Unchecked, std::nullopt};
   out.pipelines = {serial, half, none};
   return out;
 }
