@@ -84,6 +84,13 @@ TEST(ApiShop, NodeLimitStopsTheSearch) {
   EXPECT_EQ(session.plan().plans.size(), 1u);  // the session is still usable
 }
 
+TEST(ApiShop, LoadingRunsUnderTheLimits) {
+  shopchimp::ShopSession session;
+  shopchimp::Limits limits;
+  limits.time_seconds = 0.2;
+  EXPECT_THROW(session.load_text("loop.lisp", "(loop)", limits), shopchimp::LimitReached);
+}
+
 TEST(ApiShop, CheckWarningsGoToTheCallerOnce) {
   shopchimp::ShopSession session;
   session.load_text("d.lisp",
@@ -116,6 +123,17 @@ TEST(ApiShop, ValidatesTheExpectedPlanAndRejectsAShortenedOne) {
   ASSERT_FALSE(bad.checked[0].details.empty());
   EXPECT_NE(bad.checked[0].details[0].find("(!POINT_HEAD SITTINGAREAWESTTABLE2) has no step left"), std::string::npos)
       << bad.checked[0].details[0];
+}
+
+TEST(ApiShop, ValidatesAnIpcPlanFile) {
+  auto session = restaurant({"restaurant.lisp", "serve-coffee-1.lisp"});
+  const shopchimp::Plan plan = session.plan().plans.at(0);
+  const std::string path = testing::TempDir() + "api_test_serve_coffee.ipc";
+  shopchimp::write_text_file(path, shopchimp::plan_to_ipc(plan));
+  const shopchimp::Validation v = session.validate_file("", path);
+  EXPECT_TRUE(v.valid) << (v.checked.empty() ? "" : v.checked[0].summary);
+  // The IPC format leaves out the '!': read as a SHOP plan object, its steps name no operator.
+  EXPECT_FALSE(session.validate("", shopchimp::read_plan_file(path)).valid);
 }
 
 TEST(ApiPostpass, CausalOrderReplaysInEveryLinearisation) {
