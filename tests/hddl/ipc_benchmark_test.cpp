@@ -1,5 +1,5 @@
 // On the IPC 2020 total-order problems of ../shared/oracle/ipc (skipped when absent): the
-// first problem of each domain that shopchimp solves is planned and its IPC plan, written in
+// first problem of six domains that shopchimp solves is planned and its IPC plan, written in
 // the HDDL vocabulary, is accepted by our own decomposition check.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -39,7 +39,9 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByOurVerifier) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
-                         ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Satellite-GTOHP", "p01.hddl"},
+                         ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Rover-GTOHP", "p01.hddl"},
+                                           std::pair{"Barman-BDI", "pfile01.hddl"}, std::pair{"Towers", "pfile_01.hddl"},
+                                           std::pair{"Minecraft-Regular", "p-003-003-003-003.hddl"},
                                            std::pair{"Depots", "p01.hddl"}),
                          [](const auto& param_info) {
                            std::string name = std::string(param_info.param.first) + "_" + param_info.param.second;
