@@ -40,7 +40,7 @@ void print_verdict(const std::string& label, const shopchimp::OrderVerdict& v) {
 }
 
 int run(const ValidateOptions& o) {
-  if (auto hddl = hddl_files({o.domain_file, o.problem_file})) return validate_hddl(*hddl, o.plan_file, o.steps_only, o.limits);
+  if (auto hddl = hddl_files({o.domain_file, o.problem_file})) return validate_hddl(*hddl, o.plan_file, o.check.steps_only, o.check.limits);
   auto session = std::make_unique<api::ShopSession>();
   std::vector<std::string> files{o.domain_file};
   files.insert(files.end(), o.helpers.begin(), o.helpers.end());
