@@ -37,7 +37,7 @@ Written generate(const GenerateArgs& a) {
   }
   if (a.kind == "dwr") {
     auto p = generators::generate_dwr(a.seed, a.goals);
-    return {p.name, {{"chimp", generators::dwr_chimp_problem(p)}}};
+    return {p.name, {{"chimp", generators::dwr_chimp_problem(p)}, {"shop2", generators::dwr_shop2_problem(p)}}};
   }
   throw Error(fmt::format("expected race or dwr, found '{}'", a.kind));
 }
@@ -64,8 +64,7 @@ void run_generate(const GenerateArgs& a) {
     }
     return;
   }
-  throw Error(fmt::format("--form: {} problems are written as {}, not '{}'", a.kind,
-                          a.kind == "race" ? "chimp or shop2" : "chimp (no SHOP2 DWR domain exists)", a.form));
+  throw Error(fmt::format("--form: {} problems are written as chimp or shop2, not '{}'", a.kind, a.form));
 }
 
 }  // namespace
@@ -76,7 +75,7 @@ void add_generate_command(CLI::App& app) {
   cmd->add_option("KIND", args->kind, "race (move_object goals) or dwr (robot_bring tasks)")->required();
   cmd->add_option("--seed", args->seed, "Random seed (default 1)");
   cmd->add_option("--goals", args->goals, "Number of goal tasks (default 2)");
-  cmd->add_option("--form", args->form, "chimp (default) or shop2 (RACE only)");
+  cmd->add_option("--form", args->form, "chimp (default) or shop2");
   cmd->add_option("-o,--output", args->output, "Write to this file instead of stdout");
   cmd->add_option("--out-dir", args->out_dir, "Write every form as DIR/<name>.pdl / .lisp and print the paths");
   cmd->callback([args] { run_generate(*args); });

@@ -1,2 +1,4 @@
 shopchimp_test(restaurant_domain_test restaurant_domain_test.cpp)
 target_link_libraries(restaurant_domain_test PRIVATE sc_shop_loader sc_shop sc_plan sc_parsers sc_lisp sc_support)
+shopchimp_test(dwr_domain_test dwr_domain_test.cpp)
+target_link_libraries(dwr_domain_test PRIVATE sc_generators sc_shop_loader sc_shop sc_plan sc_parsers sc_lisp sc_support)

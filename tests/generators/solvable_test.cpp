@@ -1,6 +1,6 @@
 // Generated problems read and solve: `shopchimp generate` writes the same bytes for the same
 // seed, the SHOP2 RACE problems are solved by `shopchimp shop` on the legacy RACE domain
-// and validated, and the CHIMP problems are solved by `shopchimp chimp` in the thesis's
+// and validated, the SHOP2 DWR problems likewise on domains/shop2/dwr, and the CHIMP problems are solved by `shopchimp chimp` in the thesis's
 // configurations with a plan that passes the independent check.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -76,7 +76,11 @@ TEST_F(GeneratedProblems, SameSeedSameBytesFromTheProgram) {
   first = out_;
   ASSERT_EQ(run(fmt("generate dwr", 11, 5)), 0);
   EXPECT_EQ(out_, first);
-  EXPECT_EQ(run(fmt("generate dwr", 11, 5) + " --form shop2"), 2);  // no SHOP2 DWR domain
+  ASSERT_EQ(run(fmt("generate dwr", 11, 5) + " --form shop2"), 0);
+  first = out_;
+  ASSERT_EQ(run(fmt("generate dwr", 11, 5) + " --form shop2"), 0);
+  EXPECT_EQ(out_, first);
+  EXPECT_EQ(run(fmt("generate dwr", 11, 5) + " --form pddl"), 2);
   EXPECT_EQ(run(fmt("generate race", 11, 0)), 2);
   EXPECT_EQ(run("generate blocks --seed 1"), 2);
 }
@@ -89,6 +93,21 @@ TEST_F(GeneratedProblems, RaceShop2ProblemsAreSolvedAndValidate) {
       EXPECT_EQ(run("shop " + kRaceShop2 + " " + base + ".lisp"), 0) << base << "\n" << read(err());
       std::ofstream(plan, std::ios::binary) << out_;
       EXPECT_EQ(run("validate " + kRaceShop2 + " " + base + ".lisp " + plan), 0) << base << "\n" << out_;
+    }
+  }
+}
+
+// The SHOP2 form on the bundled SHOP2 DWR domain: solved, and `validate` accepts the plan
+// as a decomposition of the problem's tasks.
+TEST_F(GeneratedProblems, DwrShop2ProblemsAreSolvedAndValidate) {
+  const std::string domain = std::string(SHOPCHIMP_SOURCE_DIR) + "/domains/shop2/dwr/dwr.lisp";
+  for (int seed = 1; seed <= 3; ++seed) {
+    for (int goals : {2, 4, 6}) {
+      std::string base = generate("dwr", seed, goals);
+      std::string plan = base + ".plan";
+      EXPECT_EQ(run("shop " + domain + " " + base + ".lisp"), 0) << base << "\n" << read(err());
+      std::ofstream(plan, std::ios::binary) << out_;
+      EXPECT_EQ(run("validate " + domain + " " + base + ".lisp " + plan), 0) << base << "\n" << out_;
     }
   }
 }
