@@ -1,8 +1,9 @@
 #include "plan/linearize.hpp"
 
 #include <algorithm>
-#include <numeric>
 #include <random>
+#include <set>
+#include <utility>
 
 #include "support/diagnostic.hpp"
 
@@ -28,13 +29,33 @@ std::vector<std::vector<int>> predecessors(const Plan& plan) {
 }  // namespace
 
 std::vector<int> earliest_start_order(const Plan& plan) {
-  std::vector<int> order(plan.actions.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    const auto& ta = plan.actions[static_cast<size_t>(a)].time;
-    const auto& tb = plan.actions[static_cast<size_t>(b)].time;
-    return ta && tb && ta->earliest_start < tb->earliest_start;
-  });
+  // Kahn's algorithm taking the ready action that starts first: equal earliest starts are
+  // common (actions of no duration, a change and its reader meeting at one point), and
+  // sorting by start alone could put the reader before the change it waits for.
+  const size_t n = plan.actions.size();
+  const auto before = predecessors(plan);
+  std::vector<std::vector<int>> after(n);
+  std::vector<size_t> waiting(n);
+  for (size_t b = 0; b < n; ++b) {
+    waiting[b] = before[b].size();
+    for (int a : before[b]) after[static_cast<size_t>(a)].push_back(static_cast<int>(b));
+  }
+  auto key = [&](int a) {
+    const auto& t = plan.actions[static_cast<size_t>(a)].time;
+    return std::pair{t ? t->earliest_start : 0, a};
+  };
+  std::set<std::pair<int64_t, int>> ready;
+  for (size_t b = 0; b < n; ++b)
+    if (waiting[b] == 0) ready.insert(key(static_cast<int>(b)));
+  std::vector<int> order;
+  while (!ready.empty()) {
+    const int a = ready.begin()->second;
+    ready.erase(ready.begin());
+    order.push_back(a);
+    for (int b : after[static_cast<size_t>(a)])
+      if (--waiting[static_cast<size_t>(b)] == 0) ready.insert(key(b));
+  }
+  if (order.size() != n) throw Error("the plan's precedences and time windows order its actions in a cycle");
   return order;
 }
 

@@ -10,7 +10,8 @@
 
 namespace sc::plan {
 
-// Actions by earliest start (ties keep the listed order); the listed order if untimed.
+// The consistent order that takes, of the actions whose predecessors are placed, the one with
+// the earliest start (ties: the one listed first); untimed, the first listed that is ready.
 std::vector<int> earliest_start_order(const Plan& plan);
 
 // `count` orders drawn at random (each step picks uniformly among the actions whose

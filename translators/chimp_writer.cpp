@@ -48,13 +48,56 @@ class SchemaTerms {
   std::vector<std::string> order_;
 };
 
+// The 1-based position of a variable in a task head; 0 when the head lacks it.
+size_t head_position(const Pattern& head, const std::string& var) {
+  for (size_t i = 0; i < head.args.size(); ++i)
+    if (head.args[i].variable && head.args[i].text == var) return i + 1;
+  return 0;
+}
+
+// Whether two patterns of one clause can name the same fluent under some binding.
+bool may_unify(const Clause& clause, const Pattern& a, const Pattern& b) {
+  if (a.predicate != b.predicate || a.args.size() != b.args.size()) return false;
+  auto allowed = [&](const Arg& x) -> std::optional<std::set<std::string>> {
+    if (!x.variable) return std::set<std::string>{x.text};
+    auto it = clause.values.find(x.text);
+    if (it == clause.values.end()) return std::nullopt;
+    return it->second;
+  };
+  for (size_t i = 0; i < a.args.size(); ++i) {
+    auto x = allowed(a.args[i]), y = allowed(b.args[i]);
+    if (!x || !y) continue;
+    if (std::none_of(x->begin(), x->end(), [&](const std::string& v) { return y->count(v) > 0; })) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 void ChimpWriter::add_resource(const std::string& name, int64_t capacity) {
   if (resource_set_.insert(name).second) resources_.emplace_back(name, capacity);
 }
 
+bool ChimpWriter::same_state(const Clause& clause, const Pattern& a, const Pattern& b) const {
+  auto it = state_keys_.find(a.predicate);
+  if (it == state_keys_.end()) return false;
+  for (const auto& [position, values] : it->second) {
+    const Arg& x = a.args[position - 1];
+    if (x.variable != b.args[position - 1].variable || x.text != b.args[position - 1].text) continue;
+    // Both read one key that the state variable covers whatever its value.
+    std::set<std::string> key{x.text};
+    if (x.variable) {
+      auto allowed = clause.values.find(x.text);
+      if (allowed == clause.values.end()) continue;
+      key = allowed->second;
+    }
+    if (std::includes(values.begin(), values.end(), key.begin(), key.end())) return true;
+  }
+  return false;
+}
+
 void ChimpWriter::add_state_variable(const std::string& fluent, size_t position, const std::set<std::string>& values) {
+  state_keys_[fluent].emplace_back(position, values);
   std::string line = fmt::format("(StateVariable {} {}", fluent, position);
   for (const auto& v : values) line += " " + v;
   state_variables_.push_back(line + ")");
@@ -66,11 +109,6 @@ void ChimpWriter::note(const std::string& predicate, size_t arity) {
 }
 
 std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, const Exclusion& e) {
-  auto head_position = [&](const std::string& var) -> size_t {
-    for (size_t i = 0; i < s.head.args.size(); ++i)
-      if (s.head.args[i].variable && s.head.args[i].text == var) return i + 1;
-    return 0;
-  };
   // Bound variables of the pattern are enumerated over their possible values.
   std::vector<std::vector<std::pair<size_t, std::string>>> combos{{}};  // (pattern position, value)
   for (size_t i = 0; i < e.pattern.args.size(); ++i) {
@@ -113,6 +151,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
     for (const auto& [pos, val] : filters) key += fmt::format(" {}={}", pos, val);
     auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
     if (added) {
+      watched_.push_back({it->second, e.pattern.predicate, filters});
       add_resource(it->second, kExclusionCapacity);
       std::string usage = fmt::format("(FluentResourceUsage (Usage {} 1) (Fluent {})", it->second, e.pattern.predicate);
       for (const auto& [pos, val] : filters) usage += fmt::format(" (Param {} {})", pos, val);
@@ -120,8 +159,8 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
     }
     std::string line = fmt::format("  (ResourceUsage (Usage {} {})", it->second, kExclusionCapacity);
     std::map<size_t, std::string> head_filters;
-    for (const auto& [pos, val] : combo) head_filters[head_position(e.pattern.args[pos].text)] = val;
-    for (const auto& [var, val] : e.when) head_filters[head_position(var)] = val;
+    for (const auto& [pos, val] : combo) head_filters[head_position(s.head, e.pattern.args[pos].text)] = val;
+    for (const auto& [var, val] : e.when) head_filters[head_position(s.head, var)] = val;
     bool in_head = true;
     for (const auto& [hp, val] : head_filters) {
       in_head &= hp != 0;
@@ -136,7 +175,61 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
   return lines;
 }
 
-std::string ChimpWriter::schema_text(const SchemaDraft& s) {
+std::vector<std::string> ChimpWriter::exclusion_usages(const SchemaDraft& s) {
+  // One usage per line: an exclusion the clause states twice (alternatives merged into one
+  // schema often repeat one) would otherwise use the capacity twice and never fit.
+  std::vector<std::string> usage;
+  std::set<std::string> seen;
+  for (const Exclusion& e : s.clause.exclusions)
+    for (std::string& l : exclusion_lines(s, e))
+      if (seen.insert(l).second) usage.push_back(std::move(l));
+  return usage;
+}
+
+std::vector<std::string> ChimpWriter::change_usages(const SchemaDraft& s, const std::vector<std::string>& own) const {
+  std::vector<const Pattern*> changed;
+  for (const Pattern& a : s.adds) changed.push_back(&a);
+  for (size_t i : s.deleted) changed.push_back(&s.clause.pre[i]);
+  std::vector<std::string> lines;
+  std::set<std::string> seen;
+  for (const WatchedFluents& w : watched_) {
+    // The task's own exclusion already keeps it apart from the fluents; its own changes
+    // happen at its ends, where they meet no reader of its condition.
+    bool excludes = std::any_of(own.begin(), own.end(), [&](const std::string& l) {
+      return l.find(fmt::format("(Usage {} ", w.resource)) != std::string::npos;
+    });
+    if (excludes) continue;
+    for (const Pattern* c : changed) {
+      if (c->predicate != w.predicate) continue;
+      // Which bindings of the task can change a watched fluent: a filter on a head argument
+      // where the changed argument is a head variable; a variable the head lacks cannot be
+      // filtered, so the usage then covers every binding (stricter, never more permissive).
+      std::map<size_t, std::string> head_filters;
+      bool may_match = true;
+      for (const auto& [pos, val] : w.filters) {
+        const Arg& a = c->args[pos - 1];
+        if (!a.variable) {
+          may_match &= a.text == val;
+          continue;
+        }
+        auto allowed = s.clause.values.find(a.text);
+        if (allowed != s.clause.values.end() && !allowed->second.count(val)) may_match = false;
+        if (size_t hp = head_position(s.head, a.text)) {
+          auto [it, added] = head_filters.try_emplace(hp, val);
+          may_match &= added || it->second == val;
+        }
+      }
+      if (!may_match) continue;
+      std::string line = fmt::format("  (ResourceUsage (Usage {} 1)", w.resource);
+      for (const auto& [hp, val] : head_filters) line += fmt::format(" (Param {} {})", hp, val);
+      line += ")";
+      if (seen.insert(line).second) lines.push_back(std::move(line));
+    }
+  }
+  return lines;
+}
+
+std::string ChimpWriter::schema_text(const SchemaDraft& s, const std::vector<std::string>& usage) {
   SchemaTerms terms(s.clause);
   std::string body;
   note(s.head.predicate, s.head.args.size());
@@ -159,13 +252,6 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s) {
     if (s.before) body += fmt::format("  (Constraint Before(s{},s{}))\n", a + 1, b + 1);
   }
   for (const auto& [x, y] : s.clause.different) body += fmt::format("  (VarDifferent {} {})\n", terms.term(x), terms.term(y));
-  // One usage per line: an exclusion the clause states twice (alternatives merged into one
-  // schema often repeat one) would otherwise use the capacity twice and never fit.
-  std::vector<std::string> usage;
-  std::set<std::string> seen_usage;
-  for (const Exclusion& e : s.clause.exclusions)
-    for (std::string& l : exclusion_lines(s, e))
-      if (seen_usage.insert(l).second) usage.push_back(std::move(l));
   // Exclusions are overlaps in time: the task must last, or it would overlap nothing, and
   // its duration must be bounded (CHIMP's resource scheduler takes a task that may last to
   // the horizon as lasting to it, and would see it overlap every later fluent).
@@ -185,11 +271,32 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s) {
     body += fmt::format("  (Constraint Deadline[0,{}](task))\n", kExclusionDeadline);
   }
   if (s.is_operator) {
-    // The task's deletions end as it starts and its additions begin as it ends: no reader
-    // of the old or new state overlaps the change (so every linearisation by start times
-    // replays), and the task's own effects never meet its exclusions.
+    // A SHOP2 operator is atomic, so its plan must replay in every order CHIMP leaves open.
+    // Its deletions end as it starts and its additions begin as it ends, and every condition
+    // it only reads holds until it ends: a reader then ends before any change of what it
+    // read starts, and the exported precedences order the two (docs/translation.md, "Order").
+    std::set<size_t> deleted(s.deleted.begin(), s.deleted.end());
     for (size_t i : s.deleted) body += fmt::format("  (Constraint Meets(p{},task))\n", i + 1);
     for (size_t i = 0; i < s.adds.size(); ++i) body += fmt::format("  (Constraint Meets(task,e{}))\n", i + 1);
+    for (size_t i = 0; i < s.clause.pre.size(); ++i) {
+      if (deleted.count(i)) continue;
+      // A read condition that may be the very fluent the task deletes keeps CHIMP's default
+      // (it holds as the task starts): it cannot both end there and last to the task's end.
+      bool may_be_deleted = false, surely_deleted = true;
+      for (size_t d : s.deleted) {
+        if (!may_unify(s.clause, s.clause.pre[i], s.clause.pre[d])) continue;
+        may_be_deleted = true;
+        surely_deleted &= same_state(s.clause, s.clause.pre[i], s.clause.pre[d]);
+      }
+      if (!may_be_deleted) body += fmt::format("  (Constraint DuringOrEqualsOrStartsOrFinishes(task,p{}))\n", i + 1);
+      else if (!surely_deleted && std::none_of(start_only_.begin(), start_only_.end(), [&](SourceLoc l) {
+                 return l.file == s.loc.file && l.line == s.loc.line && l.column == s.loc.column;
+               }))
+        start_only_.push_back(s.loc);
+    }
+    // The same for exclusions: a task that adds or deletes a watched fluent uses the
+    // exclusion's resource while it runs, so no excluding task overlaps the change.
+    for (const std::string& u : change_usages(s, usage)) body += u + "\n";
   }
   for (const std::string& u : usage) body += u + "\n";
   for (const std::string& l : lines) body += l + "\n";
@@ -199,7 +306,17 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s) {
 
 std::string ChimpWriter::domain_text(const std::string& name, const std::vector<std::string>& comments) {
   std::string schemas;
-  for (const SchemaDraft& s : schemas_) schemas += schema_text(s);
+  // Exclusion resources first: an operator written earlier may change what a later one watches.
+  std::vector<std::vector<std::string>> usages;
+  for (const SchemaDraft& s : schemas_) usages.push_back(exclusion_usages(s));
+  for (size_t i = 0; i < schemas_.size(); ++i) schemas += schema_text(schemas_[i], usages[i]);
+  if (parallel_ && !start_only_.empty()) {
+    std::string where;
+    for (size_t i = 0; i < start_only_.size() && i < 3; ++i) where += (i ? ", " : "") + SourceManager::global().describe(start_only_[i]);
+    report_.note(fmt::format("{} operator(s) read a condition that may be the fluent they delete, so it holds only as "
+                             "they start: with --parallel such a read is not ordered before a concurrent change ({}{})",
+                             start_only_.size(), where, start_only_.size() > 3 ? ", ..." : ""));
+  }
   std::string out;
   for (const std::string& c : comments) out += "# " + c + "\n";
   out += fmt::format("(HybridHTNDomain {})\n(MaxArgs {})\n\n(PredicateSymbols\n", name, max_args_);

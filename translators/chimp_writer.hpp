@@ -43,6 +43,8 @@ class ChimpWriter {
   void add(SchemaDraft schema) { schemas_.push_back(std::move(schema)); }
   void add_resource(const std::string& name, int64_t capacity);
   void set_constants(std::set<std::string> constants) { constants_ = std::move(constants); }
+  // Subtasks are ordered for planning only: the summary then notes reads that may race a change.
+  void set_parallel(bool parallel) { parallel_ = parallel; }
   // (StateVariable fluent position values...): at most one such fluent per value at a time.
   void add_state_variable(const std::string& fluent, size_t position, const std::set<std::string>& values);
   // Declares a predicate the problem uses (the domain's PredicateSymbols list it).
@@ -54,9 +56,21 @@ class ChimpWriter {
                                          const std::vector<std::pair<size_t, size_t>>& orderings, bool before) const;
 
  private:
-  std::string schema_text(const SchemaDraft& s);
+  // Fluents an exclusion resource watches: predicate and (fluent position, constant) filters.
+  struct WatchedFluents {
+    std::string resource;
+    std::string predicate;
+    std::vector<std::pair<size_t, std::string>> filters;
+  };
+
+  std::string schema_text(const SchemaDraft& s, const std::vector<std::string>& exclusion_usage);
+  std::vector<std::string> exclusion_usages(const SchemaDraft& s);
   std::vector<std::string> exclusion_lines(const SchemaDraft& s, const Exclusion& e);
+  // Usages of 1 unit of every exclusion resource whose fluents the operator adds or deletes.
+  [[nodiscard]] std::vector<std::string> change_usages(const SchemaDraft& s, const std::vector<std::string>& own) const;
   void note(const std::string& predicate, size_t arity);
+  // Two patterns with one state-variable key: fluents that hold at one instant are one fluent.
+  [[nodiscard]] bool same_state(const Clause& clause, const Pattern& a, const Pattern& b) const;
 
   ValueDomain values_at_;
   TranslationReport& report_;
@@ -69,6 +83,10 @@ class ChimpWriter {
   std::vector<std::string> fluent_usages_;
   std::vector<std::string> state_variables_;
   std::map<std::string, std::string> exclusion_resource_;  // filter key -> resource name
+  std::vector<WatchedFluents> watched_;
+  std::map<std::string, std::vector<std::pair<size_t, std::set<std::string>>>> state_keys_;  // fluent -> (position, values)
+  std::vector<SourceLoc> start_only_;  // operators with a read that may be their own deletion
+  bool parallel_ = false;
   size_t max_args_ = 1;
 };
 

@@ -125,7 +125,9 @@ class Translator {
         report_(report),
         analysis_(domain, problem, report),
         compiler_(analysis_, report),
-        writer_([this](const std::string& f, size_t p) { return analysis_.values_at(f, p); }, report) {}
+        writer_([this](const std::string& f, size_t p) { return analysis_.values_at(f, p); }, report) {
+    writer_.set_parallel(options_.parallel);
+  }
 
   [[nodiscard]] const std::vector<std::string>& timing_notes() const { return timing_notes_; }
 

@@ -65,4 +65,71 @@ TEST(TranslateSoundness, GeneratedDomainsPlanAlikeInShopAndChimp) {
   EXPECT_GT(without_plan, 0);
 }
 
+// --parallel: two robots work side by side and a door may be closed while they drive, so
+// CHIMP runs actions in parallel and every order it leaves open must still replay: a
+// read (at, road) must end before a change of it, and a negated read (not blocked, not
+// holding) must not overlap the action that makes it true.
+const char* kFleetDomain = R"(
+(defdomain fleet (
+  (:operator (!move ?r ?from ?to) ((at ?r ?from) (road ?from ?to) (not (blocked ?to))) ((at ?r ?from)) ((at ?r ?to)))
+  (:operator (!pick ?r ?o ?l) ((at ?r ?l) (on ?o ?l) (not (holding ?r ?any))) ((on ?o ?l)) ((holding ?r ?o)))
+  (:operator (!drop ?r ?o ?l) ((at ?r ?l) (holding ?r ?o)) ((holding ?r ?o)) ((on ?o ?l)))
+  (:operator (!close ?l) ((not (blocked ?l)) (not (at ?r ?l))) () ((blocked ?l)))
+  (:operator (!open ?l) ((blocked ?l)) ((blocked ?l)) ())
+  (:method (goto ?r ?to)
+    here ((at ?r ?to)) ()
+    one ((at ?r ?x) (road ?x ?to)) ((!move ?r ?x ?to))
+    two ((at ?r ?x) (road ?x ?y) (road ?y ?to)) ((!move ?r ?x ?y) (!move ?r ?y ?to)))
+  (:method (deliver ?r ?o ?to) ((on ?o ?l)) ((goto ?r ?l) (!pick ?r ?o ?l) (goto ?r ?to) (!drop ?r ?o ?to)))
+  (:method (close ?l) ((blocked ?l)) () ((not (blocked ?l))) ((!close ?l)))
+  (:method (open ?l) ((blocked ?l)) ((!open ?l)) () ())))
+)";
+
+std::string fleet_problem(std::mt19937& rng) {
+  std::uniform_int_distribution<int> coin(0, 99);
+  const int places = 4;
+  std::string atoms;
+  for (int a = 0; a < places; ++a)
+    for (int b = 0; b < places; ++b)
+      if (a != b && coin(rng) < 70) atoms += fmt::format(" (road l{} l{})", a, b);
+  for (int a = 0; a < places; ++a)
+    if (coin(rng) < 20) atoms += fmt::format(" (blocked l{})", a);
+  for (int r = 1; r <= 2; ++r) atoms += fmt::format(" (at r{} l{}) (on o{} l{})", r, coin(rng) % places, r, coin(rng) % places);
+  std::string tasks;
+  for (int k = 0; k < 4; ++k) {
+    switch (coin(rng) % 3) {
+      case 0: tasks += fmt::format(" (deliver r{} o{} l{})", 1 + coin(rng) % 2, 1 + coin(rng) % 2, coin(rng) % places); break;
+      case 1: tasks += fmt::format(" (close l{})", coin(rng) % places); break;
+      default: tasks += fmt::format(" (open l{})", coin(rng) % places); break;
+    }
+  }
+  return fmt::format("(defproblem p fleet ({}) (:ordered{}))", atoms, tasks);
+}
+
+TEST(TranslateSoundness, ParallelPlansReplayInEveryOrderTheyLeaveOpen) {
+  std::mt19937 rng(20261217);
+  int with_plan = 0, parallel = 0;
+  sc::translators::TranslationOptions options;
+  options.parallel = true;
+  for (int round = 0; round < 60; ++round) {
+    std::string text = std::string(kFleetDomain) + fleet_problem(rng);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, fmt::format("fleet{}", round), text, "", options);
+    auto shop = sc::testing::shop_plan_length(t);
+    auto chimp = sc::testing::chimp_plan(t, 20, true);
+    // Planning order is SHOP2's, so a SHOP2 plan's decomposition is open to CHIMP too.
+    if (shop) {
+      ASSERT_TRUE(chimp.has_value()) << text << "\n" << t.result.domain_text;
+    }
+    if (!chimp) continue;
+    ++with_plan;
+    EXPECT_EQ(sc::testing::shop_replay_orders(t, *chimp, 30, static_cast<uint64_t>(round)), "") << text;
+    // Count plans that leave some order open (an action pair with no precedence either way).
+    const size_t n = chimp->actions.size();
+    if (chimp->precedences.size() < n * (n - 1) / 2) ++parallel;
+  }
+  EXPECT_GT(with_plan, 10);
+  EXPECT_GT(parallel, 5);  // the test is about plans that are not totally ordered
+}
+
 }  // namespace

@@ -1,11 +1,13 @@
 #include "tests/translators/translation_harness.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "lisp/interpreter.hpp"
+#include "plan/linearize.hpp"
 #include "shop/engine/planner.hpp"
 #include "support/diagnostic.hpp"
 #include "support/limits.hpp"
@@ -39,7 +41,7 @@ void translate_text(Translated& out, const std::string& name, const std::string&
   translate_loaded(out, problem, options);
 }
 
-std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds) {
+std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds, bool with_precedences) {
   static int serial = 0;
   ++serial;
   chimp::Domain domain =
@@ -50,7 +52,7 @@ std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seco
   options.limits.time_seconds = time_limit_seconds;
   chimp::search::Planner planner(domain, problem, options);
   if (!planner.plan()) return std::nullopt;
-  return translators::to_shop_plan(chimp::search::export_plan(planner, false), t.domain());
+  return translators::to_shop_plan(chimp::search::export_plan(planner, with_precedences), t.domain());
 }
 
 std::string shop_replay(const Translated& t, const plan::Plan& plan) {
@@ -64,6 +66,23 @@ std::string shop_replay(const Translated& t, const plan::Plan& plan) {
   shop::Planner planner(t.domain(), interpreter);
   auto replay = planner.replay(*t.problem, actions);
   return replay.ok ? "" : fmt::format("step {}: {}", replay.failed_step, replay.reason);
+}
+
+std::string shop_replay_orders(const Translated& t, const plan::Plan& plan, size_t orders, uint64_t seed) {
+  std::vector<std::vector<int>> all{plan::earliest_start_order(plan)};
+  for (auto& o : plan::random_linearisations(plan, orders, seed)) all.push_back(std::move(o));
+  for (const auto& order : all) {
+    plan::Plan linear = plan;
+    linear.actions.clear();
+    for (int i : order) linear.actions.push_back(plan.actions[static_cast<size_t>(i)]);
+    std::string why = shop_replay(t, linear);
+    if (!why.empty()) {
+      std::string names;
+      for (const auto& a : linear.actions) names += " (" + a.name + (a.args.empty() ? "" : " ") + fmt::format("{}", fmt::join(a.args, " ")) + ")";
+      return why + " in the order" + names;
+    }
+  }
+  return "";
 }
 
 std::optional<size_t> shop_plan_length(const Translated& t) {

@@ -26,11 +26,16 @@ void translate_files(Translated& out, const std::vector<std::string>& files, con
 void translate_text(Translated& out, const std::string& name, const std::string& text, const std::string& problem = "",
                     const translators::TranslationOptions& options = {});
 
-// The CHIMP plan of the translation mapped back to SHOP2 actions; nullopt when CHIMP finds none.
-std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds = 20);
+// The CHIMP plan of the translation mapped back to SHOP2 actions (with its precedences when
+// asked); nullopt when CHIMP finds none.
+std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seconds = 20, bool with_precedences = false);
 
 // Replays a plan's actions in their order in the SHOP engine; "" when it is valid, else why not.
 std::string shop_replay(const Translated& t, const plan::Plan& plan);
+
+// Replays the earliest-start order and `orders` random linearisations of a partially ordered
+// plan; "" when every one is valid, else the first failure and its order.
+std::string shop_replay_orders(const Translated& t, const plan::Plan& plan, size_t orders, uint64_t seed);
 
 // SHOP's first plan's length; nullopt when SHOP has no plan.
 std::optional<size_t> shop_plan_length(const Translated& t);

@@ -36,6 +36,17 @@ TEST(Linearize, EarliestStartOrderKeepsTiesInListedOrder) {
   EXPECT_EQ(earliest_start_order(plan), (std::vector<int>{1, 3, 0, 2}));
 }
 
+TEST(Linearize, EarliestStartOrderBreaksTiesByPrecedence) {
+  // A change and its reader both start at 5 (the change takes no time): listed reader first,
+  // the precedence puts the change first. Sorting by start alone would keep the listed order.
+  Plan plan;
+  plan.actions = {timed(5, 9), timed(5, 9), timed(2, 9)};
+  plan.precedences = {{1, 0}};
+  const std::vector<int> order = earliest_start_order(plan);
+  EXPECT_EQ(order, (std::vector<int>{2, 1, 0}));
+  EXPECT_TRUE(consistent(plan, order));
+}
+
 TEST(Linearize, RandomOrdersAreTheConsistentPermutations) {
   // 0 before 2 by a precedence, 3 before 1 by the windows (3 must start by 2, 1 not before 4).
   Plan plan;
