@@ -67,8 +67,18 @@ Value rename_forall(Value item) {
 
 // The atoms of an effect list, and its forall effects paired by (variables, condition):
 // (delete part, add part).
+// Fluents that stand for SHOP2 protections of another fluent: PROTECTED_<fluent>(args).
+constexpr std::string_view kProtectedPrefix = "PROTECTED_";
+
+// (:protection a) in an effect list: the atom and where it is written.
+struct ProtectionItem {
+  Value atom;
+  SourceLoc loc;
+};
+
 void read_effects(Value list, bool add, std::vector<Value>& atoms,
-                  std::map<std::string, std::pair<ForallEffect, ForallEffect>>& foralls) {
+                  std::map<std::string, std::pair<ForallEffect, ForallEffect>>& foralls,
+                  std::vector<ProtectionItem>& protections) {
   if (!list.is_cons()) return;
   ListRange range(list);
   for (auto it = range.begin(); it != range.end(); ++it) {
@@ -86,6 +96,8 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
       (add ? group.first : group.second).condition = cond;
     } else if (item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword) {
       atoms.push_back(item);
+    } else if (head_is(item, ":PROTECTION") && lisp::length(item) == 2) {
+      protections.push_back({lisp::car(lisp::cdr(item)), lisp::loc_of(it.cell())});
     }
   }
 }
@@ -125,7 +137,12 @@ class Translator {
         report_(report),
         analysis_(domain, problem, report),
         compiler_(analysis_, report),
-        writer_([this](const std::string& f, size_t p) { return analysis_.values_at(f, p); }, report) {
+        writer_(
+            [this](const std::string& f, size_t p) {
+              // A protection fluent takes the values of the fluent it protects.
+              return analysis_.values_at(f.starts_with(kProtectedPrefix) ? f.substr(kProtectedPrefix.size()) : f, p);
+            },
+            report) {
     writer_.set_parallel(options_.parallel);
   }
 
@@ -138,6 +155,7 @@ class Translator {
     for (const auto& sv : analysis_.state_variables())
       writer_.add_state_variable(analysis_.kinds()[sv.kind].name, sv.position, sv.values);
     for (const shop::Operator& op : domain_.operators) translate_operator(op);
+    exclude_protected_deletes();
     for (const shop::Method& m : domain_.methods) translate_method(m);
     finish_operator_heads();
     collect_constants();
@@ -191,8 +209,9 @@ class Translator {
     std::set<std::string> bound = head_variables(op.head);
     std::vector<Value> deletes, adds;
     std::map<std::string, std::pair<ForallEffect, ForallEffect>> foralls;  // (delete, add) per condition
-    read_effects(op.delete_list, false, deletes, foralls);
-    read_effects(op.add_list, true, adds, foralls);
+    std::vector<ProtectionItem> protect, revoke;
+    read_effects(op.delete_list, false, deletes, foralls, revoke);
+    read_effects(op.add_list, true, adds, foralls, protect);
 
     std::vector<Clause> clauses = compiler_.compile(op.precondition, op.loc, bound);
     // Each forall over fluents doubles the variants: it applies or it does not.
@@ -271,16 +290,101 @@ class Translator {
           report_.note(std::move(a));
         }
       }
-      // Variables the exclusions compare that are not arguments extend the head.
-      for (const Exclusion& e : d.clause.exclusions) {
-        for (const Arg& a : e.pattern.args)
-          if (a.variable && !e.free.count(a.text)) extend_head(d.head, a.text);
-        for (const auto& [var, value] : e.when) extend_head(d.head, var);
+      for (SchemaDraft& x : with_protections(std::move(d), protect, revoke)) {
+        extend_head_by_exclusions(x);
+        drafts.push_back(std::move(x));
       }
-      drafts.push_back(std::move(d));
     }
     if (variants.empty())
       report_.exact(Construct::Effect, op.loc);  // the precondition can never hold
+  }
+
+  // Variables the exclusions compare that are not arguments extend the head.
+  static void extend_head_by_exclusions(SchemaDraft& d) {
+    for (const Exclusion& e : d.clause.exclusions) {
+      for (const Arg& a : e.pattern.args)
+        if (a.variable && !e.free.count(a.text)) extend_head(d.head, a.text);
+      for (const auto& [var, value] : e.when) extend_head(d.head, var);
+    }
+  }
+
+  // SHOP2 protections (docs/translation.md, "Protections"): (:protection a) added starts a
+  // protection, a PROTECTED_ fluent over the fluent that holds a; (:protection a) deleted
+  // revokes one if there is one, so the operator splits into "it closes one" and "none
+  // holds". The operators that delete a protected fluent get their exclusion afterwards.
+  std::vector<SchemaDraft> with_protections(SchemaDraft d, const std::vector<ProtectionItem>& protect,
+                                            const std::vector<ProtectionItem>& revoke) {
+    for (const ProtectionItem& p : protect)
+      if (auto f = protected_fluent(d.clause, p)) d.adds.push_back(std::move(*f));
+    std::vector<SchemaDraft> out{std::move(d)};
+    for (const ProtectionItem& p : revoke) {
+      std::vector<SchemaDraft> next;
+      for (SchemaDraft& x : out) {
+        auto f = protected_fluent(x.clause, p);
+        if (!f) {
+          next.push_back(std::move(x));
+          continue;
+        }
+        SchemaDraft none = x;
+        none.clause.exclusions.push_back({*f, {}, {}, p.loc});
+        x.deleted.push_back(x.clause.pre.size());
+        x.clause.pre.push_back(std::move(*f));
+        next.push_back(std::move(x));
+        next.push_back(std::move(none));
+      }
+      out = std::move(next);
+    }
+    return out;
+  }
+
+  // The PROTECTED_ fluent of a protected atom: over the record that holds a record property,
+  // over the atom itself when it is a plain fluent; nullopt when nothing can change it.
+  std::optional<Pattern> protected_fluent(const Clause& clause, const ProtectionItem& p) {
+    const std::string predicate = predicate_text(p.atom);
+    const size_t arity = lisp::length(p.atom) - 1;
+    size_t position = 0;
+    for (Value a : ListRange(lisp::cdr(p.atom))) {
+      ++position;
+      if (!is_variable(a) || !analysis_.is_record_slot(Slot{predicate, position, arity})) continue;
+      auto record = clause.individual_pre.find(clause.resolve(term_text(a)).text);
+      if (record == clause.individual_pre.end()) continue;
+      const Pattern& held = clause.pre[record->second];
+      report_.exact(Construct::Effect, p.loc);
+      return Pattern{std::string(kProtectedPrefix) + held.predicate, held.args, false, p.loc};
+    }
+    bool property = false;
+    for (size_t k = 1; k <= arity; ++k) property |= analysis_.is_record_slot(Slot{predicate, k, arity});
+    if (property) {
+      report_.approximated(Construct::Effect, p.loc,
+                           fmt::format("protection of {}: the record it belongs to is not read by the precondition, "
+                                       "so the protection is left out (more permissive)",
+                                       lisp::print(p.atom)));
+      return std::nullopt;
+    }
+    report_.exact(Construct::Effect, p.loc);
+    if (!analysis_.may_change(p.atom)) return std::nullopt;  // no operator can violate it
+    Pattern f = pattern_of(p.atom, clause);
+    f.predicate = std::string(kProtectedPrefix) + f.predicate;
+    f.loc = p.loc;
+    return f;
+  }
+
+  // An operator that deletes a protected fluent may not run while a protection of it holds.
+  void exclude_protected_deletes() {
+    std::set<std::string> protected_fluents;
+    for (auto& [name, drafts] : operator_drafts_)
+      for (const SchemaDraft& d : drafts)
+        for (const Pattern& a : d.adds)
+          if (a.predicate.starts_with(kProtectedPrefix)) protected_fluents.insert(a.predicate.substr(kProtectedPrefix.size()));
+    for (auto& [name, drafts] : operator_drafts_)
+      for (SchemaDraft& d : drafts) {
+        for (size_t i : d.deleted) {
+          const Pattern& q = d.clause.pre[i];
+          if (!protected_fluents.count(q.predicate)) continue;
+          d.clause.exclusions.push_back({Pattern{std::string(kProtectedPrefix) + q.predicate, q.args, false, d.loc}, {}, {}, d.loc});
+        }
+        extend_head_by_exclusions(d);
+      }
   }
 
   // A forall whose condition only reads static facts over its own variables is expanded:

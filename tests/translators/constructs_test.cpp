@@ -1,5 +1,6 @@
 // One test per translated construct, on small hand-made SHOP2 domains: the expected CHIMP
 // text, and where it matters, that CHIMP plans exactly what SHOP2 plans.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "tests/translators/translation_harness.hpp"
@@ -247,5 +248,70 @@ TEST(TranslateConstructs, NestedNegationsOverStateVariablesAreExact) {
     EXPECT_EQ(names, steps);
     EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
     EXPECT_EQ(sc::testing::shop_plan_length(t), steps.size());
+  }
+}
+
+// SHOP2 protections: a look protects the robot's place until the grab that uses it, so a
+// move in between is not applicable; a grab with nothing to revoke is. Plain atoms and a
+// RACE record (the protected property belongs to the robot's position record).
+const char* kProtections = R"(
+(defdomain guarded (
+  (:operator (!look ?l) ((at ?l)) () ((:protection (at ?l))))
+  (:operator (!grab ?o ?l) ((at ?l) (on ?o ?l)) ((on ?o ?l) (:protection (at ?l))) ((held ?o)))
+  (:operator (!move ?a ?b) ((at ?a)) ((at ?a)) ((at ?b)))))
+(defproblem look-move-grab guarded ((at l1) (on o l1)) (:ordered (!look l1) (!move l1 l2) (!move l2 l1) (!grab o l1)))
+(defproblem look-grab-move guarded ((at l1) (on o l1)) (:ordered (!look l1) (!grab o l1) (!move l1 l2)))
+(defproblem grab-unlooked guarded ((at l1) (on o l1)) (:ordered (!grab o l1) (!move l1 l2)))
+(defproblem look-twice guarded ((at l1) (on o l1)) (:ordered (!look l1) (!look l1) (!grab o l1) (!move l1 l2)))
+)";
+
+const char* kRecordProtection = R"(
+(defdomain guarded-records (
+  (:- (new_constant ?name ?prefix ?cnt) ((assign ?name (intern (format nil "~A~A" '?prefix '?cnt)))))
+  (:- (inc_cnt ?n ?o) ((assign ?n (1+ '?o))))
+  (:operator (!look)
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?here)) () ((:protection (HasArea ?r ?here))))
+  (:operator (!grab ?o)
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?here) (on ?o ?here))
+    ((on ?o ?here) (:protection (HasArea ?r ?here))) ((held ?o)))
+  (:operator (!move ?to)
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?from) (Instance Area ?to)
+     (CNT ?c) (new_constant ?nr RobotAt ?c) (inc_cnt ?cn ?c))
+    ((Instance RobotAt ?r) (HasRobot ?r robot1) (HasArea ?r ?from) (CNT ?c))
+    ((Instance RobotAt ?nr) (HasRobot ?nr robot1) (HasArea ?nr ?to) (CNT ?cn)))))
+(defproblem look-move-grab guarded-records
+  ((cnt 0) (instance robotat ra0) (hasrobot ra0 robot1) (hasarea ra0 kitchen) (on cup kitchen)
+   (instance area kitchen) (instance area hall))
+  (:ordered (!look) (!move hall) (!move kitchen) (!grab cup)))
+(defproblem look-grab-move guarded-records
+  ((cnt 0) (instance robotat ra0) (hasrobot ra0 robot1) (hasarea ra0 kitchen) (on cup kitchen)
+   (instance area kitchen) (instance area hall))
+  (:ordered (!look) (!grab cup) (!move hall)))
+)";
+
+TEST(TranslateConstructs, ProtectionsKeepSHOP2sMeaning) {
+  struct Case {
+    const char* text;
+    const char* name;
+    const char* problem;
+  };
+  for (const Case& c : {Case{kProtections, "guarded", "LOOK-MOVE-GRAB"}, Case{kProtections, "guarded", "LOOK-GRAB-MOVE"},
+                        Case{kProtections, "guarded", "GRAB-UNLOOKED"}, Case{kProtections, "guarded", "LOOK-TWICE"},
+                        Case{kRecordProtection, "guarded-records", "LOOK-MOVE-GRAB"},
+                        Case{kRecordProtection, "guarded-records", "LOOK-GRAB-MOVE"}}) {
+    for (bool parallel : {false, true}) {
+      SCOPED_TRACE(fmt::format("{} {}{}", c.name, c.problem, parallel ? " --parallel" : ""));
+      sc::translators::TranslationOptions options;
+      options.parallel = parallel;
+      sc::testing::Translated t;
+      sc::testing::translate_text(t, fmt::format("{}-{}-{}", c.name, c.problem, parallel), c.text, c.problem, options);
+      EXPECT_NE(t.result.domain_text.find("PROTECTED_"), std::string::npos) << t.result.domain_text;
+      auto shop = sc::testing::shop_plan_length(t);
+      auto chimp = sc::testing::chimp_plan(t, 20, true);
+      ASSERT_EQ(shop.has_value(), chimp.has_value()) << t.result.domain_text;
+      if (chimp) {
+        EXPECT_EQ(sc::testing::shop_replay_orders(t, *chimp, 20, 1), "");
+      }
+    }
   }
 }
