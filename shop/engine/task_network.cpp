@@ -9,6 +9,7 @@ uint32_t TaskNetwork::add_task(TaskInst t) {
 
 uint32_t TaskNetwork::task_node(uint32_t task) {
   nodes.push_back(TaskNode{TaskNode::Task, 0, 0, task});
+  container_of_.push_back(kEmpty);
   return static_cast<uint32_t>(nodes.size() - 1);
 }
 
@@ -17,7 +18,11 @@ uint32_t TaskNetwork::container(TaskNode::Kind kind, const uint32_t* children, u
   auto at = static_cast<uint32_t>(kids.size());
   kids.insert(kids.end(), children, children + n);
   nodes.push_back(TaskNode{kind, at, n, 0});
-  return static_cast<uint32_t>(nodes.size() - 1);
+  container_of_.push_back(kEmpty);
+  const auto node = static_cast<uint32_t>(nodes.size() - 1);
+  // The children are fresh (instantiate builds them bottom up), so no move is trailed.
+  for (uint32_t i = 0; i < n; ++i) container_of_[children[i]] = node;
+  return node;
 }
 
 void TaskNetwork::top_tasks(uint32_t node, std::vector<uint32_t>& out) const {
@@ -49,28 +54,52 @@ bool TaskNetwork::same_task(uint32_t node_a, uint32_t node_b) const {
 
 // The first occurrence of the task, searching as SHOP3 does: every child of an :unordered
 // node, only the first child of an :ordered node.
-bool TaskNetwork::find_path(uint32_t node, uint32_t task_node, std::vector<Step>& path) const {
+uint32_t TaskNetwork::find_first(uint32_t node, uint32_t task_node) const {
   const TaskNode& n = nodes[node];
-  if (n.kind == TaskNode::Task) return same_task(node, task_node);
+  if (n.kind == TaskNode::Task) return same_task(node, task_node) ? node : kEmpty;
   uint32_t limit = n.kind == TaskNode::Ordered ? std::min<uint32_t>(n.nkids, 1) : n.nkids;
   for (uint32_t i = 0; i < limit; ++i) {
-    path.push_back({node, i});
-    if (find_path(kids[n.kids + i], task_node, path)) return true;
-    path.pop_back();
+    const uint32_t found = find_first(kids[n.kids + i], task_node);
+    if (found != kEmpty) return found;
   }
-  return false;
+  return kEmpty;
 }
 
-uint32_t TaskNetwork::with_child(uint32_t node, uint32_t child, uint32_t replacement) {
-  const TaskNode n = nodes[node];
-  std::vector<uint32_t>& children = children_;
-  children.clear();
-  for (uint32_t i = 0; i < n.nkids; ++i) {
-    if (i != child) children.push_back(kids[n.kids + i]);
-    else if (replacement != kEmpty) children.push_back(replacement);
+TaskNetwork::Step TaskNetwork::step_of(uint32_t node) const {
+  const uint32_t c = container_of_[node];
+  if (c == kEmpty) return {kEmpty, 0};
+  const TaskNode& n = nodes[c];
+  uint32_t i = 0;
+  while (kids[n.kids + i] != node) ++i;
+  return {c, i};
+}
+
+void TaskNetwork::set_container(uint32_t node, uint32_t container) {
+  moves_.push_back({node, container_of_[node]});
+  container_of_[node] = container;
+}
+
+void TaskNetwork::place(uint32_t node, uint32_t child, uint32_t kid) {
+  const uint32_t slot = nodes[node].kids + child;
+  kid_edits_.push_back({slot, kids[slot]});
+  kids[slot] = kid;
+  set_container(kid, node);
+}
+
+void TaskNetwork::drop_child(uint32_t node, uint32_t child) {
+  node_edits_.push_back({node, nodes[node]});
+  TaskNode& n = nodes[node];
+  if (child == 0) {
+    ++n.kids;  // the usual case: an :ordered container's first element is done
+  } else if (child + 1 < n.nkids) {
+    // A middle child of an :unordered container: the others in a new slice, in order.
+    auto at = static_cast<uint32_t>(kids.size());
+    for (uint32_t i = 0; i < n.nkids; ++i) {
+      if (i != child) kids.push_back(kids[n.kids + i]);
+    }
+    n.kids = at;
   }
-  if (children.empty()) return kEmpty;
-  return container(n.kind, children);
+  --n.nkids;
 }
 
 TaskNetwork::Slice TaskNetwork::agenda_without(Slice old, uint32_t task_node) {
@@ -89,36 +118,55 @@ TaskNetwork::Slice TaskNetwork::agenda_without(Slice old, uint32_t task_node) {
 }
 
 uint32_t TaskNetwork::replace(uint32_t root, uint32_t task_node, uint32_t reduction, Slice old, Slice& out) {
+  const uint32_t task = root == kEmpty ? kEmpty : find_first(root, task_node);
   out = agenda_without(old, task_node);
   size_t before = agenda.size();
   top_tasks(reduction, agenda);
   out.n += static_cast<uint32_t>(agenda.size() - before);
-  std::vector<Step>& path = path_;
-  path.clear();
-  if (root == kEmpty || !find_path(root, task_node, path)) return root;
-  uint32_t node = reduction;
-  for (size_t i = path.size(); i-- > 0;) node = with_child(path[i].node, path[i].child, node);
-  return node;
+  if (task == kEmpty) return root;
+  // Every container keeps its number of children, so only the task's slot changes.
+  const Step s = step_of(task);
+  if (s.node == kEmpty) return reduction;
+  place(s.node, s.child, reduction);
+  return root;
 }
 
 uint32_t TaskNetwork::remove(uint32_t root, uint32_t task_node, Slice old, Slice& out) {
+  const uint32_t task = root == kEmpty ? kEmpty : find_first(root, task_node);
   out = agenda_without(old, task_node);
-  std::vector<Step>& path = path_;
-  path.clear();
-  if (root == kEmpty || !find_path(root, task_node, path)) return root;
+  if (task == kEmpty) return root;
   // find-next-main-list: climb while the container holds only the finished part; an
   // :ordered container with more elements enables the top tasks of its next element.
   size_t before = agenda.size();
-  for (size_t i = path.size(); i-- > 0;) {
-    const TaskNode& n = nodes[path[i].node];
+  for (uint32_t c = container_of_[task]; c != kEmpty; c = container_of_[c]) {
+    const TaskNode& n = nodes[c];
     if (n.nkids <= 1) continue;
     if (n.kind == TaskNode::Ordered) top_tasks(kids[n.kids + 1], agenda);
     break;
   }
   out.n += static_cast<uint32_t>(agenda.size() - before);
-  uint32_t node = kEmpty;
-  for (size_t i = path.size(); i-- > 0;) node = with_child(path[i].node, path[i].child, node);
-  return node;
+  // Drop the task from its container, climbing while a container is left empty; a container
+  // left with one child is replaced by that child in its own container's slot (collapse).
+  for (uint32_t node = task;;) {
+    const Step s = step_of(node);
+    if (s.node == kEmpty) return kEmpty;  // the whole tree is done
+    const TaskNode n = nodes[s.node];
+    if (n.nkids > 2) {
+      drop_child(s.node, s.child);
+      return root;
+    }
+    if (n.nkids == 2) {
+      const uint32_t other = kids[n.kids + (s.child == 0 ? 1 : 0)];
+      const Step up = step_of(s.node);
+      if (up.node == kEmpty) {
+        set_container(other, kEmpty);
+        return other;
+      }
+      place(up.node, up.child, other);
+      return root;
+    }
+    node = s.node;
+  }
 }
 
 }  // namespace sc::shop::engine

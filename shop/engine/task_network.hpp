@@ -1,9 +1,15 @@
 #pragma once
-// The task network of SHOP3's search (docs/shop3-semantics.md §2): a persistent tree of :ordered /
-// :unordered nodes and task instances plus the agenda (top-tasks). Trees are immutable and
-// path-copied; every array is an arena truncated when the search backtracks. Single-child
-// containers are collapsed, which is invisible to SHOP3's find-next / delete / replace rules
-// and keeps the tree shallow for long recursive plans.
+// The task network of SHOP3's search (docs/shop3-semantics.md §2): a tree of :ordered /
+// :unordered nodes and task instances plus the agenda (top-tasks). The search holds one tree
+// and edits it in place: a reduction or an executed primitive changes one child slot or one
+// container (plus the slots that collapse), and each change goes on a trail that release()
+// undoes. Each node knows its container, so an edit climbs from the task only as far as it
+// changes the tree. A step thus costs memory for what it changes, not for the path from the
+// root: a path copy made memory grow with the square of the depth of a recursion that nests
+// (Satellite's do-switching / do-calibration loop). Finding the task still walks down from
+// the root (SHOP3 edits the first equal task, which need not be the agenda's entry). Every array is an arena
+// truncated when the search backtracks. Single-child containers are collapsed, which is
+// invisible to SHOP3's find-next / delete / replace rules and keeps the tree shallow.
 #include <cstdint>
 #include <vector>
 
@@ -38,10 +44,27 @@ class TaskNetwork {
   static constexpr uint32_t kEmpty = ~0u;
 
   struct Mark {
-    size_t tasks, args, nodes, kids, agenda;
+    size_t tasks, args, nodes, kids, agenda, kid_edits, node_edits, moves;
   };
-  [[nodiscard]] Mark mark() const { return {tasks.size(), args.size(), nodes.size(), kids.size(), agenda.size()}; }
+  [[nodiscard]] Mark mark() const {
+    return {tasks.size(),      args.size(),        nodes.size(),       kids.size(),
+            agenda.size(),     kid_edits_.size(),  node_edits_.size(), moves_.size()};
+  }
+  // Undoes the edits since the mark (newest first), then drops what was added.
   void release(const Mark& m) {
+    while (kid_edits_.size() > m.kid_edits) {
+      kids[kid_edits_.back().slot] = kid_edits_.back().old;
+      kid_edits_.pop_back();
+    }
+    while (node_edits_.size() > m.node_edits) {
+      nodes[node_edits_.back().node] = node_edits_.back().old;
+      node_edits_.pop_back();
+    }
+    while (moves_.size() > m.moves) {
+      container_of_[moves_.back().node] = moves_.back().old;
+      moves_.pop_back();
+    }
+    truncate(container_of_, m.nodes);
     truncate(tasks, m.tasks);
     truncate(args, m.args);
     truncate(nodes, m.nodes);
@@ -64,7 +87,8 @@ class TaskNetwork {
     uint32_t n = 0;
   };
   void top_tasks(uint32_t node, std::vector<uint32_t>& out) const;
-  // SHOP3 replace-task-top-list / replace-task-main-list for a method reduction.
+  // SHOP3 replace-task-top-list / replace-task-main-list for a method reduction. Both edit
+  // the tree whose root is `root` and return the new root.
   uint32_t replace(uint32_t root, uint32_t task_node, uint32_t reduction, Slice agenda, Slice& new_agenda);
   // SHOP3 delete-task-top-list for an executed primitive.
   uint32_t remove(uint32_t root, uint32_t task_node, Slice agenda, Slice& new_agenda);
@@ -82,11 +106,33 @@ class TaskNetwork {
     uint32_t node;
     uint32_t child;
   };
-  bool find_path(uint32_t node, uint32_t task_node, std::vector<Step>& path) const;
-  uint32_t with_child(uint32_t node, uint32_t child, uint32_t replacement);
+  struct KidEdit {
+    uint32_t slot;  // into kids
+    uint32_t old;
+  };
+  struct NodeEdit {
+    uint32_t node;
+    TaskNode old;
+  };
+  struct Move {
+    uint32_t node;
+    uint32_t old;  // its container before
+  };
+  // The task SHOP3 edits for `task_node`: the first equal task in the tree's search order
+  // (not always `task_node` itself).
+  [[nodiscard]] uint32_t find_first(uint32_t node, uint32_t task_node) const;
+  // Where `node` sits: its container and its index there ({kEmpty, 0} for the root).
+  [[nodiscard]] Step step_of(uint32_t node) const;
+  // Puts `kid` into child `child` of container `node`.
+  void place(uint32_t node, uint32_t child, uint32_t kid);
+  void set_container(uint32_t node, uint32_t container);
+  // Drops child `child` of container `node`, which keeps at least two.
+  void drop_child(uint32_t node, uint32_t child);
   Slice agenda_without(Slice agenda, uint32_t task_node);
-  std::vector<Step> path_;           // scratch of replace / remove
-  std::vector<uint32_t> children_;   // scratch of with_child
+  std::vector<uint32_t> container_of_;  // per node: its container, kEmpty at the root or detached
+  std::vector<KidEdit> kid_edits_;
+  std::vector<NodeEdit> node_edits_;
+  std::vector<Move> moves_;
 };
 
 }  // namespace sc::shop::engine

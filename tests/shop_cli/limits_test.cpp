@@ -68,6 +68,12 @@ Measured run_measured(const std::vector<std::string>& args) {
   return m;
 }
 
+// `command` with the limit flags after it.
+Measured run_with(std::vector<std::string> command, const std::vector<std::string>& limit) {
+  command.insert(command.end(), limit.begin(), limit.end());
+  return run_measured(command);
+}
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 // TransTerrA with one head argument removed: the search never ends and keeps growing.
@@ -86,11 +92,7 @@ class LoopingChimp : public testing::Test {
     domain_ = (scratch() / "transterra_one_argument_less.ddl").string();
     std::ofstream(domain_) << text;
   }
-  Measured chimp(const std::vector<std::string>& limit) {
-    std::vector<std::string> args{"chimp", domain_, problem_};
-    args.insert(args.end(), limit.begin(), limit.end());
-    return run_measured(args);
-  }
+  Measured chimp(const std::vector<std::string>& limit) { return run_with({"chimp", domain_, problem_}, limit); }
   std::string domain_;
   std::string problem_;
 };
@@ -107,15 +109,54 @@ TEST_F(LoopingChimp, TimeLimitHolds) {
   EXPECT_LT(r.seconds - start.seconds, 1.0 + 0.15) << "start " << start.seconds << " s";
 }
 
-TEST_F(LoopingChimp, MemoryLimitHolds) {
-  const Measured r = chimp({"--memory-limit", "60"});
+// A search stopped by `--memory-limit mb`: exit 3, the message, a peak within 10 %.
+void expect_memory_stop(const Measured& r, long mb) {
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_TRUE(contains(r.err, "search stopped: memory limit of 60 MB reached")) << r.err;
+  EXPECT_TRUE(contains(r.err, "search stopped: memory limit of " + std::to_string(mb) + " MB reached")) << r.err;
 #if !defined(__SANITIZE_ADDRESS__)
   // Under AddressSanitizer the process's resident size also holds shadow memory and the
-  // quarantine of freed blocks (95 MB seen at this stop), which the planner does not own.
-  EXPECT_LE(r.peak_kib, 60 * 1024 * 11 / 10);
+  // quarantine of freed blocks (95 MB seen at CHIMP's 60 MB stop), which the planner does
+  // not own.
+  EXPECT_LE(r.peak_kib, mb * 1024 * 11 / 10);
 #endif
 }
+
+TEST_F(LoopingChimp, MemoryLimitHolds) { expect_memory_stop(chimp({"--memory-limit", "60"}), 60); }
+
+// Satellite p01 of the IPC set in its SHOP conversion: do-switching, do-calibration and
+// do-prepare call each other without end, so the depth-first search only goes deeper. Its
+// memory must grow with the depth, not with the depth's square (a path-copied task network
+// held 411 MB after 10000 nodes and 1.6 GB after 20000).
+class DeepSatellite : public testing::Test {
+ protected:
+  void SetUp() override {
+    const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Satellite-GTOHP/shop";
+    domain_ = (dir / "p01-domain.lisp").string();
+    problem_ = (dir / "p01-problem.lisp").string();
+    if (!fs::exists(domain_) || !fs::exists(problem_)) GTEST_SKIP() << "oracle data absent";
+  }
+  Measured shop(const std::vector<std::string>& limit) { return run_with({"shop", domain_, problem_}, limit); }
+  std::string domain_;
+  std::string problem_;
+};
+
+TEST_F(DeepSatellite, MemoryGrowsLinearlyWithTheDepth) {
+  const Measured start = shop({"--node-limit", "1"});
+  const Measured shallow = shop({"--node-limit", "10000"});
+  const Measured deep = shop({"--node-limit", "40000"});
+  ASSERT_EQ(start.code, 3) << start.err;
+  ASSERT_EQ(shallow.code, 3) << shallow.err;
+  ASSERT_EQ(deep.code, 3) << deep.err;
+  EXPECT_TRUE(contains(deep.err, "node limit of 40000 reached")) << deep.err;
+  const long grown_shallow = shallow.peak_kib - start.peak_kib;
+  const long grown_deep = deep.peak_kib - start.peak_kib;
+  // Four times the depth: four times the memory (a square would be sixteen), with slack
+  // for a vector's doubling and the resident set's page granularity.
+  EXPECT_LE(grown_deep, 6 * grown_shallow + 4096) << "start " << start.peak_kib << " KiB";
+}
+
+// It stopped at 337 MB when asked for 200 (each of the last nodes before the check copied
+// a long path).
+TEST_F(DeepSatellite, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-limit", "50"}), 50); }
 
 }  // namespace
