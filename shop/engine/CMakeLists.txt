@@ -3,6 +3,7 @@ shopchimp_library(sc_shop
   compiler.cpp
   prover.cpp
   task_network.cpp
+  protections.cpp
   search.cpp
   search_guide.cpp
   planner.cpp

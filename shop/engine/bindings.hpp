@@ -2,6 +2,8 @@
 // Variable cells of every live binding frame, on one stack shared by the search and the
 // prover (a frame is a schema's standardisation: fresh cells, no copied terms), with a
 // trail for undo. A cell is unbound, bound to a Lisp value, or a reference to another cell.
+// Task variables (a variable a reduction leaves unbound, named by a fresh symbol) are on the
+// same trail, so backtracking past the reduction forgets the name.
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
@@ -44,6 +46,7 @@ class Bindings {
     cells_.clear();
     trail_.clear();
     task_vars_.clear();
+    named_.clear();
   }
   uint32_t push_frame(uint32_t n) {
     auto base = static_cast<uint32_t>(cells_.size());
@@ -84,12 +87,21 @@ class Bindings {
     while (trail_.size() > mark) {
       uint32_t c = trail_.back();
       trail_.pop_back();
-      if (c < cells_.size()) cells_[c] = Cell{};
+      if (c < cells_.size()) {
+        cells_[c] = Cell{};
+      } else if (c == kNaming) {
+        task_vars_.erase(named_.back());
+        named_.pop_back();
+      }
     }
   }
 
   // Task variables: symbols standing for a cell (a variable left unbound in a reduction).
-  void name_cell(SymbolId symbol, uint32_t cell) { task_vars_[symbol] = cell; }
+  void name_cell(SymbolId symbol, uint32_t cell) {
+    task_vars_[symbol] = cell;
+    named_.push_back(symbol);
+    trail_.push_back(kNaming);
+  }
   [[nodiscard]] uint32_t cell_named(SymbolId symbol) const {
     auto it = task_vars_.find(symbol);
     return it == task_vars_.end() ? ~0u : it->second;
@@ -98,8 +110,11 @@ class Bindings {
 
  private:
   std::vector<Cell> cells_;
+  // A trail entry that is no cell: the newest task variable's naming (in named_).
+  static constexpr uint32_t kNaming = ~0u;
   std::vector<uint32_t> trail_;
   std::unordered_map<SymbolId, uint32_t> task_vars_;
+  std::vector<SymbolId> named_;  // task variables in naming order
 };
 
 }  // namespace sc::shop::engine

@@ -21,7 +21,6 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
       options_(options),
       prover_(domain, state_, b_, evaluator),
       guard_(options.limits),
-      optimal_cost_(lisp::NIL),
       inop_(lisp::intern("!!INOP")) {
   prover_.set_guard(&guard_);
 }
@@ -29,33 +28,35 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
 Search::~Search() { ev_.set_state_view(nullptr); }
 
 void Search::reset(const PlanOptions& options) {
+  rollback(Checkpoint{});
   options_ = options;
-  state_.clear();
-  b_.clear();
   prover_.reset();
-  net_.clear();
   guard_ = LimitGuard(options.limits);
-  steps_.clear();
-  step_args_.clear();
-  events_.clear();
-  protections_.clear();
-  effect_atoms_.clear();
-  effect_args_.clear();
+  run_ = PlanRun{};
+  // Stacks that every call pops again; a search that ended by an exception left them full.
   variants_.clear();
   kid_stack_.clear();
   seen_.clear();
   seen_keys_.clear();
-  result_ = PlanResult{};
-  guide_ = nullptr;
-  matched_ = deepest_ = 0;
-  frontier_.clear();
-  arena_.reset();
   for (auto& pool : task_variables_) pool.second.used = 0;
-  has_cutoff_ = false;
-  depth_cutoff_ = 0;
-  old_depth_ = -1;
-  have_optimal_ = false;
-  optimal_cost_ = lisp::NIL;
+}
+
+Search::Checkpoint Search::checkpoint() const {
+  return {b_.mark(),           b_.top(),          state_.mark(),  net_.mark(), protections_.mark(),
+          steps_.size(),       step_args_.size(), events_.size(), matched_};
+}
+
+void Search::rollback(const Checkpoint& c) {
+  if (guide_ != nullptr && matched_ != c.matched) count_guide_step(c.matched, +1);
+  matched_ = c.matched;
+  state_.undo_to(c.state);
+  b_.undo_to(c.bindings);
+  b_.pop_to(c.frames);
+  net_.release(c.net);
+  protections_.undo_to(c.protections);
+  truncate(steps_, c.steps);
+  truncate(step_args_, c.step_args);
+  truncate(events_, c.events);
 }
 
 void Search::load_state(const Problem& problem) {
@@ -81,16 +82,16 @@ Value Search::add_cost(Value a, Value b) {
 }
 
 bool Search::acceptable(Value cost) {
-  if (!options_.optimize_cost || !have_optimal_) return true;
-  Value args[2] = {cost, optimal_cost_};
+  if (!options_.optimize_cost || !run_.have_optimal) return true;
+  Value args[2] = {cost, run_.optimal_cost};
   return !ev_.funcall(lisp::sym("<="), args, {}).is_nil();
 }
 
 bool Search::done() const {
-  if (result_.plans.empty() || options_.which != PlanOptions::Which::First) return false;
+  if (run_.result.plans.empty() || options_.which != PlanOptions::Which::First) return false;
   if (!options_.optimize_cost) return true;
   // optimize-continue-p: stop early only when the optimum found costs zero.
-  Value c = optimal_cost_;
+  Value c = run_.optimal_cost;
   bool zero = (c.is_fixnum() && c.as_fixnum() == 0) || (c.is_single() && c.as_single() == 0.0f) ||
               (c.is_kind(lisp::Kind::Double) && lisp::as_double(c) == 0.0);
   return zero;
@@ -129,8 +130,7 @@ class EvaluatorScope {
 PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   EvaluatorScope scope(ev_, *this, guard_);
   uint32_t frame = b_.push_frame(tasks.nslots);
-  uint32_t counter = 0;
-  uint32_t root = instantiate(tasks.root, frame, ~0u, ~0u, counter);
+  uint32_t root = instantiate(TemplateId(tasks.root), FrameBase(frame), TemplateId{}, TaskId{}).value;
   (void)loc;
   // The problem's tasks are not forced immediate; the agenda is their top tasks.
   TaskNetwork::Slice agenda{static_cast<uint32_t>(net_.agenda.size()), 0};
@@ -143,28 +143,28 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
     uint64_t expansions_before = 0, inferences_before = 0;
     for (uint32_t cutoff = 0;; ++cutoff) {
       bool continuing = options_.which == W::IdAll || (options_.optimize_cost && !done());
-      if (!result_.plans.empty() && !continuing) break;
-      has_cutoff_ = true;
-      depth_cutoff_ = cutoff;
-      expansions_before = result_.stats.expansions;
+      if (!run_.result.plans.empty() && !continuing) break;
+      run_.has_cutoff = true;
+      run_.depth_cutoff = cutoff;
+      expansions_before = run_.result.stats.expansions;
       inferences_before = prover_.inferences();
       seek(top);
-      uint64_t expansions = result_.stats.expansions - expansions_before;
+      uint64_t expansions = run_.result.stats.expansions - expansions_before;
       uint64_t inferences = prover_.inferences() - inferences_before;
       if (expansions == old_expansions && inferences == old_inferences) break;
       old_expansions = expansions;
       old_inferences = inferences;
-      old_depth_ = cutoff;
+      run_.old_depth = cutoff;
     }
   } else {
     seek(top);
   }
-  result_.stats.inferences = prover_.inferences();
+  run_.result.stats.inferences = prover_.inferences();
   // Elapsed time by the limit guard's steady clock, started when this plan's search was
   // set up (a clock read costs about as much as a small problem's whole search step; a CPU
   // clock would be a system call).
-  result_.stats.seconds = guard_.elapsed_seconds();
-  return std::move(result_);
+  run_.result.stats.seconds = guard_.elapsed_seconds();
+  return std::move(run_.result);
 }
 
 bool Search::seek(const Node& n) {
@@ -174,10 +174,10 @@ bool Search::seek(const Node& n) {
     return found;
   }
   guard_.check();
-  ++result_.stats.expansions;
+  ++run_.result.stats.expansions;
   if (n.agenda.n == 0) return plan_found(n);
   if (guide_ != nullptr && !guide_feasible(n.root)) return false;
-  if (has_cutoff_ && n.depth >= depth_cutoff_) return false;
+  if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
   // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
   for (uint32_t i = 0; i < n.agenda.n; ++i) {
     uint32_t t = net_.agenda[n.agenda.at + i];
@@ -204,36 +204,18 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   const CompiledOperator& op = d_.operators[*op_index];
   if (guide_ != nullptr && !guide_admits(task)) return false;
 
-  size_t bmark = b_.mark();
-  uint32_t btop = b_.top();
-  size_t smark = state_.mark();
-  TaskNetwork::Mark nmark = net_.mark();
-  size_t nsteps = steps_.size(), nstep_args = step_args_.size(), nevents = events_.size();
-  auto saved_protections = protections_;
-  const uint32_t nmatched = matched_;
-  auto restore = [&] {
-    if (matched_ != nmatched) count_guide_step(nmatched, +1);
-    matched_ = nmatched;
-    state_.undo_to(smark);
-    b_.undo_to(bmark);
-    b_.pop_to(btop);
-    net_.release(nmark);
-    truncate(steps_, nsteps);
-    truncate(step_args_, nstep_args);
-    truncate(events_, nevents);
-    protections_ = std::move(saved_protections);
-  };
+  const Checkpoint before = checkpoint();
   uint32_t frame = b_.top();
   std::string why;
   Applied a = apply_operator(op, task, inst.loc, guide_ != nullptr ? &why : nullptr);
   if (!a.ok) {
     if (guide_ != nullptr) guide_failed(task, why);
-    restore();
+    rollback(before);
     return false;
   }
   Value new_cost = add_cost(a.cost, n.cost);
   if (options_.optimize_cost && !acceptable(new_cost)) {
-    restore();
+    rollback(before);
     return false;
   }
   Step step{op.name, static_cast<uint32_t>(step_args_.size()), op.head.count, a.cost, task};
@@ -242,7 +224,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   }
   steps_.push_back(step);
   if (guide_ != nullptr && !guide_matches(step)) {
-    restore();
+    rollback(before);
     return false;
   }
   if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
@@ -251,7 +233,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   child.depth = n.depth + 1;
   child.cost = new_cost;
   bool r = seek(child);
-  restore();
+  rollback(before);
   return r;
 }
 
@@ -301,13 +283,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     const EffectAtom& ea = effect_atoms_[e];
     if (ea.protection) {
       Value atom = lisp::list_from(std::vector<Value>(effect_args_.begin() + ea.args, effect_args_.begin() + ea.args + ea.nargs), lisp::NIL);
-      atom = lisp::Heap::global().cons(Value::symbol(ea.predicate), atom);
-      for (size_t i = 0; i < protections_.size(); ++i) {
-        if (lisp::equal(protections_[i].first, atom)) {
-          if (--protections_[i].second == 0) protections_.erase(protections_.begin() + static_cast<std::ptrdiff_t>(i));
-          break;
-        }
-      }
+      protections_.remove(lisp::Heap::global().cons(Value::symbol(ea.predicate), atom));
     } else {
       state_.remove(ea.predicate, effect_args_.data() + ea.args, ea.nargs);
     }
@@ -325,9 +301,9 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
     }
     state_.insert(ea.predicate, effect_args_.data() + ea.args, ea.nargs);
   }
-  for (const auto& [atom, count] : protections_) {
-    if (!prover_.holds(atom)) {
-      if (why != nullptr) *why = "violates the protected condition " + lisp::print(atom);
+  for (const Protections::Entry& p : protections_.entries()) {
+    if (!prover_.holds(p.atom)) {
+      if (why != nullptr) *why = "violates the protected condition " + lisp::print(p.atom);
       return out;
     }
   }
@@ -338,15 +314,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
         Value::symbol(ea.predicate),
         lisp::list_from(std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
     if (!prover_.holds(atom)) throw Error("Adding a protection " + lisp::brief(atom) + " that is violated in state", op.loc);
-    bool found = false;
-    for (auto& p : protections_) {
-      if (lisp::equal(p.first, atom)) {
-        ++p.second;
-        found = true;
-        break;
-      }
-    }
-    if (!found) protections_.insert(protections_.begin(), {atom, 1});
+    protections_.add(atom);
   }
   out.ok = true;
   return out;
@@ -484,10 +452,11 @@ SymbolId Search::fresh_task_variable(SymbolId var) {
   return pool.symbols[pool.used++];
 }
 
-uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter) {
-  const TaskTemplate& t = d_.task_templates[templ];
+TaskNodeId Search::instantiate(TemplateId templ, FrameBase frame, TemplateId immediate, TaskId parent) {
+  const TaskTemplate& t = d_.task_templates[templ.value];
+  const uint32_t base = frame.value;
   if (t.kind == TaskTemplate::Task) {
-    TaskInst inst{t.name, static_cast<uint32_t>(net_.args.size()), t.args.count, t.immediate || templ == marked,
+    TaskInst inst{t.name, static_cast<uint32_t>(net_.args.size()), t.args.count, t.immediate || templ == immediate,
                   parent, t.loc};
     for (uint32_t i = 0; i < t.args.count; ++i) {
       const Term& term = d_.terms[t.args.first + i];
@@ -501,24 +470,22 @@ uint32_t Search::instantiate(uint32_t templ, uint32_t base, uint32_t marked, uin
         SymbolId s = fresh_task_variable(term.value.as_symbol());
         b_.name_cell(s, cell);
         v = Value::symbol(s);
-        ++counter;
       } else {
         v = prover_.terms().materialize(term, base);
       }
       net_.args.push_back(v);
     }
-    return net_.task_node(net_.add_task(inst));
+    return TaskNodeId(net_.task_node(net_.add_task(inst)));
   }
   // The children's nodes on a stack shared by the nested calls (each pops what it pushed).
   const size_t at = kid_stack_.size();
   for (uint32_t c : t.children) {
-    uint32_t kid = instantiate(c, base, marked, parent, counter);
-    kid_stack_.push_back(kid);
+    kid_stack_.push_back(instantiate(TemplateId(c), frame, immediate, parent).value);
   }
   uint32_t node = net_.container(t.kind == TaskTemplate::Ordered ? TaskNode::Ordered : TaskNode::Unordered,
                                  kid_stack_.data() + at, static_cast<uint32_t>(kid_stack_.size() - at));
   truncate(kid_stack_, at);
-  return node;
+  return TaskNodeId(node);
 }
 
 bool Search::seek_compound(const Node& n, uint32_t task_node) {
@@ -534,8 +501,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
                               inst.nargs, m.arity),
                   inst.loc.known() ? inst.loc : m.loc);
     }
-    size_t bmark = b_.mark();
-    uint32_t btop = b_.top();
+    const Checkpoint before_method = checkpoint();
     uint32_t frame = b_.push_frame(m.nslots);
     bool unified = true;
     for (uint32_t i = 0; i < m.head.count && unified; ++i) {
@@ -560,7 +526,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         // above these and pop what they push).
         const size_t seen_at = seen_.size(), keys_at = seen_keys_.size();
         for (uint32_t ai = 0; ai < answers.size(); ++ai) {
-          size_t amark = b_.mark();
+          const Checkpoint before_answer = checkpoint();
           prover_.apply_frame(answers[ai], frame, m.nslots);
           const auto base_at = static_cast<uint32_t>(seen_keys_.size());
           size_t base_hash = 0;
@@ -583,20 +549,15 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
               if (dup) continue;
               seen_.push_back({h, base_at, base_n, v});
             }
-            TaskNetwork::Mark nmark = net_.mark();
-            size_t nevents = events_.size();
-            size_t vmark = b_.mark();
-            uint32_t counter = 0;
-            uint32_t reduction = instantiate(br.tasks, frame, v, task, counter);
+            const Checkpoint before_variant = checkpoint();
+            uint32_t reduction = instantiate(TemplateId(br.tasks), FrameBase(frame), TemplateId(v), TaskId(task)).value;
             if (options_.record_tree) events_.push_back({task, br.label, -1});
             Node child{};
             child.root = net_.replace(n.root, task_node, reduction, n.agenda, child.agenda);
             child.depth = n.depth + 1;
             child.cost = n.cost;
             bool r = seek(child);
-            b_.undo_to(vmark);
-            net_.release(nmark);
-            truncate(events_, nevents);
+            rollback(before_variant);
             if (r) {
               variants_.resize(vat);
               seen_.resize(seen_at);
@@ -604,7 +565,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
               return true;
             }
           }
-          b_.undo_to(amark);
+          rollback(before_answer);
         }
         variants_.resize(vat);
         seen_.resize(seen_at);
@@ -612,8 +573,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         break;
       }
     }
-    b_.undo_to(bmark);
-    b_.pop_to(btop);
+    rollback(before_method);
   }
   if (guide_ != nullptr && !reduced) guide_no_method(task);
   return false;
@@ -624,34 +584,34 @@ bool Search::plan_found(const Node& n) {
   using W = PlanOptions::Which;
   Value cost = n.cost;
   bool ok_cost = acceptable(cost);
-  if (options_.optimize_cost && ok_cost && options_.which == W::First && have_optimal_ &&
-      lisp::eql(optimal_cost_, cost)) {
+  if (options_.optimize_cost && ok_cost && options_.which == W::First && run_.have_optimal &&
+      lisp::eql(run_.optimal_cost, cost)) {
     return false;
   }
   if (options_.optimize_cost && ok_cost) {
-    Value args[2] = {cost, optimal_cost_};
-    if (!have_optimal_ || !ev_.funcall(lisp::sym("<"), args, {}).is_nil()) {
-      optimal_cost_ = cost;
-      have_optimal_ = true;
+    Value args[2] = {cost, run_.optimal_cost};
+    if (!run_.have_optimal || !ev_.funcall(lisp::sym("<"), args, {}).is_nil()) {
+      run_.optimal_cost = cost;
+      run_.have_optimal = true;
     }
     if (options_.which == W::First || options_.which == W::Shallowest) {
-      result_.plans.clear();
+      run_.result.plans.clear();
     } else {
-      std::erase_if(result_.plans, [&](const FoundPlan& p) { return !acceptable(p.total_cost); });
+      std::erase_if(run_.result.plans, [&](const FoundPlan& p) { return !acceptable(p.total_cost); });
     }
   }
   if (options_.which == W::AllShallowest || (options_.which == W::Shallowest && options_.optimize_cost)) {
-    if (!(has_cutoff_ && depth_cutoff_ == n.depth)) {
-      result_.plans.clear();
-      has_cutoff_ = true;
-      depth_cutoff_ = n.depth;
+    if (!(run_.has_cutoff && run_.depth_cutoff == n.depth)) {
+      run_.result.plans.clear();
+      run_.has_cutoff = true;
+      run_.depth_cutoff = n.depth;
     }
   } else if (options_.which == W::IdAll) {
-    if (static_cast<int64_t>(n.depth) <= old_depth_) return false;
+    if (static_cast<int64_t>(n.depth) <= run_.old_depth) return false;
   } else if (options_.which == W::Shallowest) {
-    has_cutoff_ = true;
-    depth_cutoff_ = n.depth == 0 ? 0 : n.depth - 1;
-    result_.plans.clear();
+    run_.has_cutoff = true;
+    run_.depth_cutoff = n.depth == 0 ? 0 : n.depth - 1;
+    run_.result.plans.clear();
   }
   if (ok_cost) {
     FoundPlan plan;
@@ -660,9 +620,9 @@ bool Search::plan_found(const Node& n) {
     std::vector<int> step_index(options_.record_tree ? steps_.size() : 0, -1);
     plan.steps.reserve(steps_.size());
     // A toy plan needs a few hundred bytes; a first block of 1 KiB is one small malloc.
-    if (!arena_) arena_ = std::make_shared<lisp::Heap>(1024);
-    lisp::Heap& heap = *arena_;
-    plan.arena = arena_;
+    if (!run_.arena) run_.arena = std::make_shared<lisp::Heap>(1024);
+    lisp::Heap& heap = *run_.arena;
+    plan.arena = run_.arena;
     for (size_t i = 0; i < steps_.size(); ++i) {
       const Step& s = steps_[i];
       if (s.name == inop_) continue;
@@ -684,13 +644,13 @@ bool Search::plan_found(const Node& n) {
         node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
         plan.tree.nodes.push_back(node);
         node_of[e.task] = id;
-        uint32_t parent = net_.tasks[e.task].parent;
-        auto p = node_of.find(parent);
-        if (parent == ~0u || p == node_of.end()) plan.tree.roots.push_back(id);
+        const TaskId parent = net_.tasks[e.task].parent;
+        auto p = node_of.find(parent.value);
+        if (parent.is_none() || p == node_of.end()) plan.tree.roots.push_back(id);
         else plan.tree.nodes[p->second].children.push_back(id);
       }
     }
-    result_.plans.push_back(std::move(plan));
+    run_.result.plans.push_back(std::move(plan));
   }
   return done();
 }
@@ -756,7 +716,7 @@ ReplayResult Search::replay(const std::vector<Value>& actions, std::vector<StepT
                                op.head.count, args.size());
       break;
     }
-    TaskInst inst{name, static_cast<uint32_t>(net_.args.size()), static_cast<uint32_t>(args.size()), false, ~0u, {}};
+    TaskInst inst{name, static_cast<uint32_t>(net_.args.size()), static_cast<uint32_t>(args.size()), false, TaskId{}, {}};
     net_.args.insert(net_.args.end(), args.begin(), args.end());
     uint32_t task = net_.add_task(inst);
     std::string why;

@@ -10,7 +10,9 @@
 #include "shop/engine/compiled.hpp"
 #include "shop/engine/compiler.hpp"
 #include "shop/engine/evaluator.hpp"
+#include "shop/engine/ids.hpp"
 #include "shop/engine/planner.hpp"
+#include "shop/engine/protections.hpp"
 #include "shop/engine/prover.hpp"
 #include "shop/engine/state.hpp"
 #include "shop/engine/task_network.hpp"
@@ -59,6 +61,23 @@ class Search : public StateView {
     Value cost;
   };
 
+  // Everything a search step changes that backtracking restores, taken and rolled back as
+  // a unit: the binding trail and frame stack, the state's trail, the task network, the
+  // protections, the plan so far (steps, their arguments, tree events) and, while a plan is
+  // verified, how many of its actions the path reproduced. The empty checkpoint is the
+  // state after construction.
+  struct Checkpoint {
+    size_t bindings = 0;
+    uint32_t frames = 0;
+    size_t state = 0;
+    TaskNetwork::Mark net{};
+    size_t protections = 0;
+    size_t steps = 0, step_args = 0, events = 0;
+    uint32_t matched = 0;
+  };
+  [[nodiscard]] Checkpoint checkpoint() const;
+  void rollback(const Checkpoint& c);
+
   bool seek(const Node& n);
   bool seek_task(const Node& n, uint32_t task_node);
   bool seek_primitive(const Node& n, uint32_t task_node);
@@ -68,7 +87,10 @@ class Search : public StateView {
 
   Applied apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why);
   void compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order, std::vector<uint32_t>& out);
-  uint32_t instantiate(uint32_t templ, uint32_t base, uint32_t marked, uint32_t parent, uint32_t& counter);
+  // The tasks of template `templ` as network nodes, their arguments read in the frame at
+  // `base`; the task of template `immediate` (if any) is forced immediate, and `parent` is the
+  // task whose reduction they are.
+  TaskNodeId instantiate(TemplateId templ, FrameBase base, TemplateId immediate, TaskId parent);
   void reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key);
   Value task_value(uint32_t task, lisp::Heap& heap = lisp::Heap::global()) const;
   Value add_cost(Value a, Value b);
@@ -86,7 +108,7 @@ class Search : public StateView {
   std::vector<Step> steps_;
   std::vector<Value> step_args_;
   std::vector<TreeEvent> events_;
-  std::vector<std::pair<Value, int>> protections_;
+  Protections protections_;
   // Effect atoms of the current operator: (kind, predicate, args...) in effect_args_.
   struct EffectAtom {
     bool protection;
@@ -159,13 +181,17 @@ class Search : public StateView {
   // The first goal of an operator's precondition that fails, with the bindings so far.
   std::string failed_precondition(const CompiledOperator& op, uint32_t frame);
 
-  PlanResult result_;
-  std::shared_ptr<lisp::Heap> arena_;  // the found plans' conses (see FoundPlan::arena)
-  bool has_cutoff_ = false;
-  uint32_t depth_cutoff_ = 0;
-  int64_t old_depth_ = -1;
-  bool have_optimal_ = false;
-  Value optimal_cost_;
+  // What one plan() call accumulates besides the checkpointed search state.
+  struct PlanRun {
+    PlanResult result;
+    std::shared_ptr<lisp::Heap> arena;  // the found plans' conses (see FoundPlan::arena)
+    bool has_cutoff = false;
+    uint32_t depth_cutoff = 0;
+    int64_t old_depth = -1;
+    bool have_optimal = false;
+    Value optimal_cost = lisp::NIL;
+  };
+  PlanRun run_;
   SymbolId inop_;
 };
 

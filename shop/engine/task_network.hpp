@@ -15,6 +15,7 @@
 
 #include "lisp/value.hpp"
 #include "shop/engine/bindings.hpp"
+#include "shop/engine/ids.hpp"
 #include "support/source.hpp"
 
 namespace sc::shop::engine {
@@ -27,7 +28,7 @@ struct TaskInst {
   uint32_t args;   // into TaskNetwork::args
   uint32_t nargs;
   bool immediate;
-  uint32_t parent;  // task instance whose reduction created this one (~0u: problem task)
+  TaskId parent;    // task instance whose reduction created this one (none: problem task)
   SourceLoc loc;    // where the task was written (method branch or problem)
 };
 
