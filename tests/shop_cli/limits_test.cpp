@@ -141,6 +141,13 @@ class DeepSatellite : public testing::Test {
 };
 
 TEST_F(DeepSatellite, MemoryGrowsLinearlyWithTheDepth) {
+#if defined(__SANITIZE_ADDRESS__)
+  // Under ASan the resident size holds shadow memory and the quarantine, so the ratio says
+  // nothing; and 40000 nodes outgrow the main stack into the search's fresh 1 GiB stack,
+  // where GCC 12's ASan reports a false stack-buffer-overflow when the node-limit exception
+  // leaves it (it warns "False positive error reports may follow", sanitizers issue 189).
+  GTEST_SKIP() << "resident-size ratio is measured without AddressSanitizer";
+#endif
   const Measured start = shop({"--node-limit", "1"});
   const Measured shallow = shop({"--node-limit", "10000"});
   const Measured deep = shop({"--node-limit", "40000"});
