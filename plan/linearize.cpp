@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <random>
-#include <set>
 #include <utility>
 
 #include "support/diagnostic.hpp"
@@ -26,66 +25,59 @@ std::vector<std::vector<int>> predecessors(const Plan& plan) {
   return before;
 }
 
-}  // namespace
-
-std::vector<int> earliest_start_order(const Plan& plan) {
-  // Kahn's algorithm taking the ready action that starts first: equal earliest starts are
-  // common (actions of no duration, a change and its reader meeting at one point), and
-  // sorting by start alone could put the reader before the change it waits for.
+// Kahn's algorithm: `choose(ready)` picks the index of the next action among those whose
+// predecessors are all placed; the pick is swapped to the back and removed, so the order of
+// `ready` (and with it every seeded draw) is the same on every run.
+template <typename Choose>
+std::vector<int> consistent_order(const Plan& plan, const std::vector<std::vector<int>>& before, Choose choose) {
   const size_t n = plan.actions.size();
-  const auto before = predecessors(plan);
   std::vector<std::vector<int>> after(n);
   std::vector<size_t> waiting(n);
   for (size_t b = 0; b < n; ++b) {
     waiting[b] = before[b].size();
     for (int a : before[b]) after[static_cast<size_t>(a)].push_back(static_cast<int>(b));
   }
-  auto key = [&](int a) {
-    const auto& t = plan.actions[static_cast<size_t>(a)].time;
-    return std::pair{t ? t->earliest_start : 0, a};
-  };
-  std::set<std::pair<int64_t, int>> ready;
+  std::vector<int> ready;
   for (size_t b = 0; b < n; ++b)
-    if (waiting[b] == 0) ready.insert(key(static_cast<int>(b)));
+    if (waiting[b] == 0) ready.push_back(static_cast<int>(b));
   std::vector<int> order;
   while (!ready.empty()) {
-    const int a = ready.begin()->second;
-    ready.erase(ready.begin());
+    std::swap(ready[choose(ready)], ready.back());
+    const int a = ready.back();
+    ready.pop_back();
     order.push_back(a);
     for (int b : after[static_cast<size_t>(a)])
-      if (--waiting[static_cast<size_t>(b)] == 0) ready.insert(key(b));
+      if (--waiting[static_cast<size_t>(b)] == 0) ready.push_back(b);
   }
   if (order.size() != n) throw Error("the plan's precedences and time windows order its actions in a cycle");
   return order;
 }
 
+}  // namespace
+
+std::vector<int> earliest_start_order(const Plan& plan) {
+  // The ready action that starts first: equal earliest starts are common (actions of no
+  // duration, a change and its reader meeting at one point), and sorting by start alone
+  // could put the reader before the change it waits for.
+  auto key = [&](int a) {
+    const auto& t = plan.actions[static_cast<size_t>(a)].time;
+    return std::pair{t ? t->earliest_start : 0, a};
+  };
+  return consistent_order(plan, predecessors(plan), [&](const std::vector<int>& ready) {
+    return static_cast<size_t>(std::min_element(ready.begin(), ready.end(), [&](int x, int y) { return key(x) < key(y); }) -
+                               ready.begin());
+  });
+}
+
 std::vector<std::vector<int>> random_linearisations(const Plan& plan, size_t count, uint64_t seed) {
-  const size_t n = plan.actions.size();
   const auto before = predecessors(plan);
-  std::vector<std::vector<int>> after(n);
-  for (size_t b = 0; b < n; ++b)
-    for (int a : before[b]) after[static_cast<size_t>(a)].push_back(static_cast<int>(b));
   std::mt19937_64 rng(seed);  // fully specified by the standard: the same orders everywhere
   std::vector<std::vector<int>> orders;
   for (size_t k = 0; k < count; ++k) {
-    std::vector<size_t> waiting(n);
-    for (size_t b = 0; b < n; ++b) waiting[b] = before[b].size();
-    std::vector<int> ready;
-    for (size_t b = 0; b < n; ++b)
-      if (waiting[b] == 0) ready.push_back(static_cast<int>(b));
-    std::vector<int> order;
-    while (!ready.empty()) {
-      // The modulo of a 64-bit draw: not exactly uniform, but portable (the distributions are not).
-      const size_t pick = static_cast<size_t>(rng() % ready.size());
-      std::swap(ready[pick], ready.back());
-      const int a = ready.back();
-      ready.pop_back();
-      order.push_back(a);
-      for (int b : after[static_cast<size_t>(a)])
-        if (--waiting[static_cast<size_t>(b)] == 0) ready.push_back(b);
-    }
-    if (order.size() != n) throw Error("the plan's precedences and time windows order its actions in a cycle");
-    orders.push_back(std::move(order));
+    // The modulo of a 64-bit draw: not exactly uniform, but portable (the distributions are not).
+    orders.push_back(consistent_order(plan, before, [&](const std::vector<int>& ready) {
+      return static_cast<size_t>(rng() % ready.size());
+    }));
   }
   return orders;
 }

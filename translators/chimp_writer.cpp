@@ -55,17 +55,19 @@ size_t head_position(const Pattern& head, const std::string& var) {
   return 0;
 }
 
+// The constants a term of the clause can be: itself, a variable's Values, nullopt = any.
+std::optional<std::set<std::string>> term_values(const Clause& clause, const Arg& x) {
+  if (!x.variable) return std::set<std::string>{x.text};
+  auto it = clause.values.find(x.text);
+  if (it == clause.values.end()) return std::nullopt;
+  return it->second;
+}
+
 // Whether two patterns of one clause can name the same fluent under some binding.
 bool may_unify(const Clause& clause, const Pattern& a, const Pattern& b) {
   if (a.predicate != b.predicate || a.args.size() != b.args.size()) return false;
-  auto allowed = [&](const Arg& x) -> std::optional<std::set<std::string>> {
-    if (!x.variable) return std::set<std::string>{x.text};
-    auto it = clause.values.find(x.text);
-    if (it == clause.values.end()) return std::nullopt;
-    return it->second;
-  };
   for (size_t i = 0; i < a.args.size(); ++i) {
-    auto x = allowed(a.args[i]), y = allowed(b.args[i]);
+    auto x = term_values(clause, a.args[i]), y = term_values(clause, b.args[i]);
     if (!x || !y) continue;
     if (std::none_of(x->begin(), x->end(), [&](const std::string& v) { return y->count(v) > 0; })) return false;
   }
@@ -85,13 +87,8 @@ bool ChimpWriter::same_state(const Clause& clause, const Pattern& a, const Patte
     const Arg& x = a.args[position - 1];
     if (x.variable != b.args[position - 1].variable || x.text != b.args[position - 1].text) continue;
     // Both read one key that the state variable covers whatever its value.
-    std::set<std::string> key{x.text};
-    if (x.variable) {
-      auto allowed = clause.values.find(x.text);
-      if (allowed == clause.values.end()) continue;
-      key = allowed->second;
-    }
-    if (std::includes(values.begin(), values.end(), key.begin(), key.end())) return true;
+    auto key = term_values(clause, x);
+    if (key && std::includes(values.begin(), values.end(), key->begin(), key->end())) return true;
   }
   return false;
 }
@@ -208,12 +205,9 @@ std::vector<std::string> ChimpWriter::change_usages(const SchemaDraft& s, const 
       bool may_match = true;
       for (const auto& [pos, val] : w.filters) {
         const Arg& a = c->args[pos - 1];
-        if (!a.variable) {
-          may_match &= a.text == val;
-          continue;
-        }
-        auto allowed = s.clause.values.find(a.text);
-        if (allowed != s.clause.values.end() && !allowed->second.count(val)) may_match = false;
+        auto allowed = term_values(s.clause, a);
+        if (allowed && !allowed->count(val)) may_match = false;
+        if (!a.variable) continue;
         if (size_t hp = head_position(s.head, a.text)) {
           auto [it, added] = head_filters.try_emplace(hp, val);
           may_match &= added || it->second == val;
