@@ -102,6 +102,10 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
   }
 }
 
+// A forall effect is split per solution of its static generators up to this many
+// instances; beyond, it stays one forall (and is reported as such).
+constexpr size_t kMaxForallInstances = 16;
+
 // One CHIMP operator of a SHOP operator: a precondition alternative with its effects.
 struct Variant {
   Clause clause;
@@ -217,9 +221,10 @@ class Translator {
     // Each forall over fluents doubles the variants: it applies or it does not.
     std::vector<Variant> variants;
     for (Clause& c : clauses) variants.push_back({std::move(c), deletes, adds});
-    for (const auto& [key, group] : foralls) {
-      const ForallEffect& del = group.first;
-      const ForallEffect& add = group.second;
+    std::vector<std::pair<ForallEffect, ForallEffect>> instances;
+    for (const auto& [key, group] : foralls)
+      for (auto& instance : generator_instances(group.first, group.second, bound)) instances.push_back(std::move(instance));
+    for (const auto& [del, add] : instances) {
       SourceLoc loc = del.loc.known() ? del.loc : add.loc;
       if (expand_static_forall(del, add, bound, loc, variants)) continue;
       std::vector<Variant> next;
@@ -257,6 +262,7 @@ class Translator {
     std::set<std::string> fresh_shop = analysis_.name_variables(op.precondition);
     bool counted = false;
     for (Variant& v : variants) {
+      if (never_met(v.clause)) continue;
       SchemaDraft d;
       d.is_operator = true;
       d.loc = op.loc;
@@ -385,6 +391,89 @@ class Translator {
         }
         extend_head_by_exclusions(d);
       }
+  }
+
+  // A forall whose condition joins static facts over some of its variables with fluents
+  // (for every arm, the arm's posture record) is one forall per solution of the static
+  // facts, over the remaining variables renamed apart (SHOP binds them per solution): each
+  // instance then applies or not on its own, where the unsplit forall could only change
+  // one matching fluent.
+  std::vector<std::pair<ForallEffect, ForallEffect>> generator_instances(const ForallEffect& del,
+                                                                         const ForallEffect& add,
+                                                                         const std::set<std::string>& bound) {
+    std::vector<std::pair<ForallEffect, ForallEffect>> unsplit{{del, add}};
+    Value cond = del.condition;
+    if (!cond.is_cons() || !lisp::car(cond).is_cons()) return unsplit;
+    std::vector<Value> generators, rest;
+    for (Value g : ListRange(cond)) {
+      bool generator = g.is_cons() && lisp::car(g).is_symbol() && analysis_.axioms_named(predicate_text(g)).empty() &&
+                       !analysis_.may_change(g) && !analysis_.facts_matching(g).empty();
+      (generator ? generators : rest).push_back(g);
+    }
+    if (generators.empty() || rest.empty()) return unsplit;
+    // The generators' joint solutions over the initial facts (they never change).
+    std::vector<std::map<std::string, std::string>> solutions{{}};
+    for (Value g : generators) {
+      std::vector<std::map<std::string, std::string>> next;
+      for (const auto& sol : solutions)
+        for (const GroundAtom* fact : analysis_.facts_matching(substitute(g, sol))) {
+          auto extended = sol;
+          bool consistent = true;
+          size_t q = 0;
+          for (Value x : ListRange(lisp::cdr(g))) {
+            if (is_variable(x) && !bound.count(term_text(x))) {
+              auto [it, added] = extended.emplace(term_text(x), fact->args[q]);
+              consistent &= added || it->second == fact->args[q];
+            }
+            ++q;
+          }
+          if (consistent && std::find(next.begin(), next.end(), extended) == next.end()) next.push_back(std::move(extended));
+        }
+      solutions = std::move(next);
+      if (solutions.size() > kMaxForallInstances) return unsplit;
+    }
+    if (solutions.empty()) return unsplit;
+    std::set<std::string> variables;
+    collect_variables(cond, variables);
+    for (Value a : del.atoms) collect_variables(a, variables);
+    for (Value a : add.atoms) collect_variables(a, variables);
+    std::vector<std::pair<ForallEffect, ForallEffect>> out;
+    for (size_t k = 0; k < solutions.size(); ++k) {
+      std::map<std::string, std::string> rename = solutions[k];
+      for (const std::string& v : variables)
+        if (!bound.count(v) && !rename.count(v)) rename[v] = fmt::format("{}_{}", v, k + 1);
+      auto instance = [&](const ForallEffect& f) {
+        ForallEffect g{substitute(lisp::list_from(rest), rename), {}, f.loc};
+        for (Value a : f.atoms) g.atoms.push_back(substitute(a, rename));
+        return g;
+      };
+      out.emplace_back(instance(del), instance(add));
+    }
+    return out;
+  }
+
+  // An alternative that excludes a state variable's fluent for a key that holds one at
+  // every moment, whatever its value, can never apply: it is left out (exactly).
+  [[nodiscard]] bool never_met(const Clause& c) const {
+    for (const Exclusion& e : c.exclusions) {
+      if (!e.when.empty()) continue;
+      for (const auto& sv : analysis_.state_variables()) {
+        if (analysis_.kinds()[sv.kind].name != e.pattern.predicate || sv.position > e.pattern.args.size()) continue;
+        const Arg& key = e.pattern.args[sv.position - 1];
+        if (key.variable || !sv.always_present.count(key.text)) continue;
+        bool values_free = true;
+        for (size_t q = 0; q < e.pattern.args.size(); ++q)
+          if (q + 1 != sv.position) values_free &= e.pattern.args[q].variable && e.free.count(e.pattern.args[q].text) != 0;
+        if (values_free) return true;
+      }
+    }
+    return false;
+  }
+
+  static void collect_variables(Value form, std::set<std::string>& out) {
+    if (is_variable(form)) out.insert(term_text(form));
+    if (!form.is_cons()) return;
+    for (Value x : ListRange(form)) collect_variables(x, out);
   }
 
   // A forall whose condition only reads static facts over its own variables is expanded:
@@ -525,7 +614,8 @@ class Translator {
       if (k > 0) report_.exact(Construct::IfThenElse, loc);
       earlier.push_back(br.precondition);
       FlatTasks tasks = flatten(read_task_list(br.task_list, loc));
-      for (Clause& c : clauses) method_draft(m, br, loc, std::move(c), tasks);
+      for (Clause& c : clauses)
+        if (!never_met(c)) method_draft(m, br, loc, std::move(c), tasks);
     }
   }
 

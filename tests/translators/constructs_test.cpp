@@ -315,3 +315,44 @@ TEST(TranslateConstructs, ProtectionsKeepSHOP2sMeaning) {
     }
   }
 }
+
+// A forall effect over every arm's posture record (a static generator joined with a state
+// variable): each arm's record is replaced, not just one of them, and the alternative "an
+// arm has no posture" is left out because every arm has one at every moment.
+const char* kForallRecords = R"(
+(defdomain carry (
+  (:- (new_name ?n ?a ?b) ((assign ?n (intern (format nil "~A~A" '?a '?b)))))
+  (:- (posture ?arm ?class) ((HasPosture ?arm ?p) (Instance ?class ?p)))
+  (:operator (!set ?arm ?class)
+    ((Arm ?arm) (eval (member '?class '(Tucked Carry Side)))
+     (HasPosture ?arm ?old) (Instance ?oc ?old) (new_name ?new ?class ?arm))
+    ((HasPosture ?arm ?old) (Instance ?oc ?old))
+    ((HasPosture ?arm ?new) (Instance ?class ?new)))
+  (:operator (!all-to-carry)
+    ()
+    ((forall (?arm ?old ?oc) ((Arm ?arm) (HasPosture ?arm ?old) (Instance ?oc ?old))
+             ((HasPosture ?arm ?old) (Instance ?oc ?old))))
+    ((forall (?arm ?new) ((Arm ?arm) (new_name ?new Carry ?arm))
+             ((HasPosture ?arm ?new) (Instance Carry ?new)))))
+  (:operator (!drive) ((posture left Carry) (posture right Carry)) () ((Driven)))))
+(defproblem mixed carry
+  ((Arm left) (Arm right) (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Side pr))
+  (:ordered (!all-to-carry) (!drive)))
+)";
+
+TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "carry", kForallRecords);
+  const auto& ddl = t.result.domain_text;
+  size_t at = ddl.find("(Head !ALL-TO-CARRY())");
+  ASSERT_NE(at, std::string::npos) << ddl;
+  EXPECT_EQ(count(ddl, "(Head !ALL-TO-CARRY())"), 1u) << ddl;  // no "an arm has no posture" variant
+  std::string op = ddl.substr(at, ddl.find("\n)", at) - at);
+  EXPECT_EQ(count(op, "(Del p"), 2u) << op;
+  EXPECT_EQ(count(op, "(Add e"), 2u) << op;
+  for (const std::string& w : t.result.warnings) EXPECT_EQ(w.find("forall"), std::string::npos) << w;
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value()) << ddl;
+  ASSERT_EQ(plan->actions.size(), 2u);
+  EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+}
