@@ -15,31 +15,9 @@ using lisp::Value;
 
 namespace {
 
-constexpr size_t kMaxAlternatives = 256;
-
 std::string var_name(Value v) { return term_text(v); }
 
 std::vector<Value> args_of(Value atom) { return lisp::to_vector(lisp::cdr(atom)); }
-
-// A copy of `form` with variables renamed by `names` (others kept).
-Value rename(Value form, const std::map<std::string, Value>& names) {
-  if (is_variable(form)) {
-    auto it = names.find(lisp::symbol_name(form));
-    return it == names.end() ? form : it->second;
-  }
-  if (!form.is_cons()) return form;
-  std::vector<Value> items;
-  for (Value x : ListRange(form)) items.push_back(rename(x, names));
-  return lisp::list_from(items);
-}
-
-void collect_variables(Value form, std::vector<std::string>& out) {
-  if (is_variable(form)) {
-    if (std::find(out.begin(), out.end(), lisp::symbol_name(form)) == out.end()) out.push_back(lisp::symbol_name(form));
-  } else if (form.is_cons()) {
-    for (Value x : ListRange(form)) collect_variables(x, out);
-  }
-}
 
 // (member '?x '(a b c)) as variable and constants.
 bool read_member(Value expr, Value& var, std::set<std::string>& set) {
@@ -132,10 +110,7 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten(Value goal, Sour
   Value rest = lisp::cdr(goal);
   if (name == "AND") return all_of(rest);
   if (name == "EXISTS" && lisp::length(rest) == 2) return flatten(lisp::car(lisp::cdr(rest)), loc);
-  if (name == ":FIRST") {
-    report_.approximated(Construct::LispCall, loc, ":first keeps only SHOP's first binding; CHIMP may choose any");
-    return all_of(rest);
-  }
+  if (name == ":FIRST") return flatten_first(rest, loc);
   if (name == ":SORT-BY") {  // (:sort-by key [pred] goals): the order of bindings only
     Value r = lisp::cdr(rest);
     if (lisp::length(r) == 2) r = lisp::cdr(r);
@@ -229,17 +204,18 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_axiom(Value call
     for (const std::string& v : vars) names[v] = lisp::sym(fresh("AX" + v.substr(1)));
     Conj unify;
     for (size_t i = 0; i < head_args.size(); ++i)
-      unify.push_back(Literal{Literal::Kind::Equal, rename(head_args[i], names), call_args[i], {}, loc});
+      unify.push_back(Literal{Literal::Kind::Equal, rename_variables(head_args[i], names), call_args[i], {}, loc});
     std::vector<Value> earlier;  // SHOP's cut: branch k only when branches < k fail
     for (const shop::Branch& b : ax->branches) {
       Conj prefix = unify;
       for (Value e : earlier) prefix.push_back(Literal{Literal::Kind::Not, e, lisp::NIL, {}, loc, true});
-      for (Conj& c : flatten(rename(b.precondition, names), b.loc.known() ? b.loc : loc)) {
+      for (Conj& c : flatten(rename_variables(b.precondition, names), b.loc.known() ? b.loc : loc)) {
+        for (Literal& l : c) l.in_axiom = true;
         Conj full = prefix;
         full.insert(full.end(), c.begin(), c.end());
         alts.push_back(std::move(full));
       }
-      earlier.push_back(rename(b.precondition, names));
+      earlier.push_back(rename_variables(b.precondition, names));
     }
   }
   axiom_stack_.pop_back();
@@ -276,7 +252,10 @@ bool unify(std::map<std::string, Arg>& binding, const Arg& a, const Arg& b) {
 
 std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, const std::set<std::string>& bound) {
   std::vector<Clause> out;
-  for (const Conj& conj : flatten(condition, loc)) {
+  first_bound_ = &bound;
+  std::vector<Conj> conjs = flatten(condition, loc);
+  first_bound_ = nullptr;
+  for (const Conj& conj : conjs) {
     auto clauses = resolve(conj, bound, {}, nullptr);
     for (Clause& c : clauses) {
       if (out.size() >= kMaxAlternatives) {

@@ -27,6 +27,9 @@
 
 namespace sc::translators {
 
+// At most this many alternatives per condition; the rest are reported and left out.
+constexpr size_t kMaxAlternatives = 256;
+
 class ConditionCompiler {
  public:
   ConditionCompiler(const DomainAnalysis& analysis, TranslationReport& report) : analysis_(analysis), report_(report) {}
@@ -55,6 +58,8 @@ class ConditionCompiler {
     // Not: the negation of an earlier axiom branch (SHOP's cut). Under a negation of the
     // whole disjunction it is implied by the negation of that earlier branch's alternative.
     bool cut = false;
+    // Produced by unfolding an axiom (SHOP solves axiom bodies for all answers, in order).
+    bool in_axiom = false;
   };
   using Conj = std::vector<Literal>;
   // Variable -> term it was unified with (by text); constants are never keys.
@@ -62,6 +67,8 @@ class ConditionCompiler {
 
   std::vector<Conj> flatten(lisp::Value goal, SourceLoc loc);
   std::vector<Conj> flatten_axiom(lisp::Value call, SourceLoc loc);
+  // (:first goals...): one alternative per static choice in SHOP's order (first_binding.cpp).
+  std::vector<Conj> flatten_first(lisp::Value goals, SourceLoc loc);
   std::vector<Clause> resolve(const Conj& conj, const std::set<std::string>& bound, const Binding& outer,
                               const Clause* context);
   std::vector<Clause> negate(lisp::Value form, SourceLoc loc, const std::set<std::string>& bound,
@@ -94,6 +101,8 @@ class ConditionCompiler {
   std::vector<std::string> axiom_stack_;
   std::set<std::string> task_variables_;
   size_t fresh_counter_ = 0;
+  // The variables bound before the precondition compile() works on (nullptr elsewhere).
+  const std::set<std::string>* first_bound_ = nullptr;
 };
 
 // The conjunction of two disjunctions of clauses.

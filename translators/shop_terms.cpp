@@ -1,5 +1,6 @@
 #include "translators/shop_terms.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "lisp/printer.hpp"
@@ -31,5 +32,24 @@ std::string term_text(lisp::Value v) {
 }
 
 std::string predicate_text(lisp::Value atom) { return term_text(lisp::car(atom)); }
+
+lisp::Value rename_variables(lisp::Value form, const std::map<std::string, lisp::Value>& names) {
+  if (is_variable(form)) {
+    auto it = names.find(lisp::symbol_name(form));
+    return it == names.end() ? form : it->second;
+  }
+  if (!form.is_cons()) return form;
+  std::vector<lisp::Value> items;
+  for (lisp::Value x : lisp::ListRange(form)) items.push_back(rename_variables(x, names));
+  return lisp::list_from(items);
+}
+
+void collect_variables(lisp::Value form, std::vector<std::string>& out) {
+  if (is_variable(form)) {
+    if (std::find(out.begin(), out.end(), lisp::symbol_name(form)) == out.end()) out.push_back(lisp::symbol_name(form));
+  } else if (form.is_cons()) {
+    for (lisp::Value x : lisp::ListRange(form)) collect_variables(x, out);
+  }
+}
 
 }  // namespace sc::translators

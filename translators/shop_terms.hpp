@@ -2,8 +2,10 @@
 // Small predicates and spellings over SHOP terms (Lisp values) that every translation
 // step uses: what is a variable, what a form's head is, and how a SHOP symbol is spelled
 // as a CHIMP name.
+#include <map>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "lisp/value.hpp"
 
@@ -21,5 +23,9 @@ std::string chimp_name(std::string_view text);
 std::string term_text(lisp::Value v);
 // The atom's head name as a CHIMP predicate name.
 std::string predicate_text(lisp::Value atom);
+// A copy of `form` with variables replaced by `names` (by symbol name; others kept).
+lisp::Value rename_variables(lisp::Value form, const std::map<std::string, lisp::Value>& names);
+// The variables of `form` by symbol name, each once, in order of first mention.
+void collect_variables(lisp::Value form, std::vector<std::string>& out);
 
 }  // namespace sc::translators

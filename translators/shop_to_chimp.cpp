@@ -433,15 +433,17 @@ class Translator {
       if (solutions.size() > kMaxForallInstances) return unsplit;
     }
     if (solutions.empty()) return unsplit;
-    std::set<std::string> variables;
+    std::vector<std::string> variables;
     collect_variables(cond, variables);
     for (Value a : del.atoms) collect_variables(a, variables);
     for (Value a : add.atoms) collect_variables(a, variables);
     std::vector<std::pair<ForallEffect, ForallEffect>> out;
     for (size_t k = 0; k < solutions.size(); ++k) {
       std::map<std::string, std::string> rename = solutions[k];
-      for (const std::string& v : variables)
+      for (const std::string& name : variables) {
+        std::string v = term_text(lisp::sym(name));  // the spelling `bound` and `substitute` use
         if (!bound.count(v) && !rename.count(v)) rename[v] = fmt::format("{}_{}", v, k + 1);
+      }
       auto instance = [&](const ForallEffect& f) {
         ForallEffect g{substitute(lisp::list_from(rest), rename), {}, f.loc};
         for (Value a : f.atoms) g.atoms.push_back(substitute(a, rename));
@@ -468,12 +470,6 @@ class Translator {
       }
     }
     return false;
-  }
-
-  static void collect_variables(Value form, std::set<std::string>& out) {
-    if (is_variable(form)) out.insert(term_text(form));
-    if (!form.is_cons()) return;
-    for (Value x : ListRange(form)) collect_variables(x, out);
   }
 
   // A forall whose condition only reads static facts over its own variables is expanded:

@@ -356,3 +356,37 @@ TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
   ASSERT_EQ(plan->actions.size(), 2u);
   EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
 }
+
+// :first takes SHOP's first solution: an atom under :first meets static facts last-listed
+// first, an atom inside an axiom first-listed first; a held hand is skipped either way.
+const char* kFirstHand = R"(
+(defdomain hands (
+  (:- (free ?a) ((Instance Arm ?a) (not (holding ?a ?o))))
+  (:operator (!grab ?a) () () ((holding ?a thing)))
+  (:method (direct) (:first (Instance Arm ?a) (not (holding ?a ?o))) ((!grab ?a)))
+  (:method (via-axiom) (:first (free ?a)) ((!grab ?a)))))
+(defproblem none-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r)) (:ordered (direct) (via-axiom)))
+(defproblem last-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding r x)) (:ordered (direct) (via-axiom)))
+(defproblem first-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x)) (:ordered (via-axiom) (direct)))
+(defproblem all-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x) (holding m x) (holding r x)) (:ordered (direct)))
+)";
+
+TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
+  for (const char* problem : {"NONE-HELD", "LAST-HELD", "FIRST-HELD", "ALL-HELD"}) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "hands", kFirstHand, problem);
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_EQ(shop.has_value(), chimp.has_value()) << t.result.domain_text;
+    if (!shop) continue;
+    std::vector<std::string> chimp_steps;
+    for (const auto& a : chimp->actions) {
+      std::string step = "(" + a.name;
+      for (const std::string& x : a.args) step += " " + x;
+      chimp_steps.push_back(step + ")");
+    }
+    EXPECT_EQ(chimp_steps, *shop) << t.result.domain_text;
+  }
+}

@@ -7,6 +7,7 @@
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
 #include "lisp/interpreter.hpp"
+#include "lisp/printer.hpp"
 #include "plan/linearize.hpp"
 #include "shop/engine/planner.hpp"
 #include "support/diagnostic.hpp"
@@ -92,6 +93,16 @@ std::optional<size_t> shop_plan_length(const Translated& t) {
   auto result = planner.plan(*t.problem, options);
   if (result.plans.empty()) return std::nullopt;
   return result.plans[0].steps.size();
+}
+
+std::optional<std::vector<std::string>> shop_first_plan(const Translated& t) {
+  lisp::Interpreter interpreter;
+  shop::Planner planner(t.domain(), interpreter);
+  auto result = planner.plan(*t.problem, shop::PlanOptions{});
+  if (result.plans.empty()) return std::nullopt;
+  std::vector<std::string> steps;
+  for (const auto& step : result.plans[0].steps) steps.push_back(lisp::print(step.action));
+  return steps;
 }
 
 size_t count(const std::string& text, const std::string& what) {

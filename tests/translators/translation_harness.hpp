@@ -40,6 +40,9 @@ std::string shop_replay_orders(const Translated& t, const plan::Plan& plan, size
 // SHOP's first plan's length; nullopt when SHOP has no plan.
 std::optional<size_t> shop_plan_length(const Translated& t);
 
+// SHOP's first plan, each step printed as SHOP prints it ("(!PICK A)"); nullopt without plan.
+std::optional<std::vector<std::string>> shop_first_plan(const Translated& t);
+
 size_t count(const std::string& text, const std::string& what);
 
 }  // namespace sc::testing
