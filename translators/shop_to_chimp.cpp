@@ -601,6 +601,16 @@ class Translator {
       }
       std::vector<std::string> task_vars;
       collect_task_variables(br.task_list, task_vars);
+      // A fresh name that subtasks receive is an object, not a record's identity: SHOP2
+      // makes a new one, CHIMP binds the variable to any object (it cannot make constants).
+      for (const std::string& name : analysis_.name_variables(br.precondition)) {
+        std::string v = term_text(lisp::sym(name));
+        if (std::find(task_vars.begin(), task_vars.end(), v) != task_vars.end())
+          report_.approximated(Construct::FreshName, loc,
+                               fmt::format("the fresh name {} is passed to subtasks: SHOP2 makes a new object, CHIMP "
+                                           "may bind it to any object (more permissive)",
+                                           v));
+      }
       compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
       std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
       compiler_.set_task_variables({});
