@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lisp/value.hpp"
+#include "shop/engine/overlay.hpp"
 #include "support/source.hpp"
 
 namespace sc::shop::engine {
@@ -206,6 +207,23 @@ struct CompiledDomain {
   BySymbol<std::vector<uint32_t>> methods_of;   // definition order
   BySymbol<std::vector<uint32_t>> axioms_of;    // definition order
   uint32_t true_seq = 0;  // the empty goal sequence
+};
+
+// The arrays that grow while a search runs: the problem's task templates with their terms and
+// Lisp forms, and the prover's temporary terms. Each search holds its own continuation of the
+// compiled domain's arrays (an Overlay), so that the domain is read-only after compilation and
+// one domain can be shared by any number of planners.
+struct SearchArrays {
+  explicit SearchArrays(const CompiledDomain& d) : terms(d.terms), task_templates(d.task_templates), forms(d.forms) {}
+  // Drops what the last problem added, keeping the capacity.
+  void restore() {
+    terms.clear_own();
+    task_templates.clear_own();
+    forms.clear_own();
+  }
+  Overlay<Term> terms;
+  Overlay<TaskTemplate> task_templates;
+  Overlay<FormInfo> forms;  // indexed by evaluator handle (handles only grow, so a problem's are past the domain's)
 };
 
 }  // namespace sc::shop::engine

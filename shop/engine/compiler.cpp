@@ -59,7 +59,10 @@ class Frame {
 
 class Compiler {
  public:
-  Compiler(CompiledDomain& d, Evaluator& ev) : d_(d), ev_(ev) {}
+  // `d` null: compiles only task lists (a problem's) into a search's own arrays. Otherwise
+  // `a` continues the (still empty) arrays of `d`, which take them over at the end.
+  Compiler(CompiledDomain* d, SearchArrays& a, Evaluator& ev)
+      : d_(d), terms_(a.terms), templates_(a.task_templates), forms_(a.forms), ev_(ev) {}
 
   Term term(Value v, Frame& f) {
     Term t;
@@ -79,8 +82,8 @@ class Compiler {
         t.dotted = true;
         items.push_back(term(cell, f));
       }
-      t.first = static_cast<uint32_t>(d_.terms.size());
-      d_.terms.insert(d_.terms.end(), items.begin(), items.end());
+      t.first = static_cast<uint32_t>(terms_.size());
+      terms_.append(items.begin(), items.end());
       return t;
     }
     t.value = v;
@@ -92,8 +95,8 @@ class Compiler {
     Value cell = list;
     for (; cell.is_cons(); cell = cdr(cell)) items.push_back(term(car(cell), f));
     if (!cell.is_nil()) throw Error("expected a proper list of terms, found " + lisp::brief(list), loc);
-    TermRange r{static_cast<uint32_t>(d_.terms.size()), static_cast<uint32_t>(items.size())};
-    d_.terms.insert(d_.terms.end(), items.begin(), items.end());
+    TermRange r{static_cast<uint32_t>(terms_.size()), static_cast<uint32_t>(items.size())};
+    terms_.append(items.begin(), items.end());
     return r;
   }
 
@@ -107,24 +110,23 @@ class Compiler {
       info.width = std::max(info.width, slot + 1);
       return static_cast<int>(slot);
     }, loc);
-    if (d_.forms.size() <= handle) d_.forms.resize(handle + 1);
-    d_.forms[handle] = std::move(info);
+    forms_.set(handle, std::move(info));
     return handle;
   }
 
   uint32_t new_seq(std::vector<uint32_t> goals) {
-    d_.seqs.push_back(GoalSeq{std::move(goals)});
-    return static_cast<uint32_t>(d_.seqs.size() - 1);
+    d_->seqs.push_back(GoalSeq{std::move(goals)});
+    return static_cast<uint32_t>(d_->seqs.size() - 1);
   }
   uint32_t new_goal(Goal g) {
-    d_.goals.push_back(std::move(g));
-    return static_cast<uint32_t>(d_.goals.size() - 1);
+    d_->goals.push_back(std::move(g));
+    return static_cast<uint32_t>(d_->goals.size() - 1);
   }
 
   // A "goals" argument of find-satisfiers / seek-satisfiers: a list of goals when its car is
   // a list, else one goal.
   uint32_t goals(Value gs, Frame& f, SourceLoc loc) {
-    if (gs.is_nil()) return d_.true_seq;
+    if (gs.is_nil()) return d_->true_seq;
     if (!gs.is_cons()) throw Error("expected a goal or a list of goals, found " + lisp::brief(gs), loc);
     // A leading variable is a goal that substitution will fill in (and ?g (all-true ?rest)).
     if (car(gs).is_list() || is_var(car(gs))) return list_of_goals(gs, f, loc);
@@ -154,7 +156,7 @@ class Compiler {
       uint32_t body = collecting(f, slots, [&] { return list_of_goals(e, f, loc); });
       return sub_query(body, e, f, loc, std::move(slots));
     }
-    if (e.is_nil()) return sub_query(d_.true_seq, e, f, loc);
+    if (e.is_nil()) return sub_query(d_->true_seq, e, f, loc);
     return goal(e, f, loc);
   }
 
@@ -179,7 +181,7 @@ class Compiler {
 
   uint32_t goal(Value g, Frame& f, SourceLoc outer) {
     SourceLoc loc = where(g, outer);
-    if (g.is_nil()) return sub_query(d_.true_seq, g, f, loc);
+    if (g.is_nil()) return sub_query(d_->true_seq, g, f, loc);
     if (is_var(g)) {
       Goal meta;
       meta.kind = GoalKind::Meta;
@@ -252,8 +254,8 @@ class Compiler {
         return new_seq({new_goal(std::move(disj))});
       });
       uint32_t id = sub_query(body, g, f, loc, std::move(slots));
-      d_.goals[id].imply = true;
-      d_.goals[id].imply_antecedent = imply_antecedent_;
+      d_->goals[id].imply = true;
+      d_->goals[id].imply_antecedent = imply_antecedent_;
       return id;
     }
     if (name == "FORALL" || name == "EXISTS") {
@@ -377,18 +379,18 @@ class Compiler {
       }
       t.kind = TaskTemplate::Task;
       t.name = name.as_symbol();
-      // Atomic arguments (the usual case) go straight to d_.terms; otherwise the argument
+      // Atomic arguments (the usual case) go straight to terms_; otherwise the argument
       // terms collect on a scratch stack first, as a compound argument's own elements go to
-      // d_.terms while it is compiled.
+      // terms_ while it is compiled.
       bool atomic = true;
       for (Value cell = cdr(body); cell.is_cons() && atomic; cell = cdr(cell)) atomic = !car(cell).is_cons();
       if (atomic) {
-        t.args.first = static_cast<uint32_t>(d_.terms.size());
+        t.args.first = static_cast<uint32_t>(terms_.size());
         for (Value cell = cdr(body); cell.is_cons(); cell = cdr(cell)) {
           Term a = term(car(cell), f);
-          d_.terms.push_back(a);
+          terms_.push_back(a);
         }
-        t.args.count = static_cast<uint32_t>(d_.terms.size()) - t.args.first;
+        t.args.count = static_cast<uint32_t>(terms_.size()) - t.args.first;
         return add_template(std::move(t));
       }
       const size_t at = arg_terms_.size();
@@ -405,8 +407,8 @@ class Compiler {
           arg_terms_.push_back(a);
         }
       }
-      t.args = TermRange{static_cast<uint32_t>(d_.terms.size()), n};
-      d_.terms.insert(d_.terms.end(), arg_terms_.begin() + static_cast<std::ptrdiff_t>(at), arg_terms_.end());
+      t.args = TermRange{static_cast<uint32_t>(terms_.size()), n};
+      terms_.append(arg_terms_.begin() + static_cast<std::ptrdiff_t>(at), arg_terms_.end());
       arg_terms_.resize(at);
       return add_template(std::move(t));
     }
@@ -418,8 +420,8 @@ class Compiler {
   }
 
   uint32_t add_template(TaskTemplate t) {
-    d_.task_templates.push_back(std::move(t));
-    return static_cast<uint32_t>(d_.task_templates.size() - 1);
+    templates_.push_back(std::move(t));
+    return static_cast<uint32_t>(templates_.size() - 1);
   }
 
   uint32_t effect(Value item, Frame& f, SourceLoc outer) {
@@ -430,8 +432,8 @@ class Compiler {
       e.kind = Effect::Splice;
       e.single_atom = true;
       e.list = term(item, f);
-      d_.effects.push_back(std::move(e));
-      return static_cast<uint32_t>(d_.effects.size() - 1);
+      d_->effects.push_back(std::move(e));
+      return static_cast<uint32_t>(d_->effects.size() - 1);
     }
     if (!item.is_cons() || !car(item).is_symbol()) throw Error("expected an atom in an effect list, found " + lisp::brief(item), loc);
     if (named(car(item), "FORALL")) {
@@ -449,8 +451,8 @@ class Compiler {
         e.kind = Effect::Splice;
         e.protected_atom = true;
         e.list = term(atom, f);
-        d_.effects.push_back(std::move(e));
-        return static_cast<uint32_t>(d_.effects.size() - 1);
+        d_->effects.push_back(std::move(e));
+        return static_cast<uint32_t>(d_->effects.size() - 1);
       }
       if (!atom.is_cons() || !car(atom).is_symbol()) throw Error("expected (:protection atom), found " + lisp::brief(item), loc);
       e.kind = Effect::Protection;
@@ -461,8 +463,8 @@ class Compiler {
       e.predicate = car(item).as_symbol();
       e.args = terms(cdr(item), f, loc);
     }
-    d_.effects.push_back(std::move(e));
-    return static_cast<uint32_t>(d_.effects.size() - 1);
+    d_->effects.push_back(std::move(e));
+    return static_cast<uint32_t>(d_->effects.size() - 1);
   }
 
   std::vector<uint32_t> effects(Value list, Frame& f, SourceLoc loc) {
@@ -472,8 +474,8 @@ class Compiler {
       e.kind = Effect::Splice;
       e.list = term(list, f);
       e.loc = loc;
-      d_.effects.push_back(std::move(e));
-      return {static_cast<uint32_t>(d_.effects.size() - 1)};
+      d_->effects.push_back(std::move(e));
+      return {static_cast<uint32_t>(d_->effects.size() - 1)};
     }
     if (!list.is_list()) throw Error("expected a list of effects, found " + lisp::brief(list), loc);
     for (Value cell = list; cell.is_cons(); cell = cdr(cell)) out.push_back(effect(car(cell), f, where(cell, loc)));
@@ -544,13 +546,13 @@ class Compiler {
     }
     c.nslots = f.size();
     c.slot_names = f.names();
-    auto id = static_cast<uint32_t>(d_.operators.size());
-    if (d_.operator_of.count(c.name) != 0) {
-      d_.operators[d_.operator_of[c.name]] = std::move(c);  // a later definition replaces
+    auto id = static_cast<uint32_t>(d_->operators.size());
+    if (d_->operator_of.count(c.name) != 0) {
+      d_->operators[d_->operator_of[c.name]] = std::move(c);  // a later definition replaces
       return;
     }
-    d_.operators.push_back(std::move(c));
-    d_.operator_of[d_.operators.back().name] = id;
+    d_->operators.push_back(std::move(c));
+    d_->operator_of[d_->operators.back().name] = id;
   }
 
   void method(const Method& m) {
@@ -571,8 +573,8 @@ class Compiler {
     }
     c.nslots = f.size();
     c.slot_names = f.names();
-    d_.methods_of[c.name].push_back(static_cast<uint32_t>(d_.methods.size()));
-    d_.methods.push_back(std::move(c));
+    d_->methods_of[c.name].push_back(static_cast<uint32_t>(d_->methods.size()));
+    d_->methods.push_back(std::move(c));
   }
 
   void axiom(const Axiom& a) {
@@ -596,8 +598,8 @@ class Compiler {
     }
     c.nslots = f.size();
     c.slot_names = f.names();
-    d_.axioms_of[c.name].push_back(static_cast<uint32_t>(d_.axioms.size()));
-    d_.axioms.push_back(std::move(c));
+    d_->axioms_of[c.name].push_back(static_cast<uint32_t>(d_->axioms.size()));
+    d_->axioms.push_back(std::move(c));
   }
 
   CompiledTasks problem_tasks(Value tasks, SourceLoc loc) {
@@ -615,7 +617,10 @@ class Compiler {
     return contains_var(car(v)) || contains_var(cdr(v));
   }
 
-  CompiledDomain& d_;
+  CompiledDomain* d_;  // null when compiling a problem's tasks
+  Overlay<Term>& terms_;
+  Overlay<TaskTemplate>& templates_;
+  Overlay<FormInfo>& forms_;
   Evaluator& ev_;
   uint32_t imply_antecedent_ = 0;
   std::vector<Term> arg_terms_;  // task_list scratch
@@ -627,7 +632,8 @@ CompiledDomain compile_domain(const Domain& domain, Evaluator& evaluator) {
   CompiledDomain d;
   d.seqs.push_back(GoalSeq{});
   d.true_seq = 0;
-  Compiler c(d, evaluator);
+  SearchArrays arrays(d);
+  Compiler c(&d, arrays, evaluator);
   for (const Operator& o : domain.operators) c.op(o);
   SymbolId inop = lisp::intern("!!INOP");
   if (d.operator_of.count(inop) == 0) {
@@ -640,11 +646,14 @@ CompiledDomain compile_domain(const Domain& domain, Evaluator& evaluator) {
   for (const Method& m : domain.methods) c.method(m);
   for (const Axiom& a : domain.axioms) c.axiom(a);
   for (Goal& g : d.goals) g.has_axioms = g.kind == GoalKind::Atom && d.axioms_of.count(g.predicate) != 0;
+  d.terms = arrays.terms.take_own();
+  d.task_templates = arrays.task_templates.take_own();
+  d.forms = arrays.forms.take_own();
   return d;
 }
 
-CompiledTasks compile_problem_tasks(CompiledDomain& compiled, Value tasks, SourceLoc loc, Evaluator& evaluator) {
-  Compiler c(compiled, evaluator);
+CompiledTasks compile_problem_tasks(SearchArrays& arrays, Value tasks, SourceLoc loc, Evaluator& evaluator) {
+  Compiler c(nullptr, arrays, evaluator);
   return c.problem_tasks(tasks, loc);
 }
 

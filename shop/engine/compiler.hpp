@@ -15,6 +15,7 @@ struct CompiledTasks {
   uint32_t root = 0;
   uint32_t nslots = 0;
 };
-CompiledTasks compile_problem_tasks(CompiledDomain& compiled, Value tasks, SourceLoc loc, Evaluator& evaluator);
+// Into the search's own arrays: the compiled domain is not written.
+CompiledTasks compile_problem_tasks(SearchArrays& arrays, Value tasks, SourceLoc loc, Evaluator& evaluator);
 
 }  // namespace sc::shop::engine

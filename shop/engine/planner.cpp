@@ -27,11 +27,11 @@ std::optional<PlanOptions::Which> PlanOptions::parse_which(std::string_view name
 struct Planner::Impl {
   Evaluator* evaluator = nullptr;
   std::unique_ptr<Evaluator> owned;
-  engine::CompiledDomain compiled;
+  std::shared_ptr<const engine::CompiledDomain> compiled;
   // One search workspace for every plan() and replay(): its buffers keep their capacity.
   std::unique_ptr<engine::Search> workspace;
   engine::Search& search(const PlanOptions& options) {
-    if (!workspace) workspace = std::make_unique<engine::Search>(compiled, *evaluator, options);
+    if (!workspace) workspace = std::make_unique<engine::Search>(*compiled, *evaluator, options);
     else workspace->reset(options);
     return *workspace;
   }
@@ -39,40 +39,32 @@ struct Planner::Impl {
 
 Planner::Planner(const Domain& domain, Evaluator& evaluator) : impl_(std::make_unique<Impl>()) {
   impl_->evaluator = &evaluator;
-  impl_->compiled = engine::compile_domain(domain, evaluator);
+  impl_->compiled = compile(domain, evaluator);
+}
+
+std::shared_ptr<const engine::CompiledDomain> Planner::compile(const Domain& domain, Evaluator& evaluator) {
+  return std::make_shared<const engine::CompiledDomain>(engine::compile_domain(domain, evaluator));
+}
+
+Planner::Planner(std::shared_ptr<const engine::CompiledDomain> compiled, Evaluator& evaluator)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->evaluator = &evaluator;
+  impl_->compiled = std::move(compiled);
 }
 
 Planner::Planner(const Domain& domain, std::unique_ptr<Evaluator> owned) : impl_(std::make_unique<Impl>()) {
   impl_->owned = std::move(owned);
   impl_->evaluator = impl_->owned.get();
-  impl_->compiled = engine::compile_domain(domain, *impl_->evaluator);
+  impl_->compiled = compile(domain, *impl_->evaluator);
 }
 
 Planner::~Planner() = default;
 
-namespace {
-// The problem's task templates are appended to the compiled domain for one call only.
-struct ProblemTasks {
-  engine::CompiledDomain& d;
-  size_t nterms, ntemplates;
-  engine::CompiledTasks tasks;
-  ProblemTasks(engine::CompiledDomain& domain, const Problem& problem, Evaluator& evaluator)
-      : d(domain), nterms(domain.terms.size()), ntemplates(domain.task_templates.size()),
-        tasks(engine::compile_problem_tasks(domain, problem.tasks, problem.loc, evaluator)) {}
-  ~ProblemTasks() {
-    d.terms.resize(nterms);
-    d.task_templates.resize(ntemplates);
-  }
-  ProblemTasks(const ProblemTasks&) = delete;
-  ProblemTasks& operator=(const ProblemTasks&) = delete;
-};
-}  // namespace
-
 PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
-  ProblemTasks tasks(impl_->compiled, problem, *impl_->evaluator);
   engine::Search& search = impl_->search(options);
+  const engine::CompiledTasks tasks = search.add_problem_tasks(problem);
   search.load_state(problem);
-  return search.run(tasks.tasks, problem.loc);
+  return search.run(tasks, problem.loc);
 }
 
 VerifyResult Planner::verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits,
@@ -84,10 +76,10 @@ VerifyResult Planner::verify(const Problem& problem, const std::vector<Value>& a
   PlanOptions options;
   options.limits = limits;
   options.record_tree = true;
-  ProblemTasks tasks(impl_->compiled, problem, *impl_->evaluator);
   engine::Search& search = impl_->search(options);
+  const engine::CompiledTasks tasks = search.add_problem_tasks(problem);
   search.load_state(problem);
-  return search.verify(tasks.tasks, problem.loc, actions, internal_steps);
+  return search.verify(tasks, problem.loc, actions, internal_steps);
 }
 
 ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits) {

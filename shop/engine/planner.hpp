@@ -20,6 +20,9 @@ class Interpreter;
 namespace sc::shop {
 
 class Evaluator;  // shop/engine/evaluator.hpp: the engine's one door to Lisp evaluation
+namespace engine {
+struct CompiledDomain;  // shop/engine/compiled.hpp
+}
 
 struct PlanOptions {
   enum class Which { First, All, Shallowest, AllShallowest, IdFirst, IdAll };
@@ -114,6 +117,11 @@ class Planner {
   Planner(const Domain& domain, Evaluator& evaluator);
   // Convenience: evaluates through the given interpreter (registers query-current-state).
   Planner(const Domain& domain, lisp::Interpreter& interpreter);
+  // A domain compiled once. Planning never writes it (each search keeps the problem's tasks
+  // and its temporary terms apart), so any number of planners can share it.
+  static std::shared_ptr<const engine::CompiledDomain> compile(const Domain& domain, Evaluator& evaluator);
+  // Plans on a shared compiled domain; `evaluator` must be the one it was compiled with.
+  Planner(std::shared_ptr<const engine::CompiledDomain> compiled, Evaluator& evaluator);
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;

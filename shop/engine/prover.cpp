@@ -85,7 +85,7 @@ void AnswerSet::reorder(const std::vector<uint32_t>& order) {
 
 bool Terms::unify_cell(uint32_t cell, Value v) {
   uint32_t c = b_.deref(cell);
-  if (b_.cell(c).term != ~0u) return unify(d_.terms[b_.cell(c).term], b_.cell(c).term_base, v);
+  if (b_.cell(c).term != ~0u) return unify(terms_[b_.cell(c).term], b_.cell(c).term_base, v);
   Value cur = b_.value(c);
   if (!is_unbound(cur)) return same_datum(cur, v);
   if (v.is_symbol() && b_.has_task_vars()) {
@@ -121,10 +121,10 @@ bool Terms::unify(const Term& t, uint32_t base, Value v) {
       Value cell = v;
       for (uint32_t i = 0; i < t.count; ++i) {
         if (!cell.is_cons()) return false;
-        if (!unify(d_.terms[t.first + i], base, lisp::car(cell))) return false;
+        if (!unify(terms_[t.first + i], base, lisp::car(cell))) return false;
         cell = lisp::cdr(cell);
       }
-      if (t.dotted) return unify(d_.terms[t.first + t.count], base, cell);
+      if (t.dotted) return unify(terms_[t.first + t.count], base, cell);
       return cell.is_nil();
     }
   }
@@ -134,11 +134,11 @@ bool Terms::unify(const Term& t, uint32_t base, Value v) {
 bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b) {
   if (a.kind == Term::Var && b_.cell(b_.deref(base_a + a.slot)).term != ~0u) {
     const auto& cell = b_.cell(b_.deref(base_a + a.slot));
-    return unify(d_.terms[cell.term], cell.term_base, b, base_b);
+    return unify(terms_[cell.term], cell.term_base, b, base_b);
   }
   if (b.kind == Term::Var && b_.cell(b_.deref(base_b + b.slot)).term != ~0u) {
     const auto& cell = b_.cell(b_.deref(base_b + b.slot));
-    return unify(a, base_a, d_.terms[cell.term], cell.term_base);
+    return unify(a, base_a, terms_[cell.term], cell.term_base);
   }
   if (a.kind == Term::Var && b.kind == Term::Var) {
     uint32_t ca = b_.deref(base_a + a.slot);
@@ -162,7 +162,7 @@ bool Terms::unify(const Term& a, uint32_t base_a, const Term& b, uint32_t base_b
   if (a.kind == Term::List && b.kind == Term::List && !a.dotted && !b.dotted) {
     if (a.count != b.count) return false;
     for (uint32_t i = 0; i < a.count; ++i) {
-      if (!unify(d_.terms[a.first + i], base_a, d_.terms[b.first + i], base_b)) return false;
+      if (!unify(terms_[a.first + i], base_a, terms_[b.first + i], base_b)) return false;
     }
     return true;
   }
@@ -205,8 +205,8 @@ Value Terms::materialize(const Term& t, uint32_t base) const {
     case Term::List: {
       std::vector<Value> items;
       items.reserve(t.count);
-      for (uint32_t i = 0; i < t.count; ++i) items.push_back(materialize(d_.terms[t.first + i], base));
-      return lisp::list_from(items, t.dotted ? materialize(d_.terms[t.first + t.count], base) : lisp::NIL);
+      for (uint32_t i = 0; i < t.count; ++i) items.push_back(materialize(terms_[t.first + i], base));
+      return lisp::list_from(items, t.dotted ? materialize(terms_[t.first + t.count], base) : lisp::NIL);
     }
   }
   return t.value;
@@ -229,12 +229,12 @@ bool Terms::ground(const Term& t, uint32_t base) const {
       return true;
     case Term::Var: {
       const auto& cell = b_.cell(b_.deref(base + t.slot));
-      if (cell.term != ~0u) return ground(d_.terms[cell.term], cell.term_base);
+      if (cell.term != ~0u) return ground(terms_[cell.term], cell.term_base);
       return !is_unbound(cell.value);
     }
     case Term::List:
       for (uint32_t i = 0; i < t.count + (t.dotted ? 1u : 0u); ++i) {
-        if (!ground(d_.terms[t.first + i], base)) return false;
+        if (!ground(terms_[t.first + i], base)) return false;
       }
       return true;
   }
@@ -244,7 +244,7 @@ bool Terms::ground(const Term& t, uint32_t base) const {
 // ------------------------------------------------------------------------------- Prover
 
 Value Prover::run_form(uint32_t handle, uint32_t base, SourceLoc) {
-  const FormInfo& info = d_.forms[handle];
+  const FormInfo& info = arrays_.forms[handle];
   // The frame as the form sees it: bound cells give their value, unbound ones the symbol.
   // Lisp code never re-enters the prover, so one scratch buffer serves every call.
   if (scratch_.size() < info.width) scratch_.resize(info.width);
@@ -366,16 +366,16 @@ bool Prover::holds(Value atom) {
     t.value = a;
     consts.push_back(t);
   }
-  auto& terms = const_cast<CompiledDomain&>(d_).terms;
+  Overlay<Term>& terms = arrays_.terms;
   auto first = static_cast<uint32_t>(terms.size());
-  terms.insert(terms.end(), consts.begin(), consts.end());
+  terms.append(consts.begin(), consts.end());
   g.args = TermRange{first, static_cast<uint32_t>(consts.size())};
   Scope sc{b_.top(), nullptr, 0, nullptr};
   Cont rest{nullptr, 0, 0, nullptr, nullptr};
   size_t mark = b_.mark();
   bool ok = solve_axioms(g, b_.top(), rest, sc, true);
   b_.undo_to(mark);
-  terms.resize(first);
+  terms.truncate(first);
   return ok;
 }
 
@@ -528,7 +528,7 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
       collect(g.seqs[0], base, g.query_slots.data(), static_cast<uint32_t>(g.query_slots.size()), u, false);
       if (u.size() == 0) return false;
       std::vector<Value> items;
-      const Term& t = d_.terms[g.args.first];
+      const Term& t = arrays_.terms[g.args.first];
       for (uint32_t i = 0; i < u.size(); ++i) {
         size_t mark = b_.mark();
         apply(u[i], base, g.query_slots.data(), u.width());
@@ -573,7 +573,7 @@ bool Prover::solve(const Cont* k, Scope& sc, bool just1) {
         std::string message;
         if (g.args.count > 0) {
           std::vector<Value> args{lisp::NIL};
-          for (uint32_t i = 0; i < g.args.count; ++i) args.push_back(terms_.materialize(d_.terms[g.args.first + i], base));
+          for (uint32_t i = 0; i < g.args.count; ++i) args.push_back(terms_.materialize(arrays_.terms[g.args.first + i], base));
           Value text = ev_.funcall(lisp::sym("FORMAT"), args, g.loc);
           message = text.is_string() ? lisp::as_string(text) : lisp::print(text, lisp::PrintStyle::Princ);
         } else {
@@ -604,7 +604,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
   }
   bool all_atomic = true;
   for (uint32_t i = 0; i < arity; ++i) {
-    const Term& t = d_.terms[g.args.first + i];
+    const Term& t = arrays_.terms[g.args.first + i];
     Value v = t.kind == Term::Const ? t.value : t.kind == Term::Var ? b_.value(base + t.slot) : kUnbound;
     if (t.kind == Term::Var && !is_unbound(v) && !terms_.ground(t, base)) v = kUnbound;
     if (!is_unbound(v) && v.is_symbol() && b_.has_task_vars() && b_.cell_named(v.as_symbol()) != ~0u) v = kUnbound;
@@ -623,7 +623,7 @@ bool Prover::solve_atom(const Goal& g, uint32_t base, const Cont& rest, Scope& s
     bool ok = true;
     for (uint32_t i = 0; i < arity && ok; ++i) {
       if (is_bound[i]) ok = same_datum(values[i], args[i]);
-      else ok = terms_.unify(d_.terms[g.args.first + i], base, args[i]);
+      else ok = terms_.unify(arrays_.terms[g.args.first + i], base, args[i]);
     }
     bool r2 = ok && solve(&rest, sc, just1);
     b_.undo_to(mark);
@@ -671,7 +671,7 @@ bool Prover::solve_axioms(const Goal& g, uint32_t base, const Cont& rest, Scope&
     size_t mark = b_.mark();
     bool unified = true;
     for (uint32_t i = 0; i < ax.head.count && unified; ++i) {
-      unified = terms_.unify(d_.terms[ax.head.first + i], frame, d_.terms[g.args.first + i], base);
+      unified = terms_.unify(arrays_.terms[ax.head.first + i], frame, arrays_.terms[g.args.first + i], base);
     }
     bool found = false;
     if (unified) {

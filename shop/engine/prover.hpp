@@ -82,8 +82,10 @@ class AnswerPool {
 // Term helpers shared with the search (heads, effects, tasks).
 class Terms {
  public:
-  Terms(const CompiledDomain& d, Bindings& b) : d_(d), b_(b) {
-    b_.materialize_structure = [this](uint32_t term, uint32_t base) { return materialize(d_.terms[term], base); };
+  // `terms`: the domain's terms continued by the search's (SearchArrays::terms); every Term
+  // passed in must be one of them.
+  Terms(const Overlay<Term>& terms, Bindings& b) : terms_(terms), b_(b) {
+    b_.materialize_structure = [this](uint32_t term, uint32_t base) { return materialize(terms_[term], base); };
   }
   // Unifies a pattern in frame `base` with a datum (task variables in the datum unify as
   // variables). Records bindings on the trail; the caller undoes on failure.
@@ -93,19 +95,21 @@ class Terms {
   Value materialize(const Term& t, uint32_t base) const;
   Value value_of(Value datum) const;  // resolves task variables in a datum
   [[nodiscard]] bool ground(const Term& t, uint32_t base) const;
-  [[nodiscard]] const Term& term(uint32_t i) const { return d_.terms[i]; }
+  [[nodiscard]] const Term& term(uint32_t i) const { return terms_[i]; }
 
  private:
   bool unify_cell(uint32_t cell, Value v);
-  [[nodiscard]] uint32_t term_index(const Term& t) const { return static_cast<uint32_t>(&t - d_.terms.data()); }
-  const CompiledDomain& d_;
+  [[nodiscard]] uint32_t term_index(const Term& t) const { return terms_.index_of(&t); }
+  const Overlay<Term>& terms_;
   Bindings& b_;
 };
 
 class Prover {
  public:
-  Prover(const CompiledDomain& d, WorldState& state, Bindings& b, Evaluator& ev)
-      : d_(d), state_(state), b_(b), ev_(ev), terms_(d, b) {}
+  // Reads the domain's goals and axioms, and terms and forms from the search's `arrays`
+  // (holds() appends its temporary terms there).
+  Prover(const CompiledDomain& d, SearchArrays& arrays, WorldState& state, Bindings& b, Evaluator& ev)
+      : d_(d), arrays_(arrays), state_(state), b_(b), ev_(ev), terms_(arrays.terms, b) {}
 
   // find-satisfiers of a schema precondition whose frame starts at `base`: answers are
   // whole frames of `nslots` values. just1 gives at most one (the DFS-first).
@@ -160,6 +164,7 @@ class Prover {
   void collect(uint32_t seq, uint32_t base, const uint32_t* slots, uint32_t width, AnswerSet& out, bool just1);
 
   const CompiledDomain& d_;
+  SearchArrays& arrays_;
   WorldState& state_;
   Bindings& b_;
   Evaluator& ev_;

@@ -19,7 +19,8 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
     : d_(domain),
       ev_(evaluator),
       options_(options),
-      prover_(domain, state_, b_, evaluator),
+      arrays_(domain),
+      prover_(domain, arrays_, state_, b_, evaluator),
       guard_(options.limits),
       inop_(lisp::intern("!!INOP")) {
   prover_.set_guard(&guard_);
@@ -33,6 +34,7 @@ void Search::reset(const PlanOptions& options) {
   prover_.reset();
   guard_ = LimitGuard(options.limits);
   run_ = PlanRun{};
+  arrays_.restore();
   // Stacks that every call pops again; a search that ended by an exception left them full.
   variants_.clear();
   kid_stack_.clear();
@@ -57,6 +59,10 @@ void Search::rollback(const Checkpoint& c) {
   truncate(steps_, c.steps);
   truncate(step_args_, c.step_args);
   truncate(events_, c.events);
+}
+
+CompiledTasks Search::add_problem_tasks(const Problem& problem) {
+  return compile_problem_tasks(arrays_, problem.tasks, problem.loc, ev_);
 }
 
 void Search::load_state(const Problem& problem) {
@@ -220,7 +226,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   }
   Step step{op.name, static_cast<uint32_t>(step_args_.size()), op.head.count, a.cost, task};
   for (uint32_t i = 0; i < op.head.count; ++i) {
-    step_args_.push_back(prover_.terms().materialize(d_.terms[op.head.first + i], frame));
+    step_args_.push_back(prover_.terms().materialize(arrays_.terms[op.head.first + i], frame));
   }
   steps_.push_back(step);
   if (guide_ != nullptr && !guide_matches(step)) {
@@ -247,7 +253,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   }
   uint32_t frame = b_.push_frame(op.nslots);
   for (uint32_t i = 0; i < op.head.count; ++i) {
-    if (!prover_.terms().unify(d_.terms[op.head.first + i], frame, net_.args[inst.args + i])) {
+    if (!prover_.terms().unify(arrays_.terms[op.head.first + i], frame, net_.args[inst.args + i])) {
       if (why != nullptr) *why = "the action does not match the operator's head";
       return out;
     }
@@ -358,7 +364,7 @@ void Search::compute_effects(const std::vector<uint32_t>& items, uint32_t base, 
   auto push = [&](const Effect& e, uint32_t at) {
     EffectAtom ea{e.kind == Effect::Protection, e.predicate, static_cast<uint32_t>(effect_args_.size()), e.args.count};
     for (uint32_t i = 0; i < e.args.count; ++i) {
-      effect_args_.push_back(prover_.terms().materialize(d_.terms[e.args.first + i], at));
+      effect_args_.push_back(prover_.terms().materialize(arrays_.terms[e.args.first + i], at));
     }
     dedup_push(ea);
   };
@@ -435,14 +441,14 @@ bool already_immediate(const CompiledDomain& d, uint32_t t) {
 }  // namespace
 
 void Search::reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key) {
-  const TaskTemplate& t = d_.task_templates[templ];
+  const TaskTemplate& t = arrays_.task_templates[templ];
   if (t.kind != TaskTemplate::Task) {
     for (uint32_t c : t.children) reduction_key(c, base, key);
     return;
   }
   for (uint32_t i = 0; i < t.args.count; ++i) {
     if (t.arg_form(i) != 0) key.push_back(prover_.run_form(static_cast<uint32_t>(t.arg_form(i) - 1), base, t.loc));
-    else key.push_back(prover_.terms().materialize(d_.terms[t.args.first + i], base));
+    else key.push_back(prover_.terms().materialize(arrays_.terms[t.args.first + i], base));
   }
 }
 
@@ -453,13 +459,13 @@ SymbolId Search::fresh_task_variable(SymbolId var) {
 }
 
 TaskNodeId Search::instantiate(TemplateId templ, FrameBase frame, TemplateId immediate, TaskId parent) {
-  const TaskTemplate& t = d_.task_templates[templ.value];
+  const TaskTemplate& t = arrays_.task_templates[templ.value];
   const uint32_t base = frame.value;
   if (t.kind == TaskTemplate::Task) {
     TaskInst inst{t.name, static_cast<uint32_t>(net_.args.size()), t.args.count, t.immediate || templ == immediate,
                   parent, t.loc};
     for (uint32_t i = 0; i < t.args.count; ++i) {
-      const Term& term = d_.terms[t.args.first + i];
+      const Term& term = arrays_.terms[t.args.first + i];
       Value v;
       if (t.arg_form(i) != 0) {
         v = prover_.run_form(static_cast<uint32_t>(t.arg_form(i) - 1), base, t.loc);
@@ -505,7 +511,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
     uint32_t frame = b_.push_frame(m.nslots);
     bool unified = true;
     for (uint32_t i = 0; i < m.head.count && unified; ++i) {
-      unified = prover_.terms().unify(d_.terms[m.head.first + i], frame, net_.args[inst.args + i]);
+      unified = prover_.terms().unify(arrays_.terms[m.head.first + i], frame, net_.args[inst.args + i]);
     }
     if (unified) {
       for (const CompiledBranch& br : m.branches) {

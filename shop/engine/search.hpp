@@ -29,6 +29,8 @@ class Search : public StateView {
   // reuses one Search for all its plan() calls).
   void reset(const PlanOptions& options);
   void load_state(const Problem& problem);
+  // Compiles the problem's task list into this search's own arrays (until the next reset).
+  CompiledTasks add_problem_tasks(const Problem& problem);
   PlanResult run(const CompiledTasks& tasks, SourceLoc loc);
   // With `trace`, records each step's reads and effects (Planner::replay_traced).
   ReplayResult replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace = nullptr);
@@ -99,6 +101,7 @@ class Search : public StateView {
   const CompiledDomain& d_;
   Evaluator& ev_;
   PlanOptions options_;
+  SearchArrays arrays_;  // the domain's terms and task templates plus the problem's
   WorldState state_;
   Bindings b_;
   Prover prover_;
