@@ -24,6 +24,7 @@ Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOpt
       guard_(options.limits),
       inop_(lisp::intern("!!INOP")) {
   prover_.set_guard(&guard_);
+  net_.set_guard(&guard_);
 }
 
 Search::~Search() { ev_.set_state_view(nullptr); }

@@ -54,7 +54,8 @@ bool TaskNetwork::same_task(uint32_t node_a, uint32_t node_b) const {
 
 // The first occurrence of the task, searching as SHOP3 does: every child of an :unordered
 // node, only the first child of an :ordered node.
-uint32_t TaskNetwork::find_first(uint32_t node, uint32_t task_node) const {
+uint32_t TaskNetwork::find_first(uint32_t node, uint32_t task_node) {
+  if ((++visited_ & 1023u) == 0 && guard_ != nullptr) guard_->poll();
   const TaskNode& n = nodes[node];
   if (n.kind == TaskNode::Task) return same_task(node, task_node) ? node : kEmpty;
   uint32_t limit = n.kind == TaskNode::Ordered ? std::min<uint32_t>(n.nkids, 1) : n.nkids;

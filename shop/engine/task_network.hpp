@@ -16,6 +16,7 @@
 #include "lisp/value.hpp"
 #include "shop/engine/bindings.hpp"
 #include "shop/engine/ids.hpp"
+#include "support/limits.hpp"
 #include "support/source.hpp"
 
 namespace sc::shop::engine {
@@ -96,6 +97,11 @@ class TaskNetwork {
 
   [[nodiscard]] bool same_task(uint32_t node_a, uint32_t node_b) const;
 
+  // The search's limits, polled while finding a task walks down the tree: in a recursion
+  // that nests (a left-recursive method) that walk grows with the depth, so one search node
+  // can take longer than the guard's clock interval of nodes.
+  void set_guard(LimitGuard* guard) { guard_ = guard; }
+
   std::vector<TaskInst> tasks;
   std::vector<Value> args;
   std::vector<TaskNode> nodes;
@@ -121,7 +127,7 @@ class TaskNetwork {
   };
   // The task SHOP3 edits for `task_node`: the first equal task in the tree's search order
   // (not always `task_node` itself).
-  [[nodiscard]] uint32_t find_first(uint32_t node, uint32_t task_node) const;
+  uint32_t find_first(uint32_t node, uint32_t task_node);
   // Where `node` sits: its container and its index there ({kEmpty, 0} for the root).
   [[nodiscard]] Step step_of(uint32_t node) const;
   // Puts `kid` into child `child` of container `node`.
@@ -134,6 +140,8 @@ class TaskNetwork {
   std::vector<KidEdit> kid_edits_;
   std::vector<NodeEdit> node_edits_;
   std::vector<Move> moves_;
+  LimitGuard* guard_ = nullptr;
+  uint32_t visited_ = 0;  // tree nodes find_first looked at, for polling the guard
 };
 
 }  // namespace sc::shop::engine

@@ -97,16 +97,19 @@ class LoopingChimp : public testing::Test {
   std::string problem_;
 };
 
-// The limit counts from the start of the search; the process start and the loading before
-// it are measured by a run that stops at its first node.
-TEST_F(LoopingChimp, TimeLimitHolds) {
-  const Measured start = chimp({"--node-limit", "1"});
+// A search stopped by `--time-limit seconds` (run `r`): exit 3, the message, and a stop at most
+// `slack` seconds late. The limit counts from the start of the search; the process start and
+// the loading before it are measured by `start`, a run that stops at its first node.
+void expect_time_stop(const Measured& start, const Measured& r, int seconds, double slack) {
   ASSERT_EQ(start.code, 3) << start.err;
-  const Measured r = chimp({"--time-limit", "1"});
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_TRUE(contains(r.err, "search stopped: time limit of 1 s reached")) << r.err;
-  EXPECT_GE(r.seconds, 1.0);
-  EXPECT_LT(r.seconds - start.seconds, 1.0 + 0.15) << "start " << start.seconds << " s";
+  EXPECT_TRUE(contains(r.err, "search stopped: time limit of " + std::to_string(seconds) + " s reached")) << r.err;
+  EXPECT_GE(r.seconds, seconds);
+  EXPECT_LE(r.seconds - start.seconds, seconds + slack) << "start " << start.seconds << " s";
+}
+
+TEST_F(LoopingChimp, TimeLimitHolds) {
+  expect_time_stop(chimp({"--node-limit", "1"}), chimp({"--time-limit", "1"}), 1, 0.15);
 }
 
 // A search stopped by `--memory-limit mb`: exit 3, the message, a peak within 10 %.
@@ -165,5 +168,34 @@ TEST_F(DeepSatellite, MemoryGrowsLinearlyWithTheDepth) {
 // It stopped at 337 MB when asked for 200 (each of the last nodes before the check copied
 // a long path).
 TEST_F(DeepSatellite, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-limit", "50"}), 50); }
+
+// A left-recursive method: (m ?x) reduces to (m ?x) followed by (!a), so the depth-first
+// search only descends. Every reduction is a search node, but finding the task to replace
+// walks down the tree from the root (SHOP3's first equal task), so a node costs time in
+// proportion to the depth: before the walk polled the limits, a 2 s time limit stopped
+// 0.3 s late, after the last of the guard's 1024-node clock intervals.
+class LeftRecursion : public testing::Test {
+ protected:
+  void SetUp() override {
+    file_ = (scratch() / "left-recursion.lisp").string();
+    std::ofstream(file_) << "(defdomain left ((:operator (!a) () () ()) (:method (m ?x) () ((m ?x) (!a)))))\n"
+                            "(defproblem p left () ((m 1)))\n";
+  }
+  Measured shop(const std::vector<std::string>& limit) { return run_with({"shop", file_}, limit); }
+  std::string file_;
+};
+
+TEST_F(LeftRecursion, NodeLimitHolds) {
+  const Measured r = shop({"--node-limit", "5000"});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, "search stopped: node limit of 5000 reached")) << r.err;
+}
+
+// Within max(5 %, 50 ms) of the time asked.
+TEST_F(LeftRecursion, TimeLimitHolds) {
+  expect_time_stop(shop({"--node-limit", "1"}), shop({"--time-limit", "2"}), 2, 0.1);
+}
+
+TEST_F(LeftRecursion, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-limit", "25"}), 25); }
 
 }  // namespace
