@@ -10,6 +10,7 @@
 #include "plan/plan_file.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/hddl/plan_vocabulary.hpp"
+#include "shop/hddl/state_key.hpp"
 #include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
 
@@ -85,11 +86,13 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   shop::hddl::CompileOptions compile;
   compile.pull_up = o.pull_up;
   compile.cycle_avoidance = o.cycle_avoidance;
+  compile.literal_order = o.literal_order;
   auto s = load_hddl(files, compile);
   shop::PlanOptions options;
   options.limits = o.limits;
   options.record_tree = o.format == "json" || o.format == "ipc";
-  shop::Planner planner(s->model.domain, s->interpreter);
+  auto evaluator = shop::hddl::make_evaluator(s->interpreter, s->model);
+  shop::Planner planner(s->model.domain, *evaluator);
   const std::string name = s->problem.name.text;
   shop::PlanResult result;
   try {
@@ -134,7 +137,8 @@ int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool ste
     for (const auto& arg : a.args) items.push_back(symbol_of(arg));
     actions.push_back(lisp::list_from(items));
   }
-  shop::Planner planner(s->model.domain, s->interpreter);
+  auto evaluator = shop::hddl::make_evaluator(s->interpreter, s->model);
+  shop::Planner planner(s->model.domain, *evaluator);
   if (steps_only) {
     // The goal is the precondition of the compiled goal operator: replay it as a last step.
     std::vector<lisp::Value> with_goal = actions;

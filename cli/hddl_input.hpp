@@ -37,6 +37,7 @@ struct HddlPlanOptions {
   bool stats = false;
   bool pull_up = true;
   bool cycle_avoidance = true;
+  bool literal_order = true;
 };
 // Plans the problem; returns the exit code (0 plan, 1 none, 3 limit).
 int plan_hddl(const HddlFiles& files, const HddlPlanOptions& options);

@@ -33,6 +33,7 @@ struct ShopOptions {
   bool stats = false;
   bool no_pull_up = false;
   bool no_cycle_avoidance = false;
+  bool no_literal_order = false;
 };
 
 std::string render(const ShopOptions& o, const std::string& name, const shop::PlanResult& result) {
@@ -85,6 +86,7 @@ int run(const ShopOptions& o) {
     h.stats = o.stats;
     h.pull_up = !o.no_pull_up;
     h.cycle_avoidance = !o.no_cycle_avoidance;
+    h.literal_order = !o.no_literal_order;
     return plan_hddl(*hddl, h);
   }
   auto which = shop::PlanOptions::parse_which(o.which);
@@ -138,8 +140,9 @@ void add_shop_command(CLI::App& app) {
   add_format_option(*cmd, opts->format, {"text", "lisp", "json", "ipc"},
                     "json: one document: a plan, null, or an array of plans");
   cmd->add_flag("--stats", opts->stats, "print search statistics");
-  cmd->add_flag("--no-pull-up", opts->no_pull_up, "HDDL input: do not pull the first action's precondition up into its method");
-  cmd->add_flag("--no-cycle-avoidance", opts->no_cycle_avoidance, "HDDL input: let left-recursive task instances recur (plain SHOP search)");
+  cmd->add_flag("--no-pull-up", opts->no_pull_up, "HDDL input: do not pull action preconditions up into their methods");
+  cmd->add_flag("--no-cycle-avoidance", opts->no_cycle_avoidance, "HDDL input: let recursive task instances recur under the same state (plain SHOP search)");
+  cmd->add_flag("--no-literal-order", opts->no_literal_order, "HDDL input: keep method precondition atoms in the written order");
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

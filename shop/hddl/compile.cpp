@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <deque>
 #include <map>
 #include <set>
 
@@ -27,8 +28,13 @@ class Compiler {
 
   void run() {
     for (const auto& t : d_.types) parent_[folded(t.name.text)] = folded(t.parent.text);
-    for (const auto& a : d_.actions) actions_[folded(a.name.text)] = &a;
-    if (o_.cycle_avoidance) find_left_recursion();
+    for (const auto& a : d_.actions) {
+      actions_[folded(a.name.text)] = &a;
+      effect_predicates(a.effect);
+    }
+    for (const auto& p : d_.predicates)
+      if (fluent_.count(folded(p.name.text)) != 0) out_.fluents.push_back(name(p.name).as_symbol());
+    if (o_.cycle_avoidance) find_recursion();
     // Constants and objects are spelled as declared (the goal and :init may write them otherwise).
     for (const auto& c : d_.constants) name(c.name);
     for (const auto& o : p_.objects) name(o.name);
@@ -41,7 +47,7 @@ class Compiler {
     for (const auto& a : d_.actions) dom.operators.push_back(action(a));
     for (const auto& m : d_.methods) dom.methods.push_back(method(m));
     for (const auto& t : d_.tasks)
-      if (left_recursive_.count(folded(t.name.text)) != 0) visit_operators(t);
+      if (recursive_.count(folded(t.name.text)) != 0) path_operators(t);
     root();
     Operator inop;  // SHOP3's !!INOP, which the engine expects every domain to have
     inop.head = list({lisp::sym("!!INOP")});
@@ -158,7 +164,6 @@ class Compiler {
     for (size_t i = 0; i < vars.size(); ++i) pre.push_back(type_atom(a.parameters[i].type, vars[i]));
     op.precondition = list(pre);
     op.effect = effect(a.effect, s);
-    if (!left_recursive_.empty()) op.effect = list({lisp::sym("AND"), op.effect, clear_marks()});
     op.pddl_action = true;
     op.cost = Value::single(1.0f);
     op.loc = a.loc;
@@ -175,43 +180,82 @@ class Compiler {
     out.push_back(&f);
   }
 
-  // A method precondition: the task's argument types first (they are bound by the task), then
-  // the positive atoms in the order written, each followed by the types of the variables it
-  // binds, then the types of the variables still unbound (which enumerates their objects),
-  // then everything else (negations, =, or, quantifiers), whose variables are all bound by then.
+  // The method variables (HDDL names) that a formula's free variables stand for under `sub`
+  // (a pulled-up formula's terms are method terms; quantified variables are not free).
+  void free_method_vars(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
+                        std::set<std::string> shadowed, std::set<std::string>& out) const {
+    for (const auto& a : f.args) {
+      if (!a.is_variable() || shadowed.count(folded(a.text)) != 0) continue;
+      auto it = var_of.find(sub.at(folded(a.text)).bits());
+      if (it != var_of.end()) out.insert(it->second);
+    }
+    for (const auto& v : f.variables) shadowed.insert(folded(v.name.text));
+    for (const auto& c : f.children) free_method_vars(c, sub, var_of, shadowed, out);
+  }
+
+  // A method precondition ordered for depth-first search (docs/hddl.md, "literal order"):
+  // the task's argument types first (the task binds them); then, repeatedly, the positive
+  // atom with the fewest unbound variables (the first written among equals), each followed
+  // by the types of the variables it binds; then the types of the variables still unbound
+  // (which enumerates their objects). Every other conjunct (not, =, or, imply, quantifiers)
+  // comes as soon as all its variables are bound, so it filters early and means what HDDL
+  // means (a SHOP `not` over unbound variables would not).
   Value precondition(const std::vector<h::Typed>& params, const Substitution& s, const std::set<std::string>& bound_by_head,
                      const std::vector<std::pair<const h::Formula*, const Substitution*>>& parts) {
     std::vector<Value> out{lisp::sym("AND")};
     std::set<std::string> bound = bound_by_head;
-    std::map<std::string, const h::Name*> type_of;
-    for (const auto& p : params) type_of[folded(p.name.text)] = &p.type;
+    std::map<uint64_t, std::string> var_of;
+    for (const auto& p : params) var_of[s.at(folded(p.name.text)).bits()] = folded(p.name.text);
     auto type_checks = [&](const std::set<std::string>& vars) {
       for (const auto& p : params)
         if (vars.count(folded(p.name.text)) != 0) out.push_back(type_atom(p.type, s.at(folded(p.name.text))));
     };
-    type_checks(bound_by_head);
-    std::vector<std::pair<const h::Formula*, const Substitution*>> rest;
+    struct Part {
+      const h::Formula* f;
+      const Substitution* sub;
+      std::set<std::string> vars;
+      bool done = false;
+    };
+    std::vector<Part> atoms, rest;
     for (const auto& [f, sub] : parts) {
-      if (f->kind != h::Formula::Kind::Atom) {
-        rest.emplace_back(f, sub);
-        continue;
-      }
-      out.push_back(formula(*f, *sub));
-      std::set<std::string> fresh;
-      // Only method variables count: a pulled-up atom's terms are already method terms.
-      for (const auto& a : f->args) {
-        if (!a.is_variable()) continue;
-        Value t = sub->at(folded(a.text));
-        for (const auto& p : params)
-          if (s.at(folded(p.name.text)) == t && bound.insert(folded(p.name.text)).second) fresh.insert(folded(p.name.text));
-      }
-      type_checks(fresh);
+      Part part{f, sub, {}};
+      free_method_vars(*f, *sub, var_of, {}, part.vars);
+      (f->kind == h::Formula::Kind::Atom ? atoms : rest).push_back(std::move(part));
     }
-    std::set<std::string> unbound;
+    auto unbound_count = [&](const Part& p) {
+      size_t n = 0;
+      for (const auto& v : p.vars) n += bound.count(v) == 0 ? 1 : 0;
+      return n;
+    };
+    auto ready_rest = [&] {
+      if (!o_.literal_order) return;
+      for (auto& r : rest)
+        if (!r.done && unbound_count(r) == 0) {
+          out.push_back(formula(*r.f, *r.sub));
+          r.done = true;
+        }
+    };
+    auto bind = [&](const std::set<std::string>& vars) {
+      std::set<std::string> fresh;
+      for (const auto& v : vars)
+        if (bound.insert(v).second) fresh.insert(v);
+      type_checks(fresh);
+      ready_rest();
+    };
+    type_checks(bound_by_head);
+    ready_rest();
+    for (size_t emitted = 0; emitted < atoms.size(); ++emitted) {
+      Part* best = nullptr;
+      for (auto& a : atoms)
+        if (!a.done && (best == nullptr || (o_.literal_order && unbound_count(a) < unbound_count(*best)))) best = &a;
+      out.push_back(formula(*best->f, *best->sub));
+      best->done = true;
+      bind(best->vars);
+    }
     for (const auto& p : params)
-      if (bound.count(folded(p.name.text)) == 0) unbound.insert(folded(p.name.text));
-    type_checks(unbound);
-    for (const auto& [f, sub] : rest) out.push_back(formula(*f, *sub));
+      if (bound.count(folded(p.name.text)) == 0) bind({folded(p.name.text)});
+    for (auto& r : rest)
+      if (!r.done) out.push_back(formula(*r.f, *r.sub));
     return list(out);
   }
 
@@ -224,6 +268,14 @@ class Compiler {
       out.push_back(list(items));
     }
     return out;
+  }
+
+  // Does a formula mention only static predicates (no action changes them) and equality?
+  bool is_static(const h::Formula& f) const {
+    if (f.kind == h::Formula::Kind::Atom && fluent_.count(folded(f.predicate.text)) != 0) return false;
+    for (const auto& c : f.children)
+      if (!is_static(c)) return false;
+    return true;
   }
 
   Method method(const h::Method& m) {
@@ -239,35 +291,42 @@ class Compiler {
     conjuncts(m.precondition, own);
     std::vector<std::pair<const h::Formula*, const Substitution*>> parts;
     for (const auto* f : own) parts.emplace_back(f, &s);
-    // Pull-up: the first subtask's action precondition, its parameters renamed to the
-    // subtask's arguments (quantified variables get fresh names when compiled).
-    Substitution pulled;
+    // Pull-up: the first subtask's whole action precondition (it runs in the state the
+    // method is chosen in) and the static conjuncts of every later action subtask (true now
+    // exactly when true then), their parameters renamed to the subtask's arguments
+    // (quantified variables get fresh names when compiled).
+    std::deque<Substitution> pulled;
     std::vector<const h::Formula*> extra;
-    if (o_.pull_up && !m.subtasks.empty()) {
-      auto it = actions_.find(folded(m.subtasks[0].name.text));
-      if (it != actions_.end()) {
+    if (o_.pull_up)
+      for (size_t i = 0; i < m.subtasks.size(); ++i) {
+        auto it = actions_.find(folded(m.subtasks[i].name.text));
+        if (it == actions_.end()) continue;
         const h::Action& a = *it->second;
-        for (size_t i = 0; i < a.parameters.size(); ++i) pulled[folded(a.parameters[i].name.text)] = term(m.subtasks[0].args[i], s);
+        Substitution& sub = pulled.emplace_back();
+        for (size_t j = 0; j < a.parameters.size(); ++j) sub[folded(a.parameters[j].name.text)] = term(m.subtasks[i].args[j], s);
+        extra.clear();
         conjuncts(a.precondition, extra);
-        for (const auto* f : extra) parts.emplace_back(f, &pulled);
+        for (const auto* f : extra)
+          if (i == 0 || is_static(*f)) parts.emplace_back(f, &sub);
       }
-    }
     Value pre = precondition(m.parameters, s, bound, parts);
     std::vector<Value> tasks = task_list(m.subtasks, s);
     const std::string task = folded(m.task.name.text);
-    if (left_recursive_.count(task) != 0) {
-      // Cycle avoidance: this task instance is not decomposed again while it is being
-      // decomposed and no action has run since; a method that recurses through its first
-      // subtask marks the instance for the time of that subtask.
+    if (recursive_.count(task) != 0 && recurses(m)) {
+      // Cycle avoidance: while this instance is decomposed by a method that can lead back to
+      // it, the path holds (%ON-PATH-T args key), key the state's fingerprint when the method
+      // was chosen; an instance whose mark with the current key is on the path is not
+      // decomposed again by such a method.
       std::vector<Value> args(head.begin() + 1, head.end());
-      pre = list({lisp::sym("AND"), list({lisp::sym("NOT"), mark(task, args)}), pre});
-      if (!m.subtasks.empty() && reaches(folded(m.subtasks[0].name.text), task)) {
-        std::vector<Value> visit{lisp::sym("!!%VISIT-" + ascii_upper(task))}, unvisit{lisp::sym("!!%UNVISIT-" + ascii_upper(task))};
-        visit.insert(visit.end(), args.begin(), args.end());
-        unvisit.insert(unvisit.end(), args.begin(), args.end());
-        tasks.insert(tasks.begin(), list(visit));
-        tasks.insert(tasks.begin() + 2, list(unvisit));
-      }
+      const Value key = lisp::sym("?%KEY");
+      args.push_back(key);
+      pre = list({lisp::sym("AND"), list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})}),
+                  list({lisp::sym("NOT"), mark(task, args)}), pre});
+      std::vector<Value> enter{lisp::sym("!!%ENTER-" + ascii_upper(task))}, leave{lisp::sym("!!%LEAVE-" + ascii_upper(task))};
+      enter.insert(enter.end(), args.begin(), args.end());
+      leave.insert(leave.end(), args.begin(), args.end());
+      tasks.insert(tasks.begin(), list(enter));
+      tasks.push_back(list(leave));
     }
     Method out;
     out.head = list(head);
@@ -276,24 +335,33 @@ class Compiler {
     return out;
   }
 
-  // Tasks that can recur as the first subtask of their own decomposition (left recursion):
-  // their instance recurs in an unchanged state, where plain depth-first search loops.
-  void find_left_recursion() {
-    std::set<std::string> abstract;
-    for (const auto& t : d_.tasks) abstract.insert(folded(t.name.text));
-    for (const auto& m : d_.methods)
-      if (!m.subtasks.empty() && abstract.count(folded(m.subtasks[0].name.text)) != 0)
-        first_[folded(m.task.name.text)].insert(folded(m.subtasks[0].name.text));
-    for (const auto& t : abstract)
-      if (reaches(t, t, true)) left_recursive_.insert(t);
+  void effect_predicates(const h::Effect& e) {
+    if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) fluent_.insert(folded(e.predicate.text));
+    for (const auto& c : e.children) effect_predicates(c);
   }
-  // Is `to` reachable from `from` through first subtasks (in at least one step when `strict`)?
+
+  // Tasks that can recur in their own decomposition (through any subtask position).
+  void find_recursion() {
+    for (const auto& t : d_.tasks) abstract_.insert(folded(t.name.text));
+    for (const auto& m : d_.methods)
+      for (const auto& c : m.subtasks)
+        if (abstract_.count(folded(c.name.text)) != 0) calls_[folded(m.task.name.text)].insert(folded(c.name.text));
+    for (const auto& t : abstract_)
+      if (reaches(t, t, true)) recursive_.insert(t);
+  }
+  // Can one of the method's subtasks lead back to the method's task?
+  bool recurses(const h::Method& m) const {
+    for (const auto& c : m.subtasks)
+      if (abstract_.count(folded(c.name.text)) != 0 && reaches(folded(c.name.text), folded(m.task.name.text))) return true;
+    return false;
+  }
+  // Is `to` reachable from `from` through subtasks (in at least one step when `strict`)?
   bool reaches(const std::string& from, const std::string& to, bool strict = false) const {
     std::set<std::string> seen;
     std::vector<std::string> todo;
     if (strict) {
-      auto it = first_.find(from);
-      if (it != first_.end()) todo.assign(it->second.begin(), it->second.end());
+      auto it = calls_.find(from);
+      if (it != calls_.end()) todo.assign(it->second.begin(), it->second.end());
     } else {
       todo.push_back(from);
     }
@@ -302,45 +370,31 @@ class Compiler {
       todo.pop_back();
       if (t == to) return true;
       if (!seen.insert(t).second) continue;
-      auto it = first_.find(t);
-      if (it != first_.end()) todo.insert(todo.end(), it->second.begin(), it->second.end());
+      auto it = calls_.find(t);
+      if (it != calls_.end()) todo.insert(todo.end(), it->second.begin(), it->second.end());
     }
     return false;
   }
   Value mark(const std::string& task, const std::vector<Value>& args) {
-    std::vector<Value> items{lisp::sym("%VISITING-" + ascii_upper(task))};
+    std::vector<Value> items{lisp::sym("%ON-PATH-" + ascii_upper(task))};
     items.insert(items.end(), args.begin(), args.end());
     return list(items);
   }
-  void visit_operators(const h::Signature& t) {
+  void path_operators(const h::Signature& t) {
     const std::string task = folded(t.name.text);
     std::vector<Value> vars;
-    for (size_t i = 0; i < t.parameters.size(); ++i) vars.push_back(lisp::sym(fmt::format("?A{}", i)));
-    for (bool visit : {true, false}) {
+    for (size_t i = 0; i <= t.parameters.size(); ++i) vars.push_back(lisp::sym(fmt::format("?A{}", i)));
+    for (bool enter : {true, false}) {
       Operator op;
-      std::vector<Value> head{lisp::sym((visit ? "!!%VISIT-" : "!!%UNVISIT-") + ascii_upper(task))};
+      std::vector<Value> head{lisp::sym((enter ? "!!%ENTER-" : "!!%LEAVE-") + ascii_upper(task))};
       head.insert(head.end(), vars.begin(), vars.end());
       op.head = list(head);
-      (visit ? op.add_list : op.delete_list) = list({mark(task, vars)});
+      (enter ? op.add_list : op.delete_list) = list({mark(task, vars)});
       op.cost = Value::fixnum(0);
       op.loc = t.loc;
       out_.domain.operators.push_back(op);
     }
   }
-  // The effect every action adds: no instance stays marked once the state changes.
-  Value clear_marks() {
-    std::vector<Value> items{lisp::sym("AND")};
-    for (const auto& t : d_.tasks) {
-      const std::string task = folded(t.name.text);
-      if (left_recursive_.count(task) == 0) continue;
-      std::vector<Value> vars;
-      for (size_t i = 0; i < t.parameters.size(); ++i) vars.push_back(lisp::sym(fmt::format("?M.{}", ++fresh_)));
-      Value atom = mark(task, vars);
-      items.push_back(list({lisp::sym("FORALL"), list(vars), list({lisp::sym("AND"), atom}), list({lisp::sym("NOT"), atom})}));
-    }
-    return list(items);
-  }
-
   void root() {
     std::vector<Value> vars;
     Substitution s = parameters(p_.htn_parameters, vars);
@@ -399,8 +453,10 @@ class Compiler {
   std::map<std::string, std::string> parent_;
   std::map<std::string, const h::Action*> actions_;
   uint32_t fresh_ = 0;
-  std::map<std::string, std::set<std::string>> first_;  // task -> abstract first subtasks of its methods
-  std::set<std::string> left_recursive_;
+  std::set<std::string> fluent_;    // predicates some action changes
+  std::set<std::string> abstract_;  // the abstract tasks
+  std::map<std::string, std::set<std::string>> calls_;  // task -> abstract subtasks of its methods
+  std::set<std::string> recursive_;
 };
 
 }  // namespace

@@ -5,16 +5,20 @@
 //  - types become static predicates: the state holds (%T o) for every object o of type T or
 //    of a subtype of T, and every typed variable is bound or checked by such an atom;
 //  - each HDDL method becomes a one-branch SHOP method named as in the domain, with its
-//    precondition ordered so that state atoms bind variables before type enumeration;
+//    precondition ordered so that state atoms bind variables before type enumeration, the
+//    atom with the fewest unbound variables first, filters as soon as they are ground;
 //  - precondition pull-up: a method whose first subtask is an action also checks that
-//    action's precondition (the action runs in the state the method is chosen in);
-//  - cycle avoidance: a task that can recur as the first subtask of its own decomposition
-//    (left recursion) is marked while one of its instances is decomposed, until an action
-//    runs; an instance is not decomposed again while it is marked (internal !! operators);
+//    action's precondition (the action runs in the state the method is chosen in), and the
+//    static conjuncts of its later action subtasks (no action changes them);
+//  - cycle avoidance: a task that can recur in its own decomposition is marked with the
+//    state's fingerprint while a method that can lead back to it decomposes an instance;
+//    such a method does not decompose the same instance again under the same state
+//    (internal !! operators, fingerprint from state_key.hpp);
 //  - the initial task network becomes the one method of a synthetic root task, and the goal
 //    a final internal operator !!%GOAL whose precondition is the goal.
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "parsers/hddl/syntax.hpp"
 #include "shop/model/domain.hpp"
@@ -23,7 +27,8 @@ namespace sc::shop::hddl {
 
 struct CompileOptions {
   bool pull_up = true;          // precondition pull-up (see above)
-  bool cycle_avoidance = true;  // left-recursive task instances are not re-entered (see below)
+  bool literal_order = true;    // fewest unbound variables first, filters early (else as written)
+  bool cycle_avoidance = true;  // a recursive task instance is not re-entered under the same state
 };
 
 struct Compiled {
@@ -34,6 +39,7 @@ struct Compiled {
   std::unordered_map<lisp::SymbolId, std::string> spelling;
   lisp::SymbolId root_task = 0;    // the synthetic root task (not part of HDDL plans)
   lisp::SymbolId goal_action = 0;  // !!%GOAL (not part of HDDL plans)
+  std::vector<lisp::SymbolId> fluents;  // the predicates some action changes (state_key.hpp)
 };
 
 Compiled compile(const parsers::hddl::Domain& domain, const parsers::hddl::Problem& problem, const CompileOptions& options = {});

@@ -10,6 +10,7 @@
 #include "shop/engine/planner.hpp"
 #include "shop/hddl/compile.hpp"
 #include "shop/hddl/plan_vocabulary.hpp"
+#include "shop/hddl/state_key.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::parsers::hddl::test {
@@ -74,13 +75,22 @@ TEST(HddlCompile, PullUpAndTypeOrderInMethodPreconditions) {
   EXPECT_NE(bare.find("(%LOCATION ?L1)"), std::string::npos) << bare;
 }
 
-TEST(HddlCompile, CycleAvoidanceMarksOnlyLeftRecursion) {
+TEST(HddlCompile, CycleAvoidanceMarksRecursiveMethodsWithTheStateKey) {
   Tiny t;
-  // get-to is left-recursive (m-drive-via), deliver is not.
+  // get-to recurs through m-drive-via; the method keys the instance with the state's
+  // fingerprint and brackets its subtasks with the path mark.
   const std::string via = lisp::print(t.model.domain.methods[3].branches[0].task_list);
-  EXPECT_EQ(via, "((!!%VISIT-GET-TO ?V ?L3) (GET-TO ?V ?L2) (!!%UNVISIT-GET-TO ?V ?L3) (!DRIVE ?V ?L2 ?L3))");
-  EXPECT_NE(lisp::print(t.model.domain.methods[1].branches[0].precondition).find("(NOT (%VISITING-GET-TO ?V ?L))"), std::string::npos);
-  EXPECT_EQ(lisp::print(t.model.domain.methods[0].branches[0].precondition).find("VISITING"), std::string::npos);
+  EXPECT_EQ(via, "((!!%ENTER-GET-TO ?V ?L3 ?%KEY) (GET-TO ?V ?L2) (!DRIVE ?V ?L2 ?L3) (!!%LEAVE-GET-TO ?V ?L3 ?%KEY))");
+  EXPECT_EQ(lisp::print(t.model.domain.methods[3].branches[0].precondition).rfind("(AND (ASSIGN ?%KEY (%STATE-KEY)) (NOT (%ON-PATH-GET-TO ?V ?L3 ?%KEY))", 0), 0u);
+  // m-there and m-drive cannot lead back to get-to; deliver is not recursive.
+  for (size_t i : {0, 1, 2}) {
+    EXPECT_EQ(lisp::print(t.model.domain.methods[i].branches[0].precondition).find("%KEY"), std::string::npos) << i;
+    EXPECT_EQ(lisp::print(t.model.domain.methods[i].branches[0].task_list).find("%"), std::string::npos) << i;
+  }
+  // Only the fluents (predicates some action changes) make the fingerprint.
+  std::set<std::string> fluents;
+  for (auto p : t.model.fluents) fluents.insert(lisp::symbol_name(lisp::Value::symbol(p)));
+  EXPECT_EQ(fluents, (std::set<std::string>{"AT", "IN", "VISITED", "DONE"}));
 }
 
 // An independent replay of the tiny domain's actions (strings, not the engine).
@@ -117,7 +127,8 @@ struct TinyWorld {
 TEST(HddlCompile, PlansTheTinyProblemValidly) {
   Tiny t;
   lisp::Interpreter interpreter;
-  shop::Planner planner(t.model.domain, interpreter);
+  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   options.record_tree = true;
   options.limits.nodes = 200000;
@@ -150,9 +161,11 @@ TEST(HddlCompile, PlansTheTinyProblemValidly) {
 TEST(HddlCompile, WithoutCycleAvoidanceTheLeftRecursionLoops) {
   shop::hddl::CompileOptions plain;
   plain.cycle_avoidance = false;
+  plain.pull_up = false;  // with it, the first choices happen to avoid the loop on this problem
   Tiny t(plain);
   lisp::Interpreter interpreter;
-  shop::Planner planner(t.model.domain, interpreter);
+  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   // The descent never finishes a node, so the time and memory limits are what stop it.
   options.limits.time_seconds = 2;
@@ -169,7 +182,8 @@ TEST(HddlCompile, UnreachableGoalMeansNoPlan) {
   (:goal (at p1 a))))";
   Tiny t({}, problem);
   lisp::Interpreter interpreter;
-  shop::Planner planner(t.model.domain, interpreter);
+  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   options.limits.nodes = 200000;
   EXPECT_TRUE(planner.plan(t.model.problem, options).plans.empty());

@@ -1,0 +1,57 @@
+#include "shop/hddl/state_key.hpp"
+
+#include <cstdint>
+
+namespace sc::shop::hddl {
+namespace {
+
+uint64_t mix(uint64_t x) {  // splitmix64's finaliser
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
+// An atom (pred args...) of symbols and numbers: its elements' tagged words, in order.
+uint64_t atom_hash(Value atom) {
+  uint64_t h = 0x51ed270b27a3c5f1ULL;
+  for (Value v = atom; v.is_cons(); v = lisp::cdr(v)) h = mix(h ^ lisp::car(v).bits());
+  return h;
+}
+
+class StateKeyEvaluator : public Evaluator {
+ public:
+  StateKeyEvaluator(lisp::Interpreter& interpreter, const Compiled& model)
+      : inner_(make_interpreter_evaluator(interpreter)), fluents_(model.fluents) {
+    interpreter.define_function(lisp::intern("%STATE-KEY"), [this](std::span<const Value>, SourceLoc) {
+      uint64_t key = 0;
+      if (view_ != nullptr)
+        for (SymbolId p : fluents_)
+          for (Value atom : view_->atoms_of(p)) key += mix(atom_hash(atom));
+      return Value::fixnum(static_cast<int64_t>(key >> 4));
+    });
+  }
+  uint32_t compile(Value form, const std::function<int(SymbolId)>& slot_of, SourceLoc loc) override {
+    return inner_->compile(form, slot_of, loc);
+  }
+  Value run(uint32_t handle, const Value* slots) override { return inner_->run(handle, slots); }
+  Value funcall(Value function, std::span<const Value> args, SourceLoc loc) override { return inner_->funcall(function, args, loc); }
+  void set_state_view(const StateView* view) override {
+    view_ = view;
+    inner_->set_state_view(view);
+  }
+  void set_poll(std::function<void()> poll) override { inner_->set_poll(std::move(poll)); }
+
+ private:
+  std::unique_ptr<Evaluator> inner_;
+  const std::vector<SymbolId>& fluents_;
+  const StateView* view_ = nullptr;
+};
+
+}  // namespace
+
+std::unique_ptr<Evaluator> make_evaluator(lisp::Interpreter& interpreter, const Compiled& model) {
+  return std::make_unique<StateKeyEvaluator>(interpreter, model);
+}
+
+}  // namespace sc::shop::hddl
