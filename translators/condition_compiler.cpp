@@ -1005,13 +1005,47 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
       free_values[v] = set;
     }
   }
-  std::vector<Pattern> fluents, statics;
-  for (const Pattern& p : positive.pre) (p.is_static ? statics : fluents).push_back(p);
-  if (fluents.empty() && statics.empty()) {
-    bool empty_domain = std::any_of(free_values.begin(), free_values.end(), [](const auto& e) { return e.second.empty(); });
-    if (empty_domain) out.push_back(Clause{});
+  if (std::any_of(free_values.begin(), free_values.end(), [](const auto& e) { return e.second.empty(); })) {
+    out.push_back(Clause{});  // the positive side has no solution: its negation holds
     return out;
   }
+  // Parts that share no unbound variable are negated apart, exactly: not (A and B) is
+  // (not A) or (not B), so their ways out add up instead of multiplying.
+  std::vector<size_t> part(positive.pre.size());
+  for (size_t i = 0; i < part.size(); ++i) part[i] = i;
+  std::function<size_t(size_t)> root = [&](size_t i) { return part[i] == i ? i : root(part[i]); };
+  std::map<std::string, size_t> first_use;
+  for (size_t i = 0; i < positive.pre.size(); ++i)
+    for (const std::string& v : arg_variables(positive.pre[i].args)) {
+      if (bound.count(v)) continue;
+      auto [it, added] = first_use.emplace(v, i);
+      if (!added) part[root(i)] = root(it->second);
+    }
+  std::map<size_t, std::vector<Pattern>> parts;
+  for (size_t i = 0; i < positive.pre.size(); ++i) parts[root(i)].push_back(positive.pre[i]);
+  if (parts.empty()) parts[0] = {};
+  for (const auto& [r, patterns] : parts) {
+    std::map<std::string, std::set<std::string>> values;
+    for (const auto& [v, set] : free_values) {
+      auto it = first_use.find(v);
+      if (it != first_use.end() && root(it->second) == r) values[v] = set;
+    }
+    std::vector<Clause> ways = exclude_part(patterns, values, when, loc, bound, exploded);
+    out.insert(out.end(), ways.begin(), ways.end());
+    if (exploded != nullptr && *exploded) return {};
+  }
+  return out;
+}
+
+// The ways out of one connected part of a negated condition (see exclude).
+std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& patterns,
+                                                    const std::map<std::string, std::set<std::string>>& free_values,
+                                                    const std::map<std::string, std::string>& when, SourceLoc loc,
+                                                    const std::set<std::string>& bound, bool* exploded) {
+  std::vector<Clause> out;
+  std::vector<Pattern> fluents, statics;
+  for (const Pattern& p : patterns) (p.is_static ? statics : fluents).push_back(p);
+  if (fluents.empty() && statics.empty()) return out;
   if (fluents.empty()) {
     auto solutions = solve_statics(statics, free_values);
     std::set<std::string> bound_vars;
@@ -1085,27 +1119,54 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
     solutions = std::move(next);
   }
   bool shared = false;
+  // One fluent's exclusion under a solution of the static facts.
+  auto excluded = [&](const Pattern& f, const std::map<std::string, std::string>& sol,
+                      std::map<std::string, size_t>& uses) {
+    Exclusion e{f, {}, when, loc};
+    for (Arg& a : e.pattern.args) {
+      if (!a.variable) continue;
+      auto it = sol.find(a.text);
+      if (it != sol.end() && !bound.count(a.text)) a = Arg{false, it->second};
+    }
+    for (const auto& [v, value] : sol)
+      if (bound.count(v)) e.when[v] = value;
+    for (const Arg& a : e.pattern.args)
+      if (a.variable && !bound.count(a.text)) e.free.insert(a.text);
+    for (const std::string& v : e.free) ++uses[v];
+    Clause c;
+    c.exclusions.push_back(std::move(e));
+    return c;
+  };
+  // A fluent that no solution changes is the same way out under every solution, and
+  // "for every solution, X or Y(σ)" is "X, or Y(σ) for every solution": each such fluent
+  // is one alternative of its own, and only the others multiply.
+  std::set<std::string> solved;
+  for (const auto& sol : solutions)
+    for (const auto& [v, value] : sol) solved.insert(v);
+  std::vector<Pattern> varying;
+  for (const Pattern& f : fluents) {
+    auto vars = arg_variables(f.args);
+    bool common = !solutions.empty() && std::none_of(vars.begin(), vars.end(), [&](const std::string& v) {
+      return solved.count(v) != 0;
+    });
+    if (!common) {
+      varying.push_back(f);
+      continue;
+    }
+    std::map<std::string, size_t> uses;
+    out.push_back(excluded(f, solutions.front(), uses));
+  }
+  {
+    std::map<std::string, size_t> uses;  // a variable shared by several fluents of one solution
+    for (const Pattern& f : fluents) excluded(f, solutions.empty() ? std::map<std::string, std::string>{} : solutions.front(), uses);
+    for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
+  }
   std::vector<Clause> all{Clause{}};  // conjunction over the solutions, as alternatives
-  for (const auto& sol : solutions) {
+  if (varying.empty() && !solutions.empty()) all.clear();
+  for (size_t k = 0; k < solutions.size() && !varying.empty(); ++k) {
     std::map<std::string, size_t> uses;
     std::vector<Clause> one_absent;
-    for (const Pattern& f : fluents) {
-      Exclusion e{f, {}, when, loc};
-      for (Arg& a : e.pattern.args) {
-        if (!a.variable) continue;
-        auto it = sol.find(a.text);
-        if (it != sol.end() && !bound.count(a.text)) a = Arg{false, it->second};
-      }
-      for (const auto& [v, value] : sol)
-        if (bound.count(v)) e.when[v] = value;
-      for (const Arg& a : e.pattern.args)
-        if (a.variable && !bound.count(a.text)) e.free.insert(a.text);
-      for (const std::string& v : e.free) ++uses[v];
-      Clause c;
-      c.exclusions.push_back(std::move(e));
-      one_absent.push_back(std::move(c));
-    }
-    for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
+    for (const Pattern& f : varying) one_absent.push_back(excluded(f, solutions[k], uses));
     all = conjoin(all, one_absent);
     if (all.size() >= kMaxAlternatives && exploded != nullptr) {
       *exploded = true;  // the caller tries another way

@@ -86,6 +86,10 @@ class ConditionCompiler {
   // solutions to state sets it and yields none (else that is reported and kept as false).
   std::vector<Clause> exclude(const Clause& positive, SourceLoc loc, const std::set<std::string>& bound,
                               bool* exploded = nullptr);
+  std::vector<Clause> exclude_part(const std::vector<Pattern>& patterns,
+                                   const std::map<std::string, std::set<std::string>>& free_values,
+                                   const std::map<std::string, std::string>& when, SourceLoc loc,
+                                   const std::set<std::string>& bound, bool* exploded);
   std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
                                         const std::set<std::string>& bound, const Clause& context);
 

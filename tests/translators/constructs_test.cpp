@@ -390,3 +390,39 @@ TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
     EXPECT_EQ(chimp_steps, *shop) << t.result.domain_text;
   }
 }
+
+// "No mug stands on any counter area" over ten static areas: the fluent that no area
+// changes (some mug exists) is one way out on its own, so the ways out add up (1 + 1)
+// instead of multiplying (2^10, which was kept as false and blocked the else branch).
+const char* kNoMugAnywhere = R"(
+(defdomain cafe (
+  (:- (available ?m) ((on ?m ?a) (counter-area ?a)))
+  (:operator (!serve ?m ?a) ((mug ?m) (on ?m ?a)) ((on ?m ?a)) ((served ?m)))
+  (:operator (!ask) () () ((asked)))
+  (:operator (!make ?m ?a) () () ((mug ?m) (on ?m ?a)))
+  (:method (coffee) known ((mug ?m) (available ?m) (on ?m ?a)) ((!serve ?m ?a)) unknown () ((!ask)))))
+(defproblem none cafe
+  ((counter-area a1) (counter-area a2) (counter-area a3) (counter-area a4) (counter-area a5)
+   (counter-area a6) (counter-area a7) (counter-area a8) (counter-area a9) (counter-area a10))
+  ((coffee)))
+(defproblem one cafe
+  ((counter-area a1) (counter-area a2) (counter-area a3) (counter-area a4) (counter-area a5)
+   (counter-area a6) (counter-area a7) (counter-area a8) (counter-area a9) (counter-area a10) (mug m1) (on m1 a7))
+  ((coffee)))
+)";
+
+TEST(TranslateConstructs, NegatedJoinWithAFluentNoSolutionChangesStaysSmall) {
+  for (const char* problem : {"NONE", "ONE"}) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "cafe", kNoMugAnywhere, problem);
+    for (const std::string& w : t.result.warnings) EXPECT_EQ(w.find("too many static solutions"), std::string::npos) << w;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_TRUE(shop.has_value());
+    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+    ASSERT_EQ(chimp->actions.size(), shop->size());
+    EXPECT_EQ("(" + chimp->actions[0].name, shop->front().substr(0, chimp->actions[0].name.size() + 1));
+    EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
+  }
+}
