@@ -346,6 +346,12 @@ class Translator {
   // The PROTECTED_ fluent of a protected atom: over the record that holds a record property,
   // over the atom itself when it is a plain fluent; nullopt when nothing can change it.
   std::optional<Pattern> protected_fluent(const Clause& clause, const ProtectionItem& p) {
+    if (!p.atom.is_cons() || !lisp::car(p.atom).is_symbol()) {  // (:protection ?g): any atom, known only when run
+      report_.dropped(Construct::Effect, p.loc,
+                      fmt::format("protection of {}, an atom chosen at run time, is left out (more permissive)",
+                                  lisp::print(p.atom)));
+      return std::nullopt;
+    }
     const std::string predicate = predicate_text(p.atom);
     const size_t arity = lisp::length(p.atom) - 1;
     size_t position = 0;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "api/plan_actions.hpp"
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "chimp/search/planner.hpp"
@@ -57,12 +58,8 @@ std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seco
 }
 
 std::string shop_replay(const Translated& t, const plan::Plan& plan) {
-  std::vector<lisp::Value> actions;
-  for (const auto& a : plan.actions) {
-    std::vector<lisp::Value> items{lisp::sym(a.name)};
-    for (const auto& arg : a.args) items.push_back(lisp::sym(arg));
-    actions.push_back(lisp::list_from(items));
-  }
+  // Read back as the verifier reads a plan file: numbers are numbers, not names.
+  const std::vector<lisp::Value> actions = api::lisp_actions(plan, "the CHIMP plan");
   lisp::Interpreter interpreter;
   shop::Planner planner(t.domain(), interpreter);
   auto replay = planner.replay(*t.problem, actions);
