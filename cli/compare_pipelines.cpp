@@ -6,6 +6,7 @@
 #include <chrono>
 #include <numeric>
 
+#include "api/plan_validation.hpp"
 #include "chimp/check/plan_check.hpp"
 #include "chimp/model/build_domain.hpp"
 #include "chimp/model/build_problem.hpp"
@@ -162,6 +163,18 @@ class ShopProblem {
 
   // Replays a plan of another planner (CHIMP's, its actions as SHOP2 ground operators) in
   // SHOP2: its earliest-start order and random linearisations of its precedences.
+  // The strict translation's promise (docs/translation.md, "Order"): the plan is a
+  // decomposition of the problem's tasks, in its earliest-start order and in the sampled
+  // linearisations of its precedences.
+  [[nodiscard]] shopchimp::Validation decomposition_check(const plan::Plan& plan) {
+    shopchimp::ValidateOptions options;
+    options.orders = kLinearisationSamples;
+    options.seed = kLinearisationSeed;
+    options.limits = settings_.limits;
+    return api::validate_plan(*domain_, *problem_, session_.interpreter, plan, plan::PlanFormat::Json, "the CHIMP plan",
+                              options);
+  }
+
   [[nodiscard]] shop::OrderCheck replay_check(const plan::Plan& plan) {
     shop::PlanReplayer replayer(*domain_, *problem_, session_.interpreter, plan, settings_.limits);
     return shop::check_order(replayer, plan, kLinearisationSamples, kLinearisationSeed);
@@ -295,8 +308,19 @@ class ComparePipelines : public evaluation::Pipelines {
         *r.plan = translators::to_shop_plan(*r.plan, shop.domain());  // helper steps out, SHOP2 arguments
         shop::OrderCheck check = shop.replay_check(*r.plan);
         if (!check.earliest_start_replays) r.valid = Validity::No;
-        r.detail += "; " + describe(check) + " (steps only, decomposition not verified)";
+        r.detail += "; " + describe(check) + " (steps only)";
         record_check(r, check);
+        if (!parallel) {
+          shopchimp::Validation d = shop.decomposition_check(*r.plan);
+          auto failed = std::find_if(d.checked.begin(), d.checked.end(), [](const auto& v) { return !v.valid; });
+          if (failed != d.checked.end()) {
+            r.valid = Validity::No;
+            r.detail += "; not a decomposition of the problem's tasks: " + failed->summary;
+          } else {
+            r.detail += fmt::format("; a decomposition of the problem's tasks in all {} distinct orders checked",
+                                    d.checked.size());
+          }
+        }
       }
       if (!t.warnings.empty())
         r.detail += fmt::format("; translation: {} warnings (see `translate`)", t.warnings.size());

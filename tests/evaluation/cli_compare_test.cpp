@@ -280,6 +280,30 @@ TEST_F(CompareCli, AManifestLineCanBringAHandWrittenChimpProblem) {
             std::string::npos);
 }
 
+// The strict translation promises a decomposition, which a replay of the steps cannot see:
+// with the Lisp test dropped, CHIMP takes branch 1, whose step replays, though SHOP2 never
+// takes that branch. The row must say "no" and why; --parallel promises replay only.
+TEST_F(CompareCli, TheStrictTranslationIsCheckedAsADecomposition) {
+  std::string lisp = write("branches.lisp", R"(
+(defdomain branches (
+  (:operator (!a) () () ())
+  (:operator (!b) () () ())
+  (:method (top) first ((eval (> 1 2))) ((!a)) second () ((!b)))))
+(defproblem p branches () ((top)))
+)");
+  std::string model = write("branches.model", "unit ms 1\nresource robot\noperator !a\n  duration 5\n  uses robot\noperator !b\n  duration 5\n  uses robot\n");
+  ASSERT_LE(run("compare " + lisp + " --model " + model + " --format markdown"), 1) << err_;
+  EXPECT_NE(out_.find("| shop | 1 | 5 | "), std::string::npos) << out_;
+  EXPECT_NE(out_.find("chimp-translated: "), std::string::npos) << out_;
+  EXPECT_NE(out_.find("not a decomposition of the problem's tasks"), std::string::npos) << out_;
+  std::string translated = out_.substr(out_.find("| chimp-translated |"));
+  translated = translated.substr(0, translated.find('\n'));
+  EXPECT_NE(translated.find(" | no | "), std::string::npos) << translated;
+  std::string parallel = out_.substr(out_.find("| chimp-parallel |"));
+  parallel = parallel.substr(0, parallel.find('\n'));
+  EXPECT_NE(parallel.find(" | yes | "), std::string::npos) << parallel;
+}
+
 TEST_F(CompareCli, UsageErrors) {
   EXPECT_EQ(run("compare"), 2);
   EXPECT_NE(err_.find("nothing to compare"), std::string::npos) << err_;
