@@ -326,7 +326,10 @@ class Compiler {
       enter.insert(enter.end(), args.begin(), args.end());
       leave.insert(leave.end(), args.begin(), args.end());
       tasks.insert(tasks.begin(), list(enter));
-      tasks.push_back(list(leave));
+      // A tail call (only the last subtask leads back) leaves its mark until backtracking:
+      // a !!%LEAVE after it would stay pending for the whole recursion, and the engine's
+      // cost per step grows with the pending network (Towers: 32767 nested instances).
+      if (!tail_recursive(m)) tasks.push_back(list(leave));
     }
     Method out;
     out.head = list(head);
@@ -354,6 +357,15 @@ class Compiler {
     for (const auto& c : m.subtasks)
       if (abstract_.count(folded(c.name.text)) != 0 && reaches(folded(c.name.text), folded(m.task.name.text))) return true;
     return false;
+  }
+  // Does only the method's last subtask lead back to its task?
+  bool tail_recursive(const h::Method& m) const {
+    const std::string task = folded(m.task.name.text);
+    for (size_t i = 0; i < m.subtasks.size(); ++i) {
+      const std::string sub = folded(m.subtasks[i].name.text);
+      if (abstract_.count(sub) != 0 && reaches(sub, task) && i + 1 < m.subtasks.size()) return false;
+    }
+    return true;
   }
   // Is `to` reachable from `from` through subtasks (in at least one step when `strict`)?
   bool reaches(const std::string& from, const std::string& to, bool strict = false) const {
