@@ -87,6 +87,7 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   compile.pull_up = o.pull_up;
   compile.cycle_avoidance = o.cycle_avoidance;
   compile.literal_order = o.literal_order;
+  compile.lazy_binding = o.lazy_binding;
   auto s = load_hddl(files, compile);
   shop::PlanOptions options;
   options.limits = o.limits;

@@ -38,6 +38,7 @@ struct HddlPlanOptions {
   bool pull_up = true;
   bool cycle_avoidance = true;
   bool literal_order = true;
+  bool lazy_binding = true;
 };
 // Plans the problem; returns the exit code (0 plan, 1 none, 3 limit).
 int plan_hddl(const HddlFiles& files, const HddlPlanOptions& options);

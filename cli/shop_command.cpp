@@ -34,6 +34,7 @@ struct ShopOptions {
   bool no_pull_up = false;
   bool no_cycle_avoidance = false;
   bool no_literal_order = false;
+  bool no_lazy_binding = false;
 };
 
 std::string render(const ShopOptions& o, const std::string& name, const shop::PlanResult& result) {
@@ -87,6 +88,7 @@ int run(const ShopOptions& o) {
     h.pull_up = !o.no_pull_up;
     h.cycle_avoidance = !o.no_cycle_avoidance;
     h.literal_order = !o.no_literal_order;
+    h.lazy_binding = !o.no_lazy_binding;
     return plan_hddl(*hddl, h);
   }
   auto which = shop::PlanOptions::parse_which(o.which);
@@ -143,6 +145,7 @@ void add_shop_command(CLI::App& app) {
   cmd->add_flag("--no-pull-up", opts->no_pull_up, "HDDL input: do not pull action preconditions up into their methods");
   cmd->add_flag("--no-cycle-avoidance", opts->no_cycle_avoidance, "HDDL input: let recursive task instances recur under the same state (plain SHOP search)");
   cmd->add_flag("--no-literal-order", opts->no_literal_order, "HDDL input: keep method precondition atoms in the written order");
+  cmd->add_flag("--no-lazy-binding", opts->no_lazy_binding, "HDDL input: solve a method's whole precondition at once (plain SHOP)");
   cmd->callback([opts] { exit_code = run(*opts); });
 }
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <set>
@@ -19,6 +20,11 @@ using parsers::hddl::folded;
 
 Value list(const std::vector<Value>& items) { return lisp::list_from(items); }
 
+// Lazy binding splits a method precondition only when its expected answers (the product of
+// its binders' estimates) reach this: below it the levels cost more expansions than the
+// answers they save, and the answer order of small preconditions stays SHOP's.
+constexpr double kLazyAnswers = 1000;
+
 // Variables in scope: HDDL name (lower case) -> the SHOP term standing for it.
 using Substitution = std::map<std::string, Value>;
 
@@ -35,6 +41,14 @@ class Compiler {
     for (const auto& p : d_.predicates)
       if (fluent_.count(folded(p.name.text)) != 0) out_.fluents.push_back(name(p.name).as_symbol());
     if (o_.cycle_avoidance) find_recursion();
+    for (const auto& f : p_.init) {
+      auto& st = init_stats_[folded(f.predicate.text)];
+      ++st.count;
+      st.distinct.resize(std::max(st.distinct.size(), f.args.size()));
+      for (size_t i = 0; i < f.args.size(); ++i) st.distinct[i].insert(folded(f.args[i].text));
+    }
+    for (const auto& c : d_.constants) count_type(c);
+    for (const auto& o : p_.objects) count_type(o);
     // Constants and objects are spelled as declared (the goal and :init may write them otherwise).
     for (const auto& c : d_.constants) name(c.name);
     for (const auto& o : p_.objects) name(o.name);
@@ -45,10 +59,11 @@ class Compiler {
     const Value x = lisp::sym("?X");
     dom.axioms.push_back(Axiom{list({lisp::sym("="), x, x}), {Branch{lisp::sym("%SAME"), NIL, NIL, d_.loc}}, d_.loc});
     for (const auto& a : d_.actions) dom.operators.push_back(action(a));
-    for (const auto& m : d_.methods) dom.methods.push_back(method(m));
+    for (const auto& m : d_.methods) method(m);
     for (const auto& t : d_.tasks)
       if (recursive_.count(folded(t.name.text)) != 0) path_operators(t);
     root();
+    dom.methods.insert(dom.methods.end(), binding_levels_.begin(), binding_levels_.end());
     Operator inop;  // SHOP3's !!INOP, which the engine expects every domain to have
     inop.head = list({lisp::sym("!!INOP")});
     inop.cost = Value::fixnum(0);
@@ -63,6 +78,15 @@ class Compiler {
     Value v = lisp::sym(prefix + ascii_upper(n.text));
     out_.spelling.emplace(v.as_symbol(), n.text);
     return v;
+  }
+  void count_type(const h::Typed& o) {
+    std::string t = folded(o.type.text);
+    for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
+      ++type_size_[t];
+      if (t == "object") break;
+      auto it = parent_.find(t);
+      t = it == parent_.end() ? "object" : it->second;
+    }
   }
   Value type_predicate(const std::string& type) { return lisp::sym("%" + ascii_upper(type)); }
   Value type_atom(const h::Name& type, Value term) { return list({type_predicate(type.text), term}); }
@@ -200,15 +224,40 @@ class Compiler {
   // (which enumerates their objects). Every other conjunct (not, =, or, imply, quantifiers)
   // comes as soon as all its variables are bound, so it filters early and means what HDDL
   // means (a SHOP `not` over unbound variables would not).
-  Value precondition(const std::vector<h::Typed>& params, const Substitution& s, const std::set<std::string>& bound_by_head,
-                     const std::vector<std::pair<const h::Formula*, const Substitution*>>& parts) {
-    std::vector<Value> out{lisp::sym("AND")};
+  // The conjuncts come in segments, a new one at each conjunct that binds variables after
+  // the first that does (see lazy binding in method()).
+  struct Segment {
+    std::vector<Value> conjuncts;
+    std::vector<std::string> binds;  // the method variables its conjuncts bind, in order
+    double answers = 1;              // the product of its binders' expected answers
+  };
+  // The answers an atom is expected to have with the method variables in `bound` bound:
+  // the initial state's atoms of its predicate over the distinct values at its bound places.
+  double answers(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
+                 const std::set<std::string>& bound) const {
+    auto it = init_stats_.find(folded(f.predicate.text));
+    if (it == init_stats_.end()) return 0;
+    double n = static_cast<double>(it->second.count);
+    for (size_t i = 0; i < f.args.size() && i < it->second.distinct.size(); ++i) {
+      bool is_bound = true;
+      if (f.args[i].is_variable()) {
+        auto v = var_of.find(sub.at(folded(f.args[i].text)).bits());
+        is_bound = v == var_of.end() || bound.count(v->second) != 0;
+      }
+      if (is_bound) n /= static_cast<double>(std::max<size_t>(1, it->second.distinct[i].size()));
+    }
+    return n;
+  }
+  std::vector<Segment> precondition(const std::vector<h::Typed>& params, const Substitution& s, const std::set<std::string>& bound_by_head,
+                                    const std::vector<std::pair<const h::Formula*, const Substitution*>>& parts) {
+    std::vector<Segment> segments(1);
+    std::vector<Value>* out = &segments.back().conjuncts;
     std::set<std::string> bound = bound_by_head;
     std::map<uint64_t, std::string> var_of;
     for (const auto& p : params) var_of[s.at(folded(p.name.text)).bits()] = folded(p.name.text);
     auto type_checks = [&](const std::set<std::string>& vars) {
       for (const auto& p : params)
-        if (vars.count(folded(p.name.text)) != 0) out.push_back(type_atom(p.type, s.at(folded(p.name.text))));
+        if (vars.count(folded(p.name.text)) != 0) out->push_back(type_atom(p.type, s.at(folded(p.name.text))));
     };
     struct Part {
       const h::Formula* f;
@@ -231,15 +280,28 @@ class Compiler {
       if (!o_.literal_order) return;
       for (auto& r : rest)
         if (!r.done && unbound_count(r) == 0) {
-          out.push_back(formula(*r.f, *r.sub));
+          out->push_back(formula(*r.f, *r.sub));
           r.done = true;
         }
     };
-    auto bind = [&](const std::set<std::string>& vars) {
+    // `conjunct` binds the variables of `vars` not bound yet.
+    // `conjunct` binds the variables of `vars` not bound yet, with `expected` answers; one
+    // that may have several starts a new segment when the current one has such a binder.
+    auto bind = [&](Value conjunct, const std::set<std::string>& vars, double expected, bool is_type_check = false) {
       std::set<std::string> fresh;
       for (const auto& v : vars)
         if (bound.insert(v).second) fresh.insert(v);
-      type_checks(fresh);
+      if (!fresh.empty() && expected > 1.5) {
+        if (segments.back().answers > 1.5) {
+          segments.emplace_back();
+          out = &segments.back().conjuncts;
+        }
+        segments.back().answers *= expected;
+      }
+      out->push_back(conjunct);
+      for (const auto& p : params)
+        if (fresh.count(folded(p.name.text)) != 0) segments.back().binds.push_back(folded(p.name.text));
+      if (!is_type_check) type_checks(fresh);
       ready_rest();
     };
     type_checks(bound_by_head);
@@ -248,16 +310,23 @@ class Compiler {
       Part* best = nullptr;
       for (auto& a : atoms)
         if (!a.done && (best == nullptr || (o_.literal_order && unbound_count(a) < unbound_count(*best)))) best = &a;
-      out.push_back(formula(*best->f, *best->sub));
       best->done = true;
-      bind(best->vars);
+      bind(formula(*best->f, *best->sub), best->vars, answers(*best->f, *best->sub, var_of, bound));
     }
     for (const auto& p : params)
-      if (bound.count(folded(p.name.text)) == 0) bind({folded(p.name.text)});
+      if (bound.count(folded(p.name.text)) == 0)
+        bind(type_atom(p.type, s.at(folded(p.name.text))), {folded(p.name.text)}, static_cast<double>(type_size_[folded(p.type.text)]), true);
     for (auto& r : rest)
-      if (!r.done) out.push_back(formula(*r.f, *r.sub));
-    return list(out);
+      if (!r.done) out->push_back(formula(*r.f, *r.sub));
+    return segments;
   }
+  static Value conjunction(const std::vector<Segment>& segments) {
+    std::vector<Value> all{lisp::sym("AND")};
+    for (const auto& seg : segments) all.insert(all.end(), seg.conjuncts.begin(), seg.conjuncts.end());
+    return list(all);
+  }
+
+
 
   std::vector<Value> task_list(const std::vector<h::TaskCall>& calls, const Substitution& s) {
     std::vector<Value> out;
@@ -278,7 +347,8 @@ class Compiler {
     return true;
   }
 
-  Method method(const h::Method& m) {
+  // Compiles one HDDL method: its SHOP method, and its binding levels into binding_levels_.
+  void method(const h::Method& m) {
     std::vector<Value> vars;
     Substitution s = parameters(m.parameters, vars);
     std::vector<Value> head{name(m.task.name)};
@@ -309,9 +379,13 @@ class Compiler {
         for (const auto* f : extra)
           if (i == 0 || is_static(*f)) parts.emplace_back(f, &sub);
       }
-    Value pre = precondition(m.parameters, s, bound, parts);
+    std::vector<Segment> segments = precondition(m.parameters, s, bound, parts);
+    double all = 1;
+    for (const auto& seg : segments) all *= seg.answers;
+    if (!o_.lazy_binding || all < kLazyAnswers) segments = {Segment{std::vector<Value>(1, conjunction(segments)), {}}};
     std::vector<Value> tasks = task_list(m.subtasks, s);
     const std::string task = folded(m.task.name.text);
+    std::vector<Value> passed(head.begin() + 1, head.end());  // what the next binding level receives
     if (recursive_.count(task) != 0 && recurses(m)) {
       // Cycle avoidance: while this instance is decomposed by a method that can lead back to
       // it, the path holds (%ON-PATH-T args key), key the state's fingerprint when the method
@@ -320,8 +394,9 @@ class Compiler {
       std::vector<Value> args(head.begin() + 1, head.end());
       const Value key = lisp::sym("?%KEY");
       args.push_back(key);
-      pre = list({lisp::sym("AND"), list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})}),
-                  list({lisp::sym("NOT"), mark(task, args)}), pre});
+      auto& first = segments.front().conjuncts;
+      first.insert(first.begin(), {list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})}), list({lisp::sym("NOT"), mark(task, args)})});
+      passed.push_back(key);
       std::vector<Value> enter{lisp::sym("!!%ENTER-" + ascii_upper(task))}, leave{lisp::sym("!!%LEAVE-" + ascii_upper(task))};
       enter.insert(enter.end(), args.begin(), args.end());
       leave.insert(leave.end(), args.begin(), args.end());
@@ -331,11 +406,35 @@ class Compiler {
       // cost per step grows with the pending network (Towers: 32767 nested instances).
       if (!tail_recursive(m)) tasks.push_back(list(leave));
     }
-    Method out;
-    out.head = list(head);
-    out.loc = m.loc;
-    out.branches.push_back(Branch{name(m.name), pre, list(tasks), m.loc});
-    return out;
+    // Lazy binding: SHOP computes every answer of a method precondition before it tries the
+    // first, so free variables bound by independent conjuncts multiply (Childsnack's
+    // sandwich x bread x content x tray). Each further segment becomes the precondition of
+    // an internal one-method task that receives the variables bound so far: the answers of
+    // a level are computed only when the levels before it have been chosen.
+    Value head_value = list(head);
+    Value branch = name(m.name);
+    for (size_t k = 0; k < segments.size(); ++k) {
+      Value subtasks = list(tasks);
+      if (k + 1 < segments.size()) {
+        for (const auto& v : segments[k].binds) passed.push_back(s.at(v));
+        std::vector<Value> next{lisp::sym(fmt::format("%BIND-{}-{}", method_index_, k + 1))};
+        next.insert(next.end(), passed.begin(), passed.end());
+        subtasks = list({list(next)});
+        out_.hidden_tasks.insert(next[0].as_symbol());
+      }
+      Method level;
+      level.head = head_value;
+      level.loc = m.loc;
+      std::vector<Value> pre{lisp::sym("AND")};
+      pre.insert(pre.end(), segments[k].conjuncts.begin(), segments[k].conjuncts.end());
+      level.branches.push_back(Branch{branch, list(pre), subtasks, m.loc});
+      (k == 0 ? out_.domain.methods : binding_levels_).push_back(level);
+      if (k + 1 < segments.size()) {
+        head_value = lisp::car(subtasks);
+        branch = lisp::car(head_value);
+      }
+    }
+    ++method_index_;
   }
 
   void effect_predicates(const h::Effect& e) {
@@ -424,7 +523,7 @@ class Compiler {
     m.head = list({Value::symbol(out_.root_task)});
     m.loc = p_.loc;
     std::vector<std::pair<const h::Formula*, const Substitution*>> none;
-    m.branches.push_back(Branch{lisp::sym("%ROOT-METHOD"), precondition(p_.htn_parameters, s, {}, none), list(tasks), p_.loc});
+    m.branches.push_back(Branch{lisp::sym("%ROOT-METHOD"), conjunction(precondition(p_.htn_parameters, s, {}, none)), list(tasks), p_.loc});
     out_.domain.methods.push_back(m);
   }
 
@@ -469,6 +568,14 @@ class Compiler {
   std::set<std::string> abstract_;  // the abstract tasks
   std::map<std::string, std::set<std::string>> calls_;  // task -> abstract subtasks of its methods
   std::set<std::string> recursive_;
+  struct InitStats {
+    size_t count = 0;
+    std::vector<std::set<std::string>> distinct;  // per argument place
+  };
+  std::map<std::string, InitStats> init_stats_;  // per predicate, over the problem's :init
+  std::map<std::string, size_t> type_size_;      // objects and constants of each type (subtypes included)
+  std::vector<Method> binding_levels_;  // the internal tasks' methods (lazy binding)
+  uint32_t method_index_ = 0;
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 //    (internal !! operators, fingerprint from state_key.hpp);
 //  - the initial task network becomes the one method of a synthetic root task, and the goal
 //    a final internal operator !!%GOAL whose precondition is the goal.
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -28,6 +29,7 @@ namespace sc::shop::hddl {
 struct CompileOptions {
   bool pull_up = true;          // precondition pull-up (see above)
   bool literal_order = true;    // fewest unbound variables first, filters early (else as written)
+  bool lazy_binding = true;     // a method's later binding conjuncts are solved in internal levels
   bool cycle_avoidance = true;  // a recursive task instance is not re-entered under the same state
 };
 
@@ -40,6 +42,7 @@ struct Compiled {
   lisp::SymbolId root_task = 0;    // the synthetic root task (not part of HDDL plans)
   lisp::SymbolId goal_action = 0;  // !!%GOAL (not part of HDDL plans)
   std::vector<lisp::SymbolId> fluents;  // the predicates some action changes (state_key.hpp)
+  std::set<lisp::SymbolId> hidden_tasks;  // internal tasks of lazy binding (not part of HDDL plans)
 };
 
 Compiled compile(const parsers::hddl::Domain& domain, const parsers::hddl::Problem& problem, const CompileOptions& options = {});

@@ -46,7 +46,7 @@ plan::Plan hddl_plan(const FoundPlan& found, const Compiled& model) {
     const PlanTreeNode& n = nodes[node];
     const lisp::Value head = lisp::car(n.task);
     int here = parent;
-    if (head.as_symbol() != model.root_task) {
+    if (head.as_symbol() != model.root_task && model.hidden_tasks.count(head.as_symbol()) == 0) {
       const bool primitive = n.method.is_nil();
       if (primitive && (n.step < 0 || step_index[static_cast<size_t>(n.step)] < 0)) continue;  // !!INOP, the goal
       plan::TaskNode t;

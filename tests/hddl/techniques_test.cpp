@@ -11,31 +11,38 @@
 namespace sc::parsers::hddl::test {
 namespace {
 
-// Right recursion: goto walks one door at a time and recurs after the move. From b the
-// first door (in SHOP's state order, most recent first) leads back to a, so plain search
-// walks a-b-a-b... for ever; the walk back to a recurs goto(c) under the state it started in.
+// Right recursion: goto walks one door at a time and recurs after the move; m-step-door is
+// tried before m-step-exit, and the doors only join a and b, so plain search walks
+// a-b-a-b... for ever. The walk back to a recurs goto(c) under the state it started in.
 const char* kCorridor = R"((define (domain corridor)
   (:requirements :typing :hierarchy :negative-preconditions)
   (:types room)
-  (:predicates (at ?r - room) (door ?a ?b - room))
+  (:predicates (at ?r - room) (door ?a ?b - room) (exit ?a ?b - room))
   (:task goto :parameters (?to - room))
   (:method m-arrived :parameters (?to - room) :task (goto ?to) :precondition (at ?to) :ordered-subtasks ())
-  (:method m-step
+  (:method m-step-door
     :parameters (?to ?from ?next - room)
     :task (goto ?to)
     :precondition (and (not (at ?to)) (at ?from) (door ?from ?next))
     :ordered-subtasks (and (move ?from ?next) (goto ?to)))
-  (:action move :parameters (?a ?b - room) :precondition (and (at ?a) (door ?a ?b)) :effect (and (not (at ?a)) (at ?b)))))";
+  (:method m-step-exit
+    :parameters (?to ?from ?next - room)
+    :task (goto ?to)
+    :precondition (and (not (at ?to)) (at ?from) (exit ?from ?next))
+    :ordered-subtasks (and (move ?from ?next) (goto ?to)))
+  (:action move :parameters (?a ?b - room) :precondition (and (at ?a) (or (door ?a ?b) (exit ?a ?b)))
+    :effect (and (not (at ?a)) (at ?b)))))";
 const char* kCorridorProblem = R"((define (problem walk) (:domain corridor)
   (:objects a b c - room)
   (:htn :ordered-subtasks (goto c))
-  (:init (door b c) (door a b) (door b a) (at a))))";
+  (:init (door a b) (door b a) (exit b c) (at a))))";
 
 // Static pull-up: m-job picks a ?tool by its type (nothing earlier constrains it), then
 // sets 22 switches one by one (every setting a new state, so there are no cycles to cut)
 // and only its last action, use, needs the static (fits ?tool ?part). Plain search tries
-// all 2^22 switch settings with the first tool; pulled up, (fits ?tool ?part) picks the
-// right tool before any switch is set.
+// all 2^22 switch settings with the first tool it enumerates (hammer or drill, whichever
+// end of the list it starts from); pulled up, (fits ?tool ?part) picks the saw before any
+// switch is set.
 std::string switches_domain() {
   return R"((define (domain switches)
   (:requirements :typing :hierarchy :negative-preconditions)
@@ -60,9 +67,73 @@ std::string switches_problem() {
     levels += " l" + std::to_string(i);
     if (i > 0) next += " (next l" + std::to_string(i - 1) + " l" + std::to_string(i) + ")";
   }
-  return "(define (problem s) (:domain switches) (:objects saw hammer - tool plank - part" + levels +
+  return "(define (problem s) (:domain switches) (:objects hammer saw drill - tool plank - part" + levels +
          " - level) (:htn :ordered-subtasks (job plank)) (:init (at-level l0)" + next + " (fits saw plank)) (:goal (done plank)))";
 }
+
+// Lazy binding: m-feed binds a sandwich, a bread, a filling and a plate by independent
+// atoms; plain SHOP computes every answer of a precondition before trying the first, 30^4
+// per child here. In levels, each binding is solved once the ones before it are chosen.
+std::string kitchen_problem(int n) {
+  std::string objects, init;
+  for (int i = 1; i <= n; ++i) {
+    const std::string k = std::to_string(i);
+    objects += " c" + k + " - child s" + k + " - sandwich b" + k + " - bread f" + k + " - filling p" + k + " - plate";
+    init += " (hungry c" + k + ") (free-s s" + k + ") (free-b b" + k + ") (free-f f" + k + ") (free-p p" + k + ")";
+  }
+  std::string htn, goal;
+  for (int i = 1; i <= n; ++i) {
+    htn += " (feed c" + std::to_string(i) + ")";
+    goal += " (fed c" + std::to_string(i) + ")";
+  }
+  return "(define (problem k) (:domain kitchen) (:objects" + objects + ") (:htn :ordered-subtasks (and" + htn + ")) (:init" + init +
+         ") (:goal (and" + goal + ")))";
+}
+const char* kKitchen = R"((define (domain kitchen)
+  (:requirements :typing :hierarchy)
+  (:types child sandwich bread filling plate)
+  (:predicates (hungry ?c - child) (fed ?c - child) (free-s ?s - sandwich) (free-b ?b - bread) (free-f ?f - filling)
+               (free-p ?p - plate))
+  (:task feed :parameters (?c - child))
+  (:method m-feed
+    :parameters (?c - child ?s - sandwich ?b - bread ?f - filling ?p - plate)
+    :task (feed ?c)
+    :precondition (and (hungry ?c) (free-s ?s) (free-b ?b) (free-f ?f) (free-p ?p))
+    :ordered-subtasks (and (make ?s ?b ?f) (serve ?c ?s ?p)))
+  (:action make :parameters (?s - sandwich ?b - bread ?f - filling)
+    :precondition (and (free-s ?s) (free-b ?b) (free-f ?f))
+    :effect (and (not (free-s ?s)) (not (free-b ?b)) (not (free-f ?f))))
+  (:action serve :parameters (?c - child ?s - sandwich ?p - plate)
+    :precondition (and (hungry ?c) (free-p ?p))
+    :effect (and (not (hungry ?c)) (fed ?c)))))";
+
+// Literal order: m-route is written with its three stops enumerated first and the one
+// selective atom, (start ?a), last. Written order tries about 100 x 200 x 200 stop triples
+// per task before it reaches x100; with the fewest unbound variables first, (start ?a)
+// checks ?a as soon as (stop ?a) binds it and (link ?a ?b), (link ?b ?c) follow at once.
+std::string routes_problem() {
+  std::string objects, init;
+  for (int i = 1; i <= 200; ++i) {
+    objects += " x" + std::to_string(i);
+    init += " (stop x" + std::to_string(i) + ")";
+    if (i < 200) init += " (link x" + std::to_string(i) + " x" + std::to_string(i + 1) + ")";
+  }
+  std::string htn;
+  for (int i = 0; i < 20; ++i) htn += " (route)";
+  return "(define (problem r) (:domain routes) (:objects" + objects + " - place) (:htn :ordered-subtasks (and" + htn +
+         ")) (:init" + init + " (start x100)))";
+}
+const char* kRoutes = R"((define (domain routes)
+  (:requirements :typing :hierarchy)
+  (:types place)
+  (:predicates (stop ?x - place) (link ?x ?y - place) (start ?x - place))
+  (:task route :parameters ())
+  (:method m-route
+    :parameters (?a ?b ?c - place)
+    :task (route)
+    :precondition (and (stop ?a) (stop ?b) (stop ?c) (link ?b ?c) (link ?a ?b) (start ?a))
+    :ordered-subtasks (and (go ?a ?b ?c)))
+  (:action go :parameters (?a ?b ?c - place) :precondition () :effect ())))";
 
 class HddlTechniques : public plan::test::CliTest {
  protected:
@@ -92,6 +163,29 @@ TEST_F(HddlTechniques, StaticPullUpFromALaterActionPicksTheToolFirst) {
   std::string expected;
   for (int i = 0; i < 22; ++i) expected += "(switch-on l" + std::to_string(i) + " l" + std::to_string(i + 1) + ")\n";
   expect_plan(files, expected + "(use saw plank)\n");
+}
+
+TEST_F(HddlTechniques, LazyBindingSolvesIndependentBindingsOneAtATime) {
+  const std::string files = write("d.hddl", kKitchen) + " " + write("p.hddl", kitchen_problem(30));
+  EXPECT_EQ(run("shop " + files + " --no-lazy-binding --time-limit 3"), 3) << out_;
+  ASSERT_EQ(run("shop " + files + " --time-limit 20"), 0) << err_;
+  // Each child: a make then a serve, in the order of the initial task network.
+  int lines = 0;
+  for (size_t at = out_.find("\n("); at != std::string::npos; at = out_.find("\n(", at + 1)) ++lines;
+  EXPECT_EQ(lines, 60) << out_;
+  EXPECT_NE(out_.find("(serve c1 "), std::string::npos) << out_;
+  EXPECT_LT(out_.find("(serve c1 "), out_.find("(serve c2 ")) << out_;
+  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 20"), 0) << err_;
+  const std::string plan = write("plan.ipc", out_);
+  EXPECT_EQ(run("validate " + files + " " + plan), 0) << out_;
+}
+
+TEST_F(HddlTechniques, LiteralOrderBindsTheSelectiveAtomFirst) {
+  const std::string files = write("d.hddl", kRoutes) + " " + write("p.hddl", routes_problem());
+  EXPECT_EQ(run("shop " + files + " --no-literal-order --time-limit 3"), 3) << out_;
+  std::string expected;
+  for (int i = 0; i < 20; ++i) expected += "(go x100 x101 x102)\n";
+  expect_plan(files, expected);
 }
 
 }  // namespace
