@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
+
 #include "cli/commands.hpp"
 #include "lisp/printer.hpp"
 #include "parsers/hddl/reader.hpp"
@@ -83,6 +85,7 @@ std::unique_ptr<HddlSession> load_hddl(const HddlFiles& files, const shop::hddl:
 }
 
 int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
+  const auto start = std::chrono::steady_clock::now();  // --stats: the whole in-process time
   shop::hddl::CompileOptions compile;
   compile.pull_up = o.pull_up;
   compile.cycle_avoidance = o.cycle_avoidance;
@@ -121,9 +124,11 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
     }
   }
   fmt::print("{}", out);
+  // Stats go to stderr where stdout is a plan for other programs (json, ipc).
   if (o.stats)
-    fmt::print(o.format == "json" ? stderr : stdout, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s\n", name,
-               result.plans.size(), result.stats.expansions, result.stats.inferences, result.stats.seconds);
+    fmt::print(o.format == "text" ? stdout : stderr, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s, {:.6f} s read+compile+search\n",
+               name, result.plans.size(), result.stats.expansions, result.stats.inferences, result.stats.seconds,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   return result.plans.empty() ? kNoPlan : kPlanFound;
 }
 

@@ -3,7 +3,8 @@
 # plans every problem with `shopchimp shop DOMAIN PROBLEM --format ipc` under a time and
 # memory limit, checks every plan with `shopchimp validate` (decomposition check), and prints
 # per domain the solved and verified counts beside HyperTensioN's and SHOP3's recorded ones,
-# then the time ratios against hyper-cpp's recorded times on the problems both solve.
+# then the time ratios against hyper-cpp's recorded times on the problems both solve: our
+# whole-process wall time, and our in-process time (read + compile + search, from --stats).
 #   bench/ipc/ipc_bench.sh [SHOPCHIMP] [ORACLE_DIR] [OUT_DIR]
 # Environment: TIME_LIMIT (s, default 10), MEMORY_LIMIT (MB, default 1024),
 # VERIFY_LIMIT (s, default 60).
@@ -17,7 +18,7 @@ memory_limit=${MEMORY_LIMIT:-1024}
 verify_limit=${VERIFY_LIMIT:-60}
 mkdir -p "$out/plans"
 results="$out/results.tsv"
-printf 'domain\tproblem\tstatus\tplan_length\tms\tverified\n' >"$results"
+printf 'domain\tproblem\tstatus\tplan_length\tms\tverified\tinprocess_ms\n' >"$results"
 for dir in "$oracle"/*/hddl; do
   domain=$(basename "$(dirname "$dir")")
   for problem_file in "$dir"/*.hddl; do
@@ -27,7 +28,7 @@ for dir in "$oracle"/*/hddl; do
     start=$(date +%s%N)
     set +e
     # The outer timeout only guards against a search that stops answering its own limit.
-    timeout $((time_limit + 20)) "$bin" shop "$dir/domain.hddl" "$problem_file" --format ipc \
+    timeout $((time_limit + 20)) "$bin" shop "$dir/domain.hddl" "$problem_file" --format ipc --stats \
       --time-limit "$time_limit" --memory-limit "$memory_limit" >"$plan" 2>"$plan.err"
     code=$?
     set -e
@@ -36,6 +37,9 @@ for dir in "$oracle"/*/hddl; do
       0) status=ok ;; 1) status=noplan ;; 3) status=limit ;; 124) status=hung ;; *) status=error ;;
     esac
     length=-; verified=na
+    # In-process time (read, compile, search; no process start) from the --stats line.
+    inproc=$(sed -n 's/.*, \([0-9.]*\) s read+compile+search$/\1/p' "$plan.err" | awk '{printf "%.1f", $1 * 1000}')
+    [ -n "$inproc" ] || inproc=-
     if [ $status = ok ]; then
       length=$(awk '/^==>/{on=1;next} /^root/{on=0} on&&NF{n++} END{print n+0}' "$plan")
       if "$bin" validate "$dir/domain.hddl" "$problem_file" "$plan" --time-limit "$verify_limit" \
@@ -43,7 +47,7 @@ for dir in "$oracle"/*/hddl; do
     else
       rm -f "$plan"
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$domain" "$problem" "$status" "$length" "$ms" "$verified" | tee -a "$results"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$domain" "$problem" "$status" "$length" "$ms" "$verified" "$inproc" | tee -a "$results"
   done
 done
 "$here/ipc_table.sh" "$results" "$oracle/results.tsv" | tee "$out/table.md"
