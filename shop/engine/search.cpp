@@ -156,6 +156,7 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
       expansions_before = run_.result.stats.expansions;
       inferences_before = prover_.inferences();
       seek(top);
+      if (run_.stopped) break;
       uint64_t expansions = run_.result.stats.expansions - expansions_before;
       uint64_t inferences = prover_.inferences() - inferences_before;
       if (expansions == old_expansions && inferences == old_inferences) break;
@@ -166,6 +167,7 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   } else {
     seek(top);
   }
+  if (run_.stopped) std::rethrow_exception(run_.stopped);
   run_.result.stats.inferences = prover_.inferences();
   // Elapsed time by the limit guard's steady clock, started when this plan's search was
   // set up (a clock read costs about as much as a small problem's whole search step; a CPU
@@ -180,21 +182,30 @@ bool Search::seek(const Node& n) {
     run_on_fresh_stack([&] { found = seek(n); });
     return found;
   }
-  guard_.check();
-  ++run_.result.stats.expansions;
-  if (n.agenda.n == 0) return plan_found(n);
-  if (guide_ != nullptr && !guide_feasible(n.root)) return false;
-  if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
-  // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
-  for (uint32_t i = 0; i < n.agenda.n; ++i) {
-    uint32_t t = net_.agenda[n.agenda.at + i];
-    const TaskInst& task = net_.tasks[net_.nodes[t].task];
-    if (task.immediate || task.name == inop_) return seek_task(n, t);
+  // A limit reached in this node's work is caught here and the search returns through the
+  // recursion (each caller checks run_.stopped): unwinding an exception through every
+  // level of a deep descent cost about 3 microseconds a level, 50 ms at depth 15000.
+  try {
+    guard_.check();
+    ++run_.result.stats.expansions;
+    if (n.agenda.n == 0) return plan_found(n);
+    if (guide_ != nullptr && !guide_feasible(n.root)) return false;
+    if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
+    // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
+    for (uint32_t i = 0; i < n.agenda.n; ++i) {
+      uint32_t t = net_.agenda[n.agenda.at + i];
+      const TaskInst& task = net_.tasks[net_.nodes[t].task];
+      if (task.immediate || task.name == inop_) return seek_task(n, t);
+    }
+    for (uint32_t i = 0; i < n.agenda.n; ++i) {
+      if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
+      if (run_.stopped) return false;
+    }
+    return false;
+  } catch (const LimitReached&) {
+    run_.stopped = std::current_exception();
+    return false;
   }
-  for (uint32_t i = 0; i < n.agenda.n; ++i) {
-    if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
-  }
-  return false;
 }
 
 bool Search::seek_task(const Node& n, uint32_t task_node) {
@@ -565,6 +576,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
             child.cost = n.cost;
             bool r = seek(child);
             rollback(before_variant);
+            if (run_.stopped) return false;
             if (r) {
               variants_.resize(vat);
               seen_.resize(seen_at);

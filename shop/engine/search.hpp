@@ -188,6 +188,7 @@ class Search : public StateView {
   struct PlanRun {
     PlanResult result;
     std::shared_ptr<lisp::Heap> arena;  // the found plans' conses (see FoundPlan::arena)
+    std::exception_ptr stopped;  // the LimitReached that ended the search, rethrown by run()
     bool has_cutoff = false;
     uint32_t depth_cutoff = 0;
     int64_t old_depth = -1;

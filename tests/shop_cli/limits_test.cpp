@@ -173,7 +173,8 @@ TEST_F(DeepSatellite, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-lim
 // search only descends. Every reduction is a search node, but finding the task to replace
 // walks down the tree from the root (SHOP3's first equal task), so a node costs time in
 // proportion to the depth: before the walk polled the limits, a 2 s time limit stopped
-// 0.3 s late, after the last of the guard's 1024-node clock intervals.
+// 0.21-0.26 s late, after the last of the guard's 1024-node clock intervals, and the
+// LimitReached exception then unwound through every level (another 0.1 s at 5 s).
 class LeftRecursion : public testing::Test {
  protected:
   void SetUp() override {
