@@ -315,3 +315,78 @@ TEST(TranslateConstructs, ProtectionsKeepSHOP2sMeaning) {
     }
   }
 }
+
+// A forall effect over every arm's posture record (a static generator joined with a state
+// variable): each arm's record is replaced, not just one of them, and the alternative "an
+// arm has no posture" is left out because every arm has one at every moment.
+const char* kForallRecords = R"(
+(defdomain carry (
+  (:- (new_name ?n ?a ?b) ((assign ?n (intern (format nil "~A~A" '?a '?b)))))
+  (:- (posture ?arm ?class) ((HasPosture ?arm ?p) (Instance ?class ?p)))
+  (:operator (!set ?arm ?class)
+    ((Arm ?arm) (eval (member '?class '(Tucked Carry Side)))
+     (HasPosture ?arm ?old) (Instance ?oc ?old) (new_name ?new ?class ?arm))
+    ((HasPosture ?arm ?old) (Instance ?oc ?old))
+    ((HasPosture ?arm ?new) (Instance ?class ?new)))
+  (:operator (!all-to-carry)
+    ()
+    ((forall (?arm ?old ?oc) ((Arm ?arm) (HasPosture ?arm ?old) (Instance ?oc ?old))
+             ((HasPosture ?arm ?old) (Instance ?oc ?old))))
+    ((forall (?arm ?new) ((Arm ?arm) (new_name ?new Carry ?arm))
+             ((HasPosture ?arm ?new) (Instance Carry ?new)))))
+  (:operator (!drive) ((posture left Carry) (posture right Carry)) () ((Driven)))))
+(defproblem mixed carry
+  ((Arm left) (Arm right) (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Side pr))
+  (:ordered (!all-to-carry) (!drive)))
+)";
+
+TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "carry", kForallRecords);
+  const auto& ddl = t.result.domain_text;
+  size_t at = ddl.find("(Head !ALL-TO-CARRY())");
+  ASSERT_NE(at, std::string::npos) << ddl;
+  EXPECT_EQ(count(ddl, "(Head !ALL-TO-CARRY())"), 1u) << ddl;  // no "an arm has no posture" variant
+  std::string op = ddl.substr(at, ddl.find("\n)", at) - at);
+  EXPECT_EQ(count(op, "(Del p"), 2u) << op;
+  EXPECT_EQ(count(op, "(Add e"), 2u) << op;
+  for (const std::string& w : t.result.warnings) EXPECT_EQ(w.find("forall"), std::string::npos) << w;
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value()) << ddl;
+  ASSERT_EQ(plan->actions.size(), 2u);
+  EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
+}
+
+// :first takes SHOP's first solution: an atom under :first meets static facts last-listed
+// first, an atom inside an axiom first-listed first; a held hand is skipped either way.
+const char* kFirstHand = R"(
+(defdomain hands (
+  (:- (free ?a) ((Instance Arm ?a) (not (holding ?a ?o))))
+  (:operator (!grab ?a) () () ((holding ?a thing)))
+  (:method (direct) (:first (Instance Arm ?a) (not (holding ?a ?o))) ((!grab ?a)))
+  (:method (via-axiom) (:first (free ?a)) ((!grab ?a)))))
+(defproblem none-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r)) (:ordered (direct) (via-axiom)))
+(defproblem last-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding r x)) (:ordered (direct) (via-axiom)))
+(defproblem first-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x)) (:ordered (via-axiom) (direct)))
+(defproblem all-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x) (holding m x) (holding r x)) (:ordered (direct)))
+)";
+
+TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
+  for (const char* problem : {"NONE-HELD", "LAST-HELD", "FIRST-HELD", "ALL-HELD"}) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "hands", kFirstHand, problem);
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_EQ(shop.has_value(), chimp.has_value()) << t.result.domain_text;
+    if (!shop) continue;
+    std::vector<std::string> chimp_steps;
+    for (const auto& a : chimp->actions) {
+      std::string step = "(" + a.name;
+      for (const std::string& x : a.args) step += " " + x;
+      chimp_steps.push_back(step + ")");
+    }
+    EXPECT_EQ(chimp_steps, *shop) << t.result.domain_text;
+  }
+}
