@@ -31,6 +31,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.route_planning = args.route_planning;
   options.lookahead = !args.no_lookahead;
   options.forward_check = !args.no_forward_check;
+  options.refutation_memo = !args.no_refutation_memo;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -52,6 +53,7 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.horizon != kDefaultHorizon) add(fmt::format("--horizon {}", args.horizon));
   if (args.no_lookahead) add("--no-lookahead");
   if (args.no_forward_check) add("--no-forward-check");
+  if (args.no_refutation_memo) add("--no-refutation-memo");
   return out.empty() ? "defaults" : out;
 }
 

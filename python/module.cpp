@@ -108,6 +108,7 @@ void bind_options(py::module_& m) {
       .def_readwrite("route_planning", &ChimpOptions::route_planning)
       .def_readwrite("no_lookahead", &ChimpOptions::no_lookahead)
       .def_readwrite("no_forward_check", &ChimpOptions::no_forward_check)
+      .def_readwrite("no_refutation_memo", &ChimpOptions::no_refutation_memo)
       .def_readwrite("move_durations", &ChimpOptions::move_durations)
       .def_readwrite("heuristic", &ChimpOptions::heuristic)
       .def_readwrite("meta_order", &ChimpOptions::meta_order)

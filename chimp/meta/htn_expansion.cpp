@@ -62,13 +62,17 @@ struct Expansion {
     }
   }
 
-  bool run() {
+  // The bindings and constraints on the task's arguments and interval and those of the
+  // preconditions `keep` accepts (all of them for a full expansion).
+  template <typename Keep>
+  bool bind_and_link(Keep keep) {
     const network::Fluent& t = net.fluent(task);
     vars.assign(schema.variables.size(), network::kNoVar);
     for (size_t i = 0; i < schema.head.size(); ++i) {
       if (!bind(schema.head[i], t.args[i])) return false;
     }
     for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+      if (!keep(k)) continue;
       const auto& args = schema.preconditions[k].args;
       const network::Fluent& f = net.fluent(pre[k]);
       for (size_t i = 0; i < args.size(); ++i) {
@@ -87,19 +91,43 @@ struct Expansion {
         return false;
       }
     }
-    net.set_planned(task, network::PlannedBy::Schema, schema.index);
     for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+      if (!keep(k)) continue;
       const CompiledElement& p = schema.preconditions[k];
-      net.add_pre(pre[k], task);
       if (!p.has_explicit && !net.relate(default_relation(Relation::MeetsOrOverlapsOrFinishedByOrContains), pre[k], task)) {
         return false;
       }
-      if (schema.is_operator && p.deleted) {
-        net.add_closes(task, pre[k]);
-        if (!p.has_explicit && !net.relate(default_relation(Relation::OverlappedBy), task, pre[k])) return false;
+      if (schema.is_operator && p.deleted && !p.has_explicit &&
+          !net.relate(default_relation(Relation::OverlappedBy), task, pre[k])) {
+        return false;
       }
     }
+    return true;
+  }
+
+  bool run() {
+    if (!bind_and_link([](size_t) { return true; })) return false;
+    net.set_planned(task, network::PlannedBy::Schema, schema.index);
+    for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+      net.add_pre(pre[k], task);
+      if (schema.is_operator && schema.preconditions[k].deleted) net.add_closes(task, pre[k]);
+    }
     return schema.is_operator ? add_effects() : add_subtasks();
+  }
+
+  // The part of run() that concerns only the task and precondition `only` (none if it is
+  // past the last): its bindings, default relations and the explicit relations among the
+  // two. Every constraint it posts, run() posts too (on fresh variables where run() would
+  // reuse one bound by another precondition), so whatever rejects the part rejects run().
+  bool run_part(size_t only) {
+    if (!bind_and_link([only](size_t k) { return k == only; })) return false;
+    auto inside = [only](ElementRef ref) {
+      return ref.kind == ElementRef::Kind::Task || (ref.kind == ElementRef::Kind::Precondition && ref.index == only);
+    };
+    for (const LocalRelation& r : schema.relations) {
+      if (inside(r.from) && inside(r.to) && !net.relate(r.relation, element(r.from), element(r.to))) return false;
+    }
+    return true;
   }
 
   std::vector<VarId> output_args(const CompiledElement& e) {
@@ -162,6 +190,12 @@ bool expand_task(Network& net, const CompiledDomain& domain, const CompiledSchem
                  std::span<const FluentId> preconditions) {
   Expansion e{net, domain, schema, task, preconditions, {}, {}};
   return e.run();
+}
+
+bool expand_task_part(Network& net, const CompiledDomain& domain, const CompiledSchema& schema, FluentId task,
+                      std::span<const FluentId> preconditions, size_t only) {
+  Expansion e{net, domain, schema, task, preconditions, {}, {}};
+  return e.run_part(only);
 }
 
 bool constrain_new_task(Network& net, const CompiledDomain& domain, FluentId task) {

@@ -25,6 +25,20 @@ class SchemaResolver : public search::Resolver {
     for (FluentId p : pre_) out += fmt::format(" {}#{}", net.show(p), p);
     return out;
   }
+  // expand_task posts what the schema, the task and the precondition fluents determine.
+  std::optional<std::vector<int32_t>> key() const override {
+    std::vector<int32_t> k{0, schema_.is_operator ? 1 : 0, static_cast<int32_t>(schema_.index), task_};
+    k.insert(k.end(), pre_.begin(), pre_.end());
+    return k;
+  }
+  // One part per precondition (with its fluent) and one for the task alone: a task whose
+  // window no precondition fluent of a kind can serve rejects every combination holding it.
+  size_t part_count() const override { return pre_.size() + 1; }
+  std::vector<int32_t> part_key(size_t i) const override {
+    FluentId fluent = i < pre_.size() ? pre_[i] : network::kNoFluent;
+    return {3, schema_.is_operator ? 1 : 0, static_cast<int32_t>(schema_.index), task_, static_cast<int32_t>(i), fluent};
+  }
+  bool apply_part(Network& net, size_t i) const override { return expand_task_part(net, domain_, schema_, task_, pre_, i); }
 
  private:
   const CompiledDomain& domain_;
@@ -40,6 +54,7 @@ class UnifyResolver : public search::Resolver {
   std::string describe(const Network& net) const override {
     return fmt::format("{} #{} unify #{}", net.show(task_), task_, target_);
   }
+  std::optional<std::vector<int32_t>> key() const override { return std::vector<int32_t>{1, task_, target_}; }
 
  private:
   FluentId task_;

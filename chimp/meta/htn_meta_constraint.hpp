@@ -77,6 +77,11 @@ class HtnMetaConstraint : public search::MetaConstraint {
 bool expand_task(network::Network& net, const CompiledDomain& domain, const CompiledSchema& schema,
                  network::FluentId task, std::span<const network::FluentId> preconditions);
 
+// The part of expand_task that concerns only the task and precondition `only` (only the task
+// when `only` is past the last precondition): a relaxation of it (htn_expansion.cpp).
+bool expand_task_part(network::Network& net, const CompiledDomain& domain, const CompiledSchema& schema,
+                      network::FluentId task, std::span<const network::FluentId> preconditions, size_t only);
+
 // Posts on a newly created task what every one of its schemas implies (its duration bounds);
 // false if that is inconsistent.
 bool constrain_new_task(network::Network& net, const CompiledDomain& domain, network::FluentId task);

@@ -16,6 +16,9 @@ class PrecedenceResolver : public search::Resolver {
   PrecedenceResolver(network::FluentId first, network::FluentId second) : first_(first), second_(second) {}
   bool apply(network::Network& net) const override;
   [[nodiscard]] std::string describe(const network::Network& net) const override;
+  [[nodiscard]] std::optional<std::vector<int32_t>> key() const override {
+    return std::vector<int32_t>{2, first_, second_};
+  }
   [[nodiscard]] network::FluentId first() const { return first_; }
   [[nodiscard]] network::FluentId second() const { return second_; }
 

@@ -3,6 +3,7 @@
 // network, reports one conflict (meta-variable) at a time and offers resolvers (meta-values)
 // for it, already ranked by its own value-ordering heuristic. A resolver adds fluents and
 // constraints to the network; the search undoes it with a checkpoint rollback.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,6 +22,18 @@ class Resolver {
   virtual bool apply(network::Network& net) const = 0;
   // One line for search traces (MetaSearch::trace_to).
   [[nodiscard]] virtual std::string describe(const network::Network& /*net*/) const { return {}; }
+  // What the resolver adds, as a value: two resolvers with equal keys post the same
+  // constraints on the same fluents. Only resolvers whose apply() posts a fixed set of
+  // constraints, whatever the network's state, may have one (search.hpp's refutation memo
+  // relies on it); nullopt = never remembered.
+  [[nodiscard]] virtual std::optional<std::vector<int32_t>> key() const { return std::nullopt; }
+  // Relaxations of a resolver with a key, each keyed like key(): part i posts only
+  // constraints the whole resolver posts as well (or weaker ones), so a network that rejects
+  // part i rejects every resolver that has that part, whatever its other parts. The search
+  // tries them when the whole is rejected, to learn which part is to blame.
+  [[nodiscard]] virtual size_t part_count() const { return 0; }
+  [[nodiscard]] virtual std::vector<int32_t> part_key(size_t /*i*/) const { return {}; }
+  virtual bool apply_part(network::Network& /*net*/, size_t /*i*/) const { return true; }
 };
 
 using Resolvers = std::vector<std::unique_ptr<Resolver>>;

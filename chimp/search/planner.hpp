@@ -42,6 +42,8 @@ struct PlannerOptions {
   bool lookahead = true;
   // The HTN forward check (meta/htn_supply.hpp); like the look-ahead it never changes the plan.
   bool forward_check = true;
+  // The search's refutation memo (search.hpp); it never changes the plan either.
+  bool refutation_memo = true;
 };
 
 class Planner {

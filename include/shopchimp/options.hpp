@@ -26,6 +26,7 @@ struct ChimpOptions {
   bool route_planning = false;    // expand navigate tasks by shortest paths (DWR)
   bool no_lookahead = false;      // search without the HTN look-ahead (same plan)
   bool no_forward_check = false;  // search without the HTN forward check (same plan)
+  bool no_refutation_memo = false;  // retry meta-values rejected at an ancestor (same plan)
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)
   std::string heuristic;          // value ordering, e.g. "unify,deepest,weight,newest"; empty = default
   std::string meta_order;         // meta-constraint order, comma-separated; empty = default

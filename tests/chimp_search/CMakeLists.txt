@@ -5,6 +5,7 @@ shopchimp_test(chimp_search_test
   lookahead_test.cpp
   meta_constraints_test.cpp
   oracle_test.cpp
+  refutation_memo_test.cpp
   search_units_test.cpp
   state_timelines_test.cpp
   test_paths.cpp

@@ -67,26 +67,13 @@ TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
 
 TEST(Lookahead, SamePlanOnTheOracleCoffeeAndDwrProblems) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
-  struct Case {
-    std::string domain, problem, config;
-  };
-  const std::vector<Case> cases = {
-      {"ordered_domain.ddl", "test_m_serve_coffee_problem_1.pdl", "cli"},
-      {"ordered_domain.ddl", "test_m_get_object_w_arm_2.pdl", "test"},
-      {"dwr/dwr_resources2.ddl", "dwr/comp_problems/dwr_problem_0.pdl", "evaldwr"},
-  };
-  for (const Case& c : cases) {
-    auto options = search::oracle_options(c.config, test::kOracle + "/move_duration_lookup.tsv");
-    options.limits.time_seconds = 60;
-    std::string ddl = test::kInputs + "/domains/" + c.domain;
-    std::string pdl = c.problem.starts_with("dwr/") ? test::kInputs + "/domains/" + c.problem
-                                                    : test::kInputs + "/problems/" + c.problem;
-    Outcome on = solve(ddl, pdl, options);
-    options.lookahead = false;
-    Outcome off = solve(ddl, pdl, options);
-    EXPECT_EQ(on.found, off.found) << c.problem;
-    EXPECT_EQ(on.actions, off.actions) << c.problem;
-    EXPECT_LE(on.meta_values, off.meta_values) << c.problem;
+  for (test::OracleSample& c : test::oracle_samples()) {
+    Outcome on = solve(c.domain, c.problem, c.options);
+    c.options.lookahead = false;
+    Outcome off = solve(c.domain, c.problem, c.options);
+    EXPECT_EQ(on.found, off.found) << c.name;
+    EXPECT_EQ(on.actions, off.actions) << c.name;
+    EXPECT_LE(on.meta_values, off.meta_values) << c.name;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "chimp/meta/move_duration.hpp"
+#include "chimp/search/run_problem.hpp"
 
 namespace sc::test {
 
@@ -38,6 +39,27 @@ chimp::search::PlannerOptions race_thesis_options(bool guess_ordering) {
   o.move_durations = chimp::meta::MoveDurationTable::load(kOracle + "/move_duration_lookup.tsv");
   o.limits.time_seconds = 60;
   return o;
+}
+
+std::vector<OracleSample> oracle_samples() {
+  struct Case {
+    std::string domain, problem, config;
+  };
+  const std::vector<Case> cases = {
+      {"ordered_domain.ddl", "test_m_serve_coffee_problem_1.pdl", "cli"},
+      {"ordered_domain.ddl", "test_m_get_object_w_arm_2.pdl", "test"},
+      {"ordered_domain.ddl", "test_m_merge_get_object.pdl", "test"},
+      {"dwr/dwr_resources2.ddl", "dwr/comp_problems/dwr_problem_0.pdl", "evaldwr"},
+  };
+  std::vector<OracleSample> out;
+  for (const Case& c : cases) {
+    auto options = chimp::search::oracle_options(c.config, kOracle + "/move_duration_lookup.tsv");
+    options.limits.time_seconds = 60;
+    std::string pdl = c.problem.starts_with("dwr/") ? kInputs + "/domains/" + c.problem
+                                                    : kInputs + "/problems/" + c.problem;
+    out.push_back({kInputs + "/domains/" + c.domain, pdl, c.problem, std::move(options)});
+  }
+  return out;
 }
 
 }  // namespace sc::test

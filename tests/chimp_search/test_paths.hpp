@@ -2,6 +2,7 @@
 // Paths of the oracle data and the bundled inputs, and a helper for writing variants.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "chimp/search/planner.hpp"
 
@@ -23,5 +24,15 @@ std::string replace_once(std::string text, const std::string& from, const std::s
 // The thesis's RACE configuration (unification, move-duration table; guess-ordering as
 // given), with a 60 s limit.
 chimp::search::PlannerOptions race_thesis_options(bool guess_ordering);
+
+// A few oracle problems in their recorded configurations (coffee, get-object, DWR), for
+// checking that a search technique leaves their plans unchanged; 60 s limit.
+struct OracleSample {
+  std::string domain;   // path
+  std::string problem;  // path
+  std::string name;
+  chimp::search::PlannerOptions options;
+};
+std::vector<OracleSample> oracle_samples();
 
 }  // namespace sc::test

@@ -1,0 +1,207 @@
+// The refutation memo (chimp/search/search.hpp): a meta-value the network rejects at a node is
+// not tried again below it. It skips only meta-values that would fail at once, so the search
+// visits the same consistent nodes in the same order and finds the same first plan.
+//
+// Hand-made domain: wait() can only be planned during a key(?k) that lasts at least 50 ms;
+// the problem's ten keys last 10 ms each, so each of wait()'s ten meta-values is rejected by
+// temporal propagation wherever it is offered. chores() = look(k1), look(k2), then (in the
+// "forge" variant) !forge(long), whose key(long) lasts as long as needed; each look has five
+// choices. wait() is ready at every node, so without the memo its ten rejected values are
+// tried again at each of them.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "chimp/model/load.hpp"
+#include "chimp/search/plan_export.hpp"
+#include "chimp/search/run_problem.hpp"
+#include "generators/race_problem.hpp"
+#include "plan/plan_text.hpp"
+#include "tests/chimp_search/test_paths.hpp"
+
+namespace sc::chimp {
+namespace {
+
+const char* kKeys = R"((HybridHTNDomain Keys)
+(MaxArgs 2)
+(PredicateSymbols mark key !forge look wait chores)
+(:operator
+ (Head !forge(?k))
+ (Add e0 key(?k))
+ (Constraint Duration[10,10](task)))
+(:method
+ (Head look(?k))
+ (Pre p0 mark(?k ?x)))
+(:method
+ (Head wait())
+ (Pre p0 key(?k))
+ (Constraint Duration[50,50](task))
+ (Constraint During(task,p0)))
+(:method
+ (Head chores())
+ (Sub s1 look(?a))
+ (Sub s2 look(?b))
+ (Values ?a k1)
+ (Values ?b k2)
+ (Ordering s1 s2))
+(:method
+ (Head chores())
+ (Sub s1 look(?a))
+ (Sub s2 look(?b))
+ (Sub s3 !forge(?l))
+ (Values ?a k1)
+ (Values ?b k2)
+ (Values ?l long)
+ (Ordering s1 s2)
+ (Ordering s2 s3))
+)";
+
+constexpr int kShortKeys = 10;
+constexpr int kMarks = 5;
+
+// Ten short keys and the marks of both looks; whether a long key can be forged is the domain's.
+std::string keys_problem() {
+  std::string symbols;
+  std::string fluents;
+  for (int i = 0; i < kMarks; ++i) {
+    symbols += fmt::format(" x{}", i);
+    fluents += fmt::format("(Fluent m{0} mark(k1 x{0}))\n(Fluent n{0} mark(k2 x{0}))\n", i);
+  }
+  for (int i = 0; i < kShortKeys; ++i) {
+    symbols += fmt::format(" s{}", i);
+    fluents += fmt::format("(Fluent key{0} key(s{0}))\n(Constraint Duration[10,10](key{0}))\n", i);
+  }
+  return fmt::format("(Problem\n(ArgumentSymbols k1 k2 long{})\n{}(Task g1 wait())\n(Task g2 chores())\n)\n", symbols,
+                     fluents);
+}
+
+struct Outcome {
+  bool found = false;
+  std::vector<std::string> actions;  // "(!op args) [[est, lst], [eet, let]]"
+  search::SearchStats stats;
+};
+
+Outcome solve(const std::string& ddl, const std::string& pdl, search::PlannerOptions options) {
+  Domain domain = load_domain(ddl);
+  Problem problem = load_problem(pdl, domain);
+  search::Planner planner(domain, problem, std::move(options));
+  Outcome out;
+  out.found = planner.plan();
+  out.stats = planner.search().stats();
+  if (!out.found) return out;
+  for (const plan::Action& a : search::export_plan(planner, false).actions) {
+    out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
+                                      a.time->latest_start, a.time->earliest_end, a.time->latest_end));
+  }
+  return out;
+}
+
+search::PlannerOptions memo_options(bool memo) {
+  search::PlannerOptions o;
+  o.refutation_memo = memo;
+  o.limits.time_seconds = 20;
+  return o;
+}
+
+// Both runs visit the same consistent nodes: what the memo skips is exactly the rejections
+// it saves, and each skipped value would have been rejected.
+void expect_same_tree(const Outcome& on, const Outcome& off) {
+  EXPECT_EQ(on.found, off.found);
+  EXPECT_EQ(on.actions, off.actions);
+  EXPECT_EQ(on.stats.meta_variables, off.stats.meta_variables);
+  EXPECT_EQ(on.stats.backtracks, off.stats.backtracks);
+  EXPECT_EQ(on.stats.dead_ends, off.stats.dead_ends);
+  EXPECT_EQ(on.stats.meta_values + on.stats.refuted_skipped, off.stats.meta_values);
+  EXPECT_EQ(on.stats.inconsistent + on.stats.refuted_skipped, off.stats.inconsistent);
+  EXPECT_EQ(off.stats.refuted_skipped, 0u);
+}
+
+TEST(RefutationMemo, ARejectedValueIsNotRetriedBelow) {
+  // Only the first chores() method: no long key, so no plan; all 25 pairs of looks are tried.
+  std::string ddl_text = kKeys;
+  ddl_text.erase(ddl_text.rfind("(:method"), std::string::npos);
+  std::string ddl = test::write_temp("keys_noforge.ddl", ddl_text);
+  std::string pdl = test::write_temp("keys.pdl", keys_problem());
+  Outcome on = solve(ddl, pdl, memo_options(true));
+  Outcome off = solve(ddl, pdl, memo_options(false));
+  EXPECT_FALSE(on.found);
+  expect_same_tree(on, off);
+  // wait() is ready at every node: the root, the node after chores' expansion (look(k1)
+  // ready), its 5 look(k2) nodes and the 25 leaves, 32 nodes; at each its 10 values are
+  // rejected, 320 rejections, the only ones in this search.
+  EXPECT_EQ(off.stats.inconsistent, 32u * kShortKeys);
+  // The root offers wait()'s values first (task creation order) and rejects them there: with
+  // the memo they are never tried again.
+  EXPECT_EQ(on.stats.inconsistent, static_cast<uint64_t>(kShortKeys));
+  EXPECT_EQ(on.stats.refuted_skipped, 31u * kShortKeys);
+}
+
+TEST(RefutationMemo, SamePlanWhenALaterSupporterComes) {
+  std::string ddl = test::write_temp("keys.ddl", kKeys);
+  std::string pdl = test::write_temp("keys.pdl", keys_problem());
+  Outcome on = solve(ddl, pdl, memo_options(true));
+  Outcome off = solve(ddl, pdl, memo_options(false));
+  ASSERT_TRUE(on.found);
+  expect_same_tree(on, off);
+  // The 25 pairs of looks of the first chores() method fail, with wait() rejected at the
+  // same 32 nodes as above (the looks rank first below the root, so wait() is reached at a
+  // node only once its looks have failed); under the second method every first value
+  // succeeds (the forged key ranks before the short ones), so wait() is never rejected there.
+  EXPECT_EQ(off.stats.inconsistent, 32u * kShortKeys);
+  EXPECT_EQ(on.stats.inconsistent, static_cast<uint64_t>(kShortKeys));
+  ASSERT_EQ(on.actions.size(), 1u);  // !forge(long); wait() is planned during its key
+  EXPECT_NE(on.actions[0].find("!forge long"), std::string::npos) << on.actions[0];
+}
+
+// wait() reads a mark as well: its meta-values are the 10 keys times the 10 marks. The first
+// combination with a short key is rejected, and so is its part "wait() during that key"
+// alone, so the other nine combinations with that key are skipped without being tried.
+TEST(RefutationMemo, ThePartToBlameRejectsEveryCombinationWithIt) {
+  std::string ddl_text = kKeys;
+  ddl_text.erase(ddl_text.rfind("(:method"), std::string::npos);
+  ddl_text = test::replace_once(ddl_text, "(Pre p0 key(?k))", "(Pre p0 key(?k))\n (Pre p1 mark(?m ?y))");
+  std::string ddl = test::write_temp("keys_marks.ddl", ddl_text);
+  std::string pdl = test::write_temp("keys.pdl", keys_problem());
+  Outcome on = solve(ddl, pdl, memo_options(true));
+  Outcome off = solve(ddl, pdl, memo_options(false));
+  EXPECT_FALSE(on.found);
+  expect_same_tree(on, off);
+  EXPECT_EQ(off.stats.inconsistent, 32u * kShortKeys * 2 * kMarks);
+  EXPECT_EQ(on.stats.inconsistent, static_cast<uint64_t>(kShortKeys));
+}
+
+// On generated RACE problems, with and without guess-ordering, and on a problem of the CHIMP
+// oracle: the same plan, the same tree, fewer meta-values tried.
+TEST(RefutationMemo, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  for (auto [goals, seed, guess] : {std::tuple{2, 1, false}, std::tuple{2, 2, false}, std::tuple{3, 2, true},
+                                     std::tuple{4, 3, true}}) {
+    auto problem = generators::generate_race(static_cast<uint64_t>(seed), goals);
+    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
+    auto options = [guess = guess](bool memo) {
+      search::PlannerOptions o = test::race_thesis_options(guess);
+      o.refutation_memo = memo;
+      return o;
+    };
+    Outcome on = solve(ddl, pdl, options(true));
+    Outcome off = solve(ddl, pdl, options(false));
+    ASSERT_TRUE(on.found) << problem.name;
+    expect_same_tree(on, off);
+  }
+}
+
+// Problems of the CHIMP oracle in their recorded configurations: the same plan and tree.
+TEST(RefutationMemo, SamePlanOnOracleProblems) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  for (test::OracleSample& c : test::oracle_samples()) {
+    Outcome on = solve(c.domain, c.problem, c.options);
+    c.options.refutation_memo = false;
+    Outcome off = solve(c.domain, c.problem, c.options);
+    EXPECT_TRUE(on.found) << c.name;
+    SCOPED_TRACE(c.name);
+    expect_same_tree(on, off);
+  }
+}
+
+}  // namespace
+}  // namespace sc::chimp
