@@ -4,36 +4,15 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "chimp/model/load.hpp"
-#include "chimp/search/plan_export.hpp"
 #include "chimp/search/run_problem.hpp"
 #include "generators/race_problem.hpp"
-#include "plan/plan_text.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
 namespace sc::chimp {
 namespace {
 
-struct Outcome {
-  bool found = false;
-  std::vector<std::string> actions;  // "(!op args) [[est, lst], [eet, let]]"
-  uint64_t meta_values = 0;
-};
-
-Outcome solve(const std::string& ddl, const std::string& pdl, search::PlannerOptions options) {
-  Domain domain = load_domain(ddl);
-  Problem problem = load_problem(pdl, domain);
-  search::Planner planner(domain, problem, std::move(options));
-  Outcome out;
-  out.found = planner.plan();
-  out.meta_values = planner.search().stats().meta_values;
-  if (!out.found) return out;
-  for (const plan::Action& a : search::export_plan(planner, false).actions) {
-    out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
-                                      a.time->latest_start, a.time->earliest_end, a.time->latest_end));
-  }
-  return out;
-}
+using test::Outcome;
+using test::solve;
 
 search::PlannerOptions race_options(bool guess_ordering, bool lookahead) {
   search::PlannerOptions o = test::race_thesis_options(guess_ordering);
@@ -54,10 +33,10 @@ TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
       Outcome off = solve(ddl, pdl, race_options(guess, false));
       ASSERT_TRUE(on.found && off.found) << problem.name;
       EXPECT_EQ(on.actions, off.actions) << problem.name << (guess ? " guess-ordering" : "");
-      EXPECT_LE(on.meta_values, off.meta_values) << problem.name;
+      EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << problem.name;
       if (!guess) {
-        with += on.meta_values;
-        without += off.meta_values;
+        with += on.stats.meta_values;
+        without += off.stats.meta_values;
       }
     }
   }
@@ -73,7 +52,7 @@ TEST(Lookahead, SamePlanOnTheOracleCoffeeAndDwrProblems) {
     Outcome off = solve(c.domain, c.problem, c.options);
     EXPECT_EQ(on.found, off.found) << c.name;
     EXPECT_EQ(on.actions, off.actions) << c.name;
-    EXPECT_LE(on.meta_values, off.meta_values) << c.name;
+    EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << c.name;
   }
 }
 

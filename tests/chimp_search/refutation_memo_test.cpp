@@ -11,11 +11,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "chimp/model/load.hpp"
-#include "chimp/search/plan_export.hpp"
 #include "chimp/search/run_problem.hpp"
 #include "generators/race_problem.hpp"
-#include "plan/plan_text.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
 namespace sc::chimp {
@@ -74,26 +71,8 @@ std::string keys_problem() {
                      fluents);
 }
 
-struct Outcome {
-  bool found = false;
-  std::vector<std::string> actions;  // "(!op args) [[est, lst], [eet, let]]"
-  search::SearchStats stats;
-};
-
-Outcome solve(const std::string& ddl, const std::string& pdl, search::PlannerOptions options) {
-  Domain domain = load_domain(ddl);
-  Problem problem = load_problem(pdl, domain);
-  search::Planner planner(domain, problem, std::move(options));
-  Outcome out;
-  out.found = planner.plan();
-  out.stats = planner.search().stats();
-  if (!out.found) return out;
-  for (const plan::Action& a : search::export_plan(planner, false).actions) {
-    out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
-                                      a.time->latest_start, a.time->earliest_end, a.time->latest_end));
-  }
-  return out;
-}
+using test::Outcome;
+using test::solve;
 
 search::PlannerOptions memo_options(bool memo) {
   search::PlannerOptions o;

@@ -2,10 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
 #include <sstream>
 
 #include "chimp/meta/move_duration.hpp"
+#include "chimp/model/load.hpp"
+#include "chimp/search/plan_export.hpp"
+#include "plan/plan_text.hpp"
 #include "chimp/search/run_problem.hpp"
 
 namespace sc::test {
@@ -58,6 +63,21 @@ std::vector<OracleSample> oracle_samples() {
     std::string pdl = c.problem.starts_with("dwr/") ? kInputs + "/domains/" + c.problem
                                                     : kInputs + "/problems/" + c.problem;
     out.push_back({kInputs + "/domains/" + c.domain, pdl, c.problem, std::move(options)});
+  }
+  return out;
+}
+
+Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options) {
+  chimp::Domain domain = chimp::load_domain(ddl);
+  chimp::Problem problem = chimp::load_problem(pdl, domain);
+  chimp::search::Planner planner(domain, problem, std::move(options));
+  Outcome out;
+  out.found = planner.plan();
+  out.stats = planner.search().stats();
+  if (!out.found) return out;
+  for (const plan::Action& a : chimp::search::export_plan(planner, false).actions) {
+    out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
+                                      a.time->latest_start, a.time->earliest_end, a.time->latest_end));
   }
   return out;
 }

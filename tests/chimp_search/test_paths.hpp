@@ -35,4 +35,13 @@ struct OracleSample {
 };
 std::vector<OracleSample> oracle_samples();
 
+// One planning run: whether a plan was found, its actions with their flexible windows
+// ("(!op args) [[est, lst], [eet, let]]", plan order) and the search's counters.
+struct Outcome {
+  bool found = false;
+  std::vector<std::string> actions;
+  chimp::search::SearchStats stats;
+};
+Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options);
+
 }  // namespace sc::test
