@@ -1,7 +1,6 @@
 // The HTN look-ahead cuts only subtrees without a plan: with and without it the search finds
 // the same plan (same actions, same windows), and on generated RACE problems without
 // guess-ordering it visits far fewer meta-values.
-#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "chimp/search/run_problem.hpp"
