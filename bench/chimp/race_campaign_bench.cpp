@@ -1,9 +1,10 @@
 // CHIMP on the generated RACE campaign (docs/evaluation/campaigns.md: 34 problems, 2-10
-// unordered move_object goals), thesis configuration, each problem with and without the HTN
-// forward check (chimp/meta/htn_supply.hpp) in the same run, timed as process CPU time so
-// that other load on the machine counts less. Counters: meta_values and solved (0 when the
-// 10 s limit stopped the search). The before/after ratio of a problem is the CPU time of its
-// /no_forward_check case over its /forward_check case.
+// unordered move_object goals), thesis configuration, each problem with every search
+// technique (/all) and without one of them, in the same run: /no_forward_check (the HTN
+// forward check, chimp/meta/htn_supply.hpp) and /no_refutation_memo (chimp/search/search.hpp).
+// Timed as process CPU time so that other load on the machine counts less. Counters:
+// meta_values and solved (0 when the 10 s limit stopped the search). A technique's ratio on
+// a problem is the CPU time of the case without it over the /all case.
 //   race_campaign_bench [--benchmark_filter=g4]
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
@@ -35,16 +36,17 @@ void register_benchmarks() {
     for (int seed = 1; seed <= seeds; ++seed) {
       auto problem = sc::generators::generate_race(static_cast<uint64_t>(seed), goals);
       std::string pdl = write_problem(problem);
-      for (bool forward_check : {false, true}) {
-        std::string name = fmt::format("{}/{}", problem.name, forward_check ? "forward_check" : "no_forward_check");
-        benchmark::RegisterBenchmark(name.c_str(), [pdl, forward_check](benchmark::State& state) {
+      for (std::string variant : {"all", "no_forward_check", "no_refutation_memo"}) {
+        std::string name = fmt::format("{}/{}", problem.name, variant);
+        benchmark::RegisterBenchmark(name.c_str(), [pdl, variant](benchmark::State& state) {
           sc::chimp::search::RunResult r;
           for (auto _ : state) {
             sc::chimp::search::PlannerOptions options;
             options.htn_unification = true;
             options.guess_ordering = true;
             options.move_durations = sc::chimp::meta::MoveDurationTable::load(kOracle + "/move_duration_lookup.tsv");
-            options.forward_check = forward_check;
+            options.forward_check = variant != "no_forward_check";
+            options.refutation_memo = variant != "no_refutation_memo";
             options.limits.time_seconds = 10;
             r = sc::chimp::search::run_problem(kOracle + "/inputs/domains/ordered_domain.ddl", pdl, std::move(options),
                                                true);
