@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "parsers/hddl/reader.hpp"
@@ -339,6 +340,97 @@ class Compiler {
     return out;
   }
 
+  // The action a task call starts with (itself, or through tasks with one method whose
+  // first subtask it is), its parameters mapped in `sub` to the caller's terms where the
+  // chain passes them on; nullptr when there is no such single action.
+  const h::Action* starting_action(const h::TaskCall& call, const Substitution& caller, Substitution& sub, int depth) const {
+    auto mapped = [&](const h::Name& arg) -> std::optional<Value> {
+      if (!arg.is_variable()) return lisp::sym(ascii_upper(arg.text));
+      auto it = caller.find(folded(arg.text));
+      if (it == caller.end()) return std::nullopt;
+      return it->second;
+    };
+    auto act = actions_.find(folded(call.name.text));
+    if (act != actions_.end()) {
+      for (size_t j = 0; j < act->second->parameters.size(); ++j)
+        if (auto v = mapped(call.args[j])) sub[folded(act->second->parameters[j].name.text)] = *v;
+      return act->second;
+    }
+    const h::Method* only = nullptr;
+    for (const auto& m : d_.methods)
+      if (folded(m.task.name.text) == folded(call.name.text)) {
+        if (only != nullptr) return nullptr;
+        only = &m;
+      }
+    if (only == nullptr || only->subtasks.empty() || depth > 8) return nullptr;
+    Substitution inner;
+    for (size_t j = 0; j < only->task.args.size(); ++j)
+      if (only->task.args[j].is_variable())
+        if (auto v = mapped(call.args[j])) inner[folded(only->task.args[j].text)] = *v;
+    return starting_action(only->subtasks[0], inner, sub, depth + 1);
+  }
+  static bool all_mapped(const h::Formula& f, const Substitution& sub) {
+    for (const auto& a : f.args)
+      if (a.is_variable() && sub.count(folded(a.text)) == 0) return false;
+    return true;
+  }
+  void reachable_actions(const std::string& task, std::set<const h::Action*>& out) const {
+    std::set<std::string> seen;
+    std::vector<std::string> todo{task};
+    while (!todo.empty()) {
+      std::string t = todo.back();
+      todo.pop_back();
+      if (!seen.insert(t).second) continue;
+      auto act = actions_.find(t);
+      if (act != actions_.end()) {
+        out.insert(act->second);
+        continue;
+      }
+      for (const auto& m : d_.methods)
+        if (folded(m.task.name.text) == t)
+          for (const auto& c : m.subtasks) todo.push_back(folded(c.name.text));
+    }
+  }
+  bool subtype_or_same(std::string t, const std::string& of) const {
+    for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
+      if (t == of || of == "object") return true;
+      if (t == "object") return false;
+      auto it = parent_.find(t);
+      t = it == parent_.end() ? "object" : it->second;
+    }
+    return false;
+  }
+  // The declared type of a term of `params` (a variable) or of a constant or object.
+  std::string type_of(const h::Name& n, const std::vector<h::Typed>& params) const {
+    for (const auto& p : params)
+      if (folded(p.name.text) == folded(n.text)) return folded(p.type.text);
+    for (const auto& c : d_.constants)
+      if (folded(c.name.text) == folded(n.text)) return folded(c.type.text);
+    for (const auto& o : p_.objects)
+      if (folded(o.name.text) == folded(n.text)) return folded(o.type.text);
+    return "object";
+  }
+  // May one of `actions` add or delete an atom like `f` (an atom of `owner`'s precondition)?
+  bool may_change(const h::Formula& f, const h::Action& owner, const std::set<const h::Action*>& actions) const {
+    for (const auto* a : actions)
+      if (effect_may_match(a->effect, *a, a->parameters, f, owner)) return true;
+    return false;
+  }
+  bool effect_may_match(const h::Effect& e, const h::Action& a, std::vector<h::Typed> scope, const h::Formula& f, const h::Action& owner) const {
+    if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) {
+      if (folded(e.predicate.text) != folded(f.predicate.text) || e.args.size() != f.args.size()) return false;
+      for (size_t i = 0; i < e.args.size(); ++i) {
+        const std::string te = type_of(e.args[i], scope), tf = type_of(f.args[i], owner.parameters);
+        if (!subtype_or_same(te, tf) && !subtype_or_same(tf, te)) return false;
+      }
+      return true;
+    }
+    scope.insert(scope.end(), e.variables.begin(), e.variables.end());
+    for (const auto& c : e.children)
+      if (effect_may_match(c, a, scope, f, owner)) return true;
+    return false;
+  }
+
   // Does a formula mention only static predicates (no action changes them) and equality?
   bool is_static(const h::Formula& f) const {
     if (f.kind == h::Formula::Kind::Atom && fluent_.count(folded(f.predicate.text)) != 0) return false;
@@ -378,6 +470,24 @@ class Compiler {
         conjuncts(a.precondition, extra);
         for (const auto* f : extra)
           if (i == 0 || is_static(*f)) parts.emplace_back(f, &sub);
+      }
+    // Invariant pull-up: an atom of the action a later subtask starts with, whose arguments
+    // are the method's terms, when no action the earlier subtasks can reach may add or
+    // delete an atom of its predicate with arguments of compatible types: it holds when
+    // the method is chosen exactly when it holds as that action runs.
+    if (o_.pull_up)
+      for (size_t i = 0; i < m.subtasks.size(); ++i) {
+        if (i == 0 && actions_.count(folded(m.subtasks[0].name.text)) != 0) continue;  // pulled up whole above
+        Substitution& sub = pulled.emplace_back();
+        const h::Action* a = starting_action(m.subtasks[i], s, sub, 0);
+        if (a == nullptr) continue;
+        std::set<const h::Action*> before;
+        for (size_t k = 0; k < i; ++k) reachable_actions(folded(m.subtasks[k].name.text), before);
+        extra.clear();
+        conjuncts(a->precondition, extra);
+        for (const auto* f : extra)
+          if (f->kind == h::Formula::Kind::Atom && !is_static(*f) && all_mapped(*f, sub) && !may_change(*f, *a, before))
+            parts.emplace_back(f, &sub);
       }
     std::vector<Segment> segments = precondition(m.parameters, s, bound, parts);
     double all = 1;

@@ -75,6 +75,27 @@ TEST(HddlCompile, PullUpAndTypeOrderInMethodPreconditions) {
   EXPECT_NE(bare.find("(%LOCATION ?L1)"), std::string::npos) << bare;
 }
 
+TEST(HddlCompile, InvariantPullUpTakesOnlyAtomsNoEarlierActionCanChange) {
+  auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  Tiny t;
+  // m-deliver: get-to, pick, get-to, drop. pick's (at ?p ?l) joins (as (AT ?P ?L1), beside
+  // the method's own): before pick only drive runs, and drive moves vehicles, not packages.
+  // pick's (at ?v ?l) does not (drive changes a vehicle's at), nor drop's (in ?p ?v) (pick
+  // changes in), nor anything of the second get-to's actions.
+  const std::string pre = lisp::print(t.model.domain.methods[0].branches[0].precondition);
+  EXPECT_EQ(count(pre, "(AT ?P ?L1)"), 2u) << pre;
+  EXPECT_EQ(count(pre, "(AT ?V ?L1)"), 0u) << pre;
+  EXPECT_EQ(count(pre, "(IN "), 0u) << pre;
+  shop::hddl::CompileOptions plain;
+  plain.pull_up = false;
+  Tiny u(plain);
+  EXPECT_EQ(count(lisp::print(u.model.domain.methods[0].branches[0].precondition), "(AT ?P ?L1)"), 1u);
+}
+
 TEST(HddlCompile, CycleAvoidanceMarksRecursiveMethodsWithTheStateKey) {
   Tiny t;
   // get-to recurs through m-drive-via; the method keys the instance with the state's
