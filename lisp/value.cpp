@@ -20,14 +20,32 @@ bool Value::is_number() const {
 }
 
 // ------------------------------------------------------------------------------ symbols
-SymbolTable::SymbolTable() {
+SymbolTable::SymbolTable() : chunks_(new std::atomic<SymbolInfo*>[kMaxChunks]()) {
   // Fixed ids of namespace S.
   for (const char* name : {"NIL", "T", "QUOTE", "FUNCTION", "QUASIQUOTE", "UNQUOTE",
                            "UNQUOTE-SPLICING"})
     intern(name);
 }
 
+SymbolTable::~SymbolTable() {
+  for (uint32_t i = 0; i < kMaxChunks; ++i) delete[] chunks_[i].load(std::memory_order_relaxed);
+}
+
+SymbolId SymbolTable::add(SymbolInfo info) {
+  const uint32_t id = size_.load(std::memory_order_relaxed);
+  if (id == uint32_t{kMaxChunks} * kChunk) throw Error("too many symbols");
+  SymbolInfo* chunk = chunks_[id >> kChunkBits].load(std::memory_order_relaxed);
+  if (chunk == nullptr) {
+    chunk = new SymbolInfo[kChunk];
+    chunks_[id >> kChunkBits].store(chunk, std::memory_order_release);
+  }
+  chunk[id & (kChunk - 1)] = std::move(info);
+  size_.store(id + 1, std::memory_order_release);
+  return id;
+}
+
 SymbolId SymbolTable::intern(std::string_view name) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (auto it = index_.find(name); it != index_.end()) return it->second;
   SymbolInfo info;
   info.name = std::string(name);
@@ -36,13 +54,13 @@ SymbolId SymbolTable::intern(std::string_view name) {
   info.primitive = !name.empty() && name[0] == '!';
   info.internal = name.size() > 1 && name[0] == '!' && name[1] == '!';
   info.keyword = !name.empty() && name[0] == ':';
-  auto id = static_cast<SymbolId>(symbols_.size());
-  symbols_.push_back(std::move(info));
+  const SymbolId id = add(std::move(info));
   index_.emplace(std::string(name), id);
   return id;
 }
 
 SymbolId SymbolTable::find(std::string_view name) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
   auto it = index_.find(name);
   return it == index_.end() ? ~0u : it->second;
 }
@@ -50,13 +68,12 @@ SymbolId SymbolTable::find(std::string_view name) const {
 SymbolId SymbolTable::gensym(std::string_view prefix) {
   // Not entered in the index: like an uninterned symbol, it is distinct from every
   // symbol the reader can produce.
+  const std::lock_guard<std::mutex> lock(mutex_);
   SymbolInfo info;
   info.name = std::string(prefix) + std::to_string(++gensym_counter_);
   info.variable = !prefix.empty() && prefix[0] == '?';
   info.anonymous = prefix.size() > 1 && prefix[0] == '?' && prefix[1] == '_';
-  auto id = static_cast<SymbolId>(symbols_.size());
-  symbols_.push_back(std::move(info));
-  return id;
+  return add(std::move(info));
 }
 
 SymbolTable& SymbolTable::global() {
@@ -190,10 +207,18 @@ Value Heap::bignum(int128 n) {
   return Value::object(b);
 }
 
+namespace {
+thread_local Heap* t_heap = nullptr;  // the innermost HeapScope's heap on this thread
+}  // namespace
+
 Heap& Heap::global() {
+  if (t_heap != nullptr) return *t_heap;
   static Heap heap;
   return heap;
 }
+
+HeapScope::HeapScope(Heap& heap) : previous_(t_heap) { t_heap = &heap; }
+HeapScope::~HeapScope() { t_heap = previous_; }
 
 Value make_integer(int64_t n) {
   if (n > Value::kFixnumMax || n < Value::kFixnumMin) return Heap::global().bignum(n);

@@ -4,8 +4,11 @@
 // an arena owned by the process-wide Heap. Equality follows Common Lisp: eq / eql / equal /
 // equalp. This one representation serves the reader, the evaluator and the SHOP engine's
 // terms, so no conversion happens between precondition matching and `eval`.
+#include <atomic>
 #include <cstdint>
 #include <cstring>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <string>
 #include <string_view>
@@ -150,22 +153,37 @@ struct SymbolInfo {
   bool keyword = false;    // starts with ':'
 };
 
+// One table for the whole process, shared by every thread: a domain read on one thread is
+// planned on others. Interning and gensyms take a lock; reading a symbol's name and flags
+// does not, because entries live in fixed chunks that never move once published (a growing
+// vector would move them under a reader's feet).
 class SymbolTable {
  public:
   SymbolTable();
+  ~SymbolTable();
+  SymbolTable(const SymbolTable&) = delete;
+  SymbolTable& operator=(const SymbolTable&) = delete;
   SymbolId intern(std::string_view name);
   // Returns ~0u when absent.
   [[nodiscard]] SymbolId find(std::string_view name) const;
-  [[nodiscard]] const SymbolInfo& info(SymbolId id) const { return symbols_[id]; }
-  [[nodiscard]] const std::string& name(SymbolId id) const { return symbols_[id].name; }
-  [[nodiscard]] size_t size() const { return symbols_.size(); }
+  [[nodiscard]] const SymbolInfo& info(SymbolId id) const {
+    return chunks_[id >> kChunkBits].load(std::memory_order_acquire)[id & (kChunk - 1)];
+  }
+  [[nodiscard]] const std::string& name(SymbolId id) const { return info(id).name; }
+  [[nodiscard]] size_t size() const { return size_.load(std::memory_order_acquire); }
   // Fresh uninterned-style symbol (a gensym) with the given prefix: "#:?X12" semantics.
   SymbolId gensym(std::string_view prefix);
 
   static SymbolTable& global();
 
  private:
-  std::vector<SymbolInfo> symbols_;
+  static constexpr uint32_t kChunkBits = 12;
+  static constexpr uint32_t kChunk = 1u << kChunkBits;
+  static constexpr uint32_t kMaxChunks = 1u << 16;  // 268 million symbols
+  SymbolId add(SymbolInfo info);  // with mutex_ held
+  std::unique_ptr<std::atomic<SymbolInfo*>[]> chunks_;
+  std::atomic<uint32_t> size_{0};
+  mutable std::mutex mutex_;
   struct Hash {
     using is_transparent = void;
     size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
@@ -218,6 +236,7 @@ class Heap {
   Value bignum(int128 n);  // precondition: n is outside the fixnum range
   [[nodiscard]] size_t bytes_allocated() const { return bytes_; }
 
+  // The heap this thread allocates in: the innermost HeapScope's, else the process-wide one.
   static Heap& global();
 
  private:
@@ -233,6 +252,19 @@ class Heap {
   size_t next_block_;
   size_t bytes_ = 0;
   std::vector<Object*> owned_;  // objects with non-trivial destructors
+};
+
+// Makes `heap` the calling thread's Heap::global() until the scope ends: a planner on its own
+// thread conses there, and reads data of other heaps (a shared domain's) without writing them.
+class HeapScope {
+ public:
+  explicit HeapScope(Heap& heap);
+  ~HeapScope();
+  HeapScope(const HeapScope&) = delete;
+  HeapScope& operator=(const HeapScope&) = delete;
+
+ private:
+  Heap* previous_;
 };
 
 // Integer construction: a fixnum when it fits, else a boxed Bignum (128-bit). Arithmetic

@@ -10,20 +10,8 @@
 namespace sc::shop::testing {
 namespace {
 
-// (safe ?x) holds through an axiom, so checking the protection runs the prover's temporary
-// goal; (!cover ?x ?x) would delete what protects ?x, so the search backtracks past it.
-// Both the domain (job's note) and p1's task list have a form argument, so the domain has
-// forms and each problem adds its own.
-const char* const kText = R"(
-(defdomain d (
-  (:- (safe ?x) ((clear ?x)))
-  (:operator (!guard ?x) () () ((:protection (safe ?x))))
-  (:operator (!cover ?x ?y) ((clear ?y)) ((clear ?y)) ((on ?x ?y)))
-  (:operator (!note ?n) () () ())
-  (:method (place ?x) ((clear ?y)) ((!cover ?x ?y)))
-  (:method (job ?x ?n) () ((!guard ?x) (place ?x) (!note (call + ?n 0))))))
-(defproblem p1 d ((clear a) (clear b)) ((job a (call + 1 2))))
-(defproblem p2 d ((clear b) (clear c) (clear d)) ((job b 7) (job b 8))))";
+// Job's note is a form here, so the domain has forms and each problem adds its own.
+const std::string kText = guarded_jobs("(call + ?n 0)");
 
 // What planning could change in a compiled domain, printed: every term, task template and
 // form (the arrays a search continues), and the sizes of the others.
@@ -52,17 +40,6 @@ std::string contents(const engine::CompiledDomain& d) {
   return s;
 }
 
-std::string first_plan(Planner& planner, const Problem& problem) {
-  PlanOptions options;
-  options.record_tree = true;
-  PlanResult r = planner.plan(problem, options);
-  if (r.plans.empty()) return "no plan";
-  std::string s;
-  for (const PlanStep& step : r.plans[0].steps) s += lisp::print(step.action) + " ";
-  for (const PlanTreeNode& n : r.plans[0].tree.nodes) s += lisp::print(n.task) + " ";
-  return s;
-}
-
 TEST(SharedDomain, TwoPlannersInterleavedPlanAsPlannersOfTheirOwn) {
   const Loaded l = load(kText);
   const Problem& p1 = l.problems.at(0);
@@ -71,8 +48,8 @@ TEST(SharedDomain, TwoPlannersInterleavedPlanAsPlannersOfTheirOwn) {
   std::string alone1, alone2;
   {
     Planner own1(l.domain, ev), own2(l.domain, ev);
-    alone1 = first_plan(own1, p1);
-    alone2 = first_plan(own2, p2);
+    alone1 = first_plan_and_tree(own1, p1);
+    alone2 = first_plan_and_tree(own2, p2);
   }
   // Hand-checked: (!cover a a) would break the protection of a, so a goes onto b; p2 puts b
   // on c first (the state's order; b itself is refused by the protection), then on d (c is
@@ -89,10 +66,10 @@ TEST(SharedDomain, TwoPlannersInterleavedPlanAsPlannersOfTheirOwn) {
   ASSERT_NE(before.find("?N,"), std::string::npos) << before;
   Planner a(shared, ev), b(shared, ev);
   for (int round = 0; round < 3; ++round) {
-    EXPECT_EQ(first_plan(a, p1), alone1) << "round " << round;
-    EXPECT_EQ(first_plan(b, p2), alone2) << "round " << round;
-    EXPECT_EQ(first_plan(b, p1), alone1) << "round " << round;
-    EXPECT_EQ(first_plan(a, p2), alone2) << "round " << round;
+    EXPECT_EQ(first_plan_and_tree(a, p1), alone1) << "round " << round;
+    EXPECT_EQ(first_plan_and_tree(b, p2), alone2) << "round " << round;
+    EXPECT_EQ(first_plan_and_tree(b, p1), alone1) << "round " << round;
+    EXPECT_EQ(first_plan_and_tree(a, p2), alone2) << "round " << round;
   }
   EXPECT_EQ(contents(*shared), before);
 }

@@ -229,4 +229,29 @@ std::vector<std::string> plans(const std::string& text, PlanOptions::Which which
   return out;
 }
 
+std::string guarded_jobs(const std::string& note) {
+  return R"(
+(defdomain d (
+  (:- (safe ?x) ((clear ?x)))
+  (:operator (!guard ?x) () () ((:protection (safe ?x))))
+  (:operator (!cover ?x ?y) ((clear ?y)) ((clear ?y)) ((on ?x ?y)))
+  (:operator (!note ?n) () () ())
+  (:method (place ?x) ((clear ?y)) ((!cover ?x ?y)))
+  (:method (job ?x ?n) () ((!guard ?x) (place ?x) (!note )" +
+         note + R"()))))
+(defproblem p1 d ((clear a) (clear b)) ((job a (call + 1 2))))
+(defproblem p2 d ((clear b) (clear c) (clear d)) ((job b 7) (job b 8))))";
+}
+
+std::string first_plan_and_tree(Planner& planner, const Problem& problem) {
+  PlanOptions options;
+  options.record_tree = true;
+  PlanResult r = planner.plan(problem, options);
+  if (r.plans.empty()) return "no plan";
+  std::string s;
+  for (const PlanStep& step : r.plans[0].steps) s += lisp::print(step.action) + " ";
+  for (const PlanTreeNode& n : r.plans[0].tree.nodes) s += lisp::print(n.task) + " ";
+  return s;
+}
+
 }  // namespace sc::shop::testing

@@ -35,6 +35,18 @@ struct Loaded {
 // Reads one defdomain and any defproblems from `text`.
 Loaded load(const std::string& text);
 
+// A domain and two problems for planners sharing one compiled domain. (safe ?x) holds
+// through an axiom, so each protection check runs the prover's temporary goal (which once
+// was appended to the compiled domain); (!cover ?x ?x) would delete what protects ?x, so the
+// search backtracks past it; p1's task argument is a form, compiled with the problem. `note`
+// is what job passes to !note: ?n, or a form of ?n. First plans, hand-checked: p1 puts a on b;
+// p2 puts b on c (b itself is refused by the protection), then on d (c is no longer clear).
+std::string guarded_jobs(const std::string& note);
+
+// The first plan of `problem` on `planner`, as "(!A X) (!B Y) " followed by the plan tree's
+// tasks ("no plan" when there is none).
+std::string first_plan_and_tree(Planner& planner, const Problem& problem);
+
 // Plans the first problem; each plan as one string "(!A X) (!B Y)" (costs omitted).
 std::vector<std::string> plans(const std::string& text, PlanOptions::Which which = PlanOptions::Which::First,
                                PlanResult* result = nullptr, PlanOptions options = {});
