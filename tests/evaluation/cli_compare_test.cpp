@@ -150,8 +150,9 @@ TEST_F(CompareCli, TheTranslationSummaryIsShownOncePerDomainAndMode) {
 }
 
 TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
-  std::string args = shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-1.lisp --model " + shop +
-                     "/restaurant.model --problem serve-coffee-1 --time-limit 1 --format json";
+  // CHIMP needs several seconds on the translation of this 41-step problem.
+  std::string args = shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-milk-sugar.lisp --model " +
+                     shop + "/restaurant.model --problem serve-coffee-milk-sugar --time-limit 1 --format json";
   ASSERT_EQ(run("compare " + args) <= 1, true) << err_;
   size_t limited = 0;
   for (size_t at = out_.find("\"status\": \"limit"); at != std::string::npos;
