@@ -3,12 +3,23 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
+#include <string_view>
 
 namespace sc::translators {
 
 namespace {
 
 constexpr size_t kMaxFilterCombinations = 512;
+
+// The resource a usage line "(ResourceUsage (Usage NAME AMOUNT) ...)" uses.
+std::string_view usage_resource(std::string_view line) {
+  constexpr std::string_view kUsage = "(Usage ";
+  size_t from = line.find(kUsage);
+  if (from == std::string_view::npos) return {};
+  from += kUsage.size();
+  return line.substr(from, line.find(' ', from) - from);
+}
 
 // Variables and constants of one schema: constants become restricted variables.
 class SchemaTerms {
@@ -111,13 +122,14 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
   for (size_t i = 0; i < e.pattern.args.size(); ++i) {
     const Arg& a = e.pattern.args[i];
     if (!a.variable || e.free.count(a.text)) continue;
-    std::set<std::string> domain = constants_;
+    const std::set<std::string>* domain = &constants_;
+    std::optional<std::set<std::string>> known;
     auto it = s.clause.values.find(a.text);
-    if (it != s.clause.values.end()) domain = it->second;
-    else if (auto known = values_at_(e.pattern.predicate, i + 1)) domain = *known;
+    if (it != s.clause.values.end()) domain = &it->second;
+    else if ((known = values_at_(e.pattern.predicate, i + 1))) domain = &*known;
     std::vector<std::vector<std::pair<size_t, std::string>>> next;
     for (const auto& c : combos)
-      for (const std::string& v : domain) {
+      for (const std::string& v : *domain) {
         bool consistent = true;  // a variable repeated in the pattern takes one value
         for (const auto& [pos, val] : c)
           if (e.pattern.args[pos].text == a.text && val != v) consistent = false;
@@ -148,6 +160,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
     for (const auto& [pos, val] : filters) key += fmt::format(" {}={}", pos, val);
     auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
     if (added) {
+      watched_by_predicate_[e.pattern.predicate].push_back(watched_.size());
       watched_.push_back({it->second, e.pattern.predicate, filters});
       add_resource(it->second, kExclusionCapacity);
       std::string usage = fmt::format("(FluentResourceUsage (Usage {} 1) (Fluent {})", it->second, e.pattern.predicate);
@@ -187,15 +200,23 @@ std::vector<std::string> ChimpWriter::change_usages(const SchemaDraft& s, const 
   std::vector<const Pattern*> changed;
   for (const Pattern& a : s.adds) changed.push_back(&a);
   for (size_t i : s.deleted) changed.push_back(&s.clause.pre[i]);
+  // The watched fluents the task may change, in the order they were created (the output's
+  // order); a domain can watch thousands, most of them on predicates the task never touches.
+  std::set<size_t> candidates;
+  for (const Pattern* c : changed) {
+    auto it = watched_by_predicate_.find(c->predicate);
+    if (it != watched_by_predicate_.end()) candidates.insert(it->second.begin(), it->second.end());
+  }
+  if (candidates.empty()) return {};
+  // The task's own exclusion already keeps it apart from the fluents; its own changes
+  // happen at its ends, where they meet no reader of its condition.
+  std::set<std::string, std::less<>> own_resources;
+  for (const std::string& l : own) own_resources.emplace(usage_resource(l));
   std::vector<std::string> lines;
   std::set<std::string> seen;
-  for (const WatchedFluents& w : watched_) {
-    // The task's own exclusion already keeps it apart from the fluents; its own changes
-    // happen at its ends, where they meet no reader of its condition.
-    bool excludes = std::any_of(own.begin(), own.end(), [&](const std::string& l) {
-      return l.find(fmt::format("(Usage {} ", w.resource)) != std::string::npos;
-    });
-    if (excludes) continue;
+  for (size_t wi : candidates) {
+    const WatchedFluents& w = watched_[wi];
+    if (own_resources.count(w.resource) != 0) continue;
     for (const Pattern* c : changed) {
       if (c->predicate != w.predicate) continue;
       // Which bindings of the task can change a watched fluent: a filter on a head argument

@@ -84,6 +84,7 @@ class ChimpWriter {
   std::vector<std::string> state_variables_;
   std::map<std::string, std::string> exclusion_resource_;  // filter key -> resource name
   std::vector<WatchedFluents> watched_;
+  std::map<std::string, std::vector<size_t>> watched_by_predicate_;  // predicate -> indices into watched_
   std::map<std::string, std::vector<std::pair<size_t, std::set<std::string>>>> state_keys_;  // fluent -> (position, values)
   std::vector<SourceLoc> start_only_;  // operators with a read that may be their own deletion
   bool parallel_ = false;
