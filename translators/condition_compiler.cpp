@@ -58,7 +58,10 @@ std::string ConditionCompiler::fresh(const std::string& stem) { return fmt::form
 
 Arg ConditionCompiler::arg(Value term, const Binding& binding) const {
   if (!is_variable(term)) return {false, term_text(term)};
-  std::string name = var_name(term);
+  return resolve(var_name(term), binding);
+}
+
+Arg ConditionCompiler::resolve(std::string name, const Binding& binding) {
   for (int guard = 0; guard < 64; ++guard) {
     auto it = binding.find(name);
     if (it == binding.end()) return {true, name};
@@ -285,7 +288,9 @@ std::optional<std::vector<std::map<std::string, std::string>>> ConditionCompiler
     }
     statics.push_back(std::move(p));
   }
-  return solve_statics(statics, {});
+  auto joined = solve_statics(statics, {});
+  if (joined && joined->size() > kMaxAlternatives) return std::nullopt;
+  return joined;
 }
 
 std::vector<Clause> ConditionCompiler::compile_negation(Value condition, SourceLoc loc,
@@ -697,6 +702,8 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
 namespace {
 
 constexpr size_t kMaxStaticSolutions = 64;
+// Rows of a join of static facts before it is given up (a guard on time and memory).
+constexpr size_t kMaxJoinRows = 65536;
 
 }  // namespace
 
@@ -752,8 +759,9 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
     }
   }
   if (!statics.empty()) {
-    auto solutions = solve_statics(statics, {});
-    if (solutions.size() > kMaxStaticSolutions) return std::nullopt;
+    auto joined = solve_statics(statics, {});
+    if (!joined || joined->size() > kMaxStaticSolutions) return std::nullopt;
+    const Solutions& solutions = *joined;
     if (rest.empty()) return solutions.empty() ? std::vector<Clause>{Clause{}} : std::vector<Clause>{};
     std::vector<Clause> result{Clause{}};
     for (const auto& solution : solutions) {
@@ -953,11 +961,11 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
   return result;
 }
 
-std::vector<std::map<std::string, std::string>> ConditionCompiler::solve_statics(
+std::optional<ConditionCompiler::Solutions> ConditionCompiler::solve_statics(
     const std::vector<Pattern>& statics, const std::map<std::string, std::set<std::string>>& values) const {
-  std::vector<std::map<std::string, std::string>> out{{}};
+  Solutions out{{}};
   for (const Pattern& s : statics) {
-    std::vector<std::map<std::string, std::string>> next;
+    Solutions next;
     for (const auto& sol : out)
       for (const GroundAtom& g : analysis_.plain_facts()) {
         if (g.predicate != s.predicate || g.args.size() != s.args.size()) continue;
@@ -969,7 +977,10 @@ std::vector<std::map<std::string, std::string>> ConditionCompiler::solve_statics
           auto vr = values.find(s.args[q].text);
           if (ok && s.args[q].variable && vr != values.end()) ok = vr->second.count(g.args[q]) != 0;
         }
-        if (ok && next.size() < kMaxAlternatives) next.push_back(std::move(ext));
+        if (!ok) continue;
+        // A partial join may be larger than the result; it is what costs time and memory.
+        if (next.size() == kMaxJoinRows) return std::nullopt;
+        next.push_back(std::move(ext));
       }
     out = std::move(next);
   }
@@ -1037,6 +1048,19 @@ std::vector<Clause> ConditionCompiler::exclude(const Clause& positive, SourceLoc
   return out;
 }
 
+std::vector<Clause> ConditionCompiler::too_many_solutions(SourceLoc loc, bool* exploded) {
+  if (exploded != nullptr) {
+    *exploded = true;  // the caller tries another way
+    return {};
+  }
+  // Leaving solutions out would let CHIMP take plans SHOP2 rejects.
+  report_.approximated(Construct::Negation, loc,
+                       fmt::format("a negated condition has more than {} static solutions: it is kept as false (the "
+                                   "translation is stricter than SHOP's)",
+                                   kMaxAlternatives));
+  return {};
+}
+
 // The ways out of one connected part of a negated condition (see exclude).
 std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& patterns,
                                                     const std::map<std::string, std::set<std::string>>& free_values,
@@ -1047,7 +1071,9 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
   for (const Pattern& p : patterns) (p.is_static ? statics : fluents).push_back(p);
   if (fluents.empty() && statics.empty()) return out;
   if (fluents.empty()) {
-    auto solutions = solve_statics(statics, free_values);
+    auto joined = solve_statics(statics, free_values);
+    if (!joined || joined->size() > kMaxAlternatives) return too_many_solutions(loc, exploded);
+    const Solutions& solutions = *joined;
     std::set<std::string> bound_vars;
     for (const Pattern& s : statics)
       for (const std::string& v : arg_variables(s.args))
@@ -1102,7 +1128,9 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
         if (!bound.count(v)) linked.insert(v);
     }
   }
-  auto solutions = related.empty() ? std::vector<std::map<std::string, std::string>>{{}} : solve_statics(related, enumerate);
+  auto joined = related.empty() ? std::optional<Solutions>{Solutions{{}}} : solve_statics(related, enumerate);
+  if (!joined || joined->size() > kMaxAlternatives) return too_many_solutions(loc, exploded);
+  Solutions solutions = std::move(*joined);
   for (const auto& [v, set] : enumerate) {  // restricted variables the static facts leave open
     std::vector<std::map<std::string, std::string>> next;
     for (const auto& sol : solutions) {
@@ -1118,10 +1146,8 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
     }
     solutions = std::move(next);
   }
-  bool shared = false;
   // One fluent's exclusion under a solution of the static facts.
-  auto excluded = [&](const Pattern& f, const std::map<std::string, std::string>& sol,
-                      std::map<std::string, size_t>& uses) {
+  auto excluded = [&](const Pattern& f, const std::map<std::string, std::string>& sol) {
     Exclusion e{f, {}, when, loc};
     for (Arg& a : e.pattern.args) {
       if (!a.variable) continue;
@@ -1132,7 +1158,6 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
       if (bound.count(v)) e.when[v] = value;
     for (const Arg& a : e.pattern.args)
       if (a.variable && !bound.count(a.text)) e.free.insert(a.text);
-    for (const std::string& v : e.free) ++uses[v];
     Clause c;
     c.exclusions.push_back(std::move(e));
     return c;
@@ -1153,20 +1178,25 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
       varying.push_back(f);
       continue;
     }
-    std::map<std::string, size_t> uses;
-    out.push_back(excluded(f, solutions.front(), uses));
+    out.push_back(excluded(f, solutions.front()));
   }
-  {
-    std::map<std::string, size_t> uses;  // a variable shared by several fluents of one solution
-    for (const Pattern& f : fluents) excluded(f, solutions.empty() ? std::map<std::string, std::string>{} : solutions.front(), uses);
-    for (const auto& [v, n] : uses) shared |= n > 1 && v.rfind("?ANY_", 0) != 0;
+  // A variable that several fluents share and no solution fixes: "one of them is absent"
+  // is then stronger than SHOP's meaning. Every solution binds the same variables.
+  std::map<std::string, size_t> uses;
+  for (const Pattern& f : fluents) {
+    std::set<std::string> open;
+    for (const Arg& a : f.args)
+      if (a.variable && !bound.count(a.text) && !solved.count(a.text)) open.insert(a.text);
+    for (const std::string& v : open) ++uses[v];
   }
+  bool shared = std::any_of(uses.begin(), uses.end(), [](const auto& u) {
+    return u.second > 1 && u.first.rfind("?ANY_", 0) != 0;
+  });
   std::vector<Clause> all{Clause{}};  // conjunction over the solutions, as alternatives
   if (varying.empty() && !solutions.empty()) all.clear();
   for (size_t k = 0; k < solutions.size() && !varying.empty(); ++k) {
-    std::map<std::string, size_t> uses;
     std::vector<Clause> one_absent;
-    for (const Pattern& f : varying) one_absent.push_back(excluded(f, solutions[k], uses));
+    for (const Pattern& f : varying) one_absent.push_back(excluded(f, solutions[k]));
     all = conjoin(all, one_absent);
     if (all.size() >= kMaxAlternatives && exploded != nullptr) {
       *exploded = true;  // the caller tries another way

@@ -32,6 +32,7 @@ constexpr size_t kMaxAlternatives = 256;
 
 class ConditionCompiler {
  public:
+  using Solutions = std::vector<std::map<std::string, std::string>>;  // variable -> constant
   ConditionCompiler(const DomainAnalysis& analysis, TranslationReport& report) : analysis_(analysis), report_(report) {}
 
   // The alternatives under which `condition` holds. `bound` are the variables known before
@@ -45,8 +46,11 @@ class ConditionCompiler {
   void set_task_variables(std::set<std::string> variables) { task_variables_ = std::move(variables); }
   // Solutions of a condition made only of static facts over variables not in `bound`
   // (nullopt when the condition reads anything else).
-  std::optional<std::vector<std::map<std::string, std::string>>> static_solutions(lisp::Value condition,
-                                                                                  const std::set<std::string>& bound);
+  std::optional<Solutions> static_solutions(lisp::Value condition, const std::set<std::string>& bound);
+  // The joint solutions of static facts over the initial facts, each variable within
+  // `values` where it has an entry; nullopt when a partial join grows too large.
+  std::optional<Solutions> solve_statics(const std::vector<Pattern>& statics,
+                                         const std::map<std::string, std::set<std::string>>& values) const;
 
  private:
   struct Literal {
@@ -96,9 +100,11 @@ class ConditionCompiler {
   // True when `constant`, at `slot`, is the class constant of a kind other than `kind`.
   bool class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const;
   Arg arg(lisp::Value term, const Binding& binding) const;
+  // The term the variable `name` is unified with, following the binding's chain.
+  static Arg resolve(std::string name, const Binding& binding);
   std::string fresh(const std::string& stem);
-  std::vector<std::map<std::string, std::string>> solve_statics(const std::vector<Pattern>& statics,
-                                                                const std::map<std::string, std::set<std::string>>& values) const;
+  // A negated condition whose static solutions exceed the cap: `exploded` set, or reported.
+  std::vector<Clause> too_many_solutions(SourceLoc loc, bool* exploded);
 
   const DomainAnalysis& analysis_;
   TranslationReport& report_;

@@ -7,8 +7,6 @@
 // SHOP's order over facts that never change (docs/shop3-semantics.md §4.2): an
 // atom solved directly under :first meets the facts last-listed first; an atom inside an
 // axiom that :first calls is solved with all its answers, which come in listed order.
-#include <functional>
-
 #include <fmt/format.h>
 
 #include "lisp/printer.hpp"
@@ -32,17 +30,14 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_first(Value goal
   const Conj& conj = alts[0];
   const std::set<std::string>& bound = *first_bound_;
 
-  // Variables that axiom heads unify are one variable: its class representative.
-  std::map<std::string, std::string> parent;
-  std::function<std::string(const std::string&)> root = [&](const std::string& v) {
-    auto it = parent.find(v);
-    return it == parent.end() ? v : root(it->second);
-  };
+  // Variables that axiom heads unify are one variable: the end of its binding chain.
+  Binding unified;
   for (const Literal& l : conj)
     if (l.kind == Literal::Kind::Equal && is_variable(l.form) && is_variable(l.other)) {
-      std::string a = root(term_text(l.form)), b = root(term_text(l.other));
-      if (a != b) parent[a] = b;
+      Arg a = arg(l.form, unified), b = arg(l.other, unified);
+      if (a.text != b.text) unified[a.text] = b;
     }
+  auto root = [&](const std::string& v) { return resolve(v, unified).text; };
   auto free_roots = [&](Value form) {
     std::vector<std::string> names;
     collect_variables(form, names);

@@ -33,15 +33,26 @@ std::string term_text(lisp::Value v) {
 
 std::string predicate_text(lisp::Value atom) { return term_text(lisp::car(atom)); }
 
-lisp::Value rename_variables(lisp::Value form, const std::map<std::string, lisp::Value>& names) {
-  if (is_variable(form)) {
-    auto it = names.find(lisp::symbol_name(form));
-    return it == names.end() ? form : it->second;
-  }
+lisp::Value map_variables(lisp::Value form, const std::function<lisp::Value(lisp::Value)>& replace) {
+  if (is_variable(form)) return replace(form);
   if (!form.is_cons()) return form;
   std::vector<lisp::Value> items;
-  for (lisp::Value x : lisp::ListRange(form)) items.push_back(rename_variables(x, names));
+  for (lisp::Value x : lisp::ListRange(form)) items.push_back(map_variables(x, replace));
   return lisp::list_from(items);
+}
+
+lisp::Value rename_variables(lisp::Value form, const std::map<std::string, lisp::Value>& names) {
+  return map_variables(form, [&](lisp::Value v) {
+    auto it = names.find(lisp::symbol_name(v));
+    return it == names.end() ? v : it->second;
+  });
+}
+
+lisp::Value substitute(lisp::Value form, const std::map<std::string, std::string>& values) {
+  return map_variables(form, [&](lisp::Value v) {
+    auto it = values.find(term_text(v));
+    return it == values.end() ? v : lisp::sym(it->second);
+  });
 }
 
 void collect_variables(lisp::Value form, std::vector<std::string>& out) {

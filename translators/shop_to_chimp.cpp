@@ -120,17 +120,6 @@ Value without_negations(Value cond) {
   return lisp::list_from(goals);
 }
 
-Value substitute(Value form, const std::map<std::string, std::string>& values) {
-  if (is_variable(form)) {
-    auto it = values.find(term_text(form));
-    return it == values.end() ? form : lisp::sym(it->second);
-  }
-  if (!form.is_cons()) return form;
-  std::vector<Value> items;
-  for (Value x : ListRange(form)) items.push_back(substitute(x, values));
-  return lisp::list_from(items);
-}
-
 class Translator {
  public:
   Translator(const shop::Domain& domain, const shop::Problem& problem, const TranslationOptions& options,
@@ -417,25 +406,20 @@ class Translator {
       (generator ? generators : rest).push_back(g);
     }
     if (generators.empty() || rest.empty()) return unsplit;
-    // The generators' joint solutions over the initial facts (they never change).
-    std::vector<std::map<std::string, std::string>> solutions{{}};
+    // The generators' joint solutions over the initial facts (they never change), over the
+    // variables the forall binds; the bound ones vary per task and stay variables.
+    std::vector<Pattern> patterns;
     for (Value g : generators) {
-      std::vector<std::map<std::string, std::string>> next;
-      for (const auto& sol : solutions)
-        for (const GroundAtom* fact : analysis_.facts_matching(substitute(g, sol))) {
-          auto extended = sol;
-          bool consistent = true;
-          size_t q = 0;
-          for (Value x : ListRange(lisp::cdr(g))) {
-            if (is_variable(x) && !bound.count(term_text(x))) {
-              auto [it, added] = extended.emplace(term_text(x), fact->args[q]);
-              consistent &= added || it->second == fact->args[q];
-            }
-            ++q;
-          }
-          if (consistent && std::find(next.begin(), next.end(), extended) == next.end()) next.push_back(std::move(extended));
-        }
-      solutions = std::move(next);
+      Pattern p{predicate_text(g), {}, true, del.loc};
+      for (Value x : ListRange(lisp::cdr(g))) p.args.push_back({is_variable(x), term_text(x)});
+      patterns.push_back(std::move(p));
+    }
+    auto joined = compiler_.solve_statics(patterns, {});
+    if (!joined) return unsplit;
+    ConditionCompiler::Solutions solutions;
+    for (auto& sol : *joined) {
+      std::erase_if(sol, [&](const auto& entry) { return bound.count(entry.first) != 0; });
+      if (std::find(solutions.begin(), solutions.end(), sol) == solutions.end()) solutions.push_back(std::move(sol));
       if (solutions.size() > kMaxForallInstances) return unsplit;
     }
     if (solutions.empty()) return unsplit;
