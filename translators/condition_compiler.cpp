@@ -680,23 +680,24 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
     }
     positive.push_back(l);
   }
-  std::vector<Clause> result{Clause{}};
+  const std::vector<Clause> alternatives = resolve(positive, bound, binding, nullptr);
+  auto exclude_all = [&](bool* exploded) {
+    std::vector<Clause> result{Clause{}};
+    for (const Clause& p : alternatives) {
+      result = conjoin(result, exclude(p, loc, bound, exploded));
+      if (result.empty() || (exploded != nullptr && *exploded)) break;
+    }
+    return result;
+  };
   bool exploded = false;
   const bool plain = positive.size() == conj.size();  // no context record, no nested negation
-  for (const Clause& p : resolve(positive, bound, binding, nullptr)) {
-    result = conjoin(result, exclude(p, loc, bound, plain ? &exploded : nullptr));
-    if (result.empty()) break;
-  }
-  if (exploded) {
-    // Too many static solutions to state one exclusion each: bind a state variable the
-    // join reads first, which leaves fewer solutions to enumerate.
-    if (auto bound_first = negate_state_variables(conj, loc, bound, binding, context, true)) return *bound_first;
-    report_.approximated(Construct::Negation, loc,
-                         "a negated condition has too many static solutions to state: it is kept as false (the "
-                         "translation is stricter than SHOP's)");
-    return {};
-  }
-  return result;
+  std::vector<Clause> result = exclude_all(plain ? &exploded : nullptr);
+  if (!exploded) return result;
+  // Too many static solutions to state one exclusion each: bind a state variable the join
+  // reads first, which leaves fewer solutions to enumerate; else exclude_part's stricter
+  // way out, which it reports.
+  if (auto bound_first = negate_state_variables(conj, loc, bound, binding, context, true)) return *bound_first;
+  return exclude_all(nullptr);
 }
 
 namespace {
@@ -1128,24 +1129,6 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
         if (!bound.count(v)) linked.insert(v);
     }
   }
-  auto joined = related.empty() ? std::optional<Solutions>{Solutions{{}}} : solve_statics(related, enumerate);
-  if (!joined || joined->size() > kMaxAlternatives) return too_many_solutions(loc, exploded);
-  Solutions solutions = std::move(*joined);
-  for (const auto& [v, set] : enumerate) {  // restricted variables the static facts leave open
-    std::vector<std::map<std::string, std::string>> next;
-    for (const auto& sol : solutions) {
-      if (sol.count(v)) {
-        next.push_back(sol);
-        continue;
-      }
-      for (const std::string& value : set) {
-        auto ext = sol;
-        ext[v] = value;
-        next.push_back(std::move(ext));
-      }
-    }
-    solutions = std::move(next);
-  }
   // One fluent's exclusion under a solution of the static facts.
   auto excluded = [&](const Pattern& f, const std::map<std::string, std::string>& sol) {
     Exclusion e{f, {}, when, loc};
@@ -1162,6 +1145,38 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
     c.exclusions.push_back(std::move(e));
     return c;
   };
+  // Too many solutions to state one by one: any of the fluents absent for every argument is
+  // a way out under every solution (stricter than SHOP's meaning, but never false).
+  auto absent_everywhere = [&](const std::vector<Pattern>& ways_out, std::vector<Clause> ways) {
+    if (exploded != nullptr) {
+      *exploded = true;  // the caller tries another way
+      return std::vector<Clause>{};
+    }
+    report_.approximated(Construct::Negation, loc,
+                         fmt::format("a negated condition has more than {} static solutions: kept as 'one of its "
+                                     "fluents is absent for any argument' (stricter than SHOP's)",
+                                     kMaxAlternatives));
+    for (const Pattern& f : ways_out) ways.push_back(excluded(f, {}));
+    return ways;
+  };
+  auto joined = related.empty() ? std::optional<Solutions>{Solutions{{}}} : solve_statics(related, enumerate);
+  if (!joined || joined->size() > kMaxAlternatives) return absent_everywhere(fluents, {});
+  Solutions solutions = std::move(*joined);
+  for (const auto& [v, set] : enumerate) {  // restricted variables the static facts leave open
+    std::vector<std::map<std::string, std::string>> next;
+    for (const auto& sol : solutions) {
+      if (sol.count(v)) {
+        next.push_back(sol);
+        continue;
+      }
+      for (const std::string& value : set) {
+        auto ext = sol;
+        ext[v] = value;
+        next.push_back(std::move(ext));
+      }
+    }
+    solutions = std::move(next);
+  }
   // A fluent that no solution changes is the same way out under every solution, and
   // "for every solution, X or Y(σ)" is "X, or Y(σ) for every solution": each such fluent
   // is one alternative of its own, and only the others multiply.
@@ -1198,19 +1213,8 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
     std::vector<Clause> one_absent;
     for (const Pattern& f : varying) one_absent.push_back(excluded(f, solutions[k]));
     all = conjoin(all, one_absent);
-    if (all.size() >= kMaxAlternatives && exploded != nullptr) {
-      *exploded = true;  // the caller tries another way
-      all.clear();
-      break;
-    }
-    if (all.size() >= kMaxAlternatives) {
-      // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
-      report_.approximated(Construct::Negation, loc,
-                           "a negated condition has too many static solutions to state: it is kept as false (the "
-                           "translation is stricter than SHOP's)");
-      all.clear();
-      break;
-    }
+    // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
+    if (all.size() >= kMaxAlternatives) return absent_everywhere(varying, std::move(out));
   }
   if (shared)
     report_.approximated(Construct::Negation, loc,

@@ -426,3 +426,43 @@ TEST(TranslateConstructs, NegatedJoinWithAFluentNoSolutionChangesStaysSmall) {
     EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
   }
 }
+
+// "No linked pair" over 300 static pairs: more solutions than one exclusion each can state.
+// The join used to be cut at 256 rows without a word (the translation claimed exactness);
+// now the way out is "no linked fluent at all", reported, and both branches still plan as
+// SHOP2 does.
+std::string many_pairs_domain() {
+  std::string facts;
+  for (int x = 1; x <= 20; ++x)
+    for (int y = 1; y <= 15; ++y) facts += fmt::format(" (pair x{} y{})", x, y);
+  return fmt::format(R"(
+(defdomain pairs (
+  (:operator (!use ?x ?y) ((linked ?x ?y)) ((linked ?x ?y)) ((used ?x ?y)))
+  (:operator (!ask) () () ((asked)))
+  (:operator (!link ?x ?y) () () ((linked ?x ?y)))
+  (:method (work) linked ((pair ?x ?y) (linked ?x ?y)) ((!use ?x ?y)) otherwise () ((!ask)))))
+(defproblem last pairs ({0} (linked x20 y15)) ((work)))
+(defproblem none pairs ({0}) ((work)))
+)",
+                     facts);
+}
+
+TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStillPlans) {
+  const std::string text = many_pairs_domain();
+  for (const char* problem : {"LAST", "NONE"}) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "pairs", text, problem);
+    EXPECT_FALSE(t.result.report.exact());
+    bool reported = false;
+    for (const std::string& w : t.result.warnings) reported |= w.find("more than 256 static solutions") != std::string::npos;
+    EXPECT_TRUE(reported) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_TRUE(shop.has_value());
+    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+    ASSERT_EQ(chimp->actions.size(), shop->size());
+    EXPECT_EQ("(" + chimp->actions[0].name, shop->front().substr(0, chimp->actions[0].name.size() + 1));
+    EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
+  }
+}
