@@ -371,6 +371,17 @@ const char* kFirstHand = R"(
 (defproblem all-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x) (holding m x) (holding r x)) (:ordered (direct)))
 )";
 
+// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
+std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
+  std::vector<std::string> steps;
+  for (const auto& a : plan.actions) {
+    std::string step = "(" + a.name;
+    for (const std::string& x : a.args) step += " " + x;
+    steps.push_back(step + ")");
+  }
+  return steps;
+}
+
 TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
   for (const char* problem : {"NONE-HELD", "LAST-HELD", "FIRST-HELD", "ALL-HELD"}) {
     SCOPED_TRACE(problem);
@@ -381,13 +392,7 @@ TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
     auto chimp = sc::testing::chimp_plan(t);
     ASSERT_EQ(shop.has_value(), chimp.has_value()) << t.result.domain_text;
     if (!shop) continue;
-    std::vector<std::string> chimp_steps;
-    for (const auto& a : chimp->actions) {
-      std::string step = "(" + a.name;
-      for (const std::string& x : a.args) step += " " + x;
-      chimp_steps.push_back(step + ")");
-    }
-    EXPECT_EQ(chimp_steps, *shop) << t.result.domain_text;
+    EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
   }
 }
 
@@ -461,8 +466,6 @@ TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStil
     auto chimp = sc::testing::chimp_plan(t);
     ASSERT_TRUE(shop.has_value());
     ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-    ASSERT_EQ(chimp->actions.size(), shop->size());
-    EXPECT_EQ("(" + chimp->actions[0].name, shop->front().substr(0, chimp->actions[0].name.size() + 1));
-    EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
+    EXPECT_EQ(steps_of(*chimp), *shop);
   }
 }
