@@ -133,6 +133,7 @@ Translation ShopSession::translate(const std::string& problem, const TranslateOp
     const sc::shop::Problem& p = impl_->problem(problem);
     sc::translators::TranslationOptions engine;
     engine.parallel = options.parallel;
+    engine.limits = options.limits;
     if (options.model != nullptr) engine.model = &options.model->impl().model;
     sc::translators::ChimpTranslation t = sc::translators::translate_shop_to_chimp(impl_->domain(p, ""), p, engine);
     Translation out{std::move(t.domain_text), std::move(t.problem_text), t.report.exact(), {}, std::move(t.summary)};

@@ -294,6 +294,7 @@ class ComparePipelines : public evaluation::Pipelines {
       translators::TranslationOptions options;
       options.parallel = parallel;
       options.model = &settings_.model->model;
+      options.limits = settings_.limits;
       translators::ChimpTranslation t = translators::translate_shop_to_chimp(shop.domain(), shop.problem(), options);
       if (settings_.translation_summary) settings_.translation_summary(shop.domain_name(), parallel, shop.name(), t.summary);
       // Built without printing the CHIMP loader's warnings: on a translated domain they repeat

@@ -1,15 +1,17 @@
 // shopchimp translate FILE... [--problem NAME] [--model MODEL] [--parallel] [--strict]
-//                   [--quiet] -o OUT
+//                   [--quiet] [--time-limit S] [--memory-limit MB] -o OUT
 // Translates a SHOP2 domain and one of its problems into a CHIMP domain (OUT.ddl) and
 // problem (OUT.pdl). Every approximation is reported on stderr as file:line:col of the SHOP
 // form, then a one-screen summary says what was kept and whether the translation is exact.
-// --strict turns any approximation into exit code 2; --quiet prints only the summary.
+// --strict turns any approximation into exit code 2; --quiet prints only the summary. A
+// limit reached while loading or translating ends with exit code 3 and writes nothing.
 #include <fmt/format.h>
 
 #include <memory>
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/common_options.hpp"
 #include "api/shop_session.hpp"
 #include "support/diagnostic.hpp"
 #include "support/output_file.hpp"
@@ -26,11 +28,12 @@ struct TranslateOptions {
   bool parallel = false;
   bool strict = false;
   bool quiet = false;
+  SearchLimits limits;
 };
 
 int run(const TranslateOptions& o) {
   auto session = std::make_unique<api::ShopSession>();
-  session->load(o.files);
+  session->load(o.files, o.limits);
   auto problems = session->select(o.problem);
   if (problems.empty()) throw Error("no problem is defined in the given files");
   if (problems.size() > 1 && o.problem.empty())
@@ -39,6 +42,7 @@ int run(const TranslateOptions& o) {
   std::optional<plan::ExecutionModel> model;
   translators::TranslationOptions options;
   options.parallel = o.parallel;
+  options.limits = o.limits;
   if (!o.model.empty()) {
     model = plan::ExecutionModel::load(o.model);
     options.model = &*model;
@@ -69,6 +73,8 @@ void add_translate_command(CLI::App& app) {
                 "keep only the planning order of ordered subtasks (no Before): CHIMP may run them in parallel");
   cmd->add_flag("--strict", options->strict, "exit with code 2 when the translation is not exact");
   cmd->add_flag("--quiet", options->quiet, "print only the summary");
+  // As for a search, loading and translating each have the whole limit.
+  add_limit_options(*cmd, options->limits, "for loading, and again for translating", /*with_nodes=*/false);
   cmd->add_option("-o,--output", options->output, "output path without extension (writes OUT.ddl and OUT.pdl)")
       ->required()->check(kNonEmptyPath);
   cmd->callback([options] { exit_code = run(*options); });

@@ -65,6 +65,10 @@ class Ticker {
   void tick() {
     if ((++count_ & (kEvery - 1)) == 0 && hook_) hook_();
   }
+  // For a unit of work that is itself long (thousands of ticks' worth): the hook now.
+  void poll() {
+    if (hook_) hook_();
+  }
 
  private:
   std::function<void()> hook_;

@@ -130,6 +130,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
     std::vector<std::vector<std::pair<size_t, std::string>>> next;
     for (const auto& c : combos)
       for (const std::string& v : *domain) {
+        if (ticker_ != nullptr) ticker_->tick();
         bool consistent = true;  // a variable repeated in the pattern takes one value
         for (const auto& [pos, val] : c)
           if (e.pattern.args[pos].text == a.text && val != v) consistent = false;
@@ -149,6 +150,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
   }
   std::vector<std::string> lines;
   for (const auto& combo : combos) {
+    if (ticker_ != nullptr) ticker_->tick();
     std::string key = e.pattern.predicate;
     std::vector<std::pair<size_t, std::string>> filters;  // fluent position -> value
     for (size_t i = 0; i < e.pattern.args.size(); ++i) {
@@ -215,6 +217,7 @@ std::vector<std::string> ChimpWriter::change_usages(const SchemaDraft& s, const 
   std::vector<std::string> lines;
   std::set<std::string> seen;
   for (size_t wi : candidates) {
+    if (ticker_ != nullptr) ticker_->tick();
     const WatchedFluents& w = watched_[wi];
     if (own_resources.count(w.resource) != 0) continue;
     for (const Pattern* c : changed) {
@@ -324,7 +327,10 @@ std::string ChimpWriter::domain_text(const std::string& name, const std::vector<
   // Exclusion resources first: an operator written earlier may change what a later one watches.
   std::vector<std::vector<std::string>> usages;
   for (const SchemaDraft& s : schemas_) usages.push_back(exclusion_usages(s));
-  for (size_t i = 0; i < schemas_.size(); ++i) schemas += schema_text(schemas_[i], usages[i]);
+  for (size_t i = 0; i < schemas_.size(); ++i) {
+    if (ticker_ != nullptr) ticker_->tick();
+    schemas += schema_text(schemas_[i], usages[i]);
+  }
   if (parallel_ && !start_only_.empty()) {
     std::string where;
     for (size_t i = 0; i < start_only_.size() && i < 3; ++i) where += (i ? ", " : "") + SourceManager::global().describe(start_only_[i]);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "support/limits.hpp"
 #include "translators/clause.hpp"
 #include "translators/translation_report.hpp"
 
@@ -47,6 +48,9 @@ class ChimpWriter {
   void set_parallel(bool parallel) { parallel_ = parallel; }
   // (StateVariable fluent position values...): at most one such fluent per value at a time.
   void add_state_variable(const std::string& fluent, size_t position, const std::set<std::string>& values);
+  // Ticked per unit of work that can add up (schemas, watched fluents, filter combinations);
+  // its hook enforces the translation's limits.
+  void set_ticker(Ticker* ticker) { ticker_ = ticker; }
   // Declares a predicate the problem uses (the domain's PredicateSymbols list it).
   void declare(const std::string& predicate, size_t arity) { note(predicate, arity); }
 
@@ -88,6 +92,7 @@ class ChimpWriter {
   std::map<std::string, std::vector<std::pair<size_t, std::set<std::string>>>> state_keys_;  // fluent -> (position, values)
   std::vector<SourceLoc> start_only_;  // operators with a read that may be their own deletion
   bool parallel_ = false;
+  Ticker* ticker_ = nullptr;
   size_t max_args_ = 1;
 };
 

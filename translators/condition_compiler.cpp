@@ -766,6 +766,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
     if (rest.empty()) return solutions.empty() ? std::vector<Clause>{Clause{}} : std::vector<Clause>{};
     std::vector<Clause> result{Clause{}};
     for (const auto& solution : solutions) {
+      if (ticker_ != nullptr) ticker_->poll();  // each conjoins up to kMaxAlternatives clauses
       Binding b = binding;
       for (const auto& [v, value] : solution) b[v] = Arg{false, value};  // constants now, not bound variables
       result = conjoin(result, negate_rest(rest, loc, bound, b, context));
@@ -969,6 +970,7 @@ std::optional<ConditionCompiler::Solutions> ConditionCompiler::solve_statics(
     Solutions next;
     for (const auto& sol : out)
       for (const GroundAtom& g : analysis_.plain_facts()) {
+        if (ticker_ != nullptr) ticker_->tick();
         if (g.predicate != s.predicate || g.args.size() != s.args.size()) continue;
         auto ext = sol;
         bool ok = true;

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "lisp/value.hpp"
+#include "support/limits.hpp"
 #include "translators/clause.hpp"
 #include "translators/domain_analysis.hpp"
 #include "translators/translation_report.hpp"
@@ -42,6 +43,8 @@ class ConditionCompiler {
   // records `context` describes (if-then-else: branch k carries this for branches < k).
   std::vector<Clause> compile_negation(lisp::Value condition, SourceLoc loc, const std::set<std::string>& bound,
                                        const Clause& context);
+  // Ticked per unit of work that can add up (a join's rows); its hook enforces the limits.
+  void set_ticker(Ticker* ticker) { ticker_ = ticker; }
   // Variables the schema passes to subtasks: they name objects, never record individuals.
   void set_task_variables(std::set<std::string> variables) { task_variables_ = std::move(variables); }
   // Solutions of a condition made only of static facts over variables not in `bound`
@@ -111,6 +114,7 @@ class ConditionCompiler {
   std::vector<std::string> axiom_stack_;
   std::set<std::string> task_variables_;
   size_t fresh_counter_ = 0;
+  Ticker* ticker_ = nullptr;
   // The variables bound before the precondition compile() works on (nullptr elsewhere).
   const std::set<std::string>* first_bound_ = nullptr;
 };

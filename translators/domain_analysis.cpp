@@ -43,7 +43,8 @@ std::optional<AxiomRole> assign_role(Value goal) {
 }
 
 bool unifies(Value pattern, Value atom) {
-  if (head_name(pattern) != head_name(atom) || lisp::length(pattern) != lisp::length(atom)) return false;
+  // Heads are interned symbols: equal names are one value (no name strings built per test).
+  if (lisp::car(pattern) != lisp::car(atom) || lisp::length(pattern) != lisp::length(atom)) return false;
   Value a = lisp::cdr(pattern), b = lisp::cdr(atom);
   for (; a.is_cons() && b.is_cons(); a = lisp::cdr(a), b = lisp::cdr(b)) {
     Value x = lisp::car(a), y = lisp::car(b);
@@ -256,7 +257,10 @@ void DomainAnalysis::build_kinds() {
         o.loc = op.loc;
         occurrences.push_back(std::move(o));
       }
-      for (Value atom : split.plain) plain_effects_.push_back(atom);
+      for (Value atom : split.plain) {
+        plain_effects_.push_back(atom);
+        effects_by_predicate_[predicate_text(atom)].push_back(atom);
+      }
     }
   }
   // Group by slot set; split by the constants of class-shaped slots constant everywhere.
@@ -467,7 +471,9 @@ const DomainAnalysis::StateVariableKey* DomainAnalysis::state_variable(size_t ki
 }
 
 bool DomainAnalysis::may_change(Value atom) const {
-  return std::any_of(plain_effects_.begin(), plain_effects_.end(), [&](Value p) { return unifies(p, atom); });
+  auto it = effects_by_predicate_.find(predicate_text(atom));
+  if (it == effects_by_predicate_.end()) return false;
+  return std::any_of(it->second.begin(), it->second.end(), [&](Value p) { return unifies(p, atom); });
 }
 
 std::vector<const GroundAtom*> DomainAnalysis::facts_matching(Value atom) const {
@@ -498,8 +504,8 @@ std::optional<std::set<std::string>> DomainAnalysis::values_at(const std::string
   }
   for (const GroundAtom& g : plain_facts_)
     if (g.predicate == fluent && position <= g.args.size()) out.insert(g.args[position - 1]);
-  for (Value p : plain_effects_) {
-    if (predicate_text(p) != fluent) continue;
+  auto effects = effects_by_predicate_.find(fluent);
+  for (Value p : effects == effects_by_predicate_.end() ? std::vector<Value>{} : effects->second) {
     std::vector<Value> args = lisp::to_vector(lisp::cdr(p));
     if (position > args.size()) continue;
     if (is_variable(args[position - 1])) open = true;

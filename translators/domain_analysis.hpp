@@ -141,6 +141,7 @@ class DomainAnalysis {
   std::vector<RecordKind> kinds_;
   std::set<Slot> record_slots_;
   std::vector<lisp::Value> plain_effects_;
+  std::map<std::string, std::vector<lisp::Value>> effects_by_predicate_;  // predicate_text -> plain effects
   std::vector<GroundAtom> plain_facts_;
   std::vector<InitialRecord> initial_records_;
   std::vector<StateVariableKey> state_variables_;

@@ -128,6 +128,7 @@ class Translator {
         problem_(problem),
         options_(options),
         report_(report),
+        guard_(options.limits),
         analysis_(domain, problem, report),
         compiler_(analysis_, report),
         writer_(
@@ -137,6 +138,9 @@ class Translator {
             },
             report) {
     writer_.set_parallel(options_.parallel);
+    ticker_.set_hook([this] { guard_.poll(); });
+    compiler_.set_ticker(&ticker_);
+    writer_.set_ticker(&ticker_);
   }
 
   [[nodiscard]] const std::vector<std::string>& timing_notes() const { return timing_notes_; }
@@ -147,9 +151,15 @@ class Translator {
                                analysis_.kinds().size()));
     for (const auto& sv : analysis_.state_variables())
       writer_.add_state_variable(analysis_.kinds()[sv.kind].name, sv.position, sv.values);
-    for (const shop::Operator& op : domain_.operators) translate_operator(op);
+    for (const shop::Operator& op : domain_.operators) {
+      guard_.poll();
+      translate_operator(op);
+    }
     exclude_protected_deletes();
-    for (const shop::Method& m : domain_.methods) translate_method(m);
+    for (const shop::Method& m : domain_.methods) {
+      guard_.poll();
+      translate_method(m);
+    }
     finish_operator_heads();
     collect_constants();
     std::vector<GroundFluentText> fluents;
@@ -704,6 +714,8 @@ class Translator {
   const shop::Problem& problem_;
   const TranslationOptions& options_;
   TranslationReport& report_;
+  LimitGuard guard_;  // before the analysis: the clock starts with the translation
+  Ticker ticker_;
   DomainAnalysis analysis_;
   ConditionCompiler compiler_;
   ChimpWriter writer_;

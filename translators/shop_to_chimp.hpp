@@ -20,6 +20,7 @@
 
 #include "plan/execution_model.hpp"
 #include "shop/model/domain.hpp"
+#include "support/limits.hpp"
 #include "translators/translation_report.hpp"
 
 namespace sc::translators {
@@ -39,10 +40,14 @@ struct TranslationOptions {
   // Optional: Duration (in ms) and ResourceUsage of every operator (translators/resource_lines.hpp).
   const plan::ExecutionModel* model = nullptr;
   bool parallel = false;  // Ordering only, no Before between subtasks
+  // Time and memory for the whole translation (nodes are not counted): a join of static
+  // facts or the exclusions of a large domain can take long.
+  SearchLimits limits;
 };
 
 // Throws sc::Error (with the location of the offending form) for SHOP forms that are not
-// well-formed; everything well-formed but untranslatable is reported.
+// well-formed, LimitReached when options.limits stop it; everything well-formed but
+// untranslatable is reported.
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options = {});
 

@@ -27,11 +27,9 @@ const char* TranslationReport::construct_name(Construct c) {
 
 void TranslationReport::add(Finding f) {
   // A form translated into several schemas is reported once.
-  if (f.outcome != Outcome::Exact)
-    for (const Finding& g : findings_)
-      if (g.outcome == f.outcome && g.message == f.message && g.loc.file == f.loc.file && g.loc.line == f.loc.line &&
-          g.loc.column == f.loc.column)
-        return;
+  if (f.outcome != Outcome::Exact &&
+      !reported_.emplace(static_cast<int>(f.outcome), f.loc.file, f.loc.line, f.loc.column, f.message).second)
+    return;
   findings_.push_back(std::move(f));
 }
 

@@ -3,7 +3,10 @@
 // the SHOP form's file:line:col; the summary counts findings per construct kind and says
 // whether the translation is exact (every CHIMP plan of it is a plan of the SHOP domain).
 #include <array>
+#include <cstdint>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "support/source.hpp"
@@ -61,6 +64,8 @@ class TranslationReport {
  private:
   void add(Finding f);
   std::vector<Finding> findings_;
+  // The findings other than Exact, as (outcome, file, line, column, message), to report each once.
+  std::set<std::tuple<int, uint32_t, uint32_t, uint32_t, std::string>> reported_;
   std::vector<std::string> notes_;
 };
 

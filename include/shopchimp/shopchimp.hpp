@@ -40,6 +40,7 @@ class SHOPCHIMP_API ExecutionModel {
 struct TranslateOptions {
   const ExecutionModel* model = nullptr;  // gives CHIMP the operators' durations and resources
   bool parallel = false;                  // ordered subtasks keep only their planning order
+  Limits limits;                          // time and memory of the translation (nodes unused)
 };
 
 // SHOP files loaded in order as Lisp's `load` does them (domain, helper functions, problems),

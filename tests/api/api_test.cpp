@@ -197,3 +197,11 @@ TEST(ApiPlans, JsonRoundTripKeepsActionsAndCosts) {
 }
 
 }  // namespace
+
+TEST(ApiChimp, TranslationRunsUnderTheLimits) {
+  auto session = restaurant({"restaurant.lisp", "world.lisp", "serve-coffee-milk-sugar.lisp"});
+  shopchimp::TranslateOptions options;
+  options.limits.time_seconds = 1e-9;  // the first poll is already late
+  EXPECT_THROW(session.translate("", options), shopchimp::LimitReached);
+  EXPECT_FALSE(session.translate("").domain_text.empty());  // the session is still usable
+}

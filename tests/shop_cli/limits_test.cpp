@@ -200,3 +200,42 @@ TEST_F(LeftRecursion, TimeLimitHolds) {
 TEST_F(LeftRecursion, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-limit", "25"}), 25); }
 
 }  // namespace
+
+// A generated domain whose translation takes seconds (3000 methods, each an if-then-else
+// whose else-branch negates a join over 300 static pairs, about 2 ms each): the limits hold
+// while translating as they do in a search, and nothing is written.
+class LargeTranslation : public testing::Test {
+ protected:
+  void SetUp() override {
+    file_ = (scratch() / "large-translation.lisp").string();
+    std::ofstream out(file_);
+    out << "(defdomain big ((:operator (!ask) () () ((asked)))\n";
+    for (int k = 0; k < 3000; ++k)
+      out << "(:operator (!use" << k << " ?x ?y) ((linked" << k << " ?x ?y)) ((linked" << k
+          << " ?x ?y)) ((used ?x ?y)))\n(:method (work" << k << " ?x) linked ((pair ?x ?y) (linked" << k
+          << " ?x ?y)) ((!use" << k << " ?x ?y)) otherwise () ((!ask)))\n";
+    out << "))\n(defproblem p big (";
+    for (int x = 1; x <= 20; ++x)
+      for (int y = 1; y <= 15; ++y) out << "(pair x" << x << " y" << y << ") ";
+    out << ") ((work0 x1)))\n";
+  }
+  Measured translate(const std::vector<std::string>& limit) {
+    fs::remove(output_ + ".ddl");
+    return run_with({"translate", file_, "--quiet", "-o", output_}, limit);
+  }
+  std::string file_;
+  std::string output_ = (scratch() / "large-translation").string();
+};
+
+TEST_F(LargeTranslation, TimeLimitHolds) {
+  const Measured start = translate({"--time-limit", "0.001"});
+  const Measured r = translate({"--time-limit", "1"});
+  expect_time_stop(start, r, 1, 0.1);
+  EXPECT_FALSE(fs::exists(output_ + ".ddl"));
+}
+
+TEST_F(LargeTranslation, MemoryLimitHolds) {
+  const Measured r = translate({"--memory-limit", "60"});
+  expect_memory_stop(r, 60);
+  EXPECT_FALSE(fs::exists(output_ + ".ddl"));
+}
