@@ -175,10 +175,10 @@ void bind_planners(py::module_& m) {
       .def("plan", &ShopSession::plan, py::arg("problem") = "", py::arg("options") = ShopOptions{})
       .def(
           "translate",
-          [](ShopSession& s, const std::string& problem, const ExecutionModel* model, bool parallel) {
-            return s.translate(problem, TranslateOptions{model, parallel});
-          },
-          py::arg("problem") = "", py::arg("model") = nullptr, py::arg("parallel") = false)
+          [](ShopSession& s, const std::string& problem, const ExecutionModel* model, bool parallel,
+             const Limits& limits) { return s.translate(problem, TranslateOptions{model, parallel, limits}); },
+          py::arg("problem") = "", py::arg("model") = nullptr, py::arg("parallel") = false,
+          py::arg("limits") = Limits{})
       .def("parallelize_causal", &ShopSession::parallelize_causal, py::arg("problem"), py::arg("serial"), py::arg("model"))
       .def("validate", &ShopSession::validate, py::arg("problem"), py::arg("plan"), py::arg("options") = ValidateOptions{})
       .def("validate_file", &ShopSession::validate_file, py::arg("problem"), py::arg("plan_path"),

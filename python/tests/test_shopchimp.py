@@ -114,6 +114,8 @@ def test_translation_planned_by_chimp_validates():
     assert result.found and result.check_problems == []
     assert result.plan.time_unit == "ms"
     assert session.validate("", result.plan, shopchimp.ValidateOptions(orders=10)).valid
+    with pytest.raises(shopchimp.LimitReached):
+        session.translate(limits=shopchimp.Limits(time_seconds=1e-9))
 
 
 def test_plans_written_and_read_back(tmp_path):
