@@ -7,7 +7,7 @@ shopchimp_library(sc_api
   shop_plan_model.cpp
   shop_session.cpp
 )
-target_link_libraries(sc_api PUBLIC sc_shop sc_shop_loader sc_chimp sc_translators sc_plan sc_parsers sc_lisp sc_support fmt::fmt)
+target_link_libraries(sc_api PUBLIC sc_shop sc_shop_loader sc_chimp sc_translators sc_plan sc_lisp_reader sc_lisp sc_lisp_values sc_support fmt::fmt)
 
 # The library API (include/shopchimp): one shared library whose only exported symbols are
 # the public headers' (the engines inside are hidden), so that a program built against the

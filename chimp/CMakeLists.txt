@@ -32,4 +32,5 @@ shopchimp_library(sc_chimp
   temporal/stn.cpp
   temporal/stn_checker.cpp
 )
-target_link_libraries(sc_chimp PUBLIC sc_support sc_parsers fmt::fmt)
+# The CHIMP reader and the plan model only: CHIMP links no Lisp (checked by tests/link_closure).
+target_link_libraries(sc_chimp PUBLIC sc_chimp_reader sc_plan sc_support fmt::fmt)

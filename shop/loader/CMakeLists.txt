@@ -7,4 +7,4 @@ shopchimp_library(sc_shop_loader
   loader.cpp
   checks.cpp
 )
-target_link_libraries(sc_shop_loader PUBLIC sc_parsers sc_lisp sc_support fmt::fmt)
+target_link_libraries(sc_shop_loader PUBLIC sc_lisp_reader sc_lisp sc_lisp_values sc_support fmt::fmt)

@@ -4,4 +4,4 @@ shopchimp_test(chimp_reader_test
   restaurant_test.cpp
   test_support.cpp
 )
-target_link_libraries(chimp_reader_test PRIVATE sc_chimp sc_parsers)
+target_link_libraries(chimp_reader_test PRIVATE sc_chimp sc_chimp_reader)
