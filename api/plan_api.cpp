@@ -9,6 +9,10 @@
 #include "plan/postpass.hpp"
 #include "support/output_file.hpp"
 
+#include <unistd.h>
+
+#include <fstream>
+
 namespace shopchimp {
 
 using sc::api::at_boundary;
@@ -62,6 +66,13 @@ std::string plan_to_text(const Plan& plan) {
 
 void write_text_file(const std::string& path, const std::string& text) {
   at_boundary([&] { sc::write_file(path, text); });
+}
+
+long resident_kib() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
 }
 
 }  // namespace shopchimp

@@ -3,24 +3,10 @@
 // robot replanning does) and says how many of those plans equal the first and how the
 // resident set changed, then post-passes the plan under the execution model.
 #include <shopchimp/shopchimp.hpp>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <string>
-
-namespace {
-
-// Resident set of this process in KiB (Linux).
-long resident_kib() {
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return resident * (sysconf(_SC_PAGESIZE) / 1024);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4) {
@@ -41,14 +27,14 @@ int main(int argc, char** argv) {
     std::printf("%s", shopchimp::plan_to_text(plan).c_str());
 
     const std::string expected = shopchimp::plan_to_json(plan);
-    const long start_kib = resident_kib();
+    const long start_kib = shopchimp::resident_kib();
     long same = 0;
     for (long i = 0; i < repeat; ++i) {
       const shopchimp::ShopPlans again = session.plan();
       if (!again.plans.empty() && shopchimp::plan_to_json(again.plans.front()) == expected) ++same;
     }
     std::printf("repeated: %ld plans, %ld the same as the first\n", repeat, same);
-    std::printf("resident set: start %ld KiB, end %ld KiB\n", start_kib, resident_kib());
+    std::printf("resident set: start %ld KiB, end %ld KiB\n", start_kib, shopchimp::resident_kib());
 
     const shopchimp::ExecutionModel model = shopchimp::ExecutionModel::load_file(argv[3]);
     const shopchimp::Postpass parallel = shopchimp::parallelize(plan, model);

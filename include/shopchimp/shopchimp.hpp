@@ -124,4 +124,8 @@ SHOPCHIMP_API std::string plan_to_text(const Plan& plan);
 // Writes `text` (e.g. plan_to_json(p)) to `path` whole or not at all.
 SHOPCHIMP_API void write_text_file(const std::string& path, const std::string& text);
 
+// The resident set of this process in KiB (Linux; 0 elsewhere), for a program that watches
+// its memory while it replans.
+SHOPCHIMP_API long resident_kib();
+
 }  // namespace shopchimp
