@@ -1,12 +1,16 @@
 // shop_thread_throughput PLANS FILES...: plans the problems of FILES (a SHOP domain and its
 // problems) PLANS times round robin on one thread, then PLANS times on each of two threads
 // sharing one compiled domain, and prints both rates, their ratio and whether every threaded
-// plan equals the serial one. Exit 0 when they are equal, 1 when not, 4 when the domain or a
+// plan equals the serial one. It also prints the process CPU time per plan of each phase: on
+// a machine that others load too, the wall-time ratio says how many cores were free, while
+// equal CPU times per plan say that the threads do not slow each other down. Exit 0 when they are equal, 1 when not, 4 when the domain or a
 // problem holds Lisp forms (a compiled form belongs to one evaluator, so such a domain cannot
 // be shared by threads yet), 2 for bad input, 77 when a file is absent (ctest's skip).
 //
 // The planners evaluate through NoForms, which refuses to compile a form: compiling the
 // domain with it is the test of whether the domain qualifies.
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -68,6 +72,12 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -99,12 +109,15 @@ int main(int argc, char** argv) {
     const std::vector<std::string> all =
         plan_round_robin(serial_planner, problems, static_cast<long>(problems.size()), 0, unused, nullptr);
     auto start = std::chrono::steady_clock::now();
+    double cpu_start = process_cpu_seconds();
     bool serial_equal = true;
     (void)plan_round_robin(serial_planner, problems, plans, 0, serial_equal, &all);
     const double serial_seconds = seconds_since(start);
+    const double serial_cpu = process_cpu_seconds() - cpu_start;
 
     bool threads_equal[2] = {true, true};
     start = std::chrono::steady_clock::now();
+    cpu_start = process_cpu_seconds();
     std::vector<std::thread> threads;
     for (size_t t = 0; t < 2; ++t) {
       threads.emplace_back([&, t] {
@@ -122,14 +135,17 @@ int main(int argc, char** argv) {
     }
     for (std::thread& t : threads) t.join();
     const double threaded_seconds = seconds_since(start);
+    const double threaded_cpu = process_cpu_seconds() - cpu_start;
 
     const double serial_rate = static_cast<double>(plans) / serial_seconds;
     const double threaded_rate = 2.0 * static_cast<double>(plans) / threaded_seconds;
     const bool equal = serial_equal && threads_equal[0] && threads_equal[1];
     std::printf("%zu problems; 1 thread: %ld plans in %.2f s (%.0f plans/s); 2 threads: %ld plans in %.2f s "
-                "(%.0f plans/s); ratio %.2f; every plan equals the serial one: %s\n",
+                "(%.0f plans/s); ratio %.2f; CPU per plan %.0f us on 1 thread, %.0f us on 2; every plan equals the "
+                "serial one: %s\n",
                 problems.size(), plans, serial_seconds, serial_rate, 2 * plans, threaded_seconds, threaded_rate,
-                threaded_rate / serial_rate, equal ? "yes" : "no");
+                threaded_rate / serial_rate, 1e6 * serial_cpu / static_cast<double>(plans),
+                1e6 * threaded_cpu / static_cast<double>(2 * plans), equal ? "yes" : "no");
     return equal ? 0 : 1;
   } catch (const HasForms& e) {
     std::printf("not thread-safe yet: the domain or a problem holds the Lisp form %s\n", e.what());
