@@ -26,8 +26,8 @@ include(GNUInstallDirs)
 
 # Libraries, bottom-up: each folder is one layer of the architecture.
 add_subdirectory(support)      # source files, diagnostics, search limits
-add_subdirectory(lisp)         # Lisp values, printer and the evaluator for SHOP's Lisp subset
-add_subdirectory(parsers)      # readers: Lisp s-expressions, CHIMP .ddl/.pdl
+add_subdirectory(lisp)         # Lisp values and printer; the evaluator for SHOP's Lisp subset
+add_subdirectory(parsers)      # one reader library each: Lisp s-expressions, CHIMP .ddl/.pdl, HDDL
 add_subdirectory(plan)         # the one plan model + validation, Gantt, JSON, IPC output
 add_subdirectory(shop)         # SHOP2/SHOP3-compatible HTN engine
 add_subdirectory(chimp)        # CHIMP hierarchical hybrid meta-CSP planner
