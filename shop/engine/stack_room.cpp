@@ -5,6 +5,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <exception>
 
 #include "support/limits.hpp"
@@ -16,18 +17,36 @@ namespace {
 // What one search level may need below a check: Lisp calls (the interpreter's own budget is
 // 2 MiB of C++ stack) plus the prover's recursion through a conjunction.
 constexpr uintptr_t kRedZone = uintptr_t{3} << 20;
-constexpr size_t kFreshStack = size_t{1} << 30;
+// All fresh stacks of one descent together.
+constexpr size_t kFreshBudget = size_t{1} << 30;
 
-thread_local bool t_on_fresh_stack = false;
+#if defined(__SANITIZE_ADDRESS__)
+#define SHOPCHIMP_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHOPCHIMP_ASAN 1
+#endif
+#endif
+#ifdef SHOPCHIMP_ASAN
+// ASan unpoisons the stack at a throw only within 64 MiB of the thread's stack top (see the
+// header): no thread's stack is used deeper than this.
+constexpr size_t kFreshStack = size_t{48} << 20;
+#else
+constexpr size_t kFreshStack = kFreshBudget;
+#endif
+
+// How many fresh stacks lie below this thread's (0 on a thread the search did not start).
+thread_local size_t t_fresh_depth = 0;
 
 struct Job {
   const std::function<void()>* body;
+  size_t depth;
   std::exception_ptr error;
 };
 
 void* run_job(void* p) {
   auto* job = static_cast<Job*>(p);
-  t_on_fresh_stack = true;
+  t_fresh_depth = job->depth;
   try {
     (*job->body)();
   } catch (...) {
@@ -54,7 +73,7 @@ bool main_thread_bounds(uintptr_t& bottom, size_t& size) {
   constexpr size_t kAbove = size_t{256} << 10;
   auto here = reinterpret_cast<uintptr_t>(__builtin_frame_address(0));
   if (lim.rlim_cur <= kAbove || here < lim.rlim_cur) return false;
-  size = lim.rlim_cur - kAbove;
+  size = std::min<size_t>(lim.rlim_cur - kAbove, kFreshStack);
   bottom = here - size;
   return true;
 }
@@ -71,6 +90,11 @@ uintptr_t compute_limit() {
       pthread_attr_destroy(&attr);
     }
     bottom = reinterpret_cast<uintptr_t>(low);
+    // Only the top kFreshStack bytes (all of a fresh stack, whose guard page is below).
+    if (size > kFreshStack) {
+      bottom += size - kFreshStack;
+      size = kFreshStack;
+    }
   }
   // Unknown bounds or a stack smaller than the red zone: every check asks for a fresh stack.
   limit = size > kRedZone ? bottom + kRedZone : ~uintptr_t{0};
@@ -80,8 +104,8 @@ uintptr_t compute_limit() {
 }  // namespace stack_detail
 
 void run_on_fresh_stack(const std::function<void()>& body) {
-  if (t_on_fresh_stack) throw LimitReached("search recursion too deep for the stack");
-  Job job{&body, nullptr};
+  if ((t_fresh_depth + 1) * kFreshStack > kFreshBudget) throw LimitReached("search recursion too deep for the stack");
+  Job job{&body, t_fresh_depth + 1, nullptr};
   pthread_attr_t attr;
   pthread_attr_init(&attr);
   pthread_attr_setstacksize(&attr, kFreshStack);

@@ -3,7 +3,14 @@
 // thread (starting a thread per plan() costs more than a whole small problem); the
 // recursion points (a search node, an axiom expansion) ask `stack_room_low()` and, when the
 // caller's stack has less than a red zone left, continue that subtree on a fresh thread with
-// a 1 GiB stack while the caller waits. Deeper than that is a LimitReached, as before.
+// a big stack while the caller waits. The fresh stacks of one descent together hold at most
+// 1 GiB; deeper than that is a LimitReached, as before.
+//
+// Under AddressSanitizer a stack is used only to 48 MiB and the descent goes on in a chain
+// of 48 MiB stacks: when an exception is thrown more than 64 MiB below the top of a thread's
+// stack, ASan leaves the unwound frames' poison in place (google/sanitizers#189) and reports
+// a false stack-buffer-overflow at the next throw, which ended a search stopped by its
+// limit with exit 1 instead of 3.
 #include <cstdint>
 #include <functional>
 
@@ -22,7 +29,8 @@ inline bool stack_room_low() {
 }
 
 // Runs `body` on a fresh big stack and waits; exceptions come back to the caller. Throws
-// LimitReached when called from such a fresh stack already (the recursion is too deep).
+// LimitReached when the fresh stacks below the caller already hold the whole budget (the
+// recursion is too deep).
 void run_on_fresh_stack(const std::function<void()>& body);
 
 }  // namespace sc::shop::engine

@@ -146,9 +146,7 @@ class DeepSatellite : public testing::Test {
 TEST_F(DeepSatellite, MemoryGrowsLinearlyWithTheDepth) {
 #if defined(__SANITIZE_ADDRESS__)
   // Under ASan the resident size holds shadow memory and the quarantine, so the ratio says
-  // nothing; and 40000 nodes outgrow the main stack into the search's fresh 1 GiB stack,
-  // where GCC 12's ASan reports a false stack-buffer-overflow when the node-limit exception
-  // leaves it (it warns "False positive error reports may follow", sanitizers issue 189).
+  // nothing.
   GTEST_SKIP() << "resident-size ratio is measured without AddressSanitizer";
 #endif
   const Measured start = shop({"--node-limit", "1"});
@@ -198,5 +196,23 @@ TEST_F(LeftRecursion, TimeLimitHolds) {
 }
 
 TEST_F(LeftRecursion, MemoryLimitHolds) { expect_memory_stop(shop({"--memory-limit", "25"}), 25); }
+
+// A right-recursive method, (m) reduces to (!a) then (m): the search descends one level a
+// node, and 60000 levels outgrow the main stack into the search's fresh stacks (about 3 KiB a
+// level under ASan, 180 MB). The node-limit exception is thrown at the bottom. Under ASan,
+// a throw more than 64 MiB below a thread's stack top leaves the unwound frames poisoned
+// (sanitizers issue 189): ASan warns "False positive error reports may follow" and may then
+// report a stack-buffer-overflow, exit 1. That was HddlTechniques' "no plan" under ASan.
+// The fresh stacks of a sanitized build are 48 MiB each, chained, so no report is possible.
+TEST(DeepRightRecursion, ALimitReachedFarDownTheStackStopsCleanly) {
+  const std::string file = (scratch() / "right-recursion.lisp").string();
+  std::ofstream(file) << "(defdomain right ((:operator (!a) () () ()) (:method (m) () ((!a) (m)))))\n"
+                         "(defproblem p right () ((m)))\n";
+  const Measured r = run_measured({"shop", file, "--node-limit", "60000"});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_TRUE(contains(r.err, "search stopped: node limit of 60000 reached")) << r.err;
+  EXPECT_FALSE(contains(r.err, "AddressSanitizer")) << r.err;
+  EXPECT_FALSE(contains(r.err, "False positive error reports may follow")) << r.err;
+}
 
 }  // namespace
