@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "lisp/format.hpp"
 #include "lisp/numbers.hpp"
 #include "lisp/sequences.hpp"
 
@@ -263,6 +264,40 @@ Operand::Operand(NodePtr n) : node_(std::move(n)) {
   }
 }
 
+namespace {
+
+// (intern (format nil control args...)) builds the name in C++ and interns it. The string
+// FORMAT would return is garbage nothing can reach, and the Lisp heap is never freed: a
+// domain that names a new object this way in a precondition kept one string per name per
+// plan (the restaurant and RACE domains, about 1 KB a plan).
+struct InternFormatted final : Node {
+  // `format_args` are FORMAT's: NIL, the control string, its arguments.
+  InternFormatted(std::vector<NodePtr> format_args, SourceLoc format_loc, SourceLoc l)
+      : Node(l), args(std::move(format_args)), format_at(format_loc) {}
+  Value eval(State& st, Ctx& cx) const override {
+    return with_args(st, cx, args, format_at, [&](std::span<const Value> a) {
+      if (!a[1].is_string()) type_error(a[1], "STRING", format_at);
+      return sym(format_string(st, as_string(a[1]), a.subspan(2), format_at));
+    });
+  }
+  std::vector<NodePtr> args;
+  SourceLoc format_at;
+};
+
+// The node for (intern (format nil ...)), else nullptr. Both functions are the standard ones
+// (a CallNative is made only for those), and INTERN has no package argument.
+NodePtr intern_formatted(std::vector<NodePtr>& args, SourceLoc loc) {
+  static const SymbolId formatf = intern("FORMAT");
+  if (args.size() != 1) return nullptr;
+  auto* call = dynamic_cast<CallNative*>(args[0].get());
+  if (call == nullptr || call->fn != formatf || call->args.size() < 2) return nullptr;
+  const auto* destination = dynamic_cast<const ConstNode*>(call->args[0].get());
+  if (destination == nullptr || !destination->value.is_nil()) return nullptr;
+  return std::make_unique<InternFormatted>(std::move(call->args), call->loc, loc);
+}
+
+}  // namespace
+
 NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<NodePtr> args, SourceLoc loc) {
   static const SymbolId plus = intern("+"), minus = intern("-"), lt = intern("<"), gt = intern(">"),
                         le = intern("<="), ge = intern(">="), numeq = intern("="), inc = intern("1+"),
@@ -270,7 +305,8 @@ NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<Node
                         null = intern("NULL"), carf = intern("CAR"), cdrf = intern("CDR"),
                         first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF"),
                         second = intern("SECOND"), cadr = intern("CADR"), third = intern("THIRD"),
-                        caddr = intern("CADDR"), equalf = intern("EQUAL");
+                        caddr = intern("CADDR"), equalf = intern("EQUAL"), internf = intern("INTERN");
+  if (fn == internf) return intern_formatted(args, loc);
   if (fn == aref && args.size() == 2) return std::make_unique<FastAref<1>>(std::move(args), loc);
   if (fn == aref && args.size() == 3) return std::make_unique<FastAref<2>>(std::move(args), loc);
   if (args.size() == 1) {

@@ -69,6 +69,23 @@ TEST(LispFastPaths, ComparingSumsOfInfinitiesAllocatesNothing) {
   EXPECT_EQ(Heap::global().bytes_allocated(), before);
 }
 
+// The restaurant and RACE domains name new objects with (intern (format nil ...)) in their
+// preconditions: the name must not leave a string in the never-freed heap at every call.
+TEST(LispFastPaths, InternOfFormatNilLeavesNoString) {
+  Interpreter in;
+  eval_text(in, "(defun name-of (p n) (intern (format nil \"~A~A\" p n)))");
+  const sc::lisp::Value call = read_one("(name-of 'box 7)");  // read first: the reader conses
+  const size_t before = Heap::global().bytes_allocated();
+  EXPECT_EQ(in.eval(call, {}), sc::lisp::sym("BOX7"));
+  EXPECT_EQ(in.eval(call, {}), sc::lisp::sym("BOX7"));
+  EXPECT_EQ(Heap::global().bytes_allocated(), before);
+  // The same symbol as INTERN of the string; a package argument and FORMAT to a stream take the
+  // general path.
+  EXPECT_EQ(eval_text(in, "(eq (intern (format nil \"~A-~D\" 'ab 2)) (intern \"AB-2\"))"), "T");
+  EXPECT_EQ(eval_text(in, "(intern (format nil \"~A\" 'k) :keyword)"), ":K");
+  EXPECT_NE(eval_error(in, "(intern (format nil 3))").find("STRING"), std::string::npos);
+}
+
 TEST(LispFastPaths, ArefReadsAndReportsLikeTheFunction) {
   Interpreter in;
   eval_text(in, "(defvar *m* (make-array '(2 3) :initial-element 0)) (setf (aref *m* 1 2) 'x)"
