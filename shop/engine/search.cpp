@@ -42,6 +42,7 @@ void Search::reset(const PlanOptions& options) {
   seen_.clear();
   seen_keys_.clear();
   for (auto& pool : task_variables_) pool.second.used = 0;
+  protection_atoms_ = std::make_unique<lisp::Heap>(1024);  // the rollback above emptied the trail
 }
 
 Search::Checkpoint Search::checkpoint() const {
@@ -300,8 +301,7 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   for (uint32_t e : dels) {
     const EffectAtom& ea = effect_atoms_[e];
     if (ea.protection) {
-      Value atom = lisp::list_from(std::vector<Value>(effect_args_.begin() + ea.args, effect_args_.begin() + ea.args + ea.nargs), lisp::NIL);
-      protections_.remove(lisp::Heap::global().cons(Value::symbol(ea.predicate), atom));
+      protections_.remove(protection_atom(ea.predicate, std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
     } else {
       state_.remove(ea.predicate, effect_args_.data() + ea.args, ea.nargs);
     }
@@ -328,14 +328,17 @@ Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task
   for (uint32_t e : adds) {
     const EffectAtom& ea = effect_atoms_[e];
     if (!ea.protection) continue;
-    Value atom = lisp::Heap::global().cons(
-        Value::symbol(ea.predicate),
-        lisp::list_from(std::span<const Value>(effect_args_.data() + ea.args, ea.nargs)));
+    Value atom = protection_atom(ea.predicate, std::span<const Value>(effect_args_.data() + ea.args, ea.nargs));
     if (!prover_.holds(atom)) throw Error("Adding a protection " + lisp::brief(atom) + " that is violated in state", op.loc);
     protections_.add(atom);
   }
   out.ok = true;
   return out;
+}
+
+Value Search::protection_atom(SymbolId predicate, std::span<const Value> args) {
+  const lisp::HeapScope scope(*protection_atoms_);
+  return lisp::Heap::global().cons(Value::symbol(predicate), lisp::list_from(args));
 }
 
 namespace {

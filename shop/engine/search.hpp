@@ -88,6 +88,8 @@ class Search : public StateView {
   [[nodiscard]] bool done() const;
 
   Applied apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why);
+  // (predicate args...) of a protection effect, in protection_atoms_.
+  Value protection_atom(SymbolId predicate, std::span<const Value> args);
   void compute_effects(const std::vector<uint32_t>& items, uint32_t base, bool written_order, std::vector<uint32_t>& out);
   // The tasks of template `templ` as network nodes, their arguments read in the frame at
   // `base`; the task of template `immediate` (if any) is forced immediate, and `parent` is the
@@ -112,6 +114,10 @@ class Search : public StateView {
   std::vector<Value> step_args_;
   std::vector<TreeEvent> events_;
   Protections protections_;
+  // The conses of the protection atoms this search builds. Only the protections trail holds
+  // them, and the next search starts with it empty, so reset() drops them instead of leaving
+  // them in the never-freed process heap (a few hundred bytes a plan on the restaurant domain).
+  std::unique_ptr<lisp::Heap> protection_atoms_ = std::make_unique<lisp::Heap>(1024);
   // Effect atoms of the current operator: (kind, predicate, args...) in effect_args_.
   struct EffectAtom {
     bool protection;

@@ -64,5 +64,18 @@ TEST_F(RepeatedPlanning, ACopiedPlanOutlivesItsResult) {
   EXPECT_EQ(printed(*kept), expected);
 }
 
+// Protections are atoms the search builds (guarded_jobs adds and revokes them, and one of
+// them refuses a step): they go with the search, not into the process heap.
+TEST(RepeatedPlanningWithProtections, NothingStaysInTheProcessHeap) {
+  const Loaded l = load(guarded_jobs("?n"));
+  TinyEvaluator ev;
+  Planner planner(l.domain, ev);
+  const std::string first = first_plan_and_tree(planner, l.problems.at(1));
+  EXPECT_EQ(first.rfind("(!GUARD B) (!COVER B C) (!NOTE 7) (!GUARD B) (!COVER B D) (!NOTE 8) ", 0), 0u) << first;
+  const size_t heap_bytes = lisp::Heap::global().bytes_allocated();
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(first_plan_and_tree(planner, l.problems.at(1)), first);
+  EXPECT_EQ(lisp::Heap::global().bytes_allocated(), heap_bytes);
+}
+
 }  // namespace
 }  // namespace sc::shop::testing
