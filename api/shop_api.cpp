@@ -27,21 +27,27 @@ struct ShopSession::Impl {
   // reported once however often it is planned), and one compiled planner per domain.
   std::map<std::pair<const sc::shop::Problem*, std::string>, const sc::shop::Domain*> domains;
   std::map<const sc::shop::Domain*, std::unique_ptr<sc::shop::Planner>> planners;
+  // Problems by the name the caller gave: reading a name registers its text as a source, so
+  // reading it again at every plan grew the source manager by a text per plan.
+  std::map<std::string, const sc::shop::Problem*> problems;
 
   template <typename Load>
   void load(Load&& load) {
     // A file loaded later may redefine a domain or problem.
     domains.clear();
     planners.clear();
+    problems.clear();
     const sc::WarningCollector collected;
     at_boundary(load);
     sc::api::append_warnings(collected, warnings);
   }
 
-  const sc::shop::Problem& problem(const std::string& name) const {
+  const sc::shop::Problem& problem(const std::string& name) {
+    if (auto known = problems.find(name); known != problems.end()) return *known->second;
     const auto selected = session.select(name);
     if (selected.size() != 1)
       throw sc::Error(fmt::format("the files define {} problems: name the one to use", selected.size()));
+    problems.emplace(name, selected.front());
     return *selected.front();
   }
 

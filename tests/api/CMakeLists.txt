@@ -14,13 +14,14 @@ add_test(NAME api_find_package
     -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.cmake)
 set_tests_properties(api_find_package PROPERTIES TIMEOUT 600)
 
-# Replanning in one process through the library API: every plan must equal the CLI's; the
-# resident set is printed after the first round, at the middle and at the end. The test plans
-# 4000 restaurant problems and 200 of each RACE problem; the measured runs (docs/library.md)
+# Replanning in one process through the library API: every plan must equal the CLI's and the
+# resident set must not grow (printed after the first round, at the middle, at the end). It plans
+# 40000 restaurant problems and 2000 of each RACE problem (fewer hide a leak of 170 bytes a plan
+# in malloc's slack); the measured runs (docs/library.md)
 # give 100000 and 10000.
 add_executable(api_repeated_planning repeated_planning.cpp)
 target_link_libraries(api_repeated_planning PRIVATE shopchimp::shopchimp)
 shopchimp_warnings(api_repeated_planning)
 add_test(NAME api_repeated_planning
-  COMMAND api_repeated_planning $<TARGET_FILE:shopchimp> ${PROJECT_SOURCE_DIR} ${SHOPCHIMP_SHARED_DIR} 4000 200)
+  COMMAND api_repeated_planning $<TARGET_FILE:shopchimp> ${PROJECT_SOURCE_DIR} ${SHOPCHIMP_SHARED_DIR} 40000 2000)
 set_tests_properties(api_repeated_planning PROPERTIES TIMEOUT 600)

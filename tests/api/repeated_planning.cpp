@@ -3,10 +3,10 @@
 // its eight problems, another the RACE domain and its six problems (SHARED/oracle/shop3/race;
 // skipped when absent). The restaurant problems are planned RESTAURANT_PLANS times in all
 // (round robin), each RACE problem RACE_PLANS times. Every plan must equal the plan the `shop`
-// subcommand of CLI prints for that problem. The resident set is printed after the first
-// round, at the middle and at the end, with the growth per plan over the second half (the
-// Lisp heap is never freed, so what a domain's forms cons while planning stays: see
-// docs/library.md). Exit 0 when every plan equals the CLI's, 1 otherwise, 2 for bad arguments.
+// subcommand of CLI prints for that problem, and memory must not grow: the resident set is
+// printed after the first round, at the middle and at the end, and over the second half it
+// may grow by at most kMaxGrowthPerPlan bytes a plan (docs/library.md has what grew before).
+// Exit 0 when both hold, 1 otherwise, 2 for bad arguments.
 #include <shopchimp/shopchimp.hpp>
 
 #include <algorithm>
@@ -19,6 +19,10 @@
 #include <vector>
 
 namespace {
+
+// Page-sized noise over a few thousand plans stays far below it; each leak found so far was
+// 150 bytes a plan or more.
+constexpr double kMaxGrowthPerPlan = 64;
 
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
@@ -53,7 +57,7 @@ struct Suite {
 };
 
 // Plans the suite's problems round robin through one session; false when a plan differs from
-// the CLI's.
+// the CLI's or the resident set grew.
 bool run(const Suite& suite, const std::string& cli) {
   const auto expected = cli_plans(cli, suite.files);
   shopchimp::ShopSession session;
@@ -85,11 +89,12 @@ bool run(const Suite& suite, const std::string& cli) {
   const long second_half = total - total / 2;
   std::printf("%s: %ld plans of %zu problems in %.1f s (%.0f us a plan), %ld differ from the CLI's\n",
               suite.name.c_str(), done, problems.size(), seconds, 1e6 * seconds / static_cast<double>(done), differing);
+  const double growth = 1024.0 * static_cast<double>(end_kib - middle_kib) / static_cast<double>(second_half);
   std::printf("%s: resident set after the first round %ld KiB, middle %ld KiB, end %ld KiB (%.0f bytes a plan over "
-              "the second half)\n",
-              suite.name.c_str(), first_round_kib, middle_kib, end_kib,
-              1024.0 * static_cast<double>(end_kib - middle_kib) / static_cast<double>(second_half));
-  return differing == 0;
+              "the second half%s)\n",
+              suite.name.c_str(), first_round_kib, middle_kib, end_kib, growth,
+              growth > kMaxGrowthPerPlan ? ": grew" : "");
+  return differing == 0 && growth <= kMaxGrowthPerPlan;
 }
 
 }  // namespace
