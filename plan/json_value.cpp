@@ -67,7 +67,7 @@ class JsonParser {
         if (at_ >= text_.size() || text_[at_] != '"') fail("a member name in double quotes");
         std::string key = string_body();
         expect(':', "':' after a member name");
-        v.members.emplace_back(std::move(key), value(depth + 1));
+        v.members.push_back({std::move(key), value(depth + 1)});
       } while (eat(','));
       expect('}', "',' or '}' in an object");
     } else if (c == '[') {

@@ -4,12 +4,13 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 #include "support/source.hpp"
 
 namespace sc::plan {
+
+struct JsonMember;
 
 struct JsonValue {
   enum Kind { Null, Bool, Number, String, Array, Object };
@@ -17,11 +18,18 @@ struct JsonValue {
   bool boolean = false;
   std::string text;  // String: the decoded text; Number: the literal as written
   std::vector<JsonValue> items;                              // Array
-  std::vector<std::pair<std::string, JsonValue>> members;   // Object, in written order
+  std::vector<JsonMember> members;                           // Object, in written order
   SourceLoc loc;
 
   // The member named `key`, nullptr if absent (or not an object).
   [[nodiscard]] const JsonValue* find(std::string_view key) const;
+};
+
+// A member of an object. Not a std::pair: clang with libstdc++ 12 refuses a pair holding the
+// type being defined (the fuzz build is clang).
+struct JsonMember {
+  std::string name;
+  JsonValue value;
 };
 
 // Every top-level value of a file registered in SourceManager::global() (shopchimp writes one
