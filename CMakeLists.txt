@@ -37,8 +37,8 @@ add_subdirectory(evaluation)   # comparison campaigns: resume, shards, reports
 add_subdirectory(api)          # the library API (include/shopchimp) and what the program shares with it
 add_subdirectory(cli)          # the shopchimp program
 
-if(SHOPCHIMP_FUZZ)
-  add_subdirectory(fuzz)           # libFuzzer targets for the readers
+if(SHOPCHIMP_FUZZ OR SHOPCHIMP_BUILD_TESTS)
+  add_subdirectory(fuzz)           # fuzz inputs for the readers: libFuzzer targets, replayed findings
 endif()
 if(SHOPCHIMP_BUILD_TESTS)
   enable_testing()

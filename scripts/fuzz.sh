@@ -14,7 +14,8 @@ cmake --build "$out" -j2 --target fuzz_shop_loader fuzz_chimp_reader
 seeds=$out/seeds
 rm -rf "$seeds"
 mkdir -p "$seeds/shop" "$seeds/chimp"
-cp "$root"/domains/shop2/restaurant/*.lisp "$root"/tests/shop_cli/cases/*.lisp "$seeds/shop/"
+cp "$root"/domains/shop2/restaurant/*.lisp "$root"/tests/shop_cli/cases/*.lisp "$root"/fuzz/regression/shop_loader/* "$seeds/shop/"
+cp "$root"/fuzz/regression/chimp_reader/* "$seeds/chimp/"
 shared=$root/../shared/oracle/shop3
 if [ -d "$shared" ]; then
   find "$shared" -name '*.lisp' -size -20k | head -200 | while read -r f; do

@@ -1,0 +1,2 @@
+shopchimp_test(fuzz_regression_test replay_test.cpp)
+target_link_libraries(fuzz_regression_test PRIVATE sc_fuzz_inputs)
