@@ -6,13 +6,15 @@
 #include <vector>
 
 #include "plan/plan.hpp"
+#include "lisp/interpreter.hpp"
 #include "shop/loader/loader.hpp"
 #include "translators/shop_to_chimp.hpp"
 
 namespace sc::testing {
 
 struct Translated {
-  shop::Loader loader;
+  lisp::Interpreter interpreter;  // runs the files' top-level forms (the restaurant's world.lisp)
+  shop::Loader loader{&interpreter};
   const shop::Problem* problem = nullptr;
   translators::ChimpTranslation result;
   [[nodiscard]] const shop::Domain& domain() const { return loader.domain_for(*problem); }
