@@ -40,8 +40,21 @@ bool Stn::add_constraint(const DistanceConstraint& c) {
   const Checkpoint before = checkpoint();
   if (ok) {
     constraints_.push_back(c);
-    if (!upper_implied) ok = insert_edge(c.from, c.to, c.hi);
-    if (ok && !lower_implied) ok = insert_edge(c.to, c.from, -c.lo);
+    // The explanation is looked for in the network just before the refused edge (which holds
+    // the constraint's other edge when that one went in first).
+    auto edge = [&](PointId from, PointId to, Time weight) {
+      const Checkpoint mid = checkpoint();
+      if (insert_edge(from, to, weight)) return true;
+      if (explain_) {
+        rollback(mid);
+        explain_refusal(from, to, weight);
+      }
+      return false;
+    };
+    if (!upper_implied) ok = edge(c.from, c.to, c.hi);
+    if (ok && !lower_implied) ok = edge(c.to, c.from, -c.lo);
+  } else if (explain_) {
+    conflict_.assign(1, static_cast<uint32_t>(constraints_.size()));  // inconsistent alone
   }
   if (ok) {
     ++stats_.constraints_added;
@@ -64,8 +77,9 @@ bool Stn::add_constraints(std::span<const DistanceConstraint> constraints) {
 }
 
 bool Stn::insert_edge(PointId from, PointId to, Time weight) {
-  adjacency_[kFromOrigin][from].push_back({to, weight});
-  adjacency_[kToOrigin][to].push_back({from, weight});
+  const auto constraint = static_cast<uint32_t>(constraints_.size() - 1);
+  adjacency_[kFromOrigin][from].push_back({to, weight, constraint});
+  adjacency_[kToOrigin][to].push_back({from, weight, constraint});
   edges_.push_back({from, to});
   return propagate(kFromOrigin, from, to, weight) && propagate(kToOrigin, to, from, weight);
 }
@@ -113,6 +127,125 @@ bool Stn::propagate(Side side, PointId u, PointId v, Time w) {
     }
   }
   return ok;
+}
+
+// The refused edge u -> v (weight w) closes a negative cycle with a shortest path v ~> u of
+// the network before it. That path either avoids the origin's implied edges (a Dijkstra run
+// over reduced costs, which are >= 0 at the fixpoint, finds the shortest) or runs v ~> origin ~> u,
+// whose two legs have the lengths of v's and u's bounds (bound_path walks them).
+void Stn::explain_refusal(PointId u, PointId v, Time w) {
+  conflict_.assign(1, static_cast<uint32_t>(constraints_.size() - 1));
+  const std::vector<Time>& latest = dist_[kFromOrigin];
+  const std::vector<Time>& to_origin = dist_[kToOrigin];
+  // A path that closes the cycle without the origin is preferred (it names no bound chain):
+  // any explicit path shorter than -w, in reduced length.
+  const Time cutoff = -w + latest[v] - latest[u];
+  constexpr uint32_t kNone = ~uint32_t{0};
+  std::vector<Time> reduced(point_count(), kInf);
+  std::vector<std::pair<PointId, uint32_t>> pred(point_count(), {kOrigin, kNone});
+  std::vector<std::pair<Time, PointId>> heap{{0, v}};
+  const auto later = std::greater<>{};
+  reduced[v] = 0;
+  std::vector<uint32_t> direct;
+  bool found_direct = false;
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end(), later);
+    const auto [d, x] = heap.back();
+    heap.pop_back();
+    if (d != reduced[x]) continue;
+    if (d >= cutoff) break;
+    if (x == u) {
+      for (PointId y = u; y != v; y = pred[y].first) direct.push_back(pred[y].second);
+      found_direct = true;
+      break;
+    }
+    ticker_.tick();
+    for (const Edge& e : adjacency_[kFromOrigin][x]) {
+      const Time next = d + e.weight + latest[x] - latest[e.other];
+      if (next >= reduced[e.other]) continue;
+      reduced[e.other] = next;
+      pred[e.other] = {x, e.constraint};
+      heap.push_back({next, e.other});
+      std::push_heap(heap.begin(), heap.end(), later);
+    }
+  }
+  // Through the origin, when that closes the cycle too. Each leg may stop early at a point y whose implied edge (t_y >= 0 on
+  // v's leg, t_y <= H on u's) already closes the cycle: a shorter explanation, often minimal.
+  // Leg lengths: v ~> y ~> origin is to_origin[v] - to_origin[y] + 0, origin ~> y ~> u is
+  // (y == origin ? 0 : H) + latest[u] - latest[y].
+  std::vector<uint32_t> through;
+  if (latest[u] + to_origin[v] + w >= 0) {
+    if (found_direct) {
+      conflict_.insert(conflict_.end(), direct.begin(), direct.end());
+    } else {  // cannot happen at a fixpoint; naming everything keeps the answer true
+      for (uint32_t i = 0; i + 1 < constraints_.size(); ++i) conflict_.push_back(i);
+    }
+    std::sort(conflict_.begin(), conflict_.end());
+    conflict_.erase(std::unique(conflict_.begin(), conflict_.end()), conflict_.end());
+    return;
+  }
+  const std::vector<std::pair<PointId, uint32_t>> v_leg = bound_path(v, kToOrigin);
+  const std::vector<std::pair<PointId, uint32_t>> u_leg = bound_path(u, kFromOrigin);
+  Time v_length = to_origin[v];
+  size_t v_cut = v_leg.size();
+  for (size_t i = 0; i <= v_leg.size(); ++i) {
+    const PointId y = i == 0 ? v : v_leg[i - 1].first;
+    if (to_origin[v] - to_origin[y] + latest[u] + w < 0) {
+      v_length = to_origin[v] - to_origin[y];
+      v_cut = i;
+      break;
+    }
+  }
+  size_t u_cut = u_leg.size();
+  for (size_t i = 0; i <= u_leg.size(); ++i) {
+    const PointId y = i == 0 ? u : u_leg[i - 1].first;
+    if (v_length + (y == kOrigin ? 0 : horizon_) + latest[u] - latest[y] + w < 0) {
+      u_cut = i;
+      break;
+    }
+  }
+  for (size_t i = 0; i < v_cut; ++i) through.push_back(v_leg[i].second);
+  for (size_t i = 0; i < u_cut; ++i) through.push_back(u_leg[i].second);
+  std::sort(through.begin(), through.end());
+  through.erase(std::unique(through.begin(), through.end()), through.end());
+  // Of the two cycles, the one with fewer constraints.
+  const std::vector<uint32_t>& chosen = found_direct && direct.size() < through.size() ? direct : through;
+  conflict_.insert(conflict_.end(), chosen.begin(), chosen.end());
+  std::sort(conflict_.begin(), conflict_.end());
+  conflict_.erase(std::unique(conflict_.begin(), conflict_.end()), conflict_.end());
+  conflict_.erase(std::unique(conflict_.begin(), conflict_.end()), conflict_.end());
+}
+
+// From p over tight edges (dist[y] + weight == dist[x], y before x on `side`) to the origin or
+// to a point whose bound is the implied one (latest H, earliest 0): at the fixpoint every
+// bound is realised by such a path. Breadth-first, since tight edges may form zero cycles.
+// Returns the steps from p outwards: (next point, constraint of the edge to it).
+std::vector<std::pair<PointId, uint32_t>> Stn::bound_path(PointId p, Side side) const {
+  const std::vector<Time>& dist = dist_[side];
+  const Time implied = side == kToOrigin ? 0 : horizon_;
+  constexpr uint32_t kNone = ~uint32_t{0};
+  std::vector<std::pair<PointId, uint32_t>> pred(point_count(), {kOrigin, kNone});
+  std::vector<uint8_t> seen(point_count(), 0);
+  std::vector<PointId> queue{p};
+  seen[p] = 1;
+  std::vector<std::pair<PointId, uint32_t>> steps;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const PointId x = queue[head];
+    if (x == kOrigin || dist[x] == implied) {
+      for (PointId y = x; y != p; y = pred[y].first) steps.push_back({y, pred[y].second});
+      std::reverse(steps.begin(), steps.end());
+      return steps;
+    }
+    ticker_.tick();
+    // The edges into x on this side are the other side's lists of x.
+    for (const Edge& e : adjacency_[1 - side][x]) {
+      if (seen[e.other] || dist[e.other] + e.weight != dist[x]) continue;
+      seen[e.other] = 1;
+      pred[e.other] = {x, e.constraint};
+      queue.push_back(e.other);
+    }
+  }
+  return steps;  // unreachable at a fixpoint
 }
 
 void Stn::set_distance(Side side, PointId point, Time value) {

@@ -28,6 +28,15 @@
 //
 // Point ids are dense and reused after a rollback that removed them.
 //
+// Explanations (set_explain): when an addition is refused, last_conflict() names the given
+// constraints whose edges form the negative cycle that refused it: the refused constraint and
+// the shortest path, in the network as it was just before the refused edge, from the edge's
+// head back to its tail (over explicit edges, or through the origin when an implied bound
+// [0, H] closes the cycle; those bounds are not constraints and are not named). A simple
+// negative cycle has no constraint to spare, so the set is minimal unless the horizon closes
+// a second cycle through part of it. Finding it costs one Dijkstra run per refusal, so it is
+// off unless asked for (conflict-directed backjumping in chimp/search asks).
+//
 // Limits: propagation and distance queries tick a Ticker per settled point (set_poll), so a
 // search notices its time or memory limit inside one long propagation. A hook that throws
 // leaves the bounds half propagated but trailed: rolling back to any checkpoint taken before
@@ -121,6 +130,14 @@ class Stn {
   // The constraints as given, in insertion order (for checkers and printing).
   [[nodiscard]] std::span<const DistanceConstraint> constraints() const { return constraints_; }
   [[nodiscard]] const StnStats& stats() const { return stats_; }
+  // Explain refused additions from now on (see the header comment).
+  void set_explain(bool on) { explain_ = on; }
+  // Indices into constraints() of the negative cycle behind the last refused addition,
+  // ascending. An index >= the number of constraints held when the refusing call returned
+  // names a constraint of that call (rolled back with it): for add_constraint the refused
+  // constraint itself, for add_constraints the one at that offset from the call's start.
+  // Empty when explanations are off.
+  [[nodiscard]] std::span<const uint32_t> last_conflict() const { return conflict_; }
   // Runs `hook` every Ticker::kEvery points settled by propagation or distance queries.
   void set_poll(std::function<void()> hook) { ticker_.set_hook(std::move(hook)); }
 
@@ -132,6 +149,7 @@ class Stn {
   struct Edge {
     PointId other;  // target in the forward lists, source in the reversed ones
     Time weight;
+    uint32_t constraint;  // index into constraints_ of the constraint that gave the edge
   };
   struct EdgeRecord {
     PointId from;
@@ -143,6 +161,11 @@ class Stn {
   };
 
   bool insert_edge(PointId from, PointId to, Time weight);
+  // After the edge u -> v of weight w was refused (network back to just before it): the
+  // constraints of a shortest path v ~> u, into conflict_ (with the refused constraint).
+  void explain_refusal(PointId u, PointId v, Time w);
+  // A path realising p's bound on `side` over tight edges (stn.cpp).
+  [[nodiscard]] std::vector<std::pair<PointId, uint32_t>> bound_path(PointId p, Side side) const;
   // Relaxes `side` from the new edge u -> v (as seen on that side) with weight w.
   bool propagate(Side side, PointId u, PointId v, Time w);
   void set_distance(Side side, PointId point, Time value);
@@ -159,6 +182,8 @@ class Stn {
   // trail briefly needed 64 MB), past the memory limit between two polls.
   std::deque<TrailEntry> trail_;
   StnStats stats_;
+  bool explain_ = false;
+  std::vector<uint32_t> conflict_;
   mutable Ticker ticker_;
   // Propagation scratch, kept between calls to avoid reallocation.
   std::vector<std::pair<Time, PointId>> heap_;  // (drop of distance, point), min-heap

@@ -7,6 +7,7 @@ shopchimp_test(chimp_search_test
   oracle_test.cpp
   refutation_memo_test.cpp
   search_units_test.cpp
+  stn_explanation_test.cpp
   state_timelines_test.cpp
   test_paths.cpp
 )
