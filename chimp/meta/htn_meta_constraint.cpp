@@ -39,6 +39,11 @@ class SchemaResolver : public search::Resolver {
     return {3, schema_.is_operator ? 1 : 0, static_cast<int32_t>(schema_.index), task_, static_cast<int32_t>(i), fluent};
   }
   bool apply_part(Network& net, size_t i) const override { return expand_task_part(net, domain_, schema_, task_, pre_, i); }
+  std::vector<FluentId> subjects() const override {
+    std::vector<FluentId> out{task_};
+    out.insert(out.end(), pre_.begin(), pre_.end());
+    return out;
+  }
 
  private:
   const CompiledDomain& domain_;
@@ -55,6 +60,7 @@ class UnifyResolver : public search::Resolver {
     return fmt::format("{} #{} unify #{}", net.show(task_), task_, target_);
   }
   std::optional<std::vector<int32_t>> key() const override { return std::vector<int32_t>{1, task_, target_}; }
+  std::vector<FluentId> subjects() const override { return {task_, target_}; }
 
  private:
   FluentId task_;

@@ -112,7 +112,7 @@ bool Network::relate(Relation relation, std::span<const Bounds> bounds, FluentId
 bool Network::relate(const TemporalRelation& relation, FluentId from, FluentId to) {
   ++counters_.temporal_constraints;
   posted_.push_back({relation, from, to});
-  return post(stn_, relation, interval(from), interval(to)) || fail();
+  return post(stn_, relation, interval(from), interval(to)) || fail_temporal();
 }
 
 void Network::add_dc(FluentId parent, FluentId child) {
@@ -216,9 +216,21 @@ void Network::rollback(const Checkpoint& mark) {
 }
 
 bool Network::fail() {
+  if (consistent_ && explain_) failure_ = {};
   consistent_ = false;
   ++counters_.failures;
   return false;
+}
+
+bool Network::fail_temporal() {
+  if (consistent_ && explain_) {
+    std::span<const uint32_t> cycle = stn_.last_conflict();
+    failure_ = {true, {cycle.begin(), cycle.end()}};
+    consistent_ = false;
+    ++counters_.failures;
+    return false;
+  }
+  return fail();
 }
 
 }  // namespace sc::chimp::network

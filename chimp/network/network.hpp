@@ -159,6 +159,19 @@ class Network {
   [[nodiscard]] Checkpoint checkpoint() const;
   void rollback(const Checkpoint& mark);
   [[nodiscard]] bool consistent() const { return consistent_; }
+  // Why the network became inconsistent, when explanations are on (set_explain): the first
+  // failure since the last consistent state. `temporal`: an STN refusal, `constraints` the
+  // indices into temporal().constraints() of its negative cycle (Stn::last_conflict); otherwise
+  // (a symbolic domain emptied) nothing finer than "everything" is known.
+  struct Failure {
+    bool temporal = false;
+    std::vector<uint32_t> constraints;
+  };
+  void set_explain(bool on) {
+    explain_ = on;
+    stn_.set_explain(on);
+  }
+  [[nodiscard]] const Failure& failure() const { return failure_; }
   [[nodiscard]] const NetworkCounters& counters() const { return counters_; }
   // The hook (or none) runs every Ticker::kEvery ticks and every Ticker::kEvery points the
   // STN settles; it may throw, leaving the network valid for rollback to earlier checkpoints.
@@ -189,6 +202,7 @@ class Network {
   void record(FluentId f, Field field, int32_t old_value) { trail_.push_back({f, field, old_value}); }
   Fluent& mutable_fluent(FluentId id) { return fluents_[static_cast<size_t>(id)]; }
   bool fail();
+  bool fail_temporal();  // fail() with the STN's explanation
 
   std::shared_ptr<const SymbolTable> symbols_;
   std::vector<SymbolId> universe_;  // symbols a fresh variable may take
@@ -201,6 +215,8 @@ class Network {
   std::vector<PostedRelation> posted_;
   std::vector<VarId> constants_;    // per SymbolId, or kNoVar
   bool consistent_ = true;
+  bool explain_ = false;
+  Failure failure_;
   NetworkCounters counters_;
   mutable Ticker ticker_;
 };

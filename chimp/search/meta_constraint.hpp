@@ -34,6 +34,10 @@ class Resolver {
   [[nodiscard]] virtual size_t part_count() const { return 0; }
   [[nodiscard]] virtual std::vector<int32_t> part_key(size_t /*i*/) const { return {}; }
   virtual bool apply_part(network::Network& /*net*/, size_t /*i*/) const { return true; }
+  // The fluents the resolver is about (an expansion: its task and precondition fluents). The
+  // decisions that created them join the conflict set of a node where it fails
+  // (search.hpp's backjumping): without them the resolver would not have been offered.
+  [[nodiscard]] virtual std::vector<network::FluentId> subjects() const { return {}; }
 };
 
 using Resolvers = std::vector<std::unique_ptr<Resolver>>;

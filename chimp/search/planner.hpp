@@ -44,6 +44,8 @@ struct PlannerOptions {
   bool forward_check = true;
   // The search's refutation memo (search.hpp); it never changes the plan either.
   bool refutation_memo = true;
+  // Conflict-directed backjumping (search.hpp); it may change the first plan found.
+  bool backjump = true;
 };
 
 class Planner {

@@ -22,6 +22,28 @@
 // the meta-values tried (and their propagations). The memo entries of a node are forgotten
 // when it returns. This is what the CHIMP search repeats most without guess-ordering: a task
 // that waits for a supporter offers its refuted meta-values again at every node below.
+//
+// Conflict-directed backjumping (Prosser's CBJ carried over to meta-values). Decision L is
+// the meta-value applied at depth L-1 of the current path (level 0: the problem). A node
+// whose meta-values all fail returns its conflict set: the decisions its failure depends on,
+//   - for a value propagation rejects: the decisions that posted the constraints of the
+//     STN's negative cycle (Network::failure; a symbolic failure or an unexplained one: every
+//     decision above), for a value the memo skips the set stored with the memo entry,
+//   - for a value whose subtree failed: the child's set,
+//   - the decisions that created the value's subjects (Resolver::subjects), and for a
+//     meta-variable without values every decision above,
+// each without the node's own decision. When a child's set does not hold the decision that
+// led to it, the other values of the node cannot change that failure as far as the sets
+// tell, and the node returns at once with the child's set: the search jumps back to the
+// deepest decision in the set, skipping the choice points in between.
+// The sets are exact about the network (the STN names the constraints), but not about the
+// meta-variables: which conflict a node reports and which values it offers depend on the
+// whole network (fluents active in a task's window, tasks created by other values), and an
+// alternative at a skipped choice point could have offered a value that succeeds. So a jump
+// is a heuristic step, and completeness is kept by the search, not the sets: when a search
+// that jumped at least once finds no plan, it is run again without jumping (its first plan,
+// or its "no plan", is the answer). A plan is always a plan (jumps only leave subtrees out),
+// and "no plan" is only ever said by a search that left nothing out.
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -42,14 +64,18 @@ struct SearchStats {
   uint64_t backtracks = 0;      // resolvers retracted after a failed subtree
   uint64_t refuted_skipped = 0;  // resolvers not tried: rejected already at an ancestor
   uint64_t refutations_learned = 0;  // keys of rejected resolvers and parts remembered
+  uint64_t backjumps = 0;         // nodes left with values untried: the child's conflict set skipped them
+  uint64_t values_jumped = 0;     // values those nodes did not try
+  uint64_t complete_reruns = 0;   // searches that jumped, found nothing and were run again without jumping
   std::vector<uint64_t> conflicts_per_constraint;  // parallel to the meta-constraint list
 };
 
 class MetaSearch {
  public:
   // `remember_refutations`: the refutation memo above (off only to measure what it saves).
+  // `backjump`: conflict-directed backjumping above (off to compare).
   MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-             bool remember_refutations = true);
+             bool remember_refutations = true, bool backjump = true);
   // Searches from the network's current state. On success the network holds the solution
   // (no rollback), so it can be extended and solved again (online task insertion).
   // Throws LimitReached when a limit is hit.
@@ -61,21 +87,40 @@ class MetaSearch {
   [[nodiscard]] const LimitGuard& guard() const { return guard_; }
 
  private:
-  bool backtrack(network::Network& net);
-  // True if the resolver was rejected at a node on the current path; `key` gets its key.
-  bool refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const;
-  // Remembers the rejected resolver and those of its parts the network rejects too, adding
-  // their keys to `learned` (the node's, forgotten when it returns).
-  void learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key,
+  // Decision levels, ascending, without 0 (the problem).
+  using Levels = std::vector<uint32_t>;
+  struct Refutation {
+    uint32_t nodes = 0;  // nodes on the current path that rejected it
+    Levels why;          // decisions of the first rejection (without the rejecting value's own)
+  };
+
+  // On failure `conflict` gets the node's conflict set (when backjumping).
+  bool backtrack(network::Network& net, Levels& conflict);
+  // The memo entry that rejects the resolver (its own or a part's), or nullptr; `key` gets
+  // the resolver's key.
+  const Refutation* refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const;
+  // Remembers the rejected resolver (rejected for `why`) and those of its parts the network
+  // rejects too, adding their keys to `learned` (the node's, forgotten when it returns).
+  void learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key, Levels why,
                         std::vector<std::vector<int32_t>>& learned);
+  // The decisions behind the network's failure at the value being tried (level depth_ + 1,
+  // left out).
+  [[nodiscard]] Levels rejection_levels(const network::Network& net) const;
+  // Adds the levels that created the resolver's subjects to `into`.
+  void add_subject_levels(const Resolver& resolver, Levels& into) const;
+  static void merge(Levels& into, const Levels& more);
 
   std::vector<std::unique_ptr<MetaConstraint>> constraints_;
   LimitGuard guard_;
   SearchStats stats_;
   bool remember_refutations_;
-  // Keys of the resolvers rejected at the nodes on the current path, with how many of those
-  // nodes rejected each.
-  std::map<std::vector<int32_t>, uint32_t> refuted_;
+  bool backjump_;
+  // Keys of the resolvers rejected at the nodes on the current path.
+  std::map<std::vector<int32_t>, Refutation> refuted_;
+  // Per decision on the path (index = level - 1): the STN's constraint count and the
+  // network's fluent count before it, mapping constraints and fluents to their decisions.
+  std::vector<size_t> constraint_marks_;
+  std::vector<size_t> fluent_marks_;
   size_t depth_ = 0;
   std::FILE* trace_ = nullptr;
 };

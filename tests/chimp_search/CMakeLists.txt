@@ -1,4 +1,5 @@
 shopchimp_test(chimp_search_test
+  backjump_test.cpp
   coffee_test.cpp
   forward_check_test.cpp
   insertion_test.cpp

@@ -107,41 +107,21 @@ TEST(ForwardCheck, ASupplierThatMayComeFirstKeepsTheTaskAlive) {
   EXPECT_EQ(on.meta_values, off.meta_values);  // nothing to cut
 }
 
-// Each action with its flexible window, in plan order.
-std::vector<std::string> scheduled_actions(const search::Planner& planner) {
-  std::vector<std::string> out;
-  for (const plan::Action& a : search::export_plan(planner, false).actions) {
-    out.push_back(fmt::format("{} {} {} {} {}", plan::action_text(a), a.time->earliest_start, a.time->latest_start,
-                              a.time->earliest_end, a.time->latest_end));
-  }
-  return out;
-}
-
 // On generated RACE problems in the thesis configuration the forward check cuts only
 // subtrees without a plan: the same plan (actions and windows), with fewer meta-values.
 // race-g3-s2 thrashed over old arm postures under a blind move that could never happen.
 TEST(ForwardCheck, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
   const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
-  auto options = [](bool forward_check) {
-    search::PlannerOptions o = test::race_thesis_options(true);
-    o.forward_check = forward_check;
-    return o;
-  };
   for (auto [goals, seed] : {std::pair{2, 1}, std::pair{3, 2}}) {
-    auto problem = generators::generate_race(static_cast<uint64_t>(seed), goals);
-    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
-    Domain domain = load_domain(ddl);
-    Problem loaded = load_problem(pdl, domain);
-    search::Planner on(domain, loaded, options(true));
-    search::Planner off(domain, loaded, options(false));
-    ASSERT_TRUE(on.plan() && off.plan()) << problem.name;
-    EXPECT_EQ(scheduled_actions(on), scheduled_actions(off)) << problem.name;
-    uint64_t with = on.search().stats().meta_values;
-    uint64_t without = off.search().stats().meta_values;
-    EXPECT_LE(with, without) << problem.name;
+    auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                                        test::race_thesis_options(true),
+                                        [](search::PlannerOptions& o, bool check) { o.forward_check = check; });
+    ASSERT_TRUE(on.found && off.found) << goals << " goals, seed " << seed;
+    EXPECT_EQ(on.actions, off.actions) << goals << " goals, seed " << seed;
+    EXPECT_LE(on.stats.meta_values, off.stats.meta_values);
     if (goals == 3) {
-      EXPECT_LT(with * 10, without);  // measured 430 against 22213
+      EXPECT_LT(on.stats.meta_values * 10, off.stats.meta_values);  // measured 430 against 22213
     }
   }
 }

@@ -3,21 +3,12 @@
 // guess-ordering it visits far fewer meta-values.
 #include <gtest/gtest.h>
 
-#include "chimp/search/run_problem.hpp"
-#include "generators/race_problem.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
 namespace sc::chimp {
 namespace {
 
-using test::Outcome;
-using test::solve;
-
-search::PlannerOptions race_options(bool guess_ordering, bool lookahead) {
-  search::PlannerOptions o = test::race_thesis_options(guess_ordering);
-  o.lookahead = lookahead;
-  return o;
-}
+void set_lookahead(search::PlannerOptions& o, bool on) { o.lookahead = on; }
 
 TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
@@ -25,14 +16,12 @@ TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
   uint64_t with = 0;
   uint64_t without = 0;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    auto problem = generators::generate_race(seed, 2);
-    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
+    std::string pdl = test::race_problem_file(seed, 2);
     for (bool guess : {true, false}) {
-      Outcome on = solve(ddl, pdl, race_options(guess, true));
-      Outcome off = solve(ddl, pdl, race_options(guess, false));
-      ASSERT_TRUE(on.found && off.found) << problem.name;
-      EXPECT_EQ(on.actions, off.actions) << problem.name << (guess ? " guess-ordering" : "");
-      EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << problem.name;
+      auto [on, off] = test::solve_on_off(ddl, pdl, test::race_thesis_options(guess), set_lookahead);
+      ASSERT_TRUE(on.found && off.found) << pdl;
+      EXPECT_EQ(on.actions, off.actions) << pdl << (guess ? " guess-ordering" : "");
+      EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << pdl;
       if (!guess) {
         with += on.stats.meta_values;
         without += off.stats.meta_values;
@@ -46,9 +35,7 @@ TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
 TEST(Lookahead, SamePlanOnTheOracleCoffeeAndDwrProblems) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
   for (test::OracleSample& c : test::oracle_samples()) {
-    Outcome on = solve(c.domain, c.problem, c.options);
-    c.options.lookahead = false;
-    Outcome off = solve(c.domain, c.problem, c.options);
+    auto [on, off] = test::solve_on_off(c.domain, c.problem, c.options, set_lookahead);
     EXPECT_EQ(on.found, off.found) << c.name;
     EXPECT_EQ(on.actions, off.actions) << c.name;
     EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << c.name;

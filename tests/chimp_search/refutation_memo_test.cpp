@@ -12,28 +12,19 @@
 #include <gtest/gtest.h>
 
 #include "chimp/search/run_problem.hpp"
-#include "generators/race_problem.hpp"
 #include "tests/chimp_search/test_paths.hpp"
 
 namespace sc::chimp {
 namespace {
 
-const char* kKeys = R"((HybridHTNDomain Keys)
+const std::string kKeys = std::string(R"((HybridHTNDomain Keys)
 (MaxArgs 2)
 (PredicateSymbols mark key !forge look wait chores)
 (:operator
  (Head !forge(?k))
  (Add e0 key(?k))
  (Constraint Duration[10,10](task)))
-(:method
- (Head look(?k))
- (Pre p0 mark(?k ?x)))
-(:method
- (Head wait())
- (Pre p0 key(?k))
- (Constraint Duration[50,50](task))
- (Constraint During(task,p0)))
-(:method
+)") + test::kLookAndWaitMethods + R"((:method
  (Head chores())
  (Sub s1 look(?a))
  (Sub s2 look(?b))
@@ -56,29 +47,15 @@ constexpr int kShortKeys = 10;
 constexpr int kMarks = 5;
 
 // Ten short keys and the marks of both looks; whether a long key can be forged is the domain's.
-std::string keys_problem() {
-  std::string symbols;
-  std::string fluents;
-  for (int i = 0; i < kMarks; ++i) {
-    symbols += fmt::format(" x{}", i);
-    fluents += fmt::format("(Fluent m{0} mark(k1 x{0}))\n(Fluent n{0} mark(k2 x{0}))\n", i);
-  }
-  for (int i = 0; i < kShortKeys; ++i) {
-    symbols += fmt::format(" s{}", i);
-    fluents += fmt::format("(Fluent key{0} key(s{0}))\n(Constraint Duration[10,10](key{0}))\n", i);
-  }
-  return fmt::format("(Problem\n(ArgumentSymbols k1 k2 long{})\n{}(Task g1 wait())\n(Task g2 chores())\n)\n", symbols,
-                     fluents);
-}
+std::string keys_problem() { return test::keys_problem(kShortKeys, kMarks, "(Task g1 wait())\n(Task g2 chores())\n"); }
 
 using test::Outcome;
-using test::solve;
 
-search::PlannerOptions memo_options(bool memo) {
+// The keys problem planned with and without the memo (20 s limit).
+test::OnOff memo_on_off(const std::string& ddl, const std::string& pdl) {
   search::PlannerOptions o;
-  o.refutation_memo = memo;
   o.limits.time_seconds = 20;
-  return o;
+  return test::solve_on_off(ddl, pdl, o, [](search::PlannerOptions& p, bool on) { p.refutation_memo = on; });
 }
 
 // Both runs visit the same consistent nodes: what the memo skips is exactly the rejections
@@ -100,8 +77,7 @@ TEST(RefutationMemo, ARejectedValueIsNotRetriedBelow) {
   ddl_text.erase(ddl_text.rfind("(:method"), std::string::npos);
   std::string ddl = test::write_temp("keys_noforge.ddl", ddl_text);
   std::string pdl = test::write_temp("keys.pdl", keys_problem());
-  Outcome on = solve(ddl, pdl, memo_options(true));
-  Outcome off = solve(ddl, pdl, memo_options(false));
+  auto [on, off] = memo_on_off(ddl, pdl);
   EXPECT_FALSE(on.found);
   expect_same_tree(on, off);
   // wait() is ready at every node: the root, the node after chores' expansion (look(k1)
@@ -117,8 +93,7 @@ TEST(RefutationMemo, ARejectedValueIsNotRetriedBelow) {
 TEST(RefutationMemo, SamePlanWhenALaterSupporterComes) {
   std::string ddl = test::write_temp("keys.ddl", kKeys);
   std::string pdl = test::write_temp("keys.pdl", keys_problem());
-  Outcome on = solve(ddl, pdl, memo_options(true));
-  Outcome off = solve(ddl, pdl, memo_options(false));
+  auto [on, off] = memo_on_off(ddl, pdl);
   ASSERT_TRUE(on.found);
   expect_same_tree(on, off);
   // The 25 pairs of looks of the first chores() method fail, with wait() rejected at the
@@ -140,8 +115,7 @@ TEST(RefutationMemo, ThePartToBlameRejectsEveryCombinationWithIt) {
   ddl_text = test::replace_once(ddl_text, "(Pre p0 key(?k))", "(Pre p0 key(?k))\n (Pre p1 mark(?m ?y))");
   std::string ddl = test::write_temp("keys_marks.ddl", ddl_text);
   std::string pdl = test::write_temp("keys.pdl", keys_problem());
-  Outcome on = solve(ddl, pdl, memo_options(true));
-  Outcome off = solve(ddl, pdl, memo_options(false));
+  auto [on, off] = memo_on_off(ddl, pdl);
   EXPECT_FALSE(on.found);
   expect_same_tree(on, off);
   EXPECT_EQ(off.stats.inconsistent, 32u * kShortKeys * 2 * kMarks);
@@ -155,16 +129,10 @@ TEST(RefutationMemo, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
   const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
   for (auto [goals, seed, guess] : {std::tuple{2, 1, false}, std::tuple{2, 2, false}, std::tuple{3, 2, true},
                                      std::tuple{4, 3, true}}) {
-    auto problem = generators::generate_race(static_cast<uint64_t>(seed), goals);
-    std::string pdl = test::write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
-    auto options = [guess = guess](bool memo) {
-      search::PlannerOptions o = test::race_thesis_options(guess);
-      o.refutation_memo = memo;
-      return o;
-    };
-    Outcome on = solve(ddl, pdl, options(true));
-    Outcome off = solve(ddl, pdl, options(false));
-    ASSERT_TRUE(on.found) << problem.name;
+    auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                                        test::race_thesis_options(guess),
+                                        [](search::PlannerOptions& o, bool memo) { o.refutation_memo = memo; });
+    ASSERT_TRUE(on.found) << goals << " goals, seed " << seed;
     expect_same_tree(on, off);
   }
 }
@@ -173,9 +141,8 @@ TEST(RefutationMemo, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
 TEST(RefutationMemo, SamePlanOnOracleProblems) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
   for (test::OracleSample& c : test::oracle_samples()) {
-    Outcome on = solve(c.domain, c.problem, c.options);
-    c.options.refutation_memo = false;
-    Outcome off = solve(c.domain, c.problem, c.options);
+    auto [on, off] = test::solve_on_off(c.domain, c.problem, c.options,
+                                        [](search::PlannerOptions& o, bool memo) { o.refutation_memo = memo; });
     EXPECT_TRUE(on.found) << c.name;
     SCOPED_TRACE(c.name);
     expect_same_tree(on, off);

@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "chimp/check/plan_check.hpp"
 #include "chimp/meta/move_duration.hpp"
+#include "generators/race_problem.hpp"
 #include "chimp/model/load.hpp"
 #include "chimp/search/plan_export.hpp"
 #include "plan/plan_text.hpp"
@@ -75,11 +77,43 @@ Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::Pla
   out.found = planner.plan();
   out.stats = planner.search().stats();
   if (!out.found) return out;
+  out.check_problems = chimp::check::check_plan(planner).problems;
   for (const plan::Action& a : chimp::search::export_plan(planner, false).actions) {
     out.actions.push_back(fmt::format("{} [[{}, {}], [{}, {}]]", plan::action_text(a), a.time->earliest_start,
                                       a.time->latest_start, a.time->earliest_end, a.time->latest_end));
   }
   return out;
+}
+
+OnOff solve_on_off(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options,
+                   const std::function<void(chimp::search::PlannerOptions&, bool)>& set, bool backjump) {
+  options.backjump = backjump;
+  chimp::search::PlannerOptions off = options;
+  set(options, true);
+  set(off, false);
+  OnOff out{solve(ddl, pdl, std::move(options)), solve(ddl, pdl, std::move(off))};
+  EXPECT_TRUE(out.on.check_problems.empty()) << out.on.check_problems.front();
+  EXPECT_TRUE(out.off.check_problems.empty()) << out.off.check_problems.front();
+  return out;
+}
+
+std::string keys_problem(int keys, int marks, const std::string& tasks) {
+  std::string symbols;
+  std::string fluents;
+  for (int i = 0; i < marks; ++i) {
+    symbols += fmt::format(" x{}", i);
+    fluents += fmt::format("(Fluent m{0} mark(k1 x{0}))\n(Fluent n{0} mark(k2 x{0}))\n", i);
+  }
+  for (int i = 0; i < keys; ++i) {
+    symbols += fmt::format(" s{}", i);
+    fluents += fmt::format("(Fluent key{0} key(s{0}))\n(Constraint Duration[10,10](key{0}))\n", i);
+  }
+  return fmt::format("(Problem\n(ArgumentSymbols k1 k2 long{})\n{}{})\n", symbols, fluents, tasks);
+}
+
+std::string race_problem_file(uint64_t seed, int goals) {
+  auto problem = generators::generate_race(seed, goals);
+  return write_temp(problem.name + ".pdl", generators::race_chimp_problem(problem));
 }
 
 }  // namespace sc::test

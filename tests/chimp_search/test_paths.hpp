@@ -1,6 +1,7 @@
 #pragma once
 // Paths of the oracle data and the bundled inputs, and a helper for writing variants.
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -41,7 +42,34 @@ struct Outcome {
   bool found = false;
   std::vector<std::string> actions;
   chimp::search::SearchStats stats;
+  std::vector<std::string> check_problems;  // of the independent plan check (--check); empty: passes
 };
 Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options);
+
+// Plans a problem twice, with a search technique on and off (`set(options, on)` switches it),
+// to compare what it changes. Both runs backtrack chronologically unless `backjump`, so that
+// the technique alone differs (backjumping's jumps follow the explanations, which a pruning
+// technique changes). Every plan found must pass the independent plan check.
+struct OnOff {
+  Outcome on;
+  Outcome off;
+};
+OnOff solve_on_off(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options,
+                   const std::function<void(chimp::search::PlannerOptions&, bool)>& set, bool backjump = false);
+// Methods of the keys domains: look(?k) reads a mark of ?k; wait() lasts 50 ms during a key.
+inline constexpr const char* kLookAndWaitMethods = R"((:method
+ (Head look(?k))
+ (Pre p0 mark(?k ?x)))
+(:method
+ (Head wait())
+ (Pre p0 key(?k))
+ (Constraint Duration[50,50](task))
+ (Constraint During(task,p0)))
+)";
+// The keys problem of the memo and backjumping tests: symbols k1 k2 long, `marks` marks
+// mark(k1 xi) and mark(k2 xi), `keys` keys key(si) lasting 10 ms each, then `tasks` (Task lines).
+std::string keys_problem(int keys, int marks, const std::string& tasks);
+// A generated RACE problem (generate race --seed --goals) written to a temporary file; its path.
+std::string race_problem_file(uint64_t seed, int goals);
 
 }  // namespace sc::test
