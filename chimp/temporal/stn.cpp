@@ -137,18 +137,36 @@ void Stn::explain_refusal(PointId u, PointId v, Time w) {
   conflict_.assign(1, static_cast<uint32_t>(constraints_.size() - 1));
   const std::vector<Time>& latest = dist_[kFromOrigin];
   const std::vector<Time>& to_origin = dist_[kToOrigin];
-  // A path that closes the cycle without the origin is preferred (it names no bound chain):
-  // any explicit path shorter than -w, in reduced length.
+  // When the bounds close the cycle through the origin, that cycle is named (its legs stop as
+  // soon as an implied bound suffices, usually a short chain) and no search is run: a search
+  // for an explicit path would cross much of a large network at every refusal. Otherwise the
+  // shortest explicit path: any shorter than -w, in reduced length.
+  const bool through_origin = latest[u] + to_origin[v] + w < 0;
   const Time cutoff = -w + latest[v] - latest[u];
-  constexpr uint32_t kNone = ~uint32_t{0};
-  std::vector<Time> reduced(point_count(), kInf);
-  std::vector<std::pair<PointId, uint32_t>> pred(point_count(), {kOrigin, kNone});
+  // Scratch kept between refusals (a search refuses thousands of values); only the touched
+  // entries are reset.
+  std::vector<Time>& reduced = explain_reduced_;
+  std::vector<std::pair<PointId, uint32_t>>& pred = explain_pred_;
+  if (reduced.size() < point_count()) {
+    reduced.resize(point_count(), kInf);
+    pred.resize(point_count());
+  }
+  std::vector<PointId>& touched = explain_touched_;
+  struct Reset {
+    std::vector<Time>& reduced;
+    std::vector<PointId>& touched;
+    ~Reset() {
+      for (const PointId p : touched) reduced[p] = kInf;
+      touched.clear();
+    }
+  } reset{reduced, touched};
   std::vector<std::pair<Time, PointId>> heap{{0, v}};
   const auto later = std::greater<>{};
   reduced[v] = 0;
+  touched.push_back(v);
   std::vector<uint32_t> direct;
   bool found_direct = false;
-  while (!heap.empty()) {
+  while (!through_origin && !heap.empty()) {
     std::pop_heap(heap.begin(), heap.end(), later);
     const auto [d, x] = heap.back();
     heap.pop_back();
@@ -163,6 +181,7 @@ void Stn::explain_refusal(PointId u, PointId v, Time w) {
     for (const Edge& e : adjacency_[kFromOrigin][x]) {
       const Time next = d + e.weight + latest[x] - latest[e.other];
       if (next >= reduced[e.other]) continue;
+      if (reduced[e.other] == kInf) touched.push_back(e.other);
       reduced[e.other] = next;
       pred[e.other] = {x, e.constraint};
       heap.push_back({next, e.other});
@@ -174,7 +193,7 @@ void Stn::explain_refusal(PointId u, PointId v, Time w) {
   // Leg lengths: v ~> y ~> origin is to_origin[v] - to_origin[y] + 0, origin ~> y ~> u is
   // (y == origin ? 0 : H) + latest[u] - latest[y].
   std::vector<uint32_t> through;
-  if (latest[u] + to_origin[v] + w >= 0) {
+  if (!through_origin) {
     if (found_direct) {
       conflict_.insert(conflict_.end(), direct.begin(), direct.end());
     } else {  // cannot happen at a fixpoint; naming everything keeps the answer true
@@ -208,9 +227,7 @@ void Stn::explain_refusal(PointId u, PointId v, Time w) {
   for (size_t i = 0; i < u_cut; ++i) through.push_back(u_leg[i].second);
   std::sort(through.begin(), through.end());
   through.erase(std::unique(through.begin(), through.end()), through.end());
-  // Of the two cycles, the one with fewer constraints.
-  const std::vector<uint32_t>& chosen = found_direct && direct.size() < through.size() ? direct : through;
-  conflict_.insert(conflict_.end(), chosen.begin(), chosen.end());
+  conflict_.insert(conflict_.end(), through.begin(), through.end());
   std::sort(conflict_.begin(), conflict_.end());
   conflict_.erase(std::unique(conflict_.begin(), conflict_.end()), conflict_.end());
   conflict_.erase(std::unique(conflict_.begin(), conflict_.end()), conflict_.end());
@@ -223,10 +240,20 @@ void Stn::explain_refusal(PointId u, PointId v, Time w) {
 std::vector<std::pair<PointId, uint32_t>> Stn::bound_path(PointId p, Side side) const {
   const std::vector<Time>& dist = dist_[side];
   const Time implied = side == kToOrigin ? 0 : horizon_;
-  constexpr uint32_t kNone = ~uint32_t{0};
-  std::vector<std::pair<PointId, uint32_t>> pred(point_count(), {kOrigin, kNone});
-  std::vector<uint8_t> seen(point_count(), 0);
+  std::vector<std::pair<PointId, uint32_t>>& pred = explain_bound_pred_;  // read only where set
+  std::vector<uint8_t>& seen = explain_seen_;
+  if (seen.size() < point_count()) {
+    seen.resize(point_count(), 0);
+    pred.resize(point_count());
+  }
   std::vector<PointId> queue{p};
+  struct Reset {
+    std::vector<uint8_t>& seen;
+    std::vector<PointId>& queue;
+    ~Reset() {
+      for (const PointId x : queue) seen[x] = 0;
+    }
+  } reset{seen, queue};
   seen[p] = 1;
   std::vector<std::pair<PointId, uint32_t>> steps;
   for (size_t head = 0; head < queue.size(); ++head) {

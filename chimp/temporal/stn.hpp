@@ -184,6 +184,12 @@ class Stn {
   StnStats stats_;
   bool explain_ = false;
   std::vector<uint32_t> conflict_;
+  // Explanation scratch (stn.cpp), kept between refusals.
+  std::vector<Time> explain_reduced_;
+  std::vector<std::pair<PointId, uint32_t>> explain_pred_;
+  std::vector<PointId> explain_touched_;
+  mutable std::vector<uint8_t> explain_seen_;
+  mutable std::vector<std::pair<PointId, uint32_t>> explain_bound_pred_;
   mutable Ticker ticker_;
   // Propagation scratch, kept between calls to avoid reallocation.
   std::vector<std::pair<Time, PointId>> heap_;  // (drop of distance, point), min-heap
