@@ -29,7 +29,6 @@ bool MetaSearch::solve(network::Network& net) {
       backjump = was;
     }
   } restore{net, backjump_, backjump_};
-  net.set_explain(backjump_);
   const uint64_t jumps = stats_.backjumps;
   Levels conflict;
   if (backtrack(net, conflict)) return true;
@@ -37,7 +36,6 @@ bool MetaSearch::solve(network::Network& net) {
   // Every node rolled back: the network is where it started. The rerun leaves nothing out.
   ++stats_.complete_reruns;
   backjump_ = false;
-  net.set_explain(false);
   return backtrack(net, conflict);
 }
 
@@ -78,38 +76,58 @@ void MetaSearch::add_subject_levels(const Resolver& resolver, Levels& into) cons
   merge(into, levels);
 }
 
-const MetaSearch::Refutation* MetaSearch::refuted_above(const Resolver& resolver,
-                                                        std::optional<std::vector<int32_t>>& key) const {
+bool MetaSearch::refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const {
   key.reset();
-  if (!remember_refutations_) return nullptr;
+  if (!remember_refutations_) return false;
   key = resolver.key();
-  if (!key) return nullptr;
-  if (auto it = refuted_.find(*key); it != refuted_.end()) return &it->second;
+  if (!key) return false;
+  if (refuted_.contains(*key)) return true;
   for (size_t i = 0; i < resolver.part_count(); ++i) {
-    if (auto it = refuted_.find(resolver.part_key(i)); it != refuted_.end()) return &it->second;
+    if (refuted_.contains(resolver.part_key(i))) return true;
   }
-  return nullptr;
+  return false;
 }
 
-void MetaSearch::learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key, Levels why,
+void MetaSearch::learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key,
                                   std::vector<std::vector<int32_t>>& learned) {
-  auto remember = [&](std::vector<int32_t> k, Levels reason) {
-    Refutation& r = refuted_[k];
-    if (r.nodes++ == 0) {
-      ++stats_.refutations_learned;
-      r.why = std::move(reason);
-    }
+  auto remember = [&](std::vector<int32_t> k) {
+    if (refuted_[k]++ == 0) ++stats_.refutations_learned;
     learned.push_back(std::move(k));
   };
-  remember(std::move(key), std::move(why));
+  remember(std::move(key));
   for (size_t i = 0; i < resolver.part_count(); ++i) {
     guard_.poll();
     network::Checkpoint mark = net.checkpoint();
     bool rejected = !(resolver.apply_part(net, i) && net.consistent());
-    Levels reason = rejected && backjump_ ? rejection_levels(net) : Levels{};
     net.rollback(mark);
-    if (rejected) remember(resolver.part_key(i), std::move(reason));
+    if (rejected) remember(resolver.part_key(i));
   }
+}
+
+MetaSearch::Levels MetaSearch::explain_rejection(network::Network& net, const Resolver& resolver) {
+  guard_.poll();
+  network::Checkpoint mark = net.checkpoint();
+  constraint_marks_.push_back(mark.temporal.constraints);
+  fluent_marks_.push_back(mark.fluents);
+  net.set_explain(true);
+  struct Undo {
+    MetaSearch& search;
+    network::Network& net;
+    network::Checkpoint& mark;
+    ~Undo() {
+      net.set_explain(false);
+      net.rollback(mark);
+      search.constraint_marks_.pop_back();
+      search.fluent_marks_.pop_back();
+    }
+  } undo{*this, net, mark};
+  bool accepted = resolver.apply(net) && net.consistent();
+  Levels why = rejection_levels(net);
+  if (accepted) {  // cannot happen (propagation is monotone); every decision above is true
+    why.clear();
+    for (uint32_t level = 1; level <= depth_; ++level) why.push_back(level);
+  }
+  return why;
 }
 
 bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
@@ -117,12 +135,12 @@ bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
   conflict.clear();
   // The resolvers this node rejects, forgotten when it returns (also by a limit's exception).
   struct Learned {
-    std::map<std::vector<int32_t>, Refutation>& memo;
+    std::map<std::vector<int32_t>, uint32_t>& memo;
     std::vector<std::vector<int32_t>> keys;
     ~Learned() {
       for (const auto& k : keys) {
         auto it = memo.find(k);
-        if (--it->second.nodes == 0) memo.erase(it);
+        if (--it->second == 0) memo.erase(it);
       }
     }
   } learned{refuted_, {}};
@@ -144,12 +162,15 @@ bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
     }
     size_t index = 0;
     std::optional<std::vector<int32_t>> key;
+    // Values rejected (or skipped by the memo) here: explained only if the node fails, by
+    // applying them again with the STN's explanations on, so nodes that succeed pay nothing.
+    std::vector<const Resolver*> rejected;
     for (const auto& resolver : *resolvers) {
       ++index;
       if (backjump_) add_subject_levels(*resolver, conflict);
-      if (const Refutation* refutation = refuted_above(*resolver, key)) {
+      if (refuted_above(*resolver, key)) {
         ++stats_.refuted_skipped;
-        if (backjump_) merge(conflict, refutation->why);
+        if (backjump_) rejected.push_back(resolver.get());
         continue;
       }
       ++stats_.meta_values;
@@ -189,13 +210,14 @@ bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
         }
       } else {
         ++stats_.inconsistent;
-        if (backjump_) why = rejection_levels(net);
+        if (backjump_) rejected.push_back(resolver.get());
       }
-      if (backjump_) merge(conflict, without_own(why));
+      if (backjump_ && accepted) merge(conflict, without_own(why));
       net.rollback(mark);
-      if (key && !accepted) learn_refutation(net, *resolver, std::move(*key), without_own(why), learned.keys);
+      if (key && !accepted) learn_refutation(net, *resolver, std::move(*key), learned.keys);
       guard_.poll();  // a failed subtree may unwind many levels before the next poll
     }
+    for (const Resolver* r : rejected) merge(conflict, without_own(explain_rejection(net, *r)));
     return false;
   }
   return true;  // no meta-constraint reports a conflict: the network is a plan

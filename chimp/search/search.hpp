@@ -26,9 +26,11 @@
 // Conflict-directed backjumping (Prosser's CBJ carried over to meta-values). Decision L is
 // the meta-value applied at depth L-1 of the current path (level 0: the problem). A node
 // whose meta-values all fail returns its conflict set: the decisions its failure depends on,
-//   - for a value propagation rejects: the decisions that posted the constraints of the
-//     STN's negative cycle (Network::failure; a symbolic failure or an unexplained one: every
-//     decision above), for a value the memo skips the set stored with the memo entry,
+//   - for a value propagation rejects, or the memo skips: the decisions that posted the
+//     constraints of the STN's negative cycle (Network::failure; a symbolic failure or an
+//     unexplained one: every decision above). Explaining costs a search of the STN, so it is
+//     done only when the node fails: its rejected values are applied once more, with
+//     explanations on (most rejections happen at nodes that go on to succeed),
 //   - for a value whose subtree failed: the child's set,
 //   - the decisions that created the value's subjects (Resolver::subjects), and for a
 //     meta-variable without values every decision above,
@@ -89,20 +91,17 @@ class MetaSearch {
  private:
   // Decision levels, ascending, without 0 (the problem).
   using Levels = std::vector<uint32_t>;
-  struct Refutation {
-    uint32_t nodes = 0;  // nodes on the current path that rejected it
-    Levels why;          // decisions of the first rejection (without the rejecting value's own)
-  };
-
   // On failure `conflict` gets the node's conflict set (when backjumping).
   bool backtrack(network::Network& net, Levels& conflict);
-  // The memo entry that rejects the resolver (its own or a part's), or nullptr; `key` gets
-  // the resolver's key.
-  const Refutation* refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const;
-  // Remembers the rejected resolver (rejected for `why`) and those of its parts the network
-  // rejects too, adding their keys to `learned` (the node's, forgotten when it returns).
-  void learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key, Levels why,
+  // True if the resolver was rejected at a node on the current path; `key` gets its key.
+  bool refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const;
+  // Remembers the rejected resolver and those of its parts the network rejects too, adding
+  // their keys to `learned` (the node's, forgotten when it returns).
+  void learn_refutation(network::Network& net, const Resolver& resolver, std::vector<int32_t> key,
                         std::vector<std::vector<int32_t>>& learned);
+  // Applies a resolver the network rejects at this node once more, with explanations on, and
+  // returns the decisions behind the rejection.
+  Levels explain_rejection(network::Network& net, const Resolver& resolver);
   // The decisions behind the network's failure at the value being tried (level depth_ + 1,
   // left out).
   [[nodiscard]] Levels rejection_levels(const network::Network& net) const;
@@ -115,8 +114,9 @@ class MetaSearch {
   SearchStats stats_;
   bool remember_refutations_;
   bool backjump_;
-  // Keys of the resolvers rejected at the nodes on the current path.
-  std::map<std::vector<int32_t>, Refutation> refuted_;
+  // Keys of the resolvers rejected at the nodes on the current path, with how many of those
+  // nodes rejected each.
+  std::map<std::vector<int32_t>, uint32_t> refuted_;
   // Per decision on the path (index = level - 1): the STN's constraint count and the
   // network's fluent count before it, mapping constraints and fluents to their decisions.
   std::vector<size_t> constraint_marks_;
