@@ -1,4 +1,5 @@
 shopchimp_test(chimp_search_test
+  backjump_test.cpp
   coffee_test.cpp
   forward_check_test.cpp
   insertion_test.cpp
@@ -7,6 +8,7 @@ shopchimp_test(chimp_search_test
   oracle_test.cpp
   refutation_memo_test.cpp
   search_units_test.cpp
+  stn_explanation_test.cpp
   state_timelines_test.cpp
   test_paths.cpp
 )
