@@ -32,7 +32,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.lookahead = !args.no_lookahead;
   options.forward_check = !args.no_forward_check;
   options.refutation_memo = !args.no_refutation_memo;
-  options.backjump = !args.no_backjump;
+  options.backjump = args.backjump;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -55,7 +55,7 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.no_lookahead) add("--no-lookahead");
   if (args.no_forward_check) add("--no-forward-check");
   if (args.no_refutation_memo) add("--no-refutation-memo");
-  if (args.no_backjump) add("--no-backjump");
+  if (args.backjump) add("--backjump");
   return out.empty() ? "defaults" : out;
 }
 

@@ -20,8 +20,9 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                    "CHIMP: search without the HTN forward check (same plan, for measuring what it saves)");
   command.add_flag("--no-refutation-memo", args.no_refutation_memo,
                    "CHIMP: retry meta-values already rejected above (same plan, for measuring what the memo saves)");
-  command.add_flag("--no-backjump", args.no_backjump,
-                   "CHIMP: backtrack chronologically instead of jumping back along conflict sets");
+  command.add_flag("--backjump", args.backjump,
+                   "CHIMP: jump back along conflict sets instead of backtracking chronologically (may change the "
+                   "first plan; off by default: slower on the translated restaurant domain)");
 }
 
 }  // namespace sc::cli

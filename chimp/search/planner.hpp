@@ -44,8 +44,12 @@ struct PlannerOptions {
   bool forward_check = true;
   // The search's refutation memo (search.hpp); it never changes the plan either.
   bool refutation_memo = true;
-  // Conflict-directed backjumping (search.hpp); it may change the first plan found.
-  bool backjump = true;
+  // Conflict-directed backjumping (search.hpp); it may change the first plan found. Off by
+  // default: it plans race-g4-s1 without guess-ordering (347 meta-values instead of a 10 s
+  // timeout) but costs CPU in the thesis configuration (race-g8-s1 1.29 s against 1.03 s),
+  // and the translated restaurant problem move-object-on-tray (--parallel) went from 10.7 s
+  // to beyond 30 s.
+  bool backjump = false;
 };
 
 class Planner {

@@ -77,7 +77,7 @@ class MetaSearch {
   // `remember_refutations`: the refutation memo above (off only to measure what it saves).
   // `backjump`: conflict-directed backjumping above (off to compare).
   MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-             bool remember_refutations = true, bool backjump = true);
+             bool remember_refutations = true, bool backjump = false);
   // Searches from the network's current state. On success the network holds the solution
   // (no rollback), so it can be extended and solved again (online task insertion).
   // Throws LimitReached when a limit is hit.

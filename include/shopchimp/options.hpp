@@ -27,7 +27,7 @@ struct ChimpOptions {
   bool no_lookahead = false;      // search without the HTN look-ahead (same plan)
   bool no_forward_check = false;  // search without the HTN forward check (same plan)
   bool no_refutation_memo = false;  // retry meta-values rejected at an ancestor (same plan)
-  bool no_backjump = false;       // chronological backtracking instead of conflict-directed backjumping
+  bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)
   std::string heuristic;          // value ordering, e.g. "unify,deepest,weight,newest"; empty = default
   std::string meta_order;         // meta-constraint order, comma-separated; empty = default
