@@ -470,10 +470,15 @@ const DomainAnalysis::StateVariableKey* DomainAnalysis::state_variable(size_t ki
   return nullptr;
 }
 
+const std::vector<Value>& DomainAnalysis::effects_of(const std::string& predicate) const {
+  static const std::vector<Value> kNone;
+  auto it = effects_by_predicate_.find(predicate);
+  return it == effects_by_predicate_.end() ? kNone : it->second;
+}
+
 bool DomainAnalysis::may_change(Value atom) const {
-  auto it = effects_by_predicate_.find(predicate_text(atom));
-  if (it == effects_by_predicate_.end()) return false;
-  return std::any_of(it->second.begin(), it->second.end(), [&](Value p) { return unifies(p, atom); });
+  const std::vector<Value>& effects = effects_of(predicate_text(atom));
+  return std::any_of(effects.begin(), effects.end(), [&](Value p) { return unifies(p, atom); });
 }
 
 std::vector<const GroundAtom*> DomainAnalysis::facts_matching(Value atom) const {
@@ -504,8 +509,7 @@ std::optional<std::set<std::string>> DomainAnalysis::values_at(const std::string
   }
   for (const GroundAtom& g : plain_facts_)
     if (g.predicate == fluent && position <= g.args.size()) out.insert(g.args[position - 1]);
-  auto effects = effects_by_predicate_.find(fluent);
-  for (Value p : effects == effects_by_predicate_.end() ? std::vector<Value>{} : effects->second) {
+  for (Value p : effects_of(fluent)) {
     std::vector<Value> args = lisp::to_vector(lisp::cdr(p));
     if (position > args.size()) continue;
     if (is_variable(args[position - 1])) open = true;

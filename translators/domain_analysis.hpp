@@ -142,6 +142,8 @@ class DomainAnalysis {
   std::set<Slot> record_slots_;
   std::vector<lisp::Value> plain_effects_;
   std::map<std::string, std::vector<lisp::Value>> effects_by_predicate_;  // predicate_text -> plain effects
+  // The plain effects on `predicate` (CHIMP spelling), in domain order; none if it has none.
+  [[nodiscard]] const std::vector<lisp::Value>& effects_of(const std::string& predicate) const;
   std::vector<GroundAtom> plain_facts_;
   std::vector<InitialRecord> initial_records_;
   std::vector<StateVariableKey> state_variables_;
