@@ -272,6 +272,34 @@ std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, c
   return out;
 }
 
+bool ConditionCompiler::names_record(Value atom, const Conj& conj, const Binding& binding) const {
+  auto in_record_slot = [&](Value form, size_t p, size_t arity) {
+    return analysis_.is_record_slot({predicate_text(form), p + 1, arity});
+  };
+  auto only_in_record_slots = [&](const Arg& v) {
+    for (const Literal& l : conj) {
+      if (l.kind != Literal::Kind::Atom) {  // a test or nested negation reads it as an object
+        std::vector<std::string> vars;
+        collect_variables(l.form, vars);
+        collect_variables(l.other, vars);
+        for (const std::string& w : vars)
+          if (arg(lisp::sym(w), binding) == v) return false;
+        continue;
+      }
+      const std::vector<Value> b = args_of(l.form);
+      for (size_t q = 0; q < b.size(); ++q)
+        if (arg(b[q], binding) == v && !in_record_slot(l.form, q, b.size())) return false;
+    }
+    return true;
+  };
+  const std::vector<Value> a = args_of(atom);
+  for (size_t p = 0; p < a.size(); ++p) {
+    Arg t = arg(a[p], binding);
+    if (t.variable && in_record_slot(atom, p, a.size()) && only_in_record_slots(t)) return true;
+  }
+  return false;
+}
+
 std::optional<std::vector<std::map<std::string, std::string>>> ConditionCompiler::static_solutions(
     Value condition, const std::set<std::string>& bound) {
   auto conjs = flatten(condition, {});
@@ -751,7 +779,8 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
   Conj rest;
   std::vector<Pattern> statics;
   for (const Literal& l : conj) {
-    if (l.kind == Literal::Kind::Atom && !analysis_.may_change(l.form) && !free_of(l).empty()) {
+    if (l.kind == Literal::Kind::Atom && !analysis_.may_change(l.form) && !free_of(l).empty() &&
+        !names_record(l.form, conj, binding)) {
       Pattern p{predicate_text(l.form), {}, true, l.loc};
       for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, binding));
       statics.push_back(std::move(p));

@@ -100,6 +100,10 @@ class ConditionCompiler {
   std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
                                         const std::set<std::string>& bound, const Clause& context);
 
+  // True when `atom` describes a record individual of `conj`: a variable of it sits in a
+  // record slot here and everywhere else in `conj`. Such an atom is part of a fluent, even
+  // when no effect writes its own pattern.
+  bool names_record(lisp::Value atom, const Conj& conj, const Binding& binding) const;
   // True when `constant`, at `slot`, is the class constant of a kind other than `kind`.
   bool class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const;
   Arg arg(lisp::Value term, const Binding& binding) const;

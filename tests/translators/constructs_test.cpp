@@ -469,3 +469,38 @@ TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStil
     EXPECT_EQ(steps_of(*chimp), *shop);
   }
 }
+
+// "No unlifted mug on the area" as the else-branch's condition, where the mug's place is a
+// record that an operator creates under a fresh name. The record's atoms were taken for
+// static facts with no solution, so the negation was silently true: the else-branch ran
+// unconditionally, CHIMP's plan lifted nothing, and the translation called itself exact.
+const char* kLiftAll = R"(
+(defdomain lifting (
+  (:- (object_at ?o ?a) ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a)))
+  (:operator (!lift ?m ?l) ((Instance Mug ?m) (not (Lifted ?m)) (Lifted ?l)) ((Instance Mug ?m)) ((IsLiftedAs ?m ?l)))
+  (:operator (!create ?m ?to) ((not (Instance Mug ?m)) (assign ?on (intern "NEWON"))) ()
+    ((Instance Mug ?m) (Lifted ?m) (Instance On ?on) (hasPhysicalEntity ?on ?m) (hasArea ?on ?to)))
+  (:method (lift_all ?l ?a)
+    one ((object_at ?m ?a) (Instance Mug ?m) (not (Lifted ?m))) ((!lift ?m ?l) (lift_all ?l ?a))
+    done () ())))
+(defproblem two lifting
+  ((Instance Mug m1) (Instance Mug m2) (Instance On on1) (hasPhysicalEntity on1 m1) (hasArea on1 a)
+   (Instance On on2) (hasPhysicalEntity on2 m2) (hasArea on2 a) (Lifted lx))
+  ((lift_all lx a)))
+)";
+
+TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "lifting", kLiftAll);
+  EXPECT_FALSE(t.result.report.exact()) << t.result.summary;
+  bool reported = false;
+  for (const std::string& w : t.result.warnings) reported |= w.find(":9:5:") != std::string::npos;
+  EXPECT_TRUE(reported) << "the else-branch's negation is reported at its source\n" << t.result.summary;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_EQ(shop->size(), 2u);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs are lifted before the recursion ends";
+  EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
+}
