@@ -23,8 +23,8 @@ OrderVerdict replay(shop::Planner& planner, const shop::Problem& problem, const 
 }
 
 OrderVerdict decompose(shop::Planner& planner, const shop::Problem& problem, const std::vector<lisp::Value>& actions,
-                       const SearchLimits& limits, bool internal_steps) {
-  const shop::VerifyResult r = planner.verify(problem, actions, limits, internal_steps);
+                       const SearchLimits& limits, bool internal_steps, const shop::NamedSymbols& named) {
+  const shop::VerifyResult r = planner.verify(problem, actions, limits, internal_steps, &named);
   if (r.ok) {
     return {0, true,
             fmt::format("a decomposition of the problem's tasks, {} steps, cost {}", actions.size(),
@@ -61,6 +61,8 @@ shopchimp::Validation validate_plan(const shop::Domain& domain, const shop::Prob
   for (auto& order : plan::random_linearisations(plan, options.orders, options.seed)) orders.push_back(std::move(order));
 
   shop::Planner planner(domain, interpreter);
+  // Plan symbols that neither file names are new objects: CHIMP's for the names SHOP2 makes.
+  const shop::NamedSymbols named = shop::named_symbols(domain, problem);
   shopchimp::Validation out;
   out.orders_considered = orders.size();
   std::vector<std::vector<int>> checked;  // distinct orders, each checked once
@@ -70,7 +72,7 @@ shopchimp::Validation validate_plan(const shop::Domain& domain, const shop::Prob
     std::vector<lisp::Value> actions;
     for (int i : orders[k]) actions.push_back(listed[static_cast<size_t>(i)]);
     OrderVerdict v = options.steps_only ? replay(planner, problem, actions, options.limits)
-                                        : decompose(planner, problem, actions, options.limits, internal_steps);
+                                        : decompose(planner, problem, actions, options.limits, internal_steps, named);
     v.order = k;
     out.checked.push_back(std::move(v));
   }

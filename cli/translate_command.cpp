@@ -1,4 +1,4 @@
-// shopchimp translate FILE... [--problem NAME] [--model MODEL] [--parallel] [--strict]
+// shopchimp translate FILE... [--problem NAME] [--model MODEL] [--parallel] [--fresh-objects N] [--strict]
 //                   [--quiet] [--time-limit S] [--memory-limit MB] -o OUT
 // Translates a SHOP2 domain and one of its problems into a CHIMP domain (OUT.ddl) and
 // problem (OUT.pdl). Every approximation is reported on stderr as file:line:col of the SHOP
@@ -26,6 +26,7 @@ struct TranslateOptions {
   std::string model;
   std::string output;
   bool parallel = false;
+  size_t fresh_objects = translators::TranslationOptions{}.fresh_objects;
   bool strict = false;
   bool quiet = false;
   SearchLimits limits;
@@ -42,6 +43,7 @@ int run(const TranslateOptions& o) {
   std::optional<plan::ExecutionModel> model;
   translators::TranslationOptions options;
   options.parallel = o.parallel;
+  options.fresh_objects = o.fresh_objects;
   options.limits = o.limits;
   if (!o.model.empty()) {
     model = plan::ExecutionModel::load(o.model);
@@ -71,6 +73,10 @@ void add_translate_command(CLI::App& app) {
                   "execution model (docs/execution-model.md): Duration in ms and ResourceUsage of every operator");
   cmd->add_flag("--parallel", options->parallel,
                 "keep only the planning order of ordered subtasks (no Before): CHIMP may run them in parallel");
+  cmd->add_option("--fresh-objects", options->fresh_objects,
+                  "new constants for the fresh names methods pass to subtasks (each taken once in a plan)")
+      ->check(CLI::Range(size_t{1}, size_t{1000}))
+      ->capture_default_str();
   cmd->add_flag("--strict", options->strict, "exit with code 2 when the translation is not exact");
   cmd->add_flag("--quiet", options->quiet, "print only the summary");
   // As for a search, loading and translating each have the whole limit.

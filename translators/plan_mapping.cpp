@@ -10,7 +10,8 @@
 
 namespace sc::translators {
 
-bool is_check_helper(std::string_view name) {
+bool is_translation_helper(std::string_view name) {
+  if (name == kNewObjectHelper) return true;
   if (name.substr(0, kCheckPrefix.size()) != kCheckPrefix || name.size() == kCheckPrefix.size()) return false;
   return std::all_of(name.begin() + static_cast<long>(kCheckPrefix.size()), name.end(),
                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
@@ -26,7 +27,7 @@ plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain
   std::vector<int> index(chimp_plan.actions.size(), -1);
   for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
     plan::Action a = chimp_plan.actions[i];
-    if (is_check_helper(a.name)) continue;
+    if (is_translation_helper(a.name)) continue;
     std::string upper = a.name;  // CHIMP names are read as SHOP symbols: case does not matter
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     auto it = arity.find(upper);

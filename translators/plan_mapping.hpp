@@ -1,8 +1,10 @@
 #pragma once
 // CHIMP plans of a translation, read back as plans of the SHOP2 domain: the helper
-// operators that check a method's negations (!!NOT1, !!NOT2, ...) are removed, with their
-// precedences bridged, and operators whose CHIMP head was extended by the translation
-// (variables its exclusions compare) keep only the SHOP2 operator's arguments.
+// operators that check a method's negations (!!NOT1, !!NOT2, ...) or take a new object
+// are removed, with their precedences bridged, and operators whose CHIMP head was
+// extended by the translation (variables its exclusions compare) keep only the SHOP2
+// operator's arguments. New objects keep the pool's names; validate matches them to the
+// names SHOP2 makes (docs/validate.md).
 #include <string_view>
 
 #include "plan/plan.hpp"
@@ -12,7 +14,11 @@ namespace sc::translators {
 
 // Name prefix of the negation-check helpers, followed by a number.
 inline constexpr std::string_view kCheckPrefix = "!!NOT";
-[[nodiscard]] bool is_check_helper(std::string_view action_name);
+// The helper that takes a new object from the pool for a fresh name, and its fluent.
+inline constexpr std::string_view kNewObjectHelper = "!!NEW_OBJECT";
+inline constexpr std::string_view kUnusedObjectFluent = "UNUSED_OBJECT";
+// Operators the translation adds (negation checks, new objects): no SHOP2 step.
+[[nodiscard]] bool is_translation_helper(std::string_view action_name);
 
 plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain);
 

@@ -1,6 +1,7 @@
 #include "translators/shop_to_chimp.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <functional>
@@ -170,6 +171,10 @@ class Translator {
     for (const GroundAtom& g : analysis_.plain_facts()) {
       fluents.push_back({g.predicate, g.args});
       writer_.declare(g.predicate, g.args.size());
+    }
+    for (const std::string& c : pool_) {
+      fluents.push_back({std::string(kUnusedObjectFluent), {c}});
+      writer_.declare(fluents.back().predicate, 1);
     }
     FlatTasks tasks = flatten(read_task_list(problem_.tasks, problem_.loc));
     std::vector<Pattern> goal;
@@ -602,14 +607,14 @@ class Translator {
       std::vector<std::string> task_vars;
       collect_task_variables(br.task_list, task_vars);
       // A fresh name that subtasks receive is an object, not a record's identity: SHOP2
-      // makes a new one, CHIMP binds the variable to any object (it cannot make constants).
+      // makes a new one. CHIMP cannot make constants, so the method takes one of the
+      // pool's new constants, each at most once in a plan.
+      std::vector<std::string> new_objects;
       for (const std::string& name : analysis_.name_variables(br.precondition)) {
         std::string v = term_text(lisp::sym(name));
-        if (std::find(task_vars.begin(), task_vars.end(), v) != task_vars.end())
-          report_.approximated(Construct::FreshName, loc,
-                               fmt::format("the fresh name {} is passed to subtasks: SHOP2 makes a new object, CHIMP "
-                                           "may bind it to any object (more permissive)",
-                                           v));
+        if (std::find(task_vars.begin(), task_vars.end(), v) == task_vars.end()) continue;
+        new_objects.push_back(v);
+        report_.exact(Construct::FreshName, loc);
       }
       compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
       std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
@@ -621,17 +626,19 @@ class Translator {
       earlier.push_back(br.precondition);
       FlatTasks tasks = flatten(read_task_list(br.task_list, loc));
       for (Clause& c : clauses)
-        if (!never_met(c)) method_draft(m, br, loc, std::move(c), tasks);
+        if (!never_met(c)) method_draft(m, br, loc, std::move(c), tasks, new_objects);
     }
   }
 
-  void method_draft(const shop::Method& m, const shop::Branch& br, SourceLoc loc, Clause clause, const FlatTasks& tasks) {
+  void method_draft(const shop::Method& m, const shop::Branch& br, SourceLoc loc, Clause clause, const FlatTasks& tasks,
+                    const std::vector<std::string>& new_objects) {
     SchemaDraft d;
     d.loc = loc;
     d.before = !options_.parallel;
     d.comment = fmt::format("# {} branch {} at {}\n", lisp::print(m.head), lisp::print(br.name), describe(loc));
     d.head = head_pattern(m.head, clause);
-    size_t offset = 0;
+    // Helper operators run before the branch's subtasks: the negation check, then one
+    // !!NEW_OBJECT per fresh name.
     if (!clause.exclusions.empty()) {
       // The negations hold when the method starts: a helper operator checks them first.
       SchemaDraft check;
@@ -652,8 +659,14 @@ class Translator {
       clause.exclusions.clear();
       d.subtasks.push_back(check.head);
       method_drafts_.push_back(std::move(check));
-      offset = 1;
     }
+    for (const std::string& v : new_objects) {
+      const Arg object = clause.resolve(v);
+      if (!object.variable) continue;  // the branch bound it to a known constant: no new object
+      clause.values[object.text] = new_object_pool();
+      d.subtasks.push_back(Pattern{std::string(kNewObjectHelper), {object}, false, loc});
+    }
+    const size_t offset = d.subtasks.size();
     for (Value t : tasks.tasks) {
       Pattern p = pattern_of(t, clause);
       for (const Arg& a : p.args)
@@ -662,19 +675,45 @@ class Translator {
                                fmt::format("task {} passes a record's name, which the translation drops", lisp::print(t)));
       d.subtasks.push_back(std::move(p));
     }
-    if (offset == 1)
-      for (size_t i = 1; i < d.subtasks.size(); ++i) {
-        d.orderings.emplace_back(0, i);
-      }
+    for (size_t h = 0; h < offset; ++h)
+      for (size_t i = offset; i < d.subtasks.size(); ++i) d.orderings.emplace_back(h, i);
     for (auto [a, b] : tasks.precedences) d.orderings.emplace_back(a + offset, b + offset);
-    if (offset == 1 && options_.parallel)  // the check still runs before the subtasks
-      for (size_t i = 1; i < d.subtasks.size(); ++i) d.lines.push_back(fmt::format("  (Constraint Before(s1,s{}))", i + 1));
+    if (options_.parallel)  // the helpers still run before the subtasks
+      for (size_t h = 0; h < offset; ++h)
+        for (size_t i = offset; i < d.subtasks.size(); ++i)
+          d.lines.push_back(fmt::format("  (Constraint Before(s{},s{}))", h + 1, i + 1));
     d.clause = std::move(clause);
     method_drafts_.push_back(std::move(d));
     report_.exact(Construct::TaskList, loc);
   }
 
   // ------------------------------------------------------------------ constants
+
+  // The new constants fresh names take (TranslationOptions::fresh_objects), and on first
+  // use the helper operator that takes one: it deletes the constant's UNUSED_OBJECT fluent,
+  // so no two fresh names of a plan share an object.
+  const std::set<std::string>& new_object_pool() {
+    if (pool_made_) return pool_;
+    pool_made_ = true;
+    const std::set<std::string> taken = objects();
+    for (size_t i = 1; pool_.size() < options_.fresh_objects; ++i) {
+      std::string c = fmt::format("NEW_OBJECT_{}", i);
+      if (!taken.count(c)) pool_.insert(std::move(c));
+    }
+    SchemaDraft take;
+    take.is_operator = true;
+    take.comment = "# takes a new object for a fresh name that a method passes to its subtasks\n";
+    const Arg object{true, "?OBJECT"};
+    take.head = Pattern{std::string(kNewObjectHelper), {object}, false, {}};
+    take.clause.pre.push_back(Pattern{std::string(kUnusedObjectFluent), {object}, false, {}});
+    take.deleted.push_back(0);
+    take.clause.values[object.text] = pool_;
+    method_drafts_.push_back(std::move(take));
+    report_.note(fmt::format("fresh names passed to subtasks take new objects ({}), each once: a plan that needs more "
+                             "than {} has none in CHIMP (--fresh-objects)",
+                             fmt::join(pool_, " "), pool_.size()));
+    return pool_;
+  }
 
   std::set<std::string> objects() {
     std::set<std::string> out;
@@ -726,6 +765,8 @@ class Translator {
   std::vector<SchemaDraft> method_drafts_;
   size_t fresh_ = 0;
   size_t checks_ = 0;
+  std::set<std::string> pool_;  // new_object_pool()
+  bool pool_made_ = false;
   std::vector<std::string> timing_notes_;  // ChimpTranslation::timing_notes
 };
 

@@ -10,6 +10,8 @@
 //  - If-then-else: branch k carries the negation of branches 1..k-1.
 //  - Effects: deletes close the matching precondition; forall over static facts is
 //    expanded, forall over fluents splits the operator into "applies" / "does not apply".
+//  - Fresh names passed to subtasks draw on a pool of new constants, each taken once by
+//    the helper operator !!NEW_OBJECT.
 //  - Ordered task lists: Ordering + Before (default) or Ordering only (parallel).
 //  - Exclusions an operator needs over variables that are not its arguments extend its
 //    CHIMP head by those variables; callers pass fresh variables. Method negations run as
@@ -40,6 +42,9 @@ struct TranslationOptions {
   // Optional: Duration (in ms) and ResourceUsage of every operator (translators/resource_lines.hpp).
   const plan::ExecutionModel* model = nullptr;
   bool parallel = false;  // Ordering only, no Before between subtasks
+  // A fresh name that a method passes to its subtasks names a new object: the translation
+  // adds this many new constants, each one a method may take once (docs/translation.md).
+  size_t fresh_objects = 2;
   // Time and memory for the whole translation (nodes are not counted): a join of static
   // facts or the exclusions of a large domain can take long.
   SearchLimits limits;

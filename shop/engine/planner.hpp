@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lisp/value.hpp"
+#include "shop/engine/named_symbols.hpp"
 #include "shop/model/domain.hpp"
 #include "support/limits.hpp"
 
@@ -145,8 +146,11 @@ class Planner {
   // branch, unifiers), where each primitive applied must equal the next action and a plan
   // must use all of them. Errors and limits as plan(). Without `internal_steps` the plan
   // leaves out SHOP's internal !! operators (the IPC format does), as it always leaves out !!inop.
+  // With `named` (named_symbols() of the domain and problem), a plan symbol outside it is
+  // a new object and stands for one that SHOP makes (intern, gensym): the plan is checked
+  // up to a one-to-one renaming of new objects.
   VerifyResult verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {},
-                      bool internal_steps = true);
+                      bool internal_steps = true, const NamedSymbols* named = nullptr);
 
  private:
   Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);

@@ -35,7 +35,8 @@ class Search : public StateView {
   // With `trace`, records each step's reads and effects (Planner::replay_traced).
   ReplayResult replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace = nullptr);
   // The search guided by a plan (search_guide.cpp): see Planner::verify.
-  VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps);
+  VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps,
+                      const NamedSymbols* named);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
 
@@ -157,6 +158,21 @@ class Search : public StateView {
   uint32_t deepest_ = 0;               // the most any path reproduced
   std::vector<std::string> frontier_;  // why the paths that reproduced deepest_ stopped
   bool guide_internal_ = true;         // the plan lists SHOP's internal !! operators
+  // With `named_`, a plan symbol it lacks is a new object: it matches a symbol SHOP made
+  // (also outside `named_`), the same one wherever it occurs, and no two plan symbols match
+  // one. `renaming_` holds the pairs of the current path, each with the step that made it
+  // (pairs from steps at or after matched_ were made on a path since backtracked).
+  const NamedSymbols* named_ = nullptr;
+  struct NewObject {
+    SymbolId plan;
+    SymbolId shop;
+    uint32_t step;
+  };
+  std::vector<NewObject> renaming_;
+  [[nodiscard]] bool new_object(Value v) const {
+    return named_ != nullptr && v.is_symbol() && !named_->count(v.as_symbol());
+  }
+  bool guide_arg_matches(Value got, Value want);
   [[nodiscard]] bool unguided(SymbolId name) const;  // an operator that is no plan step (!!inop)
   bool guide_admits(uint32_t task);    // before applying: the task's name is the next action's
   bool guide_matches(const Step& step);  // after applying: the step is the next action

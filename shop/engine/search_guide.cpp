@@ -53,11 +53,14 @@ bool Search::guide_matches(const Step& step) {
   Value expected = (*guide_)[matched_];
   Value want = lisp::cdr(expected);
   bool same = true;
+  while (!renaming_.empty() && renaming_.back().step >= matched_) renaming_.pop_back();
+  const size_t renamed = renaming_.size();
   for (uint32_t i = 0; i < step.nargs && same; ++i, want = lisp::cdr(want)) {
-    same = want.is_cons() && lisp::equal(prover_.terms().value_of(step_args_[step.args + i]), lisp::car(want));
+    same = want.is_cons() && guide_arg_matches(prover_.terms().value_of(step_args_[step.args + i]), lisp::car(want));
   }
   same = same && want.is_nil();
   if (!same) {
+    renaming_.resize(renamed);
     note_frontier([&] {
       Value got = lisp::NIL;
       for (uint32_t k = step.nargs; k-- > 0;) got = lisp::Heap::global().cons(prover_.terms().value_of(step_args_[step.args + k]), got);
@@ -69,6 +72,17 @@ bool Search::guide_matches(const Step& step) {
   }
   count_guide_step(matched_, -1);
   ++matched_;
+  return true;
+}
+
+bool Search::guide_arg_matches(Value got, Value want) {
+  if (!new_object(want)) return lisp::equal(got, want);
+  if (!new_object(got)) return false;
+  for (const NewObject& r : renaming_) {
+    if (r.plan == want.as_symbol()) return r.shop == got.as_symbol();
+    if (r.shop == got.as_symbol()) return false;  // SHOP's object has another name in the plan
+  }
+  renaming_.push_back({want.as_symbol(), got.as_symbol(), matched_});
   return true;
 }
 
@@ -123,7 +137,8 @@ bool Search::guide_feasible(uint32_t root) {
     bool ground = true;
     for (uint32_t i = 0; i < task.nargs && ground; ++i) {
       action_args_.push_back(prover_.terms().value_of(net_.args[task.args + i]));
-      ground = ground_datum(action_args_.back());
+      // A new object's name in the plan differs from SHOP's: no equal action to count.
+      ground = ground_datum(action_args_.back()) && !new_object(action_args_.back());
     }
     if (!ground) continue;
     const size_t h = action_hash(task.name, action_args_.data(), task.nargs);
@@ -173,12 +188,18 @@ bool Search::unguided(SymbolId name) const {
 }
 
 VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions,
-                            bool internal_steps) {
+                            bool internal_steps, const NamedSymbols* named) {
   struct Unguide {
     Search& s;
-    ~Unguide() { s.guide_ = nullptr; }
+    ~Unguide() {
+      s.guide_ = nullptr;
+      s.named_ = nullptr;
+      s.renaming_.clear();
+    }
   } unguide{*this};
   guide_ = &actions;
+  named_ = named;
+  renaming_.clear();
   guide_internal_ = internal_steps;
   steps_left_.assign(steps_left_.size(), 0);
   actions_left_.clear();

@@ -504,3 +504,41 @@ TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
   EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs are lifted before the recursion ends";
   EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
 }
+
+// A fresh name passed to subtasks names a new object: SHOP2 makes BOX0, BOX1; CHIMP takes
+// new constants from the pool, each once, and validate matches them to SHOP2's names.
+const char* kBoxes = R"(
+(defdomain boxes (
+  (:- (new_name ?n ?c) ((assign ?n (intern (format nil "BOX~A" '?c)))))
+  (:- (inc ?n ?o) ((assign ?n (1+ '?o))))
+  (:operator (!make ?b) ((CNT ?c) (inc ?n ?c)) ((CNT ?c)) ((box ?b) (CNT ?n)))
+  (:operator (!fill ?b ?x) ((box ?b) (item ?x)) ((item ?x) (box ?b)) ((in ?x ?b)))
+  (:method (pack ?x) ((CNT ?c) (new_name ?b ?c)) ((!make ?b) (!fill ?b ?x)))))
+(defproblem two boxes ((CNT 0) (item a) (item b)) ((pack a) (pack b)))
+)";
+
+TEST(TranslateConstructs, FreshNamesPassedToSubtasksTakeANewObjectEach) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "boxes", kBoxes);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(Values ?B NEW_OBJECT_1 NEW_OBJECT_2)"), std::string::npos)
+      << t.result.domain_text;
+  EXPECT_NE(t.result.problem_text.find("UNUSED_OBJECT(NEW_OBJECT_2)"), std::string::npos) << t.result.problem_text;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  EXPECT_EQ(shop->front(), "(!MAKE BOX0)");
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  ASSERT_EQ(chimp->actions.size(), 4u) << "the helpers that take the objects are no SHOP2 steps";
+  ASSERT_EQ(chimp->actions[0].args.size(), 1u);
+  ASSERT_EQ(chimp->actions[2].args.size(), 1u);
+  EXPECT_NE(chimp->actions[0].args[0], chimp->actions[2].args[0]) << "each new object is taken once";
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+
+  // With one new object, the second package has none: CHIMP must not share the first box.
+  sc::translators::TranslationOptions one;
+  one.fresh_objects = 1;
+  sc::testing::Translated scarce;
+  sc::testing::translate_text(scarce, "boxes", kBoxes, "", one);
+  EXPECT_FALSE(sc::testing::chimp_plan(scarce).has_value());
+}

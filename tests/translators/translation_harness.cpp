@@ -66,6 +66,18 @@ std::string shop_replay(const Translated& t, const plan::Plan& plan) {
   return replay.ok ? "" : fmt::format("step {}: {}", replay.failed_step, replay.reason);
 }
 
+std::string shop_decomposition(const Translated& t, const plan::Plan& plan) {
+  const std::vector<lisp::Value> actions = api::lisp_actions(plan, "the CHIMP plan");
+  lisp::Interpreter interpreter;
+  shop::Planner planner(t.domain(), interpreter);
+  const shop::NamedSymbols named = shop::named_symbols(t.domain(), *t.problem);
+  auto r = planner.verify(*t.problem, actions, {}, true, &named);
+  if (r.ok) return "";
+  std::string why = fmt::format("no decomposition: {} of {} steps matched", r.matched, actions.size());
+  for (const std::string& reason : r.reasons) why += "; " + reason;
+  return why;
+}
+
 std::string shop_replay_orders(const Translated& t, const plan::Plan& plan, size_t orders, uint64_t seed) {
   std::vector<std::vector<int>> all{plan::earliest_start_order(plan)};
   for (auto& o : plan::random_linearisations(plan, orders, seed)) all.push_back(std::move(o));

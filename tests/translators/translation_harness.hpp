@@ -35,6 +35,10 @@ std::optional<plan::Plan> chimp_plan(const Translated& t, double time_limit_seco
 // Replays a plan's actions in their order in the SHOP engine; "" when it is valid, else why not.
 std::string shop_replay(const Translated& t, const plan::Plan& plan);
 
+// Checks that a plan's actions, in their order, are a decomposition of the problem's tasks
+// (validate's default check, new objects matched to SHOP's names); "" when they are.
+std::string shop_decomposition(const Translated& t, const plan::Plan& plan);
+
 // Replays the earliest-start order and `orders` random linearisations of a partially ordered
 // plan; "" when every one is valid, else the first failure and its order.
 std::string shop_replay_orders(const Translated& t, const plan::Plan& plan, size_t orders, uint64_t seed);

@@ -28,7 +28,10 @@ const char* kDomain = R"((defdomain hands (
   (:method (count) ((assign ?n (+ 1 2))) ((!say ?n)))
   (:method (watch ?a) () ((!guard ?a) (!drop ?a)))
   (:method (then-take ?a) () ((!pickup ?a) (!take ?a)))
-  (:method (job) () ((:unordered (!pickup a) (!pickup b)) (!drop a)))))
+  (:method (job) () ((:unordered (!pickup a) (!pickup b)) (!drop a)))
+  (:method (two-boxes ?x ?y)
+     ((assign ?b (intern (format nil "BOX-~A" '?x))) (assign ?c (intern (format nil "BOX-~A" '?y))))
+     ((!pickup ?b) (!pickup ?c)))))
 )";
 
 struct Case {
@@ -229,6 +232,26 @@ TEST(Verify, ABrokenJsonPlanNamesItsLocation) {
   const ToolRun r = run_shopchimp("validate", {d, p, bad});
   EXPECT_EQ(r.code, 2) << r.out;
   EXPECT_TRUE(has(r, bad + ":2:15: error: expected an object as an action but found a number")) << r.out;
+}
+
+}  // namespace
+}  // namespace sc::test
+
+namespace sc::test {
+namespace {
+
+TEST(Verify, NewObjectsMatchTheNamesSHOPMakesOneToOne) {
+  // SHOP names the boxes BOX-KIWI and BOX-BANJO; a plan (CHIMP's, say) may call them
+  // anything that neither file names, as long as each name stands for one of them.
+  const std::string tasks = "(two-boxes kiwi banjo)";
+  EXPECT_EQ(validate({"", tasks, "(!pickup crate1)\n(!pickup crate2)\n"}).code, 0);
+  EXPECT_EQ(validate({"", tasks, "(!pickup box-kiwi)\n(!pickup box-banjo)\n"}).code, 0);
+  // One plan name for both of SHOP's objects.
+  expect_invalid(validate({"", tasks, "(!pickup crate1)\n(!pickup crate1)\n"}),
+                 {"step 2 (!PICKUP CRATE1): the decomposition's operator applies as (!PICKUP BOX-BANJO)"});
+  // A name the problem uses is that object, never a new one.
+  expect_invalid(validate({"(item kiwi)", tasks, "(!pickup kiwi)\n(!pickup crate2)\n"}),
+                 {"step 1 (!PICKUP KIWI): the decomposition's operator applies as (!PICKUP BOX-KIWI)"});
 }
 
 }  // namespace
