@@ -1,6 +1,7 @@
 #include <string>
 
 #include "chimp/model/load.hpp"
+#include "fuzz/input_scope.hpp"
 #include "fuzz/inputs.hpp"
 #include "support/diagnostic.hpp"
 #include "support/source.hpp"
@@ -8,6 +9,7 @@
 namespace sc::fuzz {
 
 void chimp_reader_input(std::string_view text) {
+  const InputScope scope;
   const size_t split = text.find("\n%%\n");
   try {
     auto& sources = SourceManager::global();

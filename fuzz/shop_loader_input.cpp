@@ -1,5 +1,6 @@
 #include <string>
 
+#include "fuzz/input_scope.hpp"
 #include "fuzz/inputs.hpp"
 #include "lisp/interpreter.hpp"
 #include "shop/engine/planner.hpp"
@@ -11,8 +12,9 @@
 namespace sc::fuzz {
 
 void shop_loader_input(std::string_view text) {
+  const InputScope scope;
   // Small limits: a looping input must end the run quickly, not time the fuzzer out.
-  const SearchLimits limits{0.2, 2000, 1500};
+  const SearchLimits limits{0.05, 500, 1500};
   try {
     lisp::Interpreter interpreter;
     shop::Loader loader(&interpreter);

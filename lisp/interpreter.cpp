@@ -26,9 +26,7 @@ std::string describe_form(Value form) {
 
 // ------------------------------------------------------------------------- state
 Interpreter::State::State(Interpreter& owner)
-    : self(owner), out(&std::cout), stack_capacity(1u << 18) {
-  stack = std::make_unique<Value[]>(stack_capacity);
-}
+    : self(owner), out(&std::cout) {}
 
 void Interpreter::State::native(const char* name, NativeFn fn, uint16_t min_args, uint16_t max_args) {
   FunctionCell& c = cell(intern(name));

@@ -5,6 +5,7 @@
 #include <iosfwd>
 #include <functional>
 #include <memory>
+#include <new>
 #include <span>
 #include <string>
 #include <vector>
@@ -45,9 +46,15 @@ struct Interpreter::State {
   std::vector<std::unique_ptr<Lambda>> lambdas;      // every compiled lambda, alive with us
   std::vector<std::unique_ptr<BlockTag>> block_tags;
 
-  // ---- value stack: frames of running lambdas and argument vectors
-  std::unique_ptr<Value[]> stack;
-  size_t stack_capacity;
+  // ---- value stack: frames of running lambdas and argument vectors. Raw storage: push()
+  // writes every slot it hands out, so creating an interpreter neither initialises nor
+  // touches the 2 MiB (that was most of the cost of a fresh interpreter).
+  struct RawDelete {
+    void operator()(Value* p) const { ::operator delete(p); }
+  };
+  static constexpr size_t kStackSlots = size_t{1} << 18;
+  std::unique_ptr<Value[], RawDelete> stack{static_cast<Value*>(::operator new(kStackSlots * sizeof(Value)))};
+  size_t stack_capacity = kStackSlots;
   size_t sp = 0;
   uint32_t depth = 0;
   uintptr_t stack_base = 0;                          // C++ stack address at depth 0

@@ -47,6 +47,14 @@ uint32_t SourceManager::add(std::string path, std::string text) {
   return static_cast<uint32_t>(files_.size() - 1);
 }
 
+void SourceManager::truncate(uint32_t count) {
+  // Id 0 ("no file") always stays.
+  count = std::max<uint32_t>(count, 1);
+  if (count >= files_.size()) return;
+  files_.resize(count);
+  line_starts_.resize(count);
+}
+
 SourceLoc SourceManager::locate(uint32_t file, size_t offset) const {
   const auto& starts = line_starts_.at(file);
   auto it = std::upper_bound(starts.begin(), starts.end(), static_cast<uint32_t>(offset));

@@ -21,8 +21,8 @@ struct SourceFile {
   std::string text;
 };
 
-// Owns the text of every file read in a run; files are never unloaded, so string_views
-// into them stay valid for the whole run.
+// Owns the text of every file read in a run; files are never unloaded (except by a
+// SourceScope, which fuzz inputs use), so string_views into them stay valid for the whole run.
 class SourceManager {
  public:
   SourceManager();
@@ -35,12 +35,32 @@ class SourceManager {
   [[nodiscard]] std::string describe(SourceLoc loc) const;
   // Computes the line/column of a byte offset in a file.
   [[nodiscard]] SourceLoc locate(uint32_t file, size_t offset) const;
+  // Number of ids handed out so far (id 0 included).
+  [[nodiscard]] uint32_t size() const { return static_cast<uint32_t>(files_.size()); }
+  // Forgets every file with an id >= count; their ids are handed out again.
+  void truncate(uint32_t count);
 
   static SourceManager& global();
 
  private:
   std::vector<std::unique_ptr<SourceFile>> files_;
   std::vector<std::vector<uint32_t>> line_starts_;
+};
+
+// Registrations that end with the scope: every file added to `sources` while it lives is
+// forgotten when it ends, so a process that reads many short-lived texts (a fuzz target, one
+// input after another) does not keep them all. Nothing may keep a location, error or
+// string_view into those files past the scope; the CLI never opens one.
+class SourceScope {
+ public:
+  explicit SourceScope(SourceManager& sources = SourceManager::global()) : sources_(sources), mark_(sources.size()) {}
+  ~SourceScope() { sources_.truncate(mark_); }
+  SourceScope(const SourceScope&) = delete;
+  SourceScope& operator=(const SourceScope&) = delete;
+
+ private:
+  SourceManager& sources_;
+  uint32_t mark_;
 };
 
 }  // namespace sc

@@ -1,2 +1,2 @@
-shopchimp_test(fuzz_regression_test replay_test.cpp)
+shopchimp_test(fuzz_regression_test replay_test.cpp bounded_run_test.cpp input_scope_test.cpp)
 target_link_libraries(fuzz_regression_test PRIVATE sc_fuzz_inputs)

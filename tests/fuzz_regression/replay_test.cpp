@@ -5,22 +5,23 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "fuzz/inputs.hpp"
+#include "tests/fuzz_regression/targets.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using fuzz_tests::targets;
 
-const fs::path kRegression = fs::path(SHOPCHIMP_SOURCE_DIR) / "fuzz/regression";
+const fs::path kRegression = fuzz_tests::kFuzzDir / "regression";
 
 std::vector<std::string> inputs_of(const std::string& target) {
   std::vector<std::string> names;
+  if (!fs::is_directory(kRegression / target)) return names;
   for (const auto& e : fs::directory_iterator(kRegression / target))
     if (e.is_regular_file() && e.path().filename().string().front() != '.') names.push_back(target + "/" + e.path().filename().string());
   std::sort(names.begin(), names.end());
@@ -28,27 +29,22 @@ std::vector<std::string> inputs_of(const std::string& target) {
 }
 
 std::vector<std::string> all_inputs() {
-  std::vector<std::string> names = inputs_of("shop_loader");
-  const std::vector<std::string> chimp = inputs_of("chimp_reader");
-  names.insert(names.end(), chimp.begin(), chimp.end());
+  std::vector<std::string> names;
+  for (const auto& [target, entry] : targets()) {
+    const std::vector<std::string> of = inputs_of(target);
+    names.insert(names.end(), of.begin(), of.end());
+  }
   return names;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class FuzzRegression : public testing::TestWithParam<std::string> {};
 
 TEST_P(FuzzRegression, InputIsReadOrRefused) {
   const std::string& name = GetParam();
-  const std::string text = read(kRegression / name);
+  const std::string text = fuzz_tests::read_file(kRegression / name);
   ASSERT_FALSE(text.empty()) << name;
-  if (name.rfind("shop_loader/", 0) == 0) EXPECT_NO_THROW(sc::fuzz::shop_loader_input(text)) << name;
-  else EXPECT_NO_THROW(sc::fuzz::chimp_reader_input(text)) << name;
+  const fuzz_tests::Entry entry = targets().at(name.substr(0, name.find('/')));
+  EXPECT_NO_THROW(entry(text)) << name;
 }
 
 // Test names may hold letters, digits and '_' only.
@@ -60,8 +56,13 @@ std::string test_name(const testing::TestParamInfo<std::string>& info) {
 
 INSTANTIATE_TEST_SUITE_P(Findings, FuzzRegression, testing::ValuesIn(all_inputs()), test_name);
 
-// Each target has findings to replay (an empty or misplaced folder would pass silently).
-TEST(FuzzRegressionCorpus, EachTargetHasInputs) {
+// The findings are where the replay looks: every folder is a target's, and the targets that
+// have had findings keep them (a misplaced or emptied folder would pass silently).
+TEST(FuzzRegressionCorpus, FoldersBelongToTargetsAndKeepTheirFindings) {
+  for (const auto& e : fs::directory_iterator(kRegression)) {
+    EXPECT_EQ(targets().count(e.path().filename().string()), 1U) << e.path();
+    EXPECT_FALSE(inputs_of(e.path().filename().string()).empty()) << e.path();
+  }
   EXPECT_FALSE(inputs_of("shop_loader").empty());
   EXPECT_FALSE(inputs_of("chimp_reader").empty());
 }

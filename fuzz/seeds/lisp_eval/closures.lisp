@@ -1,0 +1,8 @@
+(defun make-counter (start)
+  (let ((n start))
+    (lambda (&optional (step 1)) (incf n step))))
+(defparameter *c* (make-counter 10))
+(funcall *c*)
+(funcall *c* 5)
+(format t "~a ~s~%" (funcall *c*) (mapcar (lambda (x) (* x x)) '(1 2 3)))
+(let ((c 0)) (mapc (lambda (x) (incf c x)) '(1 2 3 4)) c)

@@ -1,0 +1,8 @@
+(defun sum-to (n)
+  (do ((i 0 (+ i 1)) (s 0 (+ s i))) ((>= i n) s)))
+(sum-to 100)
+(loop for x in '(3 1 2) collect (* 2 x))
+(loop for i from 1 to 5 sum i)
+(dotimes (i 3) (print i))
+(dolist (x '(a b c)) (princ x))
+(let ((acc nil)) (loop for i below 4 do (push i acc)) (nreverse acc))

@@ -1,0 +1,8 @@
+(defun fib (n) (if (< n 2) n (+ (fib (- n 1)) (fib (- n 2)))))
+(fib 15)
+(defun walk (tree) (cond ((null tree) 0) ((atom tree) 1) (t (+ (walk (car tree)) (walk (cdr tree))))))
+(walk '((a b) (c (d e)) f))
+(labels ((f (x) (if (zerop x) 'done (f (1- x))))) (f 50))
+(flet ((g (x) (list x x))) (g 'y))
+(equal (copy-tree '(1 (2 3))) '(1 (2 3)))
+(error "stop ~a" 1)
