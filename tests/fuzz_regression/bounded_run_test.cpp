@@ -128,7 +128,8 @@ std::vector<std::string> target_names() {
   return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, BoundedFuzzRun, testing::ValuesIn(target_names()),
-                         [](const testing::TestParamInfo<std::string>& info) { return info.param; });
+std::string target_test_name(const testing::TestParamInfo<std::string>& target) { return target.param; }
+
+INSTANTIATE_TEST_SUITE_P(Targets, BoundedFuzzRun, testing::ValuesIn(target_names()), target_test_name);
 
 }  // namespace
