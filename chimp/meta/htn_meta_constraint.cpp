@@ -70,6 +70,7 @@ class UnifyResolver : public search::Resolver {
 struct Candidate {
   heuristics::ValueKeys keys;
   std::unique_ptr<search::Resolver> resolver;
+  FluentId task = network::kNoFluent;  // the task the value plans
 };
 
 // The symbols a schema variable may still take while a combination is being built:
@@ -252,7 +253,7 @@ void add_unification_candidates(const Network& net, FluentId task, std::vector<C
     keys.depth = t.depth;
     keys.task_earliest_start = net.est(task);
     keys.task_latest_start = net.lst(task);
-    out.push_back({keys, std::make_unique<UnifyResolver>(task, other)});
+    out.push_back({keys, std::make_unique<UnifyResolver>(task, other), task});
   }
 }
 
@@ -301,7 +302,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
       keys.weight = schema.weight;
       keys.repeats_ancestor = !schema.is_operator && repeats_ancestor(net, schema, domains, task);
       for (FluentId f : chosen) keys.precondition_start_sum += net.est(f);
-      out.push_back({keys, std::make_unique<SchemaResolver>(domain, schema, task, chosen)});
+      out.push_back({keys, std::make_unique<SchemaResolver>(domain, schema, task, chosen), task});
     });
   }
 }
@@ -327,7 +328,9 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
-  if (options_.forward_check && some_task_is_starved(net, true)) return search::Resolvers{};
+  std::vector<FluentId> fixed;  // unplanned tasks that can gain no meta-value below this node
+  if (options_.forward_check && some_task_is_starved(net, true, &fixed)) return search::Resolvers{};
+  if (!options_.fixed_task_first) fixed.clear();
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
   for (FluentId task : ready) {
@@ -361,13 +364,22 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
     return options_.ordering.prefers(a.keys, b.keys);
   });
+  // A ready task that can gain no meta-value is planned by one of today's values in every
+  // plan below this node, so branching on its values alone leaves no plan out (see the
+  // header). Only when it owns the best-ranked value: the value tried first stays the same.
+  auto chosen = candidates.end();
+  if (!candidates.empty() && std::find(fixed.begin(), fixed.end(), candidates.front().task) != fixed.end()) {
+    chosen = candidates.begin();
+  }
   search::Resolvers out;
   out.reserve(candidates.size());
-  for (Candidate& c : candidates) out.push_back(std::move(c.resolver));
+  for (Candidate& c : candidates) {
+    if (chosen == candidates.end() || c.task == chosen->task) out.push_back(std::move(c.resolver));
+  }
   return out;
 }
 
-bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
+bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, std::vector<FluentId>* fixed) {
   if (!options_.planned_elsewhere.empty()) return false;  // route planning creates tasks too
   if (!supply_) supply_.emplace(domain_, options_.unification, net.horizon());
   if (!supply_->sound()) return false;
@@ -378,13 +390,20 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
   }
   std::vector<Candidate> candidates;
   for (FluentId task : unplanned) {
-    // Compound tasks are left out to keep the check cheap: their methods rarely all fail at
-    // once, and trying each of them at every conflict is what the check costs.
-    if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
+    const bool primitive = net.fluent(task).kind == network::FluentKind::Primitive;
     if (supply_->may_gain_support(net, task, unplanned)) continue;
+    if (fixed != nullptr) fixed->push_back(task);
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     add_schema_candidates(net, domain_, task, candidates);
+    // A compound task is a dead end only when it has no meta-value at all: trying its methods
+    // at every conflict is what a full check would cost, and they rarely all fail at once.
+    // Without values it is what a goal's stuck subtask looks like when the other goals that
+    // could bring the robot there are ordered after it (merged into their past).
+    if (!primitive) {
+      if (candidates.empty()) return true;
+      continue;
+    }
     auto first = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); });
     if (first == candidates.end()) return true;
     if (!probe_forced || std::any_of(first + 1, candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
@@ -393,7 +412,7 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
     // Every plan below this node plans the task with this one value: if that starves
     // another task, the node is a dead end already.
     network::Checkpoint mark = net.checkpoint();
-    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false);
+    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false, nullptr);
     net.rollback(mark);
     if (starved) return true;
   }

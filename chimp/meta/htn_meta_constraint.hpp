@@ -23,7 +23,25 @@
 // be expanded and start before it can supply (htn_supply.hpp) has no meta-values but
 // today's: if none of them applies the node is a dead end; if exactly one does, every plan
 // below uses it, so the node is a dead end too when applying it starves another task. That
-// is found when the task is created, not after planning every task ordered before it.
+// is found when the task is created, not after planning every task ordered before it. A
+// compound task that no task may supply is a dead end when it has no value at all (its
+// values are not tried: methods rarely all fail, and trying them at every conflict costs).
+//
+// Fixed tasks first: a ready task that no unplanned task may still supply (the forward
+// check's test) is planned, in every plan below this node, by one of the values it has now
+// (its values only get fewer). So the meta-variable may be that task alone: for any plan
+// below the node, applying its value of that task first leads to the same network (the
+// values only add constraints, and each later value is still offered: its fluents exist
+// and, in a sub-network of the plan's, are still active). This is the classic "most
+// constrained variable first": without guess-ordering every goal is ready at once and the
+// meta-variable offers every ready task's values, so a failing subtree of one goal was
+// retried under every choice of arm posture or torso of another; branching on the task
+// that has nowhere else to get its values from fails such a subtree once. The rule applies
+// only when the best-ranked value belongs to such a task, so the value tried first at every
+// node is the one tried without it; the alternatives left out are other tasks' values, which
+// the complete argument above shows are not needed. (Taking the fixed task with the
+// best-ranked value of its own even when another task's value ranks first cuts more, but on
+// the oracle's test_m_rendezvous_meet it found a plan of 2 operators where Java finds 1.)
 //
 // In every mode, when a ready task has no meta-value at this node, the look-ahead of
 // htn_lookahead.hpp asks whether any extension of the network could still plan each
@@ -46,6 +64,7 @@ struct HtnOptions {
   std::vector<SymbolId> planned_elsewhere;
   bool lookahead = true;
   bool forward_check = true;  // htn_supply.hpp
+  bool fixed_task_first = true;  // with the forward check: branch on a task that can gain no value
 };
 
 class HtnMetaConstraint : public search::MetaConstraint {
@@ -64,7 +83,9 @@ class HtnMetaConstraint : public search::MetaConstraint {
   // Some unplanned task none of whose meta-values applies now can gain no new one (TaskSupply).
   // With `probe_forced`, a task left with exactly one such value is probed: applying it must
   // not starve another task.
-  [[nodiscard]] bool some_task_is_starved(network::Network& net, bool probe_forced);
+  // The tasks found unable to gain a value are added to `fixed` (when given).
+  [[nodiscard]] bool some_task_is_starved(network::Network& net, bool probe_forced,
+                                          std::vector<network::FluentId>* fixed);
 
   const CompiledDomain& domain_;
   HtnOptions options_;

@@ -119,7 +119,11 @@ bool TaskSupply::may_gain_support(const network::Network& net, network::FluentId
   for (network::FluentId u : unplanned) {
     if (u == task) continue;
     const network::Fluent& producer = net.fluent(u);
-    if (!supplies(producer.predicate, t.predicate)) continue;
+    // With unification an unplanned task of the same name supplies the task once it is
+    // planned itself (a unification target), whatever its expansions create.
+    bool later_target = producer.predicate == t.predicate && t.predicate < reads_.size() &&
+                        std::binary_search(reads_[t.predicate].begin(), reads_[t.predicate].end(), t.predicate);
+    if (!later_target && !supplies(producer.predicate, t.predicate)) continue;
     if (planned_after.empty()) planned_after = successors_closure(net, task);
     // Unless u is expanded only after the task is planned, or the network forces u to start
     // at least 1 ms after the task.

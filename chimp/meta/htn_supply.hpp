@@ -10,6 +10,9 @@
 // that the temporal network forces to start after T can never supply T: whatever it creates
 // starts after T, too late for a precondition of T and for a task to unify with T (Equals).
 //
+// With unification an unplanned task of T's own name is a possible supplier as well, whatever
+// its expansions create: once it is planned, T may unify with it.
+//
 // Planning order matters too: a U that becomes ready only after T is planned (T precedes it,
 // transitively, in the ordering links, as guess-ordering and method orderings make it)
 // expands after T has chosen its meta-value, so it cannot supply T either.

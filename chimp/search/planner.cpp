@@ -135,7 +135,8 @@ std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
         out.push_back(std::make_unique<meta::RoutePlanningMetaConstraint>(*navigate, *connected, *move));
       }
     } else if (group == "htn") {
-      meta::HtnOptions htn{options_.htn_unification, options_.ordering, {}, options_.lookahead, options_.forward_check};
+      meta::HtnOptions htn{options_.htn_unification, options_.ordering,    {},
+                           options_.lookahead,       options_.forward_check, options_.fixed_task_first};
       if (options_.route_planning) {
         if (auto navigate = symbol("navigate")) htn.planned_elsewhere.push_back(*navigate);
       }

@@ -42,6 +42,9 @@ struct PlannerOptions {
   bool lookahead = true;
   // The HTN forward check (meta/htn_supply.hpp); like the look-ahead it never changes the plan.
   bool forward_check = true;
+  // Branching on a ready task that can gain no meta-value first (meta/htn_meta_constraint.hpp);
+  // needs the forward check. Off only to compare: it may change which plan is found first.
+  bool fixed_task_first = true;
   // The search's refutation memo (search.hpp); it never changes the plan either.
   bool refutation_memo = true;
   // Conflict-directed backjumping (search.hpp); it may change the first plan found. Off by

@@ -21,19 +21,10 @@
 namespace sc::chimp {
 namespace {
 
-const char* kErrands = R"((HybridHTNDomain Errands)
+const std::string kErrands = std::string{R"((HybridHTNDomain Errands)
 (MaxArgs 2)
 (PredicateSymbols mark token !use !make look job later)
-(:operator
- (Head !use(?k))
- (Pre p0 token(?k))
- (Del p0)
- (Constraint Duration[10,10](task)))
-(:operator
- (Head !make(?k))
- (Add e0 token(?k))
- (Constraint Duration[10,10](task)))
-(:method
+)"} + test::kUseAndMakeOperators + R"((:method
  (Head look(?k))
  (Pre p0 mark(?k ?x)))
 (:method
@@ -79,9 +70,11 @@ TEST(ForwardCheck, ATaskOnlyALaterOrLaterPlannedTaskCouldSupplyIsADeadEndAtOnce)
     uint64_t meta_values;
   };
   const std::vector<Case> cases = {
-      // later() forced to start after job(): later, !make, job (cut), job after later alone
-      // (cut), job first (cut); every expansion of job is cut before any look is tried.
-      {"(Constraint Before(g1,g2))", "errands_after.pdl", 5},
+      // later() forced to start after job(): later, !make, job (cut); every expansion of job
+      // is cut before any look is tried. Both top-level tasks read nothing, so neither can
+      // gain a value: the search branches on later() alone (fixed tasks first), and on !make
+      // alone below it, which proves "no plan" without trying job first (5 values before).
+      {"(Constraint Before(g1,g2))", "errands_after.pdl", 3},
       // No temporal order, but later() is expanded only after job() and all its subtasks are
       // planned (planning order, as guess-ordering makes it): job's expansion, cut at once.
       {"(Ordering g1 g2)", "errands_planned_after.pdl", 1},
@@ -93,6 +86,31 @@ TEST(ForwardCheck, ATaskOnlyALaterOrLaterPlannedTaskCouldSupplyIsADeadEndAtOnce)
     EXPECT_FALSE(on.limit_reached || off.limit_reached) << c.order;
     EXPECT_GE(off.meta_values, 400u) << c.order;  // every pair of looks before !use is reached
     EXPECT_EQ(on.meta_values, c.meta_values) << c.order;
+  }
+}
+
+// The same with the starved task compound: job() = look(k1), look(k2), take(t), and take's
+// only method reads token(t). A compound task is checked only for having no value at all,
+// which is the case here: later() is planned only after job().
+TEST(ForwardCheck, ACompoundTaskWithoutValuesThatOnlyALaterTaskCouldSupplyIsADeadEndAtOnce) {
+  std::string domain = test::replace_once(kErrands, "(Sub s3 !use(?t))", "(Sub s3 take(?t))");
+  domain = test::replace_once(domain, "!make look job later)", "!make look job later take)");
+  domain = test::replace_once(domain, "(:method\n (Head later())",
+                              "(:method\n (Head take(?k))\n (Pre p0 token(?k))\n (Sub s1 !use(?k)))\n"
+                              "(:method\n (Head later())");
+  std::string ddl = test::write_temp("errands_take.ddl", domain);
+  std::string pdl = test::write_temp("errands_take.pdl", errands_problem("(Ordering g1 g2)"));
+  for (bool check : {true, false}) {
+    search::PlannerOptions options;
+    options.forward_check = check;
+    options.limits.time_seconds = 20;
+    search::RunResult r = search::run_problem(ddl, pdl, std::move(options), true);
+    EXPECT_FALSE(r.found || r.limit_reached);
+    if (check) {
+      EXPECT_LE(r.meta_values, 10u);  // every expansion of job is cut before any look is tried
+    } else {
+      EXPECT_GE(r.meta_values, 400u);
+    }
   }
 }
 

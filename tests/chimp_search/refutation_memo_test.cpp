@@ -51,10 +51,13 @@ std::string keys_problem() { return test::keys_problem(kShortKeys, kMarks, "(Tas
 
 using test::Outcome;
 
-// The keys problem planned with and without the memo (20 s limit).
+// The keys problem planned with and without the memo (20 s limit). wait() can gain no value
+// and its values rank first, so fixed tasks first would branch on it alone and prove its
+// failure once at the root, with or without the memo; off, to count what the memo saves.
 test::OnOff memo_on_off(const std::string& ddl, const std::string& pdl) {
   search::PlannerOptions o;
   o.limits.time_seconds = 20;
+  o.fixed_task_first = false;
   return test::solve_on_off(ddl, pdl, o, [](search::PlannerOptions& p, bool on) { p.refutation_memo = on; });
 }
 

@@ -56,6 +56,18 @@ struct OnOff {
 };
 OnOff solve_on_off(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options,
                    const std::function<void(chimp::search::PlannerOptions&, bool)>& set, bool backjump = false);
+// Operators of the token domains (forward check, fixed tasks first): !use(?k) consumes a
+// token(?k), !make(?k) makes one; 10 ms each.
+inline constexpr const char* kUseAndMakeOperators = R"((:operator
+ (Head !use(?k))
+ (Pre p0 token(?k))
+ (Del p0)
+ (Constraint Duration[10,10](task)))
+(:operator
+ (Head !make(?k))
+ (Add e0 token(?k))
+ (Constraint Duration[10,10](task)))
+)";
 // Methods of the keys domains: look(?k) reads a mark of ?k; wait() lasts 50 ms during a key.
 inline constexpr const char* kLookAndWaitMethods = R"((:method
  (Head look(?k))
