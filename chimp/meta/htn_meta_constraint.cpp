@@ -330,7 +330,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<FluentId> fixed;  // unplanned tasks that can gain no meta-value below this node
   if (options_.forward_check && some_task_is_starved(net, true, &fixed)) return search::Resolvers{};
-  if (!options_.fixed_task_first) fixed.clear();
+
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
   for (FluentId task : ready) {
@@ -353,7 +353,13 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
                        candidates.end());
       if (candidates.size() == first) return search::Resolvers{};
     }
-    if (candidates.size() == before) stuck.push_back(task);
+    if (candidates.size() == before) {
+      // Without values, and no task may supply it: it never gets one. This is what a goal's
+      // stuck subtask looks like when the goals that could bring the robot there are ordered
+      // after it.
+      if (std::find(fixed.begin(), fixed.end(), task) != fixed.end()) return search::Resolvers{};
+      stuck.push_back(task);
+    }
   }
   // The look-ahead costs a fixpoint; it runs when the stuck tasks differ from those of the
   // previous conflict, which is when a new task got stuck (skipping it is always safe).
@@ -368,7 +374,8 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   // plan below this node, so branching on its values alone leaves no plan out (see the
   // header). Only when it owns the best-ranked value: the value tried first stays the same.
   auto chosen = candidates.end();
-  if (!candidates.empty() && std::find(fixed.begin(), fixed.end(), candidates.front().task) != fixed.end()) {
+  if (options_.fixed_task_first && !candidates.empty() &&
+      std::find(fixed.begin(), fixed.end(), candidates.front().task) != fixed.end()) {
     chosen = candidates.begin();
   }
   search::Resolvers out;
@@ -390,20 +397,15 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, st
   }
   std::vector<Candidate> candidates;
   for (FluentId task : unplanned) {
-    const bool primitive = net.fluent(task).kind == network::FluentKind::Primitive;
     if (supply_->may_gain_support(net, task, unplanned)) continue;
     if (fixed != nullptr) fixed->push_back(task);
+    // Compound tasks are only recorded: their methods rarely all fail at once, and trying
+    // each of them at every conflict is what the check would cost. conflict() cuts a ready
+    // one that has no value at all.
+    if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     add_schema_candidates(net, domain_, task, candidates);
-    // A compound task is a dead end only when it has no meta-value at all: trying its methods
-    // at every conflict is what a full check would cost, and they rarely all fail at once.
-    // Without values it is what a goal's stuck subtask looks like when the other goals that
-    // could bring the robot there are ordered after it (merged into their past).
-    if (!primitive) {
-      if (candidates.empty()) return true;
-      continue;
-    }
     auto first = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); });
     if (first == candidates.end()) return true;
     if (!probe_forced || std::any_of(first + 1, candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {

@@ -24,7 +24,7 @@
 // today's: if none of them applies the node is a dead end; if exactly one does, every plan
 // below uses it, so the node is a dead end too when applying it starves another task. That
 // is found when the task is created, not after planning every task ordered before it. A
-// compound task that no task may supply is a dead end when it has no value at all (its
+// ready compound task that no task may supply is a dead end when it has no value at all (its
 // values are not tried: methods rarely all fail, and trying them at every conflict costs).
 //
 // Fixed tasks first: a ready task that no unplanned task may still supply (the forward

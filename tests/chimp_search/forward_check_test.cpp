@@ -89,12 +89,14 @@ TEST(ForwardCheck, ATaskOnlyALaterOrLaterPlannedTaskCouldSupplyIsADeadEndAtOnce)
   }
 }
 
-// The same with the starved task compound: job() = look(k1), look(k2), take(t), and take's
-// only method reads token(t). A compound task is checked only for having no value at all,
-// which is the case here: later() is planned only after job().
+// The same with the starved task compound and ready at once: job() = look(k1), look(k2),
+// take(t) with take unordered, and take's only method reads token(t). A ready compound task
+// is checked only for having no value at all, which is the case here: later() is planned
+// only after job().
 TEST(ForwardCheck, ACompoundTaskWithoutValuesThatOnlyALaterTaskCouldSupplyIsADeadEndAtOnce) {
   std::string domain = test::replace_once(kErrands, "(Sub s3 !use(?t))", "(Sub s3 take(?t))");
   domain = test::replace_once(domain, "!make look job later)", "!make look job later take)");
+  domain = test::replace_once(domain, " (Ordering s2 s3)", "");
   domain = test::replace_once(domain, "(:method\n (Head later())",
                               "(:method\n (Head take(?k))\n (Pre p0 token(?k))\n (Sub s1 !use(?k)))\n"
                               "(:method\n (Head later())");
