@@ -70,6 +70,7 @@ class UnifyResolver : public search::Resolver {
 struct Candidate {
   heuristics::ValueKeys keys;
   std::unique_ptr<search::Resolver> resolver;
+  FluentId task = network::kNoFluent;  // the task the value plans
 };
 
 // The symbols a schema variable may still take while a combination is being built:
@@ -252,7 +253,7 @@ void add_unification_candidates(const Network& net, FluentId task, std::vector<C
     keys.depth = t.depth;
     keys.task_earliest_start = net.est(task);
     keys.task_latest_start = net.lst(task);
-    out.push_back({keys, std::make_unique<UnifyResolver>(task, other)});
+    out.push_back({keys, std::make_unique<UnifyResolver>(task, other), task});
   }
 }
 
@@ -301,7 +302,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
       keys.weight = schema.weight;
       keys.repeats_ancestor = !schema.is_operator && repeats_ancestor(net, schema, domains, task);
       for (FluentId f : chosen) keys.precondition_start_sum += net.est(f);
-      out.push_back({keys, std::make_unique<SchemaResolver>(domain, schema, task, chosen)});
+      out.push_back({keys, std::make_unique<SchemaResolver>(domain, schema, task, chosen), task});
     });
   }
 }
@@ -327,7 +328,9 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
-  if (options_.forward_check && some_task_is_starved(net, true)) return search::Resolvers{};
+  std::vector<FluentId> fixed;  // unplanned tasks that can gain no meta-value below this node
+  if (options_.forward_check && some_task_is_starved(net, true, &fixed)) return search::Resolvers{};
+
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
   for (FluentId task : ready) {
@@ -350,7 +353,13 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
                        candidates.end());
       if (candidates.size() == first) return search::Resolvers{};
     }
-    if (candidates.size() == before) stuck.push_back(task);
+    if (candidates.size() == before) {
+      // Without values, and no task may supply it: it never gets one. This is what a goal's
+      // stuck subtask looks like when the goals that could bring the robot there are ordered
+      // after it.
+      if (std::find(fixed.begin(), fixed.end(), task) != fixed.end()) return search::Resolvers{};
+      stuck.push_back(task);
+    }
   }
   // The look-ahead costs a fixpoint; it runs when the stuck tasks differ from those of the
   // previous conflict, which is when a new task got stuck (skipping it is always safe).
@@ -361,13 +370,23 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
     return options_.ordering.prefers(a.keys, b.keys);
   });
+  // A ready task that can gain no meta-value is planned by one of today's values in every
+  // plan below this node, so branching on its values alone leaves no plan out (see the
+  // header). Only when it owns the best-ranked value: the value tried first stays the same.
+  auto chosen = candidates.end();
+  if (options_.fixed_task_first && !candidates.empty() &&
+      std::find(fixed.begin(), fixed.end(), candidates.front().task) != fixed.end()) {
+    chosen = candidates.begin();
+  }
   search::Resolvers out;
   out.reserve(candidates.size());
-  for (Candidate& c : candidates) out.push_back(std::move(c.resolver));
+  for (Candidate& c : candidates) {
+    if (chosen == candidates.end() || c.task == chosen->task) out.push_back(std::move(c.resolver));
+  }
   return out;
 }
 
-bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
+bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, std::vector<FluentId>* fixed) {
   if (!options_.planned_elsewhere.empty()) return false;  // route planning creates tasks too
   if (!supply_) supply_.emplace(domain_, options_.unification, net.horizon());
   if (!supply_->sound()) return false;
@@ -378,10 +397,12 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
   }
   std::vector<Candidate> candidates;
   for (FluentId task : unplanned) {
-    // Compound tasks are left out to keep the check cheap: their methods rarely all fail at
-    // once, and trying each of them at every conflict is what the check costs.
-    if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
     if (supply_->may_gain_support(net, task, unplanned)) continue;
+    if (fixed != nullptr) fixed->push_back(task);
+    // Compound tasks are only recorded: their methods rarely all fail at once, and trying
+    // each of them at every conflict is what the check would cost. conflict() cuts a ready
+    // one that has no value at all.
+    if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     add_schema_candidates(net, domain_, task, candidates);
@@ -393,7 +414,7 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced) {
     // Every plan below this node plans the task with this one value: if that starves
     // another task, the node is a dead end already.
     network::Checkpoint mark = net.checkpoint();
-    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false);
+    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false, nullptr);
     net.rollback(mark);
     if (starved) return true;
   }
