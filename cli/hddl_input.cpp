@@ -91,6 +91,8 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   compile.cycle_avoidance = o.cycle_avoidance;
   compile.literal_order = o.literal_order;
   compile.lazy_binding = o.lazy_binding;
+  compile.deferred_binding = o.deferred_binding;
+  compile.failure_memo = o.failure_memo;
   auto s = load_hddl(files, compile);
   shop::PlanOptions options;
   options.limits = o.limits;

@@ -38,6 +38,7 @@ class Search : public StateView {
   VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
+  [[nodiscard]] uint64_t progress() const override { return guide_ != nullptr ? matched_ : steps_.size(); }
 
  private:
   struct Node {

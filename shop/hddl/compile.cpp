@@ -63,6 +63,8 @@ class Compiler {
     for (const auto& m : d_.methods) method(m);
     for (const auto& t : d_.tasks)
       if (recursive_.count(folded(t.name.text)) != 0) path_operators(t);
+    for (const auto& t : d_.tasks)
+      if (memo_tasks_.count(folded(t.name.text)) != 0) done_operator(t);
     root();
     dom.methods.insert(dom.methods.end(), binding_levels_.begin(), binding_levels_.end());
     Operator inop;  // SHOP3's !!INOP, which the engine expects every domain to have
@@ -249,8 +251,11 @@ class Compiler {
     }
     return n;
   }
+  // `deferrable`: variables that may be left unbound when no conjunct mentions them (deferred
+  // binding, see deferrable()).
   std::vector<Segment> precondition(const std::vector<h::Typed>& params, const Substitution& s, const std::set<std::string>& bound_by_head,
-                                    const std::vector<std::pair<const h::Formula*, const Substitution*>>& parts) {
+                                    const std::vector<std::pair<const h::Formula*, const Substitution*>>& parts,
+                                    const std::set<std::string>& deferrable) {
     std::vector<Segment> segments(1);
     std::vector<Value>* out = &segments.back().conjuncts;
     std::set<std::string> bound = bound_by_head;
@@ -314,8 +319,14 @@ class Compiler {
       best->done = true;
       bind(formula(*best->f, *best->sub), best->vars, answers(*best->f, *best->sub, var_of, bound));
     }
+    auto mentioned = [&](const std::string& v) {
+      for (const auto* list : {&atoms, &rest})
+        for (const auto& part : *list)
+          if (part.vars.count(v) != 0) return true;
+      return false;
+    };
     for (const auto& p : params)
-      if (bound.count(folded(p.name.text)) == 0)
+      if (bound.count(folded(p.name.text)) == 0 && (deferrable.count(folded(p.name.text)) == 0 || mentioned(folded(p.name.text))))
         bind(type_atom(p.type, s.at(folded(p.name.text))), {folded(p.name.text)}, static_cast<double>(type_size_[folded(p.type.text)]), true);
     for (auto& r : rest)
       if (!r.done) out->push_back(formula(*r.f, *r.sub));
@@ -431,6 +442,39 @@ class Compiler {
     return false;
   }
 
+  // Deferred binding: a variable that no precondition conjunct mentions is only passed on to
+  // subtasks. Enumerating its type in the method (the fallback of literal order) makes every
+  // earlier subtask be searched again for each object. When the first subtask that takes it
+  // is an abstract task that is not recursive, and every method of that task has at each of
+  // its places a variable of the same type or a subtype (or a constant of such a type), the
+  // variable is left unbound: that method's type checks of its task's arguments, which come
+  // first in its precondition, bind it, to objects of the variable's type only. The set of
+  // decompositions is unchanged; the binding is made where the variable is first used.
+  std::set<std::string> deferrable(const std::vector<h::Typed>& params, const std::vector<h::TaskCall>& subtasks) const {
+    std::set<std::string> out;
+    if (!o_.deferred_binding) return out;
+    for (const auto& p : params) {
+      const std::string v = folded(p.name.text), type = folded(p.type.text);
+      const h::TaskCall* first = nullptr;
+      for (const auto& c : subtasks) {
+        for (const auto& a : c.args)
+          if (a.is_variable() && folded(a.text) == v) first = &c;
+        if (first != nullptr) break;
+      }
+      if (first == nullptr || actions_.count(folded(first->name.text)) != 0 || recursive_.count(folded(first->name.text)) != 0) continue;
+      bool typed = true, any = false;
+      for (const auto& m : d_.methods) {
+        if (folded(m.task.name.text) != folded(first->name.text)) continue;
+        any = true;
+        for (size_t i = 0; i < first->args.size() && i < m.task.args.size(); ++i)
+          if (first->args[i].is_variable() && folded(first->args[i].text) == v && !subtype_or_same(type_of(m.task.args[i], m.parameters), type))
+            typed = false;
+      }
+      if (any && typed) out.insert(v);
+    }
+    return out;
+  }
+
   // Does a formula mention only static predicates (no action changes them) and equality?
   bool is_static(const h::Formula& f) const {
     if (f.kind == h::Formula::Kind::Atom && fluent_.count(folded(f.predicate.text)) != 0) return false;
@@ -489,7 +533,7 @@ class Compiler {
           if (f->kind == h::Formula::Kind::Atom && !is_static(*f) && all_mapped(*f, sub) && !may_change(*f, *a, before))
             parts.emplace_back(f, &sub);
       }
-    std::vector<Segment> segments = precondition(m.parameters, s, bound, parts);
+    std::vector<Segment> segments = precondition(m.parameters, s, bound, parts, deferrable(m.parameters, m.subtasks));
     double all = 1;
     for (const auto& seg : segments) all *= seg.answers;
     if (!o_.lazy_binding || all < kLazyAnswers) segments = {Segment{std::vector<Value>(1, conjunction(segments)), {}}};
@@ -505,8 +549,29 @@ class Compiler {
       const Value key = lisp::sym("?%KEY");
       args.push_back(key);
       auto& first = segments.front().conjuncts;
-      first.insert(first.begin(), {list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})}), list({lisp::sym("NOT"), mark(task, args)})});
+      const Value assign = list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})});
       passed.push_back(key);
+      if (o_.failure_memo && !tail_recursive(m)) {
+        // Failure memo (left and middle recursion): (%VISIT method args key) records the
+        // instance under this state for this method and fails if it is recorded already;
+        // !!%DONE-T, after the subtasks, erases the record. A record that is left is an
+        // instance on the current path or one whose decomposition by this method never
+        // completed under this state; the table is not undone by backtracking.
+        // The path's progress when the method is chosen is part of the record, so that
+        // !!%DONE-T erases exactly the record its method made.
+        const Value at = lisp::sym("?%AT");
+        args.push_back(at);
+        passed.push_back(at);
+        std::vector<Value> call{lisp::sym("CALL"), lisp::sym("%VISIT"), Value::fixnum(method_index_)};
+        std::vector<Value> done{lisp::sym("!!%DONE-" + ascii_upper(task)), Value::fixnum(method_index_)};
+        // Quoted: a CALL evaluates its arguments after substituting the bindings (SHOP3).
+        for (const Value& a : args) call.push_back(list({lisp::sym("QUOTE"), a}));
+        done.insert(done.end(), args.begin(), args.end());
+        first.insert(first.begin(), {assign, list({lisp::sym("ASSIGN"), at, list({lisp::sym("%PROGRESS")})}), list(call)});
+        tasks.push_back(list(done));
+        memo_tasks_.insert(task);
+      } else {
+      first.insert(first.begin(), {assign, list({lisp::sym("NOT"), mark(task, args)})});
       std::vector<Value> enter{lisp::sym("!!%ENTER-" + ascii_upper(task))}, leave{lisp::sym("!!%LEAVE-" + ascii_upper(task))};
       enter.insert(enter.end(), args.begin(), args.end());
       leave.insert(leave.end(), args.begin(), args.end());
@@ -515,6 +580,7 @@ class Compiler {
       // a !!%LEAVE after it would stay pending for the whole recursion, and the engine's
       // cost per step grows with the pending network (Towers: 32767 nested instances).
       if (!tail_recursive(m)) tasks.push_back(list(leave));
+      }
     }
     // Lazy binding: SHOP computes every answer of a method precondition before it tries the
     // first, so free variables bound by independent conjuncts multiply (Childsnack's
@@ -616,6 +682,20 @@ class Compiler {
       out_.domain.operators.push_back(op);
     }
   }
+  // !!%DONE-T method args... key progress: erases the failure memo's record (state_key.hpp).
+  void done_operator(const h::Signature& t) {
+    std::vector<Value> head{lisp::sym("!!%DONE-" + ascii_upper(t.name.text))}, call{lisp::sym("CALL"), lisp::sym("%LEFT")};
+    for (size_t i = 0; i < t.parameters.size() + 3; ++i) {
+      head.push_back(lisp::sym(fmt::format("?A{}", i)));
+      call.push_back(list({lisp::sym("QUOTE"), head.back()}));
+    }
+    Operator op;
+    op.head = list(head);
+    op.precondition = list({lisp::sym("AND"), list(call)});
+    op.cost = Value::fixnum(0);
+    op.loc = t.loc;
+    out_.domain.operators.push_back(op);
+  }
   void root() {
     std::vector<Value> vars;
     Substitution s = parameters(p_.htn_parameters, vars);
@@ -633,7 +713,7 @@ class Compiler {
     m.head = list({Value::symbol(out_.root_task)});
     m.loc = p_.loc;
     std::vector<std::pair<const h::Formula*, const Substitution*>> none;
-    m.branches.push_back(Branch{lisp::sym("%ROOT-METHOD"), conjunction(precondition(p_.htn_parameters, s, {}, none)), list(tasks), p_.loc});
+    m.branches.push_back(Branch{lisp::sym("%ROOT-METHOD"), conjunction(precondition(p_.htn_parameters, s, {}, none, deferrable(p_.htn_parameters, p_.htn))), list(tasks), p_.loc});
     out_.domain.methods.push_back(m);
   }
 
@@ -678,6 +758,7 @@ class Compiler {
   std::set<std::string> abstract_;  // the abstract tasks
   std::map<std::string, std::set<std::string>> calls_;  // task -> abstract subtasks of its methods
   std::set<std::string> recursive_;
+  std::set<std::string> memo_tasks_;  // recursive tasks with a failure-memo method (!!%DONE-T)
   struct InitStats {
     size_t count = 0;
     std::vector<std::set<std::string>> distinct;  // per argument place

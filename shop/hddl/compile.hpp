@@ -14,6 +14,11 @@
 //    state's fingerprint while a method that can lead back to it decomposes an instance;
 //    such a method does not decompose the same instance again under the same state
 //    (internal !! operators, fingerprint from state_key.hpp);
+//  - failure memo: such a method that leads back other than by its last subtask (left or
+//    middle recursion) records instead (method, args, fingerprint, progress) in a table that
+//    backtracking keeps, erased when its subtasks complete: a record left is not retried;
+//  - deferred binding: a variable only passed on to a non-recursive abstract subtask is left
+//    to that subtask's methods to bind (their type checks of the task's arguments);
 //  - the initial task network becomes the one method of a synthetic root task, and the goal
 //    a final internal operator !!%GOAL whose precondition is the goal.
 #include <set>
@@ -31,6 +36,8 @@ struct CompileOptions {
   bool literal_order = true;    // fewest unbound variables first, filters early (else as written)
   bool lazy_binding = true;     // a method's later binding conjuncts are solved in internal levels
   bool cycle_avoidance = true;  // a recursive task instance is not re-entered under the same state
+  bool failure_memo = true;     // left/middle recursion: an instance that failed under a state is not retried there
+  bool deferred_binding = true;  // a variable only passed on to an abstract subtask is bound there
 };
 
 struct Compiled {

@@ -1,6 +1,7 @@
 #include "shop/hddl/state_key.hpp"
 
 #include <cstdint>
+#include <unordered_set>
 
 namespace sc::shop::hddl {
 namespace {
@@ -30,6 +31,25 @@ class StateKeyEvaluator : public Evaluator {
           for (Value atom : view_->atoms_of(p)) key += mix(atom_hash(atom));
       return Value::fixnum(static_cast<int64_t>(key >> 4));
     });
+    // The failure memo's table (compile.hpp): (%VISIT method args... key progress) records
+    // and answers whether it was new, (%LEFT method args... key progress) erases;
+    // (%PROGRESS) is how far the path has come (StateView::progress). Kept by the evaluator,
+    // outside the search's trails, so backtracking leaves it.
+    interpreter.define_function(lisp::intern("%PROGRESS"), [this](std::span<const Value>, SourceLoc) {
+      return Value::fixnum(view_ != nullptr ? static_cast<int64_t>(view_->progress()) : 0);
+    });
+    auto record = [](std::span<const Value> args) {
+      uint64_t h = 0x2545f4914f6cdd1dULL;
+      for (Value v : args) h = mix(h ^ (v.is_cons() ? atom_hash(v) : v.bits()));
+      return h;
+    };
+    interpreter.define_function(lisp::intern("%VISIT"), [this, record](std::span<const Value> args, SourceLoc) {
+      return visited_.insert(record(args)).second ? Value::fixnum(1) : lisp::NIL;
+    });
+    interpreter.define_function(lisp::intern("%LEFT"), [this, record](std::span<const Value> args, SourceLoc) {
+      visited_.erase(record(args));
+      return Value::fixnum(1);
+    });
   }
   uint32_t compile(Value form, const std::function<int(SymbolId)>& slot_of, SourceLoc loc) override {
     return inner_->compile(form, slot_of, loc);
@@ -46,6 +66,7 @@ class StateKeyEvaluator : public Evaluator {
   std::unique_ptr<Evaluator> inner_;
   const std::vector<SymbolId>& fluents_;
   const StateView* view_ = nullptr;
+  std::unordered_set<uint64_t> visited_;  // failure memo records (hashes)
 };
 
 }  // namespace

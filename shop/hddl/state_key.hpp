@@ -5,6 +5,9 @@
 // marks are left out). Cycle avoidance (compile.hpp) records it with a task instance to
 // recognise the same instance recurring under the same state. The fingerprint is a sum of
 // per-atom hashes, so it does not depend on the order the engine keeps atoms in.
+// It also holds the failure memo's table: (%VISIT args...) records the arguments' hash and
+// answers whether it was new, (%LEFT args...) erases it, (%PROGRESS) is the path's progress
+// (StateView::progress); the table is outside the search's trails, so backtracking keeps it.
 #include <memory>
 
 #include "lisp/interpreter.hpp"

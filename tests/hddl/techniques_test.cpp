@@ -135,6 +135,79 @@ const char* kRoutes = R"((define (domain routes)
     :ordered-subtasks (and (go ?a ?b ?c)))
   (:action go :parameters (?a ?b ?c - place) :precondition () :effect ())))";
 
+// Deferred binding (the switches again, with a paint task): m-job's ?c is only passed on to
+// paint, whose two methods bind it by their own preconditions. Enumerated in m-job (plain
+// literal order), the first colour
+// tried is red or blue, whichever end of the list it starts from; paint fails with it
+// after set-all, and all 2^22 switch settings are searched again before the next colour.
+// Deferred, set-all is searched once and m-spray's (sprayable ?c) picks green.
+const char* kPaint = R"((define (domain switches)
+  (:requirements :typing :hierarchy)
+  (:types part level colour)
+  (:predicates (next ?a ?b - level) (at-level ?l - level) (on ?l - level) (sprayable ?c - colour) (brushable ?c - colour)
+               (painted ?p - part ?c - colour))
+  (:task job :parameters (?p - part))
+  (:task set-all :parameters ())
+  (:task paint :parameters (?p - part ?c - colour))
+  (:method m-job :parameters (?p - part ?c - colour) :task (job ?p) :ordered-subtasks (and (set-all) (paint ?p ?c)))
+  (:method m-spray :parameters (?p - part ?c - colour) :task (paint ?p ?c) :precondition (sprayable ?c)
+    :ordered-subtasks (spray ?p ?c))
+  (:method m-brush :parameters (?p - part ?c - colour) :task (paint ?p ?c) :precondition (brushable ?c)
+    :ordered-subtasks (brush ?p ?c))
+  (:method m-set-on :parameters (?l ?m - level) :task (set-all) :precondition (and (at-level ?l) (next ?l ?m))
+    :ordered-subtasks (and (switch-on ?l ?m) (set-all)))
+  (:method m-set-off :parameters (?l ?m - level) :task (set-all) :precondition (and (at-level ?l) (next ?l ?m))
+    :ordered-subtasks (and (skip ?l ?m) (set-all)))
+  (:method m-set-done :parameters () :task (set-all) :ordered-subtasks ())
+  (:action switch-on :parameters (?l ?m - level) :precondition (at-level ?l)
+    :effect (and (on ?l) (not (at-level ?l)) (at-level ?m)))
+  (:action skip :parameters (?l ?m - level) :precondition (at-level ?l) :effect (and (not (at-level ?l)) (at-level ?m)))
+  (:action spray :parameters (?p - part ?c - colour) :precondition (sprayable ?c) :effect (painted ?p ?c))
+  (:action brush :parameters (?p - part ?c - colour) :precondition (brushable ?c) :effect (painted ?p ?c))))";
+std::string paint_problem() {
+  std::string p = switches_problem();
+  p.replace(p.find("hammer saw drill - tool"), std::string("hammer saw drill - tool").size(), "red green blue - colour");
+  p.replace(p.find("(fits saw plank)) (:goal (done plank))"), std::string("(fits saw plank)) (:goal (done plank))").size(),
+            "(sprayable green)) (:goal (painted plank green))");
+  return p;
+}
+
+// Failure memo: get-to is left-recursive (Transport's m_drive_to_via): a route to ?to is a
+// route to a neighbour ?mid, then the drive. The target t has two dead-end cliques of 9
+// places as neighbours, written before and after the one road towards the start (s - a -
+// t), so whichever end the neighbours are enumerated from, a clique comes first. Path
+// marks alone cut only places on the current route, so the search walks every simple path
+// through the clique (about 9! of them) before it tries a; with the memo each clique place
+// fails once under the unchanged state.
+std::string graph_problem() {
+  std::string objects = " s a t", roads;
+  auto road = [&](const std::string& x, const std::string& y) { roads += " (road " + x + " " + y + ") (road " + y + " " + x + ")"; };
+  auto clique = [&](const std::string& prefix) {
+    for (int i = 1; i <= 9; ++i) {
+      objects += " " + prefix + std::to_string(i);
+      road(prefix + std::to_string(i), "t");
+      for (int j = 1; j < i; ++j) road(prefix + std::to_string(i), prefix + std::to_string(j));
+    }
+  };
+  clique("k");
+  road("a", "t");
+  road("s", "a");
+  clique("j");
+  return "(define (problem g) (:domain graph) (:objects" + objects + " - place) (:htn :ordered-subtasks (get-to t)) (:init (at s)" +
+         roads + ") (:goal (at t)))";
+}
+const char* kGraph = R"((define (domain graph)
+  (:requirements :typing :hierarchy)
+  (:types place)
+  (:predicates (at ?x - place) (road ?x ?y - place))
+  (:task get-to :parameters (?to - place))
+  (:method m-drive :parameters (?from ?to - place) :task (get-to ?to) :ordered-subtasks (drive ?from ?to))
+  (:method m-via :parameters (?mid ?to - place) :task (get-to ?to)
+    :ordered-subtasks (and (get-to ?mid) (drive ?mid ?to)))
+  (:method m-here :parameters (?to - place) :task (get-to ?to) :ordered-subtasks (noop ?to))
+  (:action drive :parameters (?x ?y - place) :precondition (and (at ?x) (road ?x ?y)) :effect (and (not (at ?x)) (at ?y)))
+  (:action noop :parameters (?x - place) :precondition (at ?x) :effect ())))";
+
 class HddlTechniques : public plan::test::CliTest {
  protected:
   // Plans with the techniques on, expects exactly `actions` (text format, one a line) and
@@ -178,6 +251,20 @@ TEST_F(HddlTechniques, LazyBindingSolvesIndependentBindingsOneAtATime) {
   ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 20"), 0) << err_;
   const std::string plan = write("plan.ipc", out_);
   EXPECT_EQ(run("validate " + files + " " + plan), 0) << out_;
+}
+
+TEST_F(HddlTechniques, DeferredBindingLeavesAPassedOnVariableToTheSubtask) {
+  const std::string files = write("d.hddl", kPaint) + " " + write("p.hddl", paint_problem());
+  EXPECT_EQ(run("shop " + files + " --no-deferred-binding --time-limit 3"), 3) << out_;
+  std::string expected;
+  for (int i = 0; i < 22; ++i) expected += "(switch-on l" + std::to_string(i) + " l" + std::to_string(i + 1) + ")\n";
+  expect_plan(files, expected + "(spray plank green)\n");
+}
+
+TEST_F(HddlTechniques, FailureMemoWalksADeadEndOnceInLeftRecursion) {
+  const std::string files = write("d.hddl", kGraph) + " " + write("p.hddl", graph_problem());
+  EXPECT_EQ(run("shop " + files + " --no-failure-memo --time-limit 3"), 3) << out_;
+  expect_plan(files, "(drive s a)\n(drive a t)\n");
 }
 
 TEST_F(HddlTechniques, LiteralOrderBindsTheSelectiveAtomFirst) {
