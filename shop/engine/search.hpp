@@ -39,6 +39,7 @@ class Search : public StateView {
                       const NamedSymbols* named);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
+  [[nodiscard]] uint64_t progress() const override { return guide_ != nullptr ? matched_ : steps_.size(); }
 
  private:
   struct Node {
