@@ -64,6 +64,11 @@ Action read_action(const JsonValue& v) {
     w.latest_start = integer(member(*t, "latest_start", JsonValue::Number), "\"latest_start\"");
     w.earliest_end = integer(member(*t, "earliest_end", JsonValue::Number), "\"earliest_end\"");
     w.latest_end = integer(member(*t, "latest_end", JsonValue::Number), "\"latest_end\"");
+    if (w.earliest_start > w.latest_start || w.earliest_end > w.latest_end || w.earliest_end < w.earliest_start)
+      throw Error(fmt::format("expected a time window with earliest <= latest start and end, and no end before the "
+                              "start, but found [{}, {}] [{}, {}]",
+                              w.earliest_start, w.latest_start, w.earliest_end, w.latest_end),
+                  t->loc);
     a.time = w;
   }
   if (const JsonValue* r = v.find("resources"); r != nullptr)
@@ -84,7 +89,14 @@ Plan read_plan(const JsonValue& v) {
   plan.problem = optional_string(v, "problem");
   plan.time_unit = optional_string(v, "time_unit");
   plan.total_cost = optional_string(v, "total_cost");
-  for (const JsonValue& a : member(v, "actions", JsonValue::Array).items) plan.actions.push_back(read_action(a));
+  const std::vector<JsonValue>& actions = member(v, "actions", JsonValue::Array).items;
+  for (const JsonValue& a : actions) plan.actions.push_back(read_action(a));
+  // A schedule times every action or none (plan/check.hpp).
+  for (size_t i = 0; i < plan.actions.size(); ++i)
+    if (plan.actions[i].time.has_value() != plan.actions.front().time.has_value())
+      throw Error(fmt::format("expected a \"time\" window on every action or on none, but action {} {} one",
+                              i, plan.actions[i].time ? "has" : "lacks"),
+                  actions[i].loc);
   const auto n = static_cast<int64_t>(plan.actions.size());
   if (const JsonValue* p = v.find("precedences"); p != nullptr) {
     for (const JsonValue& edge : want(*p, JsonValue::Array, "\"precedences\"").items) {

@@ -36,7 +36,9 @@ struct CompileOptions {
   bool literal_order = true;    // fewest unbound variables first, filters early (else as written)
   bool lazy_binding = true;     // a method's later binding conjuncts are solved in internal levels
   bool cycle_avoidance = true;  // a recursive task instance is not re-entered under the same state
-  bool failure_memo = true;     // left/middle recursion: an instance that failed under a state is not retried there
+  // Left/middle recursion: an instance that failed under a state is not retried there.
+  // Opt-in: without the path marks it replaces, a search without a plan may not end.
+  bool failure_memo = false;
   bool deferred_binding = true;  // a variable only passed on to an abstract subtask is bound there
 };
 

@@ -106,7 +106,7 @@ TEST_F(HddlCli, BadInputIsExitTwoWithLocation) {
 }
 
 TEST_F(HddlCli, LimitsEndTheSearchWithExitThree) {
-  EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --no-cycle-avoidance --no-pull-up --time-limit 2 --memory-limit 500"), 3) << out_ << err_;
+  EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --no-cycle-avoidance --no-pull-up --no-deferred-binding --time-limit 2 --memory-limit 500"), 3) << out_ << err_;
   EXPECT_NE(err_.find("search stopped"), std::string::npos) << err_;
 }
 

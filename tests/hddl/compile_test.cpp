@@ -183,6 +183,7 @@ TEST(HddlCompile, WithoutCycleAvoidanceTheLeftRecursionLoops) {
   shop::hddl::CompileOptions plain;
   plain.cycle_avoidance = false;
   plain.pull_up = false;  // with it, the first choices happen to avoid the loop on this problem
+  plain.deferred_binding = false;  // so does choosing the truck's target inside get-to
   Tiny t(plain);
   lisp::Interpreter interpreter;
   auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);

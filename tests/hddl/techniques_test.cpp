@@ -263,8 +263,13 @@ TEST_F(HddlTechniques, DeferredBindingLeavesAPassedOnVariableToTheSubtask) {
 
 TEST_F(HddlTechniques, FailureMemoWalksADeadEndOnceInLeftRecursion) {
   const std::string files = write("d.hddl", kGraph) + " " + write("p.hddl", graph_problem());
-  EXPECT_EQ(run("shop " + files + " --no-failure-memo --time-limit 3"), 3) << out_;
-  expect_plan(files, "(drive s a)\n(drive a t)\n");
+  EXPECT_EQ(run("shop " + files + " --time-limit 3"), 3) << out_;
+  ASSERT_EQ(run("shop " + files + " --failure-memo --time-limit 20"), 0) << err_;
+  EXPECT_EQ(out_.substr(out_.find("\n(") + 1), "(drive s a)\n(drive a t)\n");
+  ASSERT_EQ(run("shop " + files + " --failure-memo --format ipc --time-limit 20"), 0) << err_;
+  const std::string plan = write("plan.ipc", out_);
+  EXPECT_EQ(run("validate " + files + " " + plan + " --time-limit 20"), 0) << out_;
+  EXPECT_EQ(out_.rfind("valid: a decomposition", 0), 0u) << out_;
 }
 
 TEST_F(HddlTechniques, LiteralOrderBindsTheSelectiveAtomFirst) {

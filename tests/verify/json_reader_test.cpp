@@ -67,5 +67,18 @@ TEST(JsonReader, ErrorsNameTheirLocation) {
   EXPECT_NE(error_of("").find("the file is empty"), std::string::npos);
 }
 
+// A schedule times every action or none, and each window is non-empty (the fuzzer's plan
+// reader target found a partly timed plan read as if it were consistent).
+TEST(JsonReader, TimeWindowsAreOnEveryActionOrNoneAndNonEmpty) {
+  const std::string timed = "\"time\": {\"earliest_start\": 0, \"latest_start\": 5, \"earliest_end\": 2, \"latest_end\": 7}";
+  const std::string head = "{\"format\": \"shopchimp-plan-1\", \"actions\": [\n";
+  EXPECT_NE(error_of(head + "{\"name\": \"!a\", \"args\": [], " + timed + "},\n {\"name\": \"!b\", \"args\": []}]}")
+                .find("test.json:3:2: error: expected a \"time\" window on every action or on none, but action 1 lacks one"),
+            std::string::npos);
+  const std::string empty = "\"time\": {\"earliest_start\": 6, \"latest_start\": 5, \"earliest_end\": 7, \"latest_end\": 7}";
+  EXPECT_NE(error_of(head + "{\"name\": \"!a\", \"args\": [], " + empty + "}]}").find("test.json:2:36: error: expected a time window"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace sc::plan
