@@ -218,8 +218,10 @@ TEST(DeepRightRecursion, ALimitReachedFarDownTheStackStopsCleanly) {
 }  // namespace
 
 // A generated domain whose translation takes seconds (3000 methods, each an if-then-else
-// whose else-branch negates a join over 300 static pairs, about 2 ms each): the limits hold
-// while translating as they do in a search, and nothing is written.
+// whose else-branch negates a join over 2400 static pairs: 8.6 s here, 1.2 ms a pair list
+// per method): the limits hold while translating as they do in a search, and nothing is
+// written. With 300 pairs the whole translation took 2 s here, so on a machine twice as fast
+// it ended before a 1 s limit; the margin is now eight-fold.
 class LargeTranslation : public testing::Test {
  protected:
   void SetUp() override {
@@ -231,8 +233,8 @@ class LargeTranslation : public testing::Test {
           << " ?x ?y)) ((used ?x ?y)))\n(:method (work" << k << " ?x) linked ((pair ?x ?y) (linked" << k
           << " ?x ?y)) ((!use" << k << " ?x ?y)) otherwise () ((!ask)))\n";
     out << "))\n(defproblem p big (";
-    for (int x = 1; x <= 20; ++x)
-      for (int y = 1; y <= 15; ++y) out << "(pair x" << x << " y" << y << ") ";
+    for (int x = 1; x <= 60; ++x)
+      for (int y = 1; y <= 40; ++y) out << "(pair x" << x << " y" << y << ") ";
     out << ") ((work0 x1)))\n";
   }
   Measured translate(const std::vector<std::string>& limit) {
