@@ -20,6 +20,7 @@ void Clause::merge(const Clause& other) {
   different.insert(different.end(), other.different.begin(), other.different.end());
   exclusions.insert(exclusions.end(), other.exclusions.begin(), other.exclusions.end());
   binding.insert(other.binding.begin(), other.binding.end());
+  checks.insert(checks.end(), other.checks.begin(), other.checks.end());
 }
 
 Arg Clause::resolve(const std::string& variable) const {

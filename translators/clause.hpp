@@ -42,13 +42,19 @@ struct Clause {
   std::vector<std::pair<Arg, Arg>> different;
   std::vector<Exclusion> exclusions;
   std::map<std::string, Arg> binding;  // SHOP variable -> the term it was unified with
+  // Disjunctions that must hold as well, kept apart instead of multiplied out: a negation
+  // over the candidates of a variable gives one per candidate, and their product would
+  // have exponentially many alternatives. A method checks each with a helper task that has
+  // one method per alternative.
+  std::vector<std::vector<Clause>> checks;
 
   // A SHOP variable's term under `binding` (itself when unbound).
   [[nodiscard]] Arg resolve(const std::string& variable) const;
 
   // True when the clause requires nothing.
   [[nodiscard]] bool trivial() const {
-    return pre.empty() && values.empty() && not_values.empty() && different.empty() && exclusions.empty();
+    return pre.empty() && values.empty() && not_values.empty() && different.empty() && exclusions.empty() &&
+           checks.empty();
   }
   // Adds the restrictions and exclusions of `other` (its preconditions too).
   void merge(const Clause& other);

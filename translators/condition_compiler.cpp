@@ -803,7 +803,80 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
     }
     return result;
   }
-  return negate_state_variables(conj, loc, bound, binding, context);
+  if (auto keyed = negate_state_variables(conj, loc, bound, binding, context)) return keyed;
+  return negate_per_candidate(conj, loc, bound, binding, context);
+}
+
+std::optional<std::pair<std::string, std::set<std::string>>> ConditionCompiler::fewest_candidates(
+    const Conj& conj, const std::set<std::string>& bound, const Binding& binding) const {
+  std::map<std::string, std::set<std::string>> candidates;
+  for (const Literal& l : conj) {
+    if (l.kind != Literal::Kind::Atom || names_record(l.form, conj, binding)) continue;
+    std::vector<Arg> args;
+    for (Value x : ListRange(lisp::cdr(l.form))) args.push_back(arg(x, binding));
+    for (size_t i = 0; i < args.size(); ++i) {
+      if (!args[i].variable || bound.count(args[i].text)) continue;
+      auto values = values_->fact_values(predicate_text(l.form), args, i + 1);
+      if (!values) continue;
+      auto [it, added] = candidates.try_emplace(args[i].text, *values);
+      if (added) continue;
+      std::set<std::string> both;
+      std::set_intersection(it->second.begin(), it->second.end(), values->begin(), values->end(),
+                            std::inserter(both, both.begin()));
+      it->second = std::move(both);
+    }
+  }
+  std::optional<std::pair<std::string, std::set<std::string>>> best;
+  for (auto& [v, set] : candidates)
+    if (!best || set.size() < best->second.size()) best.emplace(v, std::move(set));
+  return best;
+}
+
+namespace {
+
+// Products of per-candidate disjunctions up to this size are multiplied out into the
+// method's alternatives; larger ones are kept as checks.
+constexpr size_t kMaxMultipliedOut = 8;
+
+}  // namespace
+
+// not (exists ?x. P(?x)), where ?x has finitely many candidates c (ArgumentValues): P(c) is
+// false for each. Every candidate's ways out are one disjunction, with ?x now a constant,
+// so a fluent that ?x keys becomes a state variable read with a known key.
+std::optional<std::vector<Clause>> ConditionCompiler::negate_per_candidate(const Conj& conj, SourceLoc loc,
+                                                                           const std::set<std::string>& bound,
+                                                                           const Binding& binding,
+                                                                           const Clause& context) {
+  if (values_ == nullptr) return std::nullopt;
+  auto best = fewest_candidates(conj, bound, binding);
+  if (!best) return std::nullopt;
+  auto& [variable, candidates] = *best;
+  if (candidates.erase(std::string(kNewObject)) != 0) {
+    if (!new_objects_) return std::nullopt;
+    for (const std::string& c : new_objects_()) candidates.insert(c);
+  }
+  if (candidates.size() > kMaxStaticSolutions) return std::nullopt;
+  std::vector<std::vector<Clause>> per_candidate;
+  size_t product = 1;
+  for (const std::string& c : candidates) {
+    if (ticker_ != nullptr) ticker_->poll();
+    Binding b = binding;
+    b[variable] = Arg{false, c};
+    std::vector<Clause> ways = negate_rest(conj, loc, bound, b, context);
+    if (ways.empty()) return std::vector<Clause>{};  // P(c) always holds: so does the condition
+    if (std::any_of(ways.begin(), ways.end(), [](const Clause& w) { return w.trivial(); })) continue;
+    product = std::min(product * ways.size(), kMaxAlternatives + 1);
+    per_candidate.push_back(std::move(ways));
+  }
+  if (product <= kMaxMultipliedOut) {
+    std::vector<Clause> result{Clause{}};
+    for (const auto& ways : per_candidate) result = conjoin(result, ways);
+    return result;
+  }
+  if (!checks_allowed_) return std::nullopt;
+  Clause all;
+  all.checks = std::move(per_candidate);
+  return std::vector<Clause>{std::move(all)};
 }
 
 namespace {
@@ -838,6 +911,8 @@ void rename_variables(Clause& c, const std::map<std::string, Arg>& names) {
   std::map<std::string, Arg> binding;
   for (const auto& [v, t] : c.binding) binding[name_of(v)] = arg_of(t);
   c.binding = std::move(binding);
+  for (auto& check : c.checks)
+    for (Clause& alternative : check) rename_variables(alternative, names);
 }
 
 }  // namespace

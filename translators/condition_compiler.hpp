@@ -22,6 +22,7 @@
 
 #include "lisp/value.hpp"
 #include "support/limits.hpp"
+#include "translators/argument_values.hpp"
 #include "translators/clause.hpp"
 #include "translators/domain_analysis.hpp"
 #include "translators/translation_report.hpp"
@@ -45,6 +46,15 @@ class ConditionCompiler {
                                        const Clause& context);
   // Ticked per unit of work that can add up (a join's rows); its hook enforces the limits.
   void set_ticker(Ticker* ticker) { ticker_ = ticker; }
+  // The candidates of negated variables (nullptr: a negation over a variable that no fluent
+  // key binds stays the stricter exclusion), and the new objects that kNewObject stands for.
+  void set_argument_values(const ArgumentValues* values, std::function<std::set<std::string>()> new_objects) {
+    values_ = values;
+    new_objects_ = std::move(new_objects);
+  }
+  // Whether clauses may keep disjunctions apart (Clause::checks): methods can check them
+  // with helper tasks, operators cannot.
+  void set_checks_allowed(bool allowed) { checks_allowed_ = allowed; }
   // Variables the schema passes to subtasks: they name objects, never record individuals.
   void set_task_variables(std::set<std::string> variables) { task_variables_ = std::move(variables); }
   // Solutions of a condition made only of static facts over variables not in `bound`
@@ -86,6 +96,13 @@ class ConditionCompiler {
                                   const Binding& binding, const Clause& context);
   std::optional<std::vector<Clause>> negate_nested(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
                                                    const Binding& binding, const Clause& context);
+  std::optional<std::vector<Clause>> negate_per_candidate(const Conj& conj, SourceLoc loc,
+                                                          const std::set<std::string>& bound, const Binding& binding,
+                                                          const Clause& context);
+  // The candidates of the conjunction's free variable that has the fewest, or nullopt.
+  std::optional<std::pair<std::string, std::set<std::string>>> fewest_candidates(const Conj& conj,
+                                                                                 const std::set<std::string>& bound,
+                                                                                 const Binding& binding) const;
   std::optional<std::vector<Clause>> negate_state_variables(const Conj& conj, SourceLoc loc,
                                                             const std::set<std::string>& bound, const Binding& binding,
                                                             const Clause& context, bool joins_only = false);
@@ -119,6 +136,9 @@ class ConditionCompiler {
   std::set<std::string> task_variables_;
   size_t fresh_counter_ = 0;
   Ticker* ticker_ = nullptr;
+  const ArgumentValues* values_ = nullptr;
+  std::function<std::set<std::string>()> new_objects_;
+  bool checks_allowed_ = false;
   // The variables bound before the precondition compile() works on (nullptr elsewhere).
   const std::set<std::string>* first_bound_ = nullptr;
 };

@@ -14,6 +14,9 @@ namespace sc::translators {
 
 // Name prefix of the negation-check helpers, followed by a number.
 inline constexpr std::string_view kCheckPrefix = "!!NOT";
+// Name prefix of the helper tasks that check one disjunction of a negation per candidate
+// (compound: their methods are the ways the negation holds), followed by a number.
+inline constexpr std::string_view kEveryPrefix = "!!EVERY";
 // The helper that takes a new object from the pool for a fresh name, and its fluent.
 inline constexpr std::string_view kNewObjectHelper = "!!NEW_OBJECT";
 inline constexpr std::string_view kUnusedObjectFluent = "UNUSED_OBJECT";

@@ -131,6 +131,7 @@ class Translator {
         report_(report),
         guard_(options.limits),
         analysis_(domain, problem, report),
+        argument_values_(domain, problem, analysis_),
         compiler_(analysis_, report),
         writer_(
             [this](const std::string& f, size_t p) {
@@ -141,6 +142,7 @@ class Translator {
     writer_.set_parallel(options_.parallel);
     ticker_.set_hook([this] { guard_.poll(); });
     compiler_.set_ticker(&ticker_);
+    compiler_.set_argument_values(&argument_values_, [this] { return new_object_pool(); });
     writer_.set_ticker(&ticker_);
   }
 
@@ -617,11 +619,13 @@ class Translator {
         report_.exact(Construct::FreshName, loc);
       }
       compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
+      compiler_.set_checks_allowed(true);
       std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
       compiler_.set_task_variables({});
       for (Value e : earlier) {
         clauses = conjoin(clauses, compiler_.compile_negation(e, loc, bound, Clause{}));
       }
+      compiler_.set_checks_allowed(false);
       if (k > 0) report_.exact(Construct::IfThenElse, loc);
       earlier.push_back(br.precondition);
       FlatTasks tasks = flatten(read_task_list(br.task_list, loc));
@@ -637,29 +641,9 @@ class Translator {
     d.before = !options_.parallel;
     d.comment = fmt::format("# {} branch {} at {}\n", lisp::print(m.head), lisp::print(br.name), describe(loc));
     d.head = head_pattern(m.head, clause);
-    // Helper operators run before the branch's subtasks: the negation check, then one
+    // Helper tasks run before the branch's subtasks: the negation checks, then one
     // !!NEW_OBJECT per fresh name.
-    if (!clause.exclusions.empty()) {
-      // The negations hold when the method starts: a helper operator checks them first.
-      SchemaDraft check;
-      check.is_operator = true;
-      check.loc = loc;
-      check.comment = fmt::format("# negated conditions of {} branch {}\n", lisp::print(m.head), lisp::print(br.name));
-      check.head = Pattern{fmt::format("{}{}", kCheckPrefix, ++checks_), {}, false, loc};
-      for (const Exclusion& e : clause.exclusions) {
-        for (const Arg& a : e.pattern.args)
-          if (a.variable && !e.free.count(a.text)) extend_head(check.head, a.text);
-        for (const auto& [var, value] : e.when) extend_head(check.head, var);
-      }
-      for (const Arg& a : check.head.args) {
-        auto it = clause.values.find(a.text);
-        if (it != clause.values.end()) check.clause.values[a.text] = it->second;
-      }
-      check.clause.exclusions = std::move(clause.exclusions);
-      clause.exclusions.clear();
-      d.subtasks.push_back(check.head);
-      method_drafts_.push_back(std::move(check));
-    }
+    add_checks(d, clause, loc, fmt::format("{} branch {}", lisp::print(m.head), lisp::print(br.name)));
     for (const std::string& v : new_objects) {
       const Arg object = clause.resolve(v);
       if (!object.variable) continue;  // the branch bound it to a known constant: no new object
@@ -685,6 +669,84 @@ class Translator {
     d.clause = std::move(clause);
     method_drafts_.push_back(std::move(d));
     report_.exact(Construct::TaskList, loc);
+  }
+
+  // The negations hold when the method starts. Its exclusions go to a helper operator; each
+  // disjunction the clause keeps apart (Clause::checks) to a helper task with one method
+  // per alternative. The helpers all take the same unit of time, as SHOP evaluates a
+  // precondition in one state.
+  void add_checks(SchemaDraft& d, Clause& clause, SourceLoc loc, const std::string& what) {
+    const size_t first = d.subtasks.size();
+    if (!clause.exclusions.empty()) {
+      SchemaDraft check;
+      check.is_operator = true;
+      check.loc = loc;
+      check.comment = fmt::format("# negated conditions of {}\n", what);
+      check.head = Pattern{fmt::format("{}{}", kCheckPrefix, ++checks_), {}, false, loc};
+      for (const Exclusion& e : clause.exclusions) {
+        for (const Arg& a : e.pattern.args)
+          if (a.variable && !e.free.count(a.text)) extend_head(check.head, a.text);
+        for (const auto& [var, value] : e.when) extend_head(check.head, var);
+      }
+      for (const Arg& a : check.head.args) {
+        auto it = clause.values.find(a.text);
+        if (it != clause.values.end()) check.clause.values[a.text] = it->second;
+      }
+      check.clause.exclusions = std::move(clause.exclusions);
+      clause.exclusions.clear();
+      d.subtasks.push_back(check.head);
+      method_drafts_.push_back(std::move(check));
+    }
+    if (!clause.checks.empty()) {
+      std::set<std::string> known = clause_variables(clause);
+      for (const Arg& a : d.head.args)
+        if (a.variable) known.insert(a.text);
+      for (std::vector<Clause>& alternatives : clause.checks) {
+        Pattern task{fmt::format("{}{}", kEveryPrefix, ++checks_), {}, false, loc};
+        for (const Clause& a : alternatives)
+          for (const std::string& v : clause_variables(a))
+            if (known.count(v)) extend_head(task, v);
+        d.subtasks.push_back(task);
+        for (Clause& a : alternatives) {
+          SchemaDraft way;
+          way.loc = loc;
+          way.comment = fmt::format("# one way the negated conditions of {} hold\n", what);
+          way.head = task;
+          add_checks(way, a, loc, what);
+          way.clause = std::move(a);
+          if (way.subtasks.empty()) way.lines.push_back("  (Constraint Duration[1,1](task))");
+          else
+            for (size_t i = 0; i < way.subtasks.size(); ++i)
+              way.lines.push_back(fmt::format("  (Constraint Equals(s{},task))", i + 1));
+          method_drafts_.push_back(std::move(way));
+        }
+      }
+      clause.checks.clear();
+    }
+    for (size_t i = first + 1; i < d.subtasks.size(); ++i)
+      d.lines.push_back(fmt::format("  (Constraint Equals(s{},s{}))", first + 1, i + 1));
+  }
+
+  // The variables a clause mentions (its patterns, restrictions, tests and exclusions).
+  static std::set<std::string> clause_variables(const Clause& c) {
+    std::set<std::string> out;
+    auto add = [&](const Arg& a) {
+      if (a.variable) out.insert(a.text);
+    };
+    for (const Pattern& p : c.pre)
+      for (const Arg& a : p.args) add(a);
+    for (const auto& [v, set] : c.values) out.insert(v);
+    for (const auto& [v, set] : c.not_values) out.insert(v);
+    for (const auto& [x, y] : c.different) add(x), add(y);
+    for (const Exclusion& e : c.exclusions) {
+      for (const Arg& a : e.pattern.args)
+        if (!e.free.count(a.text)) add(a);
+      for (const auto& [v, value] : e.when) out.insert(v);
+    }
+    for (const auto& check : c.checks)
+      for (const Clause& a : check)
+        for (const std::string& v : clause_variables(a)) out.insert(v);
+    return out;
   }
 
   // ------------------------------------------------------------------ constants
@@ -756,6 +818,7 @@ class Translator {
   LimitGuard guard_;  // before the analysis: the clock starts with the translation
   Ticker ticker_;
   DomainAnalysis analysis_;
+  ArgumentValues argument_values_;
   ConditionCompiler compiler_;
   ChimpWriter writer_;
   std::map<std::string, size_t> arity_;

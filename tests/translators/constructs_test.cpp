@@ -474,6 +474,9 @@ TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStil
 // record that an operator creates under a fresh name. The record's atoms were taken for
 // static facts with no solution, so the negation was silently true: the else-branch ran
 // unconditionally, CHIMP's plan lifted nothing, and the translation called itself exact.
+// The done branch's negation, "no mug on the area that is not lifted", reads a created
+// record (On) and a nested negation (Lifted). Its variable ?m has finitely many candidates:
+// the problem's mugs, since no task list reaches !create.
 const char* kLiftAll = R"(
 (defdomain lifting (
   (:- (object_at ?o ?a) ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a)))
@@ -483,25 +486,62 @@ const char* kLiftAll = R"(
   (:method (lift_all ?l ?a)
     one ((object_at ?m ?a) (Instance Mug ?m) (not (Lifted ?m))) ((!lift ?m ?l) (lift_all ?l ?a))
     done () ())))
-(defproblem two lifting
-  ((Instance Mug m1) (Instance Mug m2) (Instance On on1) (hasPhysicalEntity on1 m1) (hasArea on1 a)
-   (Instance On on2) (hasPhysicalEntity on2 m2) (hasArea on2 a) (Lifted lx))
+)";
+const char* kThreeMugs = R"(
+(defproblem three lifting
+  ((Instance Mug m1) (Instance Mug m2) (Instance Mug m3) (Instance On on1) (hasPhysicalEntity on1 m1) (hasArea on1 a)
+   (Instance On on2) (hasPhysicalEntity on2 m2) (hasArea on2 a) (Instance On on3) (hasPhysicalEntity on3 m3)
+   (hasArea on3 b) (Lifted lx))
   ((lift_all lx a)))
 )";
 
-TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
+// Exact: "for each candidate mug, it is not on the area, or not a mug, or lifted". Three
+// candidates with three ways each are 27 alternatives multiplied out; the translation keeps
+// them apart, one helper task per mug whose methods are its ways.
+TEST(TranslateConstructs, NegationOverAVariableWithFewCandidatesIsCheckedPerCandidate) {
   sc::testing::Translated t;
-  sc::testing::translate_text(t, "lifting", kLiftAll);
+  sc::testing::translate_text(t, "lifting", std::string(kLiftAll) + kThreeMugs);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(Sub s3 !!EVERY"), std::string::npos) << t.result.domain_text;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_EQ(shop->size(), 2u) << "m3 is on another area";
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs on the area are lifted before the recursion ends";
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+
+  // Without a placeholder SHOP2 commits to branch one and fails: no plan. So must CHIMP.
+  std::string unliftable = kThreeMugs;
+  unliftable.replace(unliftable.find(" (Lifted lx)"), 12, "");
+  sc::testing::Translated none;
+  sc::testing::translate_text(none, "lifting", kLiftAll + unliftable);
+  EXPECT_FALSE(sc::testing::shop_first_plan(none).has_value());
+  EXPECT_FALSE(sc::testing::chimp_plan(none).has_value()) << none.result.domain_text;
+}
+
+// When an operator that a task list reaches can make a mug of an object a precondition
+// picks, ?m has no finite candidates: the negation stays the stricter exclusion, reported
+// at its source, never silently true.
+TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
+  std::string domain = kLiftAll;
+  domain.replace(domain.find("  (:method (lift_all"), 0,
+                 "  (:operator (!adopt ?x) ((thing ?x)) () ((Instance Mug ?x)))\n"
+                 "  (:method (adopt_one) ((thing ?x)) ((!adopt ?x)))\n");
+  std::string two = kThreeMugs;
+  two.replace(two.find("(hasArea on3 b)"), 15, "(hasArea on3 a)");
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "lifting", domain + two);
   EXPECT_FALSE(t.result.report.exact()) << t.result.summary;
   bool reported = false;
-  for (const std::string& w : t.result.warnings) reported |= w.find(":9:5:") != std::string::npos;
+  for (const std::string& w : t.result.warnings) reported |= w.find(":11:5:") != std::string::npos;
   EXPECT_TRUE(reported) << "the else-branch's negation is reported at its source\n" << t.result.summary;
   auto shop = sc::testing::shop_first_plan(t);
   ASSERT_TRUE(shop.has_value());
-  ASSERT_EQ(shop->size(), 2u);
+  ASSERT_EQ(shop->size(), 3u);
   auto chimp = sc::testing::chimp_plan(t);
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs are lifted before the recursion ends";
+  EXPECT_EQ(chimp->actions.size(), 3u) << "all three mugs are lifted before the recursion ends";
   EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
 }
 

@@ -1,0 +1,136 @@
+#include "translators/argument_values.hpp"
+
+#include <fmt/format.h>
+
+#include "translators/shop_forms.hpp"
+#include "translators/shop_terms.hpp"
+
+namespace sc::translators {
+
+using lisp::ListRange;
+using lisp::Value;
+
+namespace {
+
+std::string task_key(Value atom) { return fmt::format("{}/{}", term_text(lisp::car(atom)), lisp::length(atom) - 1); }
+
+// The task atoms of a task list, in any order.
+std::vector<Value> task_atoms(Value task_list, SourceLoc loc) { return flatten(read_task_list(task_list, loc)).tasks; }
+
+// True when the ground `atom` can match the query: same predicate and arity, equal constants.
+bool may_match(Value atom, const std::string& predicate, const std::vector<Arg>& args) {
+  if (!atom.is_cons() || predicate_text(atom) != predicate || lisp::length(atom) - 1 != args.size()) return false;
+  size_t i = 0;
+  for (Value x : ListRange(lisp::cdr(atom))) {
+    const Arg& q = args[i++];
+    if (!q.variable && !is_variable(x) && term_text(x) != q.text) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+ArgumentValues::ArgumentValues(const shop::Domain& domain, const shop::Problem& problem,
+                               const DomainAnalysis& analysis)
+    : domain_(domain), problem_(problem), analysis_(analysis) {
+  propagate(domain, problem);
+}
+
+bool ArgumentValues::pass(Value tasks, const std::map<std::string, Values>& variables) {
+  bool changed = false;
+  for (Value atom : task_atoms(tasks, lisp::loc_of(tasks))) {
+    const std::string key = task_key(atom);
+    size_t position = 0;
+    for (Value x : ListRange(lisp::cdr(atom))) {
+      Values& into = tasks_[{key, position++}];
+      if (into.open) continue;
+      if (!is_variable(x)) {
+        changed |= into.constants.insert(term_text(x)).second;
+        continue;
+      }
+      auto from = variables.find(term_text(x));
+      if (from == variables.end() || from->second.open) {
+        into.open = changed = true;
+        continue;
+      }
+      for (const std::string& c : from->second.constants) changed |= into.constants.insert(c).second;
+    }
+  }
+  return changed;
+}
+
+void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& problem) {
+  pass(problem.tasks, {});
+  // Sets only grow and are bounded by the constants in the files, so this ends.
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const shop::Method& m : domain.methods) {
+      const std::string key = task_key(m.head);
+      std::map<std::string, Values> variables;
+      size_t position = 0;
+      for (Value a : ListRange(lisp::cdr(m.head))) {
+        const Values* v = task_values(key, position++);
+        if (is_variable(a)) variables[term_text(a)] = v != nullptr ? *v : Values{};
+      }
+      for (const shop::Branch& br : m.branches) {
+        std::map<std::string, Values> local = variables;
+        for (const std::string& name : analysis_.name_variables(br.precondition))
+          local[term_text(lisp::sym(name))] = Values{{std::string(kNewObject)}, false};
+        changed |= pass(br.task_list, local);
+      }
+    }
+  }
+}
+
+const ArgumentValues::Values* ArgumentValues::task_values(const std::string& task, size_t position) const {
+  auto it = tasks_.find({task, position});
+  return it == tasks_.end() ? nullptr : &it->second;
+}
+
+std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::string& predicate,
+                                                                 const std::vector<Arg>& args,
+                                                                 size_t position) const {
+  std::set<std::string> out;
+  for (Value atom : problem_.state)
+    if (may_match(atom, predicate, args)) out.insert(term_text(lisp::to_vector(lisp::cdr(atom))[position - 1]));
+  for (const shop::Operator& op : domain_.operators) {
+    if (op.pddl_action || (!op.add_list.is_nil() && !op.add_list.is_cons())) return std::nullopt;
+    std::map<std::string, size_t> parameters;
+    size_t i = 0;
+    for (Value a : ListRange(lisp::cdr(op.head))) {
+      if (is_variable(a)) parameters.emplace(term_text(a), i);
+      ++i;
+    }
+    // What an effect argument can be: a constant, what the operator's task receives there
+    // (nullptr: no task list reaches the operator), or open.
+    auto written = [&](Value x) -> std::optional<Values> {
+      if (!is_variable(x)) return Values{{term_text(x)}, false};
+      auto p = parameters.find(term_text(x));
+      if (p == parameters.end()) return Values{{}, true};
+      const Values* v = task_values(task_key(op.head), p->second);
+      if (v == nullptr) return std::nullopt;
+      return *v;
+    };
+    for (Value atom : effect_atoms(op.add_list)) {
+      if (!atom.is_cons() || predicate_text(atom) != predicate || lisp::length(atom) - 1 != args.size()) continue;
+      std::vector<Values> at;
+      bool matches = true;
+      for (Value x : ListRange(lisp::cdr(atom))) {
+        auto v = written(x);
+        if (!v) {
+          matches = false;  // the operator is never applied
+          break;
+        }
+        const Arg& q = args[at.size()];
+        if (!q.variable && !v->open && !v->constants.count(q.text)) matches = false;
+        at.push_back(std::move(*v));
+      }
+      if (!matches) continue;
+      if (at[position - 1].open) return std::nullopt;
+      out.insert(at[position - 1].constants.begin(), at[position - 1].constants.end());
+    }
+  }
+  return out;
+}
+
+}  // namespace sc::translators

@@ -1,0 +1,57 @@
+#pragma once
+// Which constants can stand at an argument of a fact in any state SHOP2 reaches from the
+// problem: a finite over-approximation, or "open" (nullopt) when nothing bounds it.
+//
+// A task argument takes the constants the problem's tasks and the method task lists pass
+// there: a constant passes itself, a method's head variable passes what the method's task
+// receives at that position, and a fresh name (new_constant) passes a new object of the
+// translation's pool (`kNewObject` stands for all of them). Any other variable is bound by
+// a precondition and makes the argument open. A fact argument takes what the initial
+// facts hold there and what add effects write there: a constant, or what the operator's
+// task receives at that argument.
+//
+// The translator uses it to rewrite a negation "no ?x with P(?x)" as "P(c) is false for
+// every candidate c" when no fluent of the condition is keyed by a known term.
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "shop/model/domain.hpp"
+#include "translators/clause.hpp"
+#include "translators/domain_analysis.hpp"
+
+namespace sc::translators {
+
+// Stands for the translation's new objects in a set of candidate constants.
+inline constexpr std::string_view kNewObject = "?NEW-OBJECT";
+
+class ArgumentValues {
+ public:
+  ArgumentValues(const shop::Domain& domain, const shop::Problem& problem, const DomainAnalysis& analysis);
+
+  // Constants at 1-based `position` of the facts that can match `predicate(args)` (a variable
+  // argument matches anything); nullopt when open.
+  [[nodiscard]] std::optional<std::set<std::string>> fact_values(const std::string& predicate,
+                                                                 const std::vector<Arg>& args, size_t position) const;
+
+ private:
+  struct Values {
+    std::set<std::string> constants;
+    bool open = false;
+  };
+  using TaskSlot = std::pair<std::string, size_t>;  // "NAME/arity", 0-based position
+
+  void propagate(const shop::Domain& domain, const shop::Problem& problem);
+  // Adds what the task atoms of `tasks` pass, given the variables' values; true on change.
+  bool pass(lisp::Value tasks, const std::map<std::string, Values>& variables);
+  [[nodiscard]] const Values* task_values(const std::string& task, size_t position) const;
+
+  const shop::Domain& domain_;
+  const shop::Problem& problem_;
+  const DomainAnalysis& analysis_;
+  std::map<TaskSlot, Values> tasks_;
+};
+
+}  // namespace sc::translators
