@@ -43,9 +43,10 @@ std::vector<network::FluentId> first_peak(std::vector<Activity> activities, int6
 
 std::optional<search::Resolvers> ResourceScheduler::conflict(network::Network& net) {
   std::map<network::FluentId, int64_t> usage_of;  // ordered: deterministic activity order
-  for (const network::Usage& usage : net.usages()) {
+  for (uint32_t index : net.usages_of(resource_)) {
     net.tick();
-    if (usage.resource != resource_ || !net.usage_applies(usage)) continue;
+    const network::Usage& usage = net.usages()[index];
+    if (!net.usage_applies(usage)) continue;
     usage_of[usage.fluent] += usage.amount;
   }
   if (usage_of.size() < 2 && std::none_of(usage_of.begin(), usage_of.end(),

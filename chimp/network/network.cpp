@@ -170,7 +170,22 @@ void Network::set_planned(FluentId task, PlannedBy how, int32_t schema) {
   f.schema = schema;
 }
 
-void Network::add_usage(Usage usage) { usages_.push_back(std::move(usage)); }
+void Network::add_usage(Usage usage) {
+  // A usage whose filter asks for a value its argument can no longer take never applies in
+  // this branch (domains only shrink until a rollback, which removes the usage too); every
+  // reader skips it anyway, so it is not stored.
+  const Fluent& f = fluent(usage.fluent);
+  for (const ParamFilter& p : usage.params)
+    if (p.position == 0 || p.position > f.args.size() || !symbolic_.contains(f.args[p.position - 1], p.value)) return;
+  if (usage.resource >= usages_by_resource_.size()) usages_by_resource_.resize(usage.resource + 1);
+  usages_by_resource_[usage.resource].push_back(static_cast<uint32_t>(usages_.size()));
+  usages_.push_back(std::move(usage));
+}
+
+std::span<const uint32_t> Network::usages_of(ResourceId resource) const {
+  if (resource >= usages_by_resource_.size()) return {};
+  return usages_by_resource_[resource];
+}
 
 bool Network::usage_applies(const Usage& usage) const {
   const Fluent& f = fluent(usage.fluent);
@@ -208,7 +223,11 @@ void Network::rollback(const Checkpoint& mark) {
   }
   fluents_.resize(mark.fluents);
   links_.resize(mark.links);
-  usages_.resize(mark.usages);
+  // Usages are added in order, so each removed one is the last of its resource's list.
+  while (usages_.size() > mark.usages) {
+    usages_by_resource_[usages_.back().resource].pop_back();
+    usages_.pop_back();
+  }
   posted_.resize(mark.posted);
   stn_.rollback(mark.temporal);
   symbolic_.rollback(mark.symbolic);

@@ -152,6 +152,10 @@ class Network {
   void add_usage(Usage usage);
   [[nodiscard]] std::span<const CausalLink> links() const { return links_; }
   [[nodiscard]] std::span<const Usage> usages() const { return usages_; }
+  // Indices into usages() of the usages of one resource, in the order they were added: a
+  // resource's scheduler reads only its own (a translated domain has thousands of
+  // resources, one per excluded constant).
+  [[nodiscard]] std::span<const uint32_t> usages_of(ResourceId resource) const;
   // True if every Param filter of `usage` holds (the filtered arguments are ground and equal).
   [[nodiscard]] bool usage_applies(const Usage& usage) const;
 
@@ -211,6 +215,7 @@ class Network {
   std::vector<Fluent> fluents_;
   std::vector<CausalLink> links_;
   std::vector<Usage> usages_;
+  std::vector<std::vector<uint32_t>> usages_by_resource_;
   std::vector<TrailEntry> trail_;
   std::vector<PostedRelation> posted_;
   std::vector<VarId> constants_;    // per SymbolId, or kNoVar

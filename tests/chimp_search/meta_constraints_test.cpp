@@ -180,12 +180,29 @@ TEST(ResourceScheduler, ParamFilteredUsageAppliesOnlyToMatchingArguments) {
   Network& net = f.net;
   FluentId x = net.add_fluent(FluentKind::Primitive, f.grasp, {net.constant(f.mug), net.constant(f.left)});
   FluentId y = net.add_fluent(FluentKind::Primitive, f.grasp, {net.constant(f.mug), net.constant(f.nothing)});
+  const VarId hand = net.new_variable();
+  FluentId z = net.add_fluent(FluentKind::Primitive, f.grasp, {net.constant(f.mug), hand});
+  const auto without_usages = net.checkpoint();
   net.add_usage({x, 0, 1, {ParamFilter{2, f.left, {}}}});
   net.add_usage({y, 0, 1, {ParamFilter{2, f.left, {}}}});
+  net.add_usage({z, 0, 1, {ParamFilter{2, f.left, {}}}});
+  // y's argument can never be `left`, so its usage is not kept; z's can, once bound.
+  ASSERT_EQ(net.usages().size(), 2u);
+  ASSERT_EQ(net.usages_of(0).size(), 2u);
   EXPECT_TRUE(net.usage_applies(net.usages()[0]));
   EXPECT_FALSE(net.usage_applies(net.usages()[1]));
   meta::ResourceScheduler scheduler("leftArm", 0, 1);
   EXPECT_FALSE(scheduler.conflict(net).has_value());
+  const auto mark = net.checkpoint();
+  const SymbolId left[] = {f.left};
+  ASSERT_TRUE(net.restrict_to(hand, left));
+  EXPECT_TRUE(net.usage_applies(net.usages()[1]));
+  EXPECT_TRUE(scheduler.conflict(net).has_value()) << "two grasps with the left arm at once";
+  net.rollback(mark);
+  EXPECT_FALSE(scheduler.conflict(net).has_value());
+  // A rollback past the usages takes them out of the resource's list too.
+  net.rollback(without_usages);
+  EXPECT_TRUE(net.usages_of(0).empty());
 }
 
 TEST(StateVariableScheduler, TwoValuesAtOnceConflict) {
