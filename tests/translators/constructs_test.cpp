@@ -476,6 +476,19 @@ TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStil
 // record that an operator creates under a fresh name. The record's atoms were taken for
 // static facts with no solution, so the negation was silently true: the else-branch ran
 // unconditionally, CHIMP's plan lifted nothing, and the translation called itself exact.
+// The translation is exact, SHOP2's first plan has `steps` steps, and CHIMP's plan has as
+// many and is a decomposition of the problem's tasks.
+void expect_exact_with_decomposition(const sc::testing::Translated& t, size_t steps) {
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_EQ(shop->size(), steps);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(chimp->actions.size(), steps);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
 // The done branch's negation, "no mug on the area that is not lifted", reads a created
 // record (On) and a nested negation (Lifted). Its variable ?m has finitely many candidates:
 // the problem's mugs, since no task list reaches !create.
@@ -503,15 +516,8 @@ const char* kThreeMugs = R"(
 TEST(TranslateConstructs, NegationOverAVariableWithFewCandidatesIsCheckedPerCandidate) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lifting", std::string(kLiftAll) + kThreeMugs);
-  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
   EXPECT_NE(t.result.domain_text.find("(Sub s3 !!EVERY"), std::string::npos) << t.result.domain_text;
-  auto shop = sc::testing::shop_first_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_EQ(shop->size(), 2u) << "m3 is on another area";
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs on the area are lifted before the recursion ends";
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  expect_exact_with_decomposition(t, 2);  // m3 is on another area
 
   // Without a placeholder SHOP2 commits to branch one and fails: no plan. So must CHIMP.
   std::string unliftable = kThreeMugs;
@@ -573,14 +579,7 @@ const char* kClearing = R"(
 TEST(TranslateConstructs, RecordsNamedByFreshNamesAreNoCandidatesOfANegatedObject) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "clearing", kClearing);
-  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
-  auto shop = sc::testing::shop_first_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_EQ(shop->size(), 3u) << "the table stays";
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(chimp->actions.size(), 3u) << "the mug and the plate are taken before the recursion ends";
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  expect_exact_with_decomposition(t, 3);  // the pose, the mug and the plate: the table stays
 
   // The candidates themselves: the initial objects only. The class position takes the
   // problem's classes and what (prepare) passes to !pose.
