@@ -33,6 +33,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.forward_check = !args.no_forward_check;
   options.refutation_memo = !args.no_refutation_memo;
   options.backjump = args.backjump;
+  options.restart_unit = args.restarts;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -56,6 +57,7 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.no_forward_check) add("--no-forward-check");
   if (args.no_refutation_memo) add("--no-refutation-memo");
   if (args.backjump) add("--backjump");
+  if (args.restarts != 0) add(fmt::format("--restarts {}", args.restarts));
   return out.empty() ? "defaults" : out;
 }
 

@@ -60,6 +60,7 @@ void print_stats(std::FILE* out, const chimp::search::Planner& planner, const ch
   fmt::print(out, "#Skipped values (rejected above): {}\n", s.refuted_skipped);
   fmt::print(out, "#Backjumps: {} ({} values not tried), complete reruns: {}\n", s.backjumps, s.values_jumped,
              s.complete_reruns);
+  fmt::print(out, "#Restarts: {}\n", s.restarts);
   fmt::print(out, "Temporal propagation: {} edge propagations, {} bound updates, {} refused, {} rollbacks\n",
              stn.propagations, stn.bound_updates, stn.failures, stn.rollbacks);
   fmt::print(out, "Symbolic propagation: {} revisions, {} word updates, {} refused\n", sym.revisions, sym.word_updates,

@@ -23,6 +23,10 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
   command.add_flag("--backjump", args.backjump,
                    "CHIMP: jump back along conflict sets instead of backtracking chronologically (may change the "
                    "first plan; off by default: slower on the translated restaurant domain)");
+  command.add_option("--restarts", args.restarts,
+                     "CHIMP: restart the search from the root after N failed nodes, then after N times the Luby "
+                     "sequence, breaking ties among equally ranked values differently each run (0 = never, the "
+                     "default; may change the first plan)");
 }
 
 }  // namespace sc::cli

@@ -14,6 +14,8 @@ class GuessOrderingMetaConstraint : public search::MetaConstraint {
  public:
   [[nodiscard]] std::string_view name() const override { return "GuessOrdering"; }
   std::optional<search::Resolvers> conflict(network::Network& net) override;
+  // A new run from the root guesses on every set again.
+  void restart(uint64_t /*tie_seed*/) override { seen_.clear(); }
 
  private:
   std::set<std::vector<network::FluentId>> seen_;

@@ -307,6 +307,19 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
   }
 }
 
+// A pseudo-random rank of a value under a restart's seed, from its key (every HTN value has
+// one), so the order of equally ranked values depends only on the seed and the values.
+uint64_t seeded_rank(uint64_t seed, const search::Resolver& resolver) {
+  uint64_t h = seed * 0x9E3779B97F4A7C15ULL;
+  for (int32_t part : resolver.key().value_or(std::vector<int32_t>{})) {
+    h ^= static_cast<uint32_t>(part) + 0x9E3779B97F4A7C15ULL + (h << 6) + (h >> 2);
+  }
+  h ^= h >> 33;  // final mix (splitmix64's), so nearby keys spread over the range
+  h *= 0xFF51AFD7ED558CCDULL;
+  h ^= h >> 33;
+  return h;
+}
+
 }  // namespace
 
 std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
@@ -368,7 +381,9 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
     if (some_task_is_hopeless(net)) return search::Resolvers{};
   }
   std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
-    return options_.ordering.prefers(a.keys, b.keys);
+    int order = options_.ordering.compare(a.keys, b.keys);
+    if (order != 0 || tie_seed_ == 0) return order < 0;
+    return seeded_rank(tie_seed_, *a.resolver) < seeded_rank(tie_seed_, *b.resolver);
   });
   // A ready task that can gain no meta-value is planned by one of today's values in every
   // plan below this node, so branching on its values alone leaves no plan out (see the

@@ -72,6 +72,12 @@ class HtnMetaConstraint : public search::MetaConstraint {
   HtnMetaConstraint(const CompiledDomain& domain, HtnOptions options) : domain_(domain), options_(std::move(options)) {}
   [[nodiscard]] std::string_view name() const override { return "HTN"; }
   std::optional<search::Resolvers> conflict(network::Network& net) override;
+  // Restarts: values the ordering ranks equal are then ordered by a hash of the seed and the
+  // value's key instead of generation order (search.hpp).
+  void restart(uint64_t tie_seed) override {
+    tie_seed_ = tie_seed;
+    last_stuck_.clear();
+  }
 
   // The tasks of the meta-variable (unplanned, all ordering predecessors planned).
   static std::vector<network::FluentId> ready_tasks(const network::Network& net);
@@ -90,6 +96,7 @@ class HtnMetaConstraint : public search::MetaConstraint {
   const CompiledDomain& domain_;
   HtnOptions options_;
   std::vector<network::FluentId> last_stuck_;  // ready tasks without meta-values last time
+  uint64_t tie_seed_ = 0;                       // 0: ties keep generation order
   std::optional<TaskSupply> supply_;             // built at the first conflict (needs the horizon)
 };
 

@@ -49,6 +49,11 @@ class MetaConstraint {
   // The first conflict's resolvers, best first; nullopt when this meta-constraint has no
   // conflict. An empty vector is a conflict that cannot be resolved (a dead end).
   virtual std::optional<Resolvers> conflict(network::Network& net) = 0;
+  // The search starts again from the root (search.hpp's restarts; the network is rolled back
+  // to where the search began). State kept across backtracking is to be forgotten, and a
+  // nonzero `tie_seed` asks for a different, seed-determined order among values the
+  // heuristic ranks equal (0: the configured order, as in the first run).
+  virtual void restart(uint64_t /*tie_seed*/) {}
 };
 
 }  // namespace sc::chimp::search

@@ -53,6 +53,9 @@ struct PlannerOptions {
   // and the translated restaurant problem move-object-on-tray (--parallel) went from 10.7 s
   // to beyond 30 s.
   bool backjump = false;
+  // Restarts (search.hpp): the first run's budget of failed nodes, 0 = no restarts. Off by
+  // default: a problem the first run does not solve gets a plan found under another tie-break.
+  uint64_t restart_unit = 0;
 };
 
 class Planner {

@@ -7,11 +7,32 @@
 
 namespace sc::chimp::search {
 
+namespace {
+
+// Thrown through the search when a run exceeds its budget; caught by solve().
+struct RestartDue {};
+
+// The Luby sequence 1 1 2 1 1 2 4 1 1 2 1 1 2 4 8 ... (i from 1).
+uint64_t luby(uint64_t i) {
+  for (;;) {
+    uint64_t k = 1;
+    while ((uint64_t{1} << k) - 1 < i) ++k;
+    if (i == (uint64_t{1} << k) - 1) return uint64_t{1} << (k - 1);
+    i -= (uint64_t{1} << (k - 1)) - 1;
+  }
+}
+
+}  // namespace
+
 MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-                       bool remember_refutations, bool backjump)
+                       bool remember_refutations, bool backjump, uint64_t restart_unit)
     : constraints_(std::move(constraints)), guard_(limits), remember_refutations_(remember_refutations),
-      backjump_(backjump) {
+      backjump_(backjump), restart_unit_(restart_unit) {
   stats_.conflicts_per_constraint.assign(constraints_.size(), 0);
+}
+
+void MetaSearch::count_failure() {
+  if (run_budget_ != 0 && ++run_failures_ > run_budget_) throw RestartDue{};
 }
 
 bool MetaSearch::solve(network::Network& net) {
@@ -29,14 +50,39 @@ bool MetaSearch::solve(network::Network& net) {
       backjump = was;
     }
   } restore{net, backjump_, backjump_};
+  if (restart_unit_ == 0) return solve_once(net);
+  const network::Checkpoint start = net.checkpoint();
+  for (uint64_t run = 0;; ++run) {
+    run_budget_ = restart_unit_ * luby(run + 1);
+    run_failures_ = 0;
+    try {
+      bool found = solve_once(net);
+      run_budget_ = 0;
+      return found;  // a plan, or "no plan" from a run that stayed within its budget
+    } catch (const RestartDue&) {
+      // Every node below the root is abandoned: back to where this search began.
+      net.rollback(start);
+      net.set_explain(false);
+      depth_ = 0;
+      backjump_ = restore.was;
+      ++stats_.restarts;
+      for (auto& constraint : constraints_) constraint->restart(run + 1);
+    }
+  }
+}
+
+bool MetaSearch::solve_once(network::Network& net) {
   const uint64_t jumps = stats_.backjumps;
   Levels conflict;
   if (backtrack(net, conflict)) return true;
   if (stats_.backjumps == jumps) return false;  // nothing left out: "no plan" is proven
   // Every node rolled back: the network is where it started. The rerun leaves nothing out.
   ++stats_.complete_reruns;
+  const bool jumping = backjump_;
   backjump_ = false;
-  return backtrack(net, conflict);
+  bool found = backtrack(net, conflict);
+  backjump_ = jumping;
+  return found;
 }
 
 void MetaSearch::merge(Levels& into, const Levels& more) {
@@ -206,6 +252,7 @@ bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
           }
           net.rollback(mark);
           conflict = std::move(why);
+          count_failure();
           return false;
         }
       } else {
@@ -218,6 +265,7 @@ bool MetaSearch::backtrack(network::Network& net, Levels& conflict) {
       guard_.poll();  // a failed subtree may unwind many levels before the next poll
     }
     for (const Resolver* r : rejected) merge(conflict, without_own(explain_rejection(net, *r)));
+    count_failure();
     return false;
   }
   return true;  // no meta-constraint reports a conflict: the network is a plan

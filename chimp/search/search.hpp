@@ -46,6 +46,18 @@
 // that jumped at least once finds no plan, it is run again without jumping (its first plan,
 // or its "no plan", is the answer). A plan is always a plan (jumps only leave subtrees out),
 // and "no plan" is only ever said by a search that left nothing out.
+//
+// Restarts (opt-in, `restart_unit` > 0). Without guess-ordering the time a search takes is
+// heavy-tailed: on race-g3-s2 the configured order spends more than 10 s in one subtree, while
+// the same search with equally ranked values taken in another order plans in 150 meta-values.
+// So a run is given a budget of failed nodes (nodes whose values all fail), restart_unit times
+// the Luby sequence 1 1 2 1 1 2 4 1 1 2 ...; a run that exceeds it is abandoned, the network
+// is rolled back to where the search began, and the next run starts from the root with the
+// meta-constraints told to break ties by a seed (MetaConstraint::restart; run 0 keeps the
+// configured order, so a problem the first run solves gets the plan it gets without restarts).
+// The budgets grow without bound, so some run eventually has room for the whole tree:
+// the search stays complete, and "no plan" is said only by a run that ended within its budget.
+// What a run learned is not kept (the refutation memo is per path).
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -69,6 +81,7 @@ struct SearchStats {
   uint64_t backjumps = 0;         // nodes left with values untried: the child's conflict set skipped them
   uint64_t values_jumped = 0;     // values those nodes did not try
   uint64_t complete_reruns = 0;   // searches that jumped, found nothing and were run again without jumping
+  uint64_t restarts = 0;          // runs abandoned over their budget of failed nodes
   std::vector<uint64_t> conflicts_per_constraint;  // parallel to the meta-constraint list
 };
 
@@ -76,8 +89,9 @@ class MetaSearch {
  public:
   // `remember_refutations`: the refutation memo above (off only to measure what it saves).
   // `backjump`: conflict-directed backjumping above (off to compare).
+  // `restart_unit`: restarts above, the first run's budget of failed nodes (0: no restarts).
   MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-             bool remember_refutations = true, bool backjump = false);
+             bool remember_refutations = true, bool backjump = false, uint64_t restart_unit = 0);
   // Searches from the network's current state. On success the network holds the solution
   // (no rollback), so it can be extended and solved again (online task insertion).
   // Throws LimitReached when a limit is hit.
@@ -91,8 +105,12 @@ class MetaSearch {
  private:
   // Decision levels, ascending, without 0 (the problem).
   using Levels = std::vector<uint32_t>;
+  // One run from the network's state: backtracking, and with backjumps the complete rerun.
+  bool solve_once(network::Network& net);
   // On failure `conflict` gets the node's conflict set (when backjumping).
   bool backtrack(network::Network& net, Levels& conflict);
+  // Counts a failed node against the run's budget; throws when a restart is due.
+  void count_failure();
   // True if the resolver was rejected at a node on the current path; `key` gets its key.
   bool refuted_above(const Resolver& resolver, std::optional<std::vector<int32_t>>& key) const;
   // Remembers the rejected resolver and those of its parts the network rejects too, adding
@@ -114,6 +132,9 @@ class MetaSearch {
   SearchStats stats_;
   bool remember_refutations_;
   bool backjump_;
+  uint64_t restart_unit_;
+  uint64_t run_budget_ = 0;    // failed nodes the current run may have (0: unlimited)
+  uint64_t run_failures_ = 0;
   // Keys of the resolvers rejected at the nodes on the current path, with how many of those
   // nodes rejected each.
   std::map<std::vector<int32_t>, uint32_t> refuted_;

@@ -28,6 +28,7 @@ struct ChimpOptions {
   bool no_forward_check = false;  // search without the HTN forward check (same plan)
   bool no_refutation_memo = false;  // retry meta-values rejected at an ancestor (same plan)
   bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
+  uint64_t restarts = 0;          // restart unit: failed nodes of the first run (0 = no restarts)
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)
   std::string heuristic;          // value ordering, e.g. "unify,deepest,weight,newest"; empty = default
   std::string meta_order;         // meta-constraint order, comma-separated; empty = default

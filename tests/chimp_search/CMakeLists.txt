@@ -8,6 +8,7 @@ shopchimp_test(chimp_search_test
   meta_constraints_test.cpp
   oracle_test.cpp
   refutation_memo_test.cpp
+  restart_test.cpp
   search_units_test.cpp
   stn_explanation_test.cpp
   state_timelines_test.cpp

@@ -1,0 +1,114 @@
+// Restarts (chimp/search/search.hpp): a run is abandoned after restart_unit x Luby(i) failed
+// nodes and the search starts again from the root with another tie-break.
+//
+// Hand-made domain: one top-level task choose() with one method reading fact(?k) and then
+// using a token of ?k; facts k0, k1, k2 (three values of equal rank), tokens only as the
+// problem gives them. Without any token the whole tree is the root and its three children,
+// each a dead end (!use(k) can never get a token): 4 failed nodes. With restart unit 1 the
+// budgets are Luby's 1 1 2 1 1 2 4: the seventh run (budget 4) is the first with room for
+// all 4, so there are 6 restarts, and a run with budget b stops at its (b+1)-th failure,
+// after b+1 meta-values: (2+2+3+2+2+3) + 3 = 17 meta-values in all.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "chimp/search/run_problem.hpp"
+#include "tests/chimp_search/test_paths.hpp"
+
+namespace sc::chimp {
+namespace {
+
+const std::string kChoose = std::string{R"((HybridHTNDomain Choose)
+(MaxArgs 2)
+(PredicateSymbols fact token !use !make choose)
+)"} + test::kUseAndMakeOperators + R"((:method
+ (Head choose())
+ (Pre p0 fact(?k))
+ (Sub s1 !use(?k)))
+)";
+
+std::string choose_problem(const std::string& tokens) {
+  return fmt::format(
+      "(Problem\n(ArgumentSymbols k0 k1 k2)\n(Fluent f0 fact(k0))\n(Fluent f1 fact(k1))\n(Fluent f2 fact(k2))\n{}"
+      "(Task g1 choose())\n)\n",
+      tokens);
+}
+
+search::RunResult run_choose(const std::string& tokens, uint64_t restart_unit) {
+  std::string ddl = test::write_temp("choose.ddl", kChoose);
+  std::string pdl = test::write_temp(fmt::format("choose{}.pdl", tokens.size()), choose_problem(tokens));
+  search::PlannerOptions options;
+  options.restart_unit = restart_unit;
+  options.limits.time_seconds = 20;
+  return search::run_problem(ddl, pdl, std::move(options), true);
+}
+
+TEST(Restarts, NoPlanIsStillProvenByARunWithinItsBudget) {
+  search::RunResult plain = run_choose("", 0);
+  EXPECT_FALSE(plain.found);
+  EXPECT_FALSE(plain.limit_reached);
+  EXPECT_EQ(plain.meta_values, 3u);  // the three facts, each a dead end below
+  search::RunResult restarted = run_choose("", 1);
+  EXPECT_FALSE(restarted.found);
+  EXPECT_FALSE(restarted.limit_reached);
+  EXPECT_EQ(restarted.meta_values, 17u);  // see the header
+}
+
+TEST(Restarts, RestartCountFollowsTheLubySequence) {
+  std::string ddl = test::write_temp("choose.ddl", kChoose);
+  std::string pdl = test::write_temp("choose_none.pdl", choose_problem(""));
+  for (auto [unit, restarts] : {std::pair{1u, 6u}, std::pair{2u, 2u}, std::pair{4u, 0u}}) {
+    // Unit 2: budgets 2 2 4, the third run has room for the 4 failures; unit 4: the first.
+    search::PlannerOptions options;
+    options.restart_unit = unit;
+    test::Outcome out = test::solve(ddl, pdl, std::move(options));
+    EXPECT_FALSE(out.found);
+    EXPECT_EQ(out.stats.restarts, restarts) << "unit " << unit;
+  }
+}
+
+TEST(Restarts, APlanFoundAfterRestartsIsAPlan) {
+  // Only k2 has a token: the first run (budget 1) fails on k0 and k1 and is abandoned.
+  search::RunResult r = run_choose("(Fluent t2 token(k2))\n", 1);
+  ASSERT_TRUE(r.found);
+  EXPECT_TRUE(r.check.ok());
+  EXPECT_EQ(r.operators, 1u);  // !use(k2)
+}
+
+// A problem the first run solves within its budget gets the plan it gets without restarts.
+TEST(Restarts, SamePlanWhenTheFirstRunSolves) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  for (bool guess : {true, false}) {
+    for (auto [goals, seed] : {std::pair{2, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
+      auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                                          test::race_thesis_options(guess),
+                                          [](search::PlannerOptions& o, bool r) { o.restart_unit = r ? 16 : 0; });
+      ASSERT_TRUE(on.found && off.found) << goals << " goals, seed " << seed << ", guess " << guess;
+      EXPECT_EQ(on.stats.restarts, 0u);
+      EXPECT_EQ(on.actions, off.actions) << goals << " goals, seed " << seed << ", guess " << guess;
+      EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
+    }
+  }
+}
+
+// race-g3-s2 without guess-ordering: the configured order is lost in one subtree for more
+// than 3000 nodes (it takes over 10 s); with restarts (unit 16) a later run plans it.
+TEST(Restarts, PlanRaceG3S2WithoutGuessOrdering) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  const std::string pdl = test::race_problem_file(2, 3);
+  auto run = [&](uint64_t unit) {
+    search::PlannerOptions options = test::race_thesis_options(false);
+    options.limits.nodes = 3000;
+    options.restart_unit = unit;
+    return search::run_problem(ddl, pdl, std::move(options), true);
+  };
+  search::RunResult plain = run(0);
+  EXPECT_TRUE(plain.limit_reached);
+  search::RunResult restarted = run(16);
+  ASSERT_TRUE(restarted.found);
+  EXPECT_TRUE(restarted.check.ok());
+}
+
+}  // namespace
+}  // namespace sc::chimp
