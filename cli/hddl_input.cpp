@@ -93,6 +93,7 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   compile.lazy_binding = o.lazy_binding;
   compile.deferred_binding = o.deferred_binding;
   compile.failure_memo = o.failure_memo;
+  compile.settled_goals = o.settled_goals;
   auto s = load_hddl(files, compile);
   shop::PlanOptions options;
   options.limits = o.limits;

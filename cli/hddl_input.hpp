@@ -40,7 +40,8 @@ struct HddlPlanOptions {
   bool literal_order = true;
   bool lazy_binding = true;
   bool deferred_binding = true;
-  bool failure_memo = false;
+  bool failure_memo = true;
+  bool settled_goals = true;
 };
 // Plans the problem; returns the exit code (0 plan, 1 none, 3 limit).
 int plan_hddl(const HddlFiles& files, const HddlPlanOptions& options);

@@ -36,7 +36,8 @@ struct ShopOptions {
   bool no_literal_order = false;
   bool no_lazy_binding = false;
   bool no_deferred_binding = false;
-  bool failure_memo = false;
+  bool no_failure_memo = false;
+  bool no_settled_goals = false;
 };
 
 std::string render(const ShopOptions& o, const std::string& name, const shop::PlanResult& result) {
@@ -92,7 +93,8 @@ int run(const ShopOptions& o) {
     h.literal_order = !o.no_literal_order;
     h.lazy_binding = !o.no_lazy_binding;
     h.deferred_binding = !o.no_deferred_binding;
-    h.failure_memo = o.failure_memo;
+    h.failure_memo = !o.no_failure_memo;
+    h.settled_goals = !o.no_settled_goals;
     return plan_hddl(*hddl, h);
   }
   auto which = shop::PlanOptions::parse_which(o.which);
@@ -150,9 +152,10 @@ void add_shop_command(CLI::App& app) {
   cmd->add_flag("--no-cycle-avoidance", opts->no_cycle_avoidance, "HDDL input: let recursive task instances recur under the same state (plain SHOP search)");
   cmd->add_flag("--no-literal-order", opts->no_literal_order, "HDDL input: keep method precondition atoms in the written order");
   cmd->add_flag("--no-lazy-binding", opts->no_lazy_binding, "HDDL input: solve a method's whole precondition at once (plain SHOP)");
-  cmd->add_flag("--failure-memo", opts->failure_memo,
-                "HDDL input: do not retry a left-recursive instance that failed under the same state (may lose plans, "
-                "and a search without a plan may not end)");
+  cmd->add_flag("--no-failure-memo", opts->no_failure_memo,
+                "HDDL input: retry a left- or middle-recursive instance that failed under the same state at the same point");
+  cmd->add_flag("--no-settled-goals", opts->no_settled_goals,
+                "HDDL input: check the goal only at the end, not the literals no later initial task can change");
   cmd->add_flag("--no-deferred-binding", opts->no_deferred_binding, "HDDL input: bind a variable only passed to subtasks in its own method");
   cmd->callback([opts] { exit_code = run(*opts); });
 }

@@ -27,7 +27,7 @@ class StateView {
   // The atoms of `predicate` in SHOP3's list order (most recently inserted first).
   virtual std::vector<Value> atoms_of(SymbolId predicate) const = 0;
   // How far the current path has come: the plan's actions it reproduced while a plan is
-  // verified, else its steps. The HDDL failure memo (shop/hddl/state_key.hpp) keys on it.
+  // verified, else its steps that are not internal (!!) operators. The HDDL failure memo (shop/hddl/state_key.hpp) keys on it.
   [[nodiscard]] virtual uint64_t progress() const { return 0; }
 };
 

@@ -15,6 +15,11 @@ bool is_number(Value v) {
 }
 }  // namespace
 
+bool internal_operator(SymbolId name) {
+  const std::string& text = lisp::SymbolTable::global().name(name);
+  return text.size() >= 2 && text[0] == '!' && text[1] == '!';
+}
+
 Search::Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOptions& options)
     : d_(domain),
       ev_(evaluator),
@@ -47,7 +52,7 @@ void Search::reset(const PlanOptions& options) {
 
 Search::Checkpoint Search::checkpoint() const {
   return {b_.mark(),           b_.top(),          state_.mark(),  net_.mark(), protections_.mark(),
-          steps_.size(),       step_args_.size(), events_.size(), matched_};
+          steps_.size(),       step_args_.size(), events_.size(), matched_, actions_};
 }
 
 void Search::rollback(const Checkpoint& c) {
@@ -59,6 +64,7 @@ void Search::rollback(const Checkpoint& c) {
   net_.release(c.net);
   protections_.undo_to(c.protections);
   truncate(steps_, c.steps);
+  actions_ = c.actions;
   truncate(step_args_, c.step_args);
   truncate(events_, c.events);
 }
@@ -242,6 +248,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
     step_args_.push_back(prover_.terms().materialize(arrays_.terms[op.head.first + i], frame));
   }
   steps_.push_back(step);
+  if (!internal_operator(op.name)) ++actions_;
   if (guide_ != nullptr && !guide_matches(step)) {
     rollback(before);
     return false;

@@ -20,6 +20,9 @@
 
 namespace sc::shop::engine {
 
+// SHOP's internal operators (!!name) do bookkeeping; they are not actions of the plan.
+bool internal_operator(SymbolId name);
+
 class Search : public StateView {
  public:
   Search(const CompiledDomain& domain, Evaluator& evaluator, const PlanOptions& options);
@@ -39,7 +42,7 @@ class Search : public StateView {
                       const NamedSymbols* named);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
-  [[nodiscard]] uint64_t progress() const override { return guide_ != nullptr ? matched_ : steps_.size(); }
+  [[nodiscard]] uint64_t progress() const override { return guide_ != nullptr ? matched_ : actions_; }
 
  private:
   struct Node {
@@ -78,6 +81,7 @@ class Search : public StateView {
     size_t protections = 0;
     size_t steps = 0, step_args = 0, events = 0;
     uint32_t matched = 0;
+    size_t actions = 0;
   };
   [[nodiscard]] Checkpoint checkpoint() const;
   void rollback(const Checkpoint& c);
@@ -113,6 +117,7 @@ class Search : public StateView {
   LimitGuard guard_;
 
   std::vector<Step> steps_;
+  size_t actions_ = 0;  // steps_ that are not internal (!!) operators: progress()
   std::vector<Value> step_args_;
   std::vector<TreeEvent> events_;
   Protections protections_;

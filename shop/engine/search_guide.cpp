@@ -183,8 +183,7 @@ void Search::guide_no_method(uint32_t task) {
 bool Search::unguided(SymbolId name) const {
   if (name == inop_) return true;
   if (guide_internal_) return false;
-  const std::string& text = lisp::SymbolTable::global().name(name);
-  return text.size() >= 2 && text[0] == '!' && text[1] == '!';
+  return internal_operator(name);
 }
 
 VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions,

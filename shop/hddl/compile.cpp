@@ -9,6 +9,7 @@
 #include <set>
 
 #include "parsers/hddl/reader.hpp"
+#include "shop/hddl/settled_goals.hpp"
 #include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
 
@@ -551,26 +552,6 @@ class Compiler {
       auto& first = segments.front().conjuncts;
       const Value assign = list({lisp::sym("ASSIGN"), key, list({lisp::sym("%STATE-KEY")})});
       passed.push_back(key);
-      if (o_.failure_memo && !tail_recursive(m)) {
-        // Failure memo (left and middle recursion): (%VISIT method args key) records the
-        // instance under this state for this method and fails if it is recorded already;
-        // !!%DONE-T, after the subtasks, erases the record. A record that is left is an
-        // instance on the current path or one whose decomposition by this method never
-        // completed under this state; the table is not undone by backtracking.
-        // The path's progress when the method is chosen is part of the record, so that
-        // !!%DONE-T erases exactly the record its method made.
-        const Value at = lisp::sym("?%AT");
-        args.push_back(at);
-        passed.push_back(at);
-        std::vector<Value> call{lisp::sym("CALL"), lisp::sym("%VISIT"), Value::fixnum(method_index_)};
-        std::vector<Value> done{lisp::sym("!!%DONE-" + ascii_upper(task)), Value::fixnum(method_index_)};
-        // Quoted: a CALL evaluates its arguments after substituting the bindings (SHOP3).
-        for (const Value& a : args) call.push_back(list({lisp::sym("QUOTE"), a}));
-        done.insert(done.end(), args.begin(), args.end());
-        first.insert(first.begin(), {assign, list({lisp::sym("ASSIGN"), at, list({lisp::sym("%PROGRESS")})}), list(call)});
-        tasks.push_back(list(done));
-        memo_tasks_.insert(task);
-      } else {
       first.insert(first.begin(), {assign, list({lisp::sym("NOT"), mark(task, args)})});
       std::vector<Value> enter{lisp::sym("!!%ENTER-" + ascii_upper(task))}, leave{lisp::sym("!!%LEAVE-" + ascii_upper(task))};
       enter.insert(enter.end(), args.begin(), args.end());
@@ -580,6 +561,28 @@ class Compiler {
       // a !!%LEAVE after it would stay pending for the whole recursion, and the engine's
       // cost per step grows with the pending network (Towers: 32767 nested instances).
       if (!tail_recursive(m)) tasks.push_back(list(leave));
+      if (o_.failure_memo && !tail_recursive(m)) {
+        // Failure memo (left and middle recursion), beside the marks: (%VISIT method args
+        // key progress) records the instance under this state for this method at this
+        // point of the path and fails if it is recorded already; !!%DONE-T, after the
+        // subtasks, erases the record. A record that is left belongs to an instance whose
+        // decomposition by this method never completed there (or is still under way); the
+        // table is not undone by backtracking, so the marks, which are, keep the cycle cut
+        // exact when backtracking re-enters a completed instance. The progress counts the
+        // path's actions (internal operators such as the marks' are not counted), so
+        // nesting depth does not make the same instance a new record.
+        const Value at = lisp::sym("?%AT");
+        std::vector<Value> call{lisp::sym("CALL"), lisp::sym("%VISIT"), Value::fixnum(method_index_)};
+        std::vector<Value> done{lisp::sym("!!%DONE-" + ascii_upper(task)), Value::fixnum(method_index_)};
+        // Quoted: a CALL evaluates its arguments after substituting the bindings (SHOP3).
+        for (const Value& a : args) call.push_back(list({lisp::sym("QUOTE"), a}));
+        call.push_back(list({lisp::sym("QUOTE"), at}));
+        done.insert(done.end(), args.begin(), args.end());
+        done.push_back(at);
+        first.insert(first.begin() + 2, {list({lisp::sym("ASSIGN"), at, list({lisp::sym("%PROGRESS")})}), list(call)});
+        tasks.push_back(list(done));
+        passed.push_back(at);
+        memo_tasks_.insert(task);
       }
     }
     // Lazy binding: SHOP computes every answer of a method precondition before it tries the
@@ -702,6 +705,7 @@ class Compiler {
     out_.root_task = lisp::intern("%ROOT");
     out_.goal_action = lisp::intern("!!%GOAL");
     std::vector<Value> tasks = task_list(p_.htn, s);
+    if (o_.settled_goals) settled_checks(s, tasks);
     Operator goal;
     goal.head = list({Value::symbol(out_.goal_action)});
     goal.precondition = p_.goal ? formula(*p_.goal, s) : NIL;
@@ -715,6 +719,24 @@ class Compiler {
     std::vector<std::pair<const h::Formula*, const Substitution*>> none;
     m.branches.push_back(Branch{lisp::sym("%ROOT-METHOD"), conjunction(precondition(p_.htn_parameters, s, {}, none, deferrable(p_.htn_parameters, p_.htn))), list(tasks), p_.loc});
     out_.domain.methods.push_back(m);
+  }
+
+  // Settled goal literals (settled_goals.hpp): before the k-th task of the initial network,
+  // !!%SETTLED-k checks the goal literals that no task from there on can change.
+  void settled_checks(const Substitution& s, std::vector<Value>& tasks) {
+    const auto settled = settled_goal_literals(d_, p_);
+    for (size_t k = settled.size(); k-- > 0;) {
+      if (settled[k].empty()) continue;
+      std::vector<Value> literals{lisp::sym("AND")};
+      for (const h::Formula* f : settled[k]) literals.push_back(formula(*f, s));
+      Operator check;
+      check.head = list({lisp::sym(fmt::format("!!%SETTLED-{}", k))});
+      check.precondition = list(literals);
+      check.cost = Value::fixnum(0);
+      check.loc = p_.loc;
+      out_.domain.operators.push_back(check);
+      tasks.insert(tasks.begin() + static_cast<std::ptrdiff_t>(k), check.head);
+    }
   }
 
   void problem() {

@@ -15,10 +15,12 @@
 //    such a method does not decompose the same instance again under the same state
 //    (internal !! operators, fingerprint from state_key.hpp);
 //  - failure memo: such a method that leads back other than by its last subtask (left or
-//    middle recursion) records instead (method, args, fingerprint, progress) in a table that
+//    middle recursion) also records (method, args, fingerprint, progress) in a table that
 //    backtracking keeps, erased when its subtasks complete: a record left is not retried;
 //  - deferred binding: a variable only passed on to a non-recursive abstract subtask is left
 //    to that subtask's methods to bind (their type checks of the task's arguments);
+//  - settled goal literals: before each task of the initial task network, the goal literals
+//    that no task from there on can change must hold (settled_goals.hpp);
 //  - the initial task network becomes the one method of a synthetic root task, and the goal
 //    a final internal operator !!%GOAL whose precondition is the goal.
 #include <set>
@@ -36,10 +38,12 @@ struct CompileOptions {
   bool literal_order = true;    // fewest unbound variables first, filters early (else as written)
   bool lazy_binding = true;     // a method's later binding conjuncts are solved in internal levels
   bool cycle_avoidance = true;  // a recursive task instance is not re-entered under the same state
-  // Left/middle recursion: an instance that failed under a state is not retried there.
-  // Opt-in: without the path marks it replaces, a search without a plan may not end.
-  bool failure_memo = false;
+  // Left/middle recursion: an instance that failed under a state is not retried at the same
+  // point of the path (beside the path marks, which keep the cycle cut exact).
+  bool failure_memo = true;
   bool deferred_binding = true;  // a variable only passed on to an abstract subtask is bound there
+  // Before each task of the initial network, the goal literals no later task can change.
+  bool settled_goals = true;
 };
 
 struct Compiled {

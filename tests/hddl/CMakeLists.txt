@@ -5,6 +5,7 @@ shopchimp_test(hddl_tests
   cli_test.cpp
   ipc_benchmark_test.cpp
   techniques_test.cpp
+  settled_goals_test.cpp
   ../plan/test_support.cpp  # read_file for the shared CLI fixture (../plan/cli_test.hpp)
 )
 target_link_libraries(hddl_tests PRIVATE sc_parsers sc_shop_hddl)

@@ -99,10 +99,24 @@ TEST(HddlCompile, InvariantPullUpTakesOnlyAtomsNoEarlierActionCanChange) {
 TEST(HddlCompile, CycleAvoidanceMarksRecursiveMethodsWithTheStateKey) {
   Tiny t;
   // get-to recurs through m-drive-via; the method keys the instance with the state's
-  // fingerprint and brackets its subtasks with the path mark.
+  // fingerprint and brackets its subtasks with the path mark; as a left recursion it also
+  // records the instance in the failure memo (method 3, the path's progress) and erases
+  // the record when its subtasks are done.
   const std::string via = lisp::print(t.model.domain.methods[3].branches[0].task_list);
-  EXPECT_EQ(via, "((!!%ENTER-GET-TO ?V ?L3 ?%KEY) (GET-TO ?V ?L2) (!DRIVE ?V ?L2 ?L3) (!!%LEAVE-GET-TO ?V ?L3 ?%KEY))");
-  EXPECT_EQ(lisp::print(t.model.domain.methods[3].branches[0].precondition).rfind("(AND (ASSIGN ?%KEY (%STATE-KEY)) (NOT (%ON-PATH-GET-TO ?V ?L3 ?%KEY))", 0), 0u);
+  EXPECT_EQ(via,
+            "((!!%ENTER-GET-TO ?V ?L3 ?%KEY) (GET-TO ?V ?L2) (!DRIVE ?V ?L2 ?L3) (!!%LEAVE-GET-TO ?V ?L3 ?%KEY) "
+            "(!!%DONE-GET-TO 3 ?V ?L3 ?%KEY ?%AT))");
+  EXPECT_EQ(lisp::print(t.model.domain.methods[3].branches[0].precondition)
+                .rfind("(AND (ASSIGN ?%KEY (%STATE-KEY)) (NOT (%ON-PATH-GET-TO ?V ?L3 ?%KEY)) (ASSIGN ?%AT (%PROGRESS)) "
+                       "(CALL %VISIT 3 '?V '?L3 '?%KEY '?%AT)",
+                       0),
+            0u)
+      << lisp::print(t.model.domain.methods[3].branches[0].precondition);
+  shop::hddl::CompileOptions marks_only;
+  marks_only.failure_memo = false;
+  Tiny u(marks_only);
+  EXPECT_EQ(lisp::print(u.model.domain.methods[3].branches[0].task_list),
+            "((!!%ENTER-GET-TO ?V ?L3 ?%KEY) (GET-TO ?V ?L2) (!DRIVE ?V ?L2 ?L3) (!!%LEAVE-GET-TO ?V ?L3 ?%KEY))");
   // m-there and m-drive cannot lead back to get-to; deliver is not recursive.
   for (size_t i : {0, 1, 2}) {
     EXPECT_EQ(lisp::print(t.model.domain.methods[i].branches[0].precondition).find("%KEY"), std::string::npos) << i;

@@ -179,7 +179,8 @@ std::string paint_problem() {
 // marks alone cut only places on the current route, so the search walks every simple path
 // through the clique (about 9! of them) before it tries a; with the memo each clique place
 // fails once under the unchanged state.
-std::string graph_problem() {
+// Two 9-cliques next to the target t; s reaches t through a, unless `connected` is false.
+std::string graph_problem(bool connected = true) {
   std::string objects = " s a t", roads;
   auto road = [&](const std::string& x, const std::string& y) { roads += " (road " + x + " " + y + ") (road " + y + " " + x + ")"; };
   auto clique = [&](const std::string& prefix) {
@@ -191,7 +192,7 @@ std::string graph_problem() {
   };
   clique("k");
   road("a", "t");
-  road("s", "a");
+  if (connected) road("s", "a");
   clique("j");
   return "(define (problem g) (:domain graph) (:objects" + objects + " - place) (:htn :ordered-subtasks (get-to t)) (:init (at s)" +
          roads + ") (:goal (at t)))";
@@ -207,6 +208,32 @@ const char* kGraph = R"((define (domain graph)
   (:method m-here :parameters (?to - place) :task (get-to ?to) :ordered-subtasks (noop ?to))
   (:action drive :parameters (?x ?y - place) :precondition (and (at ?x) (road ?x ?y)) :effect (and (not (at ?x)) (at ?y)))
   (:action noop :parameters (?x - place) :precondition (at ?x) :effect ())))";
+
+// Settled goal literals: light li is tried first by resetting every lamp, which spoils
+// the lamps the tasks before have lit; the goal wants all lit. Only l1 may reset, so plain
+// search (goal checked at the end) tries 2^(n-1) combinations of the later tasks' methods,
+// the one plan last. After light li no later task can light li, so (lit li) is checked from
+// then on after each task that may reset it: each reset after the first fails at once.
+const char* kLamps = R"((define (domain lamps)
+  (:requirements :typing :hierarchy :universal-preconditions)
+  (:types lamp)
+  (:predicates (lit ?l - lamp))
+  (:task light :parameters (?l - lamp))
+  (:method m-reset :parameters (?l - lamp) :task (light ?l) :ordered-subtasks (and (reset-all) (switch ?l)))
+  (:method m-switch :parameters (?l - lamp) :task (light ?l) :ordered-subtasks (switch ?l))
+  (:action reset-all :parameters () :effect (forall (?x - lamp) (not (lit ?x))))
+  (:action switch :parameters (?l - lamp) :effect (lit ?l))))";
+std::string lamps_problem(int n) {
+  std::string objects, tasks, goal;
+  for (int i = 1; i <= n; ++i) {
+    const std::string l = " l" + std::to_string(i);
+    objects += l;
+    tasks += " (light" + l + ")";
+    goal += " (lit" + l + ")";
+  }
+  return "(define (problem row) (:domain lamps) (:objects" + objects + " - lamp) (:htn :ordered-subtasks (and" + tasks +
+         ")) (:init) (:goal (and" + goal + ")))";
+}
 
 class HddlTechniques : public plan::test::CliTest {
  protected:
@@ -263,13 +290,27 @@ TEST_F(HddlTechniques, DeferredBindingLeavesAPassedOnVariableToTheSubtask) {
 
 TEST_F(HddlTechniques, FailureMemoWalksADeadEndOnceInLeftRecursion) {
   const std::string files = write("d.hddl", kGraph) + " " + write("p.hddl", graph_problem());
-  EXPECT_EQ(run("shop " + files + " --time-limit 3"), 3) << out_;
-  ASSERT_EQ(run("shop " + files + " --failure-memo --time-limit 20"), 0) << err_;
-  EXPECT_EQ(out_.substr(out_.find("\n(") + 1), "(drive s a)\n(drive a t)\n");
-  ASSERT_EQ(run("shop " + files + " --failure-memo --format ipc --time-limit 20"), 0) << err_;
-  const std::string plan = write("plan.ipc", out_);
-  EXPECT_EQ(run("validate " + files + " " + plan + " --time-limit 20"), 0) << out_;
-  EXPECT_EQ(out_.rfind("valid: a decomposition", 0), 0u) << out_;
+  // Path marks alone walk the cliques along every simple path before trying a.
+  EXPECT_EQ(run("shop " + files + " --no-failure-memo --time-limit 3"), 3) << out_;
+  expect_plan(files, "(drive s a)\n(drive a t)\n");
+}
+
+TEST_F(HddlTechniques, FailureMemoWithPathMarksProvesNoPlan) {
+  // t cannot be reached from s: the search must end with "no plan". The memo alone does
+  // not end (a completed instance's record is erased, and backtracking into it re-enters
+  // it deeper at the same state); the marks alone take every simple path through the cliques.
+  const std::string files = write("d.hddl", kGraph) + " " + write("p.hddl", graph_problem(false));
+  EXPECT_EQ(run("shop " + files + " --no-failure-memo --time-limit 3"), 3) << out_;
+  EXPECT_EQ(run("shop " + files + " --stats --time-limit 20"), 1) << out_ << err_;
+  EXPECT_NE(out_.find("no plan"), std::string::npos) << out_;
+}
+
+TEST_F(HddlTechniques, SettledGoalLiteralsCutASpoiltPrefixAtOnce) {
+  const std::string files = write("d.hddl", kLamps) + " " + write("p.hddl", lamps_problem(30));
+  EXPECT_EQ(run("shop " + files + " --no-settled-goals --time-limit 3"), 3) << out_;
+  std::string expected = "(reset-all)\n";
+  for (int i = 1; i <= 30; ++i) expected += "(switch l" + std::to_string(i) + ")\n";
+  expect_plan(files, expected);
 }
 
 TEST_F(HddlTechniques, LiteralOrderBindsTheSelectiveAtomFirst) {
