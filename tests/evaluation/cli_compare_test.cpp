@@ -150,19 +150,25 @@ TEST_F(CompareCli, TheTranslationSummaryIsShownOncePerDomainAndMode) {
 }
 
 TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
-  // CHIMP needs several seconds on the translation of this 41-step problem.
-  std::string args = shop + "/restaurant.lisp " + shop + "/world.lisp " + shop + "/serve-coffee-milk-sugar.lisp --model " +
-                     shop + "/restaurant.model --problem serve-coffee-milk-sugar --time-limit 1 --format json";
+  // The strict translation of a generated four-task DWR problem keeps SHOP2's serial order,
+  // whose makespan exceeds the 600 s horizon: CHIMP proves that there is no plan in 2.8 s
+  // CPU here, more than ten times the limit. (Restaurant problems plan within 1 s since
+  // the resource schedulers read only their own usages.)
+  const std::string dwr = std::string(SHOPCHIMP_SOURCE_DIR) + "/domains/shop2/dwr";
+  const std::string problem = (dir_ / "dwr-g4-s1.lisp").string();
+  ASSERT_EQ(run("generate dwr --seed 1 --goals 4 --form shop2 -o " + problem), 0) << err_;
+  std::string args = dwr + "/dwr.lisp " + problem + " --model " + dwr +
+                     "/dwr.model --horizon 600000 --time-limit 0.25 --format json";
   ASSERT_EQ(run("compare " + args) <= 1, true) << err_;
   size_t limited = 0;
   for (size_t at = out_.find("\"status\": \"limit"); at != std::string::npos;
        at = out_.find("\"status\": \"limit", at + 1)) {
     size_t p = out_.rfind("\"planning_ms\": ", at);
     ASSERT_NE(p, std::string::npos) << out_;
-    EXPECT_GE(std::stod(out_.substr(p + 15)), 1000.0) << out_.substr(p, at - p);
+    EXPECT_GE(std::stod(out_.substr(p + 15)), 250.0) << out_.substr(p, at - p);
     ++limited;
   }
-  EXPECT_GE(limited, 1U) << "no pipeline reached the 1 s limit:\n" << out_;
+  EXPECT_GE(limited, 1U) << "no pipeline reached the 0.25 s limit:\n" << out_;
 }
 
 // compare's CHIMP pipelines search with `chimp`'s flags: a 1 ms horizon leaves no room for
