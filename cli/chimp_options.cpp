@@ -26,7 +26,8 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
   command.add_option("--restarts", args.restarts,
                      "CHIMP: restart the search from the root after N failed nodes, then after N times the Luby "
                      "sequence, breaking ties among equally ranked values differently each run (0 = never, the "
-                     "default; may change the first plan)");
+                     "default; may change the first plan)")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1'000'000'000}));
 }
 
 }  // namespace sc::cli

@@ -10,6 +10,9 @@
 // after b+1 meta-values: (2+2+3+2+2+3) + 3 = 17 meta-values in all.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
 
 #include "chimp/search/run_problem.hpp"
 #include "tests/chimp_search/test_paths.hpp"
@@ -72,6 +75,28 @@ TEST(Restarts, APlanFoundAfterRestartsIsAPlan) {
   ASSERT_TRUE(r.found);
   EXPECT_TRUE(r.check.ok());
   EXPECT_EQ(r.operators, 1u);  // !use(k2)
+}
+
+// The command line: `--restarts N` reaches the search (the count is printed with --stats), and
+// a negative or non-numeric unit is refused with exit code 2.
+TEST(Restarts, CommandLine) {
+  std::string ddl = test::write_temp("choose.ddl", kChoose);
+  // Only k2 has a token: with unit 1 the first run fails on k0 and k1 and is abandoned.
+  std::string pdl = test::write_temp("choose_cli.pdl", choose_problem("(Fluent t2 token(k2))\n"));
+  std::string out = test::write_temp("restarts_cli.out", "");
+  auto run = [&](const std::string& unit) {
+    int status = std::system(
+        fmt::format("{} chimp {} {} --stats --restarts {} >{} 2>&1", SHOPCHIMP_BINARY, ddl, pdl, unit, out).c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run("4"), 0);  // k0 and k1 fail within the first budget
+  EXPECT_NE(test::read_text(out).find("#Restarts: 0\n"), std::string::npos) << test::read_text(out);
+  EXPECT_EQ(run("1"), 0);
+  EXPECT_NE(test::read_text(out).find("#Restarts: "), std::string::npos) << test::read_text(out);
+  EXPECT_EQ(test::read_text(out).find("#Restarts: 0\n"), std::string::npos) << test::read_text(out);
+  EXPECT_EQ(run("-3"), 2);
+  EXPECT_NE(test::read_text(out).find("--restarts"), std::string::npos) << test::read_text(out);
+  EXPECT_EQ(run("many"), 2);
 }
 
 // A problem the first run solves within its budget gets the plan it gets without restarts.
