@@ -1,5 +1,7 @@
 #include "tests/chimp_search/test_paths.hpp"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -25,7 +27,9 @@ std::string read_text(const std::string& path) {
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  auto dir = std::filesystem::temp_directory_path() / "shopchimp_chimp_search";
+  // One directory per process: ctest runs the tests of this binary in parallel processes,
+  // and two of them writing the same file name raced (Restarts.* both write choose.ddl).
+  auto dir = std::filesystem::temp_directory_path() / ("shopchimp_chimp_search." + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   auto path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
