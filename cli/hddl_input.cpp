@@ -98,7 +98,7 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   shop::PlanOptions options;
   options.limits = o.limits;
   options.record_tree = o.format == "json" || o.format == "ipc";
-  auto evaluator = shop::hddl::make_evaluator(s->interpreter, s->model);
+  auto evaluator = shop::hddl::make_evaluator(s->interpreter);
   shop::Planner planner(s->model.domain, *evaluator);
   const std::string name = s->problem.name.text;
   shop::PlanResult result;
@@ -146,7 +146,7 @@ int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool ste
     for (const auto& arg : a.args) items.push_back(symbol_of(arg));
     actions.push_back(lisp::list_from(items));
   }
-  auto evaluator = shop::hddl::make_evaluator(s->interpreter, s->model);
+  auto evaluator = shop::hddl::make_evaluator(s->interpreter);
   shop::Planner planner(s->model.domain, *evaluator);
   if (steps_only) {
     // The goal is the precondition of the compiled goal operator: replay it as a last step.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "support/diagnostic.hpp"
@@ -27,10 +28,13 @@ uint32_t SourceManager::load(const std::string& path) {
   if (!in) throw Error(fmt::format("{}: cannot open file", path));
   // Read in blocks up to kMaxFileBytes, so that /dev/zero or a runaway pipe is an error
   // instead of filling memory.
+  // The block is not zeroed: a zeroed 1 MiB block cost each load about 2 ms of memset and
+  // page faults, more than reading and parsing a small HDDL file; only what is read is touched.
+  constexpr size_t kBlock = size_t{1} << 20;
   std::string text;
-  std::vector<char> block(size_t{1} << 20);
-  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0) {
-    text.append(block.data(), static_cast<size_t>(in.gcount()));
+  auto block = std::make_unique_for_overwrite<char[]>(kBlock);
+  while (in.read(block.get(), static_cast<std::streamsize>(kBlock)) || in.gcount() > 0) {
+    text.append(block.get(), static_cast<size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes)
       throw Error(fmt::format("{}: larger than {} MiB, the most an input file may hold", path, kMaxFileBytes >> 20));
   }

@@ -29,6 +29,9 @@ class StateView {
   // How far the current path has come: the plan's actions it reproduced while a plan is
   // verified, else its steps that are not internal (!!) operators. The HDDL failure memo (shop/hddl/state_key.hpp) keys on it.
   [[nodiscard]] virtual uint64_t progress() const { return 0; }
+  // A hash of the current state's atoms, internal %name predicates left out (the HDDL
+  // front end's state key); kept up to date by the state, so reading it costs nothing.
+  [[nodiscard]] virtual uint64_t fingerprint() const { return 0; }
 };
 
 class Evaluator {

@@ -42,6 +42,7 @@ class Search : public StateView {
                       const NamedSymbols* named);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
+  [[nodiscard]] uint64_t fingerprint() const override { return state_.fingerprint(); }
   [[nodiscard]] uint64_t progress() const override { return guide_ != nullptr ? matched_ : actions_; }
 
  private:

@@ -9,6 +9,17 @@ namespace sc::shop::engine {
 
 namespace {
 
+// An atom's share of the state fingerprint: its hash spread over all 64 bits (splitmix64's
+// finaliser), so that a sum of shares rarely collides; 0 for an internal (%name) predicate.
+uint64_t fingerprint_part(SymbolId predicate, size_t hash) {
+  const std::string& name = lisp::SymbolTable::global().name(predicate);
+  if (!name.empty() && name[0] == '%') return 0;
+  uint64_t x = hash + 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 size_t mix(size_t seed, size_t h) { return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2)); }
 
 // A hash consistent with equalp. Numbers are equalp when their values are equal as long
@@ -55,6 +66,7 @@ void WorldState::clear() {
   // Records and chains stay interned (an atom seen by an earlier plan is linked again
   // without being hashed into new chains); only their membership is emptied.
   for (AtomRecord& r : records_) r.present = false;
+  fingerprint_ = 0;
   for (Chain& c : chains_) {
     c.head = c.tail = kNone;
     c.size = 0;
@@ -101,6 +113,7 @@ void WorldState::link_front(uint32_t id) {
     ++c.size;
   }
   r.present = true;
+  fingerprint_ += r.fingerprint_part;
 }
 
 void WorldState::unlink(uint32_t id) {
@@ -116,6 +129,7 @@ void WorldState::unlink(uint32_t id) {
     --c.size;
   }
   r.present = false;
+  fingerprint_ -= r.fingerprint_part;
 }
 
 bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
@@ -141,6 +155,7 @@ bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
     chain_of_.push_back(chain_index(predicate, kNone, Value()));
     for (uint32_t i = 0; i < arity; ++i) chain_of_.push_back(chain_index(predicate, i, args[i]));
     links_.resize(links_.size() + 2 * (arity + 1), kNone);
+    r.fingerprint_part = fingerprint_part(predicate, h);
     records_.push_back(r);
     record_table_.add(id, h, [this](uint32_t rec) { return records_[rec].hash; });
   }

@@ -47,6 +47,7 @@ struct AtomRecord {
   // the record (records outlive backtracking and plans). Helpers share it as they share
   // SHOP3's state lists.
   mutable Value datum = lisp::NIL;
+  uint64_t fingerprint_part = 0;  // its share of WorldState::fingerprint() (0: not counted)
 };
 
 // Open addressing over ids whose hashes the owner keeps: each bucket holds id + 1 (0 empty).
@@ -126,6 +127,12 @@ class WorldState {
   // data(), not args_[...]: arity-0 atoms may leave args_ empty.
   [[nodiscard]] const Value* args(uint32_t r) const { return args_.data() + records_[r].args_begin; }
 
+  // A hash of the present atoms, kept up to date as atoms come and go (so reading it costs
+  // nothing): the sum of a mix of each atom's hash. Atoms of internal predicates (%name:
+  // the HDDL front end's types and path marks) are not counted, so marking a task instance
+  // on the path leaves it unchanged. Equal states have equal fingerprints.
+  [[nodiscard]] uint64_t fingerprint() const { return fingerprint_; }
+
   // Undo trail.
   [[nodiscard]] size_t mark() const { return trail_.size(); }
   void undo_to(size_t mark);
@@ -153,6 +160,7 @@ class WorldState {
     bool added;
   };
   std::vector<Change> trail_;
+  uint64_t fingerprint_ = 0;
 };
 
 }  // namespace sc::shop::engine

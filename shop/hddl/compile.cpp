@@ -40,8 +40,6 @@ class Compiler {
       actions_[folded(a.name.text)] = &a;
       effect_predicates(a.effect);
     }
-    for (const auto& p : d_.predicates)
-      if (fluent_.count(folded(p.name.text)) != 0) out_.fluents.push_back(name(p.name).as_symbol());
     if (o_.cycle_avoidance) find_recursion();
     for (const auto& f : p_.init) {
       auto& st = init_stats_[folded(f.predicate.text)];

@@ -54,7 +54,6 @@ struct Compiled {
   std::unordered_map<lisp::SymbolId, std::string> spelling;
   lisp::SymbolId root_task = 0;    // the synthetic root task (not part of HDDL plans)
   lisp::SymbolId goal_action = 0;  // !!%GOAL (not part of HDDL plans)
-  std::vector<lisp::SymbolId> fluents;  // the predicates some action changes (state_key.hpp)
   std::set<lisp::SymbolId> hidden_tasks;  // internal tasks of lazy binding (not part of HDDL plans)
 };
 

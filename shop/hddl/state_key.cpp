@@ -22,14 +22,9 @@ uint64_t atom_hash(Value atom) {
 
 class StateKeyEvaluator : public Evaluator {
  public:
-  StateKeyEvaluator(lisp::Interpreter& interpreter, const Compiled& model)
-      : inner_(make_interpreter_evaluator(interpreter)), fluents_(model.fluents) {
+  explicit StateKeyEvaluator(lisp::Interpreter& interpreter) : inner_(make_interpreter_evaluator(interpreter)) {
     interpreter.define_function(lisp::intern("%STATE-KEY"), [this](std::span<const Value>, SourceLoc) {
-      uint64_t key = 0;
-      if (view_ != nullptr)
-        for (SymbolId p : fluents_)
-          for (Value atom : view_->atoms_of(p)) key += mix(atom_hash(atom));
-      return Value::fixnum(static_cast<int64_t>(key >> 4));
+      return Value::fixnum(static_cast<int64_t>((view_ != nullptr ? view_->fingerprint() : 0) >> 4));
     });
     // The failure memo's table (compile.hpp): (%VISIT method args... key progress) records
     // and answers whether it was new, (%LEFT method args... key progress) erases;
@@ -64,15 +59,14 @@ class StateKeyEvaluator : public Evaluator {
 
  private:
   std::unique_ptr<Evaluator> inner_;
-  const std::vector<SymbolId>& fluents_;
   const StateView* view_ = nullptr;
   std::unordered_set<uint64_t> visited_;  // failure memo records (hashes)
 };
 
 }  // namespace
 
-std::unique_ptr<Evaluator> make_evaluator(lisp::Interpreter& interpreter, const Compiled& model) {
-  return std::make_unique<StateKeyEvaluator>(interpreter, model);
+std::unique_ptr<Evaluator> make_evaluator(lisp::Interpreter& interpreter) {
+  return std::make_unique<StateKeyEvaluator>(interpreter);
 }
 
 }  // namespace sc::shop::hddl

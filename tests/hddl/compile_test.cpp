@@ -122,10 +122,6 @@ TEST(HddlCompile, CycleAvoidanceMarksRecursiveMethodsWithTheStateKey) {
     EXPECT_EQ(lisp::print(t.model.domain.methods[i].branches[0].precondition).find("%KEY"), std::string::npos) << i;
     EXPECT_EQ(lisp::print(t.model.domain.methods[i].branches[0].task_list).find("%"), std::string::npos) << i;
   }
-  // Only the fluents (predicates some action changes) make the fingerprint.
-  std::set<std::string> fluents;
-  for (auto p : t.model.fluents) fluents.insert(lisp::symbol_name(lisp::Value::symbol(p)));
-  EXPECT_EQ(fluents, (std::set<std::string>{"AT", "IN", "VISITED", "DONE"}));
 }
 
 // An independent replay of the tiny domain's actions (strings, not the engine).
@@ -162,7 +158,7 @@ struct TinyWorld {
 TEST(HddlCompile, PlansTheTinyProblemValidly) {
   Tiny t;
   lisp::Interpreter interpreter;
-  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  auto evaluator = shop::hddl::make_evaluator(interpreter);
   shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   options.record_tree = true;
@@ -200,7 +196,7 @@ TEST(HddlCompile, WithoutCycleAvoidanceTheLeftRecursionLoops) {
   plain.deferred_binding = false;  // so does choosing the truck's target inside get-to
   Tiny t(plain);
   lisp::Interpreter interpreter;
-  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  auto evaluator = shop::hddl::make_evaluator(interpreter);
   shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   // The descent never finishes a node, so the time and memory limits are what stop it.
@@ -218,7 +214,7 @@ TEST(HddlCompile, UnreachableGoalMeansNoPlan) {
   (:goal (at p1 a))))";
   Tiny t({}, problem);
   lisp::Interpreter interpreter;
-  auto evaluator = shop::hddl::make_evaluator(interpreter, t.model);
+  auto evaluator = shop::hddl::make_evaluator(interpreter);
   shop::Planner planner(t.model.domain, *evaluator);
   shop::PlanOptions options;
   options.limits.nodes = 200000;

@@ -1,6 +1,8 @@
 // On the IPC 2020 total-order problems of ../shared/oracle/ipc (skipped when absent): the
 // first problem of six domains that shopchimp solves is planned and its IPC plan, written in
-// the HDDL vocabulary, is accepted by our own decomposition check.
+// the HDDL vocabulary, is accepted by our own decomposition check, and by pandaPIparser's
+// verifier (the IPC's) when the environment variable PANDAPIPARSER names its executable
+// (built from source outside the repository; skipped otherwise).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -34,6 +36,29 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByOurVerifier) {
   std::stringstream s;
   s << in.rdbuf();
   EXPECT_EQ(s.str().rfind("valid: a decomposition", 0), 0u) << s.str();
+  fs::remove(out);
+  fs::remove(verdict);
+}
+
+TEST_P(IpcFirstProblems, PlanIsAcceptedByPandaPiParser) {
+  const char* verifier = std::getenv("PANDAPIPARSER");
+  if (verifier == nullptr || !fs::exists(verifier)) GTEST_SKIP() << "PANDAPIPARSER does not name pandaPIparser";
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc" / GetParam().first / "hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-hddl-panda-" + std::to_string(::getpid()) + ".plan");
+  const std::string files = (dir / "domain.hddl").string() + " " + (dir / GetParam().second).string();
+  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 20 --memory-limit 1024", out), 0);
+  // Strict mode (no -l): the plan uses the HDDL files' own names and spelling.
+  const fs::path verdict = out.string() + ".verdict";
+  const std::string command = std::string(verifier) + " -v " + files + " " + out.string() + " >" + verdict.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(verdict);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << s.str();
+  const size_t verdict_at = s.str().find("Plan verification result: ");  // then "true", coloured
+  ASSERT_NE(verdict_at, std::string::npos) << s.str();
+  EXPECT_NE(s.str().find("true", verdict_at), std::string::npos) << s.str();
   fs::remove(out);
   fs::remove(verdict);
 }

@@ -38,6 +38,35 @@ TEST(WorldStateView, ListsAtomsMostRecentFirstThroughChangesAndUndo) {
   EXPECT_EQ(printed(state.atoms_of(at)), "(AT C) ");
 }
 
+TEST(WorldStateFingerprint, DependsOnTheAtomsOnlyAndLeavesInternalPredicatesOut) {
+  WorldState state;
+  const SymbolId at = lisp::intern("AT"), mark_pred = lisp::intern("%ON-PATH-GOTO");
+  const Value a[] = {sym("A")}, b[] = {sym("B")};
+  const uint64_t empty = state.fingerprint();
+  state.insert(at, a, 1);
+  const uint64_t just_a = state.fingerprint();
+  EXPECT_NE(just_a, empty);
+  state.insert(at, b, 1);
+  const uint64_t a_and_b = state.fingerprint();
+  EXPECT_NE(a_and_b, just_a);
+  // A %name atom (a path mark) does not change it; undo restores it; the order of the
+  // atoms does not matter (b then a is the same state as a then b).
+  const size_t mark = state.mark();
+  state.insert(mark_pred, a, 1);
+  EXPECT_EQ(state.fingerprint(), a_and_b);
+  state.remove(at, a, 1);
+  EXPECT_NE(state.fingerprint(), a_and_b);
+  state.undo_to(mark);
+  EXPECT_EQ(state.fingerprint(), a_and_b);
+  state.clear();
+  EXPECT_EQ(state.fingerprint(), empty);
+  state.insert(at, b, 1);
+  state.insert(at, a, 1);
+  EXPECT_EQ(state.fingerprint(), a_and_b);
+  state.insert(at, a, 1);  // already present: no change
+  EXPECT_EQ(state.fingerprint(), a_and_b);
+}
+
 TEST(WorldStateView, EachAtomIsOneListMadeOnce) {
   WorldState state;
   const SymbolId on = lisp::intern("ON");
