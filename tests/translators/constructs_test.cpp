@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/translators/translation_harness.hpp"
+#include "translators/argument_values.hpp"
+#include "translators/domain_analysis.hpp"
 
 using namespace sc;
 using sc::testing::count;
@@ -474,6 +476,19 @@ TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStil
 // record that an operator creates under a fresh name. The record's atoms were taken for
 // static facts with no solution, so the negation was silently true: the else-branch ran
 // unconditionally, CHIMP's plan lifted nothing, and the translation called itself exact.
+// The translation is exact, SHOP2's first plan has `steps` steps, and CHIMP's plan has as
+// many and is a decomposition of the problem's tasks.
+void expect_exact_with_decomposition(const sc::testing::Translated& t, size_t steps) {
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_EQ(shop->size(), steps);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(chimp->actions.size(), steps);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
 // The done branch's negation, "no mug on the area that is not lifted", reads a created
 // record (On) and a nested negation (Lifted). Its variable ?m has finitely many candidates:
 // the problem's mugs, since no task list reaches !create.
@@ -501,15 +516,8 @@ const char* kThreeMugs = R"(
 TEST(TranslateConstructs, NegationOverAVariableWithFewCandidatesIsCheckedPerCandidate) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lifting", std::string(kLiftAll) + kThreeMugs);
-  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
   EXPECT_NE(t.result.domain_text.find("(Sub s3 !!EVERY"), std::string::npos) << t.result.domain_text;
-  auto shop = sc::testing::shop_first_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_EQ(shop->size(), 2u) << "m3 is on another area";
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(chimp->actions.size(), 2u) << "both mugs on the area are lifted before the recursion ends";
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  expect_exact_with_decomposition(t, 2);  // m3 is on another area
 
   // Without a placeholder SHOP2 commits to branch one and fails: no plan. So must CHIMP.
   std::string unliftable = kThreeMugs;
@@ -543,6 +551,45 @@ TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
   EXPECT_EQ(chimp->actions.size(), 3u) << "all three mugs are lifted before the recursion ends";
   EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
+}
+
+// RACE's clear_table: "no object of a type that may be cleared on the area". An operator
+// also writes Instance atoms, of the posture records it names with fresh names; those are
+// record fluents, not objects, so the object still has finitely many candidates (m1 p1 t1).
+const char* kClearing = R"(
+(defdomain clearing (
+  (:- (new_name ?n ?c) ((assign ?n (intern (format nil "P~A" '?c)))))
+  (:- (inc ?n ?o) ((assign ?n (1+ '?o))))
+  (:operator (!pose ?type) ((CNT ?c) (new_name ?p ?c) (inc ?n ?c)) ((CNT ?c))
+    ((Instance ?type ?p) (hasPosture arm1 ?p) (CNT ?n)))
+  (:operator (!take ?o) ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a))
+    ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a)) ((held ?o)))
+  (:method (clear ?a)
+    one ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a) (Instance ?t ?o) (not (fixed ?t)))
+      ((!take ?o) (clear ?a))
+    done () ())
+  (:method (prepare) () ((!pose Tucked)))))
+(defproblem three clearing
+  ((CNT 0) (fixed Table) (Instance Mug m1) (Instance Plate p1) (Instance Table t1)
+   (Instance On on1) (hasPhysicalEntity on1 m1) (hasArea on1 a) (Instance On on2) (hasPhysicalEntity on2 p1)
+   (hasArea on2 a) (Instance On on3) (hasPhysicalEntity on3 t1) (hasArea on3 a))
+  ((prepare) (clear a)))
+)";
+
+TEST(TranslateConstructs, RecordsNamedByFreshNamesAreNoCandidatesOfANegatedObject) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "clearing", kClearing);
+  expect_exact_with_decomposition(t, 3);  // the pose, the mug and the plate: the table stays
+
+  // The candidates themselves: the initial objects only. The class position takes the
+  // problem's classes and what (prepare) passes to !pose.
+  sc::translators::TranslationReport report;
+  const sc::translators::DomainAnalysis analysis(t.domain(), *t.problem, report);
+  const sc::translators::ArgumentValues values(t.domain(), *t.problem, analysis);
+  const std::vector<sc::translators::Arg> any_instance{{true, "?T"}, {true, "?O"}};
+  EXPECT_EQ(values.fact_values("INSTANCE", any_instance, 2), (std::set<std::string>{"M1", "ON1", "ON2", "ON3", "P1", "T1"}));
+  EXPECT_EQ(values.fact_values("INSTANCE", any_instance, 1), (std::set<std::string>{"MUG", "ON", "PLATE", "TABLE", "TUCKED"}));
+  EXPECT_FALSE(values.fact_values("HELD", {{true, "?O"}}, 1).has_value()) << "!take's ?o is bound by its precondition";
 }
 
 // A fresh name passed to subtasks names a new object: SHOP2 makes BOX0, BOX1; CHIMP takes
