@@ -101,15 +101,10 @@ std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::stri
       if (is_variable(a)) parameters.emplace(term_text(a), i);
       ++i;
     }
-    // A fresh name the operator makes names a record individual, which the translation
-    // turns into a fluent of the record's kind: never an object of a plain atom.
-    std::set<std::string> fresh;
-    for (const std::string& name : analysis_.name_variables(op.precondition)) fresh.insert(term_text(lisp::sym(name)));
     // What an effect argument can be: a constant, what the operator's task receives there
-    // (nullopt: no task list reaches the operator), nothing (a fresh name), or open.
+    // (nullptr: no task list reaches the operator), or open.
     auto written = [&](Value x) -> std::optional<Values> {
       if (!is_variable(x)) return Values{{term_text(x)}, false};
-      if (fresh.count(term_text(x))) return Values{};
       auto p = parameters.find(term_text(x));
       if (p == parameters.end()) return Values{{}, true};
       const Values* v = task_values(task_key(op.head), p->second);

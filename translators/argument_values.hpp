@@ -8,8 +8,7 @@
 // translation's pool (`kNewObject` stands for all of them). Any other variable is bound by
 // a precondition and makes the argument open. A fact argument takes what the initial
 // facts hold there and what add effects write there: a constant, or what the operator's
-// task receives at that argument. A fresh name an operator makes (new_constant) names a
-// record individual, which the translation reads as a fluent of its kind, so it adds nothing.
+// task receives at that argument.
 //
 // The translator uses it to rewrite a negation "no ?x with P(?x)" as "P(c) is false for
 // every candidate c" when no fluent of the condition is keyed by a known term.

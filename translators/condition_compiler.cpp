@@ -826,21 +826,9 @@ std::optional<std::pair<std::string, std::set<std::string>>> ConditionCompiler::
       it->second = std::move(both);
     }
   }
-  // The variable that joins the most atoms first: with it a constant, the fluents it keys
-  // are read as state variables; then the one with the fewest candidates.
-  std::map<std::string, size_t> joins;
-  for (const Literal& l : conj) {
-    if (l.kind != Literal::Kind::Atom) continue;
-    for (Value x : ListRange(lisp::cdr(l.form))) {
-      Arg a = arg(x, binding);
-      if (a.variable) ++joins[a.text];
-    }
-  }
   std::optional<std::pair<std::string, std::set<std::string>>> best;
   for (auto& [v, set] : candidates)
-    if (!best || joins[v] > joins[best->first] ||
-        (joins[v] == joins[best->first] && set.size() < best->second.size()))
-      best.emplace(v, std::move(set));
+    if (!best || set.size() < best->second.size()) best.emplace(v, std::move(set));
   return best;
 }
 

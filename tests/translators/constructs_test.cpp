@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "tests/translators/translation_harness.hpp"
-#include "translators/argument_values.hpp"
-#include "translators/domain_analysis.hpp"
 
 using namespace sc;
 using sc::testing::count;
@@ -551,45 +549,6 @@ TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
   EXPECT_EQ(chimp->actions.size(), 3u) << "all three mugs are lifted before the recursion ends";
   EXPECT_EQ(sc::testing::shop_replay(t, *chimp), "");
-}
-
-// RACE's clear_table: "no object of a type that may be cleared on the area". An operator
-// also writes Instance atoms, of the posture records it names with fresh names; those are
-// record fluents, not objects, so the object still has finitely many candidates (m1 p1 t1).
-const char* kClearing = R"(
-(defdomain clearing (
-  (:- (new_name ?n ?c) ((assign ?n (intern (format nil "P~A" '?c)))))
-  (:- (inc ?n ?o) ((assign ?n (1+ '?o))))
-  (:operator (!pose ?type) ((CNT ?c) (new_name ?p ?c) (inc ?n ?c)) ((CNT ?c))
-    ((Instance ?type ?p) (hasPosture arm1 ?p) (CNT ?n)))
-  (:operator (!take ?o) ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a))
-    ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a)) ((held ?o)))
-  (:method (clear ?a)
-    one ((Instance On ?on) (hasPhysicalEntity ?on ?o) (hasArea ?on ?a) (Instance ?t ?o) (not (fixed ?t)))
-      ((!take ?o) (clear ?a))
-    done () ())
-  (:method (prepare) () ((!pose Tucked)))))
-(defproblem three clearing
-  ((CNT 0) (fixed Table) (Instance Mug m1) (Instance Plate p1) (Instance Table t1)
-   (Instance On on1) (hasPhysicalEntity on1 m1) (hasArea on1 a) (Instance On on2) (hasPhysicalEntity on2 p1)
-   (hasArea on2 a) (Instance On on3) (hasPhysicalEntity on3 t1) (hasArea on3 a))
-  ((prepare) (clear a)))
-)";
-
-TEST(TranslateConstructs, RecordsNamedByFreshNamesAreNoCandidatesOfANegatedObject) {
-  sc::testing::Translated t;
-  sc::testing::translate_text(t, "clearing", kClearing);
-  expect_exact_with_decomposition(t, 3);  // the pose, the mug and the plate: the table stays
-
-  // The candidates themselves: the initial objects only. The class position takes the
-  // problem's classes and what (prepare) passes to !pose.
-  sc::translators::TranslationReport report;
-  const sc::translators::DomainAnalysis analysis(t.domain(), *t.problem, report);
-  const sc::translators::ArgumentValues values(t.domain(), *t.problem, analysis);
-  const std::vector<sc::translators::Arg> any_instance{{true, "?T"}, {true, "?O"}};
-  EXPECT_EQ(values.fact_values("INSTANCE", any_instance, 2), (std::set<std::string>{"M1", "ON1", "ON2", "ON3", "P1", "T1"}));
-  EXPECT_EQ(values.fact_values("INSTANCE", any_instance, 1), (std::set<std::string>{"MUG", "ON", "PLATE", "TABLE", "TUCKED"}));
-  EXPECT_FALSE(values.fact_values("HELD", {{true, "?O"}}, 1).has_value()) << "!take's ?o is bound by its precondition";
 }
 
 // A fresh name passed to subtasks names a new object: SHOP2 makes BOX0, BOX1; CHIMP takes
