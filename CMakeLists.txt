@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SHOPCHIMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SHOPCHIMP_TSAN "Build with ThreadSanitizer (the multi-threaded tests, docs/library.md)" OFF)
 option(SHOPCHIMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SHOPCHIMP_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(SHOPCHIMP_PYTHON "Build the Python module (python/; skipped with a message without pybind11)" ON)

@@ -200,6 +200,19 @@ Interpreter::Interpreter() : state_(std::make_unique<State>(*this)) {
 
 Interpreter::~Interpreter() = default;
 
+Interpreter::Interpreter(Forked) : state_(std::make_unique<State>(*this)) {}
+
+std::unique_ptr<Interpreter> Interpreter::fork() const {
+  std::unique_ptr<Interpreter> copy(new Interpreter(Forked{}));
+  State& to = copy->state();
+  to.cells = state_->cells;
+  to.globals = state_->globals;
+  to.var_flags = state_->var_flags;
+  to.out = state_->out;
+  to.at_line_start = state_->at_line_start;
+  return copy;
+}
+
 Value Interpreter::eval(Value form, SourceLoc loc) { return state_->eval_form(form, loc); }
 
 CompiledForm Interpreter::compile(Value form, const SlotResolver& slots, SourceLoc loc) {

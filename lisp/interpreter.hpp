@@ -42,7 +42,8 @@ using Special = std::function<Value(Value form, SourceLoc loc)>;
 // Maps a SHOP variable symbol (name starting with '?') to a slot index, or no slot.
 using SlotResolver = std::function<std::optional<uint32_t>(SymbolId variable)>;
 
-// A compiled form. Cheap to copy (shared, immutable code); valid as long as the Interpreter.
+// A compiled form. Cheap to copy (shared, immutable code); valid as long as the Interpreter
+// that compiled it, and runs on it or on any fork() of it.
 class CompiledForm {
  public:
   CompiledForm() = default;
@@ -66,6 +67,17 @@ class Interpreter {
   ~Interpreter();
   Interpreter(const Interpreter&) = delete;
   Interpreter& operator=(const Interpreter&) = delete;
+
+  // An interpreter for another thread that starts where this one is: the same function
+  // definitions (the code of defuns and macros is shared, never copied), global values and
+  // declarations, and its own value stack, dynamic bindings, output position and poll.
+  // CompiledForms of this interpreter run on the fork with the fork's state, so a global
+  // that a helper sets changes the fork's value only. This interpreter must outlive the fork
+  // and must not load or define anything while a fork exists. Shared as they are: the data
+  // the globals point to (a helper that changes it in place, a PUTHASH into a table made at
+  // load time, is not isolated) and host functions (one that keeps state of its own must be
+  // defined again on the fork).
+  [[nodiscard]] std::unique_ptr<Interpreter> fork() const;
 
   // ---- evaluation
   // Evaluates `form` in the global environment. `loc` is where the form itself was read
@@ -107,6 +119,8 @@ class Interpreter {
   State& state() { return *state_; }
 
  private:
+  struct Forked {};
+  explicit Interpreter(Forked);
   std::unique_ptr<State> state_;
 };
 

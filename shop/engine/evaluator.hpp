@@ -46,9 +46,18 @@ class Evaluator {
   // time to time (it throws LimitReached); empty when done. Evaluators whose forms always
   // finish quickly may ignore it.
   virtual void set_poll(std::function<void()> poll) { (void)poll; }
+  // An evaluator for a planner on another thread: it runs every form this one has compiled,
+  // under the same handle, with evaluation state of its own, so that a domain compiled
+  // through this evaluator can be planned on several threads at once, each through its own
+  // fork. Forms it compiles later (a problem's) are its own. Null when this evaluator
+  // cannot fork; then the domain's planners must take turns on it. Fork while this
+  // evaluator is not planning.
+  [[nodiscard]] virtual std::unique_ptr<Evaluator> fork() const { return nullptr; }
 };
 
-// The production evaluator: lisp::Interpreter, with `query-current-state` registered.
+// The production evaluator: lisp::Interpreter, with `query-current-state` registered. Its
+// fork() evaluates on a lisp::Interpreter::fork of `interpreter` (see there for what the
+// forks share), which must therefore outlive the forks and not load anything while they run.
 std::unique_ptr<Evaluator> make_interpreter_evaluator(lisp::Interpreter& interpreter);
 
 }  // namespace sc::shop

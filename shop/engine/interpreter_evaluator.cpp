@@ -13,6 +13,8 @@ namespace {
 class InterpreterEvaluator : public Evaluator {
  public:
   explicit InterpreterEvaluator(lisp::Interpreter& interp) : interp_(interp) {
+    // Each evaluator answers query-current-state from its own planner's state: a fork's
+    // interpreter inherits this definition from its origin and gets its own here.
     interp_.define_function(lisp::intern("QUERY-CURRENT-STATE"), [this](std::span<const Value> args, SourceLoc) {
       if (view_ == nullptr || args.empty() || !args[0].is_symbol()) return lisp::NIL;
       return lisp::list_from(view_->atoms_of(args[0].as_symbol()));
@@ -35,8 +37,17 @@ class InterpreterEvaluator : public Evaluator {
   }
   void set_state_view(const StateView* view) override { view_ = view; }
   void set_poll(std::function<void()> poll) override { interp_.set_poll(std::move(poll)); }
+  [[nodiscard]] std::unique_ptr<Evaluator> fork() const override {
+    std::unique_ptr<InterpreterEvaluator> copy(new InterpreterEvaluator(interp_.fork()));
+    copy->forms_ = forms_;  // shared, immutable code
+    return copy;
+  }
 
  private:
+  explicit InterpreterEvaluator(std::unique_ptr<lisp::Interpreter> own) : InterpreterEvaluator(*own) {
+    own_ = std::move(own);
+  }
+  std::unique_ptr<lisp::Interpreter> own_;  // a fork's interpreter (declared first: destroyed last)
   lisp::Interpreter& interp_;
   std::vector<lisp::CompiledForm> forms_;
   const StateView* view_ = nullptr;

@@ -121,7 +121,8 @@ class Planner {
   // A domain compiled once. Planning never writes it (each search keeps the problem's tasks
   // and its temporary terms apart), so any number of planners can share it.
   static std::shared_ptr<const engine::CompiledDomain> compile(const Domain& domain, Evaluator& evaluator);
-  // Plans on a shared compiled domain; `evaluator` must be the one it was compiled with.
+  // Plans on a shared compiled domain; `evaluator` must be the one it was compiled with, or
+  // a fork() of it (one per thread: planners on several threads need an evaluator each).
   Planner(std::shared_ptr<const engine::CompiledDomain> compiled, Evaluator& evaluator);
   ~Planner();
   Planner(const Planner&) = delete;

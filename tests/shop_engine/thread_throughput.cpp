@@ -3,12 +3,12 @@
 // sharing one compiled domain, and prints both rates, their ratio and whether every threaded
 // plan equals the serial one. It also prints the process CPU time per plan of each phase: on
 // a machine that others load too, the wall-time ratio says how many cores were free, while
-// equal CPU times per plan say that the threads do not slow each other down. Exit 0 when they are equal, 1 when not, 4 when the domain or a
-// problem holds Lisp forms (a compiled form belongs to one evaluator, so such a domain cannot
-// be shared by threads yet), 2 for bad input, 77 when a file is absent (ctest's skip).
+// equal CPU times per plan say that the threads do not slow each other down. Exit 0 when they
+// are equal, 1 when not, 2 for bad input, 77 when a file is absent (ctest's skip).
 //
-// The planners evaluate through NoForms, which refuses to compile a form: compiling the
-// domain with it is the test of whether the domain qualifies.
+// The domain is compiled once through the loader's interpreter; the serial planner plans
+// through that evaluator, each thread through a fork of it (Evaluator::fork) in a heap of its
+// own, so domains with Lisp forms (eval, call, assign) qualify as well.
 #include <time.h>
 
 #include <chrono>
@@ -30,22 +30,6 @@
 namespace {
 
 using namespace sc;
-
-struct HasForms : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-class NoForms : public shop::Evaluator {
- public:
-  uint32_t compile(lisp::Value form, const std::function<int(lisp::SymbolId)>&, SourceLoc) override {
-    throw HasForms(lisp::print(form));
-  }
-  lisp::Value run(uint32_t, const lisp::Value*) override { throw HasForms("run"); }
-  lisp::Value funcall(lisp::Value function, std::span<const lisp::Value>, SourceLoc) override {
-    throw HasForms(lisp::print(function));
-  }
-  void set_state_view(const shop::StateView*) override {}
-};
 
 std::string printed(const shop::PlanResult& r) {
   if (r.plans.empty()) return "no plan";
@@ -99,12 +83,11 @@ int main(int argc, char** argv) {
     const std::vector<shop::Problem>& problems = loader.problems();
     if (problems.empty()) throw Error("the files define no problem");
     const shop::Domain& domain = loader.domain_for(problems.front());
-    NoForms compiling;
-    const auto shared = shop::Planner::compile(domain, compiling);
+    const std::unique_ptr<shop::Evaluator> compiling = shop::make_interpreter_evaluator(interpreter);
+    const auto shared = shop::Planner::compile(domain, *compiling);
 
-    NoForms serial_forms;
-    shop::Planner serial_planner(shared, serial_forms);
-    // One round first: it meets every problem's forms, so the threads below meet none.
+    shop::Planner serial_planner(shared, *compiling);
+    // One round first, the reference plans (and warm caches for the timed phases).
     bool unused = true;
     const std::vector<std::string> all =
         plan_round_robin(serial_planner, problems, static_cast<long>(problems.size()), 0, unused, nullptr);
@@ -120,11 +103,10 @@ int main(int argc, char** argv) {
     cpu_start = process_cpu_seconds();
     std::vector<std::thread> threads;
     for (size_t t = 0; t < 2; ++t) {
-      threads.emplace_back([&, t] {
+      threads.emplace_back([&, t, forms = std::shared_ptr<shop::Evaluator>(compiling->fork())] {
         lisp::Heap heap;
         lisp::HeapScope scope(heap);
-        NoForms forms;
-        shop::Planner planner(shared, forms);
+        shop::Planner planner(shared, *forms);
         try {
           (void)plan_round_robin(planner, problems, plans, t * problems.size() / 2, threads_equal[t], &all);
         } catch (const std::exception& e) {
@@ -147,9 +129,6 @@ int main(int argc, char** argv) {
                 threaded_rate / serial_rate, 1e6 * serial_cpu / static_cast<double>(plans),
                 1e6 * threaded_cpu / static_cast<double>(2 * plans), equal ? "yes" : "no");
     return equal ? 0 : 1;
-  } catch (const HasForms& e) {
-    std::printf("not thread-safe yet: the domain or a problem holds the Lisp form %s\n", e.what());
-    return 4;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
