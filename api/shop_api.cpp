@@ -20,8 +20,22 @@ namespace shopchimp {
 
 using sc::api::at_boundary;
 
+namespace {
+// The engine session, made with `heap` as the thread's heap (the interpreter conses its
+// constants when it is made).
+std::unique_ptr<sc::api::ShopSession> session_in(sc::lisp::Heap& heap) {
+  const sc::lisp::HeapScope scope(heap);
+  return std::make_unique<sc::api::ShopSession>();
+}
+}  // namespace
+
 struct ShopSession::Impl {
-  sc::api::ShopSession session;
+  // Everything this session's files, helpers and searches cons lives here and is freed with
+  // the session; each call makes it the calling thread's heap, so two sessions can be used
+  // on two threads at once (each by one thread at a time).
+  sc::lisp::Heap heap;
+  std::unique_ptr<sc::api::ShopSession> owned_session = session_in(heap);
+  sc::api::ShopSession& session = *owned_session;
   std::vector<Diagnostic> warnings;
   // Resolved once per problem and domain name (so that a problem's check warnings are
   // reported once however often it is planned), and one compiled planner per domain.
@@ -31,6 +45,13 @@ struct ShopSession::Impl {
   // reading it again at every plan grew the source manager by a text per plan.
   std::map<std::string, const sc::shop::Problem*> problems;
 
+  // Runs `body` in this session's heap, with the engines' exceptions turned into the API's.
+  template <typename Body>
+  auto call(Body&& body) -> decltype(body()) {
+    const sc::lisp::HeapScope scope(heap);
+    return at_boundary(body);
+  }
+
   template <typename Load>
   void load(Load&& load) {
     // A file loaded later may redefine a domain or problem.
@@ -38,7 +59,7 @@ struct ShopSession::Impl {
     planners.clear();
     problems.clear();
     const sc::WarningCollector collected;
-    at_boundary(load);
+    call(load);
     sc::api::append_warnings(collected, warnings);
   }
 
@@ -116,7 +137,7 @@ sc::shop::PlanOptions::Which engine_which(Which which) {
 }  // namespace
 
 ShopPlans ShopSession::plan(const std::string& problem, const ShopOptions& options) {
-  return at_boundary([&] {
+  return impl_->call([&] {
     const sc::shop::Problem& p = impl_->problem(problem);
     sc::shop::PlanOptions engine;
     engine.which = engine_which(options.which);
@@ -135,7 +156,7 @@ ShopPlans ShopSession::plan(const std::string& problem, const ShopOptions& optio
 }
 
 Translation ShopSession::translate(const std::string& problem, const TranslateOptions& options) {
-  return at_boundary([&] {
+  return impl_->call([&] {
     const sc::shop::Problem& p = impl_->problem(problem);
     sc::translators::TranslationOptions engine;
     engine.parallel = options.parallel;
@@ -153,7 +174,7 @@ Translation ShopSession::translate(const std::string& problem, const TranslateOp
 }
 
 Postpass ShopSession::parallelize_causal(const std::string& problem, const Plan& serial, const ExecutionModel& model) {
-  return at_boundary([&] {
+  return impl_->call([&] {
     const sc::shop::Problem& p = impl_->problem(problem);
     const sc::shop::Domain& d = impl_->domain(p, "");
     sc::shop::PlanReplayer replayer(d, p, impl_->session.interpreter, serial);
@@ -167,7 +188,7 @@ namespace {
 template <typename ReadPlan>
 Validation validate_with(ShopSession::Impl& impl, const std::string& problem, const ValidateOptions& options,
                          const std::string& plan_name, ReadPlan&& read) {
-  return at_boundary([&] {
+  return impl.call([&] {
     const sc::shop::Problem& p = impl.problem(problem);
     const sc::shop::Domain& d = impl.domain(p, "");
     sc::plan::PlanFormat format = sc::plan::PlanFormat::Shop;

@@ -42,12 +42,25 @@ uint32_t SourceManager::add(std::string path, std::string text) {
   std::vector<uint32_t> starts{0};
   for (size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') starts.push_back(static_cast<uint32_t>(i + 1));
-  files_.push_back(std::make_unique<SourceFile>(SourceFile{std::move(path), std::move(text)}));
+  auto file = std::make_unique<SourceFile>(SourceFile{std::move(path), std::move(text)});
+  const std::lock_guard<std::mutex> lock(mutex_);
+  files_.push_back(std::move(file));
   line_starts_.push_back(std::move(starts));
   return static_cast<uint32_t>(files_.size() - 1);
 }
 
+const SourceFile& SourceManager::file(uint32_t id) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return *files_.at(id);
+}
+
+uint32_t SourceManager::size() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return static_cast<uint32_t>(files_.size());
+}
+
 void SourceManager::truncate(uint32_t count) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   // Id 0 ("no file") always stays.
   count = std::max<uint32_t>(count, 1);
   if (count >= files_.size()) return;
@@ -56,6 +69,7 @@ void SourceManager::truncate(uint32_t count) {
 }
 
 SourceLoc SourceManager::locate(uint32_t file, size_t offset) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
   const auto& starts = line_starts_.at(file);
   auto it = std::upper_bound(starts.begin(), starts.end(), static_cast<uint32_t>(offset));
   auto line = static_cast<uint32_t>(it - starts.begin());
@@ -63,6 +77,7 @@ SourceLoc SourceManager::locate(uint32_t file, size_t offset) const {
 }
 
 std::string SourceManager::describe(SourceLoc loc) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
   if (loc.file == 0 || loc.file >= files_.size()) return {};
   const auto& path = files_[loc.file]->path;
   if (!loc.known()) return path;

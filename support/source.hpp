@@ -3,6 +3,7 @@
 // diagnostics can name file, line and column (1-based, columns count bytes).
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,6 +24,8 @@ struct SourceFile {
 
 // Owns the text of every file read in a run; files are never unloaded (except by a
 // SourceScope, which fuzz inputs use), so string_views into them stay valid for the whole run.
+// Threads may load and read at once (two library sessions on two threads): every call takes
+// a lock, and a file, once added, never moves.
 class SourceManager {
  public:
   SourceManager();
@@ -30,19 +33,20 @@ class SourceManager {
   uint32_t load(const std::string& path);
   // Registers text that does not come from disk (tests, generated input).
   uint32_t add(std::string path, std::string text);
-  [[nodiscard]] const SourceFile& file(uint32_t id) const { return *files_.at(id); }
+  [[nodiscard]] const SourceFile& file(uint32_t id) const;
   // "path:line:col" (or just "path", or "" when unknown).
   [[nodiscard]] std::string describe(SourceLoc loc) const;
   // Computes the line/column of a byte offset in a file.
   [[nodiscard]] SourceLoc locate(uint32_t file, size_t offset) const;
   // Number of ids handed out so far (id 0 included).
-  [[nodiscard]] uint32_t size() const { return static_cast<uint32_t>(files_.size()); }
+  [[nodiscard]] uint32_t size() const;
   // Forgets every file with an id >= count; their ids are handed out again.
   void truncate(uint32_t count);
 
   static SourceManager& global();
 
  private:
+  mutable std::mutex mutex_;
   std::vector<std::unique_ptr<SourceFile>> files_;
   std::vector<std::vector<uint32_t>> line_starts_;
 };

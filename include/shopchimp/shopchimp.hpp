@@ -4,8 +4,10 @@
 // and read and write plans. A call that cannot do its job throws shopchimp::Error (bad input,
 // with file:line:col) or shopchimp::LimitReached; nothing here exits the process or prints.
 //
-// Threads: the engines share process-wide tables (symbols, Lisp heap, source texts), so
-// call the library from one thread at a time.
+// Threads: a ShopSession is used by one thread at a time, and different sessions can be
+// used on different threads at once (each keeps its Lisp data in a heap of its own; the
+// symbol table and the source texts are process-wide and locked). The CHIMP calls have not
+// been checked for use on several threads at once.
 #include <cstddef>
 #include <memory>
 #include <string>

@@ -1,6 +1,6 @@
 # The library API through its public headers and shared library only.
-shopchimp_test(api_test api_test.cpp)
-target_link_libraries(api_test PRIVATE shopchimp::shopchimp)
+shopchimp_test(api_test api_test.cpp sessions_threads_test.cpp)
+target_link_libraries(api_test PRIVATE shopchimp::shopchimp pthread)
 
 # `cmake --install` of the library, then examples/library built against the install tree
 # with find_package(shopchimp) and run on a restaurant problem (tests/api/find_package_test.cmake).
