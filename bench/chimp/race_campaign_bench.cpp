@@ -13,7 +13,7 @@
 #include <fstream>
 
 #include "chimp/meta/move_duration.hpp"
-#include "chimp/search/run_problem.hpp"
+#include "bench/chimp/register_run.hpp"
 #include "generators/race_problem.hpp"
 
 namespace {
@@ -38,23 +38,16 @@ void register_benchmarks() {
       std::string pdl = write_problem(problem);
       for (std::string variant : {"all", "no_forward_check", "no_refutation_memo"}) {
         std::string name = fmt::format("{}/{}", problem.name, variant);
-        benchmark::RegisterBenchmark(name.c_str(), [pdl, variant](benchmark::State& state) {
-          sc::chimp::search::RunResult r;
-          for (auto _ : state) {
-            sc::chimp::search::PlannerOptions options;
-            options.htn_unification = true;
-            options.guess_ordering = true;
-            options.move_durations = sc::chimp::meta::MoveDurationTable::load(kOracle + "/move_duration_lookup.tsv");
-            options.forward_check = variant != "no_forward_check";
-            options.refutation_memo = variant != "no_refutation_memo";
-            options.limits.time_seconds = 10;
-            r = sc::chimp::search::run_problem(kOracle + "/inputs/domains/ordered_domain.ddl", pdl, std::move(options),
-                                               true);
-            if (r.found && !r.check.ok()) state.SkipWithError("plan fails --check");
-          }
-          state.counters["meta_values"] = static_cast<double>(r.meta_values);
-          state.counters["solved"] = r.found ? 1 : 0;
-        })->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+        sc::bench::register_chimp_run(name, kOracle + "/inputs/domains/ordered_domain.ddl", pdl, [variant] {
+          sc::chimp::search::PlannerOptions options;
+          options.htn_unification = true;
+          options.guess_ordering = true;
+          options.move_durations = sc::chimp::meta::MoveDurationTable::load(kOracle + "/move_duration_lookup.tsv");
+          options.forward_check = variant != "no_forward_check";
+          options.refutation_memo = variant != "no_refutation_memo";
+          options.limits.time_seconds = 10;
+          return options;
+        });
       }
     }
   }

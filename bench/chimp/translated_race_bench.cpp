@@ -14,7 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "chimp/search/run_problem.hpp"
+#include "bench/chimp/register_run.hpp"
 #include "lisp/interpreter.hpp"
 #include "lisp/value.hpp"
 #include "shop/loader/loader.hpp"
@@ -46,17 +46,11 @@ void register_benchmarks(const sc::shop::Loader& loader) {
       auto [ddl, pdl] = write_translation(loader.domain_for(problem), problem, parallel);
       std::string name =
           fmt::format("{}/{}", sc::lisp::symbol_name(sc::lisp::Value::symbol(problem.name)), parallel ? "parallel" : "default");
-      benchmark::RegisterBenchmark(name.c_str(), [ddl, pdl](benchmark::State& state) {
-        sc::chimp::search::RunResult r;
-        for (auto _ : state) {
-          sc::chimp::search::PlannerOptions options;
-          options.limits.time_seconds = 20;
-          r = sc::chimp::search::run_problem(ddl, pdl, std::move(options), true);
-          if (r.found && !r.check.ok()) state.SkipWithError("plan fails --check");
-        }
-        state.counters["meta_values"] = static_cast<double>(r.meta_values);
-        state.counters["solved"] = r.found ? 1 : 0;
-      })->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->Iterations(1);
+      sc::bench::register_chimp_run(name, ddl, pdl, [] {
+        sc::chimp::search::PlannerOptions options;
+        options.limits.time_seconds = 20;
+        return options;
+      });
     }
   }
 }
