@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <functional>
-#include <numeric>
 #include <stdexcept>
 
 namespace sc::plan {
@@ -130,14 +129,6 @@ size_t for_each_linearisation(size_t n, const Edges& edges, const std::function<
   };
   extend();
   return visited;
-}
-
-std::vector<int> order_by_earliest_start(const Plan& plan) {
-  std::vector<int> order(plan.actions.size());
-  std::iota(order.begin(), order.end(), 0);
-  auto start = [&](int i) { return plan.actions[static_cast<size_t>(i)].time ? plan.actions[static_cast<size_t>(i)].time->earliest_start : 0; };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return start(a) < start(b); });
-  return order;
 }
 
 }  // namespace sc::plan

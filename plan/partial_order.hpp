@@ -38,7 +38,5 @@ std::vector<int> random_linearisation(size_t n, const Edges& edges, std::mt19937
 // Calls visit(order) for every linearisation, stopping early when it returns false.
 // Returns the number visited. Exponential: for small plans (tests, checks up to ~10 actions).
 size_t for_each_linearisation(size_t n, const Edges& edges, const std::function<bool(const std::vector<int>&)>& visit);
-// The actions by earliest start, ties in plan order (what a dispatcher would start first).
-std::vector<int> order_by_earliest_start(const Plan& plan);
 
 }  // namespace sc::plan

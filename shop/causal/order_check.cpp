@@ -2,13 +2,17 @@
 
 #include <random>
 
+#include "plan/linearize.hpp"
 #include "shop/causal/bookkeeping.hpp"
 
 namespace sc::shop {
 
 OrderCheck check_order(PlanReplayer& replayer, const plan::Plan& parallel, size_t samples, uint64_t seed) {
   OrderCheck check;
-  check.earliest_start_replays = replayer.replays(plan::order_by_earliest_start(parallel), &check.earliest_start_failure);
+  // The order a dispatcher would start: by earliest start among the actions whose
+  // predecessors have started. Ties by list order alone once put a zero-duration
+  // !lift_mug before the !create_lifted_mug that precedes it (same earliest start).
+  check.earliest_start_replays = replayer.replays(plan::earliest_start_order(parallel), &check.earliest_start_failure);
   std::mt19937_64 rng(seed);
   for (size_t k = 0; k < samples; ++k) {
     std::string why;

@@ -66,6 +66,21 @@ TEST(CausalOrder, LampsByHand) {
   EXPECT_EQ(n, 5U);  // by hand: 0123 0213 0132 1023 1032
 }
 
+// A plan whose actions start at the same time (zero durations) but are listed against a
+// precedence: (!off a) first, then the (!on a) it needs. The earliest-start order is the
+// dispatcher's, so it starts (!on a) first and replays; by list order alone it would not.
+TEST(OrderCheck, EarliestStartOrderKeepsPrecedencesAmongEqualStarts) {
+  auto shop = shop_of("lamps.lisp", kLamps);
+  Plan plan = plan_of("lamps2.plan", "(!OFF A)\n(!ON A)\n");
+  for (Action& a : plan.actions) a.time = TimeWindow{0, 100, 0, 100};
+  plan.precedences = {{1, 0}};
+  shop::PlanReplayer replayer(shop->domain(), shop->problem(), shop->interpreter, plan);
+  EXPECT_FALSE(replayer.replays({0, 1}));
+  shop::OrderCheck check = shop::check_order(replayer, plan, 20, 1);
+  EXPECT_TRUE(check.earliest_start_replays) << check.earliest_start_failure;
+  EXPECT_EQ(check.failing, 0U) << check.example_failure;
+}
+
 // A small PR2 with a RACE-style step counter (CNT) and fresh posture names.
 const char* const kMiniPr2 = R"(
 (defdomain mini-pr2 (
