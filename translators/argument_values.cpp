@@ -36,9 +36,9 @@ ArgumentValues::ArgumentValues(const shop::Domain& domain, const shop::Problem& 
   propagate(domain, problem);
 }
 
-bool ArgumentValues::pass(Value tasks, const std::map<std::string, Values>& variables) {
+bool ArgumentValues::pass(const std::vector<Value>& tasks, const std::map<std::string, Values>& variables) {
   bool changed = false;
-  for (Value atom : task_atoms(tasks, lisp::loc_of(tasks))) {
+  for (Value atom : tasks) {
     const std::string key = task_key(atom);
     size_t position = 0;
     for (Value x : ListRange(lisp::cdr(atom))) {
@@ -60,10 +60,19 @@ bool ArgumentValues::pass(Value tasks, const std::map<std::string, Values>& vari
 }
 
 void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& problem) {
-  pass(problem.tasks, {});
+  pass(task_atoms(problem.tasks, lisp::loc_of(problem.tasks)), {});
+  // Each branch's task atoms and fresh names, read once for all rounds below.
+  std::vector<std::vector<Value>> tasks;
+  std::vector<std::set<std::string>> fresh;
+  for (const shop::Method& m : domain.methods)
+    for (const shop::Branch& br : m.branches) {
+      tasks.push_back(task_atoms(br.task_list, lisp::loc_of(br.task_list)));
+      fresh.push_back(analysis_.name_variables(br.precondition));
+    }
   // Sets only grow and are bounded by the constants in the files, so this ends.
   for (bool changed = true; changed;) {
     changed = false;
+    size_t b = 0;
     for (const shop::Method& m : domain.methods) {
       const std::string key = task_key(m.head);
       std::map<std::string, Values> variables;
@@ -72,11 +81,10 @@ void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& 
         const Values* v = task_values(key, position++);
         if (is_variable(a)) variables[term_text(a)] = v != nullptr ? *v : Values{};
       }
-      for (const shop::Branch& br : m.branches) {
+      for (size_t k = 0; k < m.branches.size(); ++k, ++b) {
         std::map<std::string, Values> local = variables;
-        for (const std::string& name : analysis_.name_variables(br.precondition))
-          local[term_text(lisp::sym(name))] = Values{{std::string(kNewObject)}, false};
-        changed |= pass(br.task_list, local);
+        for (const std::string& name : fresh[b]) local[term_text(lisp::sym(name))] = Values{{std::string(kNewObject)}, false};
+        changed |= pass(tasks[b], local);
       }
     }
   }
@@ -102,7 +110,7 @@ std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::stri
       ++i;
     }
     // What an effect argument can be: a constant, what the operator's task receives there
-    // (nullptr: no task list reaches the operator), or open.
+    // (nullopt: no task list reaches the operator), or open.
     auto written = [&](Value x) -> std::optional<Values> {
       if (!is_variable(x)) return Values{{term_text(x)}, false};
       auto p = parameters.find(term_text(x));

@@ -45,7 +45,7 @@ class ArgumentValues {
 
   void propagate(const shop::Domain& domain, const shop::Problem& problem);
   // Adds what the task atoms of `tasks` pass, given the variables' values; true on change.
-  bool pass(lisp::Value tasks, const std::map<std::string, Values>& variables);
+  bool pass(const std::vector<lisp::Value>& tasks, const std::map<std::string, Values>& variables);
   [[nodiscard]] const Values* task_values(const std::string& task, size_t position) const;
 
   const shop::Domain& domain_;
