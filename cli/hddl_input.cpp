@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <ctime>
 
 #include "cli/commands.hpp"
 #include "lisp/printer.hpp"
@@ -37,6 +38,14 @@ size_t first_datum(const std::string& text) {
 }
 
 lisp::Value symbol_of(const std::string& name) { return lisp::sym(ascii_upper(name)); }
+
+// CPU seconds of the process so far (all threads): the --stats CPU time is a difference of
+// two readings, which the load of a shared machine does not inflate as it does wall time.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+}
 
 }  // namespace
 
@@ -86,6 +95,7 @@ std::unique_ptr<HddlSession> load_hddl(const HddlFiles& files, const shop::hddl:
 
 int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   const auto start = std::chrono::steady_clock::now();  // --stats: the whole in-process time
+  const double cpu_start = process_cpu_seconds();
   shop::hddl::CompileOptions compile;
   compile.pull_up = o.pull_up;
   compile.cycle_avoidance = o.cycle_avoidance;
@@ -98,21 +108,26 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   shop::PlanOptions options;
   options.limits = o.limits;
   options.record_tree = o.format == "json" || o.format == "ipc";
-  auto evaluator = shop::hddl::make_evaluator(s->interpreter);
-  shop::Planner planner(s->model.domain, *evaluator);
   const std::string name = s->problem.name.text;
   shop::PlanResult result;
-  try {
-    result = planner.plan(s->model.problem, options);
-  } catch (const LimitReached& e) {
-    fmt::print(stderr, "problem {}: search stopped: {}\n", name, e.what());
-    return kLimitReached;
-  }
+  {
+    auto evaluator = shop::hddl::make_evaluator(s->interpreter);
+    shop::Planner planner(s->model.domain, *evaluator);
+    try {
+      result = planner.plan(s->model.problem, options);
+    } catch (const LimitReached& e) {
+      fmt::print(stderr, "problem {}: search stopped: {}\n", name, e.what());
+      return kLimitReached;
+    }
+  }  // The search's arrays (network, trails, steps) go before the plan is converted: on a
+     // deep plan (Towers pfile_18, 262 143 actions) they are as large as the plan itself.
+  const size_t plans = result.plans.size();
   std::string out;
   if (result.plans.empty()) {
     out = o.format == "json" ? "null\n" : fmt::format("; problem {}: no plan\n", name);
   } else {
-    const plan::Plan p = shop::hddl::hddl_plan(result.plans[0], s->model);
+    plan::Plan p = shop::hddl::hddl_plan(result.plans[0], s->model);
+    result.plans.clear();  // the engine's plan and tree (its arena of conses) are converted
     if (o.format == "ipc") {
       out = plan::ipc_plan(p);
     } else if (o.format == "json") {
@@ -129,10 +144,10 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
   fmt::print("{}", out);
   // Stats go to stderr where stdout is a plan for other programs (json, ipc).
   if (o.stats)
-    fmt::print(o.format == "text" ? stdout : stderr, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s, {:.6f} s read+compile+search\n",
-               name, result.plans.size(), result.stats.expansions, result.stats.inferences, result.stats.seconds,
-               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  return result.plans.empty() ? kNoPlan : kPlanFound;
+    fmt::print(o.format == "text" ? stdout : stderr, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s, {:.6f} s cpu, {:.6f} s read+compile+search\n",
+               name, plans, result.stats.expansions, result.stats.inferences, result.stats.seconds,
+               process_cpu_seconds() - cpu_start, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  return plans == 0 ? kNoPlan : kPlanFound;
 }
 
 int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool steps_only, const SearchLimits& limits) {

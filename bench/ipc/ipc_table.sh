@@ -3,12 +3,15 @@
 # "solved/verified" of hyper-rb, hyper-cpp, shop3 and shop3-hype, the totals, and the time
 # ratio shopchimp / hyper-cpp (wall ms of the whole run against hyper-cpp's median_ms, which
 # excludes its translation and compilation) on the problems both solve, and the same for our
-# in-process time (column 7 of our results, when present).
+# in-process time (column 7 of our results, when present), the in-process and whole-process
+# CPU times (columns 8, 9) and the largest peak resident memory (column 10).
 #   bench/ipc/ipc_table.sh OUR_RESULTS.tsv ORACLE_RESULTS.tsv
 set -euo pipefail
 awk -F'\t' '
   FNR == 1 { next }
   NR == FNR { key = $1 SUBSEP $2; ours[key] = $3; ourms[key] = $5; ourver[key] = $6; ourin[key] = $7
+              ourcpu[key] = $8; ourproc[key] = $9
+              if ($10 != "" && $10 != "-" && $10 + 0 > peak) { peak = $10 + 0; peakat = $1 " " $2 " (" $3 ")" }
               if (!($1 in n)) order[++domains] = $1; n[$1]++; next }
   { peer[$3] = 1; if ($4 == "ok") { solved[$1, $3]++; if ($7 == "yes") ver[$1, $3]++ }
     if ($3 == "hyper-cpp" && $4 == "ok") cpp[$1 SUBSEP $2] = $6 }
@@ -29,6 +32,9 @@ awk -F'\t' '
     print line " |"
     ratios("wall time", ourms)
     ratios("in-process time (read+compile+search)", ourin)
+    ratios("in-process CPU time (read+compile+search)", ourcpu)
+    ratios("whole-process CPU time (user+system)", ourproc)
+    if (peak > 0) printf "\nlargest peak resident memory: %.0f MB, %s\n", peak / 1024, peakat
   }
   # Ratios ours/hyper-cpp over the problems both solve (and that have our time).
   function ratios(what, t,    k, m, r, i, j, x, med) {

@@ -58,10 +58,19 @@ class AnswerPool {
   class Lease {
    public:
     explicit Lease(AnswerPool& pool) : pool_(pool), set_(pool.take()) {}
-    ~Lease() { --pool_.top_; }
+    ~Lease() { release(); }
     Lease(const Lease&) = delete;
     Lease& operator=(const Lease&) = delete;
     AnswerSet& operator*() const { return *set_; }
+    // Gives the set back early; it must be the newest lease still held (nothing leased
+    // since is held), and the set is not read again. The search does so once a method's
+    // last answer is applied, so that a recursion of single answers holds one set, not one
+    // per level.
+    void release() {
+      if (set_ == nullptr) return;
+      --pool_.top_;
+      set_ = nullptr;
+    }
 
    private:
     AnswerPool& pool_;

@@ -51,8 +51,34 @@ void Search::reset(const PlanOptions& options) {
 }
 
 Search::Checkpoint Search::checkpoint() const {
-  return {b_.mark(),           b_.top(),          state_.mark(),  net_.mark(), protections_.mark(),
-          steps_.size(),       step_args_.size(), events_.size(), matched_, actions_};
+  const size_t largest = std::max({b_.mark(), state_.mark(), net_.largest(), protections_.mark(), steps_.size(),
+                                   step_args_.size(), events_.size(), actions_});
+  if (largest > UINT32_MAX) throw LimitReached("the search's arrays reached 2^32 entries");
+  return {static_cast<uint32_t>(b_.mark()),       b_.top(),
+          static_cast<uint32_t>(state_.mark()),   net_.mark(),
+          static_cast<uint32_t>(protections_.mark()), static_cast<uint32_t>(steps_.size()),
+          static_cast<uint32_t>(step_args_.size()),   static_cast<uint32_t>(events_.size()),
+          matched_,                               static_cast<uint32_t>(actions_)};
+}
+
+Search::BindingMark Search::binding_mark() const {
+  if (b_.mark() > UINT32_MAX) throw LimitReached("the search's arrays reached 2^32 entries");
+  return {static_cast<uint32_t>(b_.mark()), b_.top()};
+}
+
+void Search::rollback(const Checkpoint& c, BindingMark m) {
+  Checkpoint at = c;
+  at.bindings = m.bindings;
+  at.frames = m.frames;
+  rollback(at);
+}
+
+void Search::task_error(uint32_t task, const char* what, uint32_t arity, SourceLoc loc) const {
+  const TaskInst& inst = net_.tasks[task];
+  if (what == nullptr) throw Error("No method definition for task " + lisp::brief(task_value(task)), inst.loc);
+  throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", lisp::brief(task_value(task)),
+                          inst.nargs, arity),
+              inst.loc.known() ? inst.loc : loc);
 }
 
 void Search::rollback(const Checkpoint& c) {
@@ -116,6 +142,52 @@ Value Search::task_value(uint32_t t, lisp::Heap& heap) const {
   Value args = lisp::NIL;
   for (uint32_t i = task.nargs; i-- > 0;) args = heap.cons(prover_.terms().value_of(net_.args[task.args + i]), args);
   return heap.cons(Value::symbol(task.name), args);
+}
+
+// A task's hash from its name and argument values (equal tasks hash alike).
+size_t Search::task_hash(uint32_t t) const {
+  const TaskInst& task = net_.tasks[t];
+  size_t h = std::hash<uint32_t>{}(task.name) * 0x9e3779b97f4a7c15ULL;
+  for (uint32_t i = 0; i < task.nargs; ++i) h = (h ^ lisp::hash_equal(prover_.terms().value_of(net_.args[task.args + i]))) * 1000003u;
+  return h;
+}
+
+bool Search::task_is(uint32_t t, Value list) const {
+  const TaskInst& task = net_.tasks[t];
+  if (!list.is_cons() || lisp::car(list) != Value::symbol(task.name)) return false;
+  Value rest = lisp::cdr(list);
+  for (uint32_t i = 0; i < task.nargs; ++i, rest = lisp::cdr(rest)) {
+    if (!rest.is_cons() || !same_datum(lisp::car(rest), prover_.terms().value_of(net_.args[task.args + i]))) return false;
+  }
+  return rest.is_nil();
+}
+
+Value Search::shared_task(uint32_t t, SharedTasks& shared, lisp::Heap& heap) const {
+  const size_t h = task_hash(t);
+  if ((shared.lists.size() + 1) * 2 > shared.buckets.size()) {
+    std::vector<uint32_t> old = std::move(shared.buckets);
+    shared.buckets.assign(std::max<size_t>(64, old.size() * 2), 0u);
+    for (uint32_t e : old) {
+      if (e == 0) continue;
+      size_t b = shared.hashes[e - 1] & (shared.buckets.size() - 1);
+      while (shared.buckets[b] != 0) b = (b + 1) & (shared.buckets.size() - 1);
+      shared.buckets[b] = e;
+    }
+  }
+  size_t b = h & (shared.buckets.size() - 1);
+  for (; shared.buckets[b] != 0; b = (b + 1) & (shared.buckets.size() - 1)) {
+    const uint32_t i = shared.buckets[b] - 1;
+    if (shared.hashes[i] == h && task_is(t, shared.lists[i])) return shared.lists[i];
+  }
+  Value v = task_value(t, heap);
+  shared.lists.push_back(v);
+  shared.hashes.push_back(h);
+  shared.buckets[b] = static_cast<uint32_t>(shared.lists.size());
+  return v;
+}
+
+Value Search::step_or_task(uint32_t t, Value action, SharedTasks& shared, lisp::Heap& heap) const {
+  return task_is(t, action) ? action : shared_task(t, shared, heap);
 }
 
 namespace {
@@ -222,6 +294,15 @@ bool Search::seek_task(const Node& n, uint32_t task_node) {
 }
 
 bool Search::seek_primitive(const Node& n, uint32_t task_node) {
+  Checkpoint before;
+  Node child{};
+  if (!take_primitive(n, task_node, before, child)) return false;
+  bool r = seek(child);
+  rollback(before);
+  return r;
+}
+
+bool Search::take_primitive(const Node& n, uint32_t task_node, Checkpoint& before, Node& child) {
   uint32_t task = net_.nodes[task_node].task;
   TaskInst inst = net_.tasks[task];
   const uint32_t* op_index = d_.operator_of.find(inst.name);
@@ -229,7 +310,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   const CompiledOperator& op = d_.operators[*op_index];
   if (guide_ != nullptr && !guide_admits(task)) return false;
 
-  const Checkpoint before = checkpoint();
+  before = checkpoint();
   uint32_t frame = b_.top();
   std::string why;
   Applied a = apply_operator(op, task, inst.loc, guide_ != nullptr ? &why : nullptr);
@@ -254,13 +335,10 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
     return false;
   }
   if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
-  Node child{};
   child.root = net_.remove(n.root, task_node, n.agenda, child.agenda);
   child.depth = n.depth + 1;
   child.cost = new_cost;
-  bool r = seek(child);
-  rollback(before);
-  return r;
+  return true;
 }
 
 Search::Applied Search::apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why) {
@@ -517,25 +595,16 @@ TaskNodeId Search::instantiate(TemplateId templ, FrameBase frame, TemplateId imm
 }
 
 bool Search::seek_compound(const Node& n, uint32_t task_node) {
-  uint32_t task = net_.nodes[task_node].task;
-  const TaskInst inst = net_.tasks[task];
-  const std::vector<uint32_t>* methods = d_.methods_of.find(inst.name);
-  if (methods == nullptr) throw Error("No method definition for task " + lisp::brief(task_value(task)), inst.loc);
+  const uint32_t task = net_.nodes[task_node].task;
+  const std::vector<uint32_t>* methods = d_.methods_of.find(net_.tasks[task].name);
+  if (methods == nullptr) task_error(task, nullptr, 0, net_.tasks[task].loc);
   bool reduced = false;  // some method had a satisfiable branch
   for (uint32_t mi : *methods) {
     const CompiledMethod& m = d_.methods[mi];
-    if (m.arity != inst.nargs) {
-      throw Error(fmt::format("task {} has {} arguments but the method for it takes {}", lisp::brief(task_value(task)),
-                              inst.nargs, m.arity),
-                  inst.loc.known() ? inst.loc : m.loc);
-    }
+    if (m.arity != net_.tasks[task].nargs) task_error(task, "arity", m.arity, m.loc);
     const Checkpoint before_method = checkpoint();
-    uint32_t frame = b_.push_frame(m.nslots);
-    bool unified = true;
-    for (uint32_t i = 0; i < m.head.count && unified; ++i) {
-      unified = prover_.terms().unify(arrays_.terms[m.head.first + i], frame, net_.args[inst.args + i]);
-    }
-    if (unified) {
+    const uint32_t frame = b_.push_frame(m.nslots);
+    if (unify_head(m, task, frame)) {
       for (const CompiledBranch& br : m.branches) {
         AnswerPool::Lease lease(prover_.answer_pool());
         AnswerSet& answers = *lease;
@@ -545,60 +614,30 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         // The first satisfiable branch is committed: its reductions are unifier-major, then
         // one variant per possible first task; equal reductions are tried once (which only
         // needs checking when there are several candidates).
-        const size_t vat = variants_.size();
-        if (already_immediate(d_, br.tasks)) variants_.push_back(~0u);
-        else template_tops(d_, br.tasks, variants_);
-        const size_t nvariants = variants_.size() - vat;
-        const bool dedup = size_t{answers.size()} * nvariants > 1;
-        // Reductions tried so far by this call, as spans of seen_keys_ (nested calls push
-        // above these and pop what they push).
-        const size_t seen_at = seen_.size(), keys_at = seen_keys_.size();
-        for (uint32_t ai = 0; ai < answers.size(); ++ai) {
-          const Checkpoint before_answer = checkpoint();
-          prover_.apply_frame(answers[ai], frame, m.nslots);
-          const auto base_at = static_cast<uint32_t>(seen_keys_.size());
-          size_t base_hash = 0;
-          if (dedup) {
-            reduction_key(br.tasks, frame, seen_keys_);
-            for (size_t k = base_at; k < seen_keys_.size(); ++k) base_hash = base_hash * 1000003u ^ lisp::hash_equal(seen_keys_[k]);
-          }
-          const auto base_n = static_cast<uint32_t>(seen_keys_.size() - base_at);
-          for (size_t vi = 0; vi < nvariants; ++vi) {
-            const uint32_t v = variants_[vat + vi];
-            if (dedup) {
-              const size_t h = base_hash * 1000003u ^ v;
-              bool dup = false;
-              for (size_t k = seen_at; k < seen_.size() && !dup; ++k) {
-                const SeenReduction& o = seen_[k];
-                dup = o.hash == h && o.variant == v && o.n == base_n &&
-                      std::equal(seen_keys_.begin() + o.at, seen_keys_.begin() + o.at + o.n, seen_keys_.begin() + base_at,
-                                 [](Value a, Value b) { return same_datum(a, b); });
-              }
-              if (dup) continue;
-              seen_.push_back({h, base_at, base_n, v});
-            }
-            const Checkpoint before_variant = checkpoint();
-            uint32_t reduction = instantiate(TemplateId(br.tasks), FrameBase(frame), TemplateId(v), TaskId(task)).value;
-            if (options_.record_tree) events_.push_back({task, br.label, -1});
+        Reductions rs{};
+        begin_reductions(br, answers.size(), rs);
+        const uint32_t nanswers = answers.size();
+        for (uint32_t ai = 0; ai < nanswers; ++ai) {
+          const BindingMark before_answer = binding_mark();
+          take_answer(answers[ai], frame, m.nslots, br, rs);
+          // The last answer is in the frame: the set is not read again, and the levels below
+          // reuse it (a deep recursion of single answers then holds one set, not a million).
+          if (ai + 1 == nanswers) lease.release();
+          for (uint32_t vi = 0; vi < rs.nvariants; ++vi) {
+            const BindingMark before_variant = binding_mark();
             Node child{};
-            child.root = net_.replace(n.root, task_node, reduction, n.agenda, child.agenda);
-            child.depth = n.depth + 1;
-            child.cost = n.cost;
+            if (!take_reduction(n, task_node, task, br, frame, variants_[rs.vat + vi], rs, child)) continue;
             bool r = seek(child);
-            rollback(before_variant);
+            rollback(before_method, before_variant);
             if (run_.stopped) return false;
             if (r) {
-              variants_.resize(vat);
-              seen_.resize(seen_at);
-              seen_keys_.resize(keys_at);
+              end_reductions(rs);
               return true;
             }
           }
-          rollback(before_answer);
+          rollback(before_method, before_answer);
         }
-        variants_.resize(vat);
-        seen_.resize(seen_at);
-        seen_keys_.resize(keys_at);
+        end_reductions(rs);
         break;
       }
     }
@@ -606,6 +645,64 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
   }
   if (guide_ != nullptr && !reduced) guide_no_method(task);
   return false;
+}
+
+bool Search::unify_head(const CompiledMethod& m, uint32_t task, uint32_t frame) {
+  const TaskInst& inst = net_.tasks[task];
+  for (uint32_t i = 0; i < m.head.count; ++i) {
+    if (!prover_.terms().unify(arrays_.terms[m.head.first + i], frame, net_.args[inst.args + i])) return false;
+  }
+  return true;
+}
+
+void Search::take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, Reductions& rs) {
+  prover_.apply_frame(answer, frame, nslots);
+  rs.base_at = static_cast<uint32_t>(seen_keys_.size());
+  rs.base_hash = 0;
+  if (rs.dedup) {
+    reduction_key(br.tasks, frame, seen_keys_);
+    for (size_t k = rs.base_at; k < seen_keys_.size(); ++k) rs.base_hash = rs.base_hash * 1000003u ^ lisp::hash_equal(seen_keys_[k]);
+  }
+  rs.base_n = static_cast<uint32_t>(seen_keys_.size() - rs.base_at);
+}
+
+bool Search::take_reduction(const Node& n, uint32_t task_node, uint32_t task, const CompiledBranch& br, uint32_t frame,
+                            uint32_t v, const Reductions& rs, Node& child) {
+  if (rs.dedup) {
+    const size_t h = rs.base_hash * 1000003u ^ v;
+    for (size_t k = rs.seen_at; k < seen_.size(); ++k) {
+      const SeenReduction& o = seen_[k];
+      if (o.hash == h && o.variant == v && o.n == rs.base_n &&
+          std::equal(seen_keys_.begin() + o.at, seen_keys_.begin() + o.at + o.n, seen_keys_.begin() + rs.base_at,
+                     [](Value a, Value b) { return same_datum(a, b); }))
+        return false;
+    }
+    seen_.push_back({h, rs.base_at, rs.base_n, v});
+  }
+  uint32_t reduction = instantiate(TemplateId(br.tasks), FrameBase(frame), TemplateId(v), TaskId(task)).value;
+  if (options_.record_tree) events_.push_back({task, br.label, -1});
+  child.root = net_.replace(n.root, task_node, reduction, n.agenda, child.agenda);
+  child.depth = n.depth + 1;
+  child.cost = n.cost;
+  return true;
+}
+
+void Search::begin_reductions(const CompiledBranch& br, uint32_t answers, Reductions& rs) {
+  rs.vat = static_cast<uint32_t>(variants_.size());
+  if (already_immediate(d_, br.tasks)) variants_.push_back(~0u);
+  else template_tops(d_, br.tasks, variants_);
+  rs.nvariants = static_cast<uint32_t>(variants_.size()) - rs.vat;
+  rs.dedup = size_t{answers} * rs.nvariants > 1;
+  // Reductions tried so far by this call, as spans of seen_keys_ (nested calls push
+  // above these and pop what they push).
+  rs.seen_at = static_cast<uint32_t>(seen_.size());
+  rs.keys_at = static_cast<uint32_t>(seen_keys_.size());
+}
+
+void Search::end_reductions(const Reductions& rs) {
+  variants_.resize(rs.vat);
+  seen_.resize(rs.seen_at);
+  seen_keys_.resize(rs.keys_at);
 }
 
 bool Search::plan_found(const Node& n) {
@@ -661,22 +758,26 @@ bool Search::plan_found(const Node& n) {
       plan.steps.push_back({heap.cons(Value::symbol(s.name), action), s.cost});
     }
     if (options_.record_tree) {
-      std::unordered_map<uint32_t, uint32_t> node_of;  // task instance -> tree node
+      // Task instance -> tree node (instances are dense indices of the network's tasks).
+      std::vector<uint32_t> node_of(net_.tasks.size(), kNone);
+      SharedTasks shared;
+      plan.tree.nodes.reserve(events_.size());
       for (const TreeEvent& e : events_) {
         // !!INOP is left out of the plan, so also out of the tree (the IPC plan format has
         // no place for a step that is not in the plan).
         if (e.step >= 0 && step_index[static_cast<size_t>(e.step)] < 0) continue;
         auto id = static_cast<uint32_t>(plan.tree.nodes.size());
         PlanTreeNode node;
-        node.task = task_value(e.task, heap);
-        node.method = e.label;
         node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
-        plan.tree.nodes.push_back(node);
+        node.task = node.step >= 0 ? step_or_task(e.task, plan.steps[static_cast<size_t>(node.step)].action, shared, heap)
+                                   : shared_task(e.task, shared, heap);
+        node.method = e.label;
+        plan.tree.nodes.push_back(std::move(node));
         node_of[e.task] = id;
         const TaskId parent = net_.tasks[e.task].parent;
-        auto p = node_of.find(parent.value);
-        if (parent.is_none() || p == node_of.end()) plan.tree.roots.push_back(id);
-        else plan.tree.nodes[p->second].children.push_back(id);
+        const uint32_t p = parent.is_none() || parent.value >= node_of.size() ? kNone : node_of[parent.value];
+        if (p == kNone) plan.tree.roots.push_back(id);
+        else plan.tree.nodes[p].children.push_back(id);
       }
     }
     run_.result.plans.push_back(std::move(plan));

@@ -74,23 +74,58 @@ class Search : public StateView {
   // protections, the plan so far (steps, their arguments, tree events) and, while a plan is
   // verified, how many of its actions the path reproduced. The empty checkpoint is the
   // state after construction.
+  // Sizes are 32-bit (68 bytes, not 136): every level of the recursion keeps checkpoints on
+  // the C++ stack, which is most of a deep search's memory (checkpoint() refuses an array
+  // past 2^32 entries with LimitReached rather than wrap).
   struct Checkpoint {
-    size_t bindings = 0;
+    uint32_t bindings = 0;
     uint32_t frames = 0;
-    size_t state = 0;
+    uint32_t state = 0;
     TaskNetwork::Mark net{};
-    size_t protections = 0;
-    size_t steps = 0, step_args = 0, events = 0;
+    uint32_t protections = 0;
+    uint32_t steps = 0, step_args = 0, events = 0;
     uint32_t matched = 0;
-    size_t actions = 0;
+    uint32_t actions = 0;
   };
-  [[nodiscard]] Checkpoint checkpoint() const;
-  void rollback(const Checkpoint& c);
+  [[nodiscard, gnu::noinline]] Checkpoint checkpoint() const;
+  [[gnu::noinline]] void rollback(const Checkpoint& c);
+  // The binding trail and frame stack alone: within one method try, what changes between
+  // its checkpoint and those of its answers and reductions (nothing else is touched before
+  // the reduction is instantiated), so those keep only this.
+  struct BindingMark {
+    uint32_t bindings;
+    uint32_t frames;
+  };
+  [[nodiscard]] BindingMark binding_mark() const;
+  [[gnu::noinline]] void rollback(const Checkpoint& c, BindingMark m);
+  // The cold error paths of seek_compound / seek_primitive, out of line so that their
+  // formatting does not take room in the frames of the recursion.
+  [[noreturn]] void task_error(uint32_t task, const char* what, uint32_t arity, SourceLoc loc) const;
 
   bool seek(const Node& n);
   bool seek_task(const Node& n, uint32_t task_node);
-  bool seek_primitive(const Node& n, uint32_t task_node);
-  bool seek_compound(const Node& n, uint32_t task_node);
+  [[gnu::noinline]] bool seek_primitive(const Node& n, uint32_t task_node);
+  // Applies the primitive (false, with everything rolled back, when it does not apply) and
+  // sets up the child node; out of line so that the recursion's frame stays small.
+  [[gnu::noinline]] bool take_primitive(const Node& n, uint32_t task_node, Checkpoint& before, Node& child);
+  [[gnu::noinline]] bool seek_compound(const Node& n, uint32_t task_node);
+  // seek_compound's work between its recursive calls, out of line so that the recursion's
+  // frame keeps only the loop state. The reductions of one committed branch:
+  struct Reductions {
+    uint32_t vat;        // its first-task variants: variants_[vat, vat + nvariants)
+    uint32_t nvariants;
+    bool dedup;          // equal reductions are tried once
+    uint32_t seen_at, keys_at;  // seen_ and seen_keys_ before this call's reductions
+    uint32_t base_at, base_n;   // the current answer's reduction key in seen_keys_
+    size_t base_hash;
+  };
+  [[gnu::noinline]] bool unify_head(const CompiledMethod& m, uint32_t task, uint32_t frame);
+  [[gnu::noinline]] void take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, Reductions& rs);
+  // False when the reduction was tried before by this call (dedup).
+  [[gnu::noinline]] bool take_reduction(const Node& n, uint32_t task_node, uint32_t task, const CompiledBranch& br,
+                                        uint32_t frame, uint32_t v, const Reductions& rs, Node& child);
+  [[gnu::noinline]] void begin_reductions(const CompiledBranch& br, uint32_t answers, Reductions& rs);
+  void end_reductions(const Reductions& rs);
   bool plan_found(const Node& n);
   [[nodiscard]] bool done() const;
 
@@ -104,6 +139,18 @@ class Search : public StateView {
   TaskNodeId instantiate(TemplateId templ, FrameBase base, TemplateId immediate, TaskId parent);
   void reduction_key(uint32_t templ, uint32_t base, std::vector<Value>& key);
   Value task_value(uint32_t task, lisp::Heap& heap = lisp::Heap::global()) const;
+  // A found plan's tree shares one list among equal task values (a deep recursion repeats
+  // few: Towers pfile_18 has a million tree nodes), and a primitive's node shares its step's
+  // action list when they are equal. Open addressing over the lists made so far.
+  struct SharedTasks {
+    std::vector<Value> lists;
+    std::vector<size_t> hashes;
+    std::vector<uint32_t> buckets;  // list + 1 (0: empty), power-of-two size
+  };
+  [[nodiscard]] size_t task_hash(uint32_t task) const;
+  [[nodiscard]] bool task_is(uint32_t task, Value list) const;  // list is (name args...) of the task's values
+  Value shared_task(uint32_t task, SharedTasks& shared, lisp::Heap& heap) const;
+  Value step_or_task(uint32_t task, Value action, SharedTasks& shared, lisp::Heap& heap) const;
   Value add_cost(Value a, Value b);
   bool acceptable(Value cost);
 

@@ -10,6 +10,7 @@
 // the root (SHOP3 edits the first equal task, which need not be the agenda's entry). Every array is an arena
 // truncated when the search backtracks. Single-child containers are collapsed, which is
 // invisible to SHOP3's find-next / delete / replace rules and keeps the tree shallow.
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -45,12 +46,22 @@ class TaskNetwork {
  public:
   static constexpr uint32_t kEmpty = ~0u;
 
+  // 32-bit sizes: the search keeps a mark in each level of its recursion (a million levels
+  // on Towers pfile_18), and no array reaches 2^32 entries within a memory limit (the
+  // search's checkpoint refuses one that does).
   struct Mark {
-    size_t tasks, args, nodes, kids, agenda, kid_edits, node_edits, moves;
+    uint32_t tasks, args, nodes, kids, agenda, kid_edits, node_edits, moves;
   };
   [[nodiscard]] Mark mark() const {
-    return {tasks.size(),      args.size(),        nodes.size(),       kids.size(),
-            agenda.size(),     kid_edits_.size(),  node_edits_.size(), moves_.size()};
+    return {static_cast<uint32_t>(tasks.size()),      static_cast<uint32_t>(args.size()),
+            static_cast<uint32_t>(nodes.size()),      static_cast<uint32_t>(kids.size()),
+            static_cast<uint32_t>(agenda.size()),     static_cast<uint32_t>(kid_edits_.size()),
+            static_cast<uint32_t>(node_edits_.size()), static_cast<uint32_t>(moves_.size())};
+  }
+  // The largest array size a mark records (for that check).
+  [[nodiscard]] size_t largest() const {
+    return std::max({tasks.size(), args.size(), nodes.size(), kids.size(), agenda.size(), kid_edits_.size(),
+                     node_edits_.size(), moves_.size()});
   }
   // Undoes the edits since the mark (newest first), then drops what was added.
   void release(const Mark& m) {

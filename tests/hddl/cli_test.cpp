@@ -105,6 +105,20 @@ TEST_F(HddlCli, BadInputIsExitTwoWithLocation) {
   EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --tree"), 2);
 }
 
+// --stats gives the in-process CPU time beside the wall time (the benchmark's ratio on a
+// loaded machine): "..., X s cpu, Y s read+compile+search".
+TEST_F(HddlCli, StatsGiveCpuAndWallTime) {
+  ASSERT_EQ(run("shop " + domain_ + " " + problem_ + " --format ipc --stats"), 0) << err_;
+  const size_t cpu = err_.find(" s cpu, ");
+  ASSERT_NE(cpu, std::string::npos) << err_;
+  EXPECT_NE(err_.find(" s read+compile+search", cpu), std::string::npos) << err_;
+  const size_t start = err_.rfind(", ", cpu);
+  ASSERT_NE(start, std::string::npos);
+  const double seconds = std::stod(err_.substr(start + 2, cpu - start - 2));
+  EXPECT_GE(seconds, 0.0);
+  EXPECT_LT(seconds, 10.0);
+}
+
 TEST_F(HddlCli, LimitsEndTheSearchWithExitThree) {
   EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --no-cycle-avoidance --no-pull-up --no-deferred-binding --time-limit 2 --memory-limit 500"), 3) << out_ << err_;
   EXPECT_NE(err_.find("search stopped"), std::string::npos) << err_;

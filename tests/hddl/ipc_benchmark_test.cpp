@@ -63,6 +63,27 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByPandaPiParser) {
   fs::remove(verdict);
 }
 
+// Towers pfile_15: 32 767 actions under 131 103 nested expansions. Its search used to peak
+// at 235 MB resident (136-byte checkpoints and up to 760-byte frames per recursion level, a
+// list per tree node); it now plans within a 200 MB memory limit (about 155 MB).
+TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers15-" + std::to_string(::getpid()) + ".plan");
+  const std::string files = (dir / "domain.hddl").string() + " " + (dir / "pfile_15.hddl").string();
+  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 120 --memory-limit 200", out), 0);
+  std::ifstream in(out);
+  size_t actions = 0;
+  bool in_plan = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("==>", 0) == 0) in_plan = true;
+    else if (line.rfind("root", 0) == 0) in_plan = false;
+    else if (in_plan && !line.empty()) ++actions;
+  }
+  EXPECT_EQ(actions, 32767u);
+  fs::remove(out);
+}
+
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
                          ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Rover-GTOHP", "p01.hddl"},
                                            std::pair{"Barman-BDI", "pfile01.hddl"}, std::pair{"Towers", "pfile_01.hddl"},

@@ -1,6 +1,9 @@
 // :which modes, branch and bound, limits, plan trees and replay.
 #include <gtest/gtest.h>
 
+#include <map>
+
+#include "lisp/printer.hpp"
 #include "parsers/lisp_reader.hpp"
 #include "support/diagnostic.hpp"
 #include "tests/shop_engine/test_support.hpp"
@@ -90,6 +93,42 @@ TEST(Modes, PlanTreeRecordsReductions) {
   const PlanTreeNode& root = t.nodes[t.roots[0]];
   EXPECT_EQ(root.children.size(), 3u);
   EXPECT_EQ(t.nodes[root.children[2]].step, 2);
+}
+
+// The tree of a plan shares one list among equal task values, and a primitive's node shares
+// its step's action list (a deep recursion repeats few task values: the tree's memory is
+// then its nodes, not a list per node). Values stay what they were: equal content.
+TEST(Modes, PlanTreeSharesEqualTaskValues) {
+  const char* d = R"(
+(defdomain d (
+  (:operator (!step ?x) () () ())
+  (:method (twice ?x) () ((once ?x) (once ?x)))
+  (:method (once ?x) () ((!step ?x)))))
+(defproblem p d () ((twice a) (twice a) (once b)))
+)";
+  PlanOptions o;
+  o.record_tree = true;
+  PlanResult r;
+  ASSERT_EQ(plans(d, W::First, &r, o), (std::vector<std::string>{"(!STEP A) (!STEP A) (!STEP A) (!STEP A) (!STEP B)"}));
+  const FoundPlan& plan = r.plans.at(0);
+  std::map<std::string, Value> first;  // printed compound task -> the first node's list
+  size_t primitives = 0, compounds = 0;
+  for (const PlanTreeNode& n : plan.tree.nodes) {
+    if (n.step >= 0) {
+      ++primitives;
+      EXPECT_EQ(n.task, plan.steps[static_cast<size_t>(n.step)].action) << "a primitive's node and its step differ";
+      continue;
+    }
+    ++compounds;
+    auto [it, fresh] = first.emplace(lisp::print(n.task), n.task);
+    if (!fresh) {
+      EXPECT_EQ(it->second, n.task) << it->first << " is not shared";
+    }
+  }
+  EXPECT_EQ(primitives, 5u);
+  EXPECT_EQ(compounds, 7u);     // 2 (TWICE A), 4 (ONCE A), (ONCE B)
+  EXPECT_EQ(first.size(), 3u);  // one list each
+  EXPECT_EQ(plan.tree.roots.size(), 3u);
 }
 
 TEST(Replay, ReportsTheFirstFailingAction) {
