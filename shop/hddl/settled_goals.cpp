@@ -36,21 +36,41 @@ class Changes {
     }
     // A method's task may change what its subtasks may change, with the subtasks'
     // parameters renamed to the method's task arguments; repeated until nothing is added
-    // (the patterns of a task are finitely many, so this ends).
+    // (the patterns of a task are finitely many, so this ends). Each method's names are
+    // folded once, before the rounds.
+    struct Edge {
+      const std::vector<h::Name>* args;
+      const std::set<Pattern>* from;  // the subtask's patterns
+    };
+    struct Rule {
+      std::map<std::string, int> head;
+      std::set<Pattern>* into;
+      std::vector<Edge> edges;
+    };
+    std::vector<Rule> rules;
+    rules.reserve(d.methods.size());
+    for (const auto& m : d.methods) {
+      Rule r;
+      for (size_t i = 0; i < m.task.args.size(); ++i)
+        if (m.task.args[i].is_variable()) r.head.emplace(folded(m.task.args[i].text), static_cast<int>(i));
+      r.into = &of_[folded(m.task.name.text)];  // std::map: the address stays
+      rules.push_back(std::move(r));
+    }
+    for (size_t k = 0; k < d.methods.size(); ++k) {
+      for (const auto& s : d.methods[k].subtasks) {
+        auto it = of_.find(folded(s.name.text));
+        if (it != of_.end()) rules[k].edges.push_back({&s.args, &it->second});
+      }
+    }
+    std::vector<Pattern> from;
     for (bool grew = true; grew;) {
       grew = false;
-      for (const auto& m : d.methods) {
-        std::map<std::string, int> head;
-        for (size_t i = 0; i < m.task.args.size(); ++i)
-          if (m.task.args[i].is_variable()) head.emplace(folded(m.task.args[i].text), static_cast<int>(i));
-        std::set<Pattern>& into = of_[folded(m.task.name.text)];
-        for (const auto& s : m.subtasks) {
-          auto it = of_.find(folded(s.name.text));
-          if (it == of_.end()) continue;
-          const std::vector<Pattern> from(it->second.begin(), it->second.end());  // `into` may be the same set
-          for (Pattern p : from) {
-            for (Place& place : p.places) place = renamed(place, s.args, head);
-            grew |= into.insert(std::move(p)).second;
+      for (const Rule& r : rules) {
+        for (const Edge& e : r.edges) {
+          from.assign(e.from->begin(), e.from->end());  // `into` may be the same set
+          for (Pattern& p : from) {
+            for (Place& place : p.places) place = renamed(place, *e.args, r.head);
+            grew |= r.into->insert(std::move(p)).second;
           }
         }
       }
