@@ -15,6 +15,7 @@
 #include "shop/hddl/state_key.hpp"
 #include "support/ascii.hpp"
 #include "support/diagnostic.hpp"
+#include "translators/plan_mapping.hpp"
 
 namespace sc::cli {
 namespace {
@@ -137,7 +138,12 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
 
 int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool steps_only, const SearchLimits& limits) {
   auto s = load_hddl(files);
-  const plan::Plan p = plan::load_plan_file(plan_file);
+  plan::Plan p = plan::load_plan_file(plan_file);
+  // A CHIMP plan of the translated problem (shopchimp translate): its helper steps out, each
+  // action with the SHOP operator's arguments; the goal check (!!%GOAL, internal as every
+  // `!!` step) is the verifier's own.
+  if (p.planner == "chimp") p = translators::to_shop_plan(p, s->model.domain);
+  std::erase_if(p.actions, [](const plan::Action& a) { return a.name.starts_with("!!"); });
   std::vector<lisp::Value> actions;
   for (const auto& a : p.actions) {
     std::string name = a.name;

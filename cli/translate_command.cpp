@@ -12,6 +12,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/common_options.hpp"
+#include "cli/hddl_input.hpp"
 #include "api/shop_session.hpp"
 #include "support/diagnostic.hpp"
 #include "support/output_file.hpp"
@@ -33,13 +34,27 @@ struct TranslateOptions {
 };
 
 int run(const TranslateOptions& o) {
-  auto session = std::make_unique<api::ShopSession>();
-  session->load(o.files, o.limits);
-  auto problems = session->select(o.problem);
-  if (problems.empty()) throw Error("no problem is defined in the given files");
-  if (problems.size() > 1 && o.problem.empty())
-    throw Error(fmt::format("the files define {} problems: choose one with --problem", problems.size()));
-  const shop::Problem& problem = *problems.front();
+  std::unique_ptr<api::ShopSession> session;
+  std::unique_ptr<HddlSession> hddl;
+  const shop::Domain* domain = nullptr;
+  const shop::Problem* chosen = nullptr;
+  if (auto files = hddl_files(o.files)) {
+    // The plain reading of HDDL in SHOP terms: the search techniques of shop/hddl add
+    // bookkeeping tasks and predicates that mean nothing to CHIMP.
+    hddl = load_hddl(*files, {false, false, false, false, false, false, false});
+    domain = &hddl->model.domain;
+    chosen = &hddl->model.problem;
+  } else {
+    session = std::make_unique<api::ShopSession>();
+    session->load(o.files, o.limits);
+    auto problems = session->select(o.problem);
+    if (problems.empty()) throw Error("no problem is defined in the given files");
+    if (problems.size() > 1 && o.problem.empty())
+      throw Error(fmt::format("the files define {} problems: choose one with --problem", problems.size()));
+    chosen = problems.front();
+    domain = &session->domain_for(*chosen, "");
+  }
+  const shop::Problem& problem = *chosen;
   std::optional<plan::ExecutionModel> model;
   translators::TranslationOptions options;
   options.parallel = o.parallel;
@@ -49,7 +64,7 @@ int run(const TranslateOptions& o) {
     model = plan::ExecutionModel::load(o.model);
     options.model = &*model;
   }
-  auto result = translators::translate_shop_to_chimp(session->domain_for(problem, ""), problem, options);
+  auto result = translators::translate_shop_to_chimp(*domain, problem, options);
   if (!o.quiet)
     for (const auto& w : result.warnings) fmt::print(stderr, "{}\n", w);
   fmt::print(stderr, "{}", result.summary);

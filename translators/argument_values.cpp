@@ -102,7 +102,7 @@ std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::stri
   for (Value atom : problem_.state)
     if (may_match(atom, predicate, args)) out.insert(term_text(lisp::to_vector(lisp::cdr(atom))[position - 1]));
   for (const shop::Operator& op : domain_.operators) {
-    if (op.pddl_action || (!op.add_list.is_nil() && !op.add_list.is_cons())) return std::nullopt;
+    if (!op.add_list.is_nil() && !op.add_list.is_cons()) return std::nullopt;
     std::map<std::string, size_t> parameters;
     size_t i = 0;
     for (Value a : ListRange(lisp::cdr(op.head))) {

@@ -112,7 +112,16 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten(Value goal, Sour
   std::string name = head_name(goal);
   Value rest = lisp::cdr(goal);
   if (name == "AND") return all_of(rest);
-  if (name == "EXISTS" && lisp::length(rest) == 2) return flatten(lisp::car(lisp::cdr(rest)), loc);
+  if (name == "EXISTS" && (lisp::length(rest) == 2 || lisp::length(rest) == 3)) {
+    // (exists (vars) body), or SHOP's (exists (vars) bounds body): the variables are the
+    // quantifier's own, so they are renamed apart from the clause's.
+    std::map<std::string, Value> names;
+    for (Value v : ListRange(lisp::car(rest)))
+      if (is_variable(v)) names[lisp::symbol_name(v)] = lisp::sym(fresh("EX" + lisp::symbol_name(v).substr(1)));
+    Value body = lisp::length(rest) == 2 ? lisp::car(lisp::cdr(rest))
+                                         : lisp::list({lisp::sym("AND"), lisp::car(lisp::cdr(rest)), lisp::car(lisp::cdr(lisp::cdr(rest)))});
+    return flatten(rename_variables(body, names), loc);
+  }
   if (name == ":FIRST") return flatten_first(rest, loc);
   if (name == ":SORT-BY") {  // (:sort-by key [pred] goals): the order of bindings only
     Value r = lisp::cdr(rest);
@@ -172,7 +181,10 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten(Value goal, Sour
                                 lisp::print(var)));
     return out;
   }
-  static const std::set<std::string> kUnsupported = {"SETOF", "BAGOF", "ENFORCE"};
+  // (enforce goal format args...): SHOP signals an error where the goal fails, so wherever a
+  // plan goes on the goal holds: the goal alone is exact for the plans there are.
+  if (name == "ENFORCE" && rest.is_cons()) return flatten(lisp::car(rest), loc);
+  static const std::set<std::string> kUnsupported = {"SETOF", "BAGOF"};
   if (kUnsupported.count(name)) {
     report_.dropped(Construct::LispCall, loc,
                     fmt::format("{} is not translated: the CHIMP domain is more permissive", lisp::print(goal)));

@@ -244,7 +244,6 @@ std::set<std::string> argument_names(Value head) {
 void DomainAnalysis::build_kinds() {
   std::vector<Occurrence> occurrences;
   for (const shop::Operator& op : domain_.operators) {
-    if (op.pddl_action) continue;
     std::set<std::string> fixed = argument_names(op.head);
     std::set<std::string> fresh = name_variables(op.precondition);
     for (Value list : {op.add_list, op.delete_list}) {
@@ -414,7 +413,6 @@ void DomainAnalysis::find_state_variables() {
   };
   std::vector<std::map<size_t, Effects>> per_operator;
   for (const shop::Operator& op : domain_.operators) {
-    if (op.pddl_action) continue;
     std::set<std::string> fixed = argument_names(op.head);
     std::set<std::string> fresh = name_variables(op.precondition);
     std::map<size_t, Effects> effects;

@@ -65,6 +65,8 @@ struct GroundAtom {
 
 class DomainAnalysis {
  public:
+  // Reads effects from delete and add lists only: PDDL actions must have been rewritten
+  // (translators/pddl_actions.hpp).
   DomainAnalysis(const shop::Domain& domain, const shop::Problem& problem, TranslationReport& report);
 
   [[nodiscard]] AxiomRole axiom_role(const std::string& name) const;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "lisp/printer.hpp"
@@ -13,6 +14,7 @@
 #include "translators/chimp_writer.hpp"
 #include "translators/condition_compiler.hpp"
 #include "translators/domain_analysis.hpp"
+#include "translators/pddl_actions.hpp"
 #include "translators/plan_mapping.hpp"
 #include "translators/resource_lines.hpp"
 #include "translators/shop_forms.hpp"
@@ -45,6 +47,7 @@ struct ForallEffect {
   Value condition;
   std::vector<Value> atoms;
   SourceLoc loc;
+  bool quantified = true;  // false for (forall () cond effects), PDDL's (when cond effects)
 };
 
 // (forall (?v ...) cond effects) with its variables renamed apart from the operator's
@@ -93,8 +96,11 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
       ForallEffect& f = add ? group.second : group.first;
       f.condition = cond;
       f.loc = lisp::loc_of(it.cell());
+      f.quantified = !vars.is_nil();
       for (Value a : ListRange(lisp::car(lisp::cdr(lisp::cdr(lisp::cdr(item)))))) f.atoms.push_back(a);
-      (add ? group.first : group.second).condition = cond;
+      ForallEffect& other = add ? group.first : group.second;
+      other.condition = cond;
+      other.quantified = f.quantified;
     } else if (item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword) {
       atoms.push_back(item);
     } else if (head_is(item, ":PROTECTION") && lisp::length(item) == 2) {
@@ -106,6 +112,10 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
 // A forall effect is split per solution of its static generators up to this many
 // instances; beyond, it stays one forall (and is reported as such).
 constexpr size_t kMaxForallInstances = 16;
+
+// An operator's alternatives split by deletes its precondition does not read
+// (split_unread_deletes) up to this many; beyond, such deletes are read (stricter).
+constexpr size_t kMaxDeleteSplits = 64;
 
 // One CHIMP operator of a SHOP operator: a precondition alternative with its effects.
 struct Variant {
@@ -211,11 +221,6 @@ class Translator {
     arity_[name] = lisp::length(op.head) - 1;
     operator_order_.push_back(name);
     auto& drafts = operator_drafts_[name];
-    if (op.pddl_action) {
-      report_.dropped(Construct::Effect, op.loc,
-                      fmt::format("PDDL action {} is not translated: tasks that need it have no plan in CHIMP", name));
-      return;
-    }
     std::set<std::string> bound = head_variables(op.head);
     std::vector<Value> deletes, adds;
     std::map<std::string, std::pair<ForallEffect, ForallEffect>> foralls;  // (delete, add) per condition
@@ -248,7 +253,7 @@ class Translator {
         // fluent passes the test", which assumes one such fluent at most.
         Value positive = without_negations(del.condition);
         std::vector<Clause> skips;
-        if (!lisp::equal(positive, del.condition)) {
+        if (del.quantified && !lisp::equal(positive, del.condition)) {
           report_.approximated(Construct::Forall, loc,
                                "forall over fluents: 'no fluent fails the test' is read as 'the one fluent passes "
                                "it' (exact when at most one fluent matches)");
@@ -266,6 +271,10 @@ class Translator {
       variants = std::move(next);
     }
     std::set<std::string> fresh_shop = analysis_.name_variables(op.precondition);
+    std::set<std::string> fixed_shop;
+    for (Value a : ListRange(lisp::cdr(op.head)))
+      if (is_variable(a)) fixed_shop.insert(lisp::symbol_name(a));
+    variants = split_unread_deletes(std::move(variants), op, bound, fixed_shop, fresh_shop);
     bool counted = false;
     for (Variant& v : variants) {
       if (never_met(v.clause)) continue;
@@ -275,9 +284,6 @@ class Translator {
       d.comment = fmt::format("# {} at {}\n", lisp::print(op.head), describe(op.loc));
       d.head = head_pattern(op.head, v.clause);
       d.clause = std::move(v.clause);
-      std::set<std::string> fixed_shop;
-      for (Value a : ListRange(lisp::cdr(op.head)))
-        if (is_variable(a)) fixed_shop.insert(lisp::symbol_name(a));
       auto del = analysis_.split_effects(v.deletes, fixed_shop, fresh_shop);
       auto add = analysis_.split_effects(v.adds, fixed_shop, fresh_shop);
       if (!counted && (!del.counters.empty() || !add.counters.empty())) {
@@ -525,16 +531,70 @@ class Translator {
     report_.exact(Construct::Effect, loc);
   }
 
-  void delete_plain(SchemaDraft& d, Value atom, SourceLoc loc) {
-    Pattern p = pattern_of(atom, d.clause);
-    for (size_t i = 0; i < d.clause.pre.size(); ++i) {
-      const Pattern& q = d.clause.pre[i];
-      if (q.predicate == p.predicate && q.args == p.args) {
-        if (std::find(d.deleted.begin(), d.deleted.end(), i) == d.deleted.end()) d.deleted.push_back(i);
-        report_.exact(Construct::Effect, loc);
-        return;
+  // The precondition fluent that is `atom` under the clause's bindings.
+  static std::optional<size_t> read_as(const Clause& clause, Value atom) {
+    Pattern p = pattern_of(atom, clause);
+    for (size_t i = 0; i < clause.pre.size(); ++i)
+      if (clause.pre[i].predicate == p.predicate && clause.pre[i].args == p.args) return i;
+    return std::nullopt;
+  }
+
+  // SHOP deletes an atom whether it holds or not; CHIMP closes only fluents the operator
+  // reads. So a plain delete that the precondition does not read splits the alternative in
+  // two: the atom holds (read, then closed) or it does not (its negation, nothing to close).
+  // Exact; only atoms whose variables the operator binds, and up to kMaxDeleteSplits
+  // alternatives per operator; beyond that delete_plain reads the atom (stricter, reported).
+  std::vector<Variant> split_unread_deletes(std::vector<Variant> variants, const shop::Operator& op,
+                                            const std::set<std::string>& bound, const std::set<std::string>& fixed,
+                                            const std::set<std::string>& fresh) {
+    std::vector<std::string> names;
+    collect_variables(op.head, names);
+    collect_variables(op.precondition, names);
+    std::set<std::string> binds(names.begin(), names.end());
+    std::vector<Variant> out;
+    for (Variant& v : variants) {
+      std::vector<Variant> parts{std::move(v)};
+      for (Value atom : analysis_.split_effects(parts.front().deletes, fixed, fresh).plain) {
+        std::vector<std::string> atom_vars;
+        collect_variables(atom, atom_vars);
+        bool ground_when_run = std::all_of(atom_vars.begin(), atom_vars.end(), [&](const std::string& x) { return binds.count(x) != 0; });
+        if (!ground_when_run) continue;
+        std::vector<Variant> next;
+        for (const Variant& part : parts) {
+          if (read_as(part.clause, atom)) {
+            next.push_back(part);
+            continue;
+          }
+          std::set<std::string> known = bound;
+          for (const auto& [var, i] : part.clause.individual_pre) known.insert(var);
+          Value goal = lisp::list({atom});
+          for (const Clause& holds : compiler_.compile(goal, op.loc, known)) {
+            Variant read = part;
+            read.clause.merge(holds);
+            next.push_back(std::move(read));
+          }
+          for (const Clause& absent : compiler_.compile_negation(goal, op.loc, known, part.clause)) {
+            Variant skip = part;
+            skip.clause.merge(absent);
+            std::erase_if(skip.deletes, [&](Value d) { return lisp::equal(d, atom); });
+            next.push_back(std::move(skip));
+          }
+        }
+        if (out.size() + next.size() > kMaxDeleteSplits) break;
+        parts = std::move(next);
       }
+      for (Variant& part : parts) out.push_back(std::move(part));
     }
+    return out;
+  }
+
+  void delete_plain(SchemaDraft& d, Value atom, SourceLoc loc) {
+    if (auto i = read_as(d.clause, atom)) {
+      if (std::find(d.deleted.begin(), d.deleted.end(), *i) == d.deleted.end()) d.deleted.push_back(*i);
+      report_.exact(Construct::Effect, loc);
+      return;
+    }
+    Pattern p = pattern_of(atom, d.clause);
     report_.approximated(Construct::Effect, loc,
                          fmt::format("deleted atom {} becomes a precondition (CHIMP closes only preconditions; SHOP "
                                      "also deletes atoms that do not hold)",
@@ -838,7 +898,8 @@ class Translator {
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options) {
   ChimpTranslation result;
-  Translator translator(domain, problem, options, result.report);
+  const shop::Domain shop2_form = with_pddl_actions_as_operators(domain);
+  Translator translator(shop2_form, problem, options, result.report);
   translator.run(result);
   result.timing_notes = translator.timing_notes();
   result.warnings = result.report.warning_lines();

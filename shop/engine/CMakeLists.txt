@@ -11,4 +11,4 @@ shopchimp_library(sc_shop
   stack_room.cpp
   interpreter_evaluator.cpp
 )
-target_link_libraries(sc_shop PUBLIC sc_lisp sc_lisp_values sc_support fmt::fmt pthread)
+target_link_libraries(sc_shop PUBLIC sc_shop_model sc_lisp sc_lisp_values sc_support fmt::fmt pthread)

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "lisp/printer.hpp"
+#include "shop/model/pddl_effect.hpp"
 #include "support/diagnostic.hpp"
 
 namespace sc::shop::engine {
@@ -482,35 +483,6 @@ class Compiler {
     return out;
   }
 
-  // A PDDL :effect split into SHOP add and delete lists (SHOP3 extract-adds-and-deletes):
-  // `and` concatenates, (not a) deletes a, (forall vars bounds e) and (when c e) put the adds
-  // and the deletes of e under the same bounds, kept in written order.
-  static void split_pddl_effect(Value e, std::vector<Value>& adds, std::vector<Value>& dels) {
-    if (!e.is_cons()) {
-      if (!e.is_nil()) adds.push_back(e);  // compiled as an atom, which reports the error
-      return;
-    }
-    Value head = car(e);
-    if (named(head, "AND")) {
-      for (Value cell = cdr(e); cell.is_cons(); cell = cdr(cell)) split_pddl_effect(car(cell), adds, dels);
-    } else if (named(head, "NOT")) {
-      dels.push_back(nth(e, 1));
-    } else if ((named(head, "FORALL") && lisp::length(e) == 4) || (named(head, "WHEN") && lisp::length(e) == 3)) {
-      const bool forall = named(head, "FORALL");
-      Value vars = forall ? nth(e, 1) : NIL;
-      Value bounds = nth(e, forall ? 2 : 1);
-      std::vector<Value> inner_adds, inner_dels;
-      split_pddl_effect(nth(e, forall ? 3 : 2), inner_adds, inner_dels);
-      auto quantified = [&](const std::vector<Value>& atoms) {
-        return lisp::list({lisp::sym("FORALL"), vars, bounds, lisp::list_from(atoms)});
-      };
-      if (!inner_adds.empty()) adds.push_back(quantified(inner_adds));
-      if (!inner_dels.empty()) dels.push_back(quantified(inner_dels));
-    } else {
-      adds.push_back(e);  // an atom or (:protection a)
-    }
-  }
-
   void check_head(Value head, SourceLoc loc, const char* what) {
     if (!head.is_cons() || !car(head).is_symbol() || car(head).is_nil()) {
       throw Error(fmt::format("expected a {} head (name args...), found {}", what, lisp::brief(head)), loc);
@@ -527,10 +499,9 @@ class Compiler {
     c.pre = precondition(o.precondition, f, o.loc);
     c.pre_source = o.precondition;
     if (o.pddl_action) {
-      std::vector<Value> adds, dels;
-      split_pddl_effect(o.effect, adds, dels);
-      c.deletes = effects(lisp::list_from(dels), f, o.loc);
-      c.adds = effects(lisp::list_from(adds), f, o.loc);
+      SplitEffect split = split_pddl_effect(o.effect);
+      c.deletes = effects(lisp::list_from(split.deletes), f, o.loc);
+      c.adds = effects(lisp::list_from(split.adds), f, o.loc);
       c.written_order = true;
     } else {
       c.deletes = effects(o.delete_list, f, o.loc);

@@ -105,6 +105,28 @@ TEST_F(HddlCli, BadInputIsExitTwoWithLocation) {
   EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --tree"), 2);
 }
 
+TEST_F(HddlCli, TranslatedToChimpPlansAndTheChimpPlanPassesTheHddlVerifier) {
+  const std::string out = (dir_ / "tiny").string();
+  ASSERT_EQ(run("translate " + domain_ + " " + problem_ + " -o " + out + " --strict"), 0) << out_ << err_;
+  EXPECT_NE(err_.find("translation: EXACT"), std::string::npos) << err_;
+  std::istringstream ddl(slurp(out + ".ddl"));
+  std::string marked;  // lines with the bookkeeping of shop/hddl's search techniques
+  for (std::string line; std::getline(ddl, line);)
+    for (const char* mark : {"%VISIT", "%STATE-KEY", "%PROGRESS"})
+      if (line.rfind('#', 0) != 0 && line.find(mark) != std::string::npos) marked += line + "\n";
+  EXPECT_EQ(marked, "");
+  ASSERT_EQ(run("chimp " + out + ".ddl " + out + ".pdl --check --format json --time-limit 60"), 0) << out_ << err_;
+  const std::string plan = write("chimp.json", out_);
+  ASSERT_EQ(run("validate " + domain_ + " " + problem_ + " " + plan), 0) << out_ << err_;
+  EXPECT_NE(out_.find("valid: a decomposition"), std::string::npos) << out_;
+  // The verifier is not fooled by a CHIMP plan with a wrong argument.
+  std::string wrong = slurp(plan);
+  const size_t drive = wrong.find("\"!DRIVE\", \"args\": [\"TRUCK\", \"");
+  ASSERT_NE(drive, std::string::npos) << wrong;
+  wrong.replace(wrong.find("\"TRUCK\"", drive), 7, "\"P1\"");
+  EXPECT_EQ(run("validate " + domain_ + " " + problem_ + " " + write("wrong.json", wrong)), 1) << out_ << err_;
+}
+
 TEST_F(HddlCli, LimitsEndTheSearchWithExitThree) {
   EXPECT_EQ(run("shop " + domain_ + " " + problem_ + " --no-cycle-avoidance --no-pull-up --no-deferred-binding --time-limit 2 --memory-limit 500"), 3) << out_ << err_;
   EXPECT_NE(err_.find("search stopped"), std::string::npos) << err_;

@@ -588,3 +588,86 @@ TEST(TranslateConstructs, FreshNamesPassedToSubtasksTakeANewObjectEach) {
   sc::testing::translate_text(scarce, "boxes", kBoxes, "", one);
   EXPECT_FALSE(sc::testing::chimp_plan(scarce).has_value());
 }
+
+// PDDL actions (SHOP3 :action, as in HDDL domains): effects with `not`, a `when` at the top
+// and a `forall` over a static type with a `when` inside (nested quantifiers merged). The
+// translation must carry every effect, so that CHIMP plans what SHOP3 plans.
+const char* kPddlActions = R"(
+(defdomain (carts :type pddl-domain) (
+  (:requirements :typing :conditional-effects :negative-preconditions)
+  (:types place item)
+  (:action drive
+    :parameters (?from - place ?to - place)
+    :precondition (and (cart-at ?from) (not (cart-at ?to)))
+    :effect (and (not (cart-at ?from)) (cart-at ?to)
+                 (forall (?x - item) (when (loaded ?x) (and (not (item-at ?x ?from)) (item-at ?x ?to))))
+                 (when (clean) (not (clean)))))
+  (:action load
+    :parameters (?x - item ?p - place)
+    :precondition (and (cart-at ?p) (item-at ?x ?p) (not (loaded ?x)))
+    :effect (loaded ?x))
+  (:action unload
+    :parameters (?x - item)
+    :precondition (loaded ?x)
+    :effect (and (not (loaded ?x)) (when (not (unloaded-once)) (unloaded-once))))
+  (:pddl-method (bring ?x ?to)
+    (item-at ?x ?to)
+    ())
+  (:pddl-method (bring ?x ?to)
+    (and (item-at ?x ?from) (cart-at ?from))
+    (:ordered (!load ?x ?from) (!drive ?from ?to) (!unload ?x)))
+  (:pddl-method (bring ?x ?to)
+    (and (item-at ?x ?from) (cart-at ?c) (not (= ?c ?from)))
+    (:ordered (!drive ?c ?from) (bring ?x ?to)))))
+(defproblem two carts
+  ((place a) (place b) (place c) (item box) (item crate) (item sack)
+   (cart-at a) (item-at box b) (item-at crate b) (item-at sack a) (loaded sack) (clean))
+  (:ordered (bring box c) (bring crate a) (bring box a)))
+)";
+
+TEST(TranslateConstructs, PddlActionEffectsAreTranslatedAsSHOPSplitsThem) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "carts", kPddlActions);
+  const auto& ddl = t.result.domain_text;
+  EXPECT_EQ(t.result.summary.find("PDDL action"), std::string::npos) << t.result.summary;
+  // The `when`s and the deletes of atoms the preconditions do not read are exact.
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(ddl.find("!DRIVE"), std::string::npos) << ddl;
+  auto shop = sc::testing::shop_first_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  // The sack rides along on every drive (the forall), so SHOP's plan moves it too; the
+  // last drive needs the cart where the forall put it.
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value()) << t.result.summary << ddl;
+  std::vector<std::string> steps;
+  for (const auto& a : plan->actions) {
+    std::string s = "(" + a.name;
+    for (const auto& arg : a.args) s += " " + arg;
+    steps.push_back(s + ")");
+  }
+  EXPECT_EQ(steps, *shop) << ddl;
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *plan), "");
+}
+
+// SHOP2 deletes an atom whether it holds or not: the second !reset deletes a flag that is
+// already gone. CHIMP can only close fluents an operator reads, so the operator has two
+// alternatives ("the flag holds" / "it does not"); reading the flag instead would leave the
+// second reset without a plan.
+const char* kUnreadDelete = R"(
+(defdomain flags (
+  (:operator (!reset ?f) () ((flag ?f)) ((was-reset ?f)))
+  (:operator (!raise ?f) ((was-reset ?f)) () ((flag ?f)))
+  (:method (cycle ?f) () (:ordered (!reset ?f) (!reset ?f) (!raise ?f)))))
+(defproblem twice flags ((flag red)) ((cycle red)))
+)";
+
+TEST(TranslateConstructs, ADeleteThePreconditionDoesNotReadSplitsTheOperator) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "flags", kUnreadDelete);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_EQ(count(t.result.domain_text, "(Head !RESET("), 2u) << t.result.domain_text;
+  auto plan = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(plan.has_value()) << t.result.domain_text;
+  ASSERT_EQ(plan->actions.size(), 3u);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *plan), "");
+}
