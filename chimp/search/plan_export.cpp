@@ -87,15 +87,17 @@ plan::Plan export_plan(const Planner& planner, bool with_precedences) {
   out.timelines = export_timelines(net, domain, action_of);
   if (with_precedences) {
     const Stn& stn = net.temporal();
-    for (size_t a = 0; a < actions.size(); ++a) {
-      for (size_t b = 0; b < actions.size(); ++b) {
-        if (a == b) continue;
-        // a must end before b starts iff the network implies end(a) - start(b) <= 0.
-        if (stn.max_distance(net.fluent(actions[b]).start, net.fluent(actions[a]).end) <= 0) {
-          out.precedences.emplace_back(static_cast<int>(a), static_cast<int>(b));
-        }
-      }
+    // a must end before b starts iff the network implies end(a) - start(b) <= 0: one
+    // shortest-path run from each start answers that for every a (pairwise queries made a
+    // plan of 300 actions take seconds).
+    std::vector<std::vector<bool>> before(actions.size(), std::vector<bool>(actions.size(), false));
+    for (size_t b = 0; b < actions.size(); ++b) {
+      const std::vector<Time> from_start = stn.max_distances_from(net.fluent(actions[b]).start);
+      for (size_t a = 0; a < actions.size(); ++a) before[a][b] = a != b && from_start[net.fluent(actions[a]).end] <= 0;
     }
+    for (size_t a = 0; a < actions.size(); ++a)
+      for (size_t b = 0; b < actions.size(); ++b)
+        if (before[a][b]) out.precedences.emplace_back(static_cast<int>(a), static_cast<int>(b));
   }
   return out;
 }
