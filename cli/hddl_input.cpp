@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <numeric>
 #include <ctime>
 
 #include "cli/commands.hpp"
@@ -10,6 +11,7 @@
 #include "parsers/hddl/reader.hpp"
 #include "plan/ipc_writer.hpp"
 #include "plan/json_writer.hpp"
+#include "plan/linearize.hpp"
 #include "plan/plan_file.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/hddl/plan_vocabulary.hpp"
@@ -152,15 +154,25 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
 }
 
 int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool steps_only, const SearchLimits& limits) {
-  auto s = load_hddl(files);
+  // Deferred binding is left out: with it the verifier rejected a valid 643-step CHIMP plan of
+  // Depots p26 (every other technique keeps the verification complete there).
+  shop::hddl::CompileOptions complete;
+  complete.deferred_binding = false;
+  auto s = load_hddl(files, complete);
   plan::Plan p = plan::load_plan_file(plan_file);
   // A CHIMP plan of the translated problem (shopchimp translate): its helper steps out, each
   // action with the SHOP operator's arguments; the goal check (!!%GOAL, internal as every
   // `!!` step) is the verifier's own.
   if (p.planner == "chimp") p = translators::to_shop_plan(p, s->model.domain);
-  std::erase_if(p.actions, [](const plan::Action& a) { return a.name.starts_with("!!"); });
+  // A partially ordered plan (CHIMP's) is checked in the dispatcher's earliest-start order,
+  // as validate does for SHOP files; one without times or precedences as listed.
+  std::vector<int> order(p.actions.size());
+  std::iota(order.begin(), order.end(), 0);
+  if (!p.precedences.empty() || (!p.actions.empty() && p.actions.front().time.has_value())) order = plan::earliest_start_order(p);
   std::vector<lisp::Value> actions;
-  for (const auto& a : p.actions) {
+  for (int i : order) {
+    const plan::Action& a = p.actions[static_cast<size_t>(i)];
+    if (a.name.starts_with("!!")) continue;
     std::string name = a.name;
     while (!name.empty() && name[0] == '!') name.erase(0, 1);
     std::vector<lisp::Value> items{symbol_of("!" + name)};

@@ -97,3 +97,29 @@ INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
                          });
 
 }  // namespace
+
+// CHIMP on the translation of an IPC problem (shopchimp translate reads HDDL): the plan passes
+// our decomposition check against the HDDL files. Depots p26's 643-step plan had been rejected
+// while the verifier bound variables passed on to subtasks only there (deferred binding).
+class IpcChimpPlans : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+
+TEST_P(IpcChimpPlans, TranslatedPlanIsADecompositionOfTheHddlProblem) {
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc" / GetParam().first / "hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path base = fs::temp_directory_path() / ("shopchimp-ipc-chimp-" + std::to_string(::getpid()));
+  const std::string files = (dir / "domain.hddl").string() + " " + (dir / GetParam().second).string();
+  ASSERT_EQ(run("translate " + files + " -o " + base.string() + " --strict --quiet", base.string() + ".log"), 0);
+  const fs::path plan = base.string() + ".json";
+  ASSERT_EQ(run("chimp " + base.string() + ".ddl " + base.string() + ".pdl --check --format json --time-limit 300", plan), 0);
+  const fs::path verdict = base.string() + ".verdict";
+  EXPECT_EQ(run("validate " + files + " " + plan.string() + " --time-limit 120", verdict), 0);
+  std::ifstream in(verdict);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str().rfind("valid: a decomposition", 0), 0u) << s.str();
+  for (const char* ext : {".ddl", ".pdl", ".json", ".log", ".verdict"}) fs::remove(base.string() + ext);
+}
+
+INSTANTIATE_TEST_SUITE_P(Oracle, IpcChimpPlans,
+                         ::testing::Values(std::pair{"Depots", "p26.hddl"}, std::pair{"Transport", "pfile01.hddl"},
+                                           std::pair{"Childsnack", "p01.hddl"}));
