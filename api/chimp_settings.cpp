@@ -32,6 +32,8 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.lookahead = !args.no_lookahead;
   options.forward_check = !args.no_forward_check;
   options.refutation_memo = !args.no_refutation_memo;
+  options.merge_supports = !args.no_merge_supports;
+  options.probe_limit = args.probe_limit;
   options.backjump = args.backjump;
   options.restart_unit = args.restarts;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
@@ -56,6 +58,8 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.no_lookahead) add("--no-lookahead");
   if (args.no_forward_check) add("--no-forward-check");
   if (args.no_refutation_memo) add("--no-refutation-memo");
+  if (args.no_merge_supports) add("--no-merge-supports");
+  if (args.probe_limit != shopchimp::ChimpOptions{}.probe_limit) add(fmt::format("--probe-limit {}", args.probe_limit));
   if (args.backjump) add("--backjump");
   if (args.restarts != 0) add(fmt::format("--restarts {}", args.restarts));
   return out.empty() ? "defaults" : out;

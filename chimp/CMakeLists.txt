@@ -8,6 +8,7 @@ shopchimp_library(sc_chimp
   meta/htn_meta_constraint.cpp
   meta/htn_schema.cpp
   meta/htn_supply.cpp
+  meta/htn_symmetry.cpp
   meta/move_duration.cpp
   meta/precedence.cpp
   meta/resource_scheduler.cpp

@@ -20,6 +20,12 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                    "CHIMP: search without the HTN forward check (same plan, for measuring what it saves)");
   command.add_flag("--no-refutation-memo", args.no_refutation_memo,
                    "CHIMP: retry meta-values already rejected above (same plan, for measuring what the memo saves)");
+  command.add_flag("--no-merge-supports", args.no_merge_supports,
+                   "CHIMP: also offer meta-values that differ only in an interchangeable precondition fluent (same "
+                   "plan, for measuring what merging them saves)");
+  command.add_option("--probe-limit", args.probe_limit,
+                     "CHIMP forward check: a task that can gain no value is probed when at most this many of its "
+                     "values apply (each must leave every other task a value; same plan; 0 = never)");
   command.add_flag("--backjump", args.backjump,
                    "CHIMP: jump back along conflict sets instead of backtracking chronologically (may change the "
                    "first plan; off by default: slower on the translated restaurant domain)");

@@ -109,6 +109,8 @@ void bind_options(py::module_& m) {
       .def_readwrite("no_lookahead", &ChimpOptions::no_lookahead)
       .def_readwrite("no_forward_check", &ChimpOptions::no_forward_check)
       .def_readwrite("no_refutation_memo", &ChimpOptions::no_refutation_memo)
+      .def_readwrite("no_merge_supports", &ChimpOptions::no_merge_supports)
+      .def_readwrite("probe_limit", &ChimpOptions::probe_limit)
       .def_readwrite("move_durations", &ChimpOptions::move_durations)
       .def_readwrite("heuristic", &ChimpOptions::heuristic)
       .def_readwrite("meta_order", &ChimpOptions::meta_order)

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "chimp/meta/htn_lookahead.hpp"
+#include "chimp/meta/htn_symmetry.hpp"
 
 namespace sc::chimp::meta {
 namespace {
@@ -257,9 +258,11 @@ void add_unification_candidates(const Network& net, FluentId task, std::vector<C
   }
 }
 
-// Applications of the task's operators or methods, one per precondition combination.
+// Applications of the task's operators or methods, one per precondition combination. With
+// `symmetry`, a support interchangeable with an earlier one is left out (htn_symmetry.hpp):
+// its combinations would repeat the earlier one's subtrees.
 void add_schema_candidates(const Network& net, const CompiledDomain& domain, FluentId task,
-                           std::vector<Candidate>& out) {
+                           std::vector<Candidate>& out, const SupportSymmetry* symmetry) {
   const network::Fluent& t = net.fluent(task);
   std::span<const uint32_t> schemas = domain.schemas_for(t.predicate);
   if (schemas.empty()) return;
@@ -288,6 +291,7 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
         if (p.deleted && schema.is_operator && fluent.closed_by != network::kNoFluent) continue;
         supports[k].push_back(f);
       }
+      if (symmetry != nullptr) symmetry->merge(net, s, k, supports[k]);
       possible = !supports[k].empty();
     }
     if (!possible) continue;
@@ -340,6 +344,9 @@ std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
 std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
+  if (options_.merge_supports && !symmetry_ && options_.planned_elsewhere.empty()) {
+    symmetry_.emplace(domain_, net.horizon());
+  }
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<FluentId> fixed;  // unplanned tasks that can gain no meta-value below this node
   if (options_.forward_check && some_task_is_starved(net, true, &fixed)) return search::Resolvers{};
@@ -350,7 +357,7 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
     size_t before = candidates.size();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     size_t first = candidates.size();
-    add_schema_candidates(net, domain_, task, candidates);
+    add_schema_candidates(net, domain_, task, candidates, symmetry());
     if (!options_.unification && domain_.has_static_preconditions(net.fluent(task).predicate)) {
       // Its applications only ever shrink (see has_static_preconditions): keep the ones that
       // apply now and leave every task plannable; with none the task can never be planned
@@ -420,18 +427,26 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, st
     if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
-    add_schema_candidates(net, domain_, task, candidates);
-    auto first = std::find_if(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); });
-    if (first == candidates.end()) return true;
-    if (!probe_forced || std::any_of(first + 1, candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
-      continue;
+    add_schema_candidates(net, domain_, task, candidates, symmetry());
+    // The values that apply now, up to one more than are probed.
+    const size_t limit = probe_forced ? options_.probe_limit : 0;
+    std::vector<const Candidate*> applicable;
+    for (const Candidate& c : candidates) {
+      if (!applies(net, c)) continue;
+      applicable.push_back(&c);
+      if (applicable.size() > limit) break;
     }
-    // Every plan below this node plans the task with this one value: if that starves
-    // another task, the node is a dead end already.
-    network::Checkpoint mark = net.checkpoint();
-    bool starved = first->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false, nullptr);
-    net.rollback(mark);
-    if (starved) return true;
+    if (applicable.empty()) return true;
+    if (!probe_forced || applicable.size() > limit) continue;
+    // Every plan below this node plans the task with one of these values: if each of them
+    // starves another task, the node is a dead end already.
+    bool all_starve = std::all_of(applicable.begin(), applicable.end(), [&](const Candidate* c) {
+      network::Checkpoint mark = net.checkpoint();
+      bool starved = c->resolver->apply(net) && net.consistent() && some_task_is_starved(net, false, nullptr);
+      net.rollback(mark);
+      return starved;
+    });
+    if (all_starve) return true;
   }
   return false;
 }
@@ -464,7 +479,7 @@ bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const F
       continue;
     }
     candidates.clear();
-    add_schema_candidates(net, domain_, id, candidates);
+    add_schema_candidates(net, domain_, id, candidates, symmetry());
     if (std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
       return true;
     }

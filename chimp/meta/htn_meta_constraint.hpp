@@ -52,6 +52,7 @@
 #include "chimp/heuristics/value_ordering.hpp"
 #include "chimp/meta/htn_schema.hpp"
 #include "chimp/meta/htn_supply.hpp"
+#include "chimp/meta/htn_symmetry.hpp"
 #include "chimp/search/meta_constraint.hpp"
 
 namespace sc::chimp::meta {
@@ -65,6 +66,13 @@ struct HtnOptions {
   bool lookahead = true;
   bool forward_check = true;  // htn_supply.hpp
   bool fixed_task_first = true;  // with the forward check: branch on a task that can gain no value
+  // Offer only the first of values that differ in an interchangeable support (htn_symmetry.hpp);
+  // never changes the first plan. Off with route planning (it creates fluents of its own).
+  bool merge_supports = true;
+  // The forward check probes a task that can gain no value when at most this many of its
+  // values apply: if each of them starves another task, the node is a dead end (1: only a
+  // task with a single value, as before 2026-12-18; 0: no probing).
+  size_t probe_limit = 4;
 };
 
 class HtnMetaConstraint : public search::MetaConstraint {
@@ -87,8 +95,8 @@ class HtnMetaConstraint : public search::MetaConstraint {
   // Some unplanned task can never be planned in any extension (HtnLookahead).
   [[nodiscard]] bool some_task_is_hopeless(const network::Network& net) const;
   // Some unplanned task none of whose meta-values applies now can gain no new one (TaskSupply).
-  // With `probe_forced`, a task left with exactly one such value is probed: applying it must
-  // not starve another task.
+  // With `probe_forced`, a task left with at most probe_limit such values is probed: when
+  // applying each of them starves another task, the node is a dead end.
   // The tasks found unable to gain a value are added to `fixed` (when given).
   [[nodiscard]] bool some_task_is_starved(network::Network& net, bool probe_forced,
                                           std::vector<network::FluentId>* fixed);
@@ -98,6 +106,8 @@ class HtnMetaConstraint : public search::MetaConstraint {
   std::vector<network::FluentId> last_stuck_;  // ready tasks without meta-values last time
   uint64_t tie_seed_ = 0;                       // 0: ties keep generation order
   std::optional<TaskSupply> supply_;             // built at the first conflict (needs the horizon)
+  std::optional<SupportSymmetry> symmetry_;      // likewise, with merge_supports
+  [[nodiscard]] const SupportSymmetry* symmetry() const { return symmetry_ ? &*symmetry_ : nullptr; }
 };
 
 // Applies schema `schema` to `task` with the given precondition fluents (one per

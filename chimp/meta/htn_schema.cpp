@@ -90,6 +90,42 @@ void collect_terms(const std::vector<Term>& terms, std::set<SymbolId>& out) {
 
 }  // namespace
 
+SchemaNetwork schema_network(const CompiledSchema& schema, Time horizon) {
+  SchemaNetwork n{Stn(horizon), {}, {}, {}, true};
+  Stn& stn = n.stn;
+  n.task = add_interval(stn);
+  for (size_t k = 0; k < schema.preconditions.size(); ++k) n.preconditions.push_back(add_interval(stn));
+  for (size_t k = 0; k < schema.outputs.size(); ++k) n.outputs.push_back(add_interval(stn));
+  auto element = [&](ElementRef ref) {
+    switch (ref.kind) {
+      case ElementRef::Kind::Task: return n.task;
+      case ElementRef::Kind::Precondition: return n.preconditions[ref.index];
+      default: return n.outputs[ref.index];
+    }
+  };
+  auto relation = [](Relation r) { return make_relation(r, {}); };
+  bool& consistent = n.consistent;
+  for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+    const CompiledElement& p = schema.preconditions[k];
+    if (p.has_explicit) continue;
+    consistent = consistent &&
+                 post(stn, relation(Relation::MeetsOrOverlapsOrFinishedByOrContains), n.preconditions[k], n.task);
+    if (schema.is_operator && p.deleted) {
+      consistent = consistent && post(stn, relation(Relation::OverlappedBy), n.task, n.preconditions[k]);
+    }
+  }
+  for (size_t k = 0; k < schema.outputs.size(); ++k) {
+    if (schema.outputs[k].has_explicit) continue;
+    consistent = consistent && (schema.is_operator ? post(stn, relation(Relation::Overlaps), n.task, n.outputs[k])
+                                                   : post(stn, relation(Relation::DuringOrEqualsOrStartsOrFinishes),
+                                                          n.outputs[k], n.task));
+  }
+  for (const LocalRelation& r : schema.relations) {
+    consistent = consistent && post(stn, r.relation, element(r.from), element(r.to));
+  }
+  return n;
+}
+
 CompiledDomain compile_domain(const Domain& domain, const Problem& problem) {
   CompiledDomain out;
   out.domain = &domain;

@@ -73,6 +73,19 @@ struct CompiledDomain {
   }
 };
 
+// A schema on a temporal network of its own: one interval for the task, each precondition
+// and each output, with the default relations of docs/chimp-model.md §2 and the schema's
+// explicit relations, as an expansion posts them. `consistent` is false when they contradict
+// each other (the schema never applies).
+struct SchemaNetwork {
+  Stn stn;
+  Interval task;
+  std::vector<Interval> preconditions;
+  std::vector<Interval> outputs;
+  bool consistent = true;
+};
+[[nodiscard]] SchemaNetwork schema_network(const CompiledSchema& schema, Time horizon);
+
 // Throws sc::Error (at the constraint) for bounds the relation does not accept.
 CompiledDomain compile_domain(const Domain& domain, const Problem& problem);
 

@@ -18,44 +18,13 @@ bool intersects(const std::vector<SymbolId>& a, const std::vector<SymbolId>& b) 
 // expansion posts): every output starts no earlier than the task and every precondition no
 // later. A schema whose relations contradict each other never applies and passes.
 bool keeps_inside(const CompiledSchema& schema, Time horizon) {
-  Stn stn(horizon);
-  Interval task = add_interval(stn);
-  std::vector<Interval> pre;
-  std::vector<Interval> out;
-  for (size_t k = 0; k < schema.preconditions.size(); ++k) pre.push_back(add_interval(stn));
-  for (size_t k = 0; k < schema.outputs.size(); ++k) out.push_back(add_interval(stn));
-  auto element = [&](ElementRef ref) {
-    switch (ref.kind) {
-      case ElementRef::Kind::Task: return task;
-      case ElementRef::Kind::Precondition: return pre[ref.index];
-      default: return out[ref.index];
-    }
-  };
-  auto relation = [](Relation r) { return make_relation(r, {}); };
-  bool consistent = true;
-  for (size_t k = 0; k < schema.preconditions.size(); ++k) {
-    const CompiledElement& p = schema.preconditions[k];
-    if (p.has_explicit) continue;
-    consistent = consistent && post(stn, relation(Relation::MeetsOrOverlapsOrFinishedByOrContains), pre[k], task);
-    if (schema.is_operator && p.deleted) {
-      consistent = consistent && post(stn, relation(Relation::OverlappedBy), task, pre[k]);
-    }
+  const SchemaNetwork n = schema_network(schema, horizon);
+  if (!n.consistent) return true;
+  for (Interval p : n.preconditions) {
+    if (!n.stn.distance_at_most(n.task.start, p.start, 0)) return false;
   }
-  for (size_t k = 0; k < schema.outputs.size(); ++k) {
-    if (schema.outputs[k].has_explicit) continue;
-    consistent = consistent && (schema.is_operator ? post(stn, relation(Relation::Overlaps), task, out[k])
-                                                   : post(stn, relation(Relation::DuringOrEqualsOrStartsOrFinishes),
-                                                          out[k], task));
-  }
-  for (const LocalRelation& r : schema.relations) {
-    consistent = consistent && post(stn, r.relation, element(r.from), element(r.to));
-  }
-  if (!consistent) return true;
-  for (Interval p : pre) {
-    if (!stn.distance_at_most(task.start, p.start, 0)) return false;
-  }
-  for (Interval o : out) {
-    if (!stn.distance_at_most(o.start, task.start, 0)) return false;
+  for (Interval o : n.outputs) {
+    if (!n.stn.distance_at_most(o.start, n.task.start, 0)) return false;
   }
   return true;
 }

@@ -135,8 +135,9 @@ std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
         out.push_back(std::make_unique<meta::RoutePlanningMetaConstraint>(*navigate, *connected, *move));
       }
     } else if (group == "htn") {
-      meta::HtnOptions htn{options_.htn_unification, options_.ordering,    {},
-                           options_.lookahead,       options_.forward_check, options_.fixed_task_first};
+      meta::HtnOptions htn{options_.htn_unification, options_.ordering,      {},
+                           options_.lookahead,       options_.forward_check, options_.fixed_task_first,
+                           options_.merge_supports,  options_.probe_limit};
       if (options_.route_planning) {
         if (auto navigate = symbol("navigate")) htn.planned_elsewhere.push_back(*navigate);
       }

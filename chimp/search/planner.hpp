@@ -45,6 +45,10 @@ struct PlannerOptions {
   // Branching on a ready task that can gain no meta-value first (meta/htn_meta_constraint.hpp);
   // needs the forward check. Off only to compare: it may change which plan is found first.
   bool fixed_task_first = true;
+  // Interchangeable precondition supports merged (meta/htn_symmetry.hpp); never changes the plan.
+  bool merge_supports = true;
+  // The forward check's probe (meta/htn_meta_constraint.hpp HtnOptions::probe_limit); never changes the plan.
+  size_t probe_limit = 4;
   // The search's refutation memo (search.hpp); it never changes the plan either.
   bool refutation_memo = true;
   // Conflict-directed backjumping (search.hpp); it may change the first plan found. Off by

@@ -76,6 +76,11 @@ bool Stn::add_constraints(std::span<const DistanceConstraint> constraints) {
   return true;
 }
 
+bool Stn::bounded_above_by_origin_only(PointId p) const {
+  const std::vector<Edge>& in = adjacency_[kToOrigin][p];
+  return std::all_of(in.begin(), in.end(), [](const Edge& e) { return e.other == kOrigin; });
+}
+
 bool Stn::insert_edge(PointId from, PointId to, Time weight) {
   const auto constraint = static_cast<uint32_t>(constraints_.size() - 1);
   adjacency_[kFromOrigin][from].push_back({to, weight, constraint});

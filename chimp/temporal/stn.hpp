@@ -121,6 +121,9 @@ class Stn {
   // bound (cheaper than max_distance when the answer is no).
   [[nodiscard]] bool distance_at_most(PointId a, PointId b, Time bound) const;
 
+  // True if no edge enters `p` except from the origin: no constraint bounds t_p from above
+  // relative to another point (only its latest time, and lower bounds, constrain it).
+  [[nodiscard]] bool bounded_above_by_origin_only(PointId p) const;
   // Always true: inconsistent additions are refused. Kept for readability at call sites.
   [[nodiscard]] static constexpr bool consistent() { return true; }
 

@@ -27,6 +27,8 @@ struct ChimpOptions {
   bool no_lookahead = false;      // search without the HTN look-ahead (same plan)
   bool no_forward_check = false;  // search without the HTN forward check (same plan)
   bool no_refutation_memo = false;  // retry meta-values rejected at an ancestor (same plan)
+  bool no_merge_supports = false;   // offer values that differ only in an interchangeable support (same plan)
+  uint32_t probe_limit = 4;         // forward check: probe a fixed task with up to this many values (0 = never)
   bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
   uint64_t restarts = 0;          // restart unit: failed nodes of the first run (0 = no restarts)
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)

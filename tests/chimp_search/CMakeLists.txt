@@ -5,6 +5,7 @@ shopchimp_test(chimp_search_test
   forward_check_test.cpp
   insertion_test.cpp
   lookahead_test.cpp
+  merge_supports_test.cpp
   meta_constraints_test.cpp
   oracle_test.cpp
   refutation_memo_test.cpp

@@ -18,7 +18,12 @@ TEST(Lookahead, SamePlanFewerMetaValuesOnGeneratedRaceProblems) {
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     std::string pdl = test::race_problem_file(seed, 2);
     for (bool guess : {true, false}) {
-      auto [on, off] = test::solve_on_off(ddl, pdl, test::race_thesis_options(guess), set_lookahead);
+      // The merged supports and the wider probe (htn_symmetry.hpp, HtnOptions::probe_limit)
+      // cut most of the same thrash: off, to count what the look-ahead alone saves.
+      search::PlannerOptions options = test::race_thesis_options(guess);
+      options.merge_supports = false;
+      options.probe_limit = 1;
+      auto [on, off] = test::solve_on_off(ddl, pdl, options, set_lookahead);
       ASSERT_TRUE(on.found && off.found) << pdl;
       EXPECT_EQ(on.actions, off.actions) << pdl << (guess ? " guess-ordering" : "");
       EXPECT_LE(on.stats.meta_values, off.stats.meta_values) << pdl;
