@@ -3,20 +3,27 @@
 // sharing one compiled domain, and prints both rates, their ratio and whether every threaded
 // plan equals the serial one. It also prints the process CPU time per plan of each phase: on
 // a machine that others load too, the wall-time ratio says how many cores were free, while
-// equal CPU times per plan say that the threads do not slow each other down. Exit 0 when they
-// are equal, 1 when not, 2 for bad input, 77 when a file is absent (ctest's skip).
+// equal CPU times per plan say that the threads do not slow each other down. Before the two
+// threads run at once, they run once one after the other ("in turn"): the same forks, heaps
+// and work in a process with threads, never two at once, so that the CPU time of "in turn"
+// against "at once" is what running at the same time costs (docs/library.md). Exit 0 when
+// every plan is equal, 1 when not, 2 for bad input, 77 when a file is absent (ctest's skip).
 //
 // The domain is compiled once through the loader's interpreter; the serial planner plans
 // through that evaluator, each thread through a fork of it (Evaluator::fork) in a heap of its
 // own, so domains with Lisp forms (eval, call, assign) qualify as well.
-#include <time.h>
+#include <sys/resource.h>
+#include <sys/time.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "lisp/interpreter.hpp"
@@ -56,24 +63,66 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-double process_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+// What a phase cost the whole process: wall time, user and system CPU time, minor page faults
+// and voluntary context switches (a thread that sleeps on a contended lock switches).
+struct Usage {
+  double wall = 0;
+  double user = 0;
+  double sys = 0;
+  long faults = 0;
+  long switches = 0;
+};
+
+double seconds(const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); }
+
+// Runs `phase` and measures it.
+template <typename Phase>
+Usage measured(Phase&& phase) {
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  const auto start = std::chrono::steady_clock::now();
+  phase();
+  const double wall = seconds_since(start);
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  return {wall, seconds(after.ru_utime) - seconds(before.ru_utime), seconds(after.ru_stime) - seconds(before.ru_stime),
+          after.ru_minflt - before.ru_minflt, after.ru_nvcsw - before.ru_nvcsw};
+}
+
+// "N plans in W s (R plans/s), CPU per plan C us (user U, sys S), F page faults and K
+// context switches per 1000 plans".
+std::string describe(const Usage& u, long plans) {
+  const double n = static_cast<double>(plans);
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%ld plans in %.2f s (%.0f plans/s), CPU per plan %.1f us (user %.1f, sys %.1f), %.1f page faults and "
+                "%.1f context switches per 1000 plans",
+                plans, u.wall, n / u.wall, 1e6 * (u.user + u.sys) / n, 1e6 * u.user / n, 1e6 * u.sys / n,
+                1e3 * static_cast<double>(u.faults) / n, 1e3 * static_cast<double>(u.switches) / n);
+  return line;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: %s PLANS FILES...\n", argv[0]);
+  // --only PHASE runs the reference round and that phase alone (serial, turn or once), for a
+  // profiler that samples one phase.
+  std::string only;
+  int first_arg = 1;
+  if (argc > 2 && std::strcmp(argv[1], "--only") == 0) {
+    only = argv[2];
+    first_arg = 3;
+  }
+  if (argc < first_arg + 2 || (!only.empty() && only != "serial" && only != "turn" && only != "once")) {
+    std::fprintf(stderr, "usage: %s [--only serial|turn|once] PLANS FILES...\n", argv[0]);
     return 2;
   }
-  const long plans = std::atol(argv[1]);
+  const long plans = std::atol(argv[first_arg]);
+  const auto runs = [&](const char* phase) { return only.empty() || only == phase; };
   lisp::Interpreter interpreter;
   shop::Loader loader(&interpreter);
   try {
-    for (int i = 2; i < argc; ++i) {
+    for (int i = first_arg + 1; i < argc; ++i) {
       if (!std::filesystem::exists(argv[i])) {
         std::printf("skipped: %s absent\n", argv[i]);
         return 77;
@@ -91,43 +140,50 @@ int main(int argc, char** argv) {
     bool unused = true;
     const std::vector<std::string> all =
         plan_round_robin(serial_planner, problems, static_cast<long>(problems.size()), 0, unused, nullptr);
-    auto start = std::chrono::steady_clock::now();
-    double cpu_start = process_cpu_seconds();
     bool serial_equal = true;
-    (void)plan_round_robin(serial_planner, problems, plans, 0, serial_equal, &all);
-    const double serial_seconds = seconds_since(start);
-    const double serial_cpu = process_cpu_seconds() - cpu_start;
+    const Usage serial = measured([&] {
+      if (runs("serial")) (void)plan_round_robin(serial_planner, problems, plans, 0, serial_equal, &all);
+    });
 
-    bool threads_equal[2] = {true, true};
-    start = std::chrono::steady_clock::now();
-    cpu_start = process_cpu_seconds();
-    std::vector<std::thread> threads;
-    for (size_t t = 0; t < 2; ++t) {
-      threads.emplace_back([&, t, forms = std::shared_ptr<shop::Evaluator>(compiling->fork())] {
+    // The forks' phases: each of two threads plans PLANS times through a fork in a heap of its
+    // own, first one thread after the other ("in turn": the same work and the same code as the
+    // parallel phase, in a process that has threads, but never two at once), then both at once.
+    const auto run_forks = [&](bool at_once, bool (&equal)[2]) {
+      const auto work = [&](size_t t, const std::shared_ptr<shop::Evaluator>& forms) {
         lisp::Heap heap;
         lisp::HeapScope scope(heap);
         shop::Planner planner(shared, *forms);
         try {
-          (void)plan_round_robin(planner, problems, plans, t * problems.size() / 2, threads_equal[t], &all);
+          (void)plan_round_robin(planner, problems, plans, t * problems.size() / 2, equal[t], &all);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "thread %zu: %s\n", t, e.what());
-          threads_equal[t] = false;
+          equal[t] = false;
         }
+      };
+      std::vector<std::shared_ptr<shop::Evaluator>> forks;
+      for (size_t t = 0; t < 2; ++t) forks.emplace_back(compiling->fork());
+      return measured([&] {
+        std::vector<std::thread> threads;
+        for (size_t t = 0; t < 2; ++t) {
+          threads.emplace_back(work, t, forks[t]);
+          if (!at_once) threads.back().join();
+        }
+        for (std::thread& t : threads)
+          if (t.joinable()) t.join();
       });
-    }
-    for (std::thread& t : threads) t.join();
-    const double threaded_seconds = seconds_since(start);
-    const double threaded_cpu = process_cpu_seconds() - cpu_start;
+    };
+    bool turn_equal[2] = {true, true};
+    bool threads_equal[2] = {true, true};
+    const Usage turn = runs("turn") ? run_forks(false, turn_equal) : Usage{};
+    const Usage threaded = runs("once") ? run_forks(true, threads_equal) : Usage{};
 
-    const double serial_rate = static_cast<double>(plans) / serial_seconds;
-    const double threaded_rate = 2.0 * static_cast<double>(plans) / threaded_seconds;
-    const bool equal = serial_equal && threads_equal[0] && threads_equal[1];
-    std::printf("%zu problems; 1 thread: %ld plans in %.2f s (%.0f plans/s); 2 threads: %ld plans in %.2f s "
-                "(%.0f plans/s); ratio %.2f; CPU per plan %.0f us on 1 thread, %.0f us on 2; every plan equals the "
-                "serial one: %s\n",
-                problems.size(), plans, serial_seconds, serial_rate, 2 * plans, threaded_seconds, threaded_rate,
-                threaded_rate / serial_rate, 1e6 * serial_cpu / static_cast<double>(plans),
-                1e6 * threaded_cpu / static_cast<double>(2 * plans), equal ? "yes" : "no");
+    const bool equal = serial_equal && turn_equal[0] && turn_equal[1] && threads_equal[0] && threads_equal[1];
+    std::printf("%zu problems\n", problems.size());
+    if (runs("serial")) std::printf("1 thread:           %s\n", describe(serial, plans).c_str());
+    if (runs("turn")) std::printf("2 threads in turn:  %s\n", describe(turn, 2 * plans).c_str());
+    if (runs("once")) std::printf("2 threads at once:  %s\n", describe(threaded, 2 * plans).c_str());
+    if (only.empty()) std::printf("ratio of the rates, at once / 1 thread: %.2f\n", 2.0 * serial.wall / threaded.wall);
+    std::printf("every plan equals the serial one: %s\n", equal ? "yes" : "no");
     return equal ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s\n", e.what());
