@@ -1,5 +1,5 @@
 # The library API through its public headers and shared library only.
-shopchimp_test(api_test api_test.cpp sessions_threads_test.cpp)
+shopchimp_test(api_test api_test.cpp sessions_threads_test.cpp chimp_threads_test.cpp)
 target_link_libraries(api_test PRIVATE shopchimp::shopchimp pthread)
 
 # `cmake --install` of the library, then examples/library built against the install tree
@@ -25,3 +25,15 @@ shopchimp_warnings(api_repeated_planning)
 add_test(NAME api_repeated_planning
   COMMAND api_repeated_planning $<TARGET_FILE:shopchimp> ${PROJECT_SOURCE_DIR} ${SHOPCHIMP_SHARED_DIR} 40000 2000)
 set_tests_properties(api_repeated_planning PROPERTIES TIMEOUT 600)
+
+# What loading input costs a long-running process: 2000 sessions each load a generated domain
+# (every name new, or the same domain again), plan it and are dropped, with their sources
+# forgotten; the process-wide symbol table keeps each new name and the loader's generated
+# method names (docs/library.md). Fails when a plan is wrong, a load adds other names to the
+# symbol table, or malloc's bytes in use grow by more than the symbol table's share.
+add_executable(api_symbol_growth symbol_growth.cpp)
+target_link_libraries(api_symbol_growth PRIVATE sc_api)
+target_include_directories(api_symbol_growth PRIVATE ${PROJECT_SOURCE_DIR})
+shopchimp_warnings(api_symbol_growth)
+add_test(NAME api_symbol_growth COMMAND api_symbol_growth 2000 --forget-sources)
+add_test(NAME api_symbol_growth_same_domain COMMAND api_symbol_growth 2000 --forget-sources --same-domain)
