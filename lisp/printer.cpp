@@ -112,9 +112,10 @@ bool needs_bars(const std::string& name) {
 }
 
 void print_symbol(std::string& out, SymbolId id, PrintStyle style) {
+  // The flag, not a look-up of the name in the index: that took the table's lock at every
+  // printed symbol, and two threads printing (plans, FORMAT in helpers) waited on each other.
   const auto& info = SymbolTable::global().info(id);
-  bool uninterned = SymbolTable::global().find(info.name) != id;
-  if (style == PrintStyle::Prin1 && uninterned) out += "#:";
+  if (style == PrintStyle::Prin1 && info.uninterned) out += "#:";
   if (style == PrintStyle::Prin1 && !info.keyword && needs_bars(info.name)) {
     out += '|';
     for (char c : info.name) {

@@ -73,6 +73,7 @@ SymbolId SymbolTable::gensym(std::string_view prefix) {
   info.name = std::string(prefix) + std::to_string(++gensym_counter_);
   info.variable = !prefix.empty() && prefix[0] == '?';
   info.anonymous = prefix.size() > 1 && prefix[0] == '?' && prefix[1] == '_';
+  info.uninterned = true;
   return add(std::move(info));
 }
 

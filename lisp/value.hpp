@@ -151,6 +151,7 @@ struct SymbolInfo {
   bool primitive = false;  // starts with '!'
   bool internal = false;   // starts with "!!"
   bool keyword = false;    // starts with ':'
+  bool uninterned = false; // made by gensym: in no index, printed with "#:"
 };
 
 // One table for the whole process, shared by every thread: a domain read on one thread is

@@ -64,3 +64,18 @@ TEST(LispPrinter, BriefCutsLongValuesForMessages) {
   for (int i = 0; i < 60; ++i) accents += "\xC3\xA9";
   EXPECT_EQ(brief(Heap::global().string(accents)), "\"" + accents.substr(0, 95) + "...");
 }
+
+// A gensym prints with "#:" even when an interned symbol has its name, and the interned one
+// without. The printer reads this from the symbol's flag, not from the table's index (whose
+// look-up took the table's lock at every printed symbol, docs/library.md).
+TEST(LispPrinter, GensymsPrintUninternedAndInternedSymbolsDoNot) {
+  SymbolTable& table = SymbolTable::global();
+  const SymbolId made = table.gensym("PRINTER-TWIN-");
+  const SymbolId interned = table.intern(table.name(made));
+  ASSERT_NE(made, interned);
+  EXPECT_EQ(print(Value::symbol(made)), "#:" + table.name(made));
+  EXPECT_EQ(print(Value::symbol(interned)), table.name(made));
+  EXPECT_TRUE(table.info(made).uninterned);
+  EXPECT_FALSE(table.info(interned).uninterned);
+  EXPECT_EQ(print(Value::symbol(made), PrintStyle::Princ), table.name(made));
+}
