@@ -11,13 +11,12 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <regex>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "shopchimp/shopchimp.hpp"
+#include "read_text.hpp"
 
 namespace {
 
@@ -26,12 +25,7 @@ namespace fs = std::filesystem;
 const fs::path kRestaurant = fs::path(SHOPCHIMP_SOURCE_DIR) / "domains/chimp/restaurant";
 constexpr int kRounds = 5;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using shopchimp_test::read_text;
 
 struct Loaded {
   shopchimp::ChimpDomain domain = shopchimp::ChimpDomain::load_file((kRestaurant / "restaurant.ddl").string());
@@ -117,7 +111,7 @@ TEST(ApiChimpThreads, LoadingOntoTheSharedDomainWhileAnotherThreadPlans) {
         if (t == 0) {
           plan = Loaded::plan_json(loaded.problems[i]);
         } else {
-          const std::string text = relabel(read(loaded.paths[i]), "r" + std::to_string(round));
+          const std::string text = relabel(read_text(loaded.paths[i]), "r" + std::to_string(round));
           if (text.find("_r" + std::to_string(round)) == std::string::npos) wrong[t].push_back(name + ": no label renamed");
           // named as load_file names it, so that the plan names the same problem
           plan = Loaded::plan_json(shopchimp::ChimpProblem::parse(loaded.paths[i].string(), text, loaded.domain));

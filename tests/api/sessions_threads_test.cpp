@@ -10,11 +10,10 @@
 #include <array>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <thread>
 
 #include "shopchimp/shopchimp.hpp"
+#include "read_text.hpp"
 
 namespace {
 
@@ -23,12 +22,7 @@ namespace fs = std::filesystem;
 const fs::path kRestaurant = fs::path(SHOPCHIMP_SOURCE_DIR) / "domains/shop2/restaurant";
 constexpr int kRounds = 20;
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using shopchimp_test::read_text;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -55,7 +49,7 @@ std::vector<std::string> plan_restaurant() {
   for (int round = 0; round < kRounds; ++round) {
     for (const std::string& name : names) {
       const shopchimp::ShopPlans result = session.plan(name);
-      const std::string expected = read(kRestaurant / "expected" / (lower(name) + ".plan"));
+      const std::string expected = read_text(kRestaurant / "expected" / (lower(name) + ".plan"));
       if (expected.empty() || result.plans.size() != 1 || shopchimp::plan_to_text(result.plans[0]) != expected)
         wrong.push_back(name + " round " + std::to_string(round));
     }
