@@ -6,8 +6,10 @@
 //
 // Threads: a ShopSession is used by one thread at a time, and different sessions can be
 // used on different threads at once (each keeps its Lisp data in a heap of its own; the
-// symbol table and the source texts are process-wide and locked). The CHIMP calls have not
-// been checked for use on several threads at once.
+// symbol table and the source texts are process-wide and locked). A ChimpDomain and its
+// ChimpProblems are read-only while planning: any number of threads may call plan_chimp on
+// them at once, and load further problems onto the same domain meanwhile (the domain's
+// names are locked).
 #include <cstddef>
 #include <memory>
 #include <string>
