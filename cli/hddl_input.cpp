@@ -154,11 +154,7 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
 }
 
 int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool steps_only, const SearchLimits& limits) {
-  // Deferred binding is left out: with it the verifier rejected a valid 643-step CHIMP plan of
-  // Depots p26 (every other technique keeps the verification complete there).
-  shop::hddl::CompileOptions complete;
-  complete.deferred_binding = false;
-  auto s = load_hddl(files, complete);
+  auto s = load_hddl(files);
   plan::Plan p = plan::load_plan_file(plan_file);
   // A CHIMP plan of the translated problem (shopchimp translate): its helper steps out, each
   // action with the SHOP operator's arguments; the goal check (!!%GOAL, internal as every

@@ -207,6 +207,7 @@ struct CompiledDomain {
   BySymbol<std::vector<uint32_t>> methods_of;   // definition order
   BySymbol<std::vector<uint32_t>> axioms_of;    // definition order
   uint32_t true_seq = 0;  // the empty goal sequence
+  bool reductions_bind_task_variables = false;  // Domain::reductions_bind_task_variables
 };
 
 // The arrays that grow while a search runs: the problem's task templates with their terms and

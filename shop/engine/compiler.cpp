@@ -620,6 +620,7 @@ CompiledDomain compile_domain(const Domain& domain, Evaluator& evaluator) {
   d.terms = arrays.terms.take_own();
   d.task_templates = arrays.task_templates.take_own();
   d.forms = arrays.forms.take_own();
+  d.reductions_bind_task_variables = domain.reductions_bind_task_variables;
   return d;
 }
 

@@ -619,7 +619,7 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         const uint32_t nanswers = answers.size();
         for (uint32_t ai = 0; ai < nanswers; ++ai) {
           const BindingMark before_answer = binding_mark();
-          take_answer(answers[ai], frame, m.nslots, br, rs);
+          take_answer(answers[ai], frame, m.nslots, br, task, rs);
           // The last answer is in the frame: the set is not read again, and the levels below
           // reuse it (a deep recursion of single answers then holds one set, not a million).
           if (ai + 1 == nanswers) lease.release();
@@ -655,12 +655,18 @@ bool Search::unify_head(const CompiledMethod& m, uint32_t task, uint32_t frame) 
   return true;
 }
 
-void Search::take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, Reductions& rs) {
+void Search::take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, uint32_t task,
+                         Reductions& rs) {
   prover_.apply_frame(answer, frame, nslots);
   rs.base_at = static_cast<uint32_t>(seen_keys_.size());
   rs.base_hash = 0;
   if (rs.dedup) {
     reduction_key(br.tasks, frame, seen_keys_);
+    // What the answer bound of the task's own variables belongs to the reduction too.
+    if (d_.reductions_bind_task_variables) {
+      const TaskInst& inst = net_.tasks[task];
+      for (uint32_t i = 0; i < inst.nargs; ++i) seen_keys_.push_back(prover_.terms().value_of(net_.args[inst.args + i]));
+    }
     for (size_t k = rs.base_at; k < seen_keys_.size(); ++k) rs.base_hash = rs.base_hash * 1000003u ^ lisp::hash_equal(seen_keys_[k]);
   }
   rs.base_n = static_cast<uint32_t>(seen_keys_.size() - rs.base_at);

@@ -120,7 +120,8 @@ class Search : public StateView {
     size_t base_hash;
   };
   [[gnu::noinline]] bool unify_head(const CompiledMethod& m, uint32_t task, uint32_t frame);
-  [[gnu::noinline]] void take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, Reductions& rs);
+  [[gnu::noinline]] void take_answer(const Value* answer, uint32_t frame, uint32_t nslots, const CompiledBranch& br, uint32_t task,
+                                     Reductions& rs);
   // False when the reduction was tried before by this call (dedup).
   [[gnu::noinline]] bool take_reduction(const Node& n, uint32_t task_node, uint32_t task, const CompiledBranch& br,
                                         uint32_t frame, uint32_t v, const Reductions& rs, Node& child);

@@ -55,6 +55,7 @@ class Compiler {
     Domain& dom = out_.domain;
     dom.name = name(d_.name).as_symbol();
     dom.loc = d_.loc;
+    dom.reductions_bind_task_variables = o_.deferred_binding;
     // PDDL equality, as SHOP3 gives PDDL domains: (:- (= ?x ?x) nil).
     const Value x = lisp::sym("?X");
     dom.axioms.push_back(Axiom{list({lisp::sym("="), x, x}), {Branch{lisp::sym("%SAME"), NIL, NIL, d_.loc}}, d_.loc});

@@ -68,6 +68,10 @@ struct Domain {
                                     // and PDDL domains get SHOP3's (:- (= ?x ?x) nil) first)
   // The loader adds SHOP3's (:operator (!!inop) () () () 0) unless the domain defines !!INOP.
   SourceLoc loc;
+  // Methods may bind variables their task left unbound (HDDL's deferred binding). Two answers
+  // of a precondition that give equal subtasks then still differ in those bindings, which the
+  // rest of the network reads, so they are not merged as SHOP3 merges equal reductions.
+  bool reductions_bind_task_variables = false;
 };
 
 struct Problem {

@@ -288,6 +288,43 @@ TEST_F(HddlTechniques, DeferredBindingLeavesAPassedOnVariableToTheSubtask) {
   expect_plan(files, expected + "(spray plank green)\n");
 }
 
+// Deferred binding leaves m-load's ?t to do-get-truck, where m-here binds it. Its two
+// answers (t1, t4: both trucks are at a) give the same subtasks, (nop); they differ only in
+// the binding the later (load c1 ?t a) reads, so both must be tried: only t4 fits. Merging
+// them as equal reductions had left "no plan", and the verifier rejected the plan with t4.
+const char* kTrucks = R"((define (domain trucks)
+  (:requirements :negative-preconditions :typing :hierarchy)
+  (:types truck place crate - object)
+  (:predicates (at ?x - object ?p - place) (in ?c - crate ?t - truck) (fits ?c - crate ?t - truck))
+  (:task do-load :parameters (?c - crate ?p - place))
+  (:task do-get-truck :parameters (?t - truck ?p - place))
+  (:method m-load :parameters (?c - crate ?p - place ?t - truck) :task (do-load ?c ?p) :precondition (at ?c ?p)
+    :ordered-subtasks (and (t1 (do-get-truck ?t ?p)) (t2 (load ?c ?t ?p))))
+  (:method m-here :parameters (?t - truck ?p - place) :task (do-get-truck ?t ?p) :precondition (at ?t ?p)
+    :ordered-subtasks (and (t1 (nop))))
+  (:method m-drive :parameters (?t - truck ?p ?from - place) :task (do-get-truck ?t ?p) :precondition (not (at ?t ?p))
+    :ordered-subtasks (and (t1 (drive ?t ?from ?p))))
+  (:action nop :parameters () :precondition () :effect ())
+  (:action drive :parameters (?t - truck ?from ?to - place) :precondition (at ?t ?from)
+    :effect (and (not (at ?t ?from)) (at ?t ?to)))
+  (:action load :parameters (?c - crate ?t - truck ?p - place) :precondition (and (at ?c ?p) (at ?t ?p) (fits ?c ?t))
+    :effect (and (not (at ?c ?p)) (in ?c ?t)))))";
+
+TEST_F(HddlTechniques, DeferredBindingTriesEveryBindingOfAPassedOnVariable) {
+  for (const char* fits : {"t1", "t4"}) {
+    SCOPED_TRACE(fits);
+    const std::string problem = std::string("(define (problem p) (:domain trucks) (:objects t1 t4 - truck a - place c1 - crate)\n") +
+                                "  (:htn :subtasks (and (x (do-load c1 a))))\n  (:init (at t1 a) (at t4 a) (at c1 a) (fits c1 " +
+                                fits + ")))";
+    const std::string files = write("d.hddl", kTrucks) + " " + write("p.hddl", problem);
+    // Pull-up would check (fits c1 ?t) in m-load already: without it the binding is made in m-here.
+    ASSERT_EQ(run("shop " + files + " --no-pull-up --time-limit 20"), 0) << out_ << err_;
+    EXPECT_EQ(out_.substr(out_.find("\n(") + 1), "(nop)\n(load c1 " + std::string(fits) + " a)\n");
+    const std::string plan = write("plan.ipc", "==>\n0 nop\n1 load c1 " + std::string(fits) + " a\nroot 0\n<==\n");
+    EXPECT_EQ(run("validate " + files + " " + plan), 0) << out_;
+  }
+}
+
 TEST_F(HddlTechniques, FailureMemoWalksADeadEndOnceInLeftRecursion) {
   const std::string files = write("d.hddl", kGraph) + " " + write("p.hddl", graph_problem());
   // Path marks alone walk the cliques along every simple path before trying a.
