@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <filesystem>
-#include <regex>
 #include <set>
 #include <thread>
 
@@ -54,13 +54,32 @@ struct Loaded {
 // The problem text with every element label (the name after "(Fluent " or "(Task ") renamed
 // to LABEL_SUFFIX wherever it occurs as a whole word: the same problem, with new names.
 std::string relabel(const std::string& text, const std::string& suffix) {
+  // Hand-written rather than std::regex: GCC 12's libstdc++ regex trips -Wmaybe-uninitialized
+  // in the sanitizer build, where warnings are errors.
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_'; };
   std::set<std::string> labels;
-  const std::regex element(R"(\((?:Fluent|Task)\s+([A-Za-z0-9_]+))");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), element); it != std::sregex_iterator(); ++it)
-    labels.insert((*it)[1].str());
-  std::string out = text;
-  for (const std::string& label : labels)
-    out = std::regex_replace(out, std::regex("\\b" + label + "\\b"), label + "_" + suffix);
+  for (const std::string kind : {"(Fluent", "(Task"}) {
+    for (size_t at = text.find(kind); at != std::string::npos; at = text.find(kind, at + 1)) {
+      size_t begin = at + kind.size();
+      if (begin >= text.size() || std::isspace(static_cast<unsigned char>(text[begin])) == 0) continue;
+      while (begin < text.size() && std::isspace(static_cast<unsigned char>(text[begin])) != 0) ++begin;
+      size_t end = begin;
+      while (end < text.size() && word_char(text[end])) ++end;
+      if (end > begin) labels.insert(text.substr(begin, end - begin));
+    }
+  }
+  std::string out;
+  for (size_t i = 0; i < text.size();) {
+    if (!word_char(text[i])) {
+      out += text[i++];
+      continue;
+    }
+    size_t end = i;
+    while (end < text.size() && word_char(text[end])) ++end;
+    const std::string word = text.substr(i, end - i);
+    out += labels.count(word) != 0 ? word + "_" + suffix : word;
+    i = end;
+  }
   return out;
 }
 
