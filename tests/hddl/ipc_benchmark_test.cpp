@@ -67,6 +67,11 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByPandaPiParser) {
 // at 235 MB resident (136-byte checkpoints and up to 760-byte frames per recursion level, a
 // list per tree node); it now plans within a 200 MB memory limit (about 155 MB).
 TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
+#if defined(__SANITIZE_ADDRESS__)
+  // The resident size under AddressSanitizer holds its shadow memory and quarantine too,
+  // which the planner does not own: the 200 MB limit is reached within 1.4 s.
+  GTEST_SKIP() << "a memory bound of the optimised build";
+#endif
   const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
   if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
   const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers15-" + std::to_string(::getpid()) + ".plan");
