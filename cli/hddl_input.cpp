@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <numeric>
 #include <ctime>
 
 #include "cli/commands.hpp"
@@ -161,12 +160,9 @@ int validate_hddl(const HddlFiles& files, const std::string& plan_file, bool ste
   // `!!` step) is the verifier's own.
   if (p.planner == "chimp") p = translators::to_shop_plan(p, s->model.domain);
   // A partially ordered plan (CHIMP's) is checked in the dispatcher's earliest-start order,
-  // as validate does for SHOP files; one without times or precedences as listed.
-  std::vector<int> order(p.actions.size());
-  std::iota(order.begin(), order.end(), 0);
-  if (!p.precedences.empty() || (!p.actions.empty() && p.actions.front().time.has_value())) order = plan::earliest_start_order(p);
+  // as validate does for SHOP files; for one without times or precedences that is as listed.
   std::vector<lisp::Value> actions;
-  for (int i : order) {
+  for (int i : plan::earliest_start_order(p)) {
     const plan::Action& a = p.actions[static_cast<size_t>(i)];
     if (a.name.starts_with("!!")) continue;
     std::string name = a.name;

@@ -41,7 +41,10 @@ int run(const TranslateOptions& o) {
   if (auto files = hddl_files(o.files)) {
     // The plain reading of HDDL in SHOP terms: the search techniques of shop/hddl add
     // bookkeeping tasks and predicates that mean nothing to CHIMP.
-    hddl = load_hddl(*files, {false, false, false, false, false, false, false});
+    shop::hddl::CompileOptions plain;
+    plain.pull_up = plain.literal_order = plain.lazy_binding = plain.cycle_avoidance = plain.failure_memo = false;
+    plain.deferred_binding = plain.settled_goals = false;
+    hddl = load_hddl(*files, plain);
     domain = &hddl->model.domain;
     chosen = &hddl->model.problem;
   } else {

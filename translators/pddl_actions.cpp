@@ -1,23 +1,21 @@
 #include "translators/pddl_actions.hpp"
 
 #include "shop/model/pddl_effect.hpp"
+#include "translators/shop_terms.hpp"
 
 namespace sc::translators {
 namespace {
 
 using lisp::Value;
 
-bool is_forall(Value item) {
-  return item.is_cons() && lisp::car(item).is_symbol() && lisp::symbol_name(lisp::car(item)) == "FORALL" &&
-         lisp::length(item) == 4;
-}
+bool is_forall(Value item) { return head_is(item, "FORALL") && lisp::length(item) == 4; }
 
 // The goals of a SHOP condition as a list: a list of goals, (and g...), or one goal.
 void append_goals(Value condition, std::vector<Value>& goals) {
   if (condition.is_nil()) return;
   if (condition.is_cons() && lisp::car(condition).is_cons()) {
     for (Value g = condition; g.is_cons(); g = lisp::cdr(g)) goals.push_back(lisp::car(g));
-  } else if (condition.is_cons() && lisp::car(condition).is_symbol() && lisp::symbol_name(lisp::car(condition)) == "AND") {
+  } else if (head_is(condition, "AND")) {
     for (Value g = lisp::cdr(condition); g.is_cons(); g = lisp::cdr(g)) append_goals(lisp::car(g), goals);
   } else {
     goals.push_back(condition);
