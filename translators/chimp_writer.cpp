@@ -118,18 +118,40 @@ void ChimpWriter::note(const std::string& predicate, size_t arity) {
 
 std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, const Exclusion& e) {
   // Bound variables of the pattern are enumerated over their possible values.
+  std::map<std::string, std::set<std::string>> domains;
+  for (const Arg& a : e.pattern.args) {
+    if (!a.variable || e.free.count(a.text) || domains.count(a.text)) continue;
+    auto it = s.clause.values.find(a.text);
+    std::optional<std::set<std::string>> known;
+    if (it != s.clause.values.end()) domains[a.text] = it->second;
+    else if ((known = values_at_(e.pattern.predicate, head_position(e.pattern, a.text)))) domains[a.text] = *known;
+    else domains[a.text] = constants_;
+  }
+  // Too many combinations: the variable with most values is treated as free, so the fluent
+  // is excluded whatever it holds there. That only forbids more (stricter, still sound).
+  std::set<std::string> free = e.free;
+  for (auto product = [&] {
+         double n = 1;
+         for (const auto& [v, d] : domains) n *= static_cast<double>(d.size());
+         return n;
+       };
+       product() > static_cast<double>(kMaxFilterCombinations);) {
+    auto widest = std::max_element(domains.begin(), domains.end(),
+                                   [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+    report_.approximated(Construct::Negation, e.loc,
+                         fmt::format("exclusion of {}: {} has too many values ({}), so the fluent is excluded "
+                                     "whatever it holds there (stricter than SHOP's)",
+                                     e.pattern.predicate, widest->first, widest->second.size()));
+    free.insert(widest->first);
+    domains.erase(widest);
+  }
   std::vector<std::vector<std::pair<size_t, std::string>>> combos{{}};  // (pattern position, value)
   for (size_t i = 0; i < e.pattern.args.size(); ++i) {
     const Arg& a = e.pattern.args[i];
-    if (!a.variable || e.free.count(a.text)) continue;
-    const std::set<std::string>* domain = &constants_;
-    std::optional<std::set<std::string>> known;
-    auto it = s.clause.values.find(a.text);
-    if (it != s.clause.values.end()) domain = &it->second;
-    else if ((known = values_at_(e.pattern.predicate, i + 1))) domain = &*known;
+    if (!a.variable || free.count(a.text)) continue;
     std::vector<std::vector<std::pair<size_t, std::string>>> next;
     for (const auto& c : combos)
-      for (const std::string& v : *domain) {
+      for (const std::string& v : domains.at(a.text)) {
         if (ticker_ != nullptr) ticker_->tick();
         bool consistent = true;  // a variable repeated in the pattern takes one value
         for (const auto& [pos, val] : c)
@@ -140,13 +162,6 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
         next.push_back(std::move(d));
       }
     combos = std::move(next);
-    if (combos.size() > kMaxFilterCombinations) {
-      report_.approximated(Construct::Negation, e.loc,
-                           fmt::format("exclusion of {} has too many argument values: it is left out (the "
-                                       "translation is more permissive)",
-                                       e.pattern.predicate));
-      return {};
-    }
   }
   std::vector<std::string> lines;
   for (const auto& combo : combos) {
@@ -160,16 +175,8 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
         if (pos == i) filters.emplace_back(i + 1, val);
     }
     for (const auto& [pos, val] : filters) key += fmt::format(" {}={}", pos, val);
-    auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
-    if (added) {
-      watched_by_predicate_[e.pattern.predicate].push_back(watched_.size());
-      watched_.push_back({it->second, e.pattern.predicate, filters});
-      add_resource(it->second, kExclusionCapacity);
-      std::string usage = fmt::format("(FluentResourceUsage (Usage {} 1) (Fluent {})", it->second, e.pattern.predicate);
-      for (const auto& [pos, val] : filters) usage += fmt::format(" (Param {} {})", pos, val);
-      fluent_usages_.push_back(usage + ")  # " + key);
-    }
-    std::string line = fmt::format("  (ResourceUsage (Usage {} {})", it->second, kExclusionCapacity);
+    const std::string resource = exclusion_resource(key, {{"", e.pattern.predicate, filters}});
+    std::string line = fmt::format("  (ResourceUsage (Usage {} {})", resource, kExclusionCapacity);
     std::map<size_t, std::string> head_filters;
     for (const auto& [pos, val] : combo) head_filters[head_position(s.head, e.pattern.args[pos].text)] = val;
     for (const auto& [var, val] : e.when) head_filters[head_position(s.head, var)] = val;
@@ -187,14 +194,74 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
   return lines;
 }
 
+std::string ChimpWriter::exclusion_resource(const std::string& key, const std::vector<WatchedFluents>& fluents) {
+  auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
+  if (!added) return it->second;
+  for (const WatchedFluents& f : fluents) {
+    watched_by_predicate_[f.predicate].push_back(watched_.size());
+    watched_.push_back({it->second, f.predicate, f.filters});
+  }
+  add_resource(it->second, kExclusionCapacity);
+  for (const WatchedFluents& f : fluents) {
+    std::string usage = fmt::format("(FluentResourceUsage (Usage {} 1) (Fluent {})", it->second, f.predicate);
+    for (const auto& [pos, val] : f.filters) usage += fmt::format(" (Param {} {})", pos, val);
+    fluent_usages_.push_back(usage + ")  # " + key);
+  }
+  return it->second;
+}
+
+std::optional<std::string> ChimpWriter::group_line(const SchemaDraft& s, const std::vector<const Exclusion*>& members) {
+  // The compiler groups exclusions whose patterns hold only constants and free variables,
+  // with one `when` and one tolerance: one resource for all of them.
+  std::map<std::string, WatchedFluents> by_key;  // sorted: the same group, the same resource
+  for (const Exclusion* e : members) {
+    WatchedFluents w{"", e->pattern.predicate, {}};
+    std::string key = e->pattern.predicate;
+    for (size_t i = 0; i < e->pattern.args.size(); ++i)
+      if (!e->pattern.args[i].variable) {
+        w.filters.emplace_back(i + 1, e->pattern.args[i].text);
+        key += fmt::format(" {}={}", i + 1, e->pattern.args[i].text);
+      }
+    by_key.emplace(std::move(key), std::move(w));
+  }
+  std::vector<std::string> keys;
+  std::vector<WatchedFluents> fluents;
+  for (auto& [k, w] : by_key) {
+    keys.push_back(k);
+    fluents.push_back(std::move(w));
+  }
+  const Exclusion& first = *members.front();
+  const std::string resource =
+      exclusion_resource(fmt::format("at most {} of: {}", first.tolerated, fmt::join(keys, " | ")), fluents);
+  std::string line = fmt::format("  (ResourceUsage (Usage {} {})", resource,
+                                 kExclusionCapacity - static_cast<int64_t>(first.tolerated));
+  for (const auto& [var, val] : first.when) {
+    size_t hp = head_position(s.head, var);
+    if (hp == 0) {
+      report_.approximated(Construct::Negation, first.loc, "an exclusion names a variable the task head lacks: left out");
+      return std::nullopt;
+    }
+    line += fmt::format(" (Param {} {})", hp, val);
+  }
+  return line + ")";
+}
+
 std::vector<std::string> ChimpWriter::exclusion_usages(const SchemaDraft& s) {
   // One usage per line: an exclusion the clause states twice (alternatives merged into one
   // schema often repeat one) would otherwise use the capacity twice and never fit.
   std::vector<std::string> usage;
   std::set<std::string> seen;
-  for (const Exclusion& e : s.clause.exclusions)
+  std::map<size_t, std::vector<const Exclusion*>> groups;
+  for (const Exclusion& e : s.clause.exclusions) {
+    if (e.group != 0) {
+      groups[e.group].push_back(&e);
+      continue;
+    }
     for (std::string& l : exclusion_lines(s, e))
       if (seen.insert(l).second) usage.push_back(std::move(l));
+  }
+  for (const auto& [group, members] : groups)
+    if (auto l = group_line(s, members); l && seen.insert(*l).second) usage.push_back(std::move(*l));
   return usage;
 }
 

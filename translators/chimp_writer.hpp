@@ -70,6 +70,11 @@ class ChimpWriter {
   std::string schema_text(const SchemaDraft& s, const std::vector<std::string>& exclusion_usage);
   std::vector<std::string> exclusion_usages(const SchemaDraft& s);
   std::vector<std::string> exclusion_lines(const SchemaDraft& s, const Exclusion& e);
+  // The one usage line of a group of exclusions that count together (Exclusion::group).
+  std::optional<std::string> group_line(const SchemaDraft& s, const std::vector<const Exclusion*>& members);
+  // The resource that `key` names, made on first use: each fluent matching one of `fluents`
+  // (predicate, position -> constant filters) uses one unit of it while it holds.
+  std::string exclusion_resource(const std::string& key, const std::vector<WatchedFluents>& fluents);
   // Usages of 1 unit of every exclusion resource whose fluents the operator adds or deletes.
   [[nodiscard]] std::vector<std::string> change_usages(const SchemaDraft& s, const std::vector<std::string>& own) const;
   void note(const std::string& predicate, size_t arity);

@@ -27,11 +27,16 @@ struct Pattern {
 // "No fluent matching `pattern` holds while the task runs", applying only when every
 // variable in `when` has the given value. Variables of `pattern` that are bound by the
 // schema are compared; the others (named in `free`) match anything.
+//
+// Exclusions of one `group` (non-zero) count together: at most `tolerated` fluents matching
+// any of their patterns may hold at once ("at most one x with P(x)").
 struct Exclusion {
   Pattern pattern;
   std::set<std::string> free;
   std::map<std::string, std::string> when;
   SourceLoc loc;
+  size_t group = 0;
+  size_t tolerated = 0;
 };
 
 struct Clause {

@@ -787,6 +787,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
     }
     return out;
   }
+  if (auto counted = negate_at_most_one(conj, loc, bound, binding, context)) return counted;
   // Static facts over unbound variables: for every solution, the rest is false.
   Conj rest;
   std::vector<Pattern> statics;

@@ -96,6 +96,10 @@ class ConditionCompiler {
                                   const Binding& binding, const Clause& context);
   std::optional<std::vector<Clause>> negate_nested(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
                                                    const Binding& binding, const Clause& context);
+  // not (X(x) and X(y) and x != y) as "at most one x with X(x)" (negate_at_most_one.cpp).
+  std::optional<std::vector<Clause>> negate_at_most_one(const Conj& conj, SourceLoc loc,
+                                                        const std::set<std::string>& bound, const Binding& binding,
+                                                        const Clause& context);
   std::optional<std::vector<Clause>> negate_per_candidate(const Conj& conj, SourceLoc loc,
                                                           const std::set<std::string>& bound, const Binding& binding,
                                                           const Clause& context);
@@ -135,6 +139,7 @@ class ConditionCompiler {
   std::vector<std::string> axiom_stack_;
   std::set<std::string> task_variables_;
   size_t fresh_counter_ = 0;
+  size_t exclusion_groups_ = 0;  // Exclusion::group ids handed out
   Ticker* ticker_ = nullptr;
   const ArgumentValues* values_ = nullptr;
   std::function<std::set<std::string>()> new_objects_;

@@ -146,7 +146,7 @@ class Translator {
         writer_(
             [this](const std::string& f, size_t p) {
               // A protection fluent takes the values of the fluent it protects.
-              return analysis_.values_at(f.starts_with(kProtectedPrefix) ? f.substr(kProtectedPrefix.size()) : f, p);
+              return fluent_values(f.starts_with(kProtectedPrefix) ? f.substr(kProtectedPrefix.size()) : f, p);
             },
             report) {
     writer_.set_parallel(options_.parallel);
@@ -471,7 +471,7 @@ class Translator {
   // every moment, whatever its value, can never apply: it is left out (exactly).
   [[nodiscard]] bool never_met(const Clause& c) const {
     for (const Exclusion& e : c.exclusions) {
-      if (!e.when.empty()) continue;
+      if (!e.when.empty() || e.tolerated != 0) continue;
       for (const auto& sv : analysis_.state_variables()) {
         if (analysis_.kinds()[sv.kind].name != e.pattern.predicate || sv.position > e.pattern.args.size()) continue;
         const Arg& key = e.pattern.args[sv.position - 1];
@@ -835,6 +835,35 @@ class Translator {
                              "than {} has none in CHIMP (--fresh-objects)",
                              fmt::join(pool_, " "), pool_.size()));
     return pool_;
+  }
+
+  // Values a fluent argument can take (finite over-approximation, nullopt if open): the
+  // analysis's, or for a record kind whose creating operators write one of their variables
+  // there, what the task arguments carry (ArgumentValues), read through the slot predicate.
+  // Exclusions enumerate these, and a value outside them is never held, so nothing is lost.
+  std::optional<std::set<std::string>> fluent_values(const std::string& fluent, size_t position) {
+    if (auto known = analysis_.values_at(fluent, position)) return known;
+    std::set<std::string> out;
+    auto add = [&](const std::string& predicate, size_t arity, size_t at) {
+      std::vector<Arg> any(arity, Arg{true, "?_"});
+      auto v = argument_values_.fact_values(predicate, any, at);
+      if (v) out.insert(v->begin(), v->end());
+      return v.has_value();
+    };
+    bool kind = false;
+    for (const RecordKind& k : analysis_.kinds()) {
+      if (k.name != fluent) continue;
+      if (position == 0 || position > k.args.size()) return std::nullopt;
+      kind = true;
+      const auto& [slot, at] = k.args[position - 1];
+      if (!add(k.slots[slot].predicate, k.slots[slot].arity, at)) return std::nullopt;
+    }
+    if (!kind) return std::nullopt;
+    if (out.erase(std::string(kNewObject)) != 0) {
+      if (!pool_made_) return std::nullopt;
+      out.insert(pool_.begin(), pool_.end());
+    }
+    return out;
   }
 
   std::set<std::string> objects() {

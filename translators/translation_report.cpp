@@ -33,6 +33,15 @@ void TranslationReport::add(Finding f) {
   findings_.push_back(std::move(f));
 }
 
+void TranslationReport::rollback(size_t mark) {
+  for (size_t i = mark; i < findings_.size(); ++i) {
+    const Finding& f = findings_[i];
+    if (f.outcome != Outcome::Exact)
+      reported_.erase({static_cast<int>(f.outcome), f.loc.file, f.loc.line, f.loc.column, f.message});
+  }
+  findings_.resize(std::min(mark, findings_.size()));
+}
+
 void TranslationReport::note(std::string message) {
   if (std::find(notes_.begin(), notes_.end(), message) == notes_.end()) notes_.push_back(std::move(message));
 }

@@ -48,6 +48,10 @@ class TranslationReport {
   void dropped(Construct c, SourceLoc loc, std::string message) {
     add({c, Outcome::Dropped, loc, std::move(message)});
   }
+  // Findings so far, and dropping those made since: a compiler that tries one rewriting and
+  // gives it up takes back what the attempt reported.
+  [[nodiscard]] size_t mark() const { return findings_.size(); }
+  void rollback(size_t mark);
   // A note said once for the whole translation (e.g. "counters are dropped"), not counted.
   void note(std::string message);
 

@@ -671,3 +671,91 @@ TEST(TranslateConstructs, ADeleteThePreconditionDoesNotReadSplitsTheOperator) {
   ASSERT_EQ(plan->actions.size(), 3u);
   EXPECT_EQ(sc::testing::shop_decomposition(t, *plan), "");
 }
+
+// "Two different objects on the table, else one, else none": the second branch carries
+// not (on(a) and on(b) and a != b), which is "at most one object on the table". Objects are
+// bound by the preconditions, so they have no finite candidates; the At record is a state
+// variable keyed by the object, so counting At fluents counts objects: exact.
+const char* kClearTable = R"(
+(defdomain tidy (
+  (:- (same ?x ?x) ())
+  (:- (different ?x ?y) ((not (same ?x ?y))))
+  (:- (new_constant ?name ?prefix ?cnt) ((assign ?name (intern (format nil "~A~A" '?prefix '?cnt)))))
+  (:- (inc_cnt ?n ?o) ((assign ?n (1+ '?o))))
+  (:- (on_table ?o ?t) ((area_of ?t ?a) (Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?a)))
+  (:operator (!carry ?o ?to)
+    ((Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?from)
+     (CNT ?c) (new_constant ?n At ?c) (inc_cnt ?cn ?c))
+    ((Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?from) (CNT ?c))
+    ((Instance At ?n) (HasObject ?n ?o) (HasArea ?n ?to) (CNT ?cn)))
+  (:operator (!carry_pair ?o1 ?o2 ?to)
+    ((Instance At ?r1) (HasObject ?r1 ?o1) (HasArea ?r1 ?from1)
+     (Instance At ?r2) (HasObject ?r2 ?o2) (HasArea ?r2 ?from2)
+     (CNT ?c) (new_constant ?n1 AtA ?c) (new_constant ?n2 AtB ?c) (inc_cnt ?cn ?c))
+    ((Instance At ?r1) (HasObject ?r1 ?o1) (HasArea ?r1 ?from1)
+     (Instance At ?r2) (HasObject ?r2 ?o2) (HasArea ?r2 ?from2) (CNT ?c))
+    ((Instance At ?n1) (HasObject ?n1 ?o1) (HasArea ?n1 ?to)
+     (Instance At ?n2) (HasObject ?n2 ?o2) (HasArea ?n2 ?to) (CNT ?cn)))
+  (:method (clear ?t ?dest)
+    two ((area_of ?dest ?d) (on_table ?a ?t) (on_table ?b ?t) (different ?a ?b))
+        ((!carry_pair ?a ?b ?d) (clear ?t ?dest))
+    one ((area_of ?dest ?d) (on_table ?a ?t))
+        ((!carry ?a ?d) (clear ?t ?dest))
+    none () ())))
+)";
+
+std::string clear_table_problem(size_t objects) {
+  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
+  for (size_t i = 1; i <= objects; ++i)
+    state += fmt::format(" (Instance At at{0}) (HasObject at{0} o{0}) (HasArea at{0} ta{1})", i, 1 + i % 2);
+  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
+}
+
+TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
+  // (With no object at all the record kind has no key values, so counting is reported as
+  // stricter; the empty plan is found all the same.)
+  sc::testing::Translated empty;
+  sc::testing::translate_text(empty, "tidy", kClearTable + clear_table_problem(0));
+  auto nothing = sc::testing::chimp_plan(empty);
+  ASSERT_TRUE(nothing.has_value());
+  EXPECT_TRUE(nothing->actions.empty());
+  for (size_t objects : {1u, 2u, 3u, 4u, 5u}) {
+    SCOPED_TRACE(fmt::format("{} objects", objects));
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "tidy", kClearTable + clear_table_problem(objects));
+    // One resource per table counts its objects; the check of branch "one" tolerates one.
+    EXPECT_NE(t.result.domain_text.find("# at most 1 of: AT 2=TA1 | AT 2=TA2"), std::string::npos)
+        << t.result.domain_text;
+    EXPECT_NE(t.result.domain_text.find("999999"), std::string::npos);
+    // SHOP2: pairs while two remain, then one: (objects + 1) / 2 steps, a single !carry last
+    // when the count is odd. CHIMP's plan must be that decomposition, not "one" with two left.
+    expect_exact_with_decomposition(t, (objects + 1) / 2);
+  }
+}
+
+// An exclusion compares its bound arguments by enumerating their values. Here neither
+// ?h nor ?o has values known to be finite (the caller binds both in a precondition), and
+// the problem has more than sqrt(512) constants: ?h is treated as free, "no hand holds ?o",
+// which is stricter than SHOP's and reported. (It had been left out: more permissive.)
+TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
+  std::string text = R"(
+(defdomain grip (
+  (:operator (!grasp ?h ?o) ((hand ?h) (thing ?o)) () ((held ?h ?o)))
+  (:method (take ?h ?o)
+    have ((held ?h ?o)) ()
+    get () ((!grasp ?h ?o)))
+  (:method (take_one) ((hand ?h) (thing ?o)) ((take ?h ?o)))))
+(defproblem p grip ((hand h1) (thing t1))";
+  for (int i = 1; i <= 30; ++i) text += fmt::format(" (colour c{})", i);
+  text += ") ((take_one)))\n";
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "grip", text);
+  bool reported = false;
+  for (const std::string& w : t.result.warnings) reported |= w.find("exclusion of HELD: ?H has too many values") != std::string::npos;
+  EXPECT_TRUE(reported) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(Fluent HELD) (Param 2 T1))"), std::string::npos) << t.result.domain_text;
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  ASSERT_EQ(chimp->actions.size(), 1u);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
