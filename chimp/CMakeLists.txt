@@ -10,6 +10,7 @@ shopchimp_library(sc_chimp
   meta/htn_supply.cpp
   meta/htn_symmetry.cpp
   meta/move_duration.cpp
+  meta/grounding.cpp
   meta/precedence.cpp
   meta/resource_scheduler.cpp
   meta/route_planning.cpp

@@ -12,7 +12,7 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                      "CHIMP value ordering, e.g. unify,deepest,weight,newest (also fewestsubs, earliest, oldest, "
                      "shallowest)");
   command.add_option("--meta-order", args.meta_order,
-                     "CHIMP meta-constraint order, default statevars,resources,guess,moveduration,routes,htn");
+                     "CHIMP meta-constraint order, default statevars,resources,guess,moveduration,routes,htn,ground");
   command.add_option("--horizon", args.horizon, "CHIMP temporal horizon in ms (default 3600000)");
   command.add_flag("--no-lookahead", args.no_lookahead,
                    "CHIMP: search without the HTN look-ahead (same plan, for measuring what it saves)");

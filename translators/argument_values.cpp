@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <iterator>
+
 #include "translators/shop_forms.hpp"
 #include "translators/shop_terms.hpp"
 
@@ -59,15 +62,50 @@ bool ArgumentValues::pass(const std::vector<Value>& tasks, const std::map<std::s
   return changed;
 }
 
+namespace {
+
+// The atoms of a precondition that must hold whatever else it says: its top-level
+// conjuncts (nested (and ...) too) that are facts, not axioms or logical forms.
+std::vector<Value> required_facts(Value precondition, const std::set<std::string>& fact_predicates) {
+  std::vector<Value> out;
+  if (!precondition.is_cons()) return out;
+  if (lisp::car(precondition).is_symbol()) {  // one goal, or (:first ...) / (:sort-by ...): not read
+    if (term_text(lisp::car(precondition)) != "AND") return out;
+    precondition = lisp::cdr(precondition);
+  }
+  for (Value g : ListRange(precondition)) {
+    if (!g.is_cons() || !lisp::car(g).is_symbol()) continue;
+    if (term_text(lisp::car(g)) == "AND") {
+      for (Value inner : required_facts(g, fact_predicates)) out.push_back(inner);
+    } else if (fact_predicates.count(predicate_text(g)) != 0) {
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& problem) {
   pass(task_atoms(problem.tasks, lisp::loc_of(problem.tasks)), {});
-  // Each branch's task atoms and fresh names, read once for all rounds below.
+  // Predicates of facts: in the initial state or an add list, and not defined by an axiom.
+  std::set<std::string> facts;
+  for (Value atom : problem.state)
+    if (atom.is_cons()) facts.insert(predicate_text(atom));
+  for (const shop::Operator& op : domain.operators)
+    if (op.add_list.is_cons())
+      for (Value atom : effect_atoms(op.add_list))
+        if (atom.is_cons()) facts.insert(predicate_text(atom));
+  for (const shop::Axiom& ax : domain.axioms) facts.erase(predicate_text(ax.head));
+  // Each branch's task atoms, fresh names and required facts, read once for all rounds below.
   std::vector<std::vector<Value>> tasks;
   std::vector<std::set<std::string>> fresh;
+  std::vector<std::vector<Value>> required;
   for (const shop::Method& m : domain.methods)
     for (const shop::Branch& br : m.branches) {
       tasks.push_back(task_atoms(br.task_list, lisp::loc_of(br.task_list)));
       fresh.push_back(analysis_.name_variables(br.precondition));
+      required.push_back(required_facts(br.precondition, facts));
     }
   // Sets only grow and are bounded by the constants in the files, so this ends.
   for (bool changed = true; changed;) {
@@ -84,9 +122,37 @@ void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& 
       for (size_t k = 0; k < m.branches.size(); ++k, ++b) {
         std::map<std::string, Values> local = variables;
         for (const std::string& name : fresh[b]) local[term_text(lisp::sym(name))] = Values{{std::string(kNewObject)}, false};
+        bind_by_facts(required[b], local);
         changed |= pass(tasks[b], local);
       }
     }
+  }
+}
+
+void ArgumentValues::bind_by_facts(const std::vector<Value>& facts, std::map<std::string, Values>& variables) const {
+  // A variable the precondition binds in a fact P(.. ?v ..) takes one of the values facts of
+  // P can have there (each such fact an over-approximation, so their intersection is one).
+  std::map<std::string, std::set<std::string>> bound;
+  for (Value atom : facts) {
+    std::vector<Arg> args;
+    for (Value x : ListRange(lisp::cdr(atom))) args.push_back(Arg{is_variable(x), term_text(x)});
+    narrow(bound, predicate_text(atom), args, [&](const std::string& v) { return variables.count(v) == 0; });
+  }
+  for (auto& [v, set] : bound) variables[v] = Values{std::move(set), false};
+}
+
+void ArgumentValues::narrow(std::map<std::string, std::set<std::string>>& candidates, const std::string& predicate,
+                            const std::vector<Arg>& args, const std::function<bool(const std::string&)>& open) const {
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (!args[i].variable || !open(args[i].text)) continue;
+    auto values = fact_values(predicate, args, i + 1);
+    if (!values) continue;
+    auto [it, added] = candidates.try_emplace(args[i].text, *values);
+    if (added) continue;
+    std::set<std::string> both;
+    std::set_intersection(it->second.begin(), it->second.end(), values->begin(), values->end(),
+                          std::inserter(both, both.begin()));
+    it->second = std::move(both);
   }
 }
 

@@ -5,13 +5,15 @@
 // A task argument takes the constants the problem's tasks and the method task lists pass
 // there: a constant passes itself, a method's head variable passes what the method's task
 // receives at that position, and a fresh name (new_constant) passes a new object of the
-// translation's pool (`kNewObject` stands for all of them). Any other variable is bound by
-// a precondition and makes the argument open. A fact argument takes what the initial
+// translation's pool (`kNewObject` stands for all of them), and a variable the precondition
+// binds in a fact it requires (a top-level conjunct that is no axiom) passes what facts of
+// that predicate can hold there. Any other variable makes the argument open. A fact argument takes what the initial
 // facts hold there and what add effects write there: a constant, or what the operator's
 // task receives at that argument.
 //
 // The translator uses it to rewrite a negation "no ?x with P(?x)" as "P(c) is false for
 // every candidate c" when no fluent of the condition is keyed by a known term.
+#include <functional>
 #include <map>
 #include <optional>
 #include <set>
@@ -35,6 +37,10 @@ class ArgumentValues {
   // argument matches anything); nullopt when open.
   [[nodiscard]] std::optional<std::set<std::string>> fact_values(const std::string& predicate,
                                                                  const std::vector<Arg>& args, size_t position) const;
+  // Narrows `candidates` (variable -> constants) by one atom: every variable argument that
+  // `open` accepts takes at most the fact values there (a first sighting sets them).
+  void narrow(std::map<std::string, std::set<std::string>>& candidates, const std::string& predicate,
+              const std::vector<Arg>& args, const std::function<bool(const std::string&)>& open) const;
 
  private:
   struct Values {
@@ -47,6 +53,9 @@ class ArgumentValues {
   // Adds what the task atoms of `tasks` pass, given the variables' values; true on change.
   bool pass(const std::vector<lisp::Value>& tasks, const std::map<std::string, Values>& variables);
   [[nodiscard]] const Values* task_values(const std::string& task, size_t position) const;
+  // Adds, for each variable not yet in `variables` that one of `facts` (atoms a precondition
+  // requires) mentions, the values those facts allow.
+  void bind_by_facts(const std::vector<lisp::Value>& facts, std::map<std::string, Values>& variables) const;
 
   const shop::Domain& domain_;
   const shop::Problem& problem_;

@@ -124,7 +124,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
     auto it = s.clause.values.find(a.text);
     std::optional<std::set<std::string>> known;
     if (it != s.clause.values.end()) domains[a.text] = it->second;
-    else if ((known = values_at_(e.pattern.predicate, head_position(e.pattern, a.text)))) domains[a.text] = *known;
+    else if ((known = values_at_(e.pattern.predicate, head_position(e.pattern, a.text), e.pattern.args.size()))) domains[a.text] = *known;
     else domains[a.text] = constants_;
   }
   // Too many combinations: the variable with most values is treated as free, so the fluent

@@ -38,7 +38,8 @@ struct GroundFluentText {
 class ChimpWriter {
  public:
   // `values_at(fluent, position)`: the constants a fluent argument can take (nullopt: any).
-  using ValueDomain = std::function<std::optional<std::set<std::string>>(const std::string&, size_t)>;
+  // Values a fluent (predicate, arity) can hold at a 1-based position; nullopt = not known finite.
+  using ValueDomain = std::function<std::optional<std::set<std::string>>(const std::string&, size_t, size_t)>;
   ChimpWriter(ValueDomain values_at, TranslationReport& report) : values_at_(std::move(values_at)), report_(report) {}
 
   void add(SchemaDraft schema) { schemas_.push_back(std::move(schema)); }

@@ -827,17 +827,7 @@ std::optional<std::pair<std::string, std::set<std::string>>> ConditionCompiler::
     if (l.kind != Literal::Kind::Atom || names_record(l.form, conj, binding)) continue;
     std::vector<Arg> args;
     for (Value x : ListRange(lisp::cdr(l.form))) args.push_back(arg(x, binding));
-    for (size_t i = 0; i < args.size(); ++i) {
-      if (!args[i].variable || bound.count(args[i].text)) continue;
-      auto values = values_->fact_values(predicate_text(l.form), args, i + 1);
-      if (!values) continue;
-      auto [it, added] = candidates.try_emplace(args[i].text, *values);
-      if (added) continue;
-      std::set<std::string> both;
-      std::set_intersection(it->second.begin(), it->second.end(), values->begin(), values->end(),
-                            std::inserter(both, both.begin()));
-      it->second = std::move(both);
-    }
+    values_->narrow(candidates, predicate_text(l.form), args, [&](const std::string& v) { return bound.count(v) == 0; });
   }
   std::optional<std::pair<std::string, std::set<std::string>>> best;
   for (auto& [v, set] : candidates)

@@ -140,9 +140,17 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_at_most_one(const C
     e.group = it->second;
     e.tolerated = 1;
   }
-  // Counting fluents is stricter than SHOP's; a negation per candidate of x (the caller's
-  // next way) is exact where x has finitely many candidates.
-  if (!keyed && values_ != nullptr && fewest_candidates(conj, bound, binding)) return give_up();
+  // Counting fluents is stricter than SHOP's; a negation per candidate (rule 4) is exact
+  // where the variables have few candidates, and is taken when it is exact.
+  if (!keyed) {
+    const size_t before = report_.mark();
+    auto per_candidate = negate_per_candidate(conj, loc, bound, binding, context);
+    if (per_candidate && report_.exact_since(before)) {
+      report_.erase(findings, before);  // what the counting attempt reported is abandoned
+      return per_candidate;
+    }
+    report_.rollback(before);
+  }
   if (!keyed)
     report_.approximated(Construct::Negation, loc,
                          fmt::format("'at most one {} with ...' counts fluents, not values of {}: stricter than "

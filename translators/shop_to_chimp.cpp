@@ -144,9 +144,9 @@ class Translator {
         argument_values_(domain, problem, analysis_),
         compiler_(analysis_, report),
         writer_(
-            [this](const std::string& f, size_t p) {
+            [this](const std::string& f, size_t p, size_t arity) {
               // A protection fluent takes the values of the fluent it protects.
-              return fluent_values(f.starts_with(kProtectedPrefix) ? f.substr(kProtectedPrefix.size()) : f, p);
+              return fluent_values(f.starts_with(kProtectedPrefix) ? f.substr(kProtectedPrefix.size()) : f, p, arity);
             },
             report) {
     writer_.set_parallel(options_.parallel);
@@ -838,14 +838,14 @@ class Translator {
   }
 
   // Values a fluent argument can take (finite over-approximation, nullopt if open): the
-  // analysis's, or for a record kind whose creating operators write one of their variables
-  // there, what the task arguments carry (ArgumentValues), read through the slot predicate.
+  // analysis's, or where an operator writes one of its variables there, what its task
+  // arguments carry (ArgumentValues; for a record kind, read through the slot predicate).
   // Exclusions enumerate these, and a value outside them is never held, so nothing is lost.
-  std::optional<std::set<std::string>> fluent_values(const std::string& fluent, size_t position) {
+  std::optional<std::set<std::string>> fluent_values(const std::string& fluent, size_t position, size_t arity) {
     if (auto known = analysis_.values_at(fluent, position)) return known;
     std::set<std::string> out;
-    auto add = [&](const std::string& predicate, size_t arity, size_t at) {
-      std::vector<Arg> any(arity, Arg{true, "?_"});
+    auto add = [&](const std::string& predicate, size_t width, size_t at) {
+      std::vector<Arg> any(width, Arg{true, "?_"});
       auto v = argument_values_.fact_values(predicate, any, at);
       if (v) out.insert(v->begin(), v->end());
       return v.has_value();
@@ -858,7 +858,7 @@ class Translator {
       const auto& [slot, at] = k.args[position - 1];
       if (!add(k.slots[slot].predicate, k.slots[slot].arity, at)) return std::nullopt;
     }
-    if (!kind) return std::nullopt;
+    if (!kind && !add(fluent, arity, position)) return std::nullopt;  // a plain fluent
     if (out.erase(std::string(kNewObject)) != 0) {
       if (!pool_made_) return std::nullopt;
       out.insert(pool_.begin(), pool_.end());

@@ -33,13 +33,21 @@ void TranslationReport::add(Finding f) {
   findings_.push_back(std::move(f));
 }
 
-void TranslationReport::rollback(size_t mark) {
-  for (size_t i = mark; i < findings_.size(); ++i) {
+void TranslationReport::erase(size_t from, size_t to) {
+  to = std::min(to, findings_.size());
+  if (from >= to) return;
+  for (size_t i = from; i < to; ++i) {
     const Finding& f = findings_[i];
     if (f.outcome != Outcome::Exact)
       reported_.erase({static_cast<int>(f.outcome), f.loc.file, f.loc.line, f.loc.column, f.message});
   }
-  findings_.resize(std::min(mark, findings_.size()));
+  findings_.erase(findings_.begin() + static_cast<std::ptrdiff_t>(from), findings_.begin() + static_cast<std::ptrdiff_t>(to));
+}
+
+bool TranslationReport::exact_since(size_t mark) const {
+  for (size_t i = mark; i < findings_.size(); ++i)
+    if (findings_[i].outcome != Outcome::Exact) return false;
+  return true;
 }
 
 void TranslationReport::note(std::string message) {

@@ -51,7 +51,11 @@ class TranslationReport {
   // Findings so far, and dropping those made since: a compiler that tries one rewriting and
   // gives it up takes back what the attempt reported.
   [[nodiscard]] size_t mark() const { return findings_.size(); }
-  void rollback(size_t mark);
+  void rollback(size_t mark) { erase(mark, findings_.size()); }
+  // Drops the findings made between two marks.
+  void erase(size_t from, size_t to);
+  // True when every finding since `mark` is exact.
+  [[nodiscard]] bool exact_since(size_t mark) const;
   // A note said once for the whole translation (e.g. "counters are dropped"), not counted.
   void note(std::string message);
 

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <map>
 
+#include "chimp/meta/grounding.hpp"
 #include "chimp/meta/guess_ordering.hpp"
 #include "chimp/meta/htn_meta_constraint.hpp"
 #include "chimp/meta/resource_scheduler.hpp"
@@ -15,7 +16,9 @@
 
 namespace sc::chimp::search {
 
-std::vector<std::string> default_order() { return {"statevars", "resources", "guess", "moveduration", "routes", "htn"}; }
+std::vector<std::string> default_order() {
+  return {"statevars", "resources", "guess", "moveduration", "routes", "htn", "ground"};
+}
 
 Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions options)
     : domain_(domain), problem_(problem), options_(std::move(options)), compiled_(meta::compile_domain(domain, problem)) {
@@ -142,9 +145,11 @@ std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
         if (auto navigate = symbol("navigate")) htn.planned_elsewhere.push_back(*navigate);
       }
       out.push_back(std::make_unique<meta::HtnMetaConstraint>(compiled_, std::move(htn)));
+    } else if (group == "ground") {
+      out.push_back(std::make_unique<meta::GroundingMetaConstraint>());
     } else {
       throw Error(fmt::format("unknown meta-constraint group '{}': expected statevars, resources, guess, "
-                              "moveduration, routes or htn",
+                              "moveduration, routes, htn or ground",
                               group));
     }
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "lisp/list_access.hpp"
 #include "lisp/printer.hpp"
 #include "shop/model/pddl_effect.hpp"
 #include "support/diagnostic.hpp"
@@ -14,15 +15,10 @@ using lisp::car;
 using lisp::cdr;
 using lisp::NIL;
 
-bool named(Value v, const char* name) { return v.is_symbol() && lisp::symbol_name(v) == name; }
 bool is_var(Value v) { return v.is_symbol() && lisp::symbol_info(v).variable; }
 SourceLoc where(Value form, SourceLoc fallback) {
   SourceLoc l = lisp::loc_of(form);
   return l.known() ? l : fallback;
-}
-Value nth(Value list, int n) {
-  for (int i = 0; i < n; ++i) list = cdr(list);
-  return car(list);
 }
 
 // The variables of one schema: name -> slot. Slots referenced while a collector is open are
@@ -235,8 +231,8 @@ class Compiler {
       uint32_t body = collecting(f, slots, [&] {
         Goal neg;
         neg.kind = GoalKind::Not;
-        neg.seqs = {goals(lisp::list({nth(g, 1)}), f, loc)};  // (not A) seeks (A)
-        neg.source = nth(g, 1);
+        neg.seqs = {goals(lisp::list({lisp::nth_or_nil(g, 1)}), f, loc)};  // (not A) seeks (A)
+        neg.source = lisp::nth_or_nil(g, 1);
         neg.loc = loc;
         uint32_t antecedent = neg.seqs[0];
         Goal disj;
@@ -244,7 +240,7 @@ class Compiler {
         std::vector<uint32_t> s1;
         disj.seqs.push_back(collecting(f, s1, [&] { return new_seq({new_goal(std::move(neg))}); }));
         std::vector<uint32_t> s2;
-        disj.seqs.push_back(collecting(f, s2, [&] { return goals(nth(g, 2), f, loc); }));
+        disj.seqs.push_back(collecting(f, s2, [&] { return goals(lisp::nth_or_nil(g, 2), f, loc); }));
         disj.query_slots.push_back(static_cast<uint32_t>(s1.size()));
         disj.query_slots.insert(disj.query_slots.end(), s1.begin(), s1.end());
         disj.query_slots.push_back(static_cast<uint32_t>(s2.size()));
@@ -263,15 +259,15 @@ class Compiler {
       need(4, 4);
       out.kind = name == "FORALL" ? GoalKind::Forall : GoalKind::Exists;
       std::vector<uint32_t> slots;
-      uint32_t bounds = collecting(f, slots, [&] { return goals(nth(g, 2), f, loc); });
-      out.seqs = {bounds, goals(nth(g, 3), f, loc)};
+      uint32_t bounds = collecting(f, slots, [&] { return goals(lisp::nth_or_nil(g, 2), f, loc); });
+      out.seqs = {bounds, goals(lisp::nth_or_nil(g, 3), f, loc)};
       out.query_slots = std::move(slots);
       return new_goal(std::move(out));
     }
     if (name == "EVAL") {
       need(2, 2);
       out.kind = GoalKind::Eval;
-      out.form = form(nth(g, 1), f, loc);
+      out.form = form(lisp::nth_or_nil(g, 1), f, loc);
       return new_goal(std::move(out));
     }
     if (name == "CALL") {
@@ -283,23 +279,23 @@ class Compiler {
     if (name == "ASSIGN" || name == "ASSIGN*") {
       need(3, 3);
       out.kind = name == "ASSIGN" ? GoalKind::Assign : GoalKind::AssignStar;
-      Value var = nth(g, 1);
+      Value var = lisp::nth_or_nil(g, 1);
       if (is_var(var)) out.var_slot = f.slot(var);
       else {
         out.var_is_slot = false;
         out.var_value = var;
       }
-      out.form = form(nth(g, 2), f, loc);
+      out.form = form(lisp::nth_or_nil(g, 2), f, loc);
       return new_goal(std::move(out));
     }
     if (name == "SETOF" || name == "BAGOF") {
       need(4, 4);
       out.kind = name == "SETOF" ? GoalKind::Setof : GoalKind::Bagof;
       std::vector<uint32_t> slots;
-      out.seqs = {collecting(f, slots, [&] { return new_seq({element(nth(g, 2), f, loc)}); })};
+      out.seqs = {collecting(f, slots, [&] { return new_seq({element(lisp::nth_or_nil(g, 2), f, loc)}); })};
       out.query_slots = std::move(slots);
-      out.args = terms(lisp::list({nth(g, 1)}), f, loc);
-      Value outvar = nth(g, 3);
+      out.args = terms(lisp::list({lisp::nth_or_nil(g, 1)}), f, loc);
+      Value outvar = lisp::nth_or_nil(g, 3);
       if (!is_var(outvar)) throw Error("setof/bagof output must be a variable: " + lisp::brief(g), loc);
       out.var_slot = f.slot(outvar);
       return new_goal(std::move(out));
@@ -308,7 +304,7 @@ class Compiler {
       need(2, ~size_t{0});
       out.kind = GoalKind::Enforce;
       std::vector<uint32_t> slots;
-      out.seqs = {collecting(f, slots, [&] { return new_seq({element(nth(g, 1), f, loc)}); })};
+      out.seqs = {collecting(f, slots, [&] { return new_seq({element(lisp::nth_or_nil(g, 1), f, loc)}); })};
       out.query_slots = std::move(slots);
       out.args = terms(cdr(cdr(g)), f, loc);
       return new_goal(std::move(out));
@@ -322,21 +318,21 @@ class Compiler {
   Precondition precondition(Value pre, Frame& f, SourceLoc loc) {
     Precondition p;
     p.empty = pre.is_nil();
-    if (pre.is_cons() && named(car(pre), ":FIRST")) {
+    if (pre.is_cons() && lisp::is_symbol_named(car(pre), ":FIRST")) {
       p.mode = Precondition::First;
       p.seq = goals(cdr(pre), f, loc);
-    } else if (pre.is_cons() && named(car(pre), ":SORT-BY")) {
+    } else if (pre.is_cons() && lisp::is_symbol_named(car(pre), ":SORT-BY")) {
       p.mode = Precondition::SortBy;
       p.loc = loc;
       size_t n = lisp::length(pre);
       if (n != 3 && n != 4) throw Error("expected (:sort-by key [pred] goals), found " + lisp::brief(pre), loc);
-      p.sort_key = form(nth(pre, 1), f, loc);
+      p.sort_key = form(lisp::nth_or_nil(pre, 1), f, loc);
       if (n == 4) {
         p.has_pred = true;
-        p.sort_pred = nth(pre, 2);
-        p.sort_pred_form = form(nth(pre, 2), f, loc);
+        p.sort_pred = lisp::nth_or_nil(pre, 2);
+        p.sort_pred_form = form(lisp::nth_or_nil(pre, 2), f, loc);
       }
-      p.seq = goals(nth(pre, n == 3 ? 2 : 3), f, loc);
+      p.seq = goals(lisp::nth_or_nil(pre, n == 3 ? 2 : 3), f, loc);
     } else {
       p.seq = goals(pre, f, loc);
     }
@@ -437,17 +433,17 @@ class Compiler {
       return static_cast<uint32_t>(d_->effects.size() - 1);
     }
     if (!item.is_cons() || !car(item).is_symbol()) throw Error("expected an atom in an effect list, found " + lisp::brief(item), loc);
-    if (named(car(item), "FORALL")) {
+    if (lisp::is_symbol_named(car(item), "FORALL")) {
       if (lisp::length(item) != 4) throw Error("expected (forall (vars) bounds atoms), found " + lisp::brief(item), loc);
       e.kind = Effect::Forall;
       std::vector<uint32_t> slots;
-      e.bounds = collecting(f, slots, [&] { return goals(nth(item, 2), f, loc); });
+      e.bounds = collecting(f, slots, [&] { return goals(lisp::nth_or_nil(item, 2), f, loc); });
       e.query_slots = std::move(slots);
-      Value atoms = nth(item, 3);
+      Value atoms = lisp::nth_or_nil(item, 3);
       if (atoms.is_cons() && !car(atoms).is_list()) atoms = lisp::list({atoms});
       for (Value cell = atoms; cell.is_cons(); cell = cdr(cell)) e.atoms.push_back(effect(car(cell), f, loc));
-    } else if (named(car(item), ":PROTECTION")) {
-      Value atom = nth(item, 1);
+    } else if (lisp::is_symbol_named(car(item), ":PROTECTION")) {
+      Value atom = lisp::nth_or_nil(item, 1);
       if (is_var(atom)) {
         e.kind = Effect::Splice;
         e.protected_atom = true;
@@ -559,7 +555,7 @@ class Compiler {
       SourceLoc loc = b.loc.known() ? b.loc : a.loc;
       Value body = b.precondition;
       CompiledAxiom::Body cb;
-      if (body.is_cons() && named(car(body), ":FIRST")) {
+      if (body.is_cons() && lisp::is_symbol_named(car(body), ":FIRST")) {
         cb.first = true;
         body = cdr(body);
       }

@@ -734,9 +734,11 @@ TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
 }
 
 // An exclusion compares its bound arguments by enumerating their values. Here neither
-// ?h nor ?o has values known to be finite (the caller binds both in a precondition), and
+// ?h nor ?o has values known to be finite (the caller binds both through an axiom), and
 // the problem has more than sqrt(512) constants: ?h is treated as free, "no hand holds ?o",
-// which is stricter than SHOP's and reported. (It had been left out: more permissive.)
+// which is stricter than SHOP's and reported. (It had been left out: more permissive.) The
+// CHIMP plan leaves the hand and thing open until grounding (chimp/meta/grounding.hpp)
+// chooses them, so that the SHOP2 verifier sees a ground action.
 TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
   std::string text = R"(
 (defdomain grip (
@@ -744,8 +746,9 @@ TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgume
   (:method (take ?h ?o)
     have ((held ?h ?o)) ()
     get () ((!grasp ?h ?o)))
-  (:method (take_one) ((hand ?h) (thing ?o)) ((take ?h ?o)))))
-(defproblem p grip ((hand h1) (thing t1))";
+  (:- (usable ?h ?o) ((hand ?h) (thing ?o)))
+  (:method (take_one) ((usable ?h ?o)) ((take ?h ?o)))))
+(defproblem p grip ((hand h1) (hand h2) (thing t1) (thing t2))";
   for (int i = 1; i <= 30; ++i) text += fmt::format(" (colour c{})", i);
   text += ") ((take_one)))\n";
   sc::testing::Translated t;
@@ -758,4 +761,28 @@ TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgume
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
   ASSERT_EQ(chimp->actions.size(), 1u);
   EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
+// A variable a method binds in a fact its precondition requires, (truck ?t), passes the
+// trucks to its subtask: the exclusion "?o is not in ?t" of branch `load` enumerates the
+// trucks only (before, every constant of the problem: objects and locations too).
+TEST(TranslateConstructs, PreconditionBoundTaskArgumentsTakeTheValuesOfTheirFacts) {
+  const char* text = R"(
+(defdomain ship (
+  (:operator (!load ?o ?t) ((at ?o ?l) (truck-at ?t ?l)) ((at ?o ?l)) ((in ?o ?t)))
+  (:method (ship ?o) ((truck ?t)) ((deliver ?o ?t)))
+  (:method (deliver ?o ?t)
+    done ((in ?o ?t)) ()
+    load () ((!load ?o ?t)))))
+(defproblem p ship ((truck t1) (truck t2) (at o1 l1) (at o2 l2) (truck-at t1 l1) (truck-at t2 l2))
+  ((ship o1) (ship o2)))
+)";
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "ship", text);
+  const std::string& ddl = t.result.domain_text;
+  EXPECT_NE(ddl.find("(Fluent IN) (Param 1 O1) (Param 2 T1))"), std::string::npos) << ddl;
+  EXPECT_NE(ddl.find("(Fluent IN) (Param 1 O2) (Param 2 T2))"), std::string::npos) << ddl;
+  EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 O1) (Param 2 L1))"), std::string::npos) << "a location is no truck";
+  EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 T1)"), std::string::npos) << "a truck is no object";
+  expect_exact_with_decomposition(t, 2);
 }
