@@ -36,6 +36,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.probe_limit = args.probe_limit;
   options.backjump = args.backjump;
   options.restart_unit = args.restarts;
+  options.serial_goal_runs = !args.no_serial_restarts;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -62,6 +63,7 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.probe_limit != shopchimp::ChimpOptions{}.probe_limit) add(fmt::format("--probe-limit {}", args.probe_limit));
   if (args.backjump) add("--backjump");
   if (args.restarts != 0) add(fmt::format("--restarts {}", args.restarts));
+  if (args.no_serial_restarts) add("--no-serial-restarts");
   return out.empty() ? "defaults" : out;
 }
 

@@ -34,6 +34,9 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                      "sequence, breaking ties among equally ranked values differently each run (0 = never, the "
                      "default; may change the first plan)")
       ->check(CLI::Range(uint64_t{0}, uint64_t{1'000'000'000}));
+  command.add_flag("--no-serial-restarts", args.no_serial_restarts,
+                   "CHIMP with --restarts: every run only breaks ties differently (by default every fourth run "
+                   "plans the top-level tasks one after another, in another goal order each time)");
 }
 
 }  // namespace sc::cli

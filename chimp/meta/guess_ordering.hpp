@@ -15,7 +15,7 @@ class GuessOrderingMetaConstraint : public search::MetaConstraint {
   [[nodiscard]] std::string_view name() const override { return "GuessOrdering"; }
   std::optional<search::Resolvers> conflict(network::Network& net) override;
   // A new run from the root guesses on every set again.
-  void restart(uint64_t /*tie_seed*/) override { seen_.clear(); }
+  void restart(uint64_t /*tie_seed*/, uint64_t /*serial_run*/) override { seen_.clear(); }
 
  private:
   std::set<std::vector<network::FluentId>> seen_;

@@ -68,6 +68,72 @@ class UnifyResolver : public search::Resolver {
   FluentId target_;
 };
 
+// Serial restart runs: planning-order links between consecutive top-level tasks of a goal
+// order, so that they are planned one after another (as guess-ordering's first guesses do).
+class SerialGoalsResolver : public search::Resolver {
+ public:
+  explicit SerialGoalsResolver(std::vector<FluentId> order) : order_(std::move(order)) {}
+  bool apply(Network& net) const override {
+    for (size_t i = 1; i < order_.size(); ++i) net.add_ordering(order_[i - 1], order_[i]);
+    return true;
+  }
+  std::string describe(const Network& net) const override {
+    std::string out = "plan the goals in the order";
+    for (FluentId t : order_) out += fmt::format(" {}#{}", net.show(t), t);
+    return out;
+  }
+
+ private:
+  std::vector<FluentId> order_;
+};
+
+// A goal's priority in the k-th serial run (smaller first; the first: creation order).
+uint64_t seeded_goal_rank(uint64_t seed, FluentId goal) {
+  if (seed <= 1) return static_cast<uint64_t>(goal);
+  uint64_t h = seed * 0x9E3779B97F4A7C15ULL ^ (static_cast<uint64_t>(goal) + 1) * 0xBF58476D1CE4E5B9ULL;
+  h ^= h >> 31;  // splitmix64's finaliser
+  h *= 0x94D049BB133111EBULL;
+  h ^= h >> 29;
+  return h;
+}
+
+// The unplanned top-level tasks in an order that keeps the problem's own orderings between
+// them and otherwise follows the seed's priorities; empty when fewer than two are ready at
+// once (nothing to serialise: already done, or a single goal).
+std::vector<FluentId> serial_goal_order(const Network& net, const std::vector<FluentId>& ready, uint64_t seed) {
+  auto top_unplanned = [&](FluentId id) {
+    const network::Fluent& f = net.fluent(id);
+    return f.is_task() && !f.planned() && f.parent == network::kNoFluent;
+  };
+  if (std::count_if(ready.begin(), ready.end(), top_unplanned) < 2) return {};
+  std::vector<FluentId> goals;
+  for (size_t i = 0; i < net.fluent_count(); ++i) {
+    auto id = static_cast<FluentId>(i);
+    if (top_unplanned(id)) goals.push_back(id);
+  }
+  std::vector<FluentId> order;
+  std::vector<bool> placed(goals.size(), false);
+  while (order.size() < goals.size()) {
+    size_t best = goals.size();
+    for (size_t i = 0; i < goals.size(); ++i) {
+      if (placed[i]) continue;
+      // Available: every unplanned top-level predecessor is placed already.
+      bool available = std::all_of(net.fluent(goals[i]).predecessors.begin(), net.fluent(goals[i]).predecessors.end(),
+                                   [&](FluentId p) {
+                                     auto it = std::find(goals.begin(), goals.end(), p);
+                                     return it == goals.end() || placed[static_cast<size_t>(it - goals.begin())];
+                                   });
+      if (available && (best == goals.size() || seeded_goal_rank(seed, goals[i]) < seeded_goal_rank(seed, goals[best]))) {
+        best = i;
+      }
+    }
+    if (best == goals.size()) return {};  // a cycle of orderings: leave them alone
+    placed[best] = true;
+    order.push_back(goals[best]);
+  }
+  return order;
+}
+
 struct Candidate {
   heuristics::ValueKeys keys;
   std::unique_ptr<search::Resolver> resolver;
@@ -344,6 +410,15 @@ std::vector<FluentId> HtnMetaConstraint::ready_tasks(const Network& net) {
 std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   std::vector<FluentId> ready = ready_tasks(net);
   if (ready.empty()) return std::nullopt;
+  if (serial_run_ != 0) {
+    // A serial restart run: first the single value that orders the goals (search.hpp).
+    std::vector<FluentId> order = serial_goal_order(net, ready, serial_run_);
+    if (!order.empty()) {
+      search::Resolvers out;
+      out.push_back(std::make_unique<SerialGoalsResolver>(std::move(order)));
+      return out;
+    }
+  }
   if (options_.merge_supports && !symmetry_ && options_.planned_elsewhere.empty()) {
     symmetry_.emplace(domain_, net.horizon());
   }

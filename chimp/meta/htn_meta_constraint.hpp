@@ -82,8 +82,10 @@ class HtnMetaConstraint : public search::MetaConstraint {
   std::optional<search::Resolvers> conflict(network::Network& net) override;
   // Restarts: values the ordering ranks equal are then ordered by a hash of the seed and the
   // value's key instead of generation order (search.hpp).
-  void restart(uint64_t tie_seed) override {
+  // A serial run (serial_run > 0) first orders the top-level tasks (search.hpp).
+  void restart(uint64_t tie_seed, uint64_t serial_run) override {
     tie_seed_ = tie_seed;
+    serial_run_ = serial_run;
     last_stuck_.clear();
   }
 
@@ -105,6 +107,7 @@ class HtnMetaConstraint : public search::MetaConstraint {
   HtnOptions options_;
   std::vector<network::FluentId> last_stuck_;  // ready tasks without meta-values last time
   uint64_t tie_seed_ = 0;                       // 0: ties keep generation order
+  uint64_t serial_run_ = 0;                     // k > 0: the k-th serial run, which orders the goals
   std::optional<TaskSupply> supply_;             // built at the first conflict (needs the horizon)
   std::optional<SupportSymmetry> symmetry_;      // likewise, with merge_supports
   [[nodiscard]] const SupportSymmetry* symmetry() const { return symmetry_ ? &*symmetry_ : nullptr; }

@@ -52,8 +52,11 @@ class MetaConstraint {
   // The search starts again from the root (search.hpp's restarts; the network is rolled back
   // to where the search began). State kept across backtracking is to be forgotten, and a
   // nonzero `tie_seed` asks for a different, seed-determined order among values the
-  // heuristic ranks equal (0: the configured order, as in the first run).
-  virtual void restart(uint64_t /*tie_seed*/) {}
+  // heuristic ranks equal (0: the configured order, as in the first run). A nonzero
+  // `serial_run` (the k-th serial run) asks for the top-level tasks to be planned one after
+  // another (HTN: planning-order links, creation order in the first serial run and a
+  // k-determined order after); such a run's "no plan" proves nothing.
+  virtual void restart(uint64_t /*tie_seed*/, uint64_t /*serial_run*/) {}
 };
 
 }  // namespace sc::chimp::search

@@ -21,7 +21,8 @@ Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions op
     : domain_(domain), problem_(problem), options_(std::move(options)), compiled_(meta::compile_domain(domain, problem)) {
   net_ = std::make_unique<network::Network>(domain.symbols, compiled_.universe, options_.horizon);
   search_ = std::make_unique<MetaSearch>(build_constraints(), options_.limits, options_.refutation_memo,
-                                         options_.backjump, options_.restart_unit);
+                                         options_.backjump, options_.restart_unit,
+                                         options_.serial_goal_runs);
   if (options_.trace) search_->trace_to(stderr);
   initial_consistent_ = add_problem(problem_);
 }

@@ -60,6 +60,9 @@ struct PlannerOptions {
   // Restarts (search.hpp): the first run's budget of failed nodes, 0 = no restarts. Off by
   // default: a problem the first run does not solve gets a plan found under another tie-break.
   uint64_t restart_unit = 0;
+  // With restarts, every fourth run plans the top-level tasks one after another, in creation
+  // order and then in seeded orders (search.hpp); off to compare with tie-break-only restarts.
+  bool serial_goal_runs = true;
 };
 
 class Planner {

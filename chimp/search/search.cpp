@@ -25,9 +25,9 @@ uint64_t luby(uint64_t i) {
 }  // namespace
 
 MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-                       bool remember_refutations, bool backjump, uint64_t restart_unit)
+                       bool remember_refutations, bool backjump, uint64_t restart_unit, bool serial_runs)
     : constraints_(std::move(constraints)), guard_(limits), remember_refutations_(remember_refutations),
-      backjump_(backjump), restart_unit_(restart_unit) {
+      backjump_(backjump), restart_unit_(restart_unit), serial_runs_(serial_runs) {
   stats_.conflicts_per_constraint.assign(constraints_.size(), 0);
 }
 
@@ -52,22 +52,30 @@ bool MetaSearch::solve(network::Network& net) {
   } restore{net, backjump_, backjump_};
   if (restart_unit_ == 0) return solve_once(net);
   const network::Checkpoint start = net.checkpoint();
+  bool serial = false;  // this run plans the goals one after another (serial_runs_)
   for (uint64_t run = 0;; ++run) {
-    run_budget_ = restart_unit_ * luby(run + 1);
+    // The k-th serial run gets k units (its goal order matters more than its budget).
+    run_budget_ = restart_unit_ * (serial ? stats_.serial_runs : luby(run + 1));
     run_failures_ = 0;
     try {
       bool found = solve_once(net);
-      run_budget_ = 0;
-      return found;  // a plan, or "no plan" from a run that stayed within its budget
+      if (found || !serial) {
+        run_budget_ = 0;
+        return found;  // a plan, or "no plan" from an unrestricted run within its budget
+      }
+      ++stats_.serial_runs_exhausted;  // no plan in this goal order: proves nothing
     } catch (const RestartDue&) {
-      // Every node below the root is abandoned: back to where this search began.
-      net.rollback(start);
-      net.set_explain(false);
-      depth_ = 0;
-      backjump_ = restore.was;
-      ++stats_.restarts;
-      for (auto& constraint : constraints_) constraint->restart(run + 1);
     }
+    // Every node below the root is abandoned: back to where this search began.
+    net.rollback(start);
+    net.set_explain(false);
+    depth_ = 0;
+    backjump_ = restore.was;
+    ++stats_.restarts;
+        // Every fourth run (runs 3, 7, 11, ...) is serial.
+    serial = serial_runs_ && (run + 1) % 4 == 3;
+    if (serial) ++stats_.serial_runs;
+    for (auto& constraint : constraints_) constraint->restart(run + 1, serial ? stats_.serial_runs : 0);
   }
 }
 

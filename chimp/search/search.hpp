@@ -58,6 +58,23 @@
 // The budgets grow without bound, so some run eventually has room for the whole tree:
 // the search stays complete, and "no plan" is said only by a run that ended within its budget.
 // What a run learned is not kept (the refutation memo is per path).
+//
+// Serial goal runs (with restarts, on unless `serial_runs` is false). Without guess-ordering
+// every top-level task is ready at once, and what the runs above spend their budgets on is
+// the interleaving of the goals: one goal's step waits for a robot position another goal may
+// bring, or unifies with another goal's step, and every way of planning the other goals is
+// tried below it. Tie-breaks do not change that. So every fourth run (runs 3, 7, 11, ...;
+// the k-th of them with a budget of k units in place of Luby's) first orders the unplanned
+// top-level tasks in planning order (MetaConstraint::restart's serial_run: the HTN
+// meta-constraint posts ordering links between
+// consecutive goals, creation order in the first such run, a seeded order in later ones, the
+// problem's own orderings kept): each goal is then planned after the ones before it, and the
+// forward check cuts a step that waits for a goal ordered later, as with guess-ordering. Such
+// a run searches a restriction of the problem: its plan is a plan (ordering links only say
+// which task is expanded first; they post no temporal constraint), but its "no plan" only
+// says that this goal order has none, so the search goes on with the next run. The other
+// runs are unrestricted, and their budgets still grow without bound, so completeness and
+// the "no plan" proof are those of plain restarts.
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -81,7 +98,9 @@ struct SearchStats {
   uint64_t backjumps = 0;         // nodes left with values untried: the child's conflict set skipped them
   uint64_t values_jumped = 0;     // values those nodes did not try
   uint64_t complete_reruns = 0;   // searches that jumped, found nothing and were run again without jumping
-  uint64_t restarts = 0;          // runs abandoned over their budget of failed nodes
+  uint64_t restarts = 0;          // runs abandoned over their budget of failed nodes (or serial runs exhausted)
+  uint64_t serial_runs = 0;       // restart runs that planned the goals one after another
+  uint64_t serial_runs_exhausted = 0;  // of those, runs whose goal order had no plan within the budget
   std::vector<uint64_t> conflicts_per_constraint;  // parallel to the meta-constraint list
 };
 
@@ -90,8 +109,11 @@ class MetaSearch {
   // `remember_refutations`: the refutation memo above (off only to measure what it saves).
   // `backjump`: conflict-directed backjumping above (off to compare).
   // `restart_unit`: restarts above, the first run's budget of failed nodes (0: no restarts).
+  // `serial_runs`: with restarts, every fourth run (the 4th, 8th, ...) plans the top-level
+  // tasks one after another (serial goal runs above).
   MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-             bool remember_refutations = true, bool backjump = false, uint64_t restart_unit = 0);
+             bool remember_refutations = true, bool backjump = false, uint64_t restart_unit = 0,
+             bool serial_runs = true);
   // Searches from the network's current state. On success the network holds the solution
   // (no rollback), so it can be extended and solved again (online task insertion).
   // Throws LimitReached when a limit is hit.
@@ -133,6 +155,7 @@ class MetaSearch {
   bool remember_refutations_;
   bool backjump_;
   uint64_t restart_unit_;
+  bool serial_runs_;  // every fourth restart run plans the goals serially
   uint64_t run_budget_ = 0;    // failed nodes the current run may have (0: unlimited)
   uint64_t run_failures_ = 0;
   // Keys of the resolvers rejected at the nodes on the current path, with how many of those

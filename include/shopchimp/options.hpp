@@ -31,6 +31,7 @@ struct ChimpOptions {
   uint32_t probe_limit = 4;         // forward check: probe a fixed task with up to this many values (0 = never)
   bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
   uint64_t restarts = 0;          // restart unit: failed nodes of the first run (0 = no restarts)
+  bool no_serial_restarts = false;  // restart runs only break ties differently (no serial goal runs)
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)
   std::string heuristic;          // value ordering, e.g. "unify,deepest,weight,newest"; empty = default
   std::string meta_order;         // meta-constraint order, comma-separated; empty = default

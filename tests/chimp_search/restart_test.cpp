@@ -135,5 +135,116 @@ TEST(Restarts, PlanRaceG3S2WithoutGuessOrdering) {
   EXPECT_TRUE(restarted.check.ok());
 }
 
+
+// Serial goal runs (search.hpp): with restarts, every fourth run (the 4th, 8th, ...) orders
+// the top-level tasks in planning order, creation order first and seeded orders after.
+//
+// Hand-made domain: need(?k) reads one of ten facts and uses a token of its ?k; only
+// supply(k9), the second goal, makes a token (of k9), by any of four equal methods. A serial
+// run in creation order (need first) has no plan (the forward check: supply is ordered after
+// need, so it cannot supply !use), which proves nothing; the unrestricted runs plan it.
+const std::string kNeedSupply = std::string{R"((HybridHTNDomain NeedSupply)
+(MaxArgs 2)
+(PredicateSymbols fact token !use !make need supply)
+)"} + test::kUseAndMakeOperators + R"((:method
+ (Head need(?k))
+ (Pre p0 fact(?k))
+ (Sub s1 !use(?k)))
+(:method
+ (Head supply(?k))
+ (Sub s1 !make(?k)))
+(:method
+ (Head supply(?k))
+ (Sub s1 !make(?k)))
+(:method
+ (Head supply(?k))
+ (Sub s1 !make(?k)))
+(:method
+ (Head supply(?k))
+ (Sub s1 !make(?k)))
+)";
+
+std::string need_supply_problem(const std::string& goals) {
+  std::string out = "(Problem\n(ArgumentSymbols k0 k1 k2 k3 k4 k5 k6 k7 k8 k9)\n";
+  for (int i = 0; i < 10; ++i) out += fmt::format("(Fluent f{0} fact(k{0}))\n", i);
+  return out + goals + ")\n";
+}
+
+test::Outcome run_need_supply(const std::string& goals, uint64_t unit, bool serial) {
+  std::string ddl = test::write_temp("need_supply.ddl", kNeedSupply);
+  std::string pdl = test::write_temp(fmt::format("need_supply{}.pdl", goals.size()), need_supply_problem(goals));
+  search::PlannerOptions options;
+  options.restart_unit = unit;
+  options.serial_goal_runs = serial;
+  options.limits.time_seconds = 20;
+  return test::solve(ddl, pdl, std::move(options));
+}
+
+TEST(SerialRestarts, EveryFourthRunIsSerialAndEveryPlanIsAPlan) {
+  const std::string goals = "(Task g0 need(?k))\n(Task g1 supply(k9))\n";
+  for (uint64_t unit = 1; unit <= 16; ++unit) {
+    test::Outcome out = run_need_supply(goals, unit, true);
+    ASSERT_TRUE(out.found) << "unit " << unit;
+    EXPECT_TRUE(out.check_problems.empty()) << "unit " << unit;
+    EXPECT_EQ(out.actions.size(), 2u) << "unit " << unit;  // !make(k9), !use(k9)
+    EXPECT_EQ(out.stats.serial_runs, (out.stats.restarts + 1) / 4) << "unit " << unit;  // runs 3, 7, ...
+  }
+}
+
+TEST(SerialRestarts, NoPlanIsStillProvenOnlyByAnUnrestrictedRun) {
+  // Without the fact of k9, need can read only k0..k8, and only tokens of k9 are made: no plan.
+  std::string ddl = test::write_temp("need_supply.ddl", kNeedSupply);
+  std::string problem = need_supply_problem("(Task g0 need(?k))\n(Task g1 supply(k9))\n");
+  problem = test::replace_once(problem, "(Fluent f9 fact(k9))\n", "");
+  std::string pdl = test::write_temp("need_supply_none.pdl", problem);
+  EXPECT_FALSE(test::solve(ddl, pdl, search::PlannerOptions{}).found);
+  for (bool serial : {false, true}) {
+    search::PlannerOptions options;
+    options.restart_unit = 1;
+    options.serial_goal_runs = serial;
+    test::Outcome out = test::solve(ddl, pdl, std::move(options));
+    EXPECT_FALSE(out.found) << "serial " << serial;
+    EXPECT_GT(out.stats.restarts, 0u) << "serial " << serial;
+    EXPECT_EQ(out.stats.serial_runs > 0, serial);
+  }
+}
+
+TEST(SerialRestarts, SamePlanWithAndWithoutThemWhenTheFirstRunSolves) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  for (auto [goals, seed] : {std::pair{2, 1}, std::pair{3, 1}, std::pair{2, 4}}) {
+    auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                                        test::race_thesis_options(false), [](search::PlannerOptions& o, bool s) {
+                                          o.restart_unit = 16;
+                                          o.serial_goal_runs = s;
+                                        });
+    ASSERT_TRUE(on.found && off.found) << goals << " goals, seed " << seed;
+    EXPECT_EQ(on.stats.restarts, 0u);
+    EXPECT_EQ(on.actions, off.actions) << goals << " goals, seed " << seed;
+    EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
+  }
+}
+
+// race-g8-s3 without guess-ordering: tie-break restarts alone spend 10 s without a plan (the
+// goals' steps are interleaved in every run); the first serial run (creation order) plans it.
+TEST(SerialRestarts, PlanRaceG8S3WithoutGuessOrdering) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  const std::string pdl = test::race_problem_file(3, 8);
+  auto run = [&](bool serial) {
+    search::PlannerOptions options = test::race_thesis_options(false);
+    options.limits.nodes = 3000;
+    options.restart_unit = 16;
+    options.serial_goal_runs = serial;
+    return search::run_problem(ddl, pdl, std::move(options), true);
+  };
+  search::RunResult ties_only = run(false);
+  EXPECT_TRUE(ties_only.limit_reached);
+  search::RunResult serial = run(true);
+  ASSERT_TRUE(serial.found);
+  EXPECT_TRUE(serial.check.ok());
+  EXPECT_LT(serial.meta_values, 3000u);
+}
+
 }  // namespace
 }  // namespace sc::chimp
