@@ -140,9 +140,9 @@ TEST(Restarts, PlanRaceG3S2WithoutGuessOrdering) {
 // the top-level tasks in planning order, creation order first and seeded orders after.
 //
 // Hand-made domain: need(?k) reads one of ten facts and uses a token of its ?k; only
-// supply(k9), the second goal, makes a token (of k9), by any of four equal methods. A serial
-// run in creation order (need first) has no plan (the forward check: supply is ordered after
-// need, so it cannot supply !use), which proves nothing; the unrestricted runs plan it.
+// supply(k9), the second goal, makes a token (of k9), by any of four equal methods. Without
+// the fact of k9 there is no plan: serial runs then end without a plan in their order, which
+// must not end the search; "no plan" comes from an unrestricted run.
 const std::string kNeedSupply = std::string{R"((HybridHTNDomain NeedSupply)
 (MaxArgs 2)
 (PredicateSymbols fact token !use !make need supply)
@@ -206,6 +206,11 @@ TEST(SerialRestarts, NoPlanIsStillProvenOnlyByAnUnrestrictedRun) {
     EXPECT_FALSE(out.found) << "serial " << serial;
     EXPECT_GT(out.stats.restarts, 0u) << "serial " << serial;
     EXPECT_EQ(out.stats.serial_runs > 0, serial);
+    // Serial runs that searched their whole order without a plan did not end the search
+    // (with unit 1: 15 of 31 after 126 restarts).
+    if (serial) {
+      EXPECT_GE(out.stats.serial_runs_exhausted, 1u);
+    }
   }
 }
 
