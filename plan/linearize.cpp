@@ -1,6 +1,8 @@
 #include "plan/linearize.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <queue>
 #include <random>
 #include <utility>
 
@@ -58,15 +60,38 @@ std::vector<int> consistent_order(const Plan& plan, const std::vector<std::vecto
 std::vector<int> earliest_start_order(const Plan& plan) {
   // The ready action that starts first: equal earliest starts are common (actions of no
   // duration, a change and its reader meeting at one point), and sorting by start alone
-  // could put the reader before the change it waits for.
+  // could put the reader before the change it waits for. The ready actions are kept in a
+  // heap on (earliest start, index), which is unique per action: the same order as taking
+  // the least of the ready ones each time, without scanning them all at every step (that
+  // scan made an untimed plan of n actions cost n^2 / 2 comparisons: Towers pfile_18's
+  // 262 143 actions took minutes before the plan was checked at all).
+  const size_t n = plan.actions.size();
+  const auto before = predecessors(plan);
+  std::vector<std::vector<int>> after(n);
+  std::vector<size_t> waiting(n);
+  for (size_t b = 0; b < n; ++b) {
+    waiting[b] = before[b].size();
+    for (int a : before[b]) after[static_cast<size_t>(a)].push_back(static_cast<int>(b));
+  }
+  using Key = std::pair<int64_t, int>;
   auto key = [&](int a) {
     const auto& t = plan.actions[static_cast<size_t>(a)].time;
-    return std::pair{t ? t->earliest_start : 0, a};
+    return Key{t ? t->earliest_start : 0, a};
   };
-  return consistent_order(plan, predecessors(plan), [&](const std::vector<int>& ready) {
-    return static_cast<size_t>(std::min_element(ready.begin(), ready.end(), [&](int x, int y) { return key(x) < key(y); }) -
-                               ready.begin());
-  });
+  std::priority_queue<Key, std::vector<Key>, std::greater<>> ready;
+  for (size_t b = 0; b < n; ++b)
+    if (waiting[b] == 0) ready.push(key(static_cast<int>(b)));
+  std::vector<int> order;
+  order.reserve(n);
+  while (!ready.empty()) {
+    const int a = ready.top().second;
+    ready.pop();
+    order.push_back(a);
+    for (int b : after[static_cast<size_t>(a)])
+      if (--waiting[static_cast<size_t>(b)] == 0) ready.push(key(b));
+  }
+  if (order.size() != n) throw Error("the plan's precedences and time windows order its actions in a cycle");
+  return order;
 }
 
 std::vector<std::vector<int>> random_linearisations(const Plan& plan, size_t count, uint64_t seed) {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <random>
 #include <set>
 
 #include "plan/linearize.hpp"
@@ -45,6 +46,63 @@ TEST(Linearize, EarliestStartOrderBreaksTiesByPrecedence) {
   const std::vector<int> order = earliest_start_order(plan);
   EXPECT_EQ(order, (std::vector<int>{2, 1, 0}));
   EXPECT_TRUE(consistent(plan, order));
+}
+
+// The definition of earliest_start_order, step by step: of the actions whose predecessors are
+// all placed, the least (earliest start, index).
+std::vector<int> least_ready_first(const Plan& plan) {
+  const size_t n = plan.actions.size();
+  std::vector<bool> placed(n, false);
+  std::vector<int> order;
+  auto ready = [&](size_t b) {
+    if (placed[b]) return false;
+    for (const auto& [from, to] : plan.precedences)
+      if (static_cast<size_t>(to) == b && !placed[static_cast<size_t>(from)]) return false;
+    for (size_t a = 0; a < n; ++a)
+      if (!placed[a] && plan.actions[a].time->latest_start < plan.actions[b].time->earliest_start) return false;
+    return true;
+  };
+  while (order.size() < n) {
+    size_t best = n;
+    for (size_t b = 0; b < n; ++b)
+      if (ready(b) && (best == n || plan.actions[b].time->earliest_start < plan.actions[best].time->earliest_start)) best = b;
+    placed[best] = true;
+    order.push_back(static_cast<int>(best));
+  }
+  return order;
+}
+
+TEST(Linearize, EarliestStartOrderIsTheLeastReadyActionAtEachStep) {
+  std::mt19937 rng(11);
+  for (int round = 0; round < 40; ++round) {
+    Plan plan;
+    const int n = 2 + static_cast<int>(rng() % 12);
+    for (int i = 0; i < n; ++i) {
+      const int64_t es = static_cast<int64_t>(rng() % 6);
+      plan.actions.push_back(timed(es, es + static_cast<int64_t>(rng() % 4)));
+    }
+    for (int k = 0; k < n / 2; ++k) {
+      const int a = static_cast<int>(rng() % static_cast<unsigned>(n)), b = static_cast<int>(rng() % static_cast<unsigned>(n));
+      // Forward in index and not backward in start: with the windows' orders (which go to a
+      // strictly later start) no cycle.
+      const auto& ta = plan.actions[static_cast<size_t>(a)].time;
+      const auto& tb = plan.actions[static_cast<size_t>(b)].time;
+      if (a < b && ta->earliest_start <= tb->earliest_start) plan.precedences.push_back({a, b});
+    }
+    const std::vector<int> order = earliest_start_order(plan);
+    EXPECT_EQ(order, least_ready_first(plan)) << "round " << round;
+    EXPECT_TRUE(consistent(plan, order)) << "round " << round;
+  }
+}
+
+TEST(Linearize, EarliestStartOrderOfALongUntimedPlanIsTheListedOrder) {
+  // 300 000 actions without times or precedences (Towers pfile_18 has 262 143): the listed
+  // order, without comparing every ready action at every step (4.5e10 comparisons before).
+  Plan plan;
+  plan.actions.resize(300000);
+  const std::vector<int> order = earliest_start_order(plan);
+  ASSERT_EQ(order.size(), plan.actions.size());
+  for (size_t i = 0; i < order.size(); ++i) ASSERT_EQ(order[i], static_cast<int>(i));
 }
 
 TEST(Linearize, RandomOrdersAreTheConsistentPermutations) {
