@@ -128,3 +128,74 @@ TEST_P(IpcChimpPlans, TranslatedPlanIsADecompositionOfTheHddlProblem) {
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcChimpPlans,
                          ::testing::Values(std::pair{"Depots", "p26.hddl"}, std::pair{"Transport", "pfile01.hddl"},
                                            std::pair{"Childsnack", "p01.hddl"}));
+
+// bench/ipc/ipc_bench.sh on a one-problem oracle folder made here: HyperTensioN runs in the
+// same run when HYPERTENSION names a checkout (here a stand-in Hype.rb that prints a fixed
+// IPC plan for `run` and writes a C++ program printing it for `cpp`, so only the bench's
+// handling is tested, not HyperTensioN), and is skipped without it.
+class IpcBenchScript : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (std::system("command -v bash timeout >/dev/null 2>&1") != 0) GTEST_SKIP() << "no bash or timeout";
+    root_ = fs::temp_directory_path() / ("shopchimp-ipc-bench-" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_ / "oracle/Tiny/hddl");
+    write(root_ / "oracle/Tiny/hddl/domain.hddl",
+          "(define (domain tiny) (:requirements :typing :hierarchy)\n"
+          " (:predicates (done ?x)) (:task top :parameters ())\n"
+          " (:method m :parameters (?x) :task (top) :ordered-subtasks (and (t1 (step ?x))))\n"
+          " (:action step :parameters (?x) :precondition () :effect (done ?x)))\n");
+    write(root_ / "oracle/Tiny/hddl/p1.hddl",
+          "(define (problem p1) (:domain tiny) (:objects a)\n"
+          " (:htn :parameters () :ordered-subtasks (and (t0 (top)))) (:init) (:goal (done a)))\n");
+    write(root_ / "oracle/results.tsv", "domain\tproblem\tplanner\tstatus\tplan_length\tmedian_ms\tverified\n");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  static void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+  static std::string read(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  int bench(const std::string& env) const {
+    const std::string command = "cd " + root_.string() + " && env -u HYPERTENSION " + env + " TIME_LIMIT=5 bash " +
+                                SHOPCHIMP_SOURCE_DIR + "/bench/ipc/ipc_bench.sh " + SHOPCHIMP_BINARY + " " +
+                                (root_ / "oracle").string() + " out >bench.log 2>&1";
+    const int status = std::system(command.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  fs::path root_;
+};
+
+TEST_F(IpcBenchScript, WithoutACheckoutOnlyShopchimpRuns) {
+  ASSERT_EQ(bench(""), 0) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("Tiny\tp1\tok\t1\t"), std::string::npos) << read(root_ / "bench.log");
+  EXPECT_FALSE(fs::exists(root_ / "out/hyper.tsv"));
+  EXPECT_EQ(read(root_ / "out/table.md").find("rb run"), std::string::npos);
+}
+
+TEST_F(IpcBenchScript, RunsHyperTensioNInTheSameRunWhenACheckoutIsGiven) {
+  if (std::system("command -v ruby >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ruby";
+  const bool cxx = std::system("command -v g++ >/dev/null 2>&1") == 0;
+  fs::create_directories(root_ / "hyper");
+  write(root_ / "hyper/Hype.rb",
+        "# stand-in for HyperTensioN's Hype.rb in the bench test\n"
+        "plan = ['==>', '0 step a', 'root 1', '1 top -> m 0', '<==']\n"
+        "domain, _problem, *rest = ARGV\n"
+        "if rest.last == 'cpp'\n"
+        "  body = plan.map { |l| \"std::puts(\\\"#{l}\\\");\" }.join\n"
+        "  File.write(domain + '.cpp', \"#include <cstdio>\\nint main() { std::puts(\\\"Planning\\\"); #{body} }\\n\")\n"
+        "else\n"
+        "  puts 'Time: 0.0001s', *plan, 'Total time: 0.002s'\n"
+        "end\n");
+  ASSERT_EQ(bench("HYPERTENSION=" + (root_ / "hyper").string()), 0) << read(root_ / "bench.log");
+  const std::string rows = read(root_ / "out/hyper.tsv");
+  EXPECT_NE(rows.find("Tiny\tp1\thyper-rb\tok\t1\t"), std::string::npos) << rows << read(root_ / "bench.log");
+  if (cxx) {
+    EXPECT_NE(rows.find("Tiny\tp1\thyper-cpp\tok\t1\t"), std::string::npos) << rows;
+  }
+  const std::string table = read(root_ / "out/table.md");
+  EXPECT_NE(table.find("rb run"), std::string::npos) << table;
+  EXPECT_NE(table.find("shopchimp/hyper-rb (same run)"), std::string::npos) << table;
+}
