@@ -34,8 +34,9 @@ bool may_match(Value atom, const std::string& predicate, const std::vector<Arg>&
 }  // namespace
 
 ArgumentValues::ArgumentValues(const shop::Domain& domain, const shop::Problem& problem,
-                               const DomainAnalysis& analysis)
-    : domain_(domain), problem_(problem), analysis_(analysis) {
+                               const DomainAnalysis& analysis, std::function<void()> poll)
+    : domain_(domain), problem_(problem), analysis_(analysis), poll_(std::move(poll)) {
+  index_facts();
   propagate(domain, problem);
 }
 
@@ -112,6 +113,7 @@ void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& 
     changed = false;
     size_t b = 0;
     for (const shop::Method& m : domain.methods) {
+      if (poll_) poll_();  // the translation's limits hold here too
       const std::string key = task_key(m.head);
       std::map<std::string, Values> variables;
       size_t position = 0;
@@ -165,46 +167,69 @@ std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::stri
                                                                  const std::vector<Arg>& args,
                                                                  size_t position) const {
   std::set<std::string> out;
+  auto initial = initial_.find(predicate);
+  if (initial != initial_.end())
+    for (Value atom : initial->second)
+      if (may_match(atom, predicate, args)) out.insert(term_text(lisp::to_vector(lisp::cdr(atom))[position - 1]));
+  if (unreadable_adds_) return std::nullopt;
+  auto writers = writers_.find(predicate);
+  if (writers == writers_.end()) return out;
+  for (const Writer& w : writers->second) {
+    if (w.args.size() != args.size()) continue;
+    // What an effect argument can be: a constant, what the operator's task receives there
+    // (no value at all: no task list reaches the operator, which is then never applied), or open.
+    std::vector<Values> at;
+    bool matches = true;
+    for (const WrittenArg& x : w.args) {
+      Values v;
+      if (x.kind == WrittenArg::Kind::Constant) {
+        v = Values{{x.text}, false};
+      } else if (x.kind == WrittenArg::Kind::Other) {
+        v = Values{{}, true};
+      } else if (const Values* t = task_values(w.task, x.parameter)) {
+        v = *t;
+      } else {
+        matches = false;  // the operator is never applied
+        break;
+      }
+      const Arg& q = args[at.size()];
+      if (!q.variable && !v.open && !v.constants.count(q.text)) matches = false;
+      at.push_back(std::move(v));
+    }
+    if (!matches) continue;
+    if (at[position - 1].open) return std::nullopt;
+    out.insert(at[position - 1].constants.begin(), at[position - 1].constants.end());
+  }
+  return out;
+}
+
+void ArgumentValues::index_facts() {
   for (Value atom : problem_.state)
-    if (may_match(atom, predicate, args)) out.insert(term_text(lisp::to_vector(lisp::cdr(atom))[position - 1]));
+    if (atom.is_cons()) initial_[predicate_text(atom)].push_back(atom);
   for (const shop::Operator& op : domain_.operators) {
-    if (!op.add_list.is_nil() && !op.add_list.is_cons()) return std::nullopt;
+    if (!op.add_list.is_nil() && !op.add_list.is_cons()) unreadable_adds_ = true;
+    if (!op.add_list.is_cons()) continue;
     std::map<std::string, size_t> parameters;
     size_t i = 0;
     for (Value a : ListRange(lisp::cdr(op.head))) {
       if (is_variable(a)) parameters.emplace(term_text(a), i);
       ++i;
     }
-    // What an effect argument can be: a constant, what the operator's task receives there
-    // (nullopt: no task list reaches the operator), or open.
-    auto written = [&](Value x) -> std::optional<Values> {
-      if (!is_variable(x)) return Values{{term_text(x)}, false};
-      auto p = parameters.find(term_text(x));
-      if (p == parameters.end()) return Values{{}, true};
-      const Values* v = task_values(task_key(op.head), p->second);
-      if (v == nullptr) return std::nullopt;
-      return *v;
-    };
     for (Value atom : effect_atoms(op.add_list)) {
-      if (!atom.is_cons() || predicate_text(atom) != predicate || lisp::length(atom) - 1 != args.size()) continue;
-      std::vector<Values> at;
-      bool matches = true;
+      if (!atom.is_cons()) continue;
+      Writer w{task_key(op.head), {}};
       for (Value x : ListRange(lisp::cdr(atom))) {
-        auto v = written(x);
-        if (!v) {
-          matches = false;  // the operator is never applied
-          break;
+        if (!is_variable(x)) {
+          w.args.push_back({WrittenArg::Kind::Constant, term_text(x), 0});
+        } else if (auto p = parameters.find(term_text(x)); p != parameters.end()) {
+          w.args.push_back({WrittenArg::Kind::Parameter, {}, p->second});
+        } else {
+          w.args.push_back({WrittenArg::Kind::Other, {}, 0});
         }
-        const Arg& q = args[at.size()];
-        if (!q.variable && !v->open && !v->constants.count(q.text)) matches = false;
-        at.push_back(std::move(*v));
       }
-      if (!matches) continue;
-      if (at[position - 1].open) return std::nullopt;
-      out.insert(at[position - 1].constants.begin(), at[position - 1].constants.end());
+      writers_[predicate_text(atom)].push_back(std::move(w));
     }
   }
-  return out;
 }
 
 }  // namespace sc::translators

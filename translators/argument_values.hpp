@@ -13,6 +13,7 @@
 //
 // The translator uses it to rewrite a negation "no ?x with P(?x)" as "P(c) is false for
 // every candidate c" when no fluent of the condition is keyed by a known term.
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -31,7 +32,9 @@ inline constexpr std::string_view kNewObject = "?NEW-OBJECT";
 
 class ArgumentValues {
  public:
-  ArgumentValues(const shop::Domain& domain, const shop::Problem& problem, const DomainAnalysis& analysis);
+  // `poll` is called once per method and round of the propagation (the translation's limits).
+  ArgumentValues(const shop::Domain& domain, const shop::Problem& problem, const DomainAnalysis& analysis,
+                 std::function<void()> poll = {});
 
   // Constants at 1-based `position` of the facts that can match `predicate(args)` (a variable
   // argument matches anything); nullopt when open.
@@ -57,9 +60,28 @@ class ArgumentValues {
   // requires) mentions, the values those facts allow.
   void bind_by_facts(const std::vector<lisp::Value>& facts, std::map<std::string, Values>& variables) const;
 
+  // An add effect's argument: a constant, the operator's parameter at a task position, or
+  // another variable (open).
+  struct WrittenArg {
+    enum class Kind : uint8_t { Constant, Parameter, Other } kind = Kind::Other;
+    std::string text;
+    size_t parameter = 0;
+  };
+  struct Writer {
+    std::string task;  // the operator's task key
+    std::vector<WrittenArg> args;
+  };
+  // The initial atoms and the add effects of each predicate, read once (fact_values runs
+  // for every fact a precondition requires, in every round).
+  void index_facts();
+
   const shop::Domain& domain_;
   const shop::Problem& problem_;
   const DomainAnalysis& analysis_;
+  std::function<void()> poll_;
+  std::map<std::string, std::vector<lisp::Value>> initial_;
+  std::map<std::string, std::vector<Writer>> writers_;
+  bool unreadable_adds_ = false;  // an add list that is no list: every fact value is open
   std::map<TaskSlot, Values> tasks_;
 };
 

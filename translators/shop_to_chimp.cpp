@@ -141,7 +141,7 @@ class Translator {
         report_(report),
         guard_(options.limits),
         analysis_(domain, problem, report),
-        argument_values_(domain, problem, analysis_),
+        argument_values_(domain, problem, analysis_, [this] { guard_.poll(); }),
         compiler_(analysis_, report),
         writer_(
             [this](const std::string& f, size_t p, size_t arity) {
