@@ -24,6 +24,17 @@ namespace {
 // 150 bytes a plan or more.
 constexpr double kMaxGrowthPerPlan = 64;
 
+// Under AddressSanitizer the resident set also holds the quarantine of freed blocks and the
+// shadow of every heap region touched, which go on growing while the heap is reused (the
+// fresh-clone run of 8ccdc38: 2504 bytes a plan over RACE's second half, flat in the
+// optimised build). There the growth is printed, not judged; LeakSanitizer still fails the
+// run on memory that is lost, and the optimised build judges the growth.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kJudgeGrowth = false;
+#else
+constexpr bool kJudgeGrowth = true;
+#endif
+
 std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
 // The steps the `shop` subcommand prints for each problem of `files`, by problem name (its
@@ -93,8 +104,8 @@ bool run(const Suite& suite, const std::string& cli) {
   std::printf("%s: resident set after the first round %ld KiB, middle %ld KiB, end %ld KiB (%.0f bytes a plan over "
               "the second half%s)\n",
               suite.name.c_str(), first_round_kib, middle_kib, end_kib, growth,
-              growth > kMaxGrowthPerPlan ? ": grew" : "");
-  return differing == 0 && growth <= kMaxGrowthPerPlan;
+              growth <= kMaxGrowthPerPlan ? "" : kJudgeGrowth ? ": grew" : ": not judged under AddressSanitizer");
+  return differing == 0 && (!kJudgeGrowth || growth <= kMaxGrowthPerPlan);
 }
 
 }  // namespace
