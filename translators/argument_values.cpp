@@ -90,13 +90,10 @@ std::vector<Value> required_facts(Value precondition, const std::set<std::string
 void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& problem) {
   pass(task_atoms(problem.tasks, lisp::loc_of(problem.tasks)), {});
   // Predicates of facts: in the initial state or an add list, and not defined by an axiom.
+  // (index_facts has read both by predicate.)
   std::set<std::string> facts;
-  for (Value atom : problem.state)
-    if (atom.is_cons()) facts.insert(predicate_text(atom));
-  for (const shop::Operator& op : domain.operators)
-    if (op.add_list.is_cons())
-      for (Value atom : effect_atoms(op.add_list))
-        if (atom.is_cons()) facts.insert(predicate_text(atom));
+  for (const auto& [predicate, atoms] : initial_) facts.insert(predicate);
+  for (const auto& [predicate, writers] : writers_) facts.insert(predicate);
   for (const shop::Axiom& ax : domain.axioms) facts.erase(predicate_text(ax.head));
   // Each branch's task atoms, fresh names and required facts, read once for all rounds below.
   std::vector<std::vector<Value>> tasks;

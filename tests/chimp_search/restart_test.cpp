@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 
 #include <cstdlib>
+#include <functional>
 
 #include "chimp/search/run_problem.hpp"
 #include "tests/chimp_search/test_paths.hpp"
@@ -43,6 +44,17 @@ search::RunResult run_choose(const std::string& tokens, uint64_t restart_unit) {
   options.restart_unit = restart_unit;
   options.limits.time_seconds = 20;
   return search::run_problem(ddl, pdl, std::move(options), true);
+}
+
+// A problem whose first run plans: with restarts or serial runs on (`set(options, true)`)
+// it gets the plan and the meta-values it gets with them off, and never restarts.
+void expect_first_run_unchanged(const std::string& ddl, const std::string& pdl, search::PlannerOptions options,
+                                const std::function<void(search::PlannerOptions&, bool)>& set) {
+  auto [on, off] = test::solve_on_off(ddl, pdl, std::move(options), set);
+  ASSERT_TRUE(on.found && off.found);
+  EXPECT_EQ(on.stats.restarts, 0u);
+  EXPECT_EQ(on.actions, off.actions);
+  EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
 }
 
 TEST(Restarts, NoPlanIsStillProvenByARunWithinItsBudget) {
@@ -105,13 +117,10 @@ TEST(Restarts, SamePlanWhenTheFirstRunSolves) {
   const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
   for (bool guess : {true, false}) {
     for (auto [goals, seed] : {std::pair{2, 1}, std::pair{2, 3}, std::pair{3, 1}}) {
-      auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
-                                          test::race_thesis_options(guess),
-                                          [](search::PlannerOptions& o, bool r) { o.restart_unit = r ? 16 : 0; });
-      ASSERT_TRUE(on.found && off.found) << goals << " goals, seed " << seed << ", guess " << guess;
-      EXPECT_EQ(on.stats.restarts, 0u);
-      EXPECT_EQ(on.actions, off.actions) << goals << " goals, seed " << seed << ", guess " << guess;
-      EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
+      SCOPED_TRACE(fmt::format("{} goals, seed {}, guess {}", goals, seed, guess));
+      expect_first_run_unchanged(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                                 test::race_thesis_options(guess),
+                                 [](search::PlannerOptions& o, bool r) { o.restart_unit = r ? 16 : 0; });
     }
   }
 }
@@ -218,15 +227,12 @@ TEST(SerialRestarts, SamePlanWithAndWithoutThemWhenTheFirstRunSolves) {
   if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
   const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
   for (auto [goals, seed] : {std::pair{2, 1}, std::pair{3, 1}, std::pair{2, 4}}) {
-    auto [on, off] = test::solve_on_off(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
-                                        test::race_thesis_options(false), [](search::PlannerOptions& o, bool s) {
-                                          o.restart_unit = 16;
-                                          o.serial_goal_runs = s;
-                                        });
-    ASSERT_TRUE(on.found && off.found) << goals << " goals, seed " << seed;
-    EXPECT_EQ(on.stats.restarts, 0u);
-    EXPECT_EQ(on.actions, off.actions) << goals << " goals, seed " << seed;
-    EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
+    SCOPED_TRACE(fmt::format("{} goals, seed {}", goals, seed));
+    expect_first_run_unchanged(ddl, test::race_problem_file(static_cast<uint64_t>(seed), goals),
+                               test::race_thesis_options(false), [](search::PlannerOptions& o, bool s) {
+                                 o.restart_unit = 16;
+                                 o.serial_goal_runs = s;
+                               });
   }
 }
 
