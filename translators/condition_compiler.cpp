@@ -284,23 +284,55 @@ std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, c
   return out;
 }
 
+bool ConditionCompiler::may_change(Value atom, const Binding& binding) const {
+  std::vector<std::optional<std::string>> fixed;
+  for (Value x : ListRange(lisp::cdr(atom))) {
+    Arg a = arg(x, binding);
+    fixed.push_back(a.variable ? std::nullopt : std::optional<std::string>(a.text));
+  }
+  return analysis_.may_change(atom, fixed);
+}
+
 bool ConditionCompiler::names_record(Value atom, const Conj& conj, const Binding& binding) const {
   auto in_record_slot = [&](Value form, size_t p, size_t arity) {
     return analysis_.is_record_slot({predicate_text(form), p + 1, arity});
   };
+  auto mentions = [&](Value form, const Arg& v) {
+    std::vector<std::string> vars;
+    collect_variables(form, vars);
+    return std::any_of(vars.begin(), vars.end(), [&](const std::string& w) { return arg(lisp::sym(w), binding) == v; });
+  };
+  // False when `form` reads v other than as the individual of a record atom. A nested
+  // negation of record atoms, (not (Instance Carry ?p)), tests the record's attributes.
+  std::function<bool(Value, const Arg&)> record_use_only = [&](Value form, const Arg& v) {
+    if (!mentions(form, v)) return true;
+    if (!form.is_cons()) return false;
+    if (lisp::car(form).is_cons() || head_is(form, "AND")) {
+      for (Value g : ListRange(head_is(form, "AND") ? lisp::cdr(form) : form))
+        if (!record_use_only(g, v)) return false;
+      return true;
+    }
+    if (head_is(form, "NOT") && lisp::length(form) == 2) return record_use_only(lisp::car(lisp::cdr(form)), v);
+    static const std::set<std::string> kNotAtoms = {"OR",   "IMPLY",  "FORALL",  "EXISTS", "EVAL",  "CALL",    "ASSIGN",
+                                                    "ASSIGN*", "ENFORCE", "SETOF", "BAGOF", ":FIRST", ":SORT-BY"};
+    std::string name = head_name(form);
+    if (name.empty() || kNotAtoms.count(name) || !analysis_.axioms_named(name).empty()) return false;
+    const std::vector<Value> b = args_of(form);
+    for (size_t q = 0; q < b.size(); ++q)
+      if (arg(b[q], binding) == v && !in_record_slot(form, q, b.size())) return false;
+    return true;
+  };
   auto only_in_record_slots = [&](const Arg& v) {
     for (const Literal& l : conj) {
-      if (l.kind != Literal::Kind::Atom) {  // a test or nested negation reads it as an object
-        std::vector<std::string> vars;
-        collect_variables(l.form, vars);
-        collect_variables(l.other, vars);
-        for (const std::string& w : vars)
-          if (arg(lisp::sym(w), binding) == v) return false;
+      if (l.kind == Literal::Kind::Not) {
+        if (!record_use_only(l.form, v)) return false;
         continue;
       }
-      const std::vector<Value> b = args_of(l.form);
-      for (size_t q = 0; q < b.size(); ++q)
-        if (arg(b[q], binding) == v && !in_record_slot(l.form, q, b.size())) return false;
+      if (l.kind != Literal::Kind::Atom) {  // a test reads it as an object
+        if (mentions(l.form, v) || mentions(l.other, v)) return false;
+        continue;
+      }
+      if (!record_use_only(l.form, v)) return false;
     }
     return true;
   };
@@ -490,7 +522,7 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
           }
           Pattern p{predicate_text(l.form), {}, false, l.loc};
           for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, b));
-          if (!analysis_.may_change(l.form)) {
+          if (!may_change(l.form, b)) {
             report_.exact(Construct::StaticFact, l.loc);
             // Facts that match the constants; a variable repeated must repeat its value.
             std::vector<const GroundAtom*> facts;
@@ -577,9 +609,10 @@ std::vector<Clause> ConditionCompiler::negate(Value form, SourceLoc loc, const s
   return result;
 }
 
-std::vector<Clause> ConditionCompiler::attribute_differs(Value atom, const std::string& individual,
-                                                         const Binding& binding, const std::set<std::string>& bound,
-                                                         const Clause& context) {
+std::optional<std::vector<std::pair<Arg, Arg>>> ConditionCompiler::record_attributes(Value atom,
+                                                                                   const std::string& individual,
+                                                                                   const Binding& binding,
+                                                                                   const Clause& context) const {
   const Pattern& record = context.pre[context.individual_pre.at(individual)];
   const RecordKind* kind = nullptr;
   for (const RecordKind& k : analysis_.kinds())
@@ -589,21 +622,30 @@ std::vector<Clause> ConditionCompiler::attribute_differs(Value atom, const std::
   for (size_t p = 0; p < a.size(); ++p)
     if (arg(a[p], binding) == Arg{true, individual}) position = p + 1;
   auto s = kind != nullptr ? kind->slot_index({predicate_text(atom), position, a.size()}) : std::nullopt;
-  if (!s) return {Clause{}};  // such an atom never describes this record: the negation holds
-  std::vector<Clause> out;
+  if (!s) return std::nullopt;
+  std::vector<std::pair<Arg, Arg>> out;
   for (size_t p = 1; p <= a.size(); ++p) {
     if (p == position) continue;
-    Arg u = arg(a[p - 1], binding);
-    if (u.variable && !bound.count(u.text)) continue;  // existential: matches any value
-    Arg t;
     auto cc = kind->class_constant.find(*s);
     if (cc != kind->class_constant.end()) {
-      t = Arg{false, cc->second};
-    } else {
-      size_t j = 0;
-      while (j < kind->args.size() && kind->args[j] != std::make_pair(*s, p)) ++j;
-      t = record.args[j];
+      out.emplace_back(arg(a[p - 1], binding), Arg{false, cc->second});
+      continue;
     }
+    size_t j = 0;
+    while (j < kind->args.size() && kind->args[j] != std::make_pair(*s, p)) ++j;
+    out.emplace_back(arg(a[p - 1], binding), record.args[j]);
+  }
+  return out;
+}
+
+std::vector<Clause> ConditionCompiler::attribute_differs(Value atom, const std::string& individual,
+                                                         const Binding& binding, const std::set<std::string>& bound,
+                                                         const Clause& context) {
+  auto attributes = record_attributes(atom, individual, binding, context);
+  if (!attributes) return {Clause{}};  // such an atom never describes this record: the negation holds
+  std::vector<Clause> out;
+  for (const auto& [u, t] : *attributes) {
+    if (u.variable && !bound.count(u.text)) continue;  // existential: matches any value
     Clause c;
     if (!t.variable && !u.variable) {
       if (t.text != u.text) return {Clause{}};
@@ -616,6 +658,26 @@ std::vector<Clause> ConditionCompiler::attribute_differs(Value atom, const std::
     out.push_back(std::move(c));
   }
   return out;
+}
+
+std::optional<std::vector<Clause>> ConditionCompiler::attribute_equals(Value atom, const std::string& individual,
+                                                                       const Binding& binding,
+                                                                       const std::set<std::string>& bound,
+                                                                       const Clause& context) const {
+  auto attributes = record_attributes(atom, individual, binding, context);
+  if (!attributes) return std::vector<Clause>{};  // such an atom never describes this record
+  Clause c;
+  for (const auto& [u, t] : *attributes) {
+    if (!u.variable && !t.variable) {
+      if (u.text != t.text) return std::vector<Clause>{};
+      continue;
+    }
+    if (u.variable && !bound.count(u.text)) return std::nullopt;  // it would bind u: not a test
+    if (!u.variable) c.values[t.text].insert(u.text);
+    else if (!t.variable) c.values[u.text].insert(t.text);
+    else if (u.text != t.text) return std::nullopt;  // two variables: no equality test to state
+  }
+  return std::vector<Clause>{c};
 }
 
 std::vector<Clause> ConditionCompiler::negate_conj(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
@@ -733,16 +795,27 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
   const bool plain = positive.size() == conj.size();  // no context record, no nested negation
   std::vector<Clause> result = exclude_all(plain ? &exploded : nullptr);
   if (!exploded) return result;
-  // Too many static solutions to state one exclusion each: bind a state variable the join
-  // reads first, which leaves fewer solutions to enumerate; else exclude_part's stricter
-  // way out, which it reports.
+  // Too many static solutions to state one exclusion each, or fluents joined by a variable
+  // ("one of them is absent" would be stricter): bind a state variable the join reads
+  // first, which leaves fewer solutions to enumerate, or negate per candidate of the
+  // variable; else exclude_part's stricter way out, which it reports.
   if (auto bound_first = negate_state_variables(conj, loc, bound, binding, context, true)) return *bound_first;
+  // Per candidate only while its ways out stay few: the method's alternatives multiply by
+  // them (RACE's generated tables gave more than kMaxAlternatives, which loses the rest).
+  const size_t before = report_.mark();
+  if (auto per_candidate = negate_per_candidate(conj, loc, bound, binding, context)) {
+    if (per_candidate->size() <= kMaxPerCandidateWays) return *per_candidate;
+    report_.rollback(before);  // what it reported belongs to the abandoned attempt
+  }
   return exclude_all(nullptr);
 }
 
 namespace {
 
 constexpr size_t kMaxStaticSolutions = 64;
+// Products of per-candidate (or per-solution) disjunctions up to this size are multiplied
+// out into the method's alternatives; larger ones are kept as checks.
+constexpr size_t kMaxMultipliedOut = 8;
 // Rows of a join of static facts before it is given up (a guard on time and memory).
 constexpr size_t kMaxJoinRows = 65536;
 
@@ -792,7 +865,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
   Conj rest;
   std::vector<Pattern> statics;
   for (const Literal& l : conj) {
-    if (l.kind == Literal::Kind::Atom && !analysis_.may_change(l.form) && !free_of(l).empty() &&
+    if (l.kind == Literal::Kind::Atom && !may_change(l.form, binding) && !free_of(l).empty() &&
         !names_record(l.form, conj, binding)) {
       Pattern p{predicate_text(l.form), {}, true, l.loc};
       for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, binding));
@@ -806,14 +879,37 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& 
     if (!joined || joined->size() > kMaxStaticSolutions) return std::nullopt;
     const Solutions& solutions = *joined;
     if (rest.empty()) return solutions.empty() ? std::vector<Clause>{Clause{}} : std::vector<Clause>{};
-    std::vector<Clause> result{Clause{}};
+    // For every solution the rest is false. A solution with several ways out is one
+    // disjunction; their product is multiplied out while small, else kept as checks (each
+    // a helper task), which stays exact where multiplying out would reach the cap.
+    Clause common;
+    std::vector<std::vector<Clause>> disjunctions;
+    size_t product = 1;
     for (const auto& solution : solutions) {
-      if (ticker_ != nullptr) ticker_->poll();  // each conjoins up to kMaxAlternatives clauses
+      if (ticker_ != nullptr) ticker_->poll();
       Binding b = binding;
       for (const auto& [v, value] : solution) b[v] = Arg{false, value};  // constants now, not bound variables
-      result = conjoin(result, negate_rest(rest, loc, bound, b, context));
-      if (result.empty()) break;
+      std::vector<Clause> ways = negate_rest(rest, loc, bound, b, context);
+      if (ways.empty()) return std::vector<Clause>{};  // the rest always holds here: so does the condition
+      if (std::any_of(ways.begin(), ways.end(), [](const Clause& w) { return w.trivial(); })) continue;
+      if (ways.size() == 1) {
+        common.merge(ways.front());
+        continue;
+      }
+      product = std::min(product * ways.size(), kMaxAlternatives + 1);
+      disjunctions.push_back(std::move(ways));
     }
+    if (product > kMaxMultipliedOut && checks_allowed_) {
+      common.checks.insert(common.checks.end(), disjunctions.begin(), disjunctions.end());
+      return std::vector<Clause>{std::move(common)};
+    }
+    std::vector<Clause> result{std::move(common)};
+    for (const auto& ways : disjunctions) result = conjoin(result, ways);
+    if (product > kMaxAlternatives)
+      report_.approximated(Construct::Negation, loc,
+                           fmt::format("a negation has more than {} ways to be false: the rest are left out (stricter "
+                                       "than SHOP's)",
+                                       kMaxAlternatives));
     return result;
   }
   if (auto keyed = negate_state_variables(conj, loc, bound, binding, context)) return keyed;
@@ -835,13 +931,6 @@ std::optional<std::pair<std::string, std::set<std::string>>> ConditionCompiler::
   return best;
 }
 
-namespace {
-
-// Products of per-candidate disjunctions up to this size are multiplied out into the
-// method's alternatives; larger ones are kept as checks.
-constexpr size_t kMaxMultipliedOut = 8;
-
-}  // namespace
 
 // not (exists ?x. P(?x)), where ?x has finitely many candidates c (ArgumentValues): P(c) is
 // false for each. Every candidate's ways out are one disjunction, with ?x now a constant,
@@ -919,6 +1008,26 @@ void rename_variables(Clause& c, const std::map<std::string, Arg>& names) {
 }
 
 }  // namespace
+
+std::optional<std::vector<Clause>> ConditionCompiler::held_record_tests(const Conj& conj, const Binding& binding,
+                                                                        const std::set<std::string>& bound,
+                                                                        const Clause& held,
+                                                                        const Clause& context) const {
+  std::vector<Clause> result{Clause{}};
+  for (const Literal& l : conj) {
+    if (l.kind != Literal::Kind::Atom) return std::nullopt;
+    std::string individual;
+    for (Value x : ListRange(lisp::cdr(l.form))) {
+      Arg t = arg(x, binding);
+      if (t.variable && held.individual_pre.count(t.text)) individual = t.text;
+    }
+    if (individual.empty()) return std::nullopt;
+    auto tests = attribute_equals(l.form, individual, binding, bound, context);
+    if (!tests) return std::nullopt;
+    result = conjoin(result, *tests);
+  }
+  return result;
+}
 
 // not (F(k, w) and R(w)) where at most one fluent F(k, .) holds at a time (a state
 // variable keyed by k) is "no F(k, .) holds, or F(k, w) holds and R(w) is false"; when a
@@ -1050,6 +1159,11 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
     ctx.merge(held);
     for (const Literal* n : nested)
       for (const Conj& g : flatten(n->form, n->loc)) {
+        // (not (Instance Carry ?p)) of a held record ?p: a test of the record's values.
+        if (auto tests = held_record_tests(g, inside, known, held, ctx)) {
+          rest_false.insert(rest_false.end(), tests->begin(), tests->end());
+          continue;
+        }
         for (Clause& r : resolve(g, known, inside, &ctx)) {
           r.binding.clear();
           rest_false.push_back(std::move(r));
@@ -1324,6 +1438,10 @@ std::vector<Clause> ConditionCompiler::exclude_part(const std::vector<Pattern>& 
     all = conjoin(all, one_absent);
     // Leaving the other solutions out would let CHIMP take plans SHOP2 rejects.
     if (all.size() >= kMaxAlternatives) return absent_everywhere(varying, std::move(out));
+  }
+  if (shared && exploded != nullptr) {
+    *exploded = true;  // the caller tries an exact way first (per candidate of the shared variable)
+    return {};
   }
   if (shared)
     report_.approximated(Construct::Negation, loc,

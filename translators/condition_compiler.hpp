@@ -31,6 +31,9 @@ namespace sc::translators {
 
 // At most this many alternatives per condition; the rest are reported and left out.
 constexpr size_t kMaxAlternatives = 256;
+// A negation's ways out found per candidate of a variable are taken up to this many; more
+// and the stricter exclusion is kept instead (ConditionCompiler::negate_rest).
+constexpr size_t kMaxPerCandidateWays = 8;
 
 class ConditionCompiler {
  public:
@@ -118,9 +121,28 @@ class ConditionCompiler {
                                    const std::map<std::string, std::set<std::string>>& free_values,
                                    const std::map<std::string, std::string>& when, SourceLoc loc,
                                    const std::set<std::string>& bound, bool* exploded);
+  // The terms an atom about a record of `context` compares with the record's: (the atom's
+  // term, the record's term) per attribute; nullopt when such an atom never describes it.
+  [[nodiscard]] std::optional<std::vector<std::pair<Arg, Arg>>> record_attributes(lisp::Value atom,
+                                                                                const std::string& individual,
+                                                                                const Binding& binding,
+                                                                                const Clause& context) const;
   std::vector<Clause> attribute_differs(lisp::Value atom, const std::string& individual, const Binding& binding,
                                         const std::set<std::string>& bound, const Clause& context);
+  // A conjunction of atoms about records `held` binds, as tests of their values; nullopt
+  // when some literal is not such an atom or is not a test.
+  [[nodiscard]] std::optional<std::vector<Clause>> held_record_tests(const Conj& conj, const Binding& binding,
+                                                                     const std::set<std::string>& bound,
+                                                                     const Clause& held, const Clause& context) const;
+  // The atom holds of the record: tests on the record's values (none if it never holds);
+  // nullopt when it would bind a variable rather than test one.
+  [[nodiscard]] std::optional<std::vector<Clause>> attribute_equals(lisp::Value atom, const std::string& individual,
+                                                                    const Binding& binding,
+                                                                    const std::set<std::string>& bound,
+                                                                    const Clause& context) const;
 
+  // True when an effect may change `atom` with the binding's constants in place.
+  [[nodiscard]] bool may_change(lisp::Value atom, const Binding& binding) const;
   // True when `atom` describes a record individual of `conj`: a variable of it sits in a
   // record slot here and everywhere else in `conj`. Such an atom is part of a fluent, even
   // when no effect writes its own pattern.

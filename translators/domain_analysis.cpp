@@ -479,6 +479,23 @@ bool DomainAnalysis::may_change(Value atom) const {
   return std::any_of(effects.begin(), effects.end(), [&](Value p) { return unifies(p, atom); });
 }
 
+bool DomainAnalysis::may_change(Value atom, const std::vector<std::optional<std::string>>& fixed) const {
+  const std::vector<Value>& effects = effects_of(predicate_text(atom));
+  return std::any_of(effects.begin(), effects.end(), [&](Value p) {
+    if (lisp::length(p) != lisp::length(atom)) return false;
+    size_t i = 0;
+    for (Value a = lisp::cdr(p), b = lisp::cdr(atom); a.is_cons() && b.is_cons(); a = lisp::cdr(a), b = lisp::cdr(b), ++i) {
+      Value x = lisp::car(a), y = lisp::car(b);
+      if (is_variable(x)) continue;
+      std::optional<std::string> y_text = i < fixed.size() && fixed[i] ? fixed[i]
+                                          : is_variable(y)            ? std::nullopt
+                                                                      : std::optional<std::string>(term_text(y));
+      if (y_text && term_text(x) != *y_text) return false;
+    }
+    return true;
+  });
+}
+
 std::vector<const GroundAtom*> DomainAnalysis::facts_matching(Value atom) const {
   std::vector<const GroundAtom*> out;
   std::string pred = predicate_text(atom);

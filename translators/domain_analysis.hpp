@@ -100,6 +100,9 @@ class DomainAnalysis {
 
   // Plain atoms: an atom that unifies with some plain effect pattern may change.
   [[nodiscard]] bool may_change(lisp::Value atom) const;
+  // The same with some arguments fixed to constants (CHIMP spelling) by a binding:
+  // (Instance ?type ?x) may change where (Instance Arm ?x) never does.
+  [[nodiscard]] bool may_change(lisp::Value atom, const std::vector<std::optional<std::string>>& fixed) const;
   // Initial plain atoms (not part of a record), in problem order, and the records.
   [[nodiscard]] const std::vector<GroundAtom>& plain_facts() const { return plain_facts_; }
   [[nodiscard]] const std::vector<InitialRecord>& initial_records() const { return initial_records_; }

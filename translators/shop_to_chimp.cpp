@@ -48,6 +48,7 @@ struct ForallEffect {
   std::vector<Value> atoms;
   SourceLoc loc;
   bool quantified = true;  // false for (forall () cond effects), PDDL's (when cond effects)
+  std::vector<std::string> variables;  // the quantified variables (symbol names, renamed apart)
 };
 
 // (forall (?v ...) cond effects) with its variables renamed apart from the operator's
@@ -97,10 +98,13 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
       f.condition = cond;
       f.loc = lisp::loc_of(it.cell());
       f.quantified = !vars.is_nil();
+      f.variables.clear();
+      collect_variables(vars, f.variables);
       for (Value a : ListRange(lisp::car(lisp::cdr(lisp::cdr(lisp::cdr(item)))))) f.atoms.push_back(a);
       ForallEffect& other = add ? group.first : group.second;
       other.condition = cond;
       other.quantified = f.quantified;
+      other.variables = f.variables;
     } else if (item.is_cons() && lisp::car(item).is_symbol() && !lisp::symbol_info(lisp::car(item)).keyword) {
       atoms.push_back(item);
     } else if (head_is(item, ":PROTECTION") && lisp::length(item) == 2) {
@@ -113,6 +117,10 @@ void read_effects(Value list, bool add, std::vector<Value>& atoms,
 // instances; beyond, it stays one forall (and is reported as such).
 constexpr size_t kMaxForallInstances = 16;
 
+// A forall that several bindings may satisfy at once gets one alternative per number of
+// matches up to this many (apply_to_several).
+constexpr size_t kMaxForallMatches = 3;
+
 // An operator's alternatives split by deletes its precondition does not read
 // (split_unread_deletes) up to this many; beyond, such deletes are read (stricter).
 constexpr size_t kMaxDeleteSplits = 64;
@@ -122,14 +130,6 @@ struct Variant {
   Clause clause;
   std::vector<Value> deletes, adds;
 };
-
-// (c1 (not c2) c3) -> (c1 c2 c3) for a top-level conjunction.
-Value without_negations(Value cond) {
-  if (!cond.is_cons() || !lisp::car(cond).is_cons()) return cond;
-  std::vector<Value> goals;
-  for (Value g : ListRange(cond)) goals.push_back(head_is(g, "NOT") && lisp::length(g) == 2 ? lisp::car(lisp::cdr(g)) : g);
-  return lisp::list_from(goals);
-}
 
 class Translator {
  public:
@@ -242,26 +242,22 @@ class Translator {
       for (const Variant& v : variants) {
         std::set<std::string> known = bound;
         for (const auto& [var, i] : v.clause.individual_pre) known.insert(var);
-        for (const Clause& when : compiler_.compile(del.condition, loc, known)) {
-          Variant applies = v;
-          applies.clause.merge(when);
-          applies.deletes.insert(applies.deletes.end(), del.atoms.begin(), del.atoms.end());
-          applies.adds.insert(applies.adds.end(), add.atoms.begin(), add.atoms.end());
-          next.push_back(std::move(applies));
-        }
-        // "No fluent satisfies the condition": with a test on the fluent, read as "the
-        // fluent passes the test", which assumes one such fluent at most.
-        Value positive = without_negations(del.condition);
-        std::vector<Clause> skips;
-        if (del.quantified && !lisp::equal(positive, del.condition)) {
-          report_.approximated(Construct::Forall, loc,
-                               "forall over fluents: 'no fluent fails the test' is read as 'the one fluent passes "
-                               "it' (exact when at most one fluent matches)");
-          skips = compiler_.compile(positive, loc, known);
+        std::vector<Clause> whens = compiler_.compile(del.condition, loc, known);
+        std::optional<size_t> most = del.quantified ? most_matches(whens, del) : 1;
+        if (most && *most <= 1) {
+          for (const Clause& when : whens) {
+            Variant applies = v;
+            applies.clause.merge(when);
+            applies.deletes.insert(applies.deletes.end(), del.atoms.begin(), del.atoms.end());
+            applies.adds.insert(applies.adds.end(), add.atoms.begin(), add.atoms.end());
+            next.push_back(std::move(applies));
+          }
         } else {
-          skips = compiler_.compile_negation(del.condition, loc, known, v.clause);
-          report_.exact(Construct::Forall, loc);
+          for (Variant& a : apply_to_several(v, del, add, known, loc, most)) next.push_back(std::move(a));
         }
+        // "No fluent satisfies the condition".
+        std::vector<Clause> skips = compiler_.compile_negation(del.condition, loc, known, v.clause);
+        report_.exact(Construct::Forall, loc);
         for (const Clause& unless : skips) {
           Variant skip = v;
           skip.clause.merge(unless);
@@ -410,6 +406,108 @@ class Translator {
         extend_head_by_exclusions(d);
       }
   }
+  // How many bindings of a forall's variables can satisfy its condition at once, when that
+  // is known: each alternative reads one fluent, every variable of the forall it mentions is
+  // an argument of that fluent (static facts only filter), and the fluent's other arguments
+  // are fixed by the schema. At most one when the fluent is a state variable keyed by a
+  // fixed argument; else at most the product of the free arguments' values.
+  std::optional<size_t> most_matches(const std::vector<Clause>& whens, const ForallEffect& del) {
+    size_t most = 0;
+    for (const Clause& when : whens) {
+      std::set<std::string> quantified;
+      for (const std::string& name : del.variables) {
+        Arg a = when.resolve(term_text(lisp::sym(name)));
+        if (a.variable && !when.individual_pre.count(a.text)) quantified.insert(a.text);
+      }
+      const Pattern* fluent = nullptr;
+      for (const Pattern& p : when.pre) {
+        if (p.is_static) continue;
+        if (fluent != nullptr) return std::nullopt;
+        fluent = &p;
+      }
+      if (fluent == nullptr) return std::nullopt;
+      std::set<std::string> in_fluent;
+      for (const Arg& a : fluent->args)
+        if (a.variable) in_fluent.insert(a.text);
+      for (const Pattern& p : when.pre)
+        for (const Arg& a : p.args)
+          if (a.variable && quantified.count(a.text) && !in_fluent.count(a.text)) return std::nullopt;
+      bool keyed = false;
+      for (size_t k = 0; k < analysis_.kinds().size() && !keyed; ++k) {
+        if (analysis_.kinds()[k].name != fluent->predicate) continue;
+        for (const auto& sv : analysis_.state_variables())
+          if (sv.kind == k && sv.position <= fluent->args.size()) {
+            const Arg& key = fluent->args[sv.position - 1];
+            keyed |= !key.variable || !quantified.count(key.text);
+          }
+      }
+      if (keyed) {
+        most = std::max<size_t>(most, 1);
+        continue;
+      }
+      size_t product = 1;
+      std::set<std::string> counted;
+      for (size_t i = 0; i < fluent->args.size(); ++i) {
+        const Arg& a = fluent->args[i];
+        if (!a.variable || !quantified.count(a.text) || !counted.insert(a.text).second) continue;
+        auto values = fluent_values(fluent->predicate, i + 1, fluent->args.size());
+        if (!values) return std::nullopt;
+        product = std::min<size_t>(product * values->size(), kMaxForallMatches + 1);
+      }
+      most = std::max(most, product);
+    }
+    return most;
+  }
+
+  // A forall whose condition several bindings may satisfy at once: SHOP changes the fluents
+  // of all of them. One alternative per count k of matches (1 .. the most that can match,
+  // up to kMaxForallMatches): k copies of the condition, renamed apart, read and changed,
+  // and no further binding satisfies the condition while the operator runs (the fluents
+  // it deletes end where it starts). Exact when the count is known and within the cap;
+  // beyond it, more matches than the cap make the operator inapplicable (stricter).
+  std::vector<Variant> apply_to_several(const Variant& v, const ForallEffect& del, const ForallEffect& add,
+                                        const std::set<std::string>& known, SourceLoc loc,
+                                        std::optional<size_t> most) {
+    size_t cap = std::min<size_t>(most.value_or(kMaxForallMatches), kMaxForallMatches);
+    if (most && *most <= kMaxForallMatches)
+      report_.exact(Construct::Forall, loc);
+    else
+      report_.approximated(Construct::Forall, loc,
+                           fmt::format("forall over fluents: at most {} bindings of its condition are changed at "
+                                       "once; with more the operator does not apply (stricter than SHOP's)",
+                                       cap));
+    std::vector<Variant> out;
+    std::vector<Variant> partial{v};
+    for (size_t k = 1; k <= cap && !partial.empty(); ++k) {
+      std::map<std::string, Value> names;
+      for (const std::string& name : del.variables)
+        names[name] = k == 1 ? lisp::sym(name) : lisp::sym(fmt::format("{}_OTHER{}", name, k));
+      Value condition = rename_variables(del.condition, names);
+      std::vector<Variant> grown;
+      for (const Variant& p : partial)
+        for (const Clause& when : compiler_.compile(condition, loc, known)) {
+          Variant g = p;
+          g.clause.merge(when);
+          for (Value a : del.atoms) g.deletes.push_back(rename_variables(a, names));
+          for (Value a : add.atoms) {
+            Value renamed = rename_variables(a, names);
+            if (std::none_of(g.adds.begin(), g.adds.end(), [&](Value x) { return lisp::equal(x, renamed); }))
+              g.adds.push_back(renamed);
+          }
+          grown.push_back(std::move(g));
+          if (grown.size() > kMaxForallInstances) break;
+        }
+      for (const Variant& g : grown)
+        for (const Clause& none : compiler_.compile_negation(del.condition, loc, known, g.clause)) {
+          Variant done = g;
+          done.clause.merge(none);
+          out.push_back(std::move(done));
+        }
+      partial = std::move(grown);
+    }
+    return out;
+  }
+
 
   // A forall whose condition joins static facts over some of its variables with fluents
   // (for every arm, the arm's posture record) is one forall per solution of the static
@@ -458,8 +556,12 @@ class Translator {
         if (!bound.count(v) && !rename.count(v)) rename[v] = fmt::format("{}_{}", v, k + 1);
       }
       auto instance = [&](const ForallEffect& f) {
-        ForallEffect g{substitute(lisp::list_from(rest), rename), {}, f.loc};
+        ForallEffect g{substitute(lisp::list_from(rest), rename), {}, f.loc, f.quantified, {}};
         for (Value a : f.atoms) g.atoms.push_back(substitute(a, rename));
+        for (const std::string& name : f.variables) {
+          Value renamed = substitute(lisp::sym(name), rename);
+          if (is_variable(renamed)) g.variables.push_back(lisp::symbol_name(renamed));
+        }
         return g;
       };
       out.emplace_back(instance(del), instance(add));

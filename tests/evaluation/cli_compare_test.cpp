@@ -133,7 +133,7 @@ TEST_F(CompareCli, TheTranslationSummaryIsShownOncePerDomainAndMode) {
     EXPECT_EQ(count(err_, "translation summary\n"), 2u) << what << "\n" << err_;
     EXPECT_EQ(count(err_, strict), 1u) << what << "\n" << err_;
     EXPECT_EQ(count(err_, parallel), 1u) << what << "\n" << err_;
-    EXPECT_NE(err_.find("  translation: NOT EXACT"), std::string::npos) << what << "\n" << err_;
+    EXPECT_EQ(count(err_, "  translation: EXACT"), 2u) << what << "\n" << err_;
     EXPECT_EQ(err_.find("<translated"), std::string::npos) << what << "\n" << err_;  // no loader warning lines
   };
   EXPECT_LE(run(args), 1) << err_;

@@ -357,6 +357,103 @@ TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
   EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
 }
 
+// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
+std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
+  std::vector<std::string> steps;
+  for (const auto& a : plan.actions) {
+    std::string step = "(" + a.name;
+    for (const std::string& x : a.args) step += " " + x;
+    steps.push_back(step + ")");
+  }
+  return steps;
+}
+
+// A forall effect that deletes every dirty thing, where several are dirty at once. SHOP
+// deletes them all, so (!use b) after (!clean) is impossible; the translation used to
+// delete one matching fluent and call itself exact, and CHIMP planned (!clean) (!use b).
+// Now one alternative per number of matches (up to the number of values dirty can take),
+// each requiring that no further match remains.
+std::string dirty_domain(int things) {
+  std::string facts;
+  for (int i = 0; i < things; ++i) facts += fmt::format(" (dirty t{})", i);
+  return fmt::format(R"(
+(defdomain wash (
+  (:operator (!clean) () ((forall (?x) ((dirty ?x)) ((dirty ?x)))) ((done)))
+  (:operator (!use ?x) ((dirty ?x)) () ((used ?x)))
+  (:method (job) () (:ordered (!clean) (!use t1)))
+  (:method (job) () (:ordered (!clean)))))
+(defproblem p wash ({}) ((job)))
+)",
+                     facts);
+}
+
+TEST(TranslateConstructs, ForallEffectChangesEveryMatchingFluent) {
+  for (int things : {1, 2, 3}) {
+    SCOPED_TRACE(things);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "wash", dirty_domain(things));
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_TRUE(shop.has_value());
+    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+    EXPECT_EQ(steps_of(*chimp), *shop);
+    EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  }
+}
+
+TEST(TranslateConstructs, ForallEffectWithMoreMatchesThanTheCapIsReportedStricter) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "wash", dirty_domain(4));
+  EXPECT_FALSE(t.result.report.exact());
+  bool reported = false;
+  for (const std::string& w : t.result.warnings) reported |= w.find("at most 3 bindings") != std::string::npos;
+  EXPECT_TRUE(reported) << t.result.summary;
+  EXPECT_FALSE(sc::testing::chimp_plan(t).has_value());  // four dirty things: no alternative applies
+}
+
+// A forall over an arm's posture record whose condition tests the record, (not (Instance
+// Carry ?p)): "no posture of the arm fails the test" is "the arm's one posture passes it",
+// exact because the posture is a state variable that always holds one value. The test of
+// the record's class used to be lost, so that CHIMP planned (!drive Tucked) after the arm
+// was set to Carry.
+const char* kArmPosture = R"(
+(defdomain arm (
+  (:- (new_name ?n ?a ?b) ((assign ?n (intern (format nil "~A~A" '?a '?b)))))
+  (:operator (!to-carry ?arm)
+    ((Arm ?arm) (new_name ?new Carry ?arm))
+    ((forall (?p ?c) ((HasPosture ?arm ?p) (Instance ?c ?p) (not (Instance Carry ?p)))
+             ((HasPosture ?arm ?p) (Instance ?c ?p))))
+    ((forall (?p ?c) ((HasPosture ?arm ?p) (Instance ?c ?p) (not (Instance Carry ?p)))
+             ((HasPosture ?arm ?new) (Instance Carry ?new)))))
+  (:operator (!set ?arm ?class)
+    ((Arm ?arm) (eval (member '?class '(Tucked Carry Side)))
+     (HasPosture ?arm ?old) (Instance ?oc ?old) (new_name ?new ?class ?arm))
+    ((HasPosture ?arm ?old) (Instance ?oc ?old))
+    ((HasPosture ?arm ?new) (Instance ?class ?new)))
+  (:operator (!drive ?c) ((HasPosture left ?p) (Instance ?c ?p)) () ((Driven)))
+  (:method (go) () (:ordered (!to-carry left) (!drive Tucked)))
+  (:method (go) () (:ordered (!to-carry left) (!drive Carry)))
+  (:method (go-carried) () (:ordered (!set left Carry) (!to-carry left) (!drive Carry)))))
+(defproblem tucked arm ((Arm left) (HasPosture left pl) (Instance Tucked pl)) ((go)))
+(defproblem carried arm ((Arm left) (HasPosture left pl) (Instance Tucked pl)) ((go-carried)))
+)";
+
+TEST(TranslateConstructs, ForallOverAStateVariableRecordKeepsItsTest) {
+  for (const char* problem : {"TUCKED", "CARRIED"}) {
+    SCOPED_TRACE(problem);
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "arm", kArmPosture, problem);
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_TRUE(shop.has_value());
+    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+    EXPECT_EQ(steps_of(*chimp), *shop);
+    EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  }
+}
+
 // :first takes SHOP's first solution: an atom under :first meets static facts last-listed
 // first, an atom inside an axiom first-listed first; a held hand is skipped either way.
 const char* kFirstHand = R"(
@@ -371,16 +468,6 @@ const char* kFirstHand = R"(
 (defproblem all-held hands ((Instance Arm l) (Instance Arm m) (Instance Arm r) (holding l x) (holding m x) (holding r x)) (:ordered (direct)))
 )";
 
-// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
-std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
-  std::vector<std::string> steps;
-  for (const auto& a : plan.actions) {
-    std::string step = "(" + a.name;
-    for (const std::string& x : a.args) step += " " + x;
-    steps.push_back(step + ")");
-  }
-  return steps;
-}
 
 TEST(TranslateConstructs, FirstFollowsSHOPsOrderOfStaticChoices) {
   for (const char* problem : {"NONE-HELD", "LAST-HELD", "FIRST-HELD", "ALL-HELD"}) {
@@ -432,42 +519,65 @@ TEST(TranslateConstructs, NegatedJoinWithAFluentNoSolutionChangesStaysSmall) {
   }
 }
 
-// "No linked pair" over 300 static pairs: more solutions than one exclusion each can state.
-// The join used to be cut at 256 rows without a word (the translation claimed exactness);
-// now the way out is "no linked fluent at all", reported, and both branches still plan as
-// SHOP2 does.
-std::string many_pairs_domain() {
+// "No linked pair" over static pairs. 20 x 15 = 300 pairs are more solutions than one
+// exclusion each can state; negated per value of y (15 candidates, 20 pairs each) the
+// negation is exact. 70 x's with 4 y's each (280 pairs), and linked facts that are no pair
+// over all 70 x's and y's (70 candidates of either variable), leave no exact way: the way
+// out is "no linked fluent at all", reported, and the otherwise-branch then has no plan
+// (the unpaired fluents are linked). The join used to be cut at 256 rows without a word
+// (the translation claimed exactness). Every plan CHIMP finds is SHOP2's.
+std::string many_pairs_domain(const std::vector<std::pair<int, int>>& pairs, const std::string& last,
+                              const std::string& unpaired = "") {
   std::string facts;
-  for (int x = 1; x <= 20; ++x)
-    for (int y = 1; y <= 15; ++y) facts += fmt::format(" (pair x{} y{})", x, y);
+  for (auto [x, y] : pairs) facts += fmt::format(" (pair x{} y{})", x, y);
   return fmt::format(R"(
 (defdomain pairs (
   (:operator (!use ?x ?y) ((linked ?x ?y)) ((linked ?x ?y)) ((used ?x ?y)))
   (:operator (!ask) () () ((asked)))
   (:operator (!link ?x ?y) () () ((linked ?x ?y)))
   (:method (work) linked ((pair ?x ?y) (linked ?x ?y)) ((!use ?x ?y)) otherwise () ((!ask)))))
-(defproblem last pairs ({0} (linked x20 y15)) ((work)))
-(defproblem none pairs ({0}) ((work)))
+(defproblem last pairs ({0} {1}) ((work)))
+(defproblem none pairs ({0} {2}) ((work)))
 )",
-                     facts);
+                     facts, last + " " + unpaired, unpaired);
 }
 
-TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsReportedAndStillPlans) {
-  const std::string text = many_pairs_domain();
+void expect_pairs_plan_as_shop2(const std::string& text, bool exact) {
   for (const char* problem : {"LAST", "NONE"}) {
     SCOPED_TRACE(problem);
     sc::testing::Translated t;
     sc::testing::translate_text(t, "pairs", text, problem);
-    EXPECT_FALSE(t.result.report.exact());
+    EXPECT_EQ(t.result.report.exact(), exact) << t.result.summary;
     bool reported = false;
     for (const std::string& w : t.result.warnings) reported |= w.find("more than 256 static solutions") != std::string::npos;
-    EXPECT_TRUE(reported) << t.result.summary;
+    EXPECT_EQ(reported, !exact) << t.result.summary;
     auto shop = sc::testing::shop_first_plan(t);
     auto chimp = sc::testing::chimp_plan(t);
     ASSERT_TRUE(shop.has_value());
+    // Stricter: with an unpaired linked fluent the otherwise-branch has no CHIMP plan.
+    if (!exact && std::string(problem) == "NONE") {
+      EXPECT_FALSE(chimp.has_value());
+      continue;
+    }
     ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
     EXPECT_EQ(steps_of(*chimp), *shop);
   }
+}
+
+TEST(TranslateConstructs, NegatedJoinWithTooManyStaticSolutionsIsNegatedPerCandidate) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int x = 1; x <= 20; ++x)
+    for (int y = 1; y <= 15; ++y) pairs.emplace_back(x, y);
+  expect_pairs_plan_as_shop2(many_pairs_domain(pairs, "(linked x20 y15)"), true);
+}
+
+TEST(TranslateConstructs, NegatedJoinWithTooManySolutionsAndCandidatesIsReportedAndStillPlans) {
+  std::vector<std::pair<int, int>> pairs;
+  for (int x = 1; x <= 70; ++x)
+    for (int d = 0; d < 4; ++d) pairs.emplace_back(x, (x + d) % 70 + 1);
+  std::string unpaired;
+  for (int x = 1; x <= 70; ++x) unpaired += fmt::format(" (linked x{} y{})", x, (x + 10) % 70 + 1);
+  expect_pairs_plan_as_shop2(many_pairs_domain(pairs, "(linked x70 y4)", unpaired), false);
 }
 
 // "No unlifted mug on the area" as the else-branch's condition, where the mug's place is a

@@ -40,6 +40,9 @@ TEST_P(RaceTranslation, ChimpPlansSHOP2sFirstPlan) {
     options.parallel = parallel;
     sc::testing::translate_files(t, {kRace + "/shop2_domain.lisp", kRace + "/race_problems_expanded.lisp"},
                                  GetParam(), options);
+    // Every construct of the RACE domain is translated exactly (records, counters, fresh
+    // names, negated joins per candidate, forall effects over state variables).
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
     auto plan = sc::testing::chimp_plan(t, 60, parallel);
     ASSERT_TRUE(plan.has_value()) << GetParam() << (parallel ? " --parallel" : "");
     if (parallel) {
@@ -101,6 +104,7 @@ TEST(RaceGenerated, ShopAndChimpAgreeAndChimpPlansReplay) {
       const std::string file = write_problem(c.name, c.text);
       sc::testing::translate_files(t, {kRace + "/shop2_domain.lisp", file}, "", options);
       std::filesystem::remove(file);
+      EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
       auto shop = sc::testing::shop_plan_length(t);
       ASSERT_EQ(shop.has_value(), c.solvable);
       auto plan = sc::testing::chimp_plan(t, 60, true);
