@@ -37,6 +37,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.backjump = args.backjump;
   options.restart_unit = args.restarts;
   options.serial_goal_runs = !args.no_serial_restarts;
+  options.first_run_budget = args.first_run_budget;
   if (!args.move_durations.empty()) options.move_durations = chimp::meta::MoveDurationTable::load(args.move_durations);
   if (!args.heuristic.empty()) options.ordering = chimp::heuristics::ValueOrdering::parse(args.heuristic);
   if (!args.meta_order.empty()) options.order = split_list(args.meta_order);
@@ -62,8 +63,10 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.no_merge_supports) add("--no-merge-supports");
   if (args.probe_limit != shopchimp::ChimpOptions{}.probe_limit) add(fmt::format("--probe-limit {}", args.probe_limit));
   if (args.backjump) add("--backjump");
-  if (args.restarts != 0) add(fmt::format("--restarts {}", args.restarts));
+  if (args.restarts != shopchimp::ChimpOptions{}.restarts) add(fmt::format("--restarts {}", args.restarts));
   if (args.no_serial_restarts) add("--no-serial-restarts");
+  if (args.first_run_budget != shopchimp::ChimpOptions{}.first_run_budget)
+    add(fmt::format("--first-run-budget {}", args.first_run_budget));
   return out.empty() ? "defaults" : out;
 }
 

@@ -61,6 +61,7 @@ void print_stats(std::FILE* out, const chimp::search::Planner& planner, const ch
   fmt::print(out, "#Backjumps: {} ({} values not tried), complete reruns: {}\n", s.backjumps, s.values_jumped,
              s.complete_reruns);
   fmt::print(out, "#Restarts: {}\n", s.restarts);
+  fmt::print(out, "#Failed nodes: {} (first run {})\n", s.failed_nodes, s.first_run_failed_nodes);
   if (s.serial_runs != 0) fmt::print(out, "#Serial goal runs: {} ({} without a plan in their order)\n", s.serial_runs, s.serial_runs_exhausted);
   fmt::print(out, "Temporal propagation: {} edge propagations, {} bound updates, {} refused, {} rollbacks\n",
              stn.propagations, stn.bound_updates, stn.failures, stn.rollbacks);

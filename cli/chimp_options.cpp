@@ -30,12 +30,17 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                    "CHIMP: jump back along conflict sets instead of backtracking chronologically (may change the "
                    "first plan; off by default: slower on the translated restaurant domain)");
   command.add_option("--restarts", args.restarts,
-                     "CHIMP: restart the search from the root after N failed nodes, then after N times the Luby "
-                     "sequence, breaking ties among equally ranked values differently each run (0 = never, the "
-                     "default; may change the first plan)")
+                     "CHIMP: restart the search from the root when a run has had its budget of failed nodes "
+                     "(the first run --first-run-budget, then N times the Luby sequence), breaking ties among "
+                     "equally ranked values differently each run; default 16, 0 = never restart")
+      ->check(CLI::Range(uint64_t{0}, uint64_t{1'000'000'000}));
+  command.add_option("--first-run-budget", args.first_run_budget,
+                     "CHIMP with restarts: the first run may have this many failed nodes before the first restart, "
+                     "if more than the unit (default 256; a problem whose first run stays within it gets the plan "
+                     "it gets without restarts)")
       ->check(CLI::Range(uint64_t{0}, uint64_t{1'000'000'000}));
   command.add_flag("--no-serial-restarts", args.no_serial_restarts,
-                   "CHIMP with --restarts: every run only breaks ties differently (by default every fourth run "
+                   "CHIMP with restarts: every run only breaks ties differently (by default every fourth run "
                    "plans the top-level tasks one after another, in another goal order each time)");
 }
 

@@ -25,7 +25,7 @@ Planner::Planner(const Domain& domain, const Problem& problem, PlannerOptions op
   net_ = std::make_unique<network::Network>(domain.symbols, compiled_.universe, options_.horizon);
   search_ = std::make_unique<MetaSearch>(build_constraints(), options_.limits, options_.refutation_memo,
                                          options_.backjump, options_.restart_unit,
-                                         options_.serial_goal_runs);
+                                         options_.serial_goal_runs, options_.first_run_budget);
   if (options_.trace) search_->trace_to(stderr);
   initial_consistent_ = add_problem(problem_);
 }

@@ -57,12 +57,18 @@ struct PlannerOptions {
   // and the translated restaurant problem move-object-on-tray (--parallel) went from 10.7 s
   // to beyond 30 s.
   bool backjump = false;
-  // Restarts (search.hpp): the first run's budget of failed nodes, 0 = no restarts. Off by
-  // default: a problem the first run does not solve gets a plan found under another tie-break.
-  uint64_t restart_unit = 0;
+  // Restarts (search.hpp): the unit of the runs' budgets of failed nodes (unit x Luby), 0 = no
+  // restarts. On by default, with a first run of first_run_budget failed nodes: every CHIMP
+  // oracle row and every thesis-configuration campaign problem plans within it (at most 137
+  // failed nodes), so their plans are those of the search without restarts
+  // (docs/evaluation/chimp-search-speed.md, "Restarts by default").
+  uint64_t restart_unit = 16;
   // With restarts, every fourth run plans the top-level tasks one after another, in creation
   // order and then in seeded orders (search.hpp); off to compare with tie-break-only restarts.
   bool serial_goal_runs = true;
+  // With restarts, the first run's budget of failed nodes when larger than restart_unit
+  // (0: restart_unit, Luby's first term).
+  uint64_t first_run_budget = 256;
 };
 
 class Planner {

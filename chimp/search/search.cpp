@@ -25,13 +25,17 @@ uint64_t luby(uint64_t i) {
 }  // namespace
 
 MetaSearch::MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
-                       bool remember_refutations, bool backjump, uint64_t restart_unit, bool serial_runs)
+                       bool remember_refutations, bool backjump, uint64_t restart_unit, bool serial_runs,
+                       uint64_t first_run_budget)
     : constraints_(std::move(constraints)), guard_(limits), remember_refutations_(remember_refutations),
-      backjump_(backjump), restart_unit_(restart_unit), serial_runs_(serial_runs) {
+      backjump_(backjump), restart_unit_(restart_unit), serial_runs_(serial_runs),
+      first_run_budget_(std::max(first_run_budget, restart_unit)) {
   stats_.conflicts_per_constraint.assign(constraints_.size(), 0);
 }
 
 void MetaSearch::count_failure() {
+  ++stats_.failed_nodes;
+  if (run_ == 0) ++stats_.first_run_failed_nodes;
   if (run_budget_ != 0 && ++run_failures_ > run_budget_) throw RestartDue{};
 }
 
@@ -50,13 +54,16 @@ bool MetaSearch::solve(network::Network& net) {
       backjump = was;
     }
   } restore{net, backjump_, backjump_};
+  run_ = 0;
   if (restart_unit_ == 0) return solve_once(net);
   const network::Checkpoint start = net.checkpoint();
   bool serial = false;  // this run plans the goals one after another (serial_runs_)
   for (uint64_t run = 0;; ++run) {
     // The k-th serial run gets k units (its goal order matters more than its budget).
-    run_budget_ = restart_unit_ * (serial ? stats_.serial_runs : luby(run + 1));
+    // The first run is the configured search; it may have more room than the unit.
+    run_budget_ = run == 0 ? first_run_budget_ : restart_unit_ * (serial ? stats_.serial_runs : luby(run + 1));
     run_failures_ = 0;
+    run_ = run;
     try {
       bool found = solve_once(net);
       if (found || !serial) {
@@ -72,7 +79,7 @@ bool MetaSearch::solve(network::Network& net) {
     depth_ = 0;
     backjump_ = restore.was;
     ++stats_.restarts;
-        // Every fourth run (runs 3, 7, 11, ...) is serial.
+    // Every fourth run (runs 3, 7, 11, ...) is serial.
     serial = serial_runs_ && (run + 1) % 4 == 3;
     if (serial) ++stats_.serial_runs;
     for (auto& constraint : constraints_) constraint->restart(run + 1, serial ? stats_.serial_runs : 0);

@@ -47,11 +47,13 @@
 // or its "no plan", is the answer). A plan is always a plan (jumps only leave subtrees out),
 // and "no plan" is only ever said by a search that left nothing out.
 //
-// Restarts (opt-in, `restart_unit` > 0). Without guess-ordering the time a search takes is
+// Restarts (`restart_unit` > 0; the planner's default is on). Without guess-ordering the time a search takes is
 // heavy-tailed: on race-g3-s2 the configured order spends more than 10 s in one subtree, while
 // the same search with equally ranked values taken in another order plans in 150 meta-values.
 // So a run is given a budget of failed nodes (nodes whose values all fail), restart_unit times
-// the Luby sequence 1 1 2 1 1 2 4 1 1 2 ...; a run that exceeds it is abandoned, the network
+// the Luby sequence 1 1 2 1 1 2 4 1 1 2 ... (the first run `first_run_budget` if that is more,
+// so that a long configured search is not cut: docs/evaluation/chimp-search-speed.md measures
+// the first runs of the oracle and the campaigns); a run that exceeds it is abandoned, the network
 // is rolled back to where the search began, and the next run starts from the root with the
 // meta-constraints told to break ties by a seed (MetaConstraint::restart; run 0 keeps the
 // configured order, so a problem the first run solves gets the plan it gets without restarts).
@@ -101,6 +103,8 @@ struct SearchStats {
   uint64_t restarts = 0;          // runs abandoned over their budget of failed nodes (or serial runs exhausted)
   uint64_t serial_runs = 0;       // restart runs that planned the goals one after another
   uint64_t serial_runs_exhausted = 0;  // of those, runs whose goal order had no plan within the budget
+  uint64_t failed_nodes = 0;      // nodes whose values all failed, over all runs
+  uint64_t first_run_failed_nodes = 0;  // of those, the first run's (without restarts: all)
   std::vector<uint64_t> conflicts_per_constraint;  // parallel to the meta-constraint list
 };
 
@@ -111,9 +115,11 @@ class MetaSearch {
   // `restart_unit`: restarts above, the first run's budget of failed nodes (0: no restarts).
   // `serial_runs`: with restarts, every fourth run (the 4th, 8th, ...) plans the top-level
   // tasks one after another (serial goal runs above).
+  // `first_run_budget`: with restarts, the first run's budget of failed nodes if larger than
+  // `restart_unit` (0: `restart_unit`, Luby's first term).
   MetaSearch(std::vector<std::unique_ptr<MetaConstraint>> constraints, SearchLimits limits,
              bool remember_refutations = true, bool backjump = false, uint64_t restart_unit = 0,
-             bool serial_runs = true);
+             bool serial_runs = true, uint64_t first_run_budget = 0);
   // Searches from the network's current state. On success the network holds the solution
   // (no rollback), so it can be extended and solved again (online task insertion).
   // Throws LimitReached when a limit is hit.
@@ -156,8 +162,10 @@ class MetaSearch {
   bool backjump_;
   uint64_t restart_unit_;
   bool serial_runs_;  // every fourth restart run plans the goals serially
+  uint64_t first_run_budget_;  // failed nodes the first run may have (at least restart_unit_)
   uint64_t run_budget_ = 0;    // failed nodes the current run may have (0: unlimited)
   uint64_t run_failures_ = 0;
+  uint64_t run_ = 0;           // the current run (0: the first)
   // Keys of the resolvers rejected at the nodes on the current path, with how many of those
   // nodes rejected each.
   std::map<std::vector<int32_t>, uint32_t> refuted_;

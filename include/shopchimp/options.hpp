@@ -30,8 +30,9 @@ struct ChimpOptions {
   bool no_merge_supports = false;   // offer values that differ only in an interchangeable support (same plan)
   uint32_t probe_limit = 4;         // forward check: probe a fixed task with up to this many values (0 = never)
   bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
-  uint64_t restarts = 0;          // restart unit: failed nodes of the first run (0 = no restarts)
+  uint64_t restarts = 16;         // restart unit: runs get unit x Luby(i) failed nodes (0 = no restarts)
   bool no_serial_restarts = false;  // restart runs only break ties differently (no serial goal runs)
+  uint64_t first_run_budget = 256;  // with restarts: failed nodes of the first run, if more than the unit
   std::string move_durations;     // path of a table of minimal !move_base durations (TSV)
   std::string heuristic;          // value ordering, e.g. "unify,deepest,weight,newest"; empty = default
   std::string meta_order;         // meta-constraint order, comma-separated; empty = default

@@ -94,5 +94,33 @@ TEST(Oracle, ProblemsJavaCouldNotSolve) {
   }
 }
 
+// Restarts are on by default (unit 16, a first run of 256 failed nodes). Every recorded row
+// that plans must keep the first run of the search without restarts: the same actions and
+// windows and meta-values, no restart (the longest first run has 137 failed nodes).
+TEST(Oracle, DefaultRestartsKeepEveryFirstRun) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  size_t compared = 0;
+  for (const Row& row : rows()) {
+    if (row.status == "error") continue;
+    SCOPED_TRACE(row.config + " " + row.problem);
+    auto options = [&](bool restarts) {
+      auto o = search::oracle_options(row.config, kOracle + "/move_duration_lookup.tsv");
+      o.limits.time_seconds = 20;
+      if (!restarts) o.restart_unit = 0;
+      return o;
+    };
+    EXPECT_NE(options(true).restart_unit, 0u);
+    test::Outcome on = test::solve(kInputs + "/" + row.domain, kInputs + "/" + row.problem, options(true));
+    test::Outcome off = test::solve(kInputs + "/" + row.domain, kInputs + "/" + row.problem, options(false));
+    EXPECT_EQ(on.found, off.found);
+    EXPECT_EQ(on.stats.restarts, 0u);
+    EXPECT_EQ(on.actions, off.actions);
+    EXPECT_EQ(on.stats.meta_values, off.stats.meta_values);
+    EXPECT_LE(off.stats.first_run_failed_nodes, options(true).first_run_budget);
+    ++compared;
+  }
+  EXPECT_GE(compared, 111u);
+}
+
 }  // namespace
 }  // namespace sc::chimp

@@ -42,6 +42,7 @@ search::RunResult run_choose(const std::string& tokens, uint64_t restart_unit) {
   std::string pdl = test::write_temp(fmt::format("choose{}.pdl", tokens.size()), choose_problem(tokens));
   search::PlannerOptions options;
   options.restart_unit = restart_unit;
+  options.first_run_budget = 0;  // Luby's budgets from the first run on
   options.limits.time_seconds = 20;
   return search::run_problem(ddl, pdl, std::move(options), true);
 }
@@ -75,6 +76,7 @@ TEST(Restarts, RestartCountFollowsTheLubySequence) {
     // Unit 2: budgets 2 2 4, the third run has room for the 4 failures; unit 4: the first.
     search::PlannerOptions options;
     options.restart_unit = unit;
+    options.first_run_budget = 0;
     test::Outcome out = test::solve(ddl, pdl, std::move(options));
     EXPECT_FALSE(out.found);
     EXPECT_EQ(out.stats.restarts, restarts) << "unit " << unit;
@@ -98,7 +100,9 @@ TEST(Restarts, CommandLine) {
   std::string out = test::write_temp("restarts_cli.out", "");
   auto run = [&](const std::string& unit) {
     int status = std::system(
-        fmt::format("{} chimp {} {} --stats --restarts {} >{} 2>&1", SHOPCHIMP_BINARY, ddl, pdl, unit, out).c_str());
+        fmt::format("{} chimp {} {} --stats --first-run-budget 0 --restarts {} >{} 2>&1", SHOPCHIMP_BINARY, ddl,
+                    pdl, unit, out)
+            .c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   };
   EXPECT_EQ(run("4"), 0);  // k0 and k1 fail within the first budget
@@ -184,6 +188,7 @@ test::Outcome run_need_supply(const std::string& goals, uint64_t unit, bool seri
   std::string pdl = test::write_temp(fmt::format("need_supply{}.pdl", goals.size()), need_supply_problem(goals));
   search::PlannerOptions options;
   options.restart_unit = unit;
+  options.first_run_budget = 0;
   options.serial_goal_runs = serial;
   options.limits.time_seconds = 20;
   return test::solve(ddl, pdl, std::move(options));
@@ -210,6 +215,7 @@ TEST(SerialRestarts, NoPlanIsStillProvenOnlyByAnUnrestrictedRun) {
   for (bool serial : {false, true}) {
     search::PlannerOptions options;
     options.restart_unit = 1;
+    options.first_run_budget = 0;
     options.serial_goal_runs = serial;
     test::Outcome out = test::solve(ddl, pdl, std::move(options));
     EXPECT_FALSE(out.found) << "serial " << serial;
@@ -255,6 +261,80 @@ TEST(SerialRestarts, PlanRaceG8S3WithoutGuessOrdering) {
   ASSERT_TRUE(serial.found);
   EXPECT_TRUE(serial.check.ok());
   EXPECT_LT(serial.meta_values, 3000u);
+}
+
+// Restarts are on by default (search::PlannerOptions and the command line): unit 16, a first
+// run of 256 failed nodes. Campaign-like problems without guess-ordering that plan only with
+// them: race-g3-s2 (the first run thrashes in one subtree) and race-g8-s3 (planned by the
+// first serial run); without restarts both hit a 3 000-node limit.
+TEST(RestartsByDefault, PlanCampaignProblemsWithoutGuessOrdering) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  EXPECT_EQ(search::PlannerOptions{}.restart_unit, 16u);
+  EXPECT_EQ(search::PlannerOptions{}.first_run_budget, 256u);
+  EXPECT_TRUE(search::PlannerOptions{}.serial_goal_runs);
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  for (auto [goals, seed] : {std::pair{3, 2}, std::pair{8, 3}}) {
+    SCOPED_TRACE(fmt::format("{} goals, seed {}", goals, seed));
+    const std::string pdl = test::race_problem_file(static_cast<uint64_t>(seed), goals);
+    auto run = [&](bool restarts) {
+      search::PlannerOptions options = test::race_thesis_options(false);  // defaults otherwise
+      options.limits.nodes = 3000;
+      if (!restarts) options.restart_unit = 0;
+      return search::run_problem(ddl, pdl, std::move(options), true);
+    };
+    search::RunResult plain = run(false);
+    EXPECT_TRUE(plain.limit_reached);
+    search::RunResult by_default = run(true);
+    ASSERT_TRUE(by_default.found);
+    EXPECT_TRUE(by_default.check.ok());
+  }
+}
+
+// The first run's budget keeps long first runs: race-g10-s1 in the thesis configuration has
+// 63 failed nodes before its plan. With the default budget it does not restart and plans what
+// the search without restarts plans; a first run of only the unit (16) is abandoned.
+TEST(RestartsByDefault, TheFirstRunBudgetKeepsALongThesisSearch) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  const std::string pdl = test::race_problem_file(1, 10);
+  test::Outcome plain = test::solve(ddl, pdl, [] {
+    search::PlannerOptions o = test::race_thesis_options(true);
+    o.restart_unit = 0;
+    return o;
+  }());
+  ASSERT_TRUE(plain.found);
+  EXPECT_GT(plain.stats.first_run_failed_nodes, 16u);
+  EXPECT_LE(plain.stats.first_run_failed_nodes, search::PlannerOptions{}.first_run_budget);
+  test::Outcome by_default = test::solve(ddl, pdl, test::race_thesis_options(true));
+  ASSERT_TRUE(by_default.found);
+  EXPECT_EQ(by_default.stats.restarts, 0u);
+  EXPECT_EQ(by_default.actions, plain.actions);
+  EXPECT_EQ(by_default.stats.meta_values, plain.stats.meta_values);
+  search::PlannerOptions short_first = test::race_thesis_options(true);
+  short_first.first_run_budget = 0;
+  EXPECT_GT(test::solve(ddl, pdl, std::move(short_first)).stats.restarts, 0u);
+}
+
+// The command line restarts by default and `--restarts 0` turns them off (race-g3-s2 without
+// guess-ordering: with a node limit of 3 000 it plans only with restarts).
+TEST(RestartsByDefault, CommandLine) {
+  if (!test::have_shared()) GTEST_SKIP() << "../shared absent";
+  const std::string ddl = test::kInputs + "/domains/ordered_domain.ddl";
+  const std::string pdl = test::race_problem_file(2, 3);
+  std::string out = test::write_temp("restarts_default_cli.out", "");
+  auto run = [&](const std::string& flags) {
+    int status = std::system(fmt::format("{} chimp {} {} --htn-unification --move-durations {} --stats --check "
+                                         "--node-limit 3000 {} >{} 2>&1",
+                                         SHOPCHIMP_BINARY, ddl, pdl, test::kOracle + "/move_duration_lookup.tsv",
+                                         flags, out)
+                                 .c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  EXPECT_EQ(run(""), 0) << test::read_text(out);
+  EXPECT_NE(test::read_text(out).find("Check: passed"), std::string::npos) << test::read_text(out);
+  EXPECT_EQ(test::read_text(out).find("#Restarts: 0\n"), std::string::npos) << test::read_text(out);
+  EXPECT_NE(run("--restarts 0"), 0);
+  EXPECT_NE(test::read_text(out).find("limit"), std::string::npos) << test::read_text(out);
 }
 
 }  // namespace

@@ -92,6 +92,7 @@ Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::Pla
 OnOff solve_on_off(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options,
                    const std::function<void(chimp::search::PlannerOptions&, bool)>& set, bool backjump) {
   options.backjump = backjump;
+  options.restart_unit = 0;  // restarts would abandon the two runs at different points
   chimp::search::PlannerOptions off = options;
   set(options, true);
   set(off, false);

@@ -47,7 +47,8 @@ struct Outcome {
 Outcome solve(const std::string& ddl, const std::string& pdl, chimp::search::PlannerOptions options);
 
 // Plans a problem twice, with a search technique on and off (`set(options, on)` switches it),
-// to compare what it changes. Both runs backtrack chronologically unless `backjump`, so that
+// to compare what it changes. Both runs backtrack chronologically unless `backjump`, and
+// restart never unless `set` turns restarts on, so that
 // the technique alone differs (backjumping's jumps follow the explanations, which a pruning
 // technique changes). Every plan found must pass the independent plan check.
 struct OnOff {
