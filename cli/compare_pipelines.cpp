@@ -67,7 +67,13 @@ void guarded(PipelineResult& result, Body&& body, double earlier_ms = 0) {
   } catch (const Error& e) {
     stopped(Outcome::Error, e.render());
   }
-  if (result.outcome != Outcome::Plan) result.plan.reset();
+  if (result.outcome != Outcome::Plan) {
+    // A limit may stop a pipeline after its plan was checked (e.g. in the decomposition
+    // check of the translated plan): without a plan there is nothing valid.
+    result.plan.reset();
+    result.valid = Validity::Unchecked;
+    result.linearisations.reset();
+  }
 }
 
 // The replay checks of a partial order (post-passed or CHIMP's): the count of failing
