@@ -240,8 +240,7 @@ class Translator {
       if (expand_static_forall(del, add, bound, loc, variants)) continue;
       std::vector<Variant> next;
       for (const Variant& v : variants) {
-        std::set<std::string> known = bound;
-        for (const auto& [var, i] : v.clause.individual_pre) known.insert(var);
+        std::set<std::string> known = bound_by(v.clause, bound);
         std::vector<Clause> whens = compiler_.compile(del.condition, loc, known);
         std::optional<size_t> most = del.quantified ? most_matches(whens, del) : 1;
         if (most && *most <= 1) {
@@ -406,6 +405,20 @@ class Translator {
         extend_head_by_exclusions(d);
       }
   }
+  // The variables a precondition alternative binds, besides `bound`: its records, the
+  // arguments of the fluents and facts it reads, those its static facts restrict to values.
+  // A forall's condition reads them as known, not as variables of its own.
+  static std::set<std::string> bound_by(const Clause& c, const std::set<std::string>& bound) {
+    std::set<std::string> known = bound;
+    for (const auto& [var, i] : c.individual_pre) known.insert(var);
+    for (const Pattern& p : c.pre)
+      for (const Arg& a : p.args)
+        if (a.variable) known.insert(a.text);
+    for (const auto& [var, values] : c.values) known.insert(var);
+    for (const auto& [var, term] : c.binding) known.insert(var);
+    return known;
+  }
+
   // How many bindings of a forall's variables can satisfy its condition at once, when that
   // is known: each alternative reads one fluent, every variable of the forall it mentions is
   // an argument of that fluent (static facts only filter), and the fluent's other arguments
@@ -520,10 +533,20 @@ class Translator {
     std::vector<std::pair<ForallEffect, ForallEffect>> unsplit{{del, add}};
     Value cond = del.condition;
     if (!cond.is_cons() || !lisp::car(cond).is_cons()) return unsplit;
+    // The forall's own variables (CHIMP spelling); the operator's stay as they are.
+    std::set<std::string> own;
+    for (const std::string& name : del.variables) own.insert(term_text(lisp::sym(name)));
+    // A generator reads only the forall's own variables: a static fact that also reads an
+    // operator variable, (Fast ?arm ?fast), is a test of each instance, not a generator.
+    auto own_only = [&](Value g) {
+      std::vector<std::string> vars;
+      collect_variables(g, vars);
+      return std::all_of(vars.begin(), vars.end(), [&](const std::string& n) { return own.count(term_text(lisp::sym(n))) != 0; });
+    };
     std::vector<Value> generators, rest;
     for (Value g : ListRange(cond)) {
       bool generator = g.is_cons() && lisp::car(g).is_symbol() && analysis_.axioms_named(predicate_text(g)).empty() &&
-                       !analysis_.may_change(g) && !analysis_.facts_matching(g).empty();
+                       !analysis_.may_change(g) && !analysis_.facts_matching(g).empty() && own_only(g);
       (generator ? generators : rest).push_back(g);
     }
     if (generators.empty() || rest.empty()) return unsplit;
@@ -553,7 +576,7 @@ class Translator {
       std::map<std::string, std::string> rename = solutions[k];
       for (const std::string& name : variables) {
         std::string v = term_text(lisp::sym(name));  // the spelling `bound` and `substitute` use
-        if (!bound.count(v) && !rename.count(v)) rename[v] = fmt::format("{}_{}", v, k + 1);
+        if (own.count(v) && !rename.count(v)) rename[v] = fmt::format("{}_{}", v, k + 1);
       }
       auto instance = [&](const ForallEffect& f) {
         ForallEffect g{substitute(lisp::list_from(rest), rename), {}, f.loc, f.quantified, {}};
@@ -572,6 +595,9 @@ class Translator {
   // An alternative that excludes a state variable's fluent for a key that holds one at
   // every moment, whatever its value, can never apply: it is left out (exactly).
   [[nodiscard]] bool never_met(const Clause& c) const {
+    // A variable restricted to no value (the restrictions of two alternatives intersected).
+    for (const auto& [v, allowed] : c.values)
+      if (allowed.empty()) return true;
     for (const Exclusion& e : c.exclusions) {
       if (!e.when.empty() || e.tolerated != 0) continue;
       for (const auto& sv : analysis_.state_variables()) {

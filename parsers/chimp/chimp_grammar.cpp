@@ -282,7 +282,7 @@ const auto restriction_kind =
 // Type must be followed by a variable here; `Type(` is a predicate and never an element.
 const auto restriction_def = here >> x3::lit('(') >> restriction_kind >
                              variable[store<&Restriction::variable>] >
-                             +name[append<&Restriction::symbols>] > ')';
+                             name[append<&Restriction::symbols>] > *name[append<&Restriction::symbols>] > ')';
 const auto var_different_def = here >> x3::lit('(') >> kw("VarDifferent") >
                                variable[store<&VarDifferent::first>] >
                                variable[store<&VarDifferent::second>] > ')';
@@ -440,8 +440,9 @@ void run(uint32_t file, const Grammar& grammar, Ast& ast) {
       throw Error(fmt::format("unexpected {}", describe_found(at, last)), locator.at(at));
   } catch (const x3::expectation_failure<Iterator>& failure) {
     Iterator at = skip_blanks(failure.where(), last);
-    throw Error(fmt::format("expected {} but found {}", failure.which(), describe_found(at, last)),
-                locator.at(at));
+    // An unnamed composite parser reports its C++ type as `which`: no use to a reader.
+    std::string expected = failure.which().find("boost") == std::string::npos ? failure.which() : "another element";
+    throw Error(fmt::format("expected {} but found {}", expected, describe_found(at, last)), locator.at(at));
   }
 }
 

@@ -31,6 +31,12 @@ TEST(ChimpErrors, UnbalancedParentheses) {
             "atom.ddl:5:2: error: expected ')' but found '('");
 }
 
+// A restriction without values named Spirit's parser type ("expected N5boost6spirit...").
+TEST(ChimpErrors, ARestrictionNeedsAValue) {
+  EXPECT_EQ(domain_error("values.ddl", op(" (Head !go(?x))\n (Values ?x)")),
+            "values.ddl:5:12: error: expected name but found ')'");
+}
+
 // Found by fuzzing: a UTF-8 name reached an assertion of Spirit's ASCII character classes.
 TEST(ChimpErrors, NonAsciiBytesOutsideCommentsAreRefused) {
   EXPECT_EQ(domain_error("utf8.ddl", kHeader + "(Resource caf\xC3\xA9 1)\n"),

@@ -368,6 +368,37 @@ std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
   return steps;
 }
 
+// A forall split per solution of its static facts, where one static fact also reads an
+// operator variable: only the arms whose speed is the goal's change. (Fast ?arm ?fast) used
+// to count as a generator with ?fast solved over all facts, and ?fast was renamed apart:
+// both arms changed, and CHIMP drove Carry where SHOP2 drives Tucked.
+const char* kFastArms = R"(
+(defdomain fast (
+  (:- (new_name ?n ?a ?b) ((assign ?n (intern (format nil "~A~A" '?a '?b)))))
+  (:operator (!all-to ?goal)
+    ((Goal ?goal) (Speed ?goal ?fast))
+    ((forall (?arm ?old ?oc) ((Arm ?arm) (HasPosture ?arm ?old) (Instance ?oc ?old) (Fast ?arm ?fast))
+             ((HasPosture ?arm ?old) (Instance ?oc ?old))))
+    ((forall (?arm ?new) ((Arm ?arm) (Fast ?arm ?fast) (new_name ?new ?goal ?arm))
+             ((HasPosture ?arm ?new) (Instance ?goal ?new)))))
+  (:operator (!drive ?c) ((HasPosture left ?p) (Instance ?c ?p)) () ((Driven)))
+  (:method (go) () (:ordered (!all-to Carry) (!drive Tucked)))
+  (:method (go) () (:ordered (!all-to Carry) (!drive Carry)))))
+(defproblem p fast ((Goal Carry) (Speed Carry yes) (Arm left) (Arm right) (Fast left no) (Fast right yes)
+  (HasPosture left pl) (Instance Tucked pl) (HasPosture right pr) (Instance Side pr)) ((go)))
+)";
+
+TEST(TranslateConstructs, ForallGeneratorsReadOnlyTheForallsOwnVariables) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "fast", kFastArms);
+  auto shop = sc::testing::shop_first_plan(t);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
 // A forall effect that deletes every dirty thing, where several are dirty at once. SHOP
 // deletes them all, so (!use b) after (!clean) is impossible; the translation used to
 // delete one matching fluent and call itself exact, and CHIMP planned (!clean) (!use b).
