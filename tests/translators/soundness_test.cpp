@@ -1,6 +1,6 @@
 // Randomised soundness of the exact fragment: small generated SHOP2 delivery domains with
-// static roads, blocked places, a one-object hand (a negated fluent) and an if-then-else
-// goto method. For each: the translation is exact, CHIMP finds a plan exactly when SHOP2
+// static roads, blocked places, a one-object hand (a negated fluent), an if-then-else
+// goto method, and litter that a forall effect sweeps (several pieces at one place). For each: the translation is exact, CHIMP finds a plan exactly when SHOP2
 // does, and every CHIMP plan replays in SHOP2.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
@@ -15,13 +15,14 @@ const char* kDomain = R"(
 (defdomain delivery (
   (:operator (!move ?from ?to) ((at ?from) (road ?from ?to) (not (blocked ?to))) ((at ?from)) ((at ?to)))
   (:operator (!pick ?o ?l) ((at ?l) (on ?o ?l) (not (holding ?any))) ((on ?o ?l)) ((holding ?o)))
-  (:operator (!drop ?o ?l) ((at ?l) (holding ?o)) ((holding ?o)) ((on ?o ?l)))
+  (:operator (!drop ?o ?l) ((at ?l) (holding ?o) (not (litter ?any ?l))) ((holding ?o)) ((on ?o ?l)))
+  (:operator (!sweep ?l) ((at ?l)) ((forall (?x) ((litter ?x ?l)) ((litter ?x ?l)))) ())
   (:method (goto ?to)
     here ((at ?to)) ()
     one ((at ?x) (road ?x ?to)) ((!move ?x ?to))
     two ((at ?x) (road ?x ?y) (road ?y ?to)) ((!move ?x ?y) (!move ?y ?to)))
-  (:method (deliver ?o ?to) ((on ?o ?l)) ((goto ?l) (!pick ?o ?l) (goto ?to) (!drop ?o ?to)))
-  (:method (deliver ?o ?to) ((holding ?o)) ((goto ?to) (!drop ?o ?to)))))
+  (:method (deliver ?o ?to) ((on ?o ?l)) ((goto ?l) (!pick ?o ?l) (goto ?to) (!sweep ?to) (!drop ?o ?to)))
+  (:method (deliver ?o ?to) ((holding ?o)) ((goto ?to) (!sweep ?to) (!drop ?o ?to)))))
 )";
 
 std::string problem(std::mt19937& rng) {
@@ -33,6 +34,9 @@ std::string problem(std::mt19937& rng) {
       if (a != b && coin(rng) < 45) atoms += fmt::format(" (road l{} l{})", a, b);
   for (int a = 0; a < places; ++a)
     if (coin(rng) < 15) atoms += fmt::format(" (blocked l{})", a);
+  // Litter the sweep's forall must clear all of before a drop: up to three pieces a place.
+  for (int w = 0; w < 3; ++w)
+    if (coin(rng) < 50) atoms += fmt::format(" (litter w{} l{})", w, coin(rng) % places);
   atoms += fmt::format(" (at l{})", coin(rng) % places);
   atoms += fmt::format(" (on o1 l{})", coin(rng) % places);
   if (coin(rng) < 50) atoms += " (holding o2)";
@@ -45,7 +49,7 @@ std::string problem(std::mt19937& rng) {
 TEST(TranslateSoundness, GeneratedDomainsPlanAlikeInShopAndChimp) {
   std::mt19937 rng(20260517);
   int with_plan = 0, without_plan = 0;
-  for (int round = 0; round < 30; ++round) {
+  for (int round = 0; round < 60; ++round) {
     std::string text = std::string(kDomain) + problem(rng);
     sc::testing::Translated t;
     sc::testing::translate_text(t, fmt::format("delivery{}", round), text);
