@@ -20,7 +20,7 @@ bool Value::is_number() const {
 }
 
 // ------------------------------------------------------------------------------ symbols
-SymbolTable::SymbolTable() : chunks_(new std::atomic<SymbolInfo*>[kMaxChunks]()) {
+SymbolTable::SymbolTable() {
   // Fixed ids of namespace S.
   for (const char* name : {"NIL", "T", "QUOTE", "FUNCTION", "QUASIQUOTE", "UNQUOTE",
                            "UNQUOTE-SPLICING"})
@@ -28,18 +28,31 @@ SymbolTable::SymbolTable() : chunks_(new std::atomic<SymbolInfo*>[kMaxChunks]())
 }
 
 SymbolTable::~SymbolTable() {
-  for (uint32_t i = 0; i < kMaxChunks; ++i) delete[] chunks_[i].load(std::memory_order_relaxed);
+  const uint32_t n = size_.load(std::memory_order_relaxed);
+  for (uint32_t k = 0; k < kSegments; ++k) {
+    SymbolInfo* segment = segments_[k].load(std::memory_order_relaxed);
+    if (segment == nullptr) break;
+    const uint32_t first = (kFirst << k) - kFirst;  // the id of the segment's entry 0
+    const uint32_t end = std::min(n - first, kFirst << k);
+    for (uint32_t i = 0; i < end; ++i) segment[i].~SymbolInfo();
+    ::operator delete(segment);
+  }
 }
 
 SymbolId SymbolTable::add(SymbolInfo info) {
   const uint32_t id = size_.load(std::memory_order_relaxed);
-  if (id == uint32_t{kMaxChunks} * kChunk) throw Error("too many symbols");
-  SymbolInfo* chunk = chunks_[id >> kChunkBits].load(std::memory_order_relaxed);
-  if (chunk == nullptr) {
-    chunk = new SymbolInfo[kChunk];
-    chunks_[id >> kChunkBits].store(chunk, std::memory_order_release);
+  if (id == kMaxSymbols) throw Error("too many symbols");
+  const uint32_t n = id + kFirst;
+  const int top = std::bit_width(n) - 1;
+  const uint32_t k = static_cast<uint32_t>(top) - kFirstBits;
+  SymbolInfo* segment = segments_[k].load(std::memory_order_relaxed);
+  if (segment == nullptr) {
+    // Raw storage: entries are constructed as they are added (a large segment comes from
+    // fresh pages that stay untouched until then).
+    segment = static_cast<SymbolInfo*>(::operator new(sizeof(SymbolInfo) * (size_t{kFirst} << k)));
+    segments_[k].store(segment, std::memory_order_release);
   }
-  chunk[id & (kChunk - 1)] = std::move(info);
+  new (&segment[n - (1u << top)]) SymbolInfo(std::move(info));
   size_.store(id + 1, std::memory_order_release);
   return id;
 }

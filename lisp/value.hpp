@@ -4,7 +4,9 @@
 // an arena owned by the process-wide Heap. Equality follows Common Lisp: eq / eql / equal /
 // equalp. This one representation serves the reader, the evaluator and the SHOP engine's
 // terms, so no conversion happens between precondition matching and `eval`.
+#include <array>
 #include <atomic>
+#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -156,8 +158,11 @@ struct SymbolInfo {
 
 // One table for the whole process, shared by every thread: a domain read on one thread is
 // planned on others. Interning and gensyms take a lock; reading a symbol's name and flags
-// does not, because entries live in fixed chunks that never move once published (a growing
-// vector would move them under a reader's feet).
+// does not, because entries live in segments that never move once published (a growing
+// vector would move them under a reader's feet). Segment k holds kFirst << k entries, so a
+// few dozen segment pointers cover every id, and an entry is constructed only when its symbol
+// is added: a process that reads a small problem touches a few pages of the table, not the
+// 512 KB pointer array and 160 KB first chunk of fixed 4096-entry chunks.
 class SymbolTable {
  public:
   SymbolTable();
@@ -168,7 +173,9 @@ class SymbolTable {
   // Returns ~0u when absent.
   [[nodiscard]] SymbolId find(std::string_view name) const;
   [[nodiscard]] const SymbolInfo& info(SymbolId id) const {
-    return chunks_[id >> kChunkBits].load(std::memory_order_acquire)[id & (kChunk - 1)];
+    const uint32_t n = id + kFirst;  // in [kFirst << k, kFirst << (k + 1)) for segment k
+    const int top = std::bit_width(n) - 1;
+    return segments_[top - kFirstBits].load(std::memory_order_acquire)[n - (1u << top)];
   }
   [[nodiscard]] const std::string& name(SymbolId id) const { return info(id).name; }
   [[nodiscard]] size_t size() const { return size_.load(std::memory_order_acquire); }
@@ -178,11 +185,12 @@ class SymbolTable {
   static SymbolTable& global();
 
  private:
-  static constexpr uint32_t kChunkBits = 12;
-  static constexpr uint32_t kChunk = 1u << kChunkBits;
-  static constexpr uint32_t kMaxChunks = 1u << 16;  // 268 million symbols
+  static constexpr uint32_t kFirstBits = 8;
+  static constexpr uint32_t kFirst = 1u << kFirstBits;      // entries of segment 0
+  static constexpr uint32_t kSegments = 32 - kFirstBits;    // ids below 2^32 - kFirst
+  static constexpr uint32_t kMaxSymbols = 1u << 28;          // 268 million symbols
   SymbolId add(SymbolInfo info);  // with mutex_ held
-  std::unique_ptr<std::atomic<SymbolInfo*>[]> chunks_;
+  std::array<std::atomic<SymbolInfo*>, kSegments> segments_{};
   std::atomic<uint32_t> size_{0};
   mutable std::mutex mutex_;
   struct Hash {
