@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <iostream>
+#include <string_view>
 
 #include "cli/commands.hpp"
 #include "cli/exception_exit.hpp"
@@ -49,12 +50,28 @@ int main(int argc, char** argv) {
   CLI::App app{"shopchimp: hierarchical task planning for robots (SHOP2-compatible HTN planning and CHIMP hybrid planning)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "shopchimp 0.1.0");
-  sc::cli::add_parallelize_command(app);
-  sc::cli::add_compare_command(app);
-  sc::cli::add_chimp_command(app);
-  sc::cli::add_shop_command(app);
-  sc::cli::add_validate_command(app);
-  sc::cli::add_translate_command(app);
-  sc::cli::add_generate_command(app);
+  // Setting up a subcommand's options costs more than planning a small problem's search
+  // (about a million instructions for all seven), so when the first argument names one, only
+  // that one is set up; otherwise (--help, --version, a mistyped name) all of them, in the
+  // order the help lists them.
+  struct Command {
+    std::string_view name;
+    void (*add)(CLI::App&);
+  };
+  static constexpr Command kCommands[] = {
+      {"parallelize", sc::cli::add_parallelize_command}, {"compare", sc::cli::add_compare_command},
+      {"chimp", sc::cli::add_chimp_command},             {"shop", sc::cli::add_shop_command},
+      {"validate", sc::cli::add_validate_command},       {"translate", sc::cli::add_translate_command},
+      {"generate", sc::cli::add_generate_command},
+  };
+  const Command* named = nullptr;
+  if (argc > 1)
+    for (const Command& c : kCommands)
+      if (c.name == argv[1]) named = &c;
+  if (named != nullptr) {
+    named->add(app);
+  } else {
+    for (const Command& c : kCommands) c.add(app);
+  }
   return finish_output(run(app, argc, argv));
 }
