@@ -20,4 +20,8 @@ add_executable(shopchimp
 target_include_directories(shopchimp PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(shopchimp PRIVATE sc_cli_exit sc_api sc_shop sc_shop_hddl sc_shop_causal sc_shop_loader sc_lisp sc_parsers sc_chimp sc_support sc_plan sc_translators sc_evaluation sc_generators CLI11::CLI11 fmt::fmt)
 shopchimp_warnings(shopchimp)
+if(SHOPCHIMP_STATIC_FMT)
+  set_target_properties(shopchimp PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_link_options(shopchimp PRIVATE -static-pie)
+endif()
 install(TARGETS shopchimp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT program)
