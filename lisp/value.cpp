@@ -227,7 +227,10 @@ thread_local Heap* t_heap = nullptr;  // the innermost HeapScope's heap on this 
 
 Heap& Heap::global() {
   if (t_heap != nullptr) return *t_heap;
-  static Heap heap;
+  // The first blocks are small and double up to the 2 MiB huge-page blocks: a program that
+  // plans one small problem conses a few hundred kilobytes, and its first huge page alone
+  // (2 MiB cleared by the kernel at the first cons) was about 2% of its CPU time.
+  static Heap heap(size_t{64} << 10);
   return heap;
 }
 
