@@ -1,2 +1,2 @@
-shopchimp_test(lisp_reader_test reader_test.cpp printer_test.cpp)
+shopchimp_test(lisp_reader_test reader_test.cpp printer_test.cpp symbol_table_test.cpp)
 target_link_libraries(lisp_reader_test PRIVATE sc_lisp_reader sc_lisp_values)
