@@ -25,6 +25,17 @@ struct Pattern {
   std::vector<Place> places;
   auto operator<=>(const Pattern&) const = default;
 };
+// What one action or task may change: the set, and its patterns in the order they were
+// added (std::set nodes stay put), so that the fixpoint below passes each pattern on once.
+struct Patterns {
+  std::set<Pattern> set;
+  std::vector<const Pattern*> added;
+  bool insert(Pattern p) {
+    auto [it, fresh] = set.insert(std::move(p));
+    if (fresh) added.push_back(&*it);
+    return fresh;
+  }
+};
 
 class Changes {
  public:
@@ -37,14 +48,16 @@ class Changes {
     // A method's task may change what its subtasks may change, with the subtasks'
     // parameters renamed to the method's task arguments; repeated until nothing is added
     // (the patterns of a task are finitely many, so this ends). Each method's names are
-    // folded once, before the rounds.
+    // folded once, before the rounds, and each edge passes on only the patterns its subtask
+    // gained since the edge's last round (the fixpoint is the same set).
     struct Edge {
       const std::vector<h::Name>* args;
-      const std::set<Pattern>* from;  // the subtask's patterns
+      const Patterns* from;  // the subtask's patterns
+      size_t done = 0;       // how many of from->added were passed on
     };
     struct Rule {
       std::map<std::string, int> head;
-      std::set<Pattern>* into;
+      Patterns* into;
       std::vector<Edge> edges;
     };
     std::vector<Rule> rules;
@@ -62,15 +75,16 @@ class Changes {
         if (it != of_.end()) rules[k].edges.push_back({&s.args, &it->second});
       }
     }
-    std::vector<Pattern> from;
     for (bool grew = true; grew;) {
       grew = false;
-      for (const Rule& r : rules) {
-        for (const Edge& e : r.edges) {
-          from.assign(e.from->begin(), e.from->end());  // `into` may be the same set
-          for (Pattern& p : from) {
+      for (Rule& r : rules) {
+        for (Edge& e : r.edges) {
+          // `into` may be `from` (recursion): what it gains now is passed on next round.
+          const size_t n = e.from->added.size();
+          for (; e.done < n; ++e.done) {
+            Pattern p = *e.from->added[e.done];
             for (Place& place : p.places) place = renamed(place, *e.args, r.head);
-            grew |= r.into->insert(std::move(p)).second;
+            grew |= r.into->insert(std::move(p));
           }
         }
       }
@@ -82,7 +96,7 @@ class Changes {
     auto it = of_.find(folded(call.name.text));
     if (it == of_.end()) return false;
     const std::string predicate = folded(atom.predicate.text);
-    for (const Pattern& p : it->second) {
+    for (const Pattern& p : it->second.set) {
       if (p.add != add || p.predicate != predicate || p.places.size() != atom.args.size()) continue;
       bool fits = true;
       for (size_t i = 0; i < p.places.size() && fits; ++i) {
@@ -101,7 +115,7 @@ class Changes {
   }
 
  private:
-  static void effect(const h::Effect& e, const std::map<std::string, int>& params, std::set<Pattern>& out) {
+  static void effect(const h::Effect& e, const std::map<std::string, int>& params, Patterns& out) {
     if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) {
       Pattern p{e.kind == h::Effect::Add, folded(e.predicate.text), {}};
       for (const auto& a : e.args) {
@@ -129,7 +143,7 @@ class Changes {
     return Place{it == head.end() ? -1 : it->second, {}};
   }
 
-  std::map<std::string, std::set<Pattern>> of_;  // action or abstract task -> what it may change
+  std::map<std::string, Patterns> of_;  // action or abstract task -> what it may change
 };
 
 void goal_literals(const h::Formula& f, std::vector<const h::Formula*>& out) {
