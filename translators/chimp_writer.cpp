@@ -390,13 +390,17 @@ std::string ChimpWriter::schema_text(const SchemaDraft& s, const std::vector<std
 }
 
 std::string ChimpWriter::domain_text(const std::string& name, const std::vector<std::string>& comments) {
-  std::string schemas;
   // Exclusion resources first: an operator written earlier may change what a later one watches.
   std::vector<std::vector<std::string>> usages;
   for (const SchemaDraft& s : schemas_) usages.push_back(exclusion_usages(s));
+  // Each schema's text apart, joined once below at its final size: a string grown by
+  // appending copies itself as it doubles, which overshot a memory limit by megabytes.
+  std::vector<std::string> schemas;
+  size_t schema_bytes = 0;
   for (size_t i = 0; i < schemas_.size(); ++i) {
     if (ticker_ != nullptr) ticker_->tick();
-    schemas += schema_text(schemas_[i], usages[i]);
+    schemas.push_back(schema_text(schemas_[i], usages[i]));
+    schema_bytes += schemas.back().size();
   }
   if (parallel_ && !start_only_.empty()) {
     std::string where;
@@ -415,7 +419,13 @@ std::string ChimpWriter::domain_text(const std::string& name, const std::vector<
   if (!resources_.empty()) out += "\n";
   for (const auto& v : state_variables_) out += v + "\n";
   if (!state_variables_.empty()) out += "\n";
-  return out + schemas;
+  out.reserve(out.size() + schema_bytes);
+  if (ticker_ != nullptr) ticker_->poll();  // the limits see the text's memory before it is filled
+  for (std::string& text : schemas) {
+    out += text;
+    std::string().swap(text);
+  }
+  return out;
 }
 
 std::string ChimpWriter::problem_text(const std::string& name, const std::vector<GroundFluentText>& fluents,

@@ -173,8 +173,11 @@ class Translator {
       guard_.poll();
       translate_method(m);
     }
+    guard_.poll();
     finish_operator_heads();
+    guard_.poll();
     collect_constants();
+    guard_.poll();
     std::vector<GroundFluentText> fluents;
     for (const InitialRecord& r : analysis_.initial_records()) {
       fluents.push_back({analysis_.kinds()[r.kind].name, r.args});
@@ -201,8 +204,14 @@ class Translator {
       goal.push_back(std::move(p));
     }
     for (auto& [op, drafts] : operator_drafts_)
-      for (SchemaDraft& d : drafts) writer_.add(std::move(d));
-    for (SchemaDraft& d : method_drafts_) writer_.add(std::move(d));
+      for (SchemaDraft& d : drafts) {
+        ticker_.tick();
+        writer_.add(std::move(d));
+      }
+    for (SchemaDraft& d : method_drafts_) {
+      ticker_.tick();
+      writer_.add(std::move(d));
+    }
     std::string name = chimp_name(lisp::symbol_name(Value::symbol(domain_.name)));
     std::vector<std::string> comments{
         fmt::format("Translated from the SHOP2 domain {} by shopchimp translate ({}).", name,
