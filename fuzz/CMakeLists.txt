@@ -2,7 +2,8 @@
 # tests/fuzz_regression replays every saved finding through it (so the suite, optimised and
 # under ASan+UBSan, runs the regression corpus). See docs/fuzzing.md.
 add_library(sc_fuzz_inputs STATIC shop_loader_input.cpp chimp_reader_input.cpp plan_reader_input.cpp
-            execution_model_input.cpp lisp_eval_input.cpp plan_checks.cpp)
+            execution_model_input.cpp lisp_eval_input.cpp plan_checks.cpp
+            fresh_interpreter.cpp)
 target_link_libraries(sc_fuzz_inputs PUBLIC sc_shop_loader sc_shop sc_parsers sc_lisp sc_chimp sc_plan sc_support)
 shopchimp_warnings(sc_fuzz_inputs)
 

@@ -1,7 +1,9 @@
+#include <memory>
 #include <ostream>
 #include <streambuf>
 #include <string>
 
+#include "fuzz/fresh_interpreter.hpp"
 #include "fuzz/input_scope.hpp"
 #include "fuzz/inputs.hpp"
 #include "lisp/interpreter.hpp"
@@ -31,7 +33,8 @@ void lisp_eval_input(std::string_view text) {
   DiscardBuffer discard;
   std::ostream out(&discard);
   try {
-    lisp::Interpreter interpreter;
+    const std::unique_ptr<lisp::Interpreter> fresh = fresh_interpreter();
+    lisp::Interpreter& interpreter = *fresh;
     interpreter.set_output(&out);
     const LimitGuard guard(limits);
     interpreter.set_poll([&guard] { guard.check_clock_and_memory(); });

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <string>
+#include <utility>
 
 #include "fuzz/invariant.hpp"
 #include "plan/check.hpp"
@@ -28,16 +30,19 @@ std::string json_read_back(const std::string& json, const char* reader) {
 
 }  // namespace
 
-void expect_consistent_plan(const plan::Plan& plan, const char* reader) {
+void expect_consistent_plan(const plan::Plan& plan, const char* reader, std::vector<std::string>* read_back) {
   std::string json;
   try {
     json = plan::plan_json(plan);  // runs check_plan first
   } catch (const Error& e) {
     throw InvariantBroken(fmt::format("{} returned an inconsistent plan: {}", reader, e.what()));
   }
-  const std::string second = json_read_back(json, reader);
-  const std::string third = json_read_back(second, reader);
-  if (second != third) throw InvariantBroken(fmt::format("JSON of a plan read by {} changes when read back:\n{}\n{}", reader, second, third));
+  if (read_back == nullptr || std::find(read_back->begin(), read_back->end(), json) == read_back->end()) {
+    const std::string second = json_read_back(json, reader);
+    const std::string third = json_read_back(second, reader);
+    if (second != third) throw InvariantBroken(fmt::format("JSON of a plan read by {} changes when read back:\n{}\n{}", reader, second, third));
+    if (read_back != nullptr) read_back->push_back(std::move(json));
+  }
   try {
     (void)plan::ipc_plan(plan);
   } catch (const Error&) {

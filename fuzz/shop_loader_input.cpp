@@ -1,5 +1,7 @@
+#include <memory>
 #include <string>
 
+#include "fuzz/fresh_interpreter.hpp"
 #include "fuzz/input_scope.hpp"
 #include "fuzz/inputs.hpp"
 #include "lisp/interpreter.hpp"
@@ -16,7 +18,8 @@ void shop_loader_input(std::string_view text) {
   // Small limits: a looping input must end the run quickly, not time the fuzzer out.
   const SearchLimits limits{0.05, 500, 1500};
   try {
-    lisp::Interpreter interpreter;
+    const std::unique_ptr<lisp::Interpreter> fresh = fresh_interpreter();
+    lisp::Interpreter& interpreter = *fresh;
     shop::Loader loader(&interpreter);
     const LimitGuard guard(limits);
     interpreter.set_poll([&guard] { guard.check_clock_and_memory(); });

@@ -1,6 +1,7 @@
 #include "lisp/interpreter.hpp"
 
 #include <iostream>
+#include <utility>
 
 #include "lisp/compiler.hpp"
 #include "lisp/interpreter_state.hpp"
@@ -25,6 +26,40 @@ std::string describe_form(Value form) {
 }
 
 // ------------------------------------------------------------------------- state
+namespace {
+
+// The spare value stack of this thread (State::acquire_stack). The pointer and the flag are
+// trivially destructible, so an interpreter destroyed after the thread's spare was released
+// (a static one, at exit) still finds them and frees its stack instead of keeping it.
+thread_local Value* t_spare_stack = nullptr;
+thread_local bool t_spare_closed = false;
+struct SpareStackRelease {
+  SpareStackRelease() = default;
+  SpareStackRelease(const SpareStackRelease&) = delete;
+  SpareStackRelease& operator=(const SpareStackRelease&) = delete;
+  ~SpareStackRelease() {
+    ::operator delete(std::exchange(t_spare_stack, nullptr));
+    t_spare_closed = true;
+  }
+};
+thread_local SpareStackRelease t_spare_release;
+
+}  // namespace
+
+Value* Interpreter::State::acquire_stack() {
+  if (Value* spare = std::exchange(t_spare_stack, nullptr)) return spare;
+  return static_cast<Value*>(::operator new(kStackSlots * sizeof(Value)));
+}
+
+void Interpreter::State::StackRelease::operator()(Value* p) const {
+  if (t_spare_stack == nullptr && !t_spare_closed) {
+    (void)&t_spare_release;  // constructed on first use, so that it releases the spare at thread exit
+    t_spare_stack = p;
+  } else {
+    ::operator delete(p);
+  }
+}
+
 Interpreter::State::State(Interpreter& owner)
     : self(owner), out(&std::cout) {}
 

@@ -48,12 +48,16 @@ struct Interpreter::State {
 
   // ---- value stack: frames of running lambdas and argument vectors. Raw storage: push()
   // writes every slot it hands out, so creating an interpreter neither initialises nor
-  // touches the 2 MiB (that was most of the cost of a fresh interpreter).
-  struct RawDelete {
-    void operator()(Value* p) const { ::operator delete(p); }
+  // touches the 2 MiB (that was most of the cost of a fresh interpreter). The stack of a
+  // destroyed interpreter is kept for the next one created on the same thread (one spare
+  // per thread): under AddressSanitizer every fresh 2 MiB block is a new mapping, faulted
+  // in and poisoned, which was most of what a small fuzz input cost.
+  struct StackRelease {
+    void operator()(Value* p) const;
   };
   static constexpr size_t kStackSlots = size_t{1} << 18;
-  std::unique_ptr<Value[], RawDelete> stack{static_cast<Value*>(::operator new(kStackSlots * sizeof(Value)))};
+  static Value* acquire_stack();
+  std::unique_ptr<Value[], StackRelease> stack{acquire_stack()};
   size_t stack_capacity = kStackSlots;
   size_t sp = 0;
   uint32_t depth = 0;
