@@ -126,8 +126,12 @@ struct DefunNode final : Node {
 struct DefvarNode final : Node {
   DefvarNode(SymbolId n, NodePtr v, bool always, SourceLoc l) : Node(l), name(n), value(std::move(v)), always_set(always) {}
   Value eval(State& st, Ctx& cx) const override {
-    Value& cell = st.global_cell(name);
-    if (value && (always_set || cell == kUnbound)) cell = value->eval(st, cx);
+    // The cell is looked up again after the init form ran: the form may set globals of new
+    // names, which grows the table of global values and moves this cell.
+    if (value && (always_set || st.global_cell(name) == kUnbound)) {
+      const Value v = value->eval(st, cx);
+      st.global_cell(name) = v;
+    }
     return Value::symbol(name);
   }
   SymbolId name;

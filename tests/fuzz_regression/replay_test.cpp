@@ -65,6 +65,7 @@ TEST(FuzzRegressionCorpus, FoldersBelongToTargetsAndKeepTheirFindings) {
   }
   EXPECT_FALSE(inputs_of("shop_loader").empty());
   EXPECT_FALSE(inputs_of("chimp_reader").empty());
+  EXPECT_FALSE(inputs_of("lisp_eval").empty());
 }
 
 }  // namespace

@@ -77,6 +77,12 @@ TEST(LispForms, SpecialVariablesBindDynamically) {
   EXPECT_EQ(ev("(defparameter *z* 1) (defparameter *z* 2) *z*"), "2");
   EXPECT_EQ(ev("(defparameter *tc* nil) (defun f (v) (setf *tc* v)) (f 7) *tc*"), "7");
   EXPECT_EQ(ev("(defconstant +k+ 3) (* +k+ 2)"), "6");
+  // An init form that sets globals of new names (the table of global values grows while it
+  // runs; the value was written to the table's old storage, fuzz/regression/lisp_eval).
+  EXPECT_EQ(ev("(defvar *grow* (progn (dotimes (i 3000) (set (intern (format nil \"DV-NEW-~A\" i)) i)) 7))"
+               " (list *grow* (symbol-value (intern \"DV-NEW-2999\")))"),
+            "(7 2999)");
+  EXPECT_EQ(ev("(defparameter *grow2* (progn (dotimes (i 3000) (set (intern (format nil \"DP-NEW-~A\" i)) i)) 8)) *grow2*"), "8");
   Interpreter in;
   EXPECT_NE(eval_error(in, "(defconstant +c+ 1) (setq +c+ 2)").find("constant"), std::string::npos);
 }
