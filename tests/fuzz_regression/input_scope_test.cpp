@@ -2,9 +2,14 @@
 // ends (earlier ones stay), and Lisp data consed in an InputScope lives in its own heap.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 
+#include "fuzz/fresh_interpreter.hpp"
 #include "fuzz/input_scope.hpp"
+#include "lisp/interpreter.hpp"
+#include "lisp/printer.hpp"
+#include "parsers/lisp_reader.hpp"
 #include "lisp/value.hpp"
 #include "support/source.hpp"
 
@@ -61,6 +66,31 @@ TEST(InputScope, ConsesInAHeapOfItsOwnAndForgetsItsFiles) {
   EXPECT_EQ(&Heap::global(), &outside);
   EXPECT_EQ(outside.bytes_allocated(), outside_bytes);
   EXPECT_EQ(sc::SourceManager::global().size(), files);
+}
+
+}  // namespace
+
+namespace {
+
+// Every fuzz input gets a fresh interpreter: the built-ins and constants of a new one, none
+// of what an earlier input defined or set, and no data in the input's heap after it ends.
+TEST(FreshInterpreter, HasTheBuiltInsAndNothingAnEarlierInputDefined) {
+  using namespace sc::lisp;
+  auto eval = [](Interpreter& in, const char* text) {
+    return print(in.eval(sc::parsers::read_lisp_string("fresh.lisp", text).at(0).value));
+  };
+  {
+    const sc::fuzz::InputScope scope;
+    const std::unique_ptr<Interpreter> first = sc::fuzz::fresh_interpreter();
+    EXPECT_EQ(eval(*first, "(defun fresh-test-f () 41)"), "FRESH-TEST-F");
+    EXPECT_EQ(eval(*first, "(defparameter *fresh-test-v* (list 1 2))"), "*FRESH-TEST-V*");
+    EXPECT_EQ(eval(*first, "(1+ (fresh-test-f))"), "42");
+  }
+  const sc::fuzz::InputScope scope;
+  const std::unique_ptr<Interpreter> second = sc::fuzz::fresh_interpreter();
+  EXPECT_FALSE(second->fboundp(intern("FRESH-TEST-F")));
+  EXPECT_FALSE(second->global(intern("*FRESH-TEST-V*")).has_value());
+  EXPECT_EQ(eval(*second, "(list (mapcar #'1+ '(1 2)) (floor pi) most-positive-fixnum)"), "((2 3) 3 4611686018427387903)");
 }
 
 }  // namespace

@@ -6,8 +6,10 @@
 #include <fmt/format.h>
 
 #include "eval_helpers.hpp"
+#include "lisp/interpreter_state.hpp"
 
 using sc::lisp::Interpreter;
+using sc::lisp::Value;
 using sc::lisp::testing::eval_error;
 using sc::lisp::testing::eval_text;
 using sc::lisp::testing::ev;
@@ -86,4 +88,23 @@ TEST(LispRobustness, FloatLiteralsBeyondTheirRangeAreReaderErrors) {
   EXPECT_EQ(eval_error(in, "(+ 1 -1d400)", "r.lisp"),
             "r.lisp:1:6: error: floating-point number -1D400 is too large for a DOUBLE-FLOAT");
   EXPECT_EQ(ev("(list 3.4e38 1.7d308)"), "(3.4e38 1.7d308)");
+}
+
+// An interpreter takes the value stack its thread's last ended interpreter left (fuzz inputs
+// make one interpreter each): the frames it pushes start clean, and an interpreter alive at
+// the same time has a block of its own.
+TEST(LispRobustness, AValueStackHandedOnStartsClean) {
+  const Value* first_stack = nullptr;
+  {
+    Interpreter in;
+    EXPECT_EQ(eval_text(in, "(defun fill (n) (let ((a n) (b (list n)) (c 'x)) (if (= n 0) (list a b c) (fill (1- n))))) (fill 500)"),
+              "(0 (0) X)");
+    first_stack = in.state().stack.get();
+  }
+  Interpreter next;
+  EXPECT_EQ(next.state().stack.get(), first_stack);
+  EXPECT_EQ(eval_text(next, "(defun empty (n &optional o) (let (a b) (if (= n 0) (list a b o) (empty (1- n))))) (empty 500)"),
+            "(NIL NIL NIL)");
+  Interpreter other;
+  EXPECT_NE(other.state().stack.get(), next.state().stack.get());
 }
