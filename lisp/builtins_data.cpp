@@ -202,7 +202,7 @@ Value set_fn(State& st, Args a, SourceLoc loc) {
 Value boundp(State& st, Args a, SourceLoc loc) {
   if (!a[0].is_symbol()) type_error(a[0], "SYMBOL", loc);
   SymbolId id = a[0].as_symbol();
-  return boolean(id < st.globals.size() && st.globals[id] != kUnbound);
+  return boolean(st.bound_value(id) != kUnbound);
 }
 Value fboundp(State& st, Args a, SourceLoc loc) {
   if (!a[0].is_symbol()) type_error(a[0], "SYMBOL", loc);

@@ -2,7 +2,7 @@
 // Internal: the compiled representation of Lisp code. A form becomes a tree of Nodes whose
 // variables are resolved at compile time to frame slots (lexical variables of the running
 // lambda), boxes captured by a closure, SHOP binding slots, or global cells; calls hold the
-// callee's symbol id (function cells are a vector indexed by id, so redefinition works).
+// callee's symbol id (function cells are a table indexed by id, so redefinition works).
 // Variables captured by a closure live in boxes (a cons whose car holds the value) so that
 // closures share and mutate them; all other variables are plain frame slots.
 #include <deque>

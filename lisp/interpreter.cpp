@@ -73,12 +73,11 @@ void Interpreter::State::native(const char* name, NativeFn fn, uint16_t min_args
 }
 
 void Interpreter::State::declare(SymbolId id, uint8_t flags) {
-  if (id >= var_flags.size()) var_flags.resize(static_cast<size_t>(id) + 1, 0);
-  var_flags[id] |= flags;
+  var_flags.at(id) |= flags;
 }
 
 Value Interpreter::State::global_value(SymbolId id, SourceLoc loc) const {
-  if (id < globals.size() && globals[id] != kUnbound) return globals[id];
+  if (const Value v = bound_value(id); v != kUnbound) return v;
   throw Error(fmt::format("The variable {} is unbound", print(Value::symbol(id))), loc);
 }
 
@@ -303,7 +302,7 @@ void Interpreter::set_global(SymbolId name, Value value) {
 }
 
 std::optional<Value> Interpreter::global(SymbolId name) const {
-  if (name < state_->globals.size() && state_->globals[name] != kUnbound) return state_->globals[name];
+  if (const Value v = state_->bound_value(name); v != kUnbound) return v;
   return std::nullopt;
 }
 

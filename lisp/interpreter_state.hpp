@@ -1,13 +1,15 @@
 #pragma once
-// Internal: the interpreter's tables (function cells and global values, vectors indexed by
+// Internal: the interpreter's tables (function cells and global values, indexed by
 // SymbolId), the value stack that holds frames and call arguments, and the calling
 // convention shared by the compiler's nodes and the builtins.
+#include <algorithm>
 #include <iosfwd>
 #include <functional>
 #include <memory>
 #include <new>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "lisp/compiled.hpp"
@@ -18,6 +20,68 @@ namespace sc::lisp {
 // The marker of an unbound global (bits 0: a null object pointer, never a real value).
 inline constexpr Value kUnbound = Value::from_bits(0);
 inline constexpr uint16_t kVarArgs = 0xffff;
+
+// A table indexed by symbol id, in pages of 256 entries made when an id of theirs is first
+// written. Ids only grow in a process (a fuzz campaign interns about one new name an input,
+// millions in all): a vector as long as the largest id made an interpreter that defines or
+// sets one new name pay for every name interned before it (a fresh interpreter per input
+// allocated and filled a function cell for each). Entries never move: a reference stays
+// valid while the table lives, also when an evaluation in between makes new entries.
+template <typename T>
+class SymbolIndexed {
+ public:
+  explicit SymbolIndexed(T absent = T{}) : absent_(std::move(absent)) {}
+  SymbolIndexed(const SymbolIndexed& other) : absent_(other.absent_) { copy_pages(other); }
+  SymbolIndexed& operator=(const SymbolIndexed& other) {
+    if (this != &other) {
+      absent_ = other.absent_;
+      pages_.clear();
+      copy_pages(other);
+    }
+    return *this;
+  }
+  SymbolIndexed(SymbolIndexed&&) noexcept = default;
+  SymbolIndexed& operator=(SymbolIndexed&&) noexcept = default;
+  ~SymbolIndexed() = default;
+
+  // The entry of `id`: null, or `absent`, when none was written.
+  [[nodiscard]] const T* find(SymbolId id) const {
+    const size_t page = id >> kPageBits;
+    if (page >= pages_.size() || !pages_[page]) return nullptr;
+    return &pages_[page][id & (kPage - 1)];
+  }
+  // The entry of `id`, made as `absent` when there is none.
+  T& at(SymbolId id) {
+    const size_t page = id >> kPageBits;
+    if (page >= pages_.size()) pages_.resize(page + 1);
+    std::unique_ptr<T[]>& p = pages_[page];
+    if (!p) p = new_page();
+    return p[id & (kPage - 1)];
+  }
+  // How many pages hold entries.
+  [[nodiscard]] size_t pages_in_use() const {
+    return static_cast<size_t>(std::count_if(pages_.begin(), pages_.end(), [](const auto& p) { return p != nullptr; }));
+  }
+
+ private:
+  static constexpr unsigned kPageBits = 8;
+  static constexpr size_t kPage = size_t{1} << kPageBits;
+  std::unique_ptr<T[]> new_page() const {
+    auto p = std::make_unique<T[]>(kPage);
+    std::fill_n(p.get(), kPage, absent_);
+    return p;
+  }
+  void copy_pages(const SymbolIndexed& other) {
+    pages_.resize(other.pages_.size());
+    for (size_t i = 0; i < pages_.size(); ++i) {
+      if (!other.pages_[i]) continue;
+      pages_[i] = std::make_unique<T[]>(kPage);
+      std::copy_n(other.pages_[i].get(), kPage, pages_[i].get());
+    }
+  }
+  std::vector<std::unique_ptr<T[]>> pages_;
+  T absent_;
+};
 
 struct Interpreter::State {
   using NativeFn = Value (*)(State&, std::span<const Value>, SourceLoc);
@@ -38,9 +102,9 @@ struct Interpreter::State {
   explicit State(Interpreter& owner);
 
   Interpreter& self;
-  std::vector<FunctionCell> cells;
-  std::vector<Value> globals;
-  std::vector<uint8_t> var_flags;
+  SymbolIndexed<FunctionCell> cells;
+  SymbolIndexed<Value> globals{kUnbound};
+  SymbolIndexed<uint8_t> var_flags{0};
   std::ostream* out;
   bool at_line_start = true;  // for ~& and FRESH-LINE on the output stream
   std::vector<std::unique_ptr<Lambda>> lambdas;      // every compiled lambda, alive with us
@@ -80,12 +144,10 @@ struct Interpreter::State {
     return base;
   }
 
-  FunctionCell& cell(SymbolId id) {
-    if (id >= cells.size()) cells.resize(static_cast<size_t>(id) + 1);
-    return cells[id];
-  }
+  FunctionCell& cell(SymbolId id) { return cells.at(id); }
   [[nodiscard]] const FunctionCell* find_cell(SymbolId id) const {
-    return id < cells.size() && cells[id].kind != FunctionCell::Kind::Undefined ? &cells[id] : nullptr;
+    const FunctionCell* c = cells.find(id);
+    return c != nullptr && c->kind != FunctionCell::Kind::Undefined ? c : nullptr;
   }
 
   // Registers a native function of the subset.
@@ -98,15 +160,23 @@ struct Interpreter::State {
   Value call_lambda(const Lambda& fn, const Function* closure, std::span<const Value> args, SourceLoc loc);
 
   // ---- variables
-  [[nodiscard]] bool is_special(SymbolId id) const { return id < var_flags.size() && (var_flags[id] & kSpecial); }
-  [[nodiscard]] bool is_constant(SymbolId id) const { return id < var_flags.size() && (var_flags[id] & kConstant); }
+  [[nodiscard]] bool is_special(SymbolId id) const {
+    const uint8_t* f = var_flags.find(id);
+    return f != nullptr && (*f & kSpecial) != 0;
+  }
+  [[nodiscard]] bool is_constant(SymbolId id) const {
+    const uint8_t* f = var_flags.find(id);
+    return f != nullptr && (*f & kConstant) != 0;
+  }
+  // The global value of `id`, or kUnbound.
+  [[nodiscard]] Value bound_value(SymbolId id) const {
+    const Value* v = globals.find(id);
+    return v != nullptr ? *v : kUnbound;
+  }
   void declare(SymbolId id, uint8_t flags);
   Value global_value(SymbolId id, SourceLoc loc) const;
   void set_global_value(SymbolId id, Value v, SourceLoc loc);
-  Value& global_cell(SymbolId id) {
-    if (id >= globals.size()) globals.resize(static_cast<size_t>(id) + 1, kUnbound);
-    return globals[id];
-  }
+  Value& global_cell(SymbolId id) { return globals.at(id); }
 
   // SHOP substitution semantics: evaluate a bound value as a form.
   Value eval_datum(Value v, SourceLoc loc);

@@ -108,3 +108,41 @@ TEST(LispRobustness, AValueStackHandedOnStartsClean) {
   Interpreter other;
   EXPECT_NE(other.state().stack.get(), next.state().stack.get());
 }
+
+// The interpreter's tables by symbol id: pages made as ids are written, entries that stay
+// where they are while others are made (a reference into the table survives an evaluation
+// that sets new globals), copies that own their pages.
+TEST(LispRobustness, SymbolIndexedTablesMakePagesAsIdsAreWritten) {
+  sc::lisp::SymbolIndexed<int> table(-1);
+  EXPECT_EQ(table.find(5000), nullptr);
+  int& far = table.at(1000000);
+  far = 7;
+  EXPECT_EQ(table.pages_in_use(), 1U);
+  EXPECT_EQ(*table.find(1000001), -1);  // same page, never written
+  EXPECT_EQ(table.find(5000), nullptr);
+  for (sc::lisp::SymbolId id = 0; id < 3000; ++id) table.at(id) = static_cast<int>(id);
+  EXPECT_EQ(table.pages_in_use(), 1U + 12U);  // 3000 ids: pages 0..11
+  EXPECT_EQ(&far, &table.at(1000000));
+  EXPECT_EQ(far, 7);
+  sc::lisp::SymbolIndexed<int> copy = table;
+  copy.at(2999) = -5;
+  EXPECT_EQ(*table.find(2999), 2999);
+  EXPECT_EQ(*copy.find(2999), -5);
+  EXPECT_EQ(*copy.find(1000000), 7);
+  EXPECT_NE(copy.find(1000000), table.find(1000000));
+}
+
+// After many names were interned (a long fuzz campaign), a new interpreter that defines,
+// sets and declares the newest ones does not extend its tables to them.
+TEST(LispRobustness, ANewNameDoesNotExtendTheTablesToAllNamesBefore) {
+  for (int i = 0; i < 20000; ++i) (void)sc::lisp::intern(fmt::format("PADDING-NAME-{}", i));
+  Interpreter in;
+  EXPECT_EQ(eval_text(in, "(defun newest-fn (x) (* x 2)) (defparameter *newest-var* 21) (newest-fn *newest-var*)"), "42");
+  EXPECT_EQ(eval_text(in, "(list (fboundp 'newest-fn) (boundp '*newest-var*) (boundp '*newest-unset*))"), "(T T NIL)");
+  EXPECT_EQ(eval_text(in, "(defun newest-fn (x) (* x 3)) (let ((*newest-var* 5)) (newest-fn *newest-var*))"), "15");
+  EXPECT_EQ(eval_text(in, "*newest-var*"), "21");
+  const sc::lisp::SymbolId newest = sc::lisp::intern("NEWEST-FN");
+  // A table as long as the newest id would need newest / 256 pages (more than 78).
+  EXPECT_LT(in.state().cells.pages_in_use(), newest / 256 / 2);
+  EXPECT_LT(in.state().globals.pages_in_use(), newest / 256 / 2);
+}
