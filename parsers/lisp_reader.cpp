@@ -1,5 +1,6 @@
 #include "parsers/lisp_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 
 #include "parsers/lisp_number.hpp"
@@ -45,7 +46,19 @@ class Reader {
  private:
   [[nodiscard]] bool at_end() const { return pos_ >= text_.size(); }
   [[nodiscard]] char peek() const { return text_[pos_]; }
-  [[nodiscard]] SourceLoc here() const { return SourceManager::global().locate(file_, pos_); }
+  // The position as SourceManager::locate gives it. The reader only moves forward, so the
+  // line is counted here as it goes instead of asking the SourceManager (a lock and a binary
+  // search of the line table for every datum: an eighth of what a fuzz input of the SHOP
+  // loader cost).
+  [[nodiscard]] SourceLoc here() const {
+    for (const size_t end = std::min(pos_, text_.size()); counted_ < end; ++counted_) {
+      if (text_[counted_] == '\n') {
+        ++line_;
+        line_start_ = counted_ + 1;
+      }
+    }
+    return SourceLoc{file_, line_, static_cast<uint32_t>(pos_ - line_start_ + 1)};
+  }
   [[noreturn]] void fail(SourceLoc loc, const std::string& message) const { throw Error(message, loc); }
 
   void skip_atmosphere() {
@@ -290,6 +303,10 @@ class Reader {
   const std::string& text_;
   const LispReaderOptions& options_;
   size_t pos_ = 0;
+  // here(): the text before counted_ is counted, line_ (from 1) starts at line_start_.
+  mutable size_t counted_ = 0;
+  mutable uint32_t line_ = 1;
+  mutable size_t line_start_ = 0;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "lisp/printer.hpp"
 #include "parsers/lisp_reader.hpp"
 #include "support/diagnostic.hpp"
+#include "support/source.hpp"
 
 using namespace sc;
 using namespace sc::lisp;
@@ -69,6 +70,29 @@ TEST(LispReader, ElementLocations) {
   Value second = cdr(forms[0].value);
   EXPECT_EQ(loc_of(second).line, 3u);
   EXPECT_EQ(loc_of(second).column, 6u);
+}
+
+// The reader counts lines as it goes; every location must be the one the SourceManager
+// gives for the element's offset, also after strings and block comments that span lines,
+// CR LF line ends and an empty line.
+TEST(LispReader, LocationsMatchTheSourceManagerAcrossMultiLineTokens) {
+  const std::string text = "(a \"x\ny\" b)\r\n#| c\n|# (d\n\n  e) ;; f\n'g";
+  auto forms = read_lisp_string("lines.lisp", text);
+  ASSERT_EQ(forms.size(), 3u);
+  const SourceManager& sources = SourceManager::global();
+  const uint32_t file = forms[0].loc.file;
+  auto expect_at = [&](SourceLoc loc, size_t offset, uint32_t line, uint32_t column) {
+    const SourceLoc want = sources.locate(file, offset);
+    EXPECT_EQ(loc.line, want.line) << "offset " << offset;
+    EXPECT_EQ(loc.column, want.column) << "offset " << offset;
+    EXPECT_EQ(loc.line, line) << "offset " << offset;
+    EXPECT_EQ(loc.column, column) << "offset " << offset;
+  };
+  expect_at(forms[0].loc, 0, 1, 1);
+  expect_at(loc_of(cdr(cdr(forms[0].value))), text.find(" b)") + 1, 2, 4);  // b, after the string's line end
+  expect_at(forms[1].loc, text.find("(d"), 4, 4);
+  expect_at(loc_of(cdr(forms[1].value)), text.find("e)"), 6, 3);
+  expect_at(forms[2].loc, text.find("'g"), 7, 1);
 }
 
 TEST(LispReader, ErrorsNameFileLineColumn) {
