@@ -84,11 +84,26 @@ for target in $targets; do
   esac
 done
 
+# The longest input each target makes (docs/fuzzing.md, "Throughput"): an input costs about
+# its length, and longer seeds are cut to it. The CHIMP seeds, a domain and a problem, are
+# 24-28 KB; the SHOP seeds that reach the search are up to 40 KB, the oracle files up to 20.
+max_len() {
+  case $1 in
+    shop_loader) echo 16384 ;;
+    chimp_reader) echo 32768 ;;
+    plan_reader) echo 8192 ;;
+    *) echo 4096 ;;
+  esac
+}
+# A quarantine of 32 MB instead of 256: freed memory is reused sooner (a use after free is
+# still found while less than 32 MB was freed since), which halves the page faults and the
+# resident set of the plan reader target.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-quarantine_size_mb=32}
 for target in $targets; do
   corpus=$out/corpus/$target
   findings=$out/findings/$target
   mkdir -p "$corpus" "$findings"
   nice -n 19 "$out/fuzz/fuzz_$target" "$corpus" "$seeds/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -detect_leaks=0 \
-    -max_len=65536 -close_fd_mask=3 -artifact_prefix="$findings/" -print_final_stats=1 2>&1 |
+    -max_len="$(max_len "$target")" -close_fd_mask=3 -artifact_prefix="$findings/" -print_final_stats=1 2>&1 |
     grep -E '^(stat::|#[0-9]+[[:space:]]+(INITED|DONE)|==[0-9]+==ERROR|SUMMARY)' || true
 done
