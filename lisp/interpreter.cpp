@@ -1,6 +1,7 @@
 #include "lisp/interpreter.hpp"
 
 #include <iostream>
+#include <utility>
 
 #include "lisp/compiler.hpp"
 #include "lisp/interpreter_state.hpp"
@@ -25,6 +26,40 @@ std::string describe_form(Value form) {
 }
 
 // ------------------------------------------------------------------------- state
+namespace {
+
+// The spare value stack of this thread (State::acquire_stack). The pointer and the flag are
+// trivially destructible, so an interpreter destroyed after the thread's spare was released
+// (a static one, at exit) still finds them and frees its stack instead of keeping it.
+thread_local Value* t_spare_stack = nullptr;
+thread_local bool t_spare_closed = false;
+struct SpareStackRelease {
+  SpareStackRelease() = default;
+  SpareStackRelease(const SpareStackRelease&) = delete;
+  SpareStackRelease& operator=(const SpareStackRelease&) = delete;
+  ~SpareStackRelease() {
+    ::operator delete(std::exchange(t_spare_stack, nullptr));
+    t_spare_closed = true;
+  }
+};
+thread_local SpareStackRelease t_spare_release;
+
+}  // namespace
+
+Value* Interpreter::State::acquire_stack() {
+  if (Value* spare = std::exchange(t_spare_stack, nullptr)) return spare;
+  return static_cast<Value*>(::operator new(kStackSlots * sizeof(Value)));
+}
+
+void Interpreter::State::StackRelease::operator()(Value* p) const {
+  if (t_spare_stack == nullptr && !t_spare_closed) {
+    (void)&t_spare_release;  // constructed on first use, so that it releases the spare at thread exit
+    t_spare_stack = p;
+  } else {
+    ::operator delete(p);
+  }
+}
+
 Interpreter::State::State(Interpreter& owner)
     : self(owner), out(&std::cout) {}
 
@@ -38,12 +73,11 @@ void Interpreter::State::native(const char* name, NativeFn fn, uint16_t min_args
 }
 
 void Interpreter::State::declare(SymbolId id, uint8_t flags) {
-  if (id >= var_flags.size()) var_flags.resize(static_cast<size_t>(id) + 1, 0);
-  var_flags[id] |= flags;
+  var_flags.at(id) |= flags;
 }
 
 Value Interpreter::State::global_value(SymbolId id, SourceLoc loc) const {
-  if (id < globals.size() && globals[id] != kUnbound) return globals[id];
+  if (const Value v = bound_value(id); v != kUnbound) return v;
   throw Error(fmt::format("The variable {} is unbound", print(Value::symbol(id))), loc);
 }
 
@@ -268,7 +302,7 @@ void Interpreter::set_global(SymbolId name, Value value) {
 }
 
 std::optional<Value> Interpreter::global(SymbolId name) const {
-  if (name < state_->globals.size() && state_->globals[name] != kUnbound) return state_->globals[name];
+  if (const Value v = state_->bound_value(name); v != kUnbound) return v;
   return std::nullopt;
 }
 
