@@ -399,6 +399,47 @@ TEST(TranslateConstructs, ForallGeneratorsReadOnlyTheForallsOwnVariables) {
   EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
 }
 
+// "Nothing that may be cleared stands on the area", as RACE's clear_table writes it: the
+// thing on an On record joined with its static class, where an operator can make a new
+// mug, (Instance Mug ?m). (Instance ?t ?o) may change, but (Instance Plate ?o) never does,
+// so per candidate thing the negation keeps only the On record: exact, and the plan clears
+// the mug and the plate and leaves the towel. Before, (Instance ?t ?o) counted as a fluent
+// joined with On by ?o, kept as "one of them is absent" (reported), and CHIMP had no plan.
+const char* kShelf = R"(
+(defdomain shelf (
+  (:- (new_on ?n ?o ?a) ((assign ?n (intern (format nil "ON-~A-~A" '?o '?a)))))
+  (:operator (!make-mug ?m) ((not (Instance Mug ?m))) () ((Instance Mug ?m)))
+  (:operator (!take ?o ?a)
+    ((hasArea ?on ?a) (Instance On ?on) (hasPhysicalEntity ?on ?o))
+    ((hasArea ?on ?a) (Instance On ?on) (hasPhysicalEntity ?on ?o))
+    ((held ?o)))
+  (:operator (!put ?o ?a)
+    ((held ?o) (new_on ?n ?o ?a))
+    ((held ?o))
+    ((hasArea ?n ?a) (Instance On ?n) (hasPhysicalEntity ?n ?o)))
+  (:operator (!done ?a) () () ((finished ?a)))
+  (:method (clear ?a)
+    some ((hasArea ?on ?a) (Instance On ?on) (hasPhysicalEntity ?on ?o) (Instance ?t ?o) (not (exempt ?t)))
+         ((!take ?o ?a) (clear ?a))
+    none () ((!done ?a)))))
+(defproblem p shelf ((Instance Mug m1) (Instance Plate p1) (Instance Towel w1) (exempt Towel)
+  (hasArea on1 a) (Instance On on1) (hasPhysicalEntity on1 m1)
+  (hasArea on2 a) (Instance On on2) (hasPhysicalEntity on2 p1)
+  (hasArea on3 a) (Instance On on3) (hasPhysicalEntity on3 w1)) ((clear a)))
+)";
+
+TEST(TranslateConstructs, NegatedJoinWithAStaticClassOnceBoundIsExact) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "shelf", kShelf);
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  auto shop = sc::testing::shop_first_plan(t);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(steps_of(*chimp), *shop);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
 // A forall effect that deletes every dirty thing, where several are dirty at once. SHOP
 // deletes them all, so (!use b) after (!clean) is impossible; the translation used to
 // delete one matching fluent and call itself exact, and CHIMP planned (!clean) (!use b).
