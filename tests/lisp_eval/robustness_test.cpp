@@ -92,18 +92,19 @@ TEST(LispRobustness, FloatLiteralsBeyondTheirRangeAreReaderErrors) {
 
 // An interpreter takes the value stack its thread's last ended interpreter left (fuzz inputs
 // make one interpreter each): the frames it pushes start clean, and an interpreter alive at
-// the same time has a block of its own.
+// the same time has a block of its own. The recursion stays at 200 calls: the control-stack
+// guard allows about 480 under AddressSanitizer.
 TEST(LispRobustness, AValueStackHandedOnStartsClean) {
   const Value* first_stack = nullptr;
   {
     Interpreter in;
-    EXPECT_EQ(eval_text(in, "(defun fill (n) (let ((a n) (b (list n)) (c 'x)) (if (= n 0) (list a b c) (fill (1- n))))) (fill 500)"),
+    EXPECT_EQ(eval_text(in, "(defun fill (n) (let ((a n) (b (list n)) (c 'x)) (if (= n 0) (list a b c) (fill (1- n))))) (fill 200)"),
               "(0 (0) X)");
     first_stack = in.state().stack.get();
   }
   Interpreter next;
   EXPECT_EQ(next.state().stack.get(), first_stack);
-  EXPECT_EQ(eval_text(next, "(defun empty (n &optional o) (let (a b) (if (= n 0) (list a b o) (empty (1- n))))) (empty 500)"),
+  EXPECT_EQ(eval_text(next, "(defun empty (n &optional o) (let (a b) (if (= n 0) (list a b o) (empty (1- n))))) (empty 200)"),
             "(NIL NIL NIL)");
   Interpreter other;
   EXPECT_NE(other.state().stack.get(), next.state().stack.get());
