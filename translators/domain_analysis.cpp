@@ -42,17 +42,6 @@ std::optional<AxiomRole> assign_role(Value goal) {
   return std::nullopt;
 }
 
-bool unifies(Value pattern, Value atom) {
-  // Heads are interned symbols: equal names are one value (no name strings built per test).
-  if (lisp::car(pattern) != lisp::car(atom) || lisp::length(pattern) != lisp::length(atom)) return false;
-  Value a = lisp::cdr(pattern), b = lisp::cdr(atom);
-  for (; a.is_cons() && b.is_cons(); a = lisp::cdr(a), b = lisp::cdr(b)) {
-    Value x = lisp::car(a), y = lisp::car(b);
-    if (!is_variable(x) && !is_variable(y) && term_text(x) != term_text(y)) return false;
-  }
-  return true;
-}
-
 bool is_number_text(const std::string& s) {
   return !s.empty() && (std::isdigit(static_cast<unsigned char>(s[0])) || (s[0] == '-' && s.size() > 1));
 }
@@ -474,10 +463,7 @@ const std::vector<Value>& DomainAnalysis::effects_of(const std::string& predicat
   return it == effects_by_predicate_.end() ? kNone : it->second;
 }
 
-bool DomainAnalysis::may_change(Value atom) const {
-  const std::vector<Value>& effects = effects_of(predicate_text(atom));
-  return std::any_of(effects.begin(), effects.end(), [&](Value p) { return unifies(p, atom); });
-}
+bool DomainAnalysis::may_change(Value atom) const { return may_change(atom, {}); }
 
 bool DomainAnalysis::may_change(Value atom, const std::vector<std::optional<std::string>>& fixed) const {
   const std::vector<Value>& effects = effects_of(predicate_text(atom));

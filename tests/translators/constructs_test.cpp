@@ -368,6 +368,17 @@ std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
   return steps;
 }
 
+// CHIMP's plan of the translation is SHOP2's first plan, step for step, and a decomposition.
+void expect_shop2s_first_plan(const sc::testing::Translated& t) {
+  auto shop = sc::testing::shop_first_plan(t);
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
+
 // A forall split per solution of its static facts, where one static fact also reads an
 // operator variable: only the arms whose speed is the goal's change. (Fast ?arm ?fast) used
 // to count as a generator with ?fast solved over all facts, and ?fast was renamed apart:
@@ -391,12 +402,7 @@ const char* kFastArms = R"(
 TEST(TranslateConstructs, ForallGeneratorsReadOnlyTheForallsOwnVariables) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "fast", kFastArms);
-  auto shop = sc::testing::shop_first_plan(t);
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  expect_shop2s_first_plan(t);
 }
 
 // "Nothing that may be cleared stands on the area", as RACE's clear_table writes it: the
@@ -432,12 +438,7 @@ TEST(TranslateConstructs, NegatedJoinWithAStaticClassOnceBoundIsExact) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "shelf", kShelf);
   EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
-  auto shop = sc::testing::shop_first_plan(t);
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(steps_of(*chimp), *shop);
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  expect_shop2s_first_plan(t);
 }
 
 // A forall effect that deletes every dirty thing, where several are dirty at once. SHOP
@@ -465,12 +466,7 @@ TEST(TranslateConstructs, ForallEffectChangesEveryMatchingFluent) {
     sc::testing::Translated t;
     sc::testing::translate_text(t, "wash", dirty_domain(things));
     EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
-    auto shop = sc::testing::shop_first_plan(t);
-    auto chimp = sc::testing::chimp_plan(t);
-    ASSERT_TRUE(shop.has_value());
-    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-    EXPECT_EQ(steps_of(*chimp), *shop);
-    EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+    expect_shop2s_first_plan(t);
   }
 }
 
@@ -517,12 +513,7 @@ TEST(TranslateConstructs, ForallOverAStateVariableRecordKeepsItsTest) {
     sc::testing::Translated t;
     sc::testing::translate_text(t, "arm", kArmPosture, problem);
     EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
-    auto shop = sc::testing::shop_first_plan(t);
-    auto chimp = sc::testing::chimp_plan(t);
-    ASSERT_TRUE(shop.has_value());
-    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-    EXPECT_EQ(steps_of(*chimp), *shop);
-    EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+    expect_shop2s_first_plan(t);
   }
 }
 
