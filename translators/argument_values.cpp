@@ -160,6 +160,12 @@ const ArgumentValues::Values* ArgumentValues::task_values(const std::string& tas
   return it == tasks_.end() ? nullptr : &it->second;
 }
 
+std::optional<std::set<std::string>> ArgumentValues::task_argument_values(Value head, size_t position) const {
+  const Values* v = task_values(task_key(head), position);
+  if (v == nullptr || v->open) return std::nullopt;
+  return v->constants;
+}
+
 std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::string& predicate,
                                                                  const std::vector<Arg>& args,
                                                                  size_t position) const {

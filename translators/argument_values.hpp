@@ -40,6 +40,9 @@ class ArgumentValues {
   // argument matches anything); nullopt when open.
   [[nodiscard]] std::optional<std::set<std::string>> fact_values(const std::string& predicate,
                                                                  const std::vector<Arg>& args, size_t position) const;
+  // Constants the task atom `head`'s task receives at 0-based `position`; nullopt when open
+  // or when no task list reaches the task.
+  [[nodiscard]] std::optional<std::set<std::string>> task_argument_values(lisp::Value head, size_t position) const;
   // Narrows `candidates` (variable -> constants) by one atom: every variable argument that
   // `open` accepts takes at most the fact values there (a first sighting sets them).
   void narrow(std::map<std::string, std::set<std::string>>& candidates, const std::string& predicate,

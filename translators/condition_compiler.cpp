@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <utility>
 
 #include "lisp/printer.hpp"
 #include "translators/shop_terms.hpp"
@@ -162,9 +163,9 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten(Value goal, Sour
       report_.exact(Construct::LispCall, loc);
       return {Conj{Literal{Literal::Kind::Member, var, lisp::NIL, set, loc}}};
     }
-    report_.dropped(Construct::LispCall, loc,
-                    fmt::format("{} is not translated (CHIMP cannot run Lisp): the CHIMP domain is more permissive",
-                                lisp::print(goal)));
+    Literal test{Literal::Kind::Test, goal, lisp::NIL, {}, loc};
+    if (keep_tests_ && tests_ != nullptr && LispTests::is_pure(goal)) return {Conj{test}};
+    drop_test(test, false);
     return out;
   }
   if (name == "ASSIGN" || name == "ASSIGN*") {
@@ -268,7 +269,7 @@ bool unify(std::map<std::string, Arg>& binding, const Arg& a, const Arg& b) {
 std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, const std::set<std::string>& bound) {
   std::vector<Clause> out;
   first_bound_ = &bound;
-  std::vector<Conj> conjs = flatten(condition, loc);
+  std::vector<Conj> conjs = flatten_settled(condition, loc, bound, {}, false);
   first_bound_ = nullptr;
   for (const Conj& conj : conjs) {
     auto clauses = resolve(conj, bound, {}, nullptr);
@@ -280,6 +281,144 @@ std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, c
       }
       out.push_back(std::move(c));
     }
+  }
+  return out;
+}
+
+std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_settled(Value form, SourceLoc loc,
+                                                                        const std::set<std::string>& bound,
+                                                                        const Binding& binding, bool negated) {
+  const bool keep_tests = std::exchange(keep_tests_, true);
+  std::vector<Conj> conjs = flatten(form, loc);
+  keep_tests_ = keep_tests;
+  std::vector<Conj> out;
+  for (Conj& flat : conjs)  // a conjunction with a false test never holds: left out
+    if (auto conj = settle_tests(std::move(flat), bound, binding, negated)) out.push_back(std::move(*conj));
+  return out;
+}
+
+void ConditionCompiler::drop_test(const Literal& test, bool negated) {
+  report_.dropped(Construct::LispCall, test.loc,
+                  fmt::format("{} is not translated (CHIMP cannot run Lisp): the CHIMP domain is more {}",
+                              lisp::print(test.form), negated ? "restrictive" : "permissive"));
+}
+
+std::optional<ConditionCompiler::Conj> ConditionCompiler::settle_tests(Conj conj, const std::set<std::string>& bound,
+                                                                       const Binding& outer, bool negated) {
+  // More candidates than this and the restriction would only be long, never wrong; the cap
+  // bounds the evaluations (one per candidate).
+  constexpr size_t kMaxTestCandidates = 1024;
+  Binding binding = outer;
+  for (const Literal& l : conj)
+    if (l.kind == Literal::Kind::Equal) unify(binding, arg(l.form, binding), arg(l.other, binding));
+  std::vector<Value> head_args = head_.is_cons() ? lisp::to_vector(lisp::cdr(head_)) : std::vector<Value>{};
+  Conj out;
+  std::set<std::string> seen;  // variables SHOP has bound before the literal (their roots)
+  for (const std::string& v : bound) seen.insert(resolve(v, binding).text);
+  for (const Literal& l : conj) {
+    if (l.kind != Literal::Kind::Test) {
+      out.push_back(l);
+      if (l.kind == Literal::Kind::Not) continue;  // binds nothing
+      std::vector<std::string> vars;
+      collect_variables(l.form, vars);
+      collect_variables(l.other, vars);
+      for (const std::string& v : vars) seen.insert(arg(lisp::sym(v), binding).text);
+      continue;
+    }
+    // The test's variables: each a constant by now, or one unknown root.
+    std::map<std::string, std::string> values;  // the form's variable -> constant
+    std::map<std::string, std::vector<std::string>> unknown;  // root -> the form's variables
+    std::vector<std::string> vars;
+    collect_variables(l.form, vars);
+    bool computable = true;
+    for (const std::string& v : vars) {
+      Arg a = arg(lisp::sym(v), binding);
+      std::string key = term_text(lisp::sym(v));
+      if (!a.variable) values[key] = a.text;
+      else if (seen.count(a.text)) unknown[a.text].push_back(key);
+      else computable = false;  // unbound when SHOP evaluates it: SHOP's error or symbol
+    }
+    // Under a negation a restriction is only understood alone (negate_rest: NotValues of a
+    // known variable); next to the negation's own atoms the test stays untranslated.
+    // A comparison of two known terms is the translation's own (in)equality.
+    if (computable && !unknown.empty()) {
+      if (auto eq = LispTests::equality(l.form)) {
+        if (eq->differ)
+          out.push_back(Literal{Literal::Kind::Not, lisp::list({lisp::sym("EVAL"), lisp::list({lisp::sym("EQ"),
+                                  lisp::list({lisp::sym("QUOTE"), eq->left}), lisp::list({lisp::sym("QUOTE"), eq->right})})}),
+                                lisp::NIL, {}, l.loc});
+        else
+          out.push_back(Literal{Literal::Kind::Equal, eq->left, eq->right, {}, l.loc});
+        report_.exact(Construct::LispCall, l.loc);
+        continue;
+      }
+    }
+    if (negated && !unknown.empty() && conj.size() > 1) computable = false;
+    if (!computable || unknown.size() > 1) {
+      drop_test(l, negated);
+      continue;
+    }
+    if (unknown.empty()) {
+      std::optional<bool> value = tests_->holds(l.form, values);
+      if (!value) {
+        drop_test(l, negated);
+        continue;
+      }
+      report_.exact(Construct::LispCall, l.loc);
+      if (!*value) return std::nullopt;
+      continue;
+    }
+    // The one unknown variable's candidates: what the facts before the test allow there,
+    // and what the schema's task receives when it is a parameter.
+    const auto& [root, keys] = *unknown.begin();
+    std::map<std::string, std::set<std::string>> candidates;
+    for (const Literal& a : out) {
+      if (a.kind != Literal::Kind::Atom) continue;
+      std::vector<Arg> args;
+      for (Value x : ListRange(lisp::cdr(a.form))) args.push_back(arg(x, binding));
+      values_->narrow(candidates, predicate_text(a.form), args, [&](const std::string& v) { return v == root; });
+    }
+    for (size_t p = 0; p < head_args.size(); ++p) {
+      if (!is_variable(head_args[p]) || arg(head_args[p], binding).text != root) continue;
+      auto received = values_->task_argument_values(head_, p);
+      if (!received) continue;
+      auto [it, added] = candidates.try_emplace(root, *received);
+      if (!added) {
+        std::set<std::string> both;
+        std::set_intersection(it->second.begin(), it->second.end(), received->begin(), received->end(),
+                              std::inserter(both, both.begin()));
+        it->second = std::move(both);
+      }
+    }
+    auto found = candidates.find(root);
+    if (found == candidates.end()) {
+      drop_test(l, negated);
+      continue;
+    }
+    std::set<std::string> pool = std::move(found->second);
+    if (pool.erase(std::string(kNewObject)) != 0 && new_objects_)
+      for (const std::string& c : new_objects_()) pool.insert(c);
+    if (pool.size() > kMaxTestCandidates) {
+      drop_test(l, negated);
+      continue;
+    }
+    std::set<std::string> passing;
+    for (const std::string& c : pool) {
+      if (ticker_ != nullptr) ticker_->poll();
+      for (const std::string& k : keys) values[k] = c;
+      std::optional<bool> value = tests_->holds(l.form, values);
+      if (!value) {
+        computable = false;
+        break;
+      }
+      if (*value) passing.insert(c);
+    }
+    if (!computable) {
+      drop_test(l, negated);
+      continue;
+    }
+    report_.exact(Construct::LispCall, l.loc);
+    out.push_back(Literal{Literal::Kind::Member, lisp::sym(root), lisp::NIL, std::move(passing), l.loc});
   }
   return out;
 }
@@ -575,6 +714,7 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
         }
         case Literal::Kind::Equal: note_bound(l); break;
         case Literal::Kind::Not: negations.emplace_back(i, bound); break;
+        case Literal::Kind::Test: break;  // settled before resolve() (settle_tests)
       }
     }
     if (!ok) continue;
@@ -602,7 +742,7 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
 std::vector<Clause> ConditionCompiler::negate(Value form, SourceLoc loc, const std::set<std::string>& bound,
                                               const Binding& binding, const Clause& context) {
   std::vector<Clause> result{Clause{}};
-  for (const Conj& conj : flatten(form, loc)) {
+  for (const Conj& conj : flatten_settled(form, loc, bound, binding, true)) {
     result = conjoin(result, negate_conj(conj, loc, bound, binding, context));
     if (result.empty()) break;
   }
@@ -728,7 +868,7 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
     }
     if (l.kind == Literal::Kind::Not) {  // not not G: G, with fresh existentials
       std::vector<Clause> out;
-      for (const Conj& g : flatten(l.form, l.loc)) {
+      for (const Conj& g : flatten_settled(l.form, l.loc, bound, binding, false)) {
         auto r = resolve(g, bound, binding, &context);
         out.insert(out.end(), r.begin(), r.end());
       }
@@ -1158,7 +1298,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_state_variables(con
     Clause ctx = context;
     ctx.merge(held);
     for (const Literal* n : nested)
-      for (const Conj& g : flatten(n->form, n->loc)) {
+      for (const Conj& g : flatten_settled(n->form, n->loc, known, inside, false)) {
         // (not (Instance Carry ?p)) of a held record ?p: a test of the record's values.
         if (auto tests = held_record_tests(g, inside, known, held, ctx)) {
           rest_false.insert(rest_false.end(), tests->begin(), tests->end());

@@ -25,6 +25,7 @@
 #include "translators/argument_values.hpp"
 #include "translators/clause.hpp"
 #include "translators/domain_analysis.hpp"
+#include "translators/lisp_tests.hpp"
 #include "translators/translation_report.hpp"
 
 namespace sc::translators {
@@ -55,6 +56,11 @@ class ConditionCompiler {
     values_ = values;
     new_objects_ = std::move(new_objects);
   }
+  // Evaluates pure Lisp tests of preconditions (nullptr: every Lisp test is dropped), and
+  // the head of the schema whose preconditions follow: its task's argument values are the
+  // candidates of a test over its parameters.
+  void set_lisp_tests(LispTests* tests) { tests_ = tests; }
+  void set_head(lisp::Value head) { head_ = head; }
   // Whether clauses may keep disjunctions apart (Clause::checks): methods can check them
   // with helper tasks, operators cannot.
   void set_checks_allowed(bool allowed) { checks_allowed_ = allowed; }
@@ -70,8 +76,10 @@ class ConditionCompiler {
 
  private:
   struct Literal {
-    enum class Kind : uint8_t { Atom, Not, Member, Equal } kind = Kind::Atom;
-    lisp::Value form;   // Atom: the atom; Not: the negated formula; Member/Equal: first term
+    enum class Kind : uint8_t { Atom, Not, Member, Equal, Test } kind = Kind::Atom;
+    // Atom: the atom; Not: the negated formula; Member/Equal: first term; Test: the pure
+    // (eval ...) or (call ...) goal, which compile() turns into Member or removes.
+    lisp::Value form;
     lisp::Value other;  // Equal: second term
     std::set<std::string> set;  // Member: the allowed constants
     SourceLoc loc;
@@ -89,6 +97,16 @@ class ConditionCompiler {
   std::vector<Conj> flatten_axiom(lisp::Value call, SourceLoc loc);
   // (:first goals...): one alternative per static choice in SHOP's order (first_binding.cpp).
   std::vector<Conj> flatten_first(lisp::Value goals, SourceLoc loc);
+  // A conjunction of compile() or of a negated form, before it is resolved or negated: each
+  // Test becomes the Member restriction of its one unknown variable to the candidates that
+  // pass it, or is evaluated away when it has none; a test that cannot be computed is
+  // dropped (reported; `negated`: the drop makes the domain stricter, not more permissive).
+  // nullopt: a test is false, so is the conjunction.
+  // flatten(), then settle_tests() on each conjunction (those with a false test left out).
+  std::vector<Conj> flatten_settled(lisp::Value form, SourceLoc loc, const std::set<std::string>& bound,
+                                    const Binding& binding, bool negated);
+  std::optional<Conj> settle_tests(Conj conj, const std::set<std::string>& bound, const Binding& outer, bool negated);
+  void drop_test(const Literal& test, bool negated);
   std::vector<Clause> resolve(const Conj& conj, const std::set<std::string>& bound, const Binding& outer,
                               const Clause* context);
   std::vector<Clause> negate(lisp::Value form, SourceLoc loc, const std::set<std::string>& bound,
@@ -168,6 +186,11 @@ class ConditionCompiler {
   bool checks_allowed_ = false;
   // The variables bound before the precondition compile() works on (nullptr elsewhere).
   const std::set<std::string>* first_bound_ = nullptr;
+  LispTests* tests_ = nullptr;
+  lisp::Value head_;
+  // flatten() keeps pure Lisp tests as Test literals (only under flatten_settled(), which
+  // settles them; :first and static_solutions() drop them).
+  bool keep_tests_ = false;
 };
 
 // The conjunction of two disjunctions of clauses.

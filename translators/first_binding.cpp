@@ -9,7 +9,11 @@
 // axiom that :first calls is solved with all its answers, which come in listed order.
 #include <fmt/format.h>
 
+#include <utility>
+
 #include "lisp/printer.hpp"
+#include <utility>
+
 #include "translators/condition_compiler.hpp"
 #include "translators/shop_terms.hpp"
 
@@ -19,7 +23,9 @@ using lisp::ListRange;
 using lisp::Value;
 
 std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_first(Value goals, SourceLoc loc) {
+  const bool keep_tests = std::exchange(keep_tests_, false);  // first_binding reads atoms, not tests
   std::vector<Conj> alts = flatten(goals, loc);
+  keep_tests_ = keep_tests;
   auto approximate = [&](const std::string& why) {
     report_.approximated(Construct::LispCall, loc,
                          fmt::format(":first keeps only SHOP's first binding; CHIMP may choose any ({})", why));

@@ -142,6 +142,7 @@ class Translator {
         guard_(options.limits),
         analysis_(domain, problem, report),
         argument_values_(domain, problem, analysis_, [this] { guard_.poll(); }),
+        lisp_tests_(domain, problem),
         compiler_(analysis_, report),
         writer_(
             [this](const std::string& f, size_t p, size_t arity) {
@@ -153,6 +154,7 @@ class Translator {
     ticker_.set_hook([this] { guard_.poll(); });
     compiler_.set_ticker(&ticker_);
     compiler_.set_argument_values(&argument_values_, [this] { return new_object_pool(); });
+    compiler_.set_lisp_tests(&lisp_tests_);
     writer_.set_ticker(&ticker_);
   }
 
@@ -231,6 +233,7 @@ class Translator {
     operator_order_.push_back(name);
     auto& drafts = operator_drafts_[name];
     std::set<std::string> bound = head_variables(op.head);
+    compiler_.set_head(op.head);
     std::vector<Value> deletes, adds;
     std::map<std::string, std::pair<ForallEffect, ForallEffect>> foralls;  // (delete, add) per condition
     std::vector<ProtectionItem> protect, revoke;
@@ -795,6 +798,7 @@ class Translator {
 
   void translate_method(const shop::Method& m) {
     std::set<std::string> bound = head_variables(m.head);
+    compiler_.set_head(m.head);
     std::vector<Value> earlier;
     for (size_t k = 0; k < m.branches.size(); ++k) {
       const shop::Branch& br = m.branches[k];
@@ -1045,6 +1049,7 @@ class Translator {
   Ticker ticker_;
   DomainAnalysis analysis_;
   ArgumentValues argument_values_;
+  LispTests lisp_tests_;
   ConditionCompiler compiler_;
   ChimpWriter writer_;
   std::map<std::string, size_t> arity_;

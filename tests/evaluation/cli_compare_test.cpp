@@ -288,14 +288,16 @@ TEST_F(CompareCli, AManifestLineCanBringAHandWrittenChimpProblem) {
 }
 
 // The strict translation promises a decomposition, which a replay of the steps cannot see:
-// with the Lisp test dropped, CHIMP takes branch 1, whose step replays, though SHOP2 never
-// takes that branch. The row must say "no" and why; --parallel promises replay only.
+// with the Lisp test dropped (it reads a global, so the translation cannot compute it),
+// CHIMP takes branch 1, whose step replays, though SHOP2 never takes that branch. The row
+// must say "no" and why; --parallel promises replay only.
 TEST_F(CompareCli, TheStrictTranslationIsCheckedAsADecomposition) {
   std::string lisp = write("branches.lisp", R"(
+(defparameter *least* 2)
 (defdomain branches (
   (:operator (!a) () () ())
   (:operator (!b) () () ())
-  (:method (top) first ((eval (> 1 2))) ((!a)) second () ((!b)))))
+  (:method (top) first ((eval (> 1 *least*))) ((!a)) second () ((!b)))))
 (defproblem p branches () ((top)))
 )");
   std::string model = write("branches.model", "unit ms 1\nresource robot\noperator !a\n  duration 5\n  uses robot\noperator !b\n  duration 5\n  uses robot\n");

@@ -184,15 +184,18 @@ TEST(TranslateConstructs, ParallelModeKeepsOnlyPlanningOrder) {
   EXPECT_NE(t.result.summary.find("--parallel"), std::string::npos);
 }
 
+// A test that reads a global variable depends on more than its SHOP variables: the planning
+// may change the global, so the translation cannot compute it.
 TEST(TranslateConstructs, LispTestsAreReportedWithTheirLocation) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lisp", R"(
+(defparameter *least* 2)
 (defdomain lisp (
-  (:operator (!a ?x) ((p ?x) (eval (> ?x 2))) () ())))
+  (:operator (!a ?x) ((p ?x) (eval (> ?x *least*))) () ())))
 (defproblem p lisp ((p 3)) ((!a 3)))
 )");
   ASSERT_FALSE(t.result.warnings.empty());
-  EXPECT_NE(t.result.warnings[0].find("lisp.lisp:3:"), std::string::npos) << t.result.warnings[0];
+  EXPECT_NE(t.result.warnings[0].find("lisp.lisp:4:"), std::string::npos) << t.result.warnings[0];
   EXPECT_FALSE(t.result.report.exact());
   EXPECT_NE(t.result.summary.find("NOT EXACT"), std::string::npos);
 }
@@ -958,4 +961,73 @@ TEST(TranslateConstructs, PreconditionBoundTaskArgumentsTakeTheValuesOfTheirFact
   EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 O1) (Param 2 L1))"), std::string::npos) << "a location is no truck";
   EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 T1)"), std::string::npos) << "a truck is no object";
   expect_exact_with_decomposition(t, 2);
+}
+
+// Lisp tests that apply only side-effect-free built-ins to their variables are computed at
+// translation time, for every constant the variable can take. The sugar pot more than two
+// minutes away fails (call <= ?seconds 120): SHOP2 skips it, and so must CHIMP, which
+// otherwise could fetch the far pot first (both are listed; the far one first).
+const char* kNearPot = R"(
+(defdomain pots (
+  (:operator (!fetch ?pot) ((at ?pot)) ((at ?pot)) ((held ?pot)))
+  (:method (get-sugar)
+    ((sugar ?pot) (travel ?pot ?seconds) (call <= ?seconds 120))
+    ((!fetch ?pot)))))
+(defproblem p pots ((sugar far) (sugar near) (at far) (at near) (travel far 150) (travel near 45))
+  ((get-sugar)))
+)";
+
+// The translation is exact, writes `restriction`, and CHIMP plans SHOP2's first plan.
+void expect_exact_with(const char* name, const char* text, const std::string& restriction) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, name, text);
+  EXPECT_NE(t.result.domain_text.find(restriction), std::string::npos) << t.result.domain_text;
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  expect_shop2s_first_plan(t);
+}
+
+TEST(TranslateConstructs, PureLispTestOverFactsBecomesValues) {
+  expect_exact_with("pots", kNearPot, "(Values ?SECONDS 45)");
+}
+
+// A test over an operator's parameter takes the constants the task lists pass there: the
+// first method passes a number, which (symbolp '?word) rejects, so SHOP2 backtracks into the
+// second method; CHIMP must not say 5.
+const char* kSymbolWords = R"(
+(defdomain words (
+  (:operator (!say ?word) ((eval (symbolp '?word))) () ((said ?word)))
+  (:method (talk) () ((!say 5)))
+  (:method (talk) () ((!say hello)))))
+(defproblem p words () ((talk)))
+)";
+
+TEST(TranslateConstructs, PureLispTestOverATaskParameterUsesThePassedConstants) {
+  expect_exact_with("words", kSymbolWords, "(Values ?WORD HELLO)");
+}
+
+// A test without unknown variables is decided at translation time (the first branch can
+// never apply); one whose evaluation signals an error for a possible value (SHOP2 stops
+// there) and one over two unknown variables stay untranslated, reported at their place.
+TEST(TranslateConstructs, LispTestsDecidedOrKeptUntranslated) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "decided", R"(
+(defdomain decided (
+  (:operator (!go ?x) () () ((went ?x)))
+  (:method (trip) never ((call > 1 2)) ((!go a)) always () ((!go b)))))
+(defproblem p decided () ((trip)))
+)");
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  expect_shop2s_first_plan(t);
+
+  sc::testing::Translated u;
+  sc::testing::translate_text(u, "kept", R"(
+(defdomain kept (
+  (:operator (!a ?x ?y) ((p ?x) (q ?y) (call < ?x ?y)) () ())
+  (:operator (!b) ((r ?x) (call < ?x 3)) () ())))
+(defproblem p kept ((p 1) (q 2) (r 1) (r zero)) ((!a 1 2) (!b)))
+)");
+  EXPECT_FALSE(u.result.report.exact());
+  ASSERT_EQ(u.result.warnings.size(), 2u) << u.result.summary;
+  EXPECT_NE(u.result.warnings[0].find("kept.lisp:3:"), std::string::npos) << u.result.warnings[0];
+  EXPECT_NE(u.result.warnings[1].find("kept.lisp:4:"), std::string::npos) << u.result.warnings[1];
 }

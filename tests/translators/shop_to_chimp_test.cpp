@@ -8,7 +8,8 @@
 namespace {
 
 // A delivery robot: STRIPS-like operators, an ordered and an unordered method, a method
-// with two branches and one Lisp test (which the translation must report, not keep).
+// with two branches and one Lisp test, an inequality of two bound variables (which the
+// translation keeps as VarDifferent).
 const char* kDomain = R"(
 (defdomain delivery (
   (:operator (!drive ?r ?from ?to)
@@ -43,13 +44,12 @@ const char* kDomain = R"(
 
 }  // namespace
 
-TEST(ShopToChimp, TranslationReportsWhatCannotBeKept) {
+TEST(ShopToChimp, TranslationKeepsTheDomainsLogic) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "delivery", kDomain);
-  bool eval_dropped = false;
-  for (const auto& w : t.result.warnings) eval_dropped |= w.find("dropped: (EVAL") != std::string::npos;
-  EXPECT_TRUE(eval_dropped);
-  EXPECT_FALSE(t.result.report.exact());
+  EXPECT_TRUE(t.result.warnings.empty()) << t.result.warnings.front();
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(VarDifferent ?FROM ?TO)"), std::string::npos) << t.result.domain_text;
   // Deletes of preconditions close them; ordered subtasks get planning and execution order.
   EXPECT_NE(t.result.domain_text.find("(Del p1)"), std::string::npos);
   EXPECT_NE(t.result.domain_text.find("(Ordering s1 s2)"), std::string::npos);

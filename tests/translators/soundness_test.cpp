@@ -25,13 +25,32 @@ const char* kDomain = R"(
   (:method (deliver ?o ?to) ((holding ?o)) ((goto ?to) (!sweep ?to) (!drop ?o ?to)))))
 )";
 
-std::string problem(std::mt19937& rng) {
+// The same world with Lisp tests the translation computes: a road longer than 6 is too long
+// for !move, and goto's one-road branch compares two places with eq.
+const char* kMeasuredDomain = R"(
+(defdomain delivery (
+  (:operator (!move ?from ?to)
+    ((at ?from) (road ?from ?to ?length) (call <= ?length 6) (not (blocked ?to))) ((at ?from)) ((at ?to)))
+  (:operator (!pick ?o ?l) ((at ?l) (on ?o ?l) (not (holding ?any))) ((on ?o ?l)) ((holding ?o)))
+  (:operator (!drop ?o ?l) ((at ?l) (holding ?o) (not (litter ?any ?l))) ((holding ?o)) ((on ?o ?l)))
+  (:operator (!sweep ?l) ((at ?l)) ((forall (?x) ((litter ?x ?l)) ((litter ?x ?l)))) ())
+  (:method (goto ?to)
+    here ((at ?to)) ()
+    one ((at ?x) (road ?x ?to ?n) (eval (not (eq '?x '?to)))) ((!move ?x ?to))
+    two ((at ?x) (road ?x ?y ?n) (road ?y ?to ?m)) ((!move ?x ?y) (!move ?y ?to)))
+  (:method (deliver ?o ?to) ((on ?o ?l)) ((goto ?l) (!pick ?o ?l) (goto ?to) (!sweep ?to) (!drop ?o ?to)))
+  (:method (deliver ?o ?to) ((holding ?o)) ((goto ?to) (!sweep ?to) (!drop ?o ?to)))))
+)";
+
+// `lengths`: each road carries a length from 1 to 9 (kMeasuredDomain).
+std::string problem(std::mt19937& rng, bool lengths = false) {
   std::uniform_int_distribution<int> coin(0, 99);
   int places = 3 + coin(rng) % 2;
   std::string atoms;
   for (int a = 0; a < places; ++a)
     for (int b = 0; b < places; ++b)
-      if (a != b && coin(rng) < 45) atoms += fmt::format(" (road l{} l{})", a, b);
+      if (a != b && coin(rng) < (lengths ? 65 : 45))  // with lengths a road may be too long
+        atoms += lengths ? fmt::format(" (road l{} l{} {})", a, b, 1 + coin(rng) % 9) : fmt::format(" (road l{} l{})", a, b);
   for (int a = 0; a < places; ++a)
     if (coin(rng) < 15) atoms += fmt::format(" (blocked l{})", a);
   // Litter the sweep's forall must clear all of before a drop: up to three pieces a place.
@@ -46,11 +65,11 @@ std::string problem(std::mt19937& rng) {
   return fmt::format("(defproblem p delivery ({}) (:ordered {}))", atoms, tasks);
 }
 
-TEST(TranslateSoundness, GeneratedDomainsPlanAlikeInShopAndChimp) {
+void expect_alike_on_generated_problems(const char* domain, bool lengths) {
   std::mt19937 rng(20260517);
   int with_plan = 0, without_plan = 0;
   for (int round = 0; round < 60; ++round) {
-    std::string text = std::string(kDomain) + problem(rng);
+    std::string text = std::string(domain) + problem(rng, lengths);
     sc::testing::Translated t;
     sc::testing::translate_text(t, fmt::format("delivery{}", round), text);
     ASSERT_TRUE(t.result.report.exact()) << t.result.summary;
@@ -67,6 +86,12 @@ TEST(TranslateSoundness, GeneratedDomainsPlanAlikeInShopAndChimp) {
   // The generator produces both outcomes.
   EXPECT_GT(with_plan, 3);
   EXPECT_GT(without_plan, 0);
+}
+
+TEST(TranslateSoundness, GeneratedDomainsPlanAlikeInShopAndChimp) { expect_alike_on_generated_problems(kDomain, false); }
+
+TEST(TranslateSoundness, GeneratedDomainsWithLispTestsPlanAlike) {
+  expect_alike_on_generated_problems(kMeasuredDomain, true);
 }
 
 // --parallel: two robots work side by side and a door may be closed while they drive, so
