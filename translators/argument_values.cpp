@@ -65,21 +65,64 @@ bool ArgumentValues::pass(const std::vector<Value>& tasks, const std::map<std::s
 
 namespace {
 
+// Axioms with one definition of one branch whose head arguments are distinct variables, by
+// head name: a call of one requires what its body requires.
+using SingleAxioms = std::map<std::string, const shop::Axiom*>;
+
+SingleAxioms single_branch_axioms(const shop::Domain& domain) {
+  std::map<std::string, size_t> definitions;
+  for (const shop::Axiom& ax : domain.axioms) ++definitions[predicate_text(ax.head)];
+  SingleAxioms out;
+  for (const shop::Axiom& ax : domain.axioms) {
+    if (definitions[predicate_text(ax.head)] != 1 || ax.branches.size() != 1) continue;
+    std::set<std::string> seen;
+    bool distinct = true;
+    for (Value a : ListRange(lisp::cdr(ax.head))) distinct &= is_variable(a) && seen.insert(term_text(a)).second;
+    if (distinct) out[predicate_text(ax.head)] = &ax;
+  }
+  return out;
+}
+
 // The atoms of a precondition that must hold whatever else it says: its top-level
-// conjuncts (nested (and ...) too) that are facts, not axioms or logical forms.
-std::vector<Value> required_facts(Value precondition, const std::set<std::string>& fact_predicates) {
+// conjuncts (nested (and ...), (:first ...) and (:sort-by ...) too) that are facts, and
+// those of the single-branch axioms it calls there, with the axiom's head variables
+// replaced by the call's arguments and its own variables renamed apart (`calls` counts the
+// calls unfolded; `depth` bounds recursion).
+std::vector<Value> required_facts(Value precondition, const std::set<std::string>& fact_predicates,
+                                  const SingleAxioms& axioms, size_t& calls, int depth = 0) {
   std::vector<Value> out;
   if (!precondition.is_cons()) return out;
-  if (lisp::car(precondition).is_symbol()) {  // one goal, or (:first ...) / (:sort-by ...): not read
-    if (term_text(lisp::car(precondition)) != "AND") return out;
+  if (lisp::car(precondition).is_symbol()) {
+    const std::string head = head_name(precondition);
+    if (head == ":SORT-BY") {  // (:sort-by key [pred] goals)
+      Value r = lisp::cdr(lisp::cdr(precondition));
+      if (lisp::length(r) == 2) r = lisp::cdr(r);
+      return required_facts(lisp::car(r), fact_predicates, axioms, calls, depth);
+    }
+    if (head != "AND" && head != ":FIRST") return out;  // any other single goal: not read
     precondition = lisp::cdr(precondition);
   }
   for (Value g : ListRange(precondition)) {
     if (!g.is_cons() || !lisp::car(g).is_symbol()) continue;
-    if (term_text(lisp::car(g)) == "AND") {
-      for (Value inner : required_facts(g, fact_predicates)) out.push_back(inner);
-    } else if (fact_predicates.count(predicate_text(g)) != 0) {
+    const std::string name = predicate_text(g);
+    if (name == "AND" || head_is(g, ":FIRST") || head_is(g, ":SORT-BY")) {
+      for (Value inner : required_facts(g, fact_predicates, axioms, calls, depth)) out.push_back(inner);
+    } else if (fact_predicates.count(name) != 0) {
       out.push_back(g);
+    } else if (auto ax = axioms.find(name);
+               ax != axioms.end() && depth < 8 && lisp::length(g) == lisp::length(ax->second->head)) {
+      std::map<std::string, Value> names;
+      std::vector<Value> args = lisp::to_vector(lisp::cdr(g));
+      size_t i = 0;
+      for (Value a : ListRange(lisp::cdr(ax->second->head))) names[lisp::symbol_name(a)] = args[i++];
+      const size_t call = calls++;
+      Value body = map_variables(ax->second->branches[0].precondition, [&](Value v) {
+        auto it = names.find(lisp::symbol_name(v));
+        if (it != names.end()) return it->second;
+        // Renamed apart with '!' and a number, which SHOP files do not put into variable names.
+        return lisp::sym(fmt::format("{}!{}", lisp::symbol_name(v), call));
+      });
+      for (Value inner : required_facts(body, fact_predicates, axioms, calls, depth + 1)) out.push_back(inner);
     }
   }
   return out;
@@ -99,11 +142,13 @@ void ArgumentValues::propagate(const shop::Domain& domain, const shop::Problem& 
   std::vector<std::vector<Value>> tasks;
   std::vector<std::set<std::string>> fresh;
   std::vector<std::vector<Value>> required;
+  const SingleAxioms axioms = single_branch_axioms(domain);
+  size_t calls = 0;
   for (const shop::Method& m : domain.methods)
     for (const shop::Branch& br : m.branches) {
       tasks.push_back(task_atoms(br.task_list, lisp::loc_of(br.task_list)));
       fresh.push_back(analysis_.name_variables(br.precondition));
-      required.push_back(required_facts(br.precondition, facts));
+      required.push_back(required_facts(br.precondition, facts, axioms, calls));
     }
   // Sets only grow and are bounded by the constants in the files, so this ends.
   for (bool changed = true; changed;) {

@@ -6,7 +6,8 @@
 // there: a constant passes itself, a method's head variable passes what the method's task
 // receives at that position, and a fresh name (new_constant) passes a new object of the
 // translation's pool (`kNewObject` stands for all of them), and a variable the precondition
-// binds in a fact it requires (a top-level conjunct that is no axiom) passes what facts of
+// binds in a fact it requires (a top-level conjunct that is no axiom, also under :first and
+// :sort-by, or in the body of a one-branch axiom called there) passes what facts of
 // that predicate can hold there. Any other variable makes the argument open. A fact argument takes what the initial
 // facts hold there and what add effects write there: a constant, or what the operator's
 // task receives at that argument.

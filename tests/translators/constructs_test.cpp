@@ -909,30 +909,50 @@ TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
   }
 }
 
-// An exclusion compares its bound arguments by enumerating their values. Here neither
-// ?h nor ?o has values known to be finite (the caller binds both through an axiom), and
-// the problem has more than sqrt(512) constants: ?h is treated as free, "no hand holds ?o",
-// which is stricter than SHOP's and reported. (It had been left out: more permissive.) The
-// CHIMP plan leaves the hand and thing open until grounding (chimp/meta/grounding.hpp)
-// chooses them, so that the SHOP2 verifier sees a ground action.
-TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
+// A hand-and-thing domain whose caller binds both through the axiom `usable`, in a problem
+// with more than sqrt(512) constants; `usable_axiom` is its definition.
+std::string grip_text(const std::string& usable_axiom) {
   std::string text = R"(
 (defdomain grip (
   (:operator (!grasp ?h ?o) ((hand ?h) (thing ?o)) () ((held ?h ?o)))
   (:method (take ?h ?o)
     have ((held ?h ?o)) ()
     get () ((!grasp ?h ?o)))
-  (:- (usable ?h ?o) ((hand ?h) (thing ?o)))
+  )" + usable_axiom + R"(
   (:method (take_one) ((usable ?h ?o)) ((take ?h ?o)))))
 (defproblem p grip ((hand h1) (hand h2) (thing t1) (thing t2))";
   for (int i = 1; i <= 30; ++i) text += fmt::format(" (colour c{})", i);
-  text += ") ((take_one)))\n";
+  return text + ") ((take_one)))\n";
+}
+
+// An exclusion compares its bound arguments by enumerating their values. Here neither
+// ?h nor ?o has values known to be finite (an axiom of two branches binds both: which
+// facts it requires depends on the branch), and the problem has many constants: ?h is
+// treated as free, "no hand holds ?o", which is stricter than SHOP's and reported. (It had
+// been left out: more permissive.) The CHIMP plan leaves the hand and thing open until
+// grounding (chimp/meta/grounding.hpp) chooses them, so that the SHOP2 verifier sees a
+// ground action.
+TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
   sc::testing::Translated t;
-  sc::testing::translate_text(t, "grip", text);
+  sc::testing::translate_text(t, "grip", grip_text("(:- (usable ?h ?o) ((hand ?h) (thing ?o)) ((spare ?h) (thing ?o)))"));
   bool reported = false;
   for (const std::string& w : t.result.warnings) reported |= w.find("exclusion of HELD: ?H has too many values") != std::string::npos;
   EXPECT_TRUE(reported) << t.result.summary;
   EXPECT_NE(t.result.domain_text.find("(Fluent HELD) (Param 2 T1))"), std::string::npos) << t.result.domain_text;
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  ASSERT_EQ(chimp->actions.size(), 1u);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
+// With `usable` of one branch, the facts its body requires bind the caller's ?h and ?o
+// (hands and things), so the exclusion enumerates them and is exact.
+TEST(TranslateConstructs, TaskArgumentsBoundThroughAnAxiomOfOneBranchAreFinite) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "grip", grip_text("(:- (usable ?h ?o) ((hand ?h) (thing ?o)))"));
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(Fluent HELD) (Param 1 H2) (Param 2 T1))"), std::string::npos)
+      << t.result.domain_text;
   auto chimp = sc::testing::chimp_plan(t);
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
   ASSERT_EQ(chimp->actions.size(), 1u);
