@@ -324,25 +324,74 @@ void add_unification_candidates(const Network& net, FluentId task, std::vector<C
   }
 }
 
+// The network's state fluents grouped by predicate, each group in creation order: what the
+// preconditions of a schema can be supported by. Built once per network state and shared by
+// every task whose candidates are generated in it (a translated domain has hundreds of ready
+// helper tasks, and scanning every fluent of the network for each of them was most of the
+// search's time).
+class StateFluents {
+ public:
+  explicit StateFluents(const Network& net) {
+    for (size_t i = 0; i < net.fluent_count(); ++i) {
+      net.tick();
+      const network::Fluent& f = net.fluent(static_cast<FluentId>(i));
+      if (f.kind != network::FluentKind::State) continue;
+      if (f.predicate >= by_predicate_.size()) by_predicate_.resize(f.predicate + 1);
+      by_predicate_[f.predicate].push_back(static_cast<FluentId>(i));
+    }
+  }
+  [[nodiscard]] std::span<const FluentId> of(SymbolId predicate) const {
+    if (predicate >= by_predicate_.size()) return {};
+    return by_predicate_[predicate];
+  }
+
+ private:
+  std::vector<std::vector<FluentId>> by_predicate_;
+};
+
+}  // namespace
+
+SupportEnds::SupportEnds(const CompiledDomain& domain, Time horizon) : least_(domain.schemas.size()) {
+  for (size_t s = 0; s < domain.schemas.size(); ++s) {
+    const CompiledSchema& schema = domain.schemas[s];
+    if (schema.preconditions.empty()) continue;
+    least_[s].assign(schema.preconditions.size(), -kInf);
+    const SchemaNetwork own = schema_network(schema, horizon);
+    if (!own.consistent) continue;  // never applies; expand_task says so
+    for (size_t k = 0; k < schema.preconditions.size(); ++k) {
+      Time most_before = own.stn.max_distance(own.preconditions[k].end, own.task.start);
+      if (most_before < kInf) least_[s][k] = -most_before;
+    }
+  }
+}
+
+namespace {
+
 // Applications of the task's operators or methods, one per precondition combination. With
 // `symmetry`, a support interchangeable with an earlier one is left out (htn_symmetry.hpp):
-// its combinations would repeat the earlier one's subtrees.
-void add_schema_candidates(const Network& net, const CompiledDomain& domain, FluentId task,
-                           std::vector<Candidate>& out, const SupportSymmetry* symmetry) {
+// its combinations would repeat the earlier one's subtrees. With `ends`, so is a support that
+// the network ends too early for the precondition (SupportEnds): every combination holding it
+// would be rejected. `state` must describe `net`.
+void add_schema_candidates(const Network& net, const StateFluents& state, const CompiledDomain& domain, FluentId task,
+                           std::vector<Candidate>& out, const SupportSymmetry* symmetry, const SupportEnds* ends) {
   const network::Fluent& t = net.fluent(task);
   std::span<const uint32_t> schemas = domain.schemas_for(t.predicate);
   if (schemas.empty()) return;
-  // Active state fluents: may start before the task's latest start, may end after its
-  // earliest start.
-  std::vector<FluentId> active;
+  // A support must be active: it may start before the task's latest start and may end after
+  // its earliest start.
   Time task_lst = net.lst(task);
   Time task_est = net.est(task);
-  for (size_t i = 0; i < net.fluent_count(); ++i) {
-    net.tick();
-    auto f = static_cast<FluentId>(i);
-    if (net.fluent(f).kind != network::FluentKind::State) continue;
-    if (net.est(f) < task_lst && net.let(f) >= task_est) active.push_back(f);
-  }
+  // The largest t(f.end) - t(task.start) the network allows, per point: one Dijkstra run from
+  // the task's start, made when a support is first in doubt.
+  std::optional<std::vector<Time>> from_start;
+  auto ends_too_early = [&](FluentId f, Time least) {
+    // The schedules "every point at its earliest" and "every point at its latest" both
+    // satisfy the network: if one of them ends f late enough, f may serve.
+    if (net.eet(f) - task_est >= least || net.let(f) - task_lst >= least) return false;
+    if (net.let(f) - task_est < least) return true;
+    if (!from_start) from_start = net.temporal().max_distances_from(t.start);
+    return (*from_start)[net.fluent(f).end] < least;
+  };
   for (uint32_t s : schemas) {
     const CompiledSchema& schema = domain.schemas[s];
     if (schema.head.size() > t.args.size()) continue;  // extra task arguments stay unbound, as in the original
@@ -350,12 +399,17 @@ void add_schema_candidates(const Network& net, const CompiledDomain& domain, Flu
     bool possible = true;
     for (size_t k = 0; k < schema.preconditions.size() && possible; ++k) {
       const CompiledElement& p = schema.preconditions[k];
-      for (FluentId f : active) {
+      for (FluentId f : state.of(p.predicate)) {
         net.tick();
         const network::Fluent& fluent = net.fluent(f);
-        if (fluent.predicate != p.predicate || fluent.args.size() != p.args.size()) continue;
+        if (fluent.args.size() != p.args.size()) continue;
+        if (!(net.est(f) < task_lst && net.let(f) >= task_est)) continue;
         if (p.deleted && schema.is_operator && fluent.closed_by != network::kNoFluent) continue;
         supports[k].push_back(f);
+      }
+      if (ends != nullptr) {
+        Time least = ends->least_end_offset(s, k);
+        if (least > -kInf) std::erase_if(supports[k], [&](FluentId f) { return ends_too_early(f, least); });
       }
       if (symmetry != nullptr) symmetry->merge(net, s, k, supports[k]);
       possible = !supports[k].empty();
@@ -422,17 +476,19 @@ std::optional<search::Resolvers> HtnMetaConstraint::conflict(Network& net) {
   if (options_.merge_supports && !symmetry_ && options_.planned_elsewhere.empty()) {
     symmetry_.emplace(domain_, net.horizon());
   }
+  if (options_.drop_ended_supports && !ends_) ends_.emplace(domain_, net.horizon());
   if (!options_.unification && some_task_is_unplannable(net, ready)) return search::Resolvers{};
   std::vector<FluentId> fixed;  // unplanned tasks that can gain no meta-value below this node
   if (options_.forward_check && some_task_is_starved(net, true, &fixed)) return search::Resolvers{};
 
   std::vector<Candidate> candidates;
   std::vector<FluentId> stuck;
+  const StateFluents state(net);  // the checks below roll back what they try
   for (FluentId task : ready) {
     size_t before = candidates.size();
     if (options_.unification) add_unification_candidates(net, task, candidates);
     size_t first = candidates.size();
-    add_schema_candidates(net, domain_, task, candidates, symmetry());
+    add_schema_candidates(net, state, domain_, task, candidates, symmetry(), support_ends());
     if (!options_.unification && domain_.has_static_preconditions(net.fluent(task).predicate)) {
       // Its applications only ever shrink (see has_static_preconditions): keep the ones that
       // apply now and leave every task plannable; with none the task can never be planned
@@ -493,6 +549,7 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, st
     if (net.fluent(id).is_task() && !net.fluent(id).planned()) unplanned.push_back(id);
   }
   std::vector<Candidate> candidates;
+  const StateFluents state(net);  // a probe rolls back what it applies
   for (FluentId task : unplanned) {
     if (supply_->may_gain_support(net, task, unplanned)) continue;
     if (fixed != nullptr) fixed->push_back(task);
@@ -502,7 +559,7 @@ bool HtnMetaConstraint::some_task_is_starved(Network& net, bool probe_forced, st
     if (net.fluent(task).kind != network::FluentKind::Primitive) continue;
     candidates.clear();
     if (options_.unification) add_unification_candidates(net, task, candidates);
-    add_schema_candidates(net, domain_, task, candidates, symmetry());
+    add_schema_candidates(net, state, domain_, task, candidates, symmetry(), support_ends());
     // The values that apply now, up to one more than are probed.
     const size_t limit = probe_forced ? options_.probe_limit : 0;
     std::vector<const Candidate*> applicable;
@@ -543,6 +600,7 @@ bool HtnMetaConstraint::some_task_is_hopeless(const Network& net) const {
 // (conflict() filters their applications itself).
 bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const FluentId> ready) const {
   std::vector<Candidate> candidates;
+  std::optional<StateFluents> state;  // built when first needed
   for (size_t i = 0; i < net.fluent_count(); ++i) {
     net.tick();
     auto id = static_cast<FluentId>(i);
@@ -554,7 +612,8 @@ bool HtnMetaConstraint::some_task_is_unplannable(Network& net, std::span<const F
       continue;
     }
     candidates.clear();
-    add_schema_candidates(net, domain_, id, candidates, symmetry());
+    if (!state) state.emplace(net);
+    add_schema_candidates(net, *state, domain_, id, candidates, symmetry(), support_ends());
     if (std::none_of(candidates.begin(), candidates.end(), [&](const Candidate& c) { return applies(net, c); })) {
       return true;
     }

@@ -73,6 +73,33 @@ struct HtnOptions {
   // values apply: if each of them starves another task, the node is a dead end (1: only a
   // task with a single value, as before 2026-12-18; 0: no probing).
   size_t probe_limit = 4;
+  // Leave out of the values a precondition support that the network already ends too early
+  // for the precondition (SupportEnds below); never changes the first plan.
+  bool drop_ended_supports = true;
+};
+
+// Supports that ended too early. A schema's own temporal network (schema_network: the
+// relations an expansion posts) implies, for each precondition k, a least value of
+// t(end of k) - t(start of the task): 0 for CHIMP's default relation and for Meets, more for a
+// precondition that must last through the task. A state fluent whose end the network keeps
+// below that, relative to the task's start, cannot support k: posting the expansion would
+// make the network inconsistent, so every value holding it would be rejected when tried. In a
+// translated domain these are the bulk of the values: an arm's posture is read by several
+// preconditions of one operator, every earlier posture fluent of the arm may still be
+// "active" by its loose bounds, and the product of them gave a thousand values per task of
+// which one applied (race-g8-s1 strict, `ASSUME_BOTHARMS_MANIPULATION_POSE`: 4 582, one
+// consistent). Dropping them removes only values that fail, so the consistent nodes of the
+// search, their order and the first plan stay the same (docs/evaluation/chimp-search-speed.md).
+class SupportEnds {
+ public:
+  SupportEnds(const CompiledDomain& domain, Time horizon);
+  // -kInf when the schema implies nothing (or never applies).
+  [[nodiscard]] Time least_end_offset(uint32_t schema, size_t k) const {
+    return k < least_[schema].size() ? least_[schema][k] : -kInf;
+  }
+
+ private:
+  std::vector<std::vector<Time>> least_;  // per schema, per precondition
 };
 
 class HtnMetaConstraint : public search::MetaConstraint {
@@ -111,6 +138,8 @@ class HtnMetaConstraint : public search::MetaConstraint {
   std::optional<TaskSupply> supply_;             // built at the first conflict (needs the horizon)
   std::optional<SupportSymmetry> symmetry_;      // likewise, with merge_supports
   [[nodiscard]] const SupportSymmetry* symmetry() const { return symmetry_ ? &*symmetry_ : nullptr; }
+  std::optional<SupportEnds> ends_;              // likewise, with drop_ended_supports
+  [[nodiscard]] const SupportEnds* support_ends() const { return ends_ ? &*ends_ : nullptr; }
 };
 
 // Applies schema `schema` to `task` with the given precondition fluents (one per
