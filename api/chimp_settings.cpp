@@ -34,6 +34,7 @@ chimp::search::PlannerOptions planner_options(const shopchimp::ChimpOptions& arg
   options.refutation_memo = !args.no_refutation_memo;
   options.merge_supports = !args.no_merge_supports;
   options.probe_limit = args.probe_limit;
+  options.drop_ended_supports = !args.keep_ended_supports;
   options.backjump = args.backjump;
   options.restart_unit = args.restarts;
   options.serial_goal_runs = !args.no_serial_restarts;
@@ -62,6 +63,7 @@ std::string describe(const shopchimp::ChimpOptions& args) {
   if (args.no_refutation_memo) add("--no-refutation-memo");
   if (args.no_merge_supports) add("--no-merge-supports");
   if (args.probe_limit != shopchimp::ChimpOptions{}.probe_limit) add(fmt::format("--probe-limit {}", args.probe_limit));
+  if (args.keep_ended_supports) add("--keep-ended-supports");
   if (args.backjump) add("--backjump");
   if (args.restarts != shopchimp::ChimpOptions{}.restarts) add(fmt::format("--restarts {}", args.restarts));
   if (args.no_serial_restarts) add("--no-serial-restarts");

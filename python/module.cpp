@@ -111,6 +111,7 @@ void bind_options(py::module_& m) {
       .def_readwrite("no_refutation_memo", &ChimpOptions::no_refutation_memo)
       .def_readwrite("no_merge_supports", &ChimpOptions::no_merge_supports)
       .def_readwrite("probe_limit", &ChimpOptions::probe_limit)
+      .def_readwrite("keep_ended_supports", &ChimpOptions::keep_ended_supports)
       .def_readwrite("move_durations", &ChimpOptions::move_durations)
       .def_readwrite("heuristic", &ChimpOptions::heuristic)
       .def_readwrite("meta_order", &ChimpOptions::meta_order)

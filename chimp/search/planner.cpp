@@ -141,7 +141,7 @@ std::vector<std::unique_ptr<MetaConstraint>> Planner::build_constraints() {
     } else if (group == "htn") {
       meta::HtnOptions htn{options_.htn_unification, options_.ordering,      {},
                            options_.lookahead,       options_.forward_check, options_.fixed_task_first,
-                           options_.merge_supports,  options_.probe_limit};
+                           options_.merge_supports,  options_.probe_limit,    options_.drop_ended_supports};
       if (options_.route_planning) {
         if (auto navigate = symbol("navigate")) htn.planned_elsewhere.push_back(*navigate);
       }

@@ -1,6 +1,7 @@
 shopchimp_test(chimp_search_test
   backjump_test.cpp
   coffee_test.cpp
+  ended_supports_test.cpp
   fixed_task_test.cpp
   grounding_test.cpp
   forward_check_test.cpp
