@@ -171,6 +171,43 @@ TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
   EXPECT_GE(limited, 1U) << "no pipeline reached the 0.25 s limit:\n" << out_;
 }
 
+// A limit that stops a pipeline after its plan was checked leaves no valid plan behind: the
+// row has no plan, so its validity is '-' and no linearisations are counted (until 0e4ba40
+// it kept "yes" from the checks already done, and a campaign's summary counted it as a
+// valid plan). With a node limit of 100 CHIMP plans the strict translation of a generated
+// two-goal RACE problem (checked first below, on the translated files), and what stops the
+// pipeline is the SHOP2 replay and decomposition check that follows, with limits of its own.
+TEST_F(CompareCli, ALimitReachedAfterThePlanWasCheckedLeavesNoValidPlan) {
+  const fs::path race = fs::path(plan::test::shared_dir()) / "oracle/shop3/race";
+  if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << "no " << race;
+  const std::string problem = (dir_ / "race-g2-s1.lisp").string();
+  const std::string model = std::string(SHOPCHIMP_SOURCE_DIR) + "/examples/race/pr2.model";
+  ASSERT_EQ(run("generate race --seed 1 --goals 2 --form shop2 -o " + problem), 0) << err_;
+  const std::string translated = (dir_ / "translated").string();
+  ASSERT_EQ(run("translate " + (race / "shop2_domain.lisp").string() + " " + problem +
+                " --problem race-g2-s1 --quiet --model " + model + " -o " + translated),
+            0)
+      << err_;
+  ASSERT_EQ(run("chimp " + translated + ".ddl " + translated + ".pdl --node-limit 100"), 0) << err_;
+  ASSERT_NE(out_.find("Solution found"), std::string::npos) << out_;
+
+  ASSERT_EQ(run("compare " + (race / "shop2_domain.lisp").string() + " " + problem + " --model " + model +
+                " --node-limit 100 --time-limit 60 --format markdown"),
+            1)
+      << err_;
+  const size_t row = out_.find("| chimp-translated |");
+  ASSERT_NE(row, std::string::npos) << out_;
+  std::vector<std::string> cells;
+  std::stringstream line(out_.substr(row, out_.find('\n', row) - row));
+  for (std::string cell; std::getline(line, cell, '|');) cells.push_back(cell);
+  // "", pipeline, actions, makespan, planning, parallelism, valid, linearisations, status
+  ASSERT_EQ(cells.size(), 9u) << out_;
+  EXPECT_EQ(cells[2], " - ") << out_;
+  EXPECT_EQ(cells[6], " - ") << out_;
+  EXPECT_EQ(cells[7], " - ") << out_;
+  EXPECT_EQ(cells[8].rfind(" limit: node limit of 100 reached", 0), 0u) << out_;
+}
+
 // compare's CHIMP pipelines search with `chimp`'s flags: a 1 ms horizon leaves no room for
 // the translation's 7000 ms pick-up (pr2.model), so CHIMP finds no plan where the default
 // horizon plans; the flags are named in the table's heading and in a campaign's settings.
