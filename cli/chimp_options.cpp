@@ -28,7 +28,7 @@ void add_chimp_search_options(CLI::App& command, ChimpSearchArgs& args) {
                      "values apply (each must leave every other task a value; same plan; 0 = never)");
   command.add_flag("--keep-ended-supports", args.keep_ended_supports,
                    "CHIMP: also offer meta-values whose precondition fluent the network already ends before the task "
-                   "may start (they are rejected when tried; same plan, for measuring what leaving them out saves)");
+                   "may start (they are rejected when tried; for measuring what leaving them out saves)");
   command.add_flag("--backjump", args.backjump,
                    "CHIMP: jump back along conflict sets instead of backtracking chronologically (may change the "
                    "first plan; off by default: slower on the translated restaurant domain)");

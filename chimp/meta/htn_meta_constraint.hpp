@@ -74,7 +74,7 @@ struct HtnOptions {
   // task with a single value, as before 2026-12-18; 0: no probing).
   size_t probe_limit = 4;
   // Leave out of the values a precondition support that the network already ends too early
-  // for the precondition (SupportEnds below); never changes the first plan.
+  // for the precondition (SupportEnds below): only values that would be rejected go.
   bool drop_ended_supports = true;
 };
 
@@ -88,8 +88,13 @@ struct HtnOptions {
 // preconditions of one operator, every earlier posture fluent of the arm may still be
 // "active" by its loose bounds, and the product of them gave a thousand values per task of
 // which one applied (race-g8-s1 strict, `ASSUME_BOTHARMS_MANIPULATION_POSE`: 4 582, one
-// consistent). Dropping them removes only values that fail, so the consistent nodes of the
-// search, their order and the first plan stay the same (docs/evaluation/chimp-search-speed.md).
+// consistent). Dropping them removes only values that fail: the value tried first at each node
+// stays the same, and so does the search's first plan unless a dropped value ranked first
+// and the fixed-task rule then narrows the node to a fixed task's values, or a task left with
+// no value is now seen stuck (the look-ahead and forward check may cut the node at once, so
+// failed-node counts, and with them restarts, can only drop). Both only reorder or cut
+// subtrees after a failure; on the oracle and campaign problems measured the plans are the
+// same (docs/evaluation/chimp-search-speed.md).
 class SupportEnds {
  public:
   SupportEnds(const CompiledDomain& domain, Time horizon);

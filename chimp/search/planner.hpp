@@ -49,7 +49,7 @@ struct PlannerOptions {
   bool merge_supports = true;
   // The forward check's probe (meta/htn_meta_constraint.hpp HtnOptions::probe_limit); never changes the plan.
   size_t probe_limit = 4;
-  // Leave out values whose support ended too early (HtnOptions::drop_ended_supports); never changes the plan.
+  // Leave out values whose support ended too early (HtnOptions::drop_ended_supports): they would be rejected.
   bool drop_ended_supports = true;
   // The search's refutation memo (search.hpp); it never changes the plan either.
   bool refutation_memo = true;

@@ -29,7 +29,7 @@ struct ChimpOptions {
   bool no_refutation_memo = false;  // retry meta-values rejected at an ancestor (same plan)
   bool no_merge_supports = false;   // offer values that differ only in an interchangeable support (same plan)
   uint32_t probe_limit = 4;         // forward check: probe a fixed task with up to this many values (0 = never)
-  bool keep_ended_supports = false;  // offer values whose support the network already ends too early (same plan)
+  bool keep_ended_supports = false;  // offer values whose support the network already ends too early (rejected when tried)
   bool backjump = false;          // conflict-directed backjumping instead of chronological backtracking
   uint64_t restarts = 16;         // restart unit: runs get unit x Luby(i) failed nodes (0 = no restarts)
   bool no_serial_restarts = false;  // restart runs only break ties differently (no serial goal runs)
