@@ -29,13 +29,13 @@ OrderVerdict decompose(shop::Planner& planner, const shop::Problem& problem, con
     return {0, true,
             fmt::format("a decomposition of the problem's tasks, {} steps, cost {}", actions.size(),
                         lisp::print(r.plan.total_cost)),
-            {}};
+            {}, r.stats.expansions};
   }
   return {0, false,
           fmt::format("no decomposition of the problem's tasks yields this plan (the deepest search path "
                       "reproduced the first {} of its {} steps)",
                       r.matched, actions.size()),
-          r.reasons};
+          r.reasons, r.stats.expansions};
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // shopchimp validate DOMAIN PROBLEM PLAN [--problem NAME] [--domain NAME] [--load FILE]...
-//                   [--steps-only] [--orders N] [--seed S] [--plan K]
+//                   [--steps-only] [--orders N] [--seed S] [--plan K] [--stats]
 //                   [--time-limit S] [--node-limit N] [--memory-limit MB]
 // Checks a plan against a SHOP2 domain and problem (docs/validate.md). By default the plan
 // must be a decomposition of the problem's tasks: SHOP's search, guided by the plan's steps.
@@ -31,6 +31,7 @@ struct ValidateOptions {
   std::string problem;
   std::string domain;
   size_t which = 1;
+  bool stats = false;
   shopchimp::ValidateOptions check;
 };
 
@@ -57,8 +58,10 @@ int run(const ValidateOptions& o) {
   const shopchimp::Validation result =
       api::validate_plan(domain, problem, session->interpreter, std::move(plan), format, o.plan_file, o.check);
   size_t invalid = 0;
+  uint64_t nodes = 0;
   for (const auto& v : result.checked) {
     if (!v.valid) ++invalid;
+    nodes += v.nodes;
     if (result.orders_considered == 1) print_verdict("", v);
     else if (!v.valid || v.order == 0) print_verdict(v.order == 0 ? "earliest-start order: " : fmt::format("order {}: ", v.order), v);
   }
@@ -67,6 +70,7 @@ int run(const ValidateOptions& o) {
                result.checked.size() - invalid, result.checked.size(), o.check.orders, o.check.seed,
                o.check.steps_only ? "replay" : "are decompositions of the problem's tasks");
   }
+  if (o.stats) fmt::print("search nodes: {} in {} orders\n", nodes, result.checked.size());
   return result.valid ? kPlanFound : kNoPlan;
 }
 
@@ -84,6 +88,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_flag("--steps-only", opts->check.steps_only, "only replay the steps from the initial state (no decomposition)");
   cmd->add_option("--orders", opts->check.orders, "also check N random orders consistent with the plan's precedences and time windows");
   cmd->add_option("--seed", opts->check.seed, "seed of the random orders (default 1)");
+  cmd->add_flag("--stats", opts->stats, "print the decomposition check's search nodes (summed over the orders)");
   cmd->add_option("--plan", opts->which, "which plan of a file that holds several (from 1)");
   add_limit_options(*cmd, opts->check.limits, "per order checked");
   cmd->callback([opts] { exit_code = run(*opts); });

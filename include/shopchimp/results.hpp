@@ -46,6 +46,7 @@ struct OrderVerdict {
   bool valid = false;
   std::string summary;               // "a decomposition of the problem's tasks, 4 steps, cost 4.0" or why not
   std::vector<std::string> details;  // why no search path went further
+  uint64_t nodes = 0;                // search nodes of the check (replay: 0)
 };
 
 struct Validation {

@@ -270,21 +270,33 @@ bool Search::seek(const Node& n) {
     if (n.agenda.n == 0) return plan_found(n);
     if (guide_ != nullptr && !guide_feasible(n.root)) return false;
     if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
-    // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
-    for (uint32_t i = 0; i < n.agenda.n; ++i) {
-      uint32_t t = net_.agenda[n.agenda.at + i];
-      const TaskInst& task = net_.tasks[net_.nodes[t].task];
-      if (task.immediate || task.name == inop_) return seek_task(n, t);
+    if (memo_on_) {
+      uint32_t memo_at = kNoMemo;
+      if (guide_memo_enter(n, memo_at)) return false;
+      const bool found = seek_agenda(n);
+      if (!found && !run_.stopped && memo_at != kNoMemo) guide_memo_failed(memo_at);
+      return found;
     }
-    for (uint32_t i = 0; i < n.agenda.n; ++i) {
-      if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
-      if (run_.stopped) return false;
-    }
-    return false;
+    return seek_agenda(n);
   } catch (const LimitReached&) {
     run_.stopped = std::current_exception();
     return false;
   }
+}
+
+// Called within seek's try: a limit reached here is caught there.
+bool Search::seek_agenda(const Node& n) {
+  // The immediate rule: the first :immediate task (or !!inop) is the only candidate.
+  for (uint32_t i = 0; i < n.agenda.n; ++i) {
+    uint32_t t = net_.agenda[n.agenda.at + i];
+    const TaskInst& task = net_.tasks[net_.nodes[t].task];
+    if (task.immediate || task.name == inop_) return seek_task(n, t);
+  }
+  for (uint32_t i = 0; i < n.agenda.n; ++i) {
+    if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
+    if (run_.stopped) return false;
+  }
+  return false;
 }
 
 bool Search::seek_task(const Node& n, uint32_t task_node) {

@@ -103,6 +103,7 @@ class Search : public StateView {
   [[noreturn]] void task_error(uint32_t task, const char* what, uint32_t arity, SourceLoc loc) const;
 
   bool seek(const Node& n);
+  bool seek_agenda(const Node& n);  // seek's choice of the agenda task to work on
   bool seek_task(const Node& n, uint32_t task_node);
   [[gnu::noinline]] bool seek_primitive(const Node& n, uint32_t task_node);
   // Applies the primitive (false, with everything rolled back, when it does not apply) and
@@ -246,6 +247,28 @@ class Search : public StateView {
   std::vector<Value> action_args_;     // guide_feasible scratch: a task's arguments
   void guide_no_method(uint32_t task);
   void guide_failed(uint32_t task, const std::string& why);  // its operator does not apply
+  // The memo of failed situations (docs/validate.md, "Failed situations"): a node whose task
+  // network, agenda, plan position, new-object pairs and state equal those of a node whose
+  // whole subtree failed has the same subtree, so it fails too. guide_memo_enter looks the
+  // node up (true: a failed equal node is known) and else records it as open in memo_at;
+  // guide_memo_failed marks the open entry failed once its subtree is searched in vain.
+  static constexpr uint32_t kNoMemo = ~0u;
+  static constexpr size_t kMemoCap = size_t{1} << 25;  // key values kept (256 MB)
+  [[gnu::noinline]] bool guide_memo_enter(const Node& n, uint32_t& memo_at);
+  void guide_memo_failed(uint32_t memo_at) { memo_[memo_at].failed = true; }
+  void memo_key(const Node& n);  // the node's situation into memo_key_
+  struct MemoEntry {
+    size_t hash;
+    uint32_t at, n;  // its key: memo_keys_[at, at + n)
+    bool failed;
+  };
+  bool memo_on_ = false;               // verifying, without cost bounds or depth cutoffs
+  std::vector<MemoEntry> memo_;
+  std::vector<Value> memo_keys_;
+  std::vector<uint32_t> memo_buckets_;  // entry + 1 (0: empty), power-of-two size
+  std::vector<Value> memo_key_;         // scratch: the key being built
+  std::vector<uint32_t> memo_pos_;      // scratch: per node, its place in the key + 1
+  uint64_t memo_hits_ = 0;
   // Records a reason (built only when needed) for the deepest paths, the first few only.
   template <class Reason>
   void note_frontier(Reason reason) {

@@ -186,6 +186,84 @@ bool Search::unguided(SymbolId name) const {
   return internal_operator(name);
 }
 
+// The key is a prefix-free encoding of the situation, so equal keys mean equal situations:
+// the plan position, the state's full fingerprint (two fixnums), the new-object pairs of the
+// path, the network in tree order (a container: its kind as a negative fixnum and its number
+// of children; a task: its name, its immediate flag, its arguments' values) and the agenda
+// (the places of its tasks in that order). An unbound task variable is a symbol made for
+// its one instantiation, so it can only equal itself.
+void Search::memo_key(const Node& n) {
+  memo_key_.clear();
+  memo_key_.push_back(Value::fixnum(matched_));
+  const uint64_t f = state_.full_fingerprint();
+  memo_key_.push_back(Value::fixnum(static_cast<int64_t>(f >> 32)));
+  memo_key_.push_back(Value::fixnum(static_cast<int64_t>(f & 0xffffffffu)));
+  uint32_t pairs = 0;
+  for (const NewObject& r : renaming_) pairs += r.step < matched_ ? 1 : 0;
+  memo_key_.push_back(Value::fixnum(pairs));
+  for (const NewObject& r : renaming_) {
+    if (r.step >= matched_) continue;
+    memo_key_.push_back(Value::symbol(r.plan));
+    memo_key_.push_back(Value::symbol(r.shop));
+  }
+  if (memo_pos_.size() < net_.nodes.size()) memo_pos_.resize(net_.nodes.size(), 0);
+  uint32_t place = 0;
+  walk_.assign(1, n.root);
+  while (!walk_.empty()) {
+    const uint32_t id = walk_.back();
+    walk_.pop_back();
+    const TaskNode& node = net_.nodes[id];
+    memo_pos_[id] = ++place;
+    if (node.kind != TaskNode::Task) {
+      memo_key_.push_back(Value::fixnum(node.kind == TaskNode::Ordered ? -1 : -2));
+      memo_key_.push_back(Value::fixnum(node.nkids));
+      for (uint32_t k = node.nkids; k-- > 0;) walk_.push_back(net_.kids[node.kids + k]);
+      continue;
+    }
+    const TaskInst& task = net_.tasks[node.task];
+    memo_key_.push_back(Value::symbol(task.name));
+    memo_key_.push_back(Value::fixnum(task.immediate ? 1 : 0));
+    for (uint32_t i = 0; i < task.nargs; ++i) memo_key_.push_back(prover_.terms().value_of(net_.args[task.args + i]));
+  }
+  memo_key_.push_back(Value::fixnum(n.agenda.n));
+  for (uint32_t i = 0; i < n.agenda.n; ++i) memo_key_.push_back(Value::fixnum(memo_pos_[net_.agenda[n.agenda.at + i]]));
+}
+
+bool Search::guide_memo_enter(const Node& n, uint32_t& memo_at) {
+  if (n.root == TaskNetwork::kEmpty) return false;
+  memo_key(n);
+  size_t h = 0;
+  for (Value v : memo_key_) h = h * 1000003u ^ lisp::hash_equal(v);
+  if ((memo_.size() + 1) * 2 > memo_buckets_.size()) {
+    std::vector<uint32_t> old = std::move(memo_buckets_);
+    memo_buckets_.assign(std::max<size_t>(1024, old.size() * 2), 0u);
+    for (uint32_t e : old) {
+      if (e == 0) continue;
+      size_t b = memo_[e - 1].hash & (memo_buckets_.size() - 1);
+      while (memo_buckets_[b] != 0) b = (b + 1) & (memo_buckets_.size() - 1);
+      memo_buckets_[b] = e;
+    }
+  }
+  size_t b = h & (memo_buckets_.size() - 1);
+  for (; memo_buckets_[b] != 0; b = (b + 1) & (memo_buckets_.size() - 1)) {
+    const MemoEntry& e = memo_[memo_buckets_[b] - 1];
+    if (e.hash != h || e.n != memo_key_.size() ||
+        !std::equal(memo_key_.begin(), memo_key_.end(), memo_keys_.begin() + e.at, [](Value a, Value c) { return same_datum(a, c); }))
+      continue;
+    if (!e.failed) return false;  // an equal node above is still being searched
+    // Its reasons are in frontier_ already: that search got at least as far.
+    ++memo_hits_;
+    return true;
+  }
+  // Bounded: past the cap the search goes on unmemoised (exact, only slower).
+  if (memo_keys_.size() + memo_key_.size() > kMemoCap) return false;
+  memo_at = static_cast<uint32_t>(memo_.size());
+  memo_.push_back({h, static_cast<uint32_t>(memo_keys_.size()), static_cast<uint32_t>(memo_key_.size()), false});
+  memo_keys_.insert(memo_keys_.end(), memo_key_.begin(), memo_key_.end());
+  memo_buckets_[b] = memo_at + 1;
+  return false;
+}
+
 VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions,
                             bool internal_steps, const NamedSymbols* named) {
   struct Unguide {
@@ -209,6 +287,20 @@ VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std
   }
   matched_ = deepest_ = 0;
   frontier_.clear();
+  memo_.clear();
+  memo_keys_.clear();
+  memo_buckets_.clear();
+  memo_hits_ = 0;
+  memo_on_ = !options_.optimize_cost && options_.which == PlanOptions::Which::First;
+  struct MemoOff {
+    Search& s;
+    ~MemoOff() {
+      s.memo_on_ = false;
+      s.memo_ = {};
+      s.memo_keys_ = {};
+      s.memo_buckets_ = {};
+    }
+  } memo_off{*this};
   PlanResult r = run(tasks, loc);
   VerifyResult out;
   out.stats = r.stats;

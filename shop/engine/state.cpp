@@ -9,15 +9,20 @@ namespace sc::shop::engine {
 
 namespace {
 
-// An atom's share of the state fingerprint: its hash spread over all 64 bits (splitmix64's
-// finaliser), so that a sum of shares rarely collides; 0 for an internal (%name) predicate.
-uint64_t fingerprint_part(SymbolId predicate, size_t hash) {
-  const std::string& name = lisp::SymbolTable::global().name(predicate);
-  if (!name.empty() && name[0] == '%') return 0;
+// An atom's share of a state fingerprint: its hash spread over all 64 bits (splitmix64's
+// finaliser), so that a sum of shares rarely collides.
+uint64_t atom_share(size_t hash) {
   uint64_t x = hash + 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
+}
+
+// Its share of fingerprint(): 0 for an internal (%name) predicate.
+uint64_t fingerprint_part(SymbolId predicate, size_t hash) {
+  const std::string& name = lisp::SymbolTable::global().name(predicate);
+  if (!name.empty() && name[0] == '%') return 0;
+  return atom_share(hash);
 }
 
 size_t mix(size_t seed, size_t h) { return seed ^ (h + 0x9e3779b97f4a7c15ULL + (seed << 6) + (seed >> 2)); }
@@ -67,6 +72,7 @@ void WorldState::clear() {
   // without being hashed into new chains); only their membership is emptied.
   for (AtomRecord& r : records_) r.present = false;
   fingerprint_ = 0;
+  full_fingerprint_ = 0;
   for (Chain& c : chains_) {
     c.head = c.tail = kNone;
     c.size = 0;
@@ -114,6 +120,7 @@ void WorldState::link_front(uint32_t id) {
   }
   r.present = true;
   fingerprint_ += r.fingerprint_part;
+  full_fingerprint_ += r.share;
 }
 
 void WorldState::unlink(uint32_t id) {
@@ -130,6 +137,7 @@ void WorldState::unlink(uint32_t id) {
   }
   r.present = false;
   fingerprint_ -= r.fingerprint_part;
+  full_fingerprint_ -= r.share;
 }
 
 bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
@@ -156,6 +164,7 @@ bool WorldState::insert(SymbolId predicate, const Value* args, uint32_t arity) {
     for (uint32_t i = 0; i < arity; ++i) chain_of_.push_back(chain_index(predicate, i, args[i]));
     links_.resize(links_.size() + 2 * (arity + 1), kNone);
     r.fingerprint_part = fingerprint_part(predicate, h);
+    r.share = atom_share(h);
     records_.push_back(r);
     record_table_.add(id, h, [this](uint32_t rec) { return records_[rec].hash; });
   }

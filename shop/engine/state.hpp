@@ -48,6 +48,7 @@ struct AtomRecord {
   // SHOP3's state lists.
   mutable Value datum = lisp::NIL;
   uint64_t fingerprint_part = 0;  // its share of WorldState::fingerprint() (0: not counted)
+  uint64_t share = 0;             // its share of WorldState::full_fingerprint()
 };
 
 // Open addressing over ids whose hashes the owner keeps: each bucket holds id + 1 (0 empty).
@@ -132,6 +133,9 @@ class WorldState {
   // the HDDL front end's types and path marks) are not counted, so marking a task instance
   // on the path leaves it unchanged. Equal states have equal fingerprints.
   [[nodiscard]] uint64_t fingerprint() const { return fingerprint_; }
+  // The same over every atom, internal ones included (the verifier's memo of failed
+  // situations, where a path mark can decide what applies).
+  [[nodiscard]] uint64_t full_fingerprint() const { return full_fingerprint_; }
 
   // Undo trail.
   [[nodiscard]] size_t mark() const { return trail_.size(); }
@@ -161,6 +165,7 @@ class WorldState {
   };
   std::vector<Change> trail_;
   uint64_t fingerprint_ = 0;
+  uint64_t full_fingerprint_ = 0;
 };
 
 }  // namespace sc::shop::engine
