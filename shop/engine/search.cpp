@@ -270,7 +270,7 @@ bool Search::seek(const Node& n) {
     if (n.agenda.n == 0) return plan_found(n);
     if (guide_ != nullptr && !guide_feasible(n.root)) return false;
     if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
-    if (memo_on_) {
+    if (memo_on_ && n.stepped) {
       uint32_t memo_at = kNoMemo;
       if (guide_memo_enter(n, memo_at)) return false;
       const bool found = seek_agenda(n);
@@ -349,6 +349,7 @@ bool Search::take_primitive(const Node& n, uint32_t task_node, Checkpoint& befor
   if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
   child.root = net_.remove(n.root, task_node, n.agenda, child.agenda);
   child.depth = n.depth + 1;
+  child.stepped = true;
   child.cost = new_cost;
   return true;
 }

@@ -51,6 +51,7 @@ class Search : public StateView {
     TaskNetwork::Slice agenda;
     uint32_t depth;
     Value cost;
+    bool stepped = false;  // the node after a primitive (where the verifier's memo looks)
   };
   struct Step {
     SymbolId name;
