@@ -10,6 +10,7 @@
 #include "api/plan_validation.hpp"
 #include "api/shop_plan_model.hpp"
 #include "api/shop_session.hpp"
+#include "lisp/context.hpp"
 #include "plan/plan_file.hpp"
 #include "shop/causal/order_check.hpp"
 #include "shop/causal/plan_replayer.hpp"
@@ -21,20 +22,22 @@ namespace shopchimp {
 using sc::api::at_boundary;
 
 namespace {
-// The engine session, made with `heap` as the thread's heap (the interpreter conses its
+// The engine session, made in `context` (the interpreter interns its builtins and conses its
 // constants when it is made).
-std::unique_ptr<sc::api::ShopSession> session_in(sc::lisp::Heap& heap) {
-  const sc::lisp::HeapScope scope(heap);
+std::unique_ptr<sc::api::ShopSession> session_in(sc::lisp::Context& context) {
+  const sc::lisp::ContextScope scope(context);
   return std::make_unique<sc::api::ShopSession>();
 }
 }  // namespace
 
 struct ShopSession::Impl {
-  // Everything this session's files, helpers and searches cons lives here and is freed with
-  // the session; each call makes it the calling thread's heap, so two sessions can be used
-  // on two threads at once (each by one thread at a time).
-  sc::lisp::Heap heap;
-  std::unique_ptr<sc::api::ShopSession> owned_session = session_in(heap);
+  // The session's symbols, source texts and Lisp heap: everything its files, helpers and
+  // searches intern, register or cons is freed with the session. Each call makes it the
+  // calling thread's context, so two sessions can be used on two threads at once (each by one
+  // thread at a time), and names of one session are not in another's table. Declared first:
+  // destroyed last.
+  sc::lisp::Context context;
+  std::unique_ptr<sc::api::ShopSession> owned_session = session_in(context);
   sc::api::ShopSession& session = *owned_session;
   std::vector<Diagnostic> warnings;
   // Resolved once per problem and domain name (so that a problem's check warnings are
@@ -45,15 +48,17 @@ struct ShopSession::Impl {
   // reading it again at every plan grew the source manager by a text per plan.
   std::map<std::string, const sc::shop::Problem*> problems;
 
-  // Runs `body` in this session's heap, with the engines' exceptions turned into the API's.
+  // Runs `body` in this session's context, with the engines' exceptions turned into the
+  // API's (whose locations are read from the context's sources).
   template <typename Body>
   auto call(Body&& body) -> decltype(body()) {
-    const sc::lisp::HeapScope scope(heap);
+    const sc::lisp::ContextScope scope(context);
     return at_boundary(body);
   }
 
   template <typename Load>
   void load(Load&& load) {
+    const sc::lisp::ContextScope scope(context);
     // A file loaded later may redefine a domain or problem.
     domains.clear();
     planners.clear();
@@ -93,8 +98,8 @@ struct ShopSession::Impl {
     return *p;
   }
 
-  [[nodiscard]] std::string name(const sc::shop::Problem& problem) const {
-    return sc::lisp::SymbolTable::global().name(problem.name);
+  [[nodiscard]] std::string name(const sc::shop::Problem& problem) {
+    return context.symbols().name(problem.name);
   }
 };
 

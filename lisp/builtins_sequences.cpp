@@ -14,8 +14,8 @@ using Args = std::span<const Value>;
 
 // ------------------------------------------------------------------ shared helpers
 KeyArgs parse_keys(std::span<const Value> args, SymbolId fn, SourceLoc loc) {
-  static const Value test = sym(":TEST"), test_not = sym(":TEST-NOT"), key = sym(":KEY"), from_end = sym(":FROM-END"),
-                     initial = sym(":INITIAL-VALUE");
+  static const Value test = well_known_sym(":TEST"), test_not = well_known_sym(":TEST-NOT"), key = well_known_sym(":KEY"), from_end = well_known_sym(":FROM-END"),
+                     initial = well_known_sym(":INITIAL-VALUE");
   KeyArgs k;
   if (args.size() % 2 != 0)
     throw Error(fmt::format("odd number of keyword arguments to {}", SymbolTable::global().name(fn)), loc);

@@ -169,7 +169,7 @@ std::vector<NodePtr> Compiler::forms(Value list, SourceLoc loc) {
 }
 
 NodePtr Compiler::body(Value list, SourceLoc loc, bool skip_doc) {
-  static const SymbolId declare = intern("DECLARE");
+  static const SymbolId declare = well_known("DECLARE");
   // Leading declarations (and a docstring followed by more forms) are not evaluated.
   while (list.is_cons()) {
     Value first = as_cons(list).car;
@@ -193,7 +193,7 @@ NodePtr Compiler::quoted(Value datum, SourceLoc loc) {
 }
 
 NodePtr Compiler::function_ref(Value designator, SourceLoc loc) {
-  static const SymbolId lambda_sym = intern("LAMBDA");
+  static const SymbolId lambda_sym = well_known("LAMBDA");
   if (designator.is_symbol()) {
     SymbolId id = designator.as_symbol();
     for (Scope* s = scope_; s; s = s->parent)
@@ -214,7 +214,7 @@ NodePtr compile_function_form(Compiler& c, Value f, SourceLoc loc) {
 }
 
 NodePtr Compiler::call(Value f, SourceLoc loc) {
-  static const SymbolId lambda_sym = intern("LAMBDA");
+  static const SymbolId lambda_sym = well_known("LAMBDA");
   Value head = as_cons(f).car;
   Value args = as_cons(f).cdr;
   if (head.is_cons()) {
@@ -249,8 +249,8 @@ NodePtr Compiler::call(Value f, SourceLoc loc) {
 }
 
 NodePtr Compiler::lambda(SymbolId name, Value lambda_list, Value body_forms, SourceLoc loc, bool named_block) {
-  static const SymbolId opt = intern("&OPTIONAL"), rest = intern("&REST"), body_kw = intern("&BODY"),
-                        key = intern("&KEY"), aux = intern("&AUX"), allow = intern("&ALLOW-OTHER-KEYS");
+  static const SymbolId opt = well_known("&OPTIONAL"), rest = well_known("&REST"), body_kw = well_known("&BODY"),
+                        key = well_known("&KEY"), aux = well_known("&AUX"), allow = well_known("&ALLOW-OTHER-KEYS");
   auto fn = std::make_unique<Lambda>();
   Lambda& l = *fn;
   l.name = name;

@@ -153,7 +153,7 @@ struct Pattern {
 };
 
 std::unique_ptr<Pattern> compile_pattern(Compiler& c, Value ll, Value f, SourceLoc loc) {
-  static const SymbolId opt = intern("&OPTIONAL"), rest = intern("&REST"), body = intern("&BODY"), key = intern("&KEY");
+  static const SymbolId opt = well_known("&OPTIONAL"), rest = well_known("&REST"), body = well_known("&BODY"), key = well_known("&KEY");
   auto p = std::make_unique<Pattern>();
   p->text = ll;
   enum { Req, Opt, Rest, Key } mode = Req;
@@ -299,14 +299,14 @@ NodePtr c_assert(Compiler& c, Value f, SourceLoc loc) {
 }  // namespace
 
 void register_binding_forms(SpecialTable& t) {
-  t[intern("LET")] = c_let;
-  t[intern("LET*")] = c_let_star;
-  t[intern("FLET")] = c_flet;
-  t[intern("LABELS")] = c_labels;
-  t[intern("DESTRUCTURING-BIND")] = c_destructuring_bind;
-  t[intern("MULTIPLE-VALUE-BIND")] = c_multiple_value_bind;
-  t[intern("UNWIND-PROTECT")] = c_unwind_protect;
-  t[intern("ASSERT")] = c_assert;
+  t[well_known("LET")] = c_let;
+  t[well_known("LET*")] = c_let_star;
+  t[well_known("FLET")] = c_flet;
+  t[well_known("LABELS")] = c_labels;
+  t[well_known("DESTRUCTURING-BIND")] = c_destructuring_bind;
+  t[well_known("MULTIPLE-VALUE-BIND")] = c_multiple_value_bind;
+  t[well_known("UNWIND-PROTECT")] = c_unwind_protect;
+  t[well_known("ASSERT")] = c_assert;
 }
 
 }  // namespace sc::lisp

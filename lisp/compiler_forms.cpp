@@ -9,7 +9,7 @@ namespace sc::lisp {
 
 namespace {
 
-SymbolId sid(const char* name) { return intern(name); }
+SymbolId sid(const char* name) { return well_known(name); }
 
 // ------------------------------------------------------------------------ nodes
 struct IfNode final : Node {

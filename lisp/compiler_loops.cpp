@@ -441,11 +441,11 @@ NodePtr c_loop(Compiler& c, Value f, SourceLoc loc) {
 }  // namespace
 
 void register_loop_forms(SpecialTable& t) {
-  t[intern("DOLIST")] = c_dolist;
-  t[intern("DOTIMES")] = c_dotimes;
-  t[intern("DO")] = c_do;
-  t[intern("DO*")] = c_do_star;
-  t[intern("LOOP")] = c_loop;
+  t[well_known("DOLIST")] = c_dolist;
+  t[well_known("DOTIMES")] = c_dotimes;
+  t[well_known("DO")] = c_do;
+  t[well_known("DO*")] = c_do_star;
+  t[well_known("LOOP")] = c_loop;
 }
 
 }  // namespace sc::lisp

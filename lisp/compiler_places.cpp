@@ -258,12 +258,12 @@ NodePtr c_pushnew(Compiler& c, Value f, SourceLoc loc) { return c_modify(c, f, l
 }  // namespace
 
 void register_place_forms(SpecialTable& t) {
-  t[intern("SETF")] = c_setf;
-  t[intern("INCF")] = c_incf;
-  t[intern("DECF")] = c_decf;
-  t[intern("PUSH")] = c_push;
-  t[intern("POP")] = c_pop;
-  t[intern("PUSHNEW")] = c_pushnew;
+  t[well_known("SETF")] = c_setf;
+  t[well_known("INCF")] = c_incf;
+  t[well_known("DECF")] = c_decf;
+  t[well_known("PUSH")] = c_push;
+  t[well_known("POP")] = c_pop;
+  t[well_known("PUSHNEW")] = c_pushnew;
 }
 
 }  // namespace sc::lisp

@@ -155,7 +155,7 @@ Value Interpreter::State::call_lambda(const Lambda& fn, const Function* closure,
   if (p.has_keys) {
     if ((n - i) % 2 != 0) throw Error(fmt::format("odd number of &KEY arguments to {}", SymbolTable::global().name(fn.name)), loc);
     if (!p.allow_other_keys) {
-      static const SymbolId allow = intern(":ALLOW-OTHER-KEYS");
+      static const SymbolId allow = well_known(":ALLOW-OTHER-KEYS");
       for (size_t j = i; j < n; j += 2) {
         bool known = args[j] == Value::symbol(allow);
         for (const auto& k : p.keys) known = known || args[j] == Value::symbol(k.keyword);

@@ -287,7 +287,7 @@ struct InternFormatted final : Node {
 // The node for (intern (format nil ...)), else nullptr. Both functions are the standard ones
 // (a CallNative is made only for those), and INTERN has no package argument.
 NodePtr intern_formatted(std::vector<NodePtr>& args, SourceLoc loc) {
-  static const SymbolId formatf = intern("FORMAT");
+  static const SymbolId formatf = well_known("FORMAT");
   if (args.size() != 1) return nullptr;
   auto* call = dynamic_cast<CallNative*>(args[0].get());
   if (call == nullptr || call->fn != formatf || call->args.size() < 2) return nullptr;
@@ -299,13 +299,13 @@ NodePtr intern_formatted(std::vector<NodePtr>& args, SourceLoc loc) {
 }  // namespace
 
 NodePtr make_fast_call(SymbolId fn, const State::FunctionCell&, std::vector<NodePtr> args, SourceLoc loc) {
-  static const SymbolId plus = intern("+"), minus = intern("-"), lt = intern("<"), gt = intern(">"),
-                        le = intern("<="), ge = intern(">="), numeq = intern("="), inc = intern("1+"),
-                        dec = intern("1-"), eq = intern("EQ"), eqlf = intern("EQL"), notf = intern("NOT"),
-                        null = intern("NULL"), carf = intern("CAR"), cdrf = intern("CDR"),
-                        first = intern("FIRST"), rest = intern("REST"), aref = intern("AREF"),
-                        second = intern("SECOND"), cadr = intern("CADR"), third = intern("THIRD"),
-                        caddr = intern("CADDR"), equalf = intern("EQUAL"), internf = intern("INTERN");
+  static const SymbolId plus = well_known("+"), minus = well_known("-"), lt = well_known("<"), gt = well_known(">"),
+                        le = well_known("<="), ge = well_known(">="), numeq = well_known("="), inc = well_known("1+"),
+                        dec = well_known("1-"), eq = well_known("EQ"), eqlf = well_known("EQL"), notf = well_known("NOT"),
+                        null = well_known("NULL"), carf = well_known("CAR"), cdrf = well_known("CDR"),
+                        first = well_known("FIRST"), rest = well_known("REST"), aref = well_known("AREF"),
+                        second = well_known("SECOND"), cadr = well_known("CADR"), third = well_known("THIRD"),
+                        caddr = well_known("CADDR"), equalf = well_known("EQUAL"), internf = well_known("INTERN");
   if (fn == internf) return intern_formatted(args, loc);
   if (fn == aref && args.size() == 2) return std::make_unique<FastAref<1>>(std::move(args), loc);
   if (fn == aref && args.size() == 3) return std::make_unique<FastAref<2>>(std::move(args), loc);

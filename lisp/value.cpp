@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <new>
+#include <stdexcept>
 
 #include <sys/mman.h>
 
@@ -20,11 +21,41 @@ bool Value::is_number() const {
 }
 
 // ------------------------------------------------------------------------------ symbols
+namespace {
+// Every table interns these first, in this order, so each has the same id in every context:
+// the fixed ids of namespace S, then every name whose id a static caches (the compiler's
+// special forms and lambda-list keywords, the evaluator's fast calls, keyword arguments, the
+// SHOP task-list keywords). well_known() refuses any other name.
+constexpr const char* kWellKnown[] = {
+    // namespace S
+    "NIL", "T", "QUOTE", "FUNCTION", "QUASIQUOTE", "UNQUOTE", "UNQUOTE-SPLICING",
+    // lambda lists and declarations (compiler.cpp, compiler_bindings.cpp, interpreter.cpp)
+    "LAMBDA", "DECLARE", "&OPTIONAL", "&REST", "&BODY", "&KEY", "&AUX", "&ALLOW-OTHER-KEYS", ":ALLOW-OTHER-KEYS",
+    // fast calls (nodes.cpp)
+    "FORMAT", "+", "-", "<", ">", "<=", ">=", "=", "1+", "1-", "EQ", "EQL", "NOT", "NULL", "CAR", "CDR", "FIRST",
+    "REST", "AREF", "SECOND", "CADR", "THIRD", "CADDR", "EQUAL", "INTERN",
+    // sequence keyword arguments (builtins_sequences.cpp)
+    ":TEST", ":TEST-NOT", ":KEY", ":FROM-END", ":INITIAL-VALUE",
+    // SHOP task lists (shop/engine/compiler.cpp)
+    ":ORDERED", ":UNORDERED", ":TASK", ":IMMEDIATE", "CALL",
+    // special forms (Compiler::specials)
+    "IF", "WHEN", "UNLESS", "AND", "OR", "COND", "CASE", "ECASE", "PROGN", "LOCALLY", "PROG1", "PROG2", "THE",
+    "SETQ", "BLOCK", "RETURN-FROM", "RETURN", "DEFUN", "DEFMACRO", "DEFVAR", "DEFPARAMETER", "DEFCONSTANT",
+    "EVAL-WHEN", "IN-PACKAGE", "DEFPACKAGE", "DECLAIM", "PROCLAIM", "DEFCLASS", "LET", "LET*", "FLET", "LABELS",
+    "DESTRUCTURING-BIND", "MULTIPLE-VALUE-BIND", "UNWIND-PROTECT", "ASSERT", "SETF", "INCF", "DECF", "PUSH", "POP",
+    "PUSHNEW", "DOLIST", "DOTIMES", "DO", "DO*", "LOOP", "TAGBODY", "GO", "CATCH", "THROW", "HANDLER-CASE",
+    "HANDLER-BIND", "IGNORE-ERRORS", "RESTART-CASE", "MULTIPLE-VALUE-CALL", "MULTIPLE-VALUE-PROG1", "PROGV",
+    "LOAD-TIME-VALUE", "SYMBOL-MACROLET", "MACROLET", "DEFSTRUCT", "DEFGENERIC", "DEFMETHOD", "WITH-OPEN-FILE",
+    "WITH-OUTPUT-TO-STRING", "WITH-SLOTS", "WITH-ACCESSORS", "PSETQ", "PSETF", "ROTATEF", "SHIFTF", "TYPECASE",
+    "ETYPECASE", "CTYPECASE", "CCASE", "DO-SYMBOLS", "PROG", "PROG*", "DEFSETF", "DEFINE-MODIFY-MACRO", "DEFTYPE",
+    "CHECK-TYPE", "NTH-VALUE", "MULTIPLE-VALUE-LIST", "MULTIPLE-VALUE-SETQ"};
+
+thread_local SymbolTable* t_symbols = nullptr;  // the innermost SymbolTableScope's table on this thread
+}  // namespace
+
 SymbolTable::SymbolTable() {
-  // Fixed ids of namespace S.
-  for (const char* name : {"NIL", "T", "QUOTE", "FUNCTION", "QUASIQUOTE", "UNQUOTE",
-                           "UNQUOTE-SPLICING"})
-    intern(name);
+  for (const char* name : kWellKnown) intern(name);
+  well_known_end_ = static_cast<SymbolId>(size());
 }
 
 SymbolTable::~SymbolTable() {
@@ -91,8 +122,20 @@ SymbolId SymbolTable::gensym(std::string_view prefix) {
 }
 
 SymbolTable& SymbolTable::global() {
+  if (t_symbols != nullptr) return *t_symbols;
   static SymbolTable table;
   return table;
+}
+
+SymbolTableScope::SymbolTableScope(SymbolTable& table) : previous_(t_symbols) { t_symbols = &table; }
+SymbolTableScope::~SymbolTableScope() { t_symbols = previous_; }
+
+SymbolId well_known(std::string_view name) {
+  SymbolTable& table = SymbolTable::global();
+  const SymbolId id = table.find(name);
+  if (id >= table.well_known_end())
+    throw std::logic_error("'" + std::string(name) + "' is not a well-known symbol (lisp/value.cpp, kWellKnown)");
+  return id;
 }
 
 // ---------------------------------------------------------------------------------- heap

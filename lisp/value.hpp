@@ -1,7 +1,7 @@
 #pragma once
 // Lisp values as a tagged 64-bit word. Symbols, fixnums and single-floats are immediate;
 // everything else (conses, strings, doubles, ratios, vectors, hash tables, functions) lives in
-// an arena owned by the process-wide Heap. Equality follows Common Lisp: eq / eql / equal /
+// an arena owned by a Heap (the thread's current one). Equality follows Common Lisp: eq / eql / equal /
 // equalp. This one representation serves the reader, the evaluator and the SHOP engine's
 // terms, so no conversion happens between precondition matching and `eval`.
 #include <array>
@@ -156,13 +156,17 @@ struct SymbolInfo {
   bool uninterned = false; // made by gensym: in no index, printed with "#:"
 };
 
-// One table for the whole process, shared by every thread: a domain read on one thread is
-// planned on others. Interning and gensyms take a lock; reading a symbol's name and flags
-// does not, because entries live in segments that never move once published (a growing
-// vector would move them under a reader's feet). Segment k holds kFirst << k entries, so a
-// few dozen segment pointers cover every id, and an entry is constructed only when its symbol
-// is added: a process that reads a small problem touches a few pages of the table, not the
-// 512 KB pointer array and 160 KB first chunk of fixed 4096-entry chunks.
+// A symbol table belongs to a context (lisp/context.hpp): a program may hold several, each
+// with its own names, and a SymbolId means something only in the table that made it. Every
+// table starts with the same well-known names at the same ids (S:: below, then the names of
+// well_known()), so ids cached in statics are right in every table. A table is shared by
+// every thread planning in its context: interning and gensyms take a lock; reading a
+// symbol's name and flags does not, because entries live in segments that never move once
+// published (a growing vector would move them under a reader's feet). Segment k holds
+// kFirst << k entries, so a few dozen segment pointers cover every id, and an entry is
+// constructed only when its symbol is added: a process that reads a small problem touches a
+// few pages of the table, not the 512 KB pointer array and 160 KB first chunk of fixed
+// 4096-entry chunks.
 class SymbolTable {
  public:
   SymbolTable();
@@ -181,7 +185,11 @@ class SymbolTable {
   [[nodiscard]] size_t size() const { return size_.load(std::memory_order_acquire); }
   // Fresh uninterned-style symbol (a gensym) with the given prefix: "#:?X12" semantics.
   SymbolId gensym(std::string_view prefix);
+  // Ids below this are the well-known names, the same in every table.
+  [[nodiscard]] SymbolId well_known_end() const { return well_known_end_; }
 
+  // The calling thread's table: the innermost SymbolTableScope's (a ContextScope sets one),
+  // else the process's default table (the CLI's).
   static SymbolTable& global();
 
  private:
@@ -199,12 +207,30 @@ class SymbolTable {
   };
   std::unordered_map<std::string, SymbolId, Hash, std::equal_to<>> index_;
   uint64_t gensym_counter_ = 0;
+  SymbolId well_known_end_ = 0;
+};
+
+// Makes `table` the calling thread's SymbolTable::global() until the scope ends.
+class SymbolTableScope {
+ public:
+  explicit SymbolTableScope(SymbolTable& table);
+  ~SymbolTableScope();
+  SymbolTableScope(const SymbolTableScope&) = delete;
+  SymbolTableScope& operator=(const SymbolTableScope&) = delete;
+
+ private:
+  SymbolTable* previous_;
 };
 
 inline SymbolId intern(std::string_view name) { return SymbolTable::global().intern(name); }
 inline Value sym(std::string_view name) { return Value::symbol(intern(name)); }
 inline const std::string& symbol_name(Value v) { return SymbolTable::global().name(v.as_symbol()); }
 inline const SymbolInfo& symbol_info(Value v) { return SymbolTable::global().info(v.as_symbol()); }
+// The id of a well-known name (lisp/value.cpp lists them), the same in every table: what a
+// static may cache (`static const SymbolId x = well_known("LAMBDA")`). Throws std::logic_error
+// for any other name, whose id differs between contexts.
+SymbolId well_known(std::string_view name);
+inline Value well_known_sym(std::string_view name) { return Value::symbol(well_known(name)); }
 
 // Well-known symbols with fixed ids (asserted by the SymbolTable constructor).
 namespace S {

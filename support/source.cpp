@@ -88,9 +88,17 @@ std::string SourceManager::describe(SourceLoc loc) const {
   return fmt::format("{}:{}:{}", path, loc.line, loc.column);
 }
 
+namespace {
+thread_local SourceManager* t_sources = nullptr;  // the innermost SourceManagerScope's manager
+}  // namespace
+
 SourceManager& SourceManager::global() {
+  if (t_sources != nullptr) return *t_sources;
   static SourceManager manager;
   return manager;
 }
+
+SourceManagerScope::SourceManagerScope(SourceManager& sources) : previous_(t_sources) { t_sources = &sources; }
+SourceManagerScope::~SourceManagerScope() { t_sources = previous_; }
 
 }  // namespace sc

@@ -22,10 +22,11 @@ struct SourceFile {
   std::string text;
 };
 
-// Owns the text of every file read in a run; files are never unloaded (except by a
-// SourceScope, which fuzz inputs use), so string_views into them stay valid for the whole run.
-// Threads may load and read at once (two library sessions on two threads): every call takes
-// a lock, and a file, once added, never moves.
+// Owns the text of every file read in a run, or in a context (lisp/context.hpp owns one
+// each); files are never unloaded (except by a SourceScope, which fuzz inputs use), so
+// string_views into them stay valid for the manager's life. Threads may load and read at once
+// (two threads in one context): every call takes a lock, and a file, once added, never moves.
+// A SourceLoc's file id means something only in the manager that made it.
 class SourceManager {
  public:
   SourceManager();
@@ -43,12 +44,26 @@ class SourceManager {
   // Forgets every file with an id >= count; their ids are handed out again.
   void truncate(uint32_t count);
 
+  // The calling thread's manager: the innermost SourceManagerScope's (a lisp::ContextScope
+  // sets one), else the process's default manager (the CLI's).
   static SourceManager& global();
 
  private:
   mutable std::mutex mutex_;
   std::vector<std::unique_ptr<SourceFile>> files_;
   std::vector<std::vector<uint32_t>> line_starts_;
+};
+
+// Makes `sources` the calling thread's SourceManager::global() until the scope ends.
+class SourceManagerScope {
+ public:
+  explicit SourceManagerScope(SourceManager& sources);
+  ~SourceManagerScope();
+  SourceManagerScope(const SourceManagerScope&) = delete;
+  SourceManagerScope& operator=(const SourceManagerScope&) = delete;
+
+ private:
+  SourceManager* previous_;
 };
 
 // Registrations that end with the scope: every file added to `sources` while it lives is

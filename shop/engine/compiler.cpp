@@ -341,8 +341,8 @@ class Compiler {
 
   uint32_t task_list(Value tl, Frame& f, SourceLoc outer) {
     // Interned once: problem task lists are compiled on every plan() call.
-    static const Value kOrdered = lisp::sym(":ORDERED"), kUnordered = lisp::sym(":UNORDERED"),
-                       kTask = lisp::sym(":TASK"), kImmediate = lisp::sym(":IMMEDIATE"), kCall = lisp::sym("CALL");
+    static const Value kOrdered = lisp::well_known_sym(":ORDERED"), kUnordered = lisp::well_known_sym(":UNORDERED"),
+                       kTask = lisp::well_known_sym(":TASK"), kImmediate = lisp::well_known_sym(":IMMEDIATE"), kCall = lisp::well_known_sym("CALL");
     SourceLoc loc = where(tl, outer);
     TaskTemplate t;
     t.loc = loc;
