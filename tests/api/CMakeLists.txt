@@ -37,3 +37,5 @@ target_include_directories(api_symbol_growth PRIVATE ${PROJECT_SOURCE_DIR})
 shopchimp_warnings(api_symbol_growth)
 add_test(NAME api_symbol_growth COMMAND api_symbol_growth 2000 --forget-sources)
 add_test(NAME api_symbol_growth_same_domain COMMAND api_symbol_growth 2000 --forget-sources --same-domain)
+# The same with every session in a lisp::Context of its own: nothing stays.
+add_test(NAME api_symbol_growth_contexts COMMAND api_symbol_growth 2000 --contexts)

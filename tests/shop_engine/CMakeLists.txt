@@ -3,6 +3,10 @@ shopchimp_test(shop_engine_test search_order_test.cpp prover_order_test.cpp mode
 target_link_libraries(shop_engine_test PRIVATE sc_shop sc_shop_loader sc_parsers sc_lisp)
 shopchimp_test(shop_threads_test planner_threads_test.cpp lisp_domain_threads_test.cpp test_support.cpp)
 target_link_libraries(shop_threads_test PRIVATE sc_shop sc_shop_loader sc_lisp_reader sc_lisp)
+# Planner contexts (lisp/context.hpp); a binary of its own, because its first test must be the
+# first thing that runs in the process.
+shopchimp_test(shop_context_test context_test.cpp)
+target_link_libraries(shop_context_test PRIVATE sc_shop sc_shop_loader sc_lisp_reader sc_lisp pthread)
 # Throughput of two threads on one shared compiled domain against one thread (a program; the
 # tests run it briefly on blocks, RACE and the bundled restaurant domain, docs/library.md has
 # the numbers).
