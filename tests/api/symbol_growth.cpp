@@ -35,6 +35,7 @@
 #include "shop/engine/planner.hpp"
 #include "support/diagnostic.hpp"
 #include "support/source.hpp"
+#include "tests/shop_engine/suite_files.hpp"
 
 namespace {
 
@@ -54,22 +55,7 @@ constexpr double kBytesPerSymbol = 160;
 // What a round in a context of its own may leave (nothing should; this is malloc's noise).
 constexpr double kBytesPerContextLoad = 64;
 
-// A domain with kSteps operators !STEP-R-K that each turn (AT-R-K ?x) into (DONE-R-K ?x), one
-// method for (GO-R ?x) that does them in order, and a problem with every AT atom.
-std::string generated(long round) {
-  std::string ops;
-  std::string subtasks;
-  std::string atoms;
-  for (int k = 0; k < kSteps; ++k) {
-    ops += fmt::format("  (:operator (!step-{0}-{1} ?x) ((at-{0}-{1} ?x)) ((at-{0}-{1} ?x)) ((done-{0}-{1} ?x)))\n",
-                       round, k);
-    subtasks += fmt::format(" (!step-{}-{} ?x)", round, k);
-    atoms += fmt::format(" (at-{}-{} obj-{})", round, k, round);
-  }
-  return fmt::format("(defdomain gen-{0} (\n{1}  (:method (go-{0} ?x) () (:ordered{2}))))\n"
-                     "(defproblem prob-{0} gen-{0} ({3}) ((go-{0} obj-{0})))\n",
-                     round, ops, subtasks, atoms);
-}
+std::string generated(long round) { return shop::testing::generated_domain(round, kSteps); }
 
 // Loads and plans round `round`; the plan's length, or nullopt when it was not the expected one.
 std::optional<size_t> load_and_plan(long round, bool in_context) {

@@ -8,11 +8,8 @@
 #include <gtest/gtest.h>
 #include <malloc.h>
 
-#include <algorithm>
 #include <array>
-#include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <thread>
 
 #include <fmt/format.h>
@@ -21,39 +18,15 @@
 #include "lisp/interpreter.hpp"
 #include "lisp/printer.hpp"
 #include "parsers/lisp_reader.hpp"
-#include "shop/engine/evaluator.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/loader/loader.hpp"
 #include "support/diagnostic.hpp"
+#include "tests/shop_engine/suite_files.hpp"
 
 namespace sc::shop::testing {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-// The actions of a plan file, one per line; lines starting with ';' are comments.
-std::string expected_actions(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, s;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == ';') continue;
-    s += line.substr(0, line.rfind(')') + 1) + "\n";
-  }
-  return s;
-}
-
-std::string first_plan(Planner& planner, const Problem& problem) {
-  const PlanResult r = planner.plan(problem, {});
-  if (r.plans.empty()) return "no plan";
-  std::string s;
-  for (const PlanStep& step : r.plans[0].steps) s += lisp::print(step.action) + "\n";
-  return s;
-}
 
 struct Suite {
   std::vector<fs::path> files;
@@ -62,16 +35,7 @@ struct Suite {
 
 Suite restaurant() {
   const fs::path dir = fs::path(SHOPCHIMP_SOURCE_DIR) / "domains/shop2/restaurant";
-  Suite s{{dir / "restaurant.lisp", dir / "world.lisp"}, dir / "expected"};
-  std::vector<fs::path> problems;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".lisp" && name != "restaurant.lisp" && name != "world.lisp")
-      problems.push_back(entry.path());
-  }
-  std::sort(problems.begin(), problems.end());
-  s.files.insert(s.files.end(), problems.begin(), problems.end());
-  return s;
+  return Suite{restaurant_files(dir), dir / "expected"};
 }
 
 std::optional<Suite> race() {
@@ -232,20 +196,7 @@ TEST(PlannerContexts, ANameOfOneContextIsNotInAnother) {
   EXPECT_THROW(lisp::well_known("NOT-A-NAME-ANYWHERE"), std::logic_error);
 }
 
-// A domain whose every name carries `round`, with its problem; its plan is kSteps steps.
 constexpr int kSteps = 10;
-std::string generated(long round) {
-  std::string ops, subtasks, atoms;
-  for (int k = 0; k < kSteps; ++k) {
-    ops += fmt::format("  (:operator (!step-{0}-{1} ?x) ((at-{0}-{1} ?x)) ((at-{0}-{1} ?x)) ((done-{0}-{1} ?x)))\n",
-                       round, k);
-    subtasks += fmt::format(" (!step-{}-{} ?x)", round, k);
-    atoms += fmt::format(" (at-{}-{} obj-{})", round, k, round);
-  }
-  return fmt::format("(defdomain gen-{0} (\n{1}  (:method (go-{0} ?x) () (:ordered{2}))))\n"
-                     "(defproblem prob-{0} gen-{0} ({3}) ((go-{0} obj-{0})))\n",
-                     round, ops, subtasks, atoms);
-}
 
 // Loads and plans round `round` in a context of its own; the last step as printed.
 std::string plan_generated_in_a_context(long round) {
@@ -254,7 +205,7 @@ std::string plan_generated_in_a_context(long round) {
   const WarningCollector quiet;
   lisp::Interpreter interpreter;
   Loader loader(&interpreter);
-  loader.load_text(fmt::format("gen-{}.lisp", round), generated(round));
+  loader.load_text(fmt::format("gen-{}.lisp", round), generated_domain(round, kSteps));
   if (loader.problems().size() != 1) return "no problem";
   Planner planner(loader.domain_for(loader.problems().front()), interpreter);
   const PlanResult r = planner.plan(loader.problems().front(), {});
@@ -308,48 +259,6 @@ TEST(PlannerContexts, TwoThreadsEachInAContextOfItsOwnPlanAsSerial) {
     for (const Planned& p : planned[t]) expect_as_expected(p, fmt::format("thread {}", t));
   }
   if (suites.size() == 1) GTEST_SKIP() << "RACE (../shared/oracle/shop3/race) absent: restaurant only";
-}
-
-// One context, one domain compiled in it and shared by two threads, each with its own heap
-// and a fork of the loader's evaluator.
-TEST(PlannerContexts, TwoThreadsInOneContextShareADomain) {
-  const Suite suite = race().value_or(restaurant());
-  lisp::Context context;
-  const lisp::ContextScope scope(context);
-  intern_other_names(1000);
-  const WarningCollector quiet;
-  lisp::Interpreter interpreter;
-  Loader loader(&interpreter);
-  for (const fs::path& f : suite.files) loader.load_file(f.string());
-  const std::vector<Problem>& problems = loader.problems();
-  ASSERT_GE(problems.size(), 2u);
-  const std::unique_ptr<Evaluator> compiling = make_interpreter_evaluator(interpreter);
-  const auto shared = Planner::compile(loader.domain_for(problems.front()), *compiling);
-  std::vector<std::string> serial;
-  Planner serial_planner(shared, *compiling);
-  for (const Problem& p : problems) {
-    serial.push_back(first_plan(serial_planner, p));
-    const fs::path e = suite.expected_dir / (lower(lisp::symbol_name(Value::symbol(p.name))) + ".plan");
-    EXPECT_EQ(serial.back(), expected_actions(e)) << e;
-  }
-  constexpr size_t kRounds = 20;
-  std::array<std::vector<std::string>, 2> threaded;
-  std::array<std::unique_ptr<Evaluator>, 2> forks{compiling->fork(), compiling->fork()};
-  ASSERT_TRUE(forks[0] && forks[1]);
-  std::vector<std::thread> threads;
-  for (size_t t = 0; t < 2; ++t) {
-    threads.emplace_back([&, t] {
-      lisp::Heap heap;
-      const lisp::ContextScope in(context, heap);
-      Planner planner(shared, *forks[t]);
-      for (size_t i = 0; i < kRounds * problems.size(); ++i)
-        threaded[t].push_back(first_plan(planner, problems[(i + t) % problems.size()]));
-    });
-  }
-  for (std::thread& th : threads) th.join();
-  for (size_t t = 0; t < 2; ++t)
-    for (size_t i = 0; i < threaded[t].size(); ++i)
-      ASSERT_EQ(threaded[t][i], serial[(i + t) % problems.size()]) << "thread " << t << " plan " << i;
 }
 
 }  // namespace

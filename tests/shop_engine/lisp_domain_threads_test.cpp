@@ -4,7 +4,8 @@
 // loader's interpreter; each thread plans through a fork of that evaluator (its own value
 // stack, globals and dynamic bindings) and conses in a heap of its own. Every threaded plan
 // must equal the serial plan, and the serial plans equal SHOP3's first plans (RACE, oracle
-// files) and the bundled expected plans (restaurant). ThreadSanitizer: docs/library.md.
+// files) and the bundled expected plans (restaurant); the same in a planner context other than
+// the default one (lisp/context.hpp). ThreadSanitizer: docs/library.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,14 +14,17 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
+#include "lisp/context.hpp"
 #include "lisp/interpreter.hpp"
 #include "lisp/printer.hpp"
 #include "shop/engine/compiled.hpp"
 #include "shop/engine/evaluator.hpp"
 #include "shop/engine/planner.hpp"
 #include "shop/loader/loader.hpp"
+#include "tests/shop_engine/suite_files.hpp"
 
 namespace sc::shop::testing {
 namespace {
@@ -29,34 +33,17 @@ namespace fs = std::filesystem;
 
 constexpr int kRounds = 40;
 
-std::string first_plan(Planner& planner, const Problem& problem) {
-  const PlanResult r = planner.plan(problem, {});
-  if (r.plans.empty()) return "no plan";
-  std::string s;
-  for (const PlanStep& step : r.plans[0].steps) s += lisp::print(step.action) + "\n";
-  return s;
-}
-
-// The actions of a plan file, one per line: "(ACTION ...)" with an optional cost after it;
-// lines starting with ';' are comments.
-std::string expected_actions(const fs::path& file) {
-  std::ifstream in(file);
-  std::string line, s;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == ';') continue;
-    s += line.substr(0, line.rfind(')') + 1) + "\n";
-  }
-  return s;
-}
-
-std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
 // Loads `files`, checks the serial first plans against `expected_dir`/<problem>.plan, then
 // plans every problem kRounds times round robin on each of two threads sharing the domain.
-void two_threads_plan_as_serial(const std::vector<fs::path>& files, const fs::path& expected_dir) {
+// With a `context`, all of it happens there (after 1000 other names, so that its ids differ
+// from the default context's), each thread entering it with a heap of its own.
+void two_threads_plan_as_serial(const std::vector<fs::path>& files, const fs::path& expected_dir,
+                                lisp::Context* context = nullptr) {
+  std::optional<lisp::ContextScope> in_context;
+  if (context != nullptr) {
+    in_context.emplace(*context);
+    for (int i = 0; i < 1000; ++i) lisp::intern(fmt::format("UNRELATED-NAME-{}", i));
+  }
   lisp::Interpreter interpreter;
   Loader loader(&interpreter);
   for (const fs::path& f : files) loader.load_file(f.string());
@@ -82,6 +69,8 @@ void two_threads_plan_as_serial(const std::vector<fs::path>& files, const fs::pa
     threads.emplace_back([&, t] {
       lisp::Heap heap;
       lisp::HeapScope scope(heap);
+      std::optional<lisp::ContextScope> thread_in_context;
+      if (context != nullptr) thread_in_context.emplace(*context, heap);
       Planner planner(shared, *forks[t]);
       // The two threads start at different problems, so different forms run at once.
       for (size_t i = 0; i < kRounds * problems.size(); ++i)
@@ -106,17 +95,22 @@ TEST(LispDomainThreads, RaceOnTwoThreadsPlansAsSerialAndAsShop3) {
   two_threads_plan_as_serial({race / "shop2_domain.lisp", race / "race_problems_expanded.lisp"}, race / "plans");
 }
 
+TEST(LispDomainThreads, RaceOnTwoThreadsInAContextOfItsOwnPlansAsSerialAndAsShop3) {
+  const fs::path race = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/shop3/race";
+  if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << race << " absent";
+  lisp::Context context;
+  two_threads_plan_as_serial({race / "shop2_domain.lisp", race / "race_problems_expanded.lisp"}, race / "plans", &context);
+}
+
+TEST(LispDomainThreads, RestaurantOnTwoThreadsInAContextOfItsOwnPlansAsSerialAndAsExpected) {
+  const fs::path dir = fs::path(SHOPCHIMP_SOURCE_DIR) / "domains/shop2/restaurant";
+  lisp::Context context;
+  two_threads_plan_as_serial(restaurant_files(dir), dir / "expected", &context);
+}
+
 TEST(LispDomainThreads, RestaurantOnTwoThreadsPlansAsSerialAndAsExpected) {
   const fs::path dir = fs::path(SHOPCHIMP_SOURCE_DIR) / "domains/shop2/restaurant";
-  std::vector<fs::path> files{dir / "restaurant.lisp", dir / "world.lisp"};
-  std::vector<fs::path> problems;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.path().extension() == ".lisp" && name != "restaurant.lisp" && name != "world.lisp")
-      problems.push_back(entry.path());
-  }
-  std::sort(problems.begin(), problems.end());
-  files.insert(files.end(), problems.begin(), problems.end());
+  const std::vector<fs::path> files = restaurant_files(dir);
   two_threads_plan_as_serial(files, dir / "expected");
 }
 
