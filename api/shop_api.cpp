@@ -48,6 +48,16 @@ struct ShopSession::Impl {
   // reading it again at every plan grew the source manager by a text per plan.
   std::map<std::string, const sc::shop::Problem*> problems;
 
+  Impl() = default;
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+  // The engines' objects go inside the context, in case a destructor reads a name.
+  ~Impl() {
+    const sc::lisp::ContextScope scope(context);
+    planners.clear();
+    owned_session.reset();
+  }
+
   // Runs `body` in this session's context, with the engines' exceptions turned into the
   // API's (whose locations are read from the context's sources).
   template <typename Body>

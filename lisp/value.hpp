@@ -1,8 +1,8 @@
 #pragma once
 // Lisp values as a tagged 64-bit word. Symbols, fixnums and single-floats are immediate;
 // everything else (conses, strings, doubles, ratios, vectors, hash tables, functions) lives in
-// an arena owned by a Heap (the thread's current one). Equality follows Common Lisp: eq / eql / equal /
-// equalp. This one representation serves the reader, the evaluator and the SHOP engine's
+// an arena owned by a Heap (the thread's current one). Equality follows Common Lisp: eq / eql /
+// equal / equalp. This one representation serves the reader, the evaluator and the SHOP engine's
 // terms, so no conversion happens between precondition matching and `eval`.
 #include <array>
 #include <atomic>
