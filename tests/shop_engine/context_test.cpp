@@ -227,6 +227,7 @@ TEST(PlannerContexts, DroppingAContextReleasesItsNames) {
   EXPECT_EQ(SourceManager::global().size(), default_sources);
   EXPECT_EQ(lisp::SymbolTable::global().find("GEN-7"), ~0u);
 #if defined(__SANITIZE_ADDRESS__)
+  static_cast<void>(malloc_at_middle);
   GTEST_SKIP() << "memory is not measured under AddressSanitizer";
 #else
   // Each round's 36 new names cost the process-wide table about 110 bytes each (4 KB a round)
