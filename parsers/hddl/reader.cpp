@@ -530,13 +530,22 @@ const Sexpr& single_form(const std::vector<Sexpr>& forms, uint32_t file, const c
 
 }  // namespace
 
-std::string folded(std::string name) {
-  for (char& c : name)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return name;
+namespace {
+char fold(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+}  // namespace
+
+std::string folded(std::string_view name) {
+  std::string out(name.size(), '\0');
+  for (size_t i = 0; i < name.size(); ++i) out[i] = fold(name[i]);
+  return out;
 }
 
-bool same_name(const std::string& a, const std::string& b) { return a.size() == b.size() && folded(a) == folded(b); }
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (fold(a[i]) != fold(b[i])) return false;
+  return true;
+}
 
 FileKind sniff(const std::string& text) {
   // The first two tokens after '(' : "define" then "(domain" / "(problem".

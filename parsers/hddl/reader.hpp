@@ -3,6 +3,7 @@
 // sc::Error at the offending token, phrased "expected X but found Y". The problem reader
 // checks the problem against its domain (declared objects, types, predicates and tasks).
 #include <string>
+#include <string_view>
 
 #include "parsers/hddl/syntax.hpp"
 
@@ -21,7 +22,8 @@ Domain read_domain_file(const std::string& path);
 Problem read_problem_file(const std::string& path, const Domain& domain);
 
 // PDDL names are case-insensitive: the folded (lower-case) form identifies a name.
-std::string folded(std::string name);
-bool same_name(const std::string& a, const std::string& b);
+// Both without a temporary string: names are folded and compared at every reference.
+std::string folded(std::string_view name);
+bool same_name(std::string_view a, std::string_view b);
 
 }  // namespace sc::parsers::hddl

@@ -36,6 +36,9 @@ class Compiler {
 
   void run() {
     for (const auto& t : d_.types) parent_[folded(t.name.text)] = folded(t.parent.text);
+    for (const auto& m : d_.methods) methods_of_[folded(m.task.name.text)].push_back(&m);
+    for (const auto* objects : {&d_.constants, &p_.objects})
+      for (const auto& o : *objects) object_type_.emplace(folded(o.name.text), folded(o.type.text));
     for (const auto& a : d_.actions) {
       actions_[folded(a.name.text)] = &a;
       effect_predicates(a.effect);
@@ -367,13 +370,10 @@ class Compiler {
         if (auto v = mapped(call.args[j])) sub[folded(act->second->parameters[j].name.text)] = *v;
       return act->second;
     }
-    const h::Method* only = nullptr;
-    for (const auto& m : d_.methods)
-      if (folded(m.task.name.text) == folded(call.name.text)) {
-        if (only != nullptr) return nullptr;
-        only = &m;
-      }
-    if (only == nullptr || only->subtasks.empty() || depth > 8) return nullptr;
+    const auto& methods = methods_of(folded(call.name.text));
+    if (methods.size() != 1) return nullptr;
+    const h::Method* only = methods[0];
+    if (only->subtasks.empty() || depth > 8) return nullptr;
     Substitution inner;
     for (size_t j = 0; j < only->task.args.size(); ++j)
       if (only->task.args[j].is_variable())
@@ -397,10 +397,14 @@ class Compiler {
         out.insert(act->second);
         continue;
       }
-      for (const auto& m : d_.methods)
-        if (folded(m.task.name.text) == t)
-          for (const auto& c : m.subtasks) todo.push_back(folded(c.name.text));
+      for (const h::Method* m : methods_of(t))
+        for (const auto& c : m->subtasks) todo.push_back(folded(c.name.text));
     }
+  }
+  const std::vector<const h::Method*>& methods_of(const std::string& task) const {
+    static const std::vector<const h::Method*> none;
+    auto it = methods_of_.find(task);
+    return it == methods_of_.end() ? none : it->second;
   }
   bool subtype_or_same(std::string t, const std::string& of) const {
     for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
@@ -414,12 +418,9 @@ class Compiler {
   // The declared type of a term of `params` (a variable) or of a constant or object.
   std::string type_of(const h::Name& n, const std::vector<h::Typed>& params) const {
     for (const auto& p : params)
-      if (folded(p.name.text) == folded(n.text)) return folded(p.type.text);
-    for (const auto& c : d_.constants)
-      if (folded(c.name.text) == folded(n.text)) return folded(c.type.text);
-    for (const auto& o : p_.objects)
-      if (folded(o.name.text) == folded(n.text)) return folded(o.type.text);
-    return "object";
+      if (h::same_name(p.name.text, n.text)) return folded(p.type.text);
+    auto it = object_type_.find(folded(n.text));  // constants first, then objects
+    return it == object_type_.end() ? "object" : it->second;
   }
   // May one of `actions` add or delete an atom like `f` (an atom of `owner`'s precondition)?
   bool may_change(const h::Formula& f, const h::Action& owner, const std::set<const h::Action*>& actions) const {
@@ -429,7 +430,7 @@ class Compiler {
   }
   bool effect_may_match(const h::Effect& e, const h::Action& a, std::vector<h::Typed> scope, const h::Formula& f, const h::Action& owner) const {
     if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) {
-      if (folded(e.predicate.text) != folded(f.predicate.text) || e.args.size() != f.args.size()) return false;
+      if (!h::same_name(e.predicate.text, f.predicate.text) || e.args.size() != f.args.size()) return false;
       for (size_t i = 0; i < e.args.size(); ++i) {
         const std::string te = type_of(e.args[i], scope), tf = type_of(f.args[i], owner.parameters);
         if (!subtype_or_same(te, tf) && !subtype_or_same(tf, te)) return false;
@@ -458,18 +459,19 @@ class Compiler {
       const h::TaskCall* first = nullptr;
       for (const auto& c : subtasks) {
         for (const auto& a : c.args)
-          if (a.is_variable() && folded(a.text) == v) first = &c;
+          if (a.is_variable() && h::same_name(a.text, v)) first = &c;
         if (first != nullptr) break;
       }
-      if (first == nullptr || actions_.count(folded(first->name.text)) != 0 || recursive_.count(folded(first->name.text)) != 0) continue;
-      bool typed = true, any = false;
-      for (const auto& m : d_.methods) {
-        if (folded(m.task.name.text) != folded(first->name.text)) continue;
-        any = true;
-        for (size_t i = 0; i < first->args.size() && i < m.task.args.size(); ++i)
-          if (first->args[i].is_variable() && folded(first->args[i].text) == v && !subtype_or_same(type_of(m.task.args[i], m.parameters), type))
+      if (first == nullptr) continue;
+      const std::string first_task = folded(first->name.text);
+      if (actions_.count(first_task) != 0 || recursive_.count(first_task) != 0) continue;
+      bool typed = true;
+      const auto& methods = methods_of(first_task);
+      for (const h::Method* m : methods)
+        for (size_t i = 0; i < first->args.size() && i < m->task.args.size(); ++i)
+          if (first->args[i].is_variable() && h::same_name(first->args[i].text, v) && !subtype_or_same(type_of(m->task.args[i], m->parameters), type))
             typed = false;
-      }
+      const bool any = !methods.empty();
       if (any && typed) out.insert(v);
     }
     return out;
@@ -774,6 +776,8 @@ class Compiler {
   Compiled& out_;
   std::map<std::string, std::string> parent_;
   std::map<std::string, const h::Action*> actions_;
+  std::map<std::string, std::vector<const h::Method*>> methods_of_;  // task -> its methods, in declaration order
+  std::map<std::string, std::string> object_type_;  // constant or object -> its declared type (a constant's first)
   uint32_t fresh_ = 0;
   std::set<std::string> fluent_;    // predicates some action changes
   std::set<std::string> abstract_;  // the abstract tasks
