@@ -24,12 +24,12 @@ const Sexpr& expect_list(const Sexpr& s, const std::string& what) {
 Name expect_name(const Sexpr& s, const std::string& what) {
   if (!s.is_atom() || s.atom[0] == ':' || s.atom[0] == '?')
     fail(s.loc, fmt::format("expected {} but found {}", what, describe(s)));
-  return {s.atom, s.loc};
+  return {std::string(s.atom), s.loc};
 }
 
 Name expect_term(const Sexpr& s, const std::string& what) {
   if (!s.is_atom() || s.atom[0] == ':') fail(s.loc, fmt::format("expected {} but found {}", what, describe(s)));
-  return {s.atom, s.loc};
+  return {std::string(s.atom), s.loc};
 }
 
 // The value after a keyword: items[i] is the keyword; fails when nothing follows.
@@ -67,17 +67,18 @@ std::vector<Typed> typed_list(const Sexpr& list, size_t start, bool variables, c
 class Reader {
  public:
   explicit Reader(Domain& d) : d_(d) {}
-  // For the problem reader: the finished domain's names.
-  void index_domain() {
-    for (const auto& t : d_.types) {
+  // For the problem reader: the finished domain's names (the domain is read, not copied).
+  void index_domain(const Domain& d) {
+    domain_ = &d;
+    for (const auto& t : d.types) {
       types_.insert(folded(t.name.text));
       types_.insert(folded(t.parent.text));
     }
     types_.insert("object");
-    for (const auto& c : d_.constants) constants_.insert(folded(c.name.text));
-    for (const auto& p : d_.predicates) predicates_[folded(p.name.text)] = p.parameters.size();
-    for (const auto& t : d_.tasks) tasks_[folded(t.name.text)] = t.parameters.size();
-    for (const auto& a : d_.actions) tasks_[folded(a.name.text)] = a.parameters.size();
+    for (const auto& c : d.constants) constants_.insert(folded(c.name.text));
+    for (const auto& p : d.predicates) predicates_[folded(p.name.text)] = p.parameters.size();
+    for (const auto& t : d.tasks) tasks_[folded(t.name.text)] = t.parameters.size();
+    for (const auto& a : d.actions) tasks_[folded(a.name.text)] = a.parameters.size();
   }
 
   void read_domain(const Sexpr& top) {
@@ -94,7 +95,7 @@ class Reader {
         for (size_t k = 1; k < sec.items.size(); ++k) {
           const Sexpr& r = sec.items[k];
           if (!r.is_atom() || r.atom[0] != ':') fail(r.loc, fmt::format("expected a requirement keyword but found {}", describe(r)));
-          d_.requirements.push_back({r.atom, r.loc});
+          d_.requirements.push_back({std::string(r.atom), r.loc});
         }
       } else if (key == ":types") {
         for (auto& t : typed_list(sec, 1, false, "a type name")) {
@@ -155,8 +156,8 @@ class Reader {
       if (key == ":domain") {
         if (sec.items.size() != 2) fail(sec.loc, "expected (:domain NAME)");
         p.domain = expect_name(sec.items[1], "the domain name");
-        if (!same_name(p.domain.text, d_.name.text))
-          fail(p.domain.loc, fmt::format("expected the domain '{}' (read from the domain file) but found '{}'", d_.name.text, p.domain.text));
+        if (!same_name(p.domain.text, domain_->name.text))
+          fail(p.domain.loc, fmt::format("expected the domain '{}' (read from the domain file) but found '{}'", domain_->name.text, p.domain.text));
       } else if (key == ":requirements") {
         continue;
       } else if (key == ":objects") {
@@ -516,6 +517,7 @@ class Reader {
   }
 
   Domain& d_;
+  const Domain* domain_ = &d_;  // the domain a problem is read against (index_domain)
   std::set<std::string> types_, constants_;
   std::map<std::string, size_t> predicates_, tasks_;
   std::vector<const Sexpr*> actions_, methods_;
@@ -593,9 +595,9 @@ Domain read_domain(uint32_t file) {
 
 Problem read_problem(uint32_t file, const Domain& domain) {
   const auto forms = read_sexprs(file);
-  Domain copy = domain;  // the reader indexes names; the domain itself is not changed
-  Reader r(copy);
-  r.index_domain();
+  Domain unused;  // the problem reader writes no domain
+  Reader r(unused);
+  r.index_domain(domain);
   Problem p;
   r.read_problem(single_form(forms, file, "problem"), p);
   return p;

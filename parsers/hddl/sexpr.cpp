@@ -15,7 +15,12 @@ bool is_delimiter(char c) {
 
 std::vector<Sexpr> read_sexprs(uint32_t file) {
   const auto& sm = SourceManager::global();
-  const std::string& text = sm.file(file).text;
+  const std::string_view text = sm.file(file).text;
+  // Line and column are counted as the text is scanned (a '\n' is only ever consumed as
+  // white space), not looked up per token.
+  uint32_t line = 1;
+  size_t line_start = 0;
+  auto loc_at = [&](size_t offset) { return SourceLoc{file, line, static_cast<uint32_t>(offset - line_start + 1)}; };
   std::vector<Sexpr> top;
   std::vector<Sexpr> open;  // lists being read, innermost last (an explicit stack: no recursion)
   auto emit = [&](Sexpr s) {
@@ -29,16 +34,20 @@ std::vector<Sexpr> read_sexprs(uint32_t file) {
       while (i < text.size() && text[i] != '\n') ++i;
     } else if (is_delimiter(c) && c != '(' && c != ')') {
       ++i;
+      if (c == '\n') {
+        ++line;
+        line_start = i;
+      }
     } else if (c == '(') {
       if (open.size() >= kMaxNesting)
-        throw Error(fmt::format("lists nested deeper than {} levels: expected a ')' before this '('", kMaxNesting), sm.locate(file, i));
+        throw Error(fmt::format("lists nested deeper than {} levels: expected a ')' before this '('", kMaxNesting), loc_at(i));
       Sexpr list;
       list.is_list = true;
-      list.loc = sm.locate(file, i);
+      list.loc = loc_at(i);
       open.push_back(std::move(list));
       ++i;
     } else if (c == ')') {
-      if (open.empty()) throw Error("unbalanced ')': expected '(' or an atom before it", sm.locate(file, i));
+      if (open.empty()) throw Error("unbalanced ')': expected '(' or an atom before it", loc_at(i));
       Sexpr done = std::move(open.back());
       open.pop_back();
       emit(std::move(done));
@@ -46,12 +55,12 @@ std::vector<Sexpr> read_sexprs(uint32_t file) {
     } else {
       if (c == '"' || c == '|' || c == '#' || c == '\'' || c == '`' || c == ',' || c == '\\')
         throw Error(fmt::format("unexpected character '{}': expected a name, a variable, a keyword or a parenthesis", c),
-                    sm.locate(file, i));
+                    loc_at(i));
       const size_t start = i;
       while (i < text.size() && !is_delimiter(text[i])) ++i;
       Sexpr atom;
       atom.atom = text.substr(start, i - start);
-      atom.loc = sm.locate(file, start);
+      atom.loc = loc_at(start);
       emit(std::move(atom));
     }
   }

@@ -4,6 +4,7 @@
 // atom and list remembers where it was read. `;` starts a comment to the end of the line.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "support/source.hpp"
@@ -12,7 +13,8 @@ namespace sc::parsers::hddl {
 
 struct Sexpr {
   bool is_list = false;
-  std::string atom;            // the token as written (atoms only)
+  std::string_view atom;       // the token as written (atoms only), in the file's text that
+                               // SourceManager::global() keeps
   std::vector<Sexpr> items;    // list elements (lists only)
   SourceLoc loc;               // the atom's first character or the list's '('
   [[nodiscard]] bool is_atom() const { return !is_list; }
