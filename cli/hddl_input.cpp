@@ -63,10 +63,12 @@ std::optional<HddlFiles> hddl_files(const std::vector<std::string>& files) {
       case parsers::hddl::FileKind::Domain:
         if (!out.domain.empty()) throw Error(fmt::format("{}: expected one HDDL domain file but {} is one too", f, out.domain));
         out.domain = f;
+        out.domain_id = id;
         break;
       case parsers::hddl::FileKind::Problem:
         if (!out.problem.empty()) throw Error(fmt::format("{}: expected one HDDL problem file but {} is one too", f, out.problem));
         out.problem = f;
+        out.problem_id = id;
         break;
       case parsers::hddl::FileKind::NotHddl: {
         const size_t at = first_datum(text);
@@ -89,8 +91,9 @@ std::optional<HddlFiles> hddl_files(const std::vector<std::string>& files) {
 
 std::unique_ptr<HddlSession> load_hddl(const HddlFiles& files, const shop::hddl::CompileOptions& options) {
   auto s = std::make_unique<HddlSession>();
-  s->domain = parsers::hddl::read_domain_file(files.domain);
-  s->problem = parsers::hddl::read_problem_file(files.problem, s->domain);
+  auto& sm = SourceManager::global();
+  s->domain = parsers::hddl::read_domain(files.domain_id != 0 ? files.domain_id : sm.load(files.domain));
+  s->problem = parsers::hddl::read_problem(files.problem_id != 0 ? files.problem_id : sm.load(files.problem), s->domain);
   s->model = shop::hddl::compile(s->domain, s->problem, options);
   return s;
 }

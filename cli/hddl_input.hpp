@@ -16,6 +16,10 @@ namespace sc::cli {
 struct HddlFiles {
   std::string domain;
   std::string problem;
+  // Their SourceManager::global() ids once hddl_files has loaded them (0: not loaded yet),
+  // so that they are read from disk once.
+  uint32_t domain_id = 0;
+  uint32_t problem_id = 0;
 };
 
 // nullopt when no file is HDDL (SHOP Lisp is then loaded as before). With HDDL files: one

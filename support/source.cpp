@@ -1,6 +1,7 @@
 #include "support/source.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -30,10 +31,14 @@ uint32_t SourceManager::load(const std::string& path) {
   // instead of filling memory.
   // The block is not zeroed: a zeroed 1 MiB block cost each load about 2 ms of memset and
   // page faults, more than reading and parsing a small HDDL file; only what is read is touched.
-  constexpr size_t kBlock = size_t{1} << 20;
+  // A regular file smaller than the block is read with a block one byte larger than it (the
+  // second read finds the end), which spares a small file the 1 MiB block's mmap and munmap.
+  size_t block_size = size_t{1} << 20;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size < block_size) block_size = static_cast<size_t>(size) + 1;
   std::string text;
-  auto block = std::make_unique_for_overwrite<char[]>(kBlock);
-  while (in.read(block.get(), static_cast<std::streamsize>(kBlock)) || in.gcount() > 0) {
+  auto block = std::make_unique_for_overwrite<char[]>(block_size);
+  while (in.read(block.get(), static_cast<std::streamsize>(block_size)) || in.gcount() > 0) {
     text.append(block.get(), static_cast<size_t>(in.gcount()));
     if (text.size() > kMaxFileBytes)
       throw Error(fmt::format("{}: larger than {} MiB, the most an input file may hold", path, kMaxFileBytes >> 20));
@@ -44,8 +49,8 @@ uint32_t SourceManager::load(const std::string& path) {
 
 uint32_t SourceManager::add(std::string path, std::string text) {
   std::vector<uint32_t> starts{0};
-  for (size_t i = 0; i < text.size(); ++i)
-    if (text[i] == '\n') starts.push_back(static_cast<uint32_t>(i + 1));
+  for (const char* p = text.data(), *end = p + text.size(); (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)))) != nullptr;)
+    starts.push_back(static_cast<uint32_t>(++p - text.data()));
   auto file = std::make_unique<SourceFile>(SourceFile{std::move(path), std::move(text)});
   const std::lock_guard<std::mutex> lock(mutex_);
   files_.push_back(std::move(file));

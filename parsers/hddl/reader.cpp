@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "parsers/hddl/sexpr.hpp"
 #include "support/diagnostic.hpp"
@@ -13,6 +15,22 @@ namespace sc::parsers::hddl {
 namespace {
 
 [[noreturn]] void fail(SourceLoc loc, const std::string& message) { throw Error(message, loc); }
+
+// Declared names, kept as written and looked up case-insensitively without folding a copy.
+struct FoldedHash {
+  using is_transparent = void;
+  size_t operator()(std::string_view s) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the lower-case bytes
+    for (const char c : s) h = (h ^ static_cast<unsigned char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c)) * 1099511628211ull;
+    return static_cast<size_t>(h);
+  }
+};
+struct FoldedEqual {
+  using is_transparent = void;
+  bool operator()(std::string_view a, std::string_view b) const { return same_name(a, b); }
+};
+using NameSet = std::unordered_set<std::string, FoldedHash, FoldedEqual>;
+using NameArity = std::unordered_map<std::string, size_t, FoldedHash, FoldedEqual>;
 
 bool is_keyword(const Sexpr& s, const char* k) { return s.is_atom() && same_name(s.atom, k); }
 
@@ -71,14 +89,14 @@ class Reader {
   void index_domain(const Domain& d) {
     domain_ = &d;
     for (const auto& t : d.types) {
-      types_.insert(folded(t.name.text));
-      types_.insert(folded(t.parent.text));
+      types_.insert(t.name.text);
+      types_.insert(t.parent.text);
     }
     types_.insert("object");
-    for (const auto& c : d.constants) constants_.insert(folded(c.name.text));
-    for (const auto& p : d.predicates) predicates_[folded(p.name.text)] = p.parameters.size();
-    for (const auto& t : d.tasks) tasks_[folded(t.name.text)] = t.parameters.size();
-    for (const auto& a : d.actions) tasks_[folded(a.name.text)] = a.parameters.size();
+    for (const auto& c : d.constants) constants_.insert(c.name.text);
+    for (const auto& p : d.predicates) predicates_[p.name.text] = p.parameters.size();
+    for (const auto& t : d.tasks) tasks_[t.name.text] = t.parameters.size();
+    for (const auto& a : d.actions) tasks_[a.name.text] = a.parameters.size();
   }
 
   void read_domain(const Sexpr& top) {
@@ -99,19 +117,19 @@ class Reader {
         }
       } else if (key == ":types") {
         for (auto& t : typed_list(sec, 1, false, "a type name")) {
-          types_.insert(folded(t.name.text));
-          types_.insert(folded(t.type.text));
+          types_.insert(t.name.text);
+          types_.insert(t.type.text);
           d_.types.push_back({t.name, t.type});
         }
       } else if (key == ":constants") {
         for (auto& c : typed_list(sec, 1, false, "a constant name")) {
-          constants_.insert(folded(c.name.text));
+          constants_.insert(c.name.text);
           d_.constants.push_back(c);
         }
       } else if (key == ":predicates") {
         for (size_t k = 1; k < sec.items.size(); ++k) {
           Signature s = signature(expect_list(sec.items[k], "a predicate declaration (name ?v - type ...)"), "a predicate name");
-          predicates_[folded(s.name.text)] = s.parameters.size();
+          predicates_[s.name.text] = s.parameters.size();
           d_.predicates.push_back(std::move(s));
         }
       } else if (key == ":task") {
@@ -124,7 +142,7 @@ class Reader {
             fail(sec.items[k].loc, fmt::format("expected :parameters but found {}", describe(sec.items[k])));
           s.parameters = typed_list(expect_list(value_after(sec, k), "a parameter list (?v - type ...)"), 0, true, "a variable");
         }
-        tasks_[folded(s.name.text)] = s.parameters.size();
+        tasks_[s.name.text] = s.parameters.size();
         d_.tasks.push_back(std::move(s));
       } else if (key == ":action") {
         actions_.push_back(&sec);
@@ -132,7 +150,7 @@ class Reader {
         a.loc = sec.loc;
         if (sec.items.size() < 2) fail(sec.loc, "expected an action name after :action");
         a.name = expect_name(sec.items[1], "an action name");
-        tasks_[folded(a.name.text)] = 0;  // arity filled in below
+        tasks_[a.name.text] = 0;  // arity filled in below
         d_.actions.push_back(std::move(a));
       } else if (key == ":method") {
         methods_.push_back(&sec);
@@ -163,7 +181,7 @@ class Reader {
       } else if (key == ":objects") {
         for (auto& o : typed_list(sec, 1, false, "an object name")) {
           check_type(o.type);
-          constants_.insert(folded(o.name.text));
+          constants_.insert(o.name.text);
           p.objects.push_back(o);
         }
       } else if (key == ":htn") {
@@ -189,7 +207,14 @@ class Reader {
   }
 
  private:
-  using Scope = std::set<std::string>;  // variables in scope (lower case)
+  // Variables in scope, as written (a dozen at most: a linear case-insensitive search).
+  struct Scope {
+    std::vector<std::string> names;
+    void insert(const std::string& v) { names.push_back(v); }
+    [[nodiscard]] size_t count(std::string_view v) const {
+      return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return same_name(n, v); }) ? 1 : 0;
+    }
+  };
 
   const Sexpr& define_header(const Sexpr& top, const char* what, Name& name) {
     if (!top.is_list || top.items.empty() || !is_keyword(top.items[0], "define"))
@@ -203,7 +228,7 @@ class Reader {
   }
 
   void check_type(const Name& t) {
-    if (types_.count(folded(t.text)) == 0) fail(t.loc, fmt::format("expected a declared type but found '{}'", t.text));
+    if (types_.count(t.text) == 0) fail(t.loc, fmt::format("expected a declared type but found '{}'", t.text));
   }
 
   Signature signature(const Sexpr& list, const std::string& what) {
@@ -220,15 +245,15 @@ class Reader {
     auto out = typed_list(expect_list(s, "a parameter list (?v - type ...)"), 0, true, "a variable");
     for (const auto& v : out) {
       check_type(v.type);
-      scope.insert(folded(v.name.text));
+      scope.insert(v.name.text);
     }
     return out;
   }
 
   void check_term(const Name& t, const Scope& scope) {
     if (t.is_variable()) {
-      if (scope.count(folded(t.text)) == 0) fail(t.loc, fmt::format("expected a declared variable but found '{}'", t.text));
-    } else if (constants_.count(folded(t.text)) == 0) {
+      if (scope.count(t.text) == 0) fail(t.loc, fmt::format("expected a declared variable but found '{}'", t.text));
+    } else if (constants_.count(t.text) == 0) {
       fail(t.loc, fmt::format("expected a variable, a constant or an object but found the undeclared name '{}'", t.text));
     }
   }
@@ -247,7 +272,7 @@ class Reader {
     f.kind = Formula::Kind::Atom;
     f.loc = s.loc;
     f.predicate = expect_name(s.items[0], "a predicate or a connective (and, or, not, imply, forall, exists, =)");
-    auto it = predicates_.find(folded(f.predicate.text));
+    auto it = predicates_.find(f.predicate.text);
     if (it == predicates_.end()) fail(f.predicate.loc, fmt::format("expected a declared predicate but found '{}'", f.predicate.text));
     f.args = terms(s, 1, scope);
     if (f.args.size() != it->second)
@@ -342,7 +367,7 @@ class Reader {
     if (!call->is_list || call->items.empty())
       fail(call->loc, fmt::format("expected a task (name args...) but found {}", describe(*call)));
     t.name = expect_name(call->items[0], "a task name");
-    auto it = tasks_.find(folded(t.name.text));
+    auto it = tasks_.find(t.name.text);
     if (it == tasks_.end()) fail(t.name.loc, fmt::format("expected a declared task or action but found '{}'", t.name.text));
     t.args = terms(*call, 1, scope);
     if (t.args.size() != it->second)
@@ -470,7 +495,7 @@ class Reader {
       const Sexpr& v = value_after(sec, i);
       if (key == ":parameters") {
         a.parameters = parameters(v, scope);
-        tasks_[folded(a.name.text)] = a.parameters.size();
+        tasks_[a.name.text] = a.parameters.size();
       } else if (key == ":precondition") {
         a.precondition = formula(v, scope);
       } else if (key == ":effect") {
@@ -518,8 +543,8 @@ class Reader {
 
   Domain& d_;
   const Domain* domain_ = &d_;  // the domain a problem is read against (index_domain)
-  std::set<std::string> types_, constants_;
-  std::map<std::string, size_t> predicates_, tasks_;
+  NameSet types_, constants_;
+  NameArity predicates_, tasks_;
   std::vector<const Sexpr*> actions_, methods_;
 };
 
