@@ -147,6 +147,12 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
     }
   }
   fmt::print("{}", out);
+  // The process ends after this command: the session (the HDDL syntax, the compiled domain,
+  // the interpreter) is left to the end of the process instead of being freed node by node.
+  // A second call in one process frees the first one's.
+  static HddlSession* kept_until_exit = nullptr;
+  delete kept_until_exit;
+  kept_until_exit = s.release();
   // Stats go to stderr where stdout is a plan for other programs (json, ipc).
   if (o.stats)
     fmt::print(o.format == "text" ? stdout : stderr, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s, {:.6f} s cpu, {:.6f} s read+compile+search\n",

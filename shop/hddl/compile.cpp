@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "parsers/hddl/reader.hpp"
 #include "shop/hddl/settled_goals.hpp"
@@ -81,8 +82,14 @@ class Compiler {
  private:
   // The symbol of an HDDL name, recording its spelling.
   Value name(const h::Name& n, const std::string& prefix = "") {
-    Value v = lisp::sym(prefix + ascii_upper(n.text));
+    // Names recur at every reference: each spelling is upper-cased and interned once.
+    const std::string* key = &n.text;
+    std::string prefixed;
+    if (!prefix.empty()) key = &(prefixed = prefix + n.text);
+    if (auto it = names_.find(*key); it != names_.end()) return it->second;
+    Value v = lisp::sym(ascii_upper(*key));
     out_.spelling.emplace(v.as_symbol(), n.text);
+    names_.emplace(*key, v);
     return v;
   }
   void count_type(const h::Typed& o) {
@@ -94,7 +101,10 @@ class Compiler {
       t = it == parent_.end() ? "object" : it->second;
     }
   }
-  Value type_predicate(const std::string& type) { return lisp::sym("%" + ascii_upper(type)); }
+  Value type_predicate(const std::string& type) {
+    if (auto it = type_predicates_.find(type); it != type_predicates_.end()) return it->second;
+    return type_predicates_.emplace(type, lisp::sym("%" + ascii_upper(type))).first->second;
+  }
   Value type_atom(const h::Name& type, Value term) { return list({type_predicate(type.text), term}); }
 
   Value term(const h::Name& n, const Substitution& s) {
@@ -428,7 +438,7 @@ class Compiler {
       if (effect_may_match(a->effect, *a, a->parameters, f, owner)) return true;
     return false;
   }
-  bool effect_may_match(const h::Effect& e, const h::Action& a, std::vector<h::Typed> scope, const h::Formula& f, const h::Action& owner) const {
+  bool effect_may_match(const h::Effect& e, const h::Action& a, const std::vector<h::Typed>& scope, const h::Formula& f, const h::Action& owner) const {
     if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) {
       if (!h::same_name(e.predicate.text, f.predicate.text) || e.args.size() != f.args.size()) return false;
       for (size_t i = 0; i < e.args.size(); ++i) {
@@ -437,9 +447,13 @@ class Compiler {
       }
       return true;
     }
-    scope.insert(scope.end(), e.variables.begin(), e.variables.end());
+    std::vector<h::Typed> inner;  // a forall's variables join the scope
+    if (!e.variables.empty()) {
+      inner = scope;
+      inner.insert(inner.end(), e.variables.begin(), e.variables.end());
+    }
     for (const auto& c : e.children)
-      if (effect_may_match(c, a, scope, f, owner)) return true;
+      if (effect_may_match(c, a, e.variables.empty() ? scope : inner, f, owner)) return true;
     return false;
   }
 
@@ -751,12 +765,14 @@ class Compiler {
       pr.state_locs.push_back(f.loc);
     }
     // Types as static predicates: every object is in its type and all the type's ancestors.
-    std::set<std::pair<std::string, std::string>> seen;
+    std::set<std::pair<uint64_t, uint64_t>> seen;  // (type predicate, object) symbols
     auto add_types = [&](const h::Typed& o) {
       std::string t = folded(o.type.text);
+      const Value object = name(o.name);
       for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
-        if (seen.emplace(t, folded(o.name.text)).second) {
-          pr.state.push_back(list({type_predicate(t), name(o.name)}));
+        const Value type = type_predicate(t);
+        if (seen.emplace(type.bits(), object.bits()).second) {
+          pr.state.push_back(list({type, object}));
           pr.state_locs.push_back(o.name.loc);
         }
         if (t == "object") break;
@@ -775,6 +791,8 @@ class Compiler {
   const CompileOptions& o_;
   Compiled& out_;
   std::map<std::string, std::string> parent_;
+  std::unordered_map<std::string, Value> names_;
+  std::unordered_map<std::string, Value> type_predicates_;  // type as written -> %TYPE  // spelling (with its prefix) -> symbol, see name()
   std::map<std::string, const h::Action*> actions_;
   std::map<std::string, std::vector<const h::Method*>> methods_of_;  // task -> its methods, in declaration order
   std::map<std::string, std::string> object_type_;  // constant or object -> its declared type (a constant's first)
