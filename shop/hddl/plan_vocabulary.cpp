@@ -27,12 +27,21 @@ plan::Plan hddl_plan(const FoundPlan& found, const Compiled& model) {
   p.planner = "shop";
   p.problem = spelled(lisp::Value::symbol(model.problem.name), model);
   std::vector<int> step_index(found.steps.size(), -1);
+  lisp::Value last_cost = lisp::NIL;  // actions mostly share one cost: printed once
+  std::string last_cost_text;
+  bool printed = false;
   for (size_t i = 0; i < found.steps.size(); ++i) {
     const lisp::Value head = lisp::car(found.steps[i].action);
     if (lisp::symbol_name(head).rfind("!!", 0) == 0) continue;  // the goal, cycle-avoidance marks
     plan::Action a;
     call(found.steps[i].action, model, a.name, a.args);
-    a.cost = lisp::print(found.steps[i].cost);
+    const lisp::Value cost = found.steps[i].cost;
+    if (!printed || cost.bits() != last_cost.bits()) {
+      printed = true;
+      last_cost = cost;
+      last_cost_text = lisp::print(cost);
+    }
+    a.cost = last_cost_text;
     step_index[i] = static_cast<int>(p.actions.size());
     p.actions.push_back(std::move(a));
   }
