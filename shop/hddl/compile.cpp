@@ -220,17 +220,37 @@ class Compiler {
     out.push_back(&f);
   }
 
-  // The method variables (HDDL names) that a formula's free variables stand for under `sub`
-  // (a pulled-up formula's terms are method terms; quantified variables are not free).
-  void free_method_vars(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
-                        std::set<std::string> shadowed, std::set<std::string>& out) const {
-    for (const auto& a : f.args) {
-      if (!a.is_variable() || shadowed.count(folded(a.text)) != 0) continue;
-      auto it = var_of.find(sub.at(folded(a.text)).bits());
-      if (it != var_of.end()) out.insert(it->second);
+  // A set of method variables, as indices into the method's parameters (a variable
+  // declared twice is its first index).
+  struct VarSet {
+    std::vector<bool> has;
+    explicit VarSet(size_t n = 0) : has(n, false) {}
+    bool insert(int i) {
+      if (has[static_cast<size_t>(i)]) return false;
+      has[static_cast<size_t>(i)] = true;
+      return true;
     }
-    for (const auto& v : f.variables) shadowed.insert(folded(v.name.text));
-    for (const auto& c : f.children) free_method_vars(c, sub, var_of, shadowed, out);
+    [[nodiscard]] bool contains(int i) const { return has[static_cast<size_t>(i)]; }
+  };
+  // The method variables (parameter indices) that a formula's free variables stand for under
+  // `sub` (a pulled-up formula's terms are method terms; quantified variables are not free),
+  // in `out` in the order first met, each once.
+  void free_method_vars(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, int>& var_of,
+                        const std::vector<std::string>& shadowed, std::vector<int>& out) const {
+    for (const auto& a : f.args) {
+      if (!a.is_variable()) continue;
+      const std::string v = folded(a.text);
+      if (std::find(shadowed.begin(), shadowed.end(), v) != shadowed.end()) continue;
+      auto it = var_of.find(sub.at(v).bits());
+      if (it != var_of.end() && std::find(out.begin(), out.end(), it->second) == out.end()) out.push_back(it->second);
+    }
+    if (f.variables.empty()) {
+      for (const auto& c : f.children) free_method_vars(c, sub, var_of, shadowed, out);
+      return;
+    }
+    std::vector<std::string> inner = shadowed;
+    for (const auto& v : f.variables) inner.push_back(folded(v.name.text));
+    for (const auto& c : f.children) free_method_vars(c, sub, var_of, inner, out);
   }
 
   // A method precondition ordered for depth-first search (docs/hddl.md, "literal order"):
@@ -249,8 +269,7 @@ class Compiler {
   };
   // The answers an atom is expected to have with the method variables in `bound` bound:
   // the initial state's atoms of its predicate over the distinct values at its bound places.
-  double answers(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
-                 const std::set<std::string>& bound) const {
+  double answers(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, int>& var_of, const VarSet& bound) const {
     auto it = init_stats_.find(folded(f.predicate.text));
     if (it == init_stats_.end()) return 0;
     double n = static_cast<double>(it->second.count);
@@ -258,7 +277,7 @@ class Compiler {
       bool is_bound = true;
       if (f.args[i].is_variable()) {
         auto v = var_of.find(sub.at(folded(f.args[i].text)).bits());
-        is_bound = v == var_of.end() || bound.count(v->second) != 0;
+        is_bound = v == var_of.end() || bound.contains(v->second);
       }
       if (is_bound) n /= static_cast<double>(std::max<size_t>(1, it->second.distinct[i].size()));
     }
@@ -271,17 +290,29 @@ class Compiler {
                                     const std::set<std::string>& deferrable) {
     std::vector<Segment> segments(1);
     std::vector<Value>* out = &segments.back().conjuncts;
-    std::set<std::string> bound = bound_by_head;
-    std::map<uint64_t, std::string> var_of;
-    for (const auto& p : params) var_of[s.at(folded(p.name.text)).bits()] = folded(p.name.text);
-    auto type_checks = [&](const std::set<std::string>& vars) {
-      for (const auto& p : params)
-        if (vars.count(folded(p.name.text)) != 0) out->push_back(type_atom(p.type, s.at(folded(p.name.text))));
+    const size_t n = params.size();
+    std::vector<std::string> names(n);  // folded
+    std::vector<int> index(n);          // the first parameter of the same name
+    std::map<uint64_t, int> var_of;
+    for (size_t i = 0; i < n; ++i) {
+      names[i] = folded(params[i].name.text);
+      index[i] = static_cast<int>(std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) - names.begin());
+      var_of[s.at(names[i]).bits()] = index[i];
+    }
+    VarSet bound(n), head(n);
+    for (size_t i = 0; i < n; ++i)
+      if (bound_by_head.count(names[i]) != 0) {
+        bound.insert(index[i]);
+        head.insert(index[i]);
+      }
+    auto type_checks = [&](const VarSet& vars) {
+      for (size_t i = 0; i < n; ++i)
+        if (vars.contains(index[i])) out->push_back(type_atom(params[i].type, s.at(names[i])));
     };
     struct Part {
       const h::Formula* f;
       const Substitution* sub;
-      std::set<std::string> vars;
+      std::vector<int> vars;
       bool done = false;
     };
     std::vector<Part> atoms, rest;
@@ -291,9 +322,9 @@ class Compiler {
       (f->kind == h::Formula::Kind::Atom ? atoms : rest).push_back(std::move(part));
     }
     auto unbound_count = [&](const Part& p) {
-      size_t n = 0;
-      for (const auto& v : p.vars) n += bound.count(v) == 0 ? 1 : 0;
-      return n;
+      size_t k = 0;
+      for (const int v : p.vars) k += bound.contains(v) ? 0 : 1;
+      return k;
     };
     auto ready_rest = [&] {
       if (!o_.literal_order) return;
@@ -303,14 +334,17 @@ class Compiler {
           r.done = true;
         }
     };
-    // `conjunct` binds the variables of `vars` not bound yet.
     // `conjunct` binds the variables of `vars` not bound yet, with `expected` answers; one
     // that may have several starts a new segment when the current one has such a binder.
-    auto bind = [&](Value conjunct, const std::set<std::string>& vars, double expected, bool is_type_check = false) {
-      std::set<std::string> fresh;
-      for (const auto& v : vars)
-        if (bound.insert(v).second) fresh.insert(v);
-      if (!fresh.empty() && expected > 1.5) {
+    auto bind = [&](Value conjunct, const std::vector<int>& vars, double expected, bool is_type_check = false) {
+      VarSet fresh(n);
+      bool any = false;
+      for (const int v : vars)
+        if (bound.insert(v)) {
+          fresh.insert(v);
+          any = true;
+        }
+      if (any && expected > 1.5) {
         if (segments.back().answers > 1.5) {
           segments.emplace_back();
           out = &segments.back().conjuncts;
@@ -318,12 +352,12 @@ class Compiler {
         segments.back().answers *= expected;
       }
       out->push_back(conjunct);
-      for (const auto& p : params)
-        if (fresh.count(folded(p.name.text)) != 0) segments.back().binds.push_back(folded(p.name.text));
+      for (size_t i = 0; i < n; ++i)
+        if (fresh.contains(index[i])) segments.back().binds.push_back(names[i]);
       if (!is_type_check) type_checks(fresh);
       ready_rest();
     };
-    type_checks(bound_by_head);
+    type_checks(head);
     ready_rest();
     for (size_t emitted = 0; emitted < atoms.size(); ++emitted) {
       Part* best = nullptr;
@@ -332,15 +366,15 @@ class Compiler {
       best->done = true;
       bind(formula(*best->f, *best->sub), best->vars, answers(*best->f, *best->sub, var_of, bound));
     }
-    auto mentioned = [&](const std::string& v) {
+    auto mentioned = [&](int v) {
       for (const auto* list : {&atoms, &rest})
         for (const auto& part : *list)
-          if (part.vars.count(v) != 0) return true;
+          if (std::find(part.vars.begin(), part.vars.end(), v) != part.vars.end()) return true;
       return false;
     };
-    for (const auto& p : params)
-      if (bound.count(folded(p.name.text)) == 0 && (deferrable.count(folded(p.name.text)) == 0 || mentioned(folded(p.name.text))))
-        bind(type_atom(p.type, s.at(folded(p.name.text))), {folded(p.name.text)}, static_cast<double>(type_size_[folded(p.type.text)]), true);
+    for (size_t i = 0; i < n; ++i)
+      if (!bound.contains(index[i]) && (deferrable.count(names[i]) == 0 || mentioned(index[i])))
+        bind(type_atom(params[i].type, s.at(names[i])), {index[i]}, static_cast<double>(type_size_[folded(params[i].type.text)]), true);
     for (auto& r : rest)
       if (!r.done) out->push_back(formula(*r.f, *r.sub));
     return segments;
