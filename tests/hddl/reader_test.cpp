@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "hddl_text.hpp"
+#include "support/diagnostic.hpp"
 
 namespace sc::parsers::hddl::test {
 namespace {
@@ -139,6 +140,34 @@ TEST(Reader, HtnParametersAndOrderedTasks) {
   ASSERT_EQ(p.htn.size(), 2u);
   EXPECT_EQ(p.htn[1].args[1].text, "depot");
   EXPECT_FALSE(p.goal.has_value());
+}
+
+// Declared names (types, constants and objects, predicates, tasks, variables) are found
+// whatever the case of a reference; the spelling of each occurrence is kept.
+TEST(Reader, NamesMatchInAnyCase) {
+  const std::string domain =
+      "(define (domain Mixed) (:types Thing) (:constants Home - THING)\n"
+      " (:predicates (Holds ?X - thing))\n"
+      " (:task Do :parameters (?T - THING))\n"
+      " (:action Act :parameters (?a - thing) :precondition (holds ?A) :effect (not (HOLDS ?a)))\n"
+      " (:method M :parameters (?Y - Thing) :task (do ?y) :ordered-subtasks (ACT ?y)))";
+  const Domain d = read_domain(add_text("mixed-domain.hddl", domain));
+  ASSERT_EQ(d.methods.size(), 1u);
+  EXPECT_EQ(d.methods[0].task.args[0].text, "?y");
+  EXPECT_EQ(d.methods[0].subtasks[0].name.text, "ACT");
+  EXPECT_EQ(d.actions[0].precondition.predicate.text, "holds");
+  const Problem p = read_problem(add_text("mixed-problem.hddl",
+                                          "(define (problem P) (:domain MIXED) (:objects Obj - thing)\n"
+                                          " (:htn :ordered-subtasks (DO obj)) (:init (holds OBJ) (Holds home)))"),
+                                 d);
+  ASSERT_EQ(p.init.size(), 2u);
+  EXPECT_EQ(p.init[1].args[0].text, "home");
+  EXPECT_EQ(p.htn[0].name.text, "DO");
+  // A name that differs by more than case is still undeclared.
+  EXPECT_THROW(read_problem(add_text("near-miss.hddl", "(define (problem P) (:domain mixed) (:objects o - thing)\n"
+                                                        " (:htn :ordered-subtasks (do o)) (:init (holdz o)))"),
+                            d),
+               Error);
 }
 
 TEST(Reader, Sniff) {
