@@ -6,7 +6,8 @@
 // there: a constant passes itself, a method's head variable passes what the method's task
 // receives at that position, and a fresh name (new_constant) passes a new object of the
 // translation's pool (`kNewObject` stands for all of them), and a variable the precondition
-// binds in a fact it requires (a top-level conjunct that is no axiom) passes what facts of
+// binds in a fact it requires (a top-level conjunct that is no axiom, also under :first and
+// :sort-by, or in the body of a one-branch axiom called there) passes what facts of
 // that predicate can hold there. Any other variable makes the argument open. A fact argument takes what the initial
 // facts hold there and what add effects write there: a constant, or what the operator's
 // task receives at that argument.
@@ -40,6 +41,9 @@ class ArgumentValues {
   // argument matches anything); nullopt when open.
   [[nodiscard]] std::optional<std::set<std::string>> fact_values(const std::string& predicate,
                                                                  const std::vector<Arg>& args, size_t position) const;
+  // Constants the task atom `head`'s task receives at 0-based `position`; nullopt when open
+  // or when no task list reaches the task.
+  [[nodiscard]] std::optional<std::set<std::string>> task_argument_values(lisp::Value head, size_t position) const;
   // Narrows `candidates` (variable -> constants) by one atom: every variable argument that
   // `open` accepts takes at most the fact values there (a first sighting sets them).
   void narrow(std::map<std::string, std::set<std::string>>& candidates, const std::string& predicate,

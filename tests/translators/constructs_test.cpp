@@ -184,15 +184,18 @@ TEST(TranslateConstructs, ParallelModeKeepsOnlyPlanningOrder) {
   EXPECT_NE(t.result.summary.find("--parallel"), std::string::npos);
 }
 
+// A test that reads a global variable depends on more than its SHOP variables: the planning
+// may change the global, so the translation cannot compute it.
 TEST(TranslateConstructs, LispTestsAreReportedWithTheirLocation) {
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lisp", R"(
+(defparameter *least* 2)
 (defdomain lisp (
-  (:operator (!a ?x) ((p ?x) (eval (> ?x 2))) () ())))
+  (:operator (!a ?x) ((p ?x) (eval (> ?x *least*))) () ())))
 (defproblem p lisp ((p 3)) ((!a 3)))
 )");
   ASSERT_FALSE(t.result.warnings.empty());
-  EXPECT_NE(t.result.warnings[0].find("lisp.lisp:3:"), std::string::npos) << t.result.warnings[0];
+  EXPECT_NE(t.result.warnings[0].find("lisp.lisp:4:"), std::string::npos) << t.result.warnings[0];
   EXPECT_FALSE(t.result.report.exact());
   EXPECT_NE(t.result.summary.find("NOT EXACT"), std::string::npos);
 }
@@ -906,30 +909,50 @@ TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
   }
 }
 
-// An exclusion compares its bound arguments by enumerating their values. Here neither
-// ?h nor ?o has values known to be finite (the caller binds both through an axiom), and
-// the problem has more than sqrt(512) constants: ?h is treated as free, "no hand holds ?o",
-// which is stricter than SHOP's and reported. (It had been left out: more permissive.) The
-// CHIMP plan leaves the hand and thing open until grounding (chimp/meta/grounding.hpp)
-// chooses them, so that the SHOP2 verifier sees a ground action.
-TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
+// A hand-and-thing domain whose caller binds both through the axiom `usable`, in a problem
+// with more than sqrt(512) constants; `usable_axiom` is its definition.
+std::string grip_text(const std::string& usable_axiom) {
   std::string text = R"(
 (defdomain grip (
   (:operator (!grasp ?h ?o) ((hand ?h) (thing ?o)) () ((held ?h ?o)))
   (:method (take ?h ?o)
     have ((held ?h ?o)) ()
     get () ((!grasp ?h ?o)))
-  (:- (usable ?h ?o) ((hand ?h) (thing ?o)))
+  )" + usable_axiom + R"(
   (:method (take_one) ((usable ?h ?o)) ((take ?h ?o)))))
 (defproblem p grip ((hand h1) (hand h2) (thing t1) (thing t2))";
   for (int i = 1; i <= 30; ++i) text += fmt::format(" (colour c{})", i);
-  text += ") ((take_one)))\n";
+  return text + ") ((take_one)))\n";
+}
+
+// An exclusion compares its bound arguments by enumerating their values. Here neither
+// ?h nor ?o has values known to be finite (an axiom of two branches binds both: which
+// facts it requires depends on the branch), and the problem has many constants: ?h is
+// treated as free, "no hand holds ?o", which is stricter than SHOP's and reported. (It had
+// been left out: more permissive.) The CHIMP plan leaves the hand and thing open until
+// grounding (chimp/meta/grounding.hpp) chooses them, so that the SHOP2 verifier sees a
+// ground action.
+TEST(TranslateConstructs, ExclusionWithTooManyArgumentValuesFreesTheWidestArgument) {
   sc::testing::Translated t;
-  sc::testing::translate_text(t, "grip", text);
+  sc::testing::translate_text(t, "grip", grip_text("(:- (usable ?h ?o) ((hand ?h) (thing ?o)) ((spare ?h) (thing ?o)))"));
   bool reported = false;
   for (const std::string& w : t.result.warnings) reported |= w.find("exclusion of HELD: ?H has too many values") != std::string::npos;
   EXPECT_TRUE(reported) << t.result.summary;
   EXPECT_NE(t.result.domain_text.find("(Fluent HELD) (Param 2 T1))"), std::string::npos) << t.result.domain_text;
+  auto chimp = sc::testing::chimp_plan(t);
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  ASSERT_EQ(chimp->actions.size(), 1u);
+  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+}
+
+// With `usable` of one branch, the facts its body requires bind the caller's ?h and ?o
+// (hands and things), so the exclusion enumerates them and is exact.
+TEST(TranslateConstructs, TaskArgumentsBoundThroughAnAxiomOfOneBranchAreFinite) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "grip", grip_text("(:- (usable ?h ?o) ((hand ?h) (thing ?o)))"));
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  EXPECT_NE(t.result.domain_text.find("(Fluent HELD) (Param 1 H2) (Param 2 T1))"), std::string::npos)
+      << t.result.domain_text;
   auto chimp = sc::testing::chimp_plan(t);
   ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
   ASSERT_EQ(chimp->actions.size(), 1u);
@@ -958,4 +981,73 @@ TEST(TranslateConstructs, PreconditionBoundTaskArgumentsTakeTheValuesOfTheirFact
   EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 O1) (Param 2 L1))"), std::string::npos) << "a location is no truck";
   EXPECT_EQ(ddl.find("(Fluent IN) (Param 1 T1)"), std::string::npos) << "a truck is no object";
   expect_exact_with_decomposition(t, 2);
+}
+
+// Lisp tests that apply only side-effect-free built-ins to their variables are computed at
+// translation time, for every constant the variable can take. The sugar pot more than two
+// minutes away fails (call <= ?seconds 120): SHOP2 skips it, and so must CHIMP, which
+// otherwise could fetch the far pot first (both are listed; the far one first).
+const char* kNearPot = R"(
+(defdomain pots (
+  (:operator (!fetch ?pot) ((at ?pot)) ((at ?pot)) ((held ?pot)))
+  (:method (get-sugar)
+    ((sugar ?pot) (travel ?pot ?seconds) (call <= ?seconds 120))
+    ((!fetch ?pot)))))
+(defproblem p pots ((sugar far) (sugar near) (at far) (at near) (travel far 150) (travel near 45))
+  ((get-sugar)))
+)";
+
+// The translation is exact, writes `restriction`, and CHIMP plans SHOP2's first plan.
+void expect_exact_with(const char* name, const char* text, const std::string& restriction) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, name, text);
+  EXPECT_NE(t.result.domain_text.find(restriction), std::string::npos) << t.result.domain_text;
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  expect_shop2s_first_plan(t);
+}
+
+TEST(TranslateConstructs, PureLispTestOverFactsBecomesValues) {
+  expect_exact_with("pots", kNearPot, "(Values ?SECONDS 45)");
+}
+
+// A test over an operator's parameter takes the constants the task lists pass there: the
+// first method passes a number, which (symbolp '?word) rejects, so SHOP2 backtracks into the
+// second method; CHIMP must not say 5.
+const char* kSymbolWords = R"(
+(defdomain words (
+  (:operator (!say ?word) ((eval (symbolp '?word))) () ((said ?word)))
+  (:method (talk) () ((!say 5)))
+  (:method (talk) () ((!say hello)))))
+(defproblem p words () ((talk)))
+)";
+
+TEST(TranslateConstructs, PureLispTestOverATaskParameterUsesThePassedConstants) {
+  expect_exact_with("words", kSymbolWords, "(Values ?WORD HELLO)");
+}
+
+// A test without unknown variables is decided at translation time (the first branch can
+// never apply); one whose evaluation signals an error for a possible value (SHOP2 stops
+// there) and one over two unknown variables stay untranslated, reported at their place.
+TEST(TranslateConstructs, LispTestsDecidedOrKeptUntranslated) {
+  sc::testing::Translated t;
+  sc::testing::translate_text(t, "decided", R"(
+(defdomain decided (
+  (:operator (!go ?x) () () ((went ?x)))
+  (:method (trip) never ((call > 1 2)) ((!go a)) always () ((!go b)))))
+(defproblem p decided () ((trip)))
+)");
+  EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+  expect_shop2s_first_plan(t);
+
+  sc::testing::Translated u;
+  sc::testing::translate_text(u, "kept", R"(
+(defdomain kept (
+  (:operator (!a ?x ?y) ((p ?x) (q ?y) (call < ?x ?y)) () ())
+  (:operator (!b) ((r ?x) (call < ?x 3)) () ())))
+(defproblem p kept ((p 1) (q 2) (r 1) (r zero)) ((!a 1 2) (!b)))
+)");
+  EXPECT_FALSE(u.result.report.exact());
+  ASSERT_EQ(u.result.warnings.size(), 2u) << u.result.summary;
+  EXPECT_NE(u.result.warnings[0].find("kept.lisp:3:"), std::string::npos) << u.result.warnings[0];
+  EXPECT_NE(u.result.warnings[1].find("kept.lisp:4:"), std::string::npos) << u.result.warnings[1];
 }
