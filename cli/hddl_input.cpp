@@ -63,10 +63,12 @@ std::optional<HddlFiles> hddl_files(const std::vector<std::string>& files) {
       case parsers::hddl::FileKind::Domain:
         if (!out.domain.empty()) throw Error(fmt::format("{}: expected one HDDL domain file but {} is one too", f, out.domain));
         out.domain = f;
+        out.domain_id = id;
         break;
       case parsers::hddl::FileKind::Problem:
         if (!out.problem.empty()) throw Error(fmt::format("{}: expected one HDDL problem file but {} is one too", f, out.problem));
         out.problem = f;
+        out.problem_id = id;
         break;
       case parsers::hddl::FileKind::NotHddl: {
         const size_t at = first_datum(text);
@@ -89,8 +91,9 @@ std::optional<HddlFiles> hddl_files(const std::vector<std::string>& files) {
 
 std::unique_ptr<HddlSession> load_hddl(const HddlFiles& files, const shop::hddl::CompileOptions& options) {
   auto s = std::make_unique<HddlSession>();
-  s->domain = parsers::hddl::read_domain_file(files.domain);
-  s->problem = parsers::hddl::read_problem_file(files.problem, s->domain);
+  auto& sm = SourceManager::global();
+  s->domain = parsers::hddl::read_domain(files.domain_id != 0 ? files.domain_id : sm.load(files.domain));
+  s->problem = parsers::hddl::read_problem(files.problem_id != 0 ? files.problem_id : sm.load(files.problem), s->domain);
   s->model = shop::hddl::compile(s->domain, s->problem, options);
   return s;
 }
@@ -144,6 +147,12 @@ int plan_hddl(const HddlFiles& files, const HddlPlanOptions& o) {
     }
   }
   fmt::print("{}", out);
+  // The process ends after this command: the session (the HDDL syntax, the compiled domain,
+  // the interpreter) is left to the end of the process instead of being freed node by node.
+  // A second call in one process frees the first one's.
+  static HddlSession* kept_until_exit = nullptr;
+  delete kept_until_exit;
+  kept_until_exit = s.release();
   // Stats go to stderr where stdout is a plan for other programs (json, ipc).
   if (o.stats)
     fmt::print(o.format == "text" ? stdout : stderr, "; stats {}: plans {}, expansions {}, inferences {}, {:.6f} s, {:.6f} s cpu, {:.6f} s read+compile+search\n",

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "parsers/hddl/sexpr.hpp"
 #include "support/diagnostic.hpp"
@@ -13,6 +15,22 @@ namespace sc::parsers::hddl {
 namespace {
 
 [[noreturn]] void fail(SourceLoc loc, const std::string& message) { throw Error(message, loc); }
+
+// Declared names, kept as written and looked up case-insensitively without folding a copy.
+struct FoldedHash {
+  using is_transparent = void;
+  size_t operator()(std::string_view s) const {
+    uint64_t h = 1469598103934665603ull;  // FNV-1a over the lower-case bytes
+    for (const char c : s) h = (h ^ static_cast<unsigned char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c)) * 1099511628211ull;
+    return static_cast<size_t>(h);
+  }
+};
+struct FoldedEqual {
+  using is_transparent = void;
+  bool operator()(std::string_view a, std::string_view b) const { return same_name(a, b); }
+};
+using NameSet = std::unordered_set<std::string, FoldedHash, FoldedEqual>;
+using NameArity = std::unordered_map<std::string, size_t, FoldedHash, FoldedEqual>;
 
 bool is_keyword(const Sexpr& s, const char* k) { return s.is_atom() && same_name(s.atom, k); }
 
@@ -24,12 +42,12 @@ const Sexpr& expect_list(const Sexpr& s, const std::string& what) {
 Name expect_name(const Sexpr& s, const std::string& what) {
   if (!s.is_atom() || s.atom[0] == ':' || s.atom[0] == '?')
     fail(s.loc, fmt::format("expected {} but found {}", what, describe(s)));
-  return {s.atom, s.loc};
+  return {std::string(s.atom), s.loc};
 }
 
 Name expect_term(const Sexpr& s, const std::string& what) {
   if (!s.is_atom() || s.atom[0] == ':') fail(s.loc, fmt::format("expected {} but found {}", what, describe(s)));
-  return {s.atom, s.loc};
+  return {std::string(s.atom), s.loc};
 }
 
 // The value after a keyword: items[i] is the keyword; fails when nothing follows.
@@ -67,17 +85,18 @@ std::vector<Typed> typed_list(const Sexpr& list, size_t start, bool variables, c
 class Reader {
  public:
   explicit Reader(Domain& d) : d_(d) {}
-  // For the problem reader: the finished domain's names.
-  void index_domain() {
-    for (const auto& t : d_.types) {
-      types_.insert(folded(t.name.text));
-      types_.insert(folded(t.parent.text));
+  // For the problem reader: the finished domain's names (the domain is read, not copied).
+  void index_domain(const Domain& d) {
+    domain_ = &d;
+    for (const auto& t : d.types) {
+      types_.insert(t.name.text);
+      types_.insert(t.parent.text);
     }
     types_.insert("object");
-    for (const auto& c : d_.constants) constants_.insert(folded(c.name.text));
-    for (const auto& p : d_.predicates) predicates_[folded(p.name.text)] = p.parameters.size();
-    for (const auto& t : d_.tasks) tasks_[folded(t.name.text)] = t.parameters.size();
-    for (const auto& a : d_.actions) tasks_[folded(a.name.text)] = a.parameters.size();
+    for (const auto& c : d.constants) constants_.insert(c.name.text);
+    for (const auto& p : d.predicates) predicates_[p.name.text] = p.parameters.size();
+    for (const auto& t : d.tasks) tasks_[t.name.text] = t.parameters.size();
+    for (const auto& a : d.actions) tasks_[a.name.text] = a.parameters.size();
   }
 
   void read_domain(const Sexpr& top) {
@@ -94,23 +113,23 @@ class Reader {
         for (size_t k = 1; k < sec.items.size(); ++k) {
           const Sexpr& r = sec.items[k];
           if (!r.is_atom() || r.atom[0] != ':') fail(r.loc, fmt::format("expected a requirement keyword but found {}", describe(r)));
-          d_.requirements.push_back({r.atom, r.loc});
+          d_.requirements.push_back({std::string(r.atom), r.loc});
         }
       } else if (key == ":types") {
         for (auto& t : typed_list(sec, 1, false, "a type name")) {
-          types_.insert(folded(t.name.text));
-          types_.insert(folded(t.type.text));
+          types_.insert(t.name.text);
+          types_.insert(t.type.text);
           d_.types.push_back({t.name, t.type});
         }
       } else if (key == ":constants") {
         for (auto& c : typed_list(sec, 1, false, "a constant name")) {
-          constants_.insert(folded(c.name.text));
+          constants_.insert(c.name.text);
           d_.constants.push_back(c);
         }
       } else if (key == ":predicates") {
         for (size_t k = 1; k < sec.items.size(); ++k) {
           Signature s = signature(expect_list(sec.items[k], "a predicate declaration (name ?v - type ...)"), "a predicate name");
-          predicates_[folded(s.name.text)] = s.parameters.size();
+          predicates_[s.name.text] = s.parameters.size();
           d_.predicates.push_back(std::move(s));
         }
       } else if (key == ":task") {
@@ -123,7 +142,7 @@ class Reader {
             fail(sec.items[k].loc, fmt::format("expected :parameters but found {}", describe(sec.items[k])));
           s.parameters = typed_list(expect_list(value_after(sec, k), "a parameter list (?v - type ...)"), 0, true, "a variable");
         }
-        tasks_[folded(s.name.text)] = s.parameters.size();
+        tasks_[s.name.text] = s.parameters.size();
         d_.tasks.push_back(std::move(s));
       } else if (key == ":action") {
         actions_.push_back(&sec);
@@ -131,7 +150,7 @@ class Reader {
         a.loc = sec.loc;
         if (sec.items.size() < 2) fail(sec.loc, "expected an action name after :action");
         a.name = expect_name(sec.items[1], "an action name");
-        tasks_[folded(a.name.text)] = 0;  // arity filled in below
+        tasks_[a.name.text] = 0;  // arity filled in below
         d_.actions.push_back(std::move(a));
       } else if (key == ":method") {
         methods_.push_back(&sec);
@@ -155,14 +174,14 @@ class Reader {
       if (key == ":domain") {
         if (sec.items.size() != 2) fail(sec.loc, "expected (:domain NAME)");
         p.domain = expect_name(sec.items[1], "the domain name");
-        if (!same_name(p.domain.text, d_.name.text))
-          fail(p.domain.loc, fmt::format("expected the domain '{}' (read from the domain file) but found '{}'", d_.name.text, p.domain.text));
+        if (!same_name(p.domain.text, domain_->name.text))
+          fail(p.domain.loc, fmt::format("expected the domain '{}' (read from the domain file) but found '{}'", domain_->name.text, p.domain.text));
       } else if (key == ":requirements") {
         continue;
       } else if (key == ":objects") {
         for (auto& o : typed_list(sec, 1, false, "an object name")) {
           check_type(o.type);
-          constants_.insert(folded(o.name.text));
+          constants_.insert(o.name.text);
           p.objects.push_back(o);
         }
       } else if (key == ":htn") {
@@ -188,7 +207,14 @@ class Reader {
   }
 
  private:
-  using Scope = std::set<std::string>;  // variables in scope (lower case)
+  // Variables in scope, as written (a dozen at most: a linear case-insensitive search).
+  struct Scope {
+    std::vector<std::string> names;
+    void insert(const std::string& v) { names.push_back(v); }
+    [[nodiscard]] size_t count(std::string_view v) const {
+      return std::any_of(names.begin(), names.end(), [&](const std::string& n) { return same_name(n, v); }) ? 1 : 0;
+    }
+  };
 
   const Sexpr& define_header(const Sexpr& top, const char* what, Name& name) {
     if (!top.is_list || top.items.empty() || !is_keyword(top.items[0], "define"))
@@ -202,7 +228,7 @@ class Reader {
   }
 
   void check_type(const Name& t) {
-    if (types_.count(folded(t.text)) == 0) fail(t.loc, fmt::format("expected a declared type but found '{}'", t.text));
+    if (types_.count(t.text) == 0) fail(t.loc, fmt::format("expected a declared type but found '{}'", t.text));
   }
 
   Signature signature(const Sexpr& list, const std::string& what) {
@@ -219,15 +245,15 @@ class Reader {
     auto out = typed_list(expect_list(s, "a parameter list (?v - type ...)"), 0, true, "a variable");
     for (const auto& v : out) {
       check_type(v.type);
-      scope.insert(folded(v.name.text));
+      scope.insert(v.name.text);
     }
     return out;
   }
 
   void check_term(const Name& t, const Scope& scope) {
     if (t.is_variable()) {
-      if (scope.count(folded(t.text)) == 0) fail(t.loc, fmt::format("expected a declared variable but found '{}'", t.text));
-    } else if (constants_.count(folded(t.text)) == 0) {
+      if (scope.count(t.text) == 0) fail(t.loc, fmt::format("expected a declared variable but found '{}'", t.text));
+    } else if (constants_.count(t.text) == 0) {
       fail(t.loc, fmt::format("expected a variable, a constant or an object but found the undeclared name '{}'", t.text));
     }
   }
@@ -246,7 +272,7 @@ class Reader {
     f.kind = Formula::Kind::Atom;
     f.loc = s.loc;
     f.predicate = expect_name(s.items[0], "a predicate or a connective (and, or, not, imply, forall, exists, =)");
-    auto it = predicates_.find(folded(f.predicate.text));
+    auto it = predicates_.find(f.predicate.text);
     if (it == predicates_.end()) fail(f.predicate.loc, fmt::format("expected a declared predicate but found '{}'", f.predicate.text));
     f.args = terms(s, 1, scope);
     if (f.args.size() != it->second)
@@ -341,7 +367,7 @@ class Reader {
     if (!call->is_list || call->items.empty())
       fail(call->loc, fmt::format("expected a task (name args...) but found {}", describe(*call)));
     t.name = expect_name(call->items[0], "a task name");
-    auto it = tasks_.find(folded(t.name.text));
+    auto it = tasks_.find(t.name.text);
     if (it == tasks_.end()) fail(t.name.loc, fmt::format("expected a declared task or action but found '{}'", t.name.text));
     t.args = terms(*call, 1, scope);
     if (t.args.size() != it->second)
@@ -469,7 +495,7 @@ class Reader {
       const Sexpr& v = value_after(sec, i);
       if (key == ":parameters") {
         a.parameters = parameters(v, scope);
-        tasks_[folded(a.name.text)] = a.parameters.size();
+        tasks_[a.name.text] = a.parameters.size();
       } else if (key == ":precondition") {
         a.precondition = formula(v, scope);
       } else if (key == ":effect") {
@@ -516,8 +542,9 @@ class Reader {
   }
 
   Domain& d_;
-  std::set<std::string> types_, constants_;
-  std::map<std::string, size_t> predicates_, tasks_;
+  const Domain* domain_ = &d_;  // the domain a problem is read against (index_domain)
+  NameSet types_, constants_;
+  NameArity predicates_, tasks_;
   std::vector<const Sexpr*> actions_, methods_;
 };
 
@@ -530,13 +557,22 @@ const Sexpr& single_form(const std::vector<Sexpr>& forms, uint32_t file, const c
 
 }  // namespace
 
-std::string folded(std::string name) {
-  for (char& c : name)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return name;
+namespace {
+char fold(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
+}  // namespace
+
+std::string folded(std::string_view name) {
+  std::string out(name.size(), '\0');
+  for (size_t i = 0; i < name.size(); ++i) out[i] = fold(name[i]);
+  return out;
 }
 
-bool same_name(const std::string& a, const std::string& b) { return a.size() == b.size() && folded(a) == folded(b); }
+bool same_name(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (fold(a[i]) != fold(b[i])) return false;
+  return true;
+}
 
 FileKind sniff(const std::string& text) {
   // The first two tokens after '(' : "define" then "(domain" / "(problem".
@@ -584,9 +620,9 @@ Domain read_domain(uint32_t file) {
 
 Problem read_problem(uint32_t file, const Domain& domain) {
   const auto forms = read_sexprs(file);
-  Domain copy = domain;  // the reader indexes names; the domain itself is not changed
-  Reader r(copy);
-  r.index_domain();
+  Domain unused;  // the problem reader writes no domain
+  Reader r(unused);
+  r.index_domain(domain);
   Problem p;
   r.read_problem(single_form(forms, file, "problem"), p);
   return p;

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <unordered_map>
 
 #include "parsers/hddl/reader.hpp"
 #include "shop/hddl/settled_goals.hpp"
@@ -36,6 +37,9 @@ class Compiler {
 
   void run() {
     for (const auto& t : d_.types) parent_[folded(t.name.text)] = folded(t.parent.text);
+    for (const auto& m : d_.methods) methods_of_[folded(m.task.name.text)].push_back(&m);
+    for (const auto* objects : {&d_.constants, &p_.objects})
+      for (const auto& o : *objects) object_type_.emplace(folded(o.name.text), folded(o.type.text));
     for (const auto& a : d_.actions) {
       actions_[folded(a.name.text)] = &a;
       effect_predicates(a.effect);
@@ -78,8 +82,14 @@ class Compiler {
  private:
   // The symbol of an HDDL name, recording its spelling.
   Value name(const h::Name& n, const std::string& prefix = "") {
-    Value v = lisp::sym(prefix + ascii_upper(n.text));
+    // Names recur at every reference: each spelling is upper-cased and interned once.
+    const std::string* key = &n.text;
+    std::string prefixed;
+    if (!prefix.empty()) key = &(prefixed = prefix + n.text);
+    if (auto it = names_.find(*key); it != names_.end()) return it->second;
+    Value v = lisp::sym(ascii_upper(*key));
     out_.spelling.emplace(v.as_symbol(), n.text);
+    names_.emplace(*key, v);
     return v;
   }
   void count_type(const h::Typed& o) {
@@ -91,7 +101,10 @@ class Compiler {
       t = it == parent_.end() ? "object" : it->second;
     }
   }
-  Value type_predicate(const std::string& type) { return lisp::sym("%" + ascii_upper(type)); }
+  Value type_predicate(const std::string& type) {
+    if (auto it = type_predicates_.find(type); it != type_predicates_.end()) return it->second;
+    return type_predicates_.emplace(type, lisp::sym("%" + ascii_upper(type))).first->second;
+  }
   Value type_atom(const h::Name& type, Value term) { return list({type_predicate(type.text), term}); }
 
   Value term(const h::Name& n, const Substitution& s) {
@@ -207,17 +220,37 @@ class Compiler {
     out.push_back(&f);
   }
 
-  // The method variables (HDDL names) that a formula's free variables stand for under `sub`
-  // (a pulled-up formula's terms are method terms; quantified variables are not free).
-  void free_method_vars(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
-                        std::set<std::string> shadowed, std::set<std::string>& out) const {
-    for (const auto& a : f.args) {
-      if (!a.is_variable() || shadowed.count(folded(a.text)) != 0) continue;
-      auto it = var_of.find(sub.at(folded(a.text)).bits());
-      if (it != var_of.end()) out.insert(it->second);
+  // A set of method variables, as indices into the method's parameters (a variable
+  // declared twice is its first index).
+  struct VarSet {
+    std::vector<bool> has;
+    explicit VarSet(size_t n = 0) : has(n, false) {}
+    bool insert(int i) {
+      if (has[static_cast<size_t>(i)]) return false;
+      has[static_cast<size_t>(i)] = true;
+      return true;
     }
-    for (const auto& v : f.variables) shadowed.insert(folded(v.name.text));
-    for (const auto& c : f.children) free_method_vars(c, sub, var_of, shadowed, out);
+    [[nodiscard]] bool contains(int i) const { return has[static_cast<size_t>(i)]; }
+  };
+  // The method variables (parameter indices) that a formula's free variables stand for under
+  // `sub` (a pulled-up formula's terms are method terms; quantified variables are not free),
+  // in `out` in the order first met, each once.
+  void free_method_vars(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, int>& var_of,
+                        const std::vector<std::string>& shadowed, std::vector<int>& out) const {
+    for (const auto& a : f.args) {
+      if (!a.is_variable()) continue;
+      const std::string v = folded(a.text);
+      if (std::find(shadowed.begin(), shadowed.end(), v) != shadowed.end()) continue;
+      auto it = var_of.find(sub.at(v).bits());
+      if (it != var_of.end() && std::find(out.begin(), out.end(), it->second) == out.end()) out.push_back(it->second);
+    }
+    if (f.variables.empty()) {
+      for (const auto& c : f.children) free_method_vars(c, sub, var_of, shadowed, out);
+      return;
+    }
+    std::vector<std::string> inner = shadowed;
+    for (const auto& v : f.variables) inner.push_back(folded(v.name.text));
+    for (const auto& c : f.children) free_method_vars(c, sub, var_of, inner, out);
   }
 
   // A method precondition ordered for depth-first search (docs/hddl.md, "literal order"):
@@ -236,8 +269,7 @@ class Compiler {
   };
   // The answers an atom is expected to have with the method variables in `bound` bound:
   // the initial state's atoms of its predicate over the distinct values at its bound places.
-  double answers(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, std::string>& var_of,
-                 const std::set<std::string>& bound) const {
+  double answers(const h::Formula& f, const Substitution& sub, const std::map<uint64_t, int>& var_of, const VarSet& bound) const {
     auto it = init_stats_.find(folded(f.predicate.text));
     if (it == init_stats_.end()) return 0;
     double n = static_cast<double>(it->second.count);
@@ -245,7 +277,7 @@ class Compiler {
       bool is_bound = true;
       if (f.args[i].is_variable()) {
         auto v = var_of.find(sub.at(folded(f.args[i].text)).bits());
-        is_bound = v == var_of.end() || bound.count(v->second) != 0;
+        is_bound = v == var_of.end() || bound.contains(v->second);
       }
       if (is_bound) n /= static_cast<double>(std::max<size_t>(1, it->second.distinct[i].size()));
     }
@@ -258,17 +290,29 @@ class Compiler {
                                     const std::set<std::string>& deferrable) {
     std::vector<Segment> segments(1);
     std::vector<Value>* out = &segments.back().conjuncts;
-    std::set<std::string> bound = bound_by_head;
-    std::map<uint64_t, std::string> var_of;
-    for (const auto& p : params) var_of[s.at(folded(p.name.text)).bits()] = folded(p.name.text);
-    auto type_checks = [&](const std::set<std::string>& vars) {
-      for (const auto& p : params)
-        if (vars.count(folded(p.name.text)) != 0) out->push_back(type_atom(p.type, s.at(folded(p.name.text))));
+    const size_t n = params.size();
+    std::vector<std::string> names(n);  // folded
+    std::vector<int> index(n);          // the first parameter of the same name
+    std::map<uint64_t, int> var_of;
+    for (size_t i = 0; i < n; ++i) {
+      names[i] = folded(params[i].name.text);
+      index[i] = static_cast<int>(std::find(names.begin(), names.begin() + static_cast<std::ptrdiff_t>(i), names[i]) - names.begin());
+      var_of[s.at(names[i]).bits()] = index[i];
+    }
+    VarSet bound(n), head(n);
+    for (size_t i = 0; i < n; ++i)
+      if (bound_by_head.count(names[i]) != 0) {
+        bound.insert(index[i]);
+        head.insert(index[i]);
+      }
+    auto type_checks = [&](const VarSet& vars) {
+      for (size_t i = 0; i < n; ++i)
+        if (vars.contains(index[i])) out->push_back(type_atom(params[i].type, s.at(names[i])));
     };
     struct Part {
       const h::Formula* f;
       const Substitution* sub;
-      std::set<std::string> vars;
+      std::vector<int> vars;
       bool done = false;
     };
     std::vector<Part> atoms, rest;
@@ -278,9 +322,9 @@ class Compiler {
       (f->kind == h::Formula::Kind::Atom ? atoms : rest).push_back(std::move(part));
     }
     auto unbound_count = [&](const Part& p) {
-      size_t n = 0;
-      for (const auto& v : p.vars) n += bound.count(v) == 0 ? 1 : 0;
-      return n;
+      size_t k = 0;
+      for (const int v : p.vars) k += bound.contains(v) ? 0 : 1;
+      return k;
     };
     auto ready_rest = [&] {
       if (!o_.literal_order) return;
@@ -290,14 +334,17 @@ class Compiler {
           r.done = true;
         }
     };
-    // `conjunct` binds the variables of `vars` not bound yet.
     // `conjunct` binds the variables of `vars` not bound yet, with `expected` answers; one
     // that may have several starts a new segment when the current one has such a binder.
-    auto bind = [&](Value conjunct, const std::set<std::string>& vars, double expected, bool is_type_check = false) {
-      std::set<std::string> fresh;
-      for (const auto& v : vars)
-        if (bound.insert(v).second) fresh.insert(v);
-      if (!fresh.empty() && expected > 1.5) {
+    auto bind = [&](Value conjunct, const std::vector<int>& vars, double expected, bool is_type_check = false) {
+      VarSet fresh(n);
+      bool any = false;
+      for (const int v : vars)
+        if (bound.insert(v)) {
+          fresh.insert(v);
+          any = true;
+        }
+      if (any && expected > 1.5) {
         if (segments.back().answers > 1.5) {
           segments.emplace_back();
           out = &segments.back().conjuncts;
@@ -305,12 +352,12 @@ class Compiler {
         segments.back().answers *= expected;
       }
       out->push_back(conjunct);
-      for (const auto& p : params)
-        if (fresh.count(folded(p.name.text)) != 0) segments.back().binds.push_back(folded(p.name.text));
+      for (size_t i = 0; i < n; ++i)
+        if (fresh.contains(index[i])) segments.back().binds.push_back(names[i]);
       if (!is_type_check) type_checks(fresh);
       ready_rest();
     };
-    type_checks(bound_by_head);
+    type_checks(head);
     ready_rest();
     for (size_t emitted = 0; emitted < atoms.size(); ++emitted) {
       Part* best = nullptr;
@@ -319,15 +366,15 @@ class Compiler {
       best->done = true;
       bind(formula(*best->f, *best->sub), best->vars, answers(*best->f, *best->sub, var_of, bound));
     }
-    auto mentioned = [&](const std::string& v) {
+    auto mentioned = [&](int v) {
       for (const auto* list : {&atoms, &rest})
         for (const auto& part : *list)
-          if (part.vars.count(v) != 0) return true;
+          if (std::find(part.vars.begin(), part.vars.end(), v) != part.vars.end()) return true;
       return false;
     };
-    for (const auto& p : params)
-      if (bound.count(folded(p.name.text)) == 0 && (deferrable.count(folded(p.name.text)) == 0 || mentioned(folded(p.name.text))))
-        bind(type_atom(p.type, s.at(folded(p.name.text))), {folded(p.name.text)}, static_cast<double>(type_size_[folded(p.type.text)]), true);
+    for (size_t i = 0; i < n; ++i)
+      if (!bound.contains(index[i]) && (deferrable.count(names[i]) == 0 || mentioned(index[i])))
+        bind(type_atom(params[i].type, s.at(names[i])), {index[i]}, static_cast<double>(type_size_[folded(params[i].type.text)]), true);
     for (auto& r : rest)
       if (!r.done) out->push_back(formula(*r.f, *r.sub));
     return segments;
@@ -367,13 +414,10 @@ class Compiler {
         if (auto v = mapped(call.args[j])) sub[folded(act->second->parameters[j].name.text)] = *v;
       return act->second;
     }
-    const h::Method* only = nullptr;
-    for (const auto& m : d_.methods)
-      if (folded(m.task.name.text) == folded(call.name.text)) {
-        if (only != nullptr) return nullptr;
-        only = &m;
-      }
-    if (only == nullptr || only->subtasks.empty() || depth > 8) return nullptr;
+    const auto& methods = methods_of(folded(call.name.text));
+    if (methods.size() != 1) return nullptr;
+    const h::Method* only = methods[0];
+    if (only->subtasks.empty() || depth > 8) return nullptr;
     Substitution inner;
     for (size_t j = 0; j < only->task.args.size(); ++j)
       if (only->task.args[j].is_variable())
@@ -397,10 +441,14 @@ class Compiler {
         out.insert(act->second);
         continue;
       }
-      for (const auto& m : d_.methods)
-        if (folded(m.task.name.text) == t)
-          for (const auto& c : m.subtasks) todo.push_back(folded(c.name.text));
+      for (const h::Method* m : methods_of(t))
+        for (const auto& c : m->subtasks) todo.push_back(folded(c.name.text));
     }
+  }
+  const std::vector<const h::Method*>& methods_of(const std::string& task) const {
+    static const std::vector<const h::Method*> none;
+    auto it = methods_of_.find(task);
+    return it == methods_of_.end() ? none : it->second;
   }
   bool subtype_or_same(std::string t, const std::string& of) const {
     for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
@@ -414,12 +462,9 @@ class Compiler {
   // The declared type of a term of `params` (a variable) or of a constant or object.
   std::string type_of(const h::Name& n, const std::vector<h::Typed>& params) const {
     for (const auto& p : params)
-      if (folded(p.name.text) == folded(n.text)) return folded(p.type.text);
-    for (const auto& c : d_.constants)
-      if (folded(c.name.text) == folded(n.text)) return folded(c.type.text);
-    for (const auto& o : p_.objects)
-      if (folded(o.name.text) == folded(n.text)) return folded(o.type.text);
-    return "object";
+      if (h::same_name(p.name.text, n.text)) return folded(p.type.text);
+    auto it = object_type_.find(folded(n.text));  // constants first, then objects
+    return it == object_type_.end() ? "object" : it->second;
   }
   // May one of `actions` add or delete an atom like `f` (an atom of `owner`'s precondition)?
   bool may_change(const h::Formula& f, const h::Action& owner, const std::set<const h::Action*>& actions) const {
@@ -427,18 +472,22 @@ class Compiler {
       if (effect_may_match(a->effect, *a, a->parameters, f, owner)) return true;
     return false;
   }
-  bool effect_may_match(const h::Effect& e, const h::Action& a, std::vector<h::Typed> scope, const h::Formula& f, const h::Action& owner) const {
+  bool effect_may_match(const h::Effect& e, const h::Action& a, const std::vector<h::Typed>& scope, const h::Formula& f, const h::Action& owner) const {
     if (e.kind == h::Effect::Add || e.kind == h::Effect::Delete) {
-      if (folded(e.predicate.text) != folded(f.predicate.text) || e.args.size() != f.args.size()) return false;
+      if (!h::same_name(e.predicate.text, f.predicate.text) || e.args.size() != f.args.size()) return false;
       for (size_t i = 0; i < e.args.size(); ++i) {
         const std::string te = type_of(e.args[i], scope), tf = type_of(f.args[i], owner.parameters);
         if (!subtype_or_same(te, tf) && !subtype_or_same(tf, te)) return false;
       }
       return true;
     }
-    scope.insert(scope.end(), e.variables.begin(), e.variables.end());
+    std::vector<h::Typed> inner;  // a forall's variables join the scope
+    if (!e.variables.empty()) {
+      inner = scope;
+      inner.insert(inner.end(), e.variables.begin(), e.variables.end());
+    }
     for (const auto& c : e.children)
-      if (effect_may_match(c, a, scope, f, owner)) return true;
+      if (effect_may_match(c, a, e.variables.empty() ? scope : inner, f, owner)) return true;
     return false;
   }
 
@@ -458,18 +507,19 @@ class Compiler {
       const h::TaskCall* first = nullptr;
       for (const auto& c : subtasks) {
         for (const auto& a : c.args)
-          if (a.is_variable() && folded(a.text) == v) first = &c;
+          if (a.is_variable() && h::same_name(a.text, v)) first = &c;
         if (first != nullptr) break;
       }
-      if (first == nullptr || actions_.count(folded(first->name.text)) != 0 || recursive_.count(folded(first->name.text)) != 0) continue;
-      bool typed = true, any = false;
-      for (const auto& m : d_.methods) {
-        if (folded(m.task.name.text) != folded(first->name.text)) continue;
-        any = true;
-        for (size_t i = 0; i < first->args.size() && i < m.task.args.size(); ++i)
-          if (first->args[i].is_variable() && folded(first->args[i].text) == v && !subtype_or_same(type_of(m.task.args[i], m.parameters), type))
+      if (first == nullptr) continue;
+      const std::string first_task = folded(first->name.text);
+      if (actions_.count(first_task) != 0 || recursive_.count(first_task) != 0) continue;
+      bool typed = true;
+      const auto& methods = methods_of(first_task);
+      for (const h::Method* m : methods)
+        for (size_t i = 0; i < first->args.size() && i < m->task.args.size(); ++i)
+          if (first->args[i].is_variable() && h::same_name(first->args[i].text, v) && !subtype_or_same(type_of(m->task.args[i], m->parameters), type))
             typed = false;
-      }
+      const bool any = !methods.empty();
       if (any && typed) out.insert(v);
     }
     return out;
@@ -749,12 +799,14 @@ class Compiler {
       pr.state_locs.push_back(f.loc);
     }
     // Types as static predicates: every object is in its type and all the type's ancestors.
-    std::set<std::pair<std::string, std::string>> seen;
+    std::set<std::pair<uint64_t, uint64_t>> seen;  // (type predicate, object) symbols
     auto add_types = [&](const h::Typed& o) {
       std::string t = folded(o.type.text);
+      const Value object = name(o.name);
       for (size_t guard = 0; guard <= parent_.size() + 1; ++guard) {
-        if (seen.emplace(t, folded(o.name.text)).second) {
-          pr.state.push_back(list({type_predicate(t), name(o.name)}));
+        const Value type = type_predicate(t);
+        if (seen.emplace(type.bits(), object.bits()).second) {
+          pr.state.push_back(list({type, object}));
           pr.state_locs.push_back(o.name.loc);
         }
         if (t == "object") break;
@@ -773,7 +825,11 @@ class Compiler {
   const CompileOptions& o_;
   Compiled& out_;
   std::map<std::string, std::string> parent_;
+  std::unordered_map<std::string, Value> names_;
+  std::unordered_map<std::string, Value> type_predicates_;  // type as written -> %TYPE  // spelling (with its prefix) -> symbol, see name()
   std::map<std::string, const h::Action*> actions_;
+  std::map<std::string, std::vector<const h::Method*>> methods_of_;  // task -> its methods, in declaration order
+  std::map<std::string, std::string> object_type_;  // constant or object -> its declared type (a constant's first)
   uint32_t fresh_ = 0;
   std::set<std::string> fluent_;    // predicates some action changes
   std::set<std::string> abstract_;  // the abstract tasks
