@@ -265,14 +265,17 @@ TEST_F(HddlTechniques, StaticPullUpFromALaterActionPicksTheToolFirst) {
   expect_plan(files, expected + "(use saw plank)\n");
 }
 
+// 60 children: without lazy binding the search's cost grows about with the fifth power of
+// their number (30: 2.3 s, 40: 14 s of CPU), so 60 stays far beyond the 3 s limit however
+// fast the engine gets; with it the plan takes milliseconds.
 TEST_F(HddlTechniques, LazyBindingSolvesIndependentBindingsOneAtATime) {
-  const std::string files = write("d.hddl", kKitchen) + " " + write("p.hddl", kitchen_problem(30));
+  const std::string files = write("d.hddl", kKitchen) + " " + write("p.hddl", kitchen_problem(60));
   EXPECT_EQ(run("shop " + files + " --no-lazy-binding --time-limit 3"), 3) << out_;
   ASSERT_EQ(run("shop " + files + " --time-limit 20"), 0) << err_;
   // Each child: a make then a serve, in the order of the initial task network.
   int lines = 0;
   for (size_t at = out_.find("\n("); at != std::string::npos; at = out_.find("\n(", at + 1)) ++lines;
-  EXPECT_EQ(lines, 60) << out_;
+  EXPECT_EQ(lines, 120) << out_;
   EXPECT_NE(out_.find("(serve c1 "), std::string::npos) << out_;
   EXPECT_LT(out_.find("(serve c1 "), out_.find("(serve c2 ")) << out_;
   ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 20"), 0) << err_;
