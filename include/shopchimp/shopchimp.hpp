@@ -5,8 +5,9 @@
 // with file:line:col) or shopchimp::LimitReached; nothing here exits the process or prints.
 //
 // Threads: a ShopSession is used by one thread at a time, and different sessions can be
-// used on different threads at once (each keeps its Lisp data in a heap of its own; the
-// symbol table and the source texts are process-wide and locked). A ChimpDomain and its
+// used on different threads at once (each plans in a context of its own: symbol table,
+// source texts and Lisp heap; docs/library.md). The CHIMP calls, ExecutionModel and
+// read_plan_text keep their texts in the process's default context. A ChimpDomain and its
 // ChimpProblems are read-only while planning: any number of threads may call plan_chimp on
 // them at once, and load further problems onto the same domain meanwhile (the domain's
 // names are locked).
