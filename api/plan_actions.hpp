@@ -14,4 +14,9 @@ namespace sc::api {
 // action when an action does not read as one Lisp form.
 std::vector<lisp::Value> lisp_actions(const plan::Plan& plan, const std::string& plan_path);
 
+// Per action, the tasks of its branch of the plan's decomposition tree, root first and the
+// action's own task last, read like the actions (an action outside the tree has none);
+// empty when the plan has no tree. The verifier's hint (docs/validate.md).
+std::vector<std::vector<lisp::Value>> step_hints(const plan::Plan& plan, const std::string& plan_path);
+
 }  // namespace sc::api

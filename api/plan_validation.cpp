@@ -23,8 +23,9 @@ OrderVerdict replay(shop::Planner& planner, const shop::Problem& problem, const 
 }
 
 OrderVerdict decompose(shop::Planner& planner, const shop::Problem& problem, const std::vector<lisp::Value>& actions,
-                       const SearchLimits& limits, bool internal_steps, const shop::NamedSymbols& named) {
-  const shop::VerifyResult r = planner.verify(problem, actions, limits, internal_steps, &named);
+                       const SearchLimits& limits, bool internal_steps, const shop::NamedSymbols& named,
+                       const shop::StepHints* hints) {
+  const shop::VerifyResult r = planner.verify(problem, actions, limits, internal_steps, &named, hints);
   if (r.ok) {
     return {0, true,
             fmt::format("a decomposition of the problem's tasks, {} steps, cost {}", actions.size(),
@@ -49,9 +50,13 @@ shopchimp::Validation validate_plan(const shop::Domain& domain, const shop::Prob
   // The IPC format writes operator names without their '!' and leaves out SHOP's internal
   // !! operators (plan/ipc_writer.hpp).
   const bool internal_steps = format != plan::PlanFormat::Ipc;
-  if (!internal_steps)
+  if (!internal_steps) {
     for (auto& a : plan.actions) a.name = "!" + a.name;
+    for (auto& n : plan.tree)
+      if (n.action >= 0) n.name = "!" + n.name;
+  }
   const std::vector<lisp::Value> listed = lisp_actions(plan, plan_name);
+  const shop::StepHints listed_hints = options.tree_hint ? step_hints(plan, plan_name) : shop::StepHints{};
   // A plan without times or precedences is totally ordered as listed.
   const bool partial = !plan.precedences.empty() || (!plan.actions.empty() && plan.actions.front().time.has_value());
   if (!partial)
@@ -70,9 +75,14 @@ shopchimp::Validation validate_plan(const shop::Domain& domain, const shop::Prob
     if (std::find(checked.begin(), checked.end(), orders[k]) != checked.end()) continue;
     checked.push_back(orders[k]);
     std::vector<lisp::Value> actions;
-    for (int i : orders[k]) actions.push_back(listed[static_cast<size_t>(i)]);
+    shop::StepHints hints;
+    for (int i : orders[k]) {
+      actions.push_back(listed[static_cast<size_t>(i)]);
+      if (!listed_hints.empty()) hints.push_back(listed_hints[static_cast<size_t>(i)]);
+    }
     OrderVerdict v = options.steps_only ? replay(planner, problem, actions, options.limits)
-                                        : decompose(planner, problem, actions, options.limits, internal_steps, named);
+                                        : decompose(planner, problem, actions, options.limits, internal_steps, named,
+                                                    listed_hints.empty() ? nullptr : &hints);
     v.order = k;
     out.checked.push_back(std::move(v));
   }

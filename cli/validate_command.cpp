@@ -1,5 +1,5 @@
 // shopchimp validate DOMAIN PROBLEM PLAN [--problem NAME] [--domain NAME] [--load FILE]...
-//                   [--steps-only] [--orders N] [--seed S] [--plan K] [--stats]
+//                   [--steps-only] [--orders N] [--seed S] [--plan K] [--stats] [--no-hint]
 //                   [--time-limit S] [--node-limit N] [--memory-limit MB]
 // Checks a plan against a SHOP2 domain and problem (docs/validate.md). By default the plan
 // must be a decomposition of the problem's tasks: SHOP's search, guided by the plan's steps.
@@ -32,6 +32,7 @@ struct ValidateOptions {
   std::string domain;
   size_t which = 1;
   bool stats = false;
+  bool no_hint = false;
   shopchimp::ValidateOptions check;
 };
 
@@ -53,10 +54,12 @@ int run(const ValidateOptions& o) {
   const shop::Problem& problem = *problems[0];
   const shop::Domain& domain = session->domain_for(problem, o.domain);
 
+  shopchimp::ValidateOptions check = o.check;
+  check.tree_hint = !o.no_hint;
   plan::PlanFormat format = plan::PlanFormat::Shop;
   plan::Plan plan = plan::load_plan_file(o.plan_file, o.which, &format);
   const shopchimp::Validation result =
-      api::validate_plan(domain, problem, session->interpreter, std::move(plan), format, o.plan_file, o.check);
+      api::validate_plan(domain, problem, session->interpreter, std::move(plan), format, o.plan_file, check);
   size_t invalid = 0;
   uint64_t nodes = 0;
   for (const auto& v : result.checked) {
@@ -88,6 +91,8 @@ void add_validate_command(CLI::App& app) {
   cmd->add_flag("--steps-only", opts->check.steps_only, "only replay the steps from the initial state (no decomposition)");
   cmd->add_option("--orders", opts->check.orders, "also check N random orders consistent with the plan's precedences and time windows");
   cmd->add_option("--seed", opts->check.seed, "seed of the random orders (default 1)");
+  cmd->add_flag("--no-hint", opts->no_hint,
+                "do not let the plan's decomposition tree (CHIMP's) order the check's choices (same verdict, to measure)");
   cmd->add_flag("--stats", opts->stats, "print the decomposition check's search nodes (summed over the orders)");
   cmd->add_option("--plan", opts->which, "which plan of a file that holds several (from 1)");
   add_limit_options(*cmd, opts->check.limits, "per order checked");

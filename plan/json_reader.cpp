@@ -76,6 +76,42 @@ Action read_action(const JsonValue& v) {
   return a;
 }
 
+// An index member that may be null or absent (then -1), below `limit`.
+int optional_index(const JsonValue& object, std::string_view key, int64_t limit, std::string_view of_what) {
+  const JsonValue* v = object.find(key);
+  if (v == nullptr || v->kind == JsonValue::Null) return -1;
+  const int64_t i = integer(*v, fmt::format("\"{}\"", key));
+  if (i < 0 || i >= limit) throw Error(fmt::format("expected {} id below {} as \"{}\"", of_what, limit, key), v->loc);
+  return static_cast<int>(i);
+}
+
+// The decomposition tree: nodes in id order, their links in range (plan/json_writer.cpp).
+std::vector<TaskNode> read_tree(const JsonValue& tree, int64_t actions) {
+  const std::vector<JsonValue>& items = want(tree, JsonValue::Array, "\"tree\"").items;
+  const auto n = static_cast<int64_t>(items.size());
+  std::vector<TaskNode> out;
+  for (const JsonValue& v : items) {
+    want(v, JsonValue::Object, "a tree node");
+    if (integer(member(v, "id", JsonValue::Number), "\"id\"") != static_cast<int64_t>(out.size()))
+      throw Error(fmt::format("expected tree node {} to have \"id\": {}", out.size(), out.size()), v.loc);
+    TaskNode node;
+    node.name = member(v, "name", JsonValue::String).text;
+    for (const JsonValue& arg : member(v, "args", JsonValue::Array).items)
+      node.args.push_back(want(arg, JsonValue::String, "an argument").text);
+    node.method = optional_string(v, "method");
+    node.parent = optional_index(v, "parent", n, "a tree node");
+    if (const JsonValue* c = v.find("children"); c != nullptr)
+      for (const JsonValue& child : want(*c, JsonValue::Array, "\"children\"").items) {
+        const int64_t i = integer(child, "a child id");
+        if (i < 0 || i >= n) throw Error(fmt::format("expected a tree node id below {} as a child", n), child.loc);
+        node.children.push_back(static_cast<int>(i));
+      }
+    node.action = optional_index(v, "action", actions, "an action");
+    out.push_back(std::move(node));
+  }
+  return out;
+}
+
 Plan read_plan(const JsonValue& v) {
   if (v.kind == JsonValue::Null) throw Error("this plan is null: the planner found no plan", v.loc);
   want(v, JsonValue::Object, "a plan");
@@ -107,6 +143,11 @@ Plan read_plan(const JsonValue& v) {
         throw Error(fmt::format("expected action ids below {} (the number of actions) in a precedence", n), edge.loc);
       plan.precedences.emplace_back(static_cast<int>(from), static_cast<int>(to));
     }
+  }
+  if (const JsonValue* t = v.find("tree"); t != nullptr && t->kind != JsonValue::Null) {
+    plan.tree = read_tree(*t, n);
+    for (size_t i = 0; i < actions.size(); ++i)
+      plan.actions[i].task = optional_index(actions[i], "task", static_cast<int64_t>(plan.tree.size()), "a tree node");
   }
   return plan;
 }

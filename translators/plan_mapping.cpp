@@ -17,25 +17,77 @@ bool is_translation_helper(std::string_view name) {
                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
 }
 
+namespace {
+
+std::string upper_case(std::string name) {  // CHIMP names are read as SHOP symbols: case does not matter
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return name;
+}
+
+// A task the translation adds: the helpers above and the compound !!EVERYn checks.
+bool is_helper_task(std::string_view name) {
+  if (is_translation_helper(name)) return true;
+  if (name.substr(0, kEveryPrefix.size()) != kEveryPrefix || name.size() == kEveryPrefix.size()) return false;
+  return std::all_of(name.begin() + static_cast<long>(kEveryPrefix.size()), name.end(),
+                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
+}
+
+// The decomposition tree without the helper tasks and their subtrees, operator nodes cut to
+// the SHOP2 operator's arguments like their actions, `index` mapping the kept actions.
+std::vector<plan::TaskNode> shop_tree(const plan::Plan& chimp_plan, const std::map<std::string, size_t>& arity,
+                                      const std::vector<int>& index, std::vector<plan::Action>& actions) {
+  const std::vector<plan::TaskNode>& tree = chimp_plan.tree;
+  std::vector<int> node_index(tree.size(), -1);
+  std::vector<plan::TaskNode> out;
+  // Parents come before their children in no particular order: keep a node when no
+  // ancestor is a helper, numbering in the original order.
+  auto kept = [&](size_t i) {
+    for (int k = static_cast<int>(i); k >= 0; k = tree[static_cast<size_t>(k)].parent)
+      if (is_helper_task(upper_case(tree[static_cast<size_t>(k)].name))) return false;
+    return true;
+  };
+  for (size_t i = 0; i < tree.size(); ++i) {
+    if (!kept(i)) continue;
+    node_index[i] = static_cast<int>(out.size());
+    plan::TaskNode n = tree[i];
+    auto it = arity.find(upper_case(n.name));
+    if (it != arity.end() && n.args.size() > it->second) n.args.resize(it->second);
+    n.action = n.action >= 0 ? index[static_cast<size_t>(n.action)] : -1;
+    out.push_back(std::move(n));
+  }
+  for (plan::TaskNode& n : out) {
+    n.parent = n.parent >= 0 ? node_index[static_cast<size_t>(n.parent)] : -1;
+    std::vector<int> children;
+    for (int c : n.children)
+      if (node_index[static_cast<size_t>(c)] >= 0) children.push_back(node_index[static_cast<size_t>(c)]);
+    n.children = std::move(children);
+  }
+  for (size_t i = 0; i < out.size(); ++i)
+    if (out[i].action >= 0) actions[static_cast<size_t>(out[i].action)].task = static_cast<int>(i);
+  return out;
+}
+
+}  // namespace
+
 plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain) {
   std::map<std::string, size_t> arity;
   for (const shop::Operator& op : domain.operators) arity[predicate_text(op.head)] = lisp::length(op.head) - 1;
   plan::Plan out = chimp_plan;
   out.actions.clear();
-  out.tree.clear();  // the tree names helper tasks; the actions are what SHOP2 checks
   out.timelines.clear();
   std::vector<int> index(chimp_plan.actions.size(), -1);
   for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
     plan::Action a = chimp_plan.actions[i];
     if (is_translation_helper(a.name)) continue;
-    std::string upper = a.name;  // CHIMP names are read as SHOP symbols: case does not matter
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    auto it = arity.find(upper);
+    auto it = arity.find(upper_case(a.name));
     if (it != arity.end() && a.args.size() > it->second) a.args.resize(it->second);
     a.task = -1;
     index[i] = static_cast<int>(out.actions.size());
     out.actions.push_back(std::move(a));
   }
+  // The tree guides the decomposition check's choices (docs/validate.md, "The plan's tree as
+  // a hint"); its helper tasks are not SHOP2's.
+  out.tree = shop_tree(chimp_plan, arity, index, out.actions);
   // Precedences through removed helpers are bridged: a -> helper -> b gives a -> b.
   std::map<int, std::vector<int>> succ;
   for (auto [a, b] : chimp_plan.precedences) succ[a].push_back(b);

@@ -45,6 +45,9 @@ struct ValidateOptions {
   size_t orders = 0;        // also check this many random orders consistent with the plan's precedences
   uint64_t seed = 1;        // of those random orders
   Limits limits;            // per order checked
+  // Let the plan's decomposition tree (CHIMP's) order the check's choices; the verdict is
+  // the same without it, which only takes longer (docs/validate.md).
+  bool tree_hint = true;
 };
 
 }  // namespace shopchimp

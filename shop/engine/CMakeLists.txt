@@ -6,6 +6,7 @@ shopchimp_library(sc_shop
   protections.cpp
   search.cpp
   search_guide.cpp
+  search_hint.cpp
   named_symbols.cpp
   planner.cpp
   stack_room.cpp

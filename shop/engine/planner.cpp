@@ -68,7 +68,9 @@ PlanResult Planner::plan(const Problem& problem, const PlanOptions& options) {
 }
 
 VerifyResult Planner::verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits,
-                             bool internal_steps, const NamedSymbols* named) {
+                             bool internal_steps, const NamedSymbols* named, const StepHints* hints) {
+  if (hints != nullptr && hints->size() != actions.size())
+    throw Error(fmt::format("{} step hints for a plan of {} steps", hints->size(), actions.size()));
   for (Value a : actions) {
     if (!a.is_cons() || !lisp::car(a).is_symbol() || lisp::car(a).is_nil())
       throw Error("expected a ground operator (name args...) in the plan, found " + lisp::print(a));
@@ -79,7 +81,7 @@ VerifyResult Planner::verify(const Problem& problem, const std::vector<Value>& a
   engine::Search& search = impl_->search(options);
   const engine::CompiledTasks tasks = search.add_problem_tasks(problem);
   search.load_state(problem);
-  return search.verify(tasks, problem.loc, actions, internal_steps, named);
+  return search.verify(tasks, problem.loc, actions, internal_steps, named, hints);
 }
 
 ReplayResult Planner::replay(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits) {

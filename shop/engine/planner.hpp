@@ -111,6 +111,12 @@ struct VerifyResult {
   PlanStats stats;
 };
 
+// Per plan step, the tasks on its branch of a decomposition tree that came with the plan
+// (CHIMP's), outermost first and the step's own task last, each a list (name args...): a
+// guide for the order in which the verifier tries its choices, never a restriction
+// (docs/validate.md, "The plan's tree as a hint").
+using StepHints = std::vector<std::vector<Value>>;
+
 class Planner {
  public:
   // Compiles the domain (schemas, variable slots, predicate ids). Throws sc::Error with the
@@ -149,9 +155,10 @@ class Planner {
   // leaves out SHOP's internal !! operators (the IPC format does), as it always leaves out !!inop.
   // With `named` (named_symbols() of the domain and problem), a plan symbol outside it is
   // a new object and stands for one that SHOP makes (intern, gensym): the plan is checked
-  // up to a one-to-one renaming of new objects.
+  // up to a one-to-one renaming of new objects. With `hints` (one per action), the search
+  // tries the hinted choices first; the verdict is the same without them.
   VerifyResult verify(const Problem& problem, const std::vector<Value>& actions, const SearchLimits& limits = {},
-                      bool internal_steps = true, const NamedSymbols* named = nullptr);
+                      bool internal_steps = true, const NamedSymbols* named = nullptr, const StepHints* hints = nullptr);
 
  private:
   Planner(const Domain& domain, std::unique_ptr<Evaluator> owned);

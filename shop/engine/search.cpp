@@ -46,6 +46,7 @@ void Search::reset(const PlanOptions& options) {
   kid_stack_.clear();
   seen_.clear();
   seen_keys_.clear();
+  hint_order_.clear();
   for (auto& pool : task_variables_) pool.second.used = 0;
   protection_atoms_ = std::make_unique<lisp::Heap>(1024);  // the rollback above emptied the trail
 }
@@ -292,6 +293,7 @@ bool Search::seek_agenda(const Node& n) {
     const TaskInst& task = net_.tasks[net_.nodes[t].task];
     if (task.immediate || task.name == inop_) return seek_task(n, t);
   }
+  if (step_hint() != nullptr) return seek_agenda_hinted(n);
   for (uint32_t i = 0; i < n.agenda.n; ++i) {
     if (seek_task(n, net_.agenda[n.agenda.at + i])) return true;
     if (run_.stopped) return false;
@@ -612,8 +614,14 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
   const std::vector<uint32_t>* methods = d_.methods_of.find(net_.tasks[task].name);
   if (methods == nullptr) task_error(task, nullptr, 0, net_.tasks[task].loc);
   bool reduced = false;  // some method had a satisfiable branch
-  for (uint32_t mi : *methods) {
-    const CompiledMethod& m = d_.methods[mi];
+  // With a hint, the methods, answers and first tasks that lead to its next task go first.
+  const Value next = step_hint() != nullptr ? hint_next(task) : lisp::NIL;
+  const auto nmethods = static_cast<uint32_t>(methods->size());
+  const uint32_t first_method = next.is_nil() ? 0 : hinted_first(nmethods, [&](uint32_t i) {
+    return hint_names_method(d_.methods[(*methods)[i]], next);
+  });
+  for (uint32_t mk = 0; mk < nmethods; ++mk) {
+    const CompiledMethod& m = d_.methods[(*methods)[hinted_order(mk, first_method)]];
     if (m.arity != net_.tasks[task].nargs) task_error(task, "arity", m.arity, m.loc);
     const Checkpoint before_method = checkpoint();
     const uint32_t frame = b_.push_frame(m.nslots);
@@ -630,16 +638,27 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
         Reductions rs{};
         begin_reductions(br, answers.size(), rs);
         const uint32_t nanswers = answers.size();
-        for (uint32_t ai = 0; ai < nanswers; ++ai) {
+        const uint32_t first_answer = next.is_nil() || nanswers == 1 ? 0 : hinted_first(nanswers, [&](uint32_t i) {
+          const BindingMark mark = binding_mark();
+          prover_.apply_frame(answers[i], frame, m.nslots);
+          const bool holds = hint_in_template(br.tasks, frame, next);
+          rollback(before_method, mark);
+          return holds;
+        });
+        for (uint32_t ak = 0; ak < nanswers; ++ak) {
           const BindingMark before_answer = binding_mark();
-          take_answer(answers[ai], frame, m.nslots, br, task, rs);
+          take_answer(answers[hinted_order(ak, first_answer)], frame, m.nslots, br, task, rs);
           // The last answer is in the frame: the set is not read again, and the levels below
           // reuse it (a deep recursion of single answers then holds one set, not a million).
-          if (ai + 1 == nanswers) lease.release();
-          for (uint32_t vi = 0; vi < rs.nvariants; ++vi) {
+          if (ak + 1 == nanswers) lease.release();
+          const uint32_t first_variant = next.is_nil() || rs.nvariants == 1 ? 0 : hinted_first(rs.nvariants, [&](uint32_t i) {
+            return variants_[rs.vat + i] != ~0u && hint_in_template(variants_[rs.vat + i], frame, next);
+          });
+          for (uint32_t vk = 0; vk < rs.nvariants; ++vk) {
             const BindingMark before_variant = binding_mark();
             Node child{};
-            if (!take_reduction(n, task_node, task, br, frame, variants_[rs.vat + vi], rs, child)) continue;
+            if (!take_reduction(n, task_node, task, br, frame, variants_[rs.vat + hinted_order(vk, first_variant)], rs, child))
+              continue;
             bool r = seek(child);
             rollback(before_method, before_variant);
             if (run_.stopped) return false;

@@ -39,7 +39,7 @@ class Search : public StateView {
   ReplayResult replay(const std::vector<Value>& actions, std::vector<StepTrace>* trace = nullptr);
   // The search guided by a plan (search_guide.cpp): see Planner::verify.
   VerifyResult verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions, bool internal_steps,
-                      const NamedSymbols* named);
+                      const NamedSymbols* named, const StepHints* hints);
 
   std::vector<Value> atoms_of(SymbolId predicate) const override;
   [[nodiscard]] uint64_t fingerprint() const override { return state_.fingerprint(); }
@@ -270,6 +270,35 @@ class Search : public StateView {
   std::vector<Value> memo_key_;         // scratch: the key being built
   std::vector<uint32_t> memo_pos_;      // scratch: per node, its place in the key + 1
   uint64_t memo_hits_ = 0;
+  // The plan's tree as a hint (search_hint.cpp): the order of the agenda's tasks, of a
+  // task's methods, of a branch's unifiers and of a reduction's first tasks puts first the
+  // ones that lead towards the hinted branch of the next step; all are still tried.
+  const StepHints* hints_ = nullptr;
+  [[nodiscard]] const std::vector<Value>* step_hint() const {
+    return hints_ != nullptr && matched_ < hints_->size() ? &(*hints_)[matched_] : nullptr;
+  }
+  // The deepest place on the next step's hinted branch whose task equals the task (its
+  // unbound variables and new objects match anything), -1 for none.
+  [[nodiscard]] int hint_depth(uint32_t task) const;
+  [[nodiscard]] bool hint_arg_matches(Value got, Value want) const;
+  // Does the task list of template `templ`, read in the frame at `base`, hold a task equal
+  // to `hint`? (Computed arguments match anything: they are not run for a guess.)
+  [[nodiscard]] bool hint_in_template(uint32_t templ, uint32_t base, Value hint) const;
+  // Statically: does some branch of the method list a task named like `hint`?
+  [[nodiscard]] bool hint_names_method(const CompiledMethod& m, Value hint) const;
+  bool seek_agenda_hinted(const Node& n);
+  // The task the reduction of `task` should hold next on the hinted branch (NIL: no hint).
+  [[nodiscard]] Value hint_next(uint32_t task) const;
+  // The first of `n` alternatives for which `good` holds, else 0 (tried first, the others after in order).
+  template <class Good>
+  static uint32_t hinted_first(uint32_t n, Good good) {
+    for (uint32_t i = 0; i < n; ++i)
+      if (good(i)) return i;
+    return 0;
+  }
+  // The k-th alternative to try when `first` goes first and the others keep their order.
+  static uint32_t hinted_order(uint32_t k, uint32_t first) { return k == 0 ? first : (k <= first ? k - 1 : k); }
+  std::vector<std::pair<int, uint32_t>> hint_order_;  // seek_agenda_hinted's stack: (depth, agenda place)
   // Records a reason (built only when needed) for the deepest paths, the first few only.
   template <class Reason>
   void note_frontier(Reason reason) {

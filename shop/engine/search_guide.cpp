@@ -265,16 +265,18 @@ bool Search::guide_memo_enter(const Node& n, uint32_t& memo_at) {
 }
 
 VerifyResult Search::verify(const CompiledTasks& tasks, SourceLoc loc, const std::vector<Value>& actions,
-                            bool internal_steps, const NamedSymbols* named) {
+                            bool internal_steps, const NamedSymbols* named, const StepHints* hints) {
   struct Unguide {
     Search& s;
     ~Unguide() {
       s.guide_ = nullptr;
+      s.hints_ = nullptr;
       s.named_ = nullptr;
       s.renaming_.clear();
     }
   } unguide{*this};
   guide_ = &actions;
+  hints_ = hints;
   named_ = named;
   renaming_.clear();
   guide_internal_ = internal_steps;
