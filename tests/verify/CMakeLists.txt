@@ -1,4 +1,5 @@
-shopchimp_test(verify_test verify_cli_test.cpp linearize_test.cpp json_reader_test.cpp race_verify_test.cpp verify_cli.cpp)
+shopchimp_test(verify_test verify_cli_test.cpp linearize_test.cpp json_reader_test.cpp race_verify_test.cpp tree_hint_test.cpp
+               race_cases.cpp verify_cli.cpp)
 target_include_directories(verify_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(verify_test PRIVATE sc_plan)
 add_dependencies(verify_test shopchimp)

@@ -80,5 +80,50 @@ TEST(JsonReader, TimeWindowsAreOnEveryActionOrNoneAndNonEmpty) {
             std::string::npos);
 }
 
+// The decomposition tree (CHIMP's, the verifier's hint) reads back with its links, and a
+// link out of range is an error at its place.
+TEST(JsonReader, ReadsBackTheDecompositionTree) {
+  Plan plan;
+  Action a;
+  a.name = "!pick";
+  a.args = {"mug1"};
+  a.task = 1;
+  plan.actions = {a};
+  TaskNode root;
+  root.name = "move_object";
+  root.args = {"mug1", "area2"};
+  root.method = "method 3";
+  root.children = {1};
+  TaskNode leaf;
+  leaf.name = "!pick";
+  leaf.args = {"mug1"};
+  leaf.parent = 0;
+  leaf.action = 0;
+  plan.tree = {root, leaf};
+  const Plan back = read_json_plan(add(plan_json(plan)));
+  ASSERT_EQ(back.tree.size(), 2u);
+  EXPECT_EQ(back.actions[0].task, 1);
+  EXPECT_EQ(back.tree[0].name, "move_object");
+  EXPECT_EQ(back.tree[0].args, root.args);
+  EXPECT_EQ(back.tree[0].method, "method 3");
+  EXPECT_EQ(back.tree[0].parent, -1);
+  EXPECT_EQ(back.tree[0].children, std::vector<int>{1});
+  EXPECT_EQ(back.tree[0].action, -1);
+  EXPECT_EQ(back.tree[1].parent, 0);
+  EXPECT_EQ(back.tree[1].action, 0);
+  EXPECT_TRUE(back.tree[1].method.empty());
+
+  const std::string head = "{\"format\": \"shopchimp-plan-1\", \"actions\": [],\n\"tree\": [";
+  EXPECT_NE(error_of(head + "{\"id\": 0, \"name\": \"t\", \"args\": [], \"parent\": 1}]}")
+                .find("test.json:2:55: error: expected a tree node id below 1 as \"parent\""),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "{\"id\": 1, \"name\": \"t\", \"args\": []}]}")
+                .find("test.json:2:10: error: expected tree node 0 to have \"id\": 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "{\"id\": 0, \"name\": \"t\", \"args\": [], \"action\": 0}]}")
+                .find("expected an action id below 0 as \"action\""),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace sc::plan

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "plan/json_writer.hpp"
-#include "plan/linearize.hpp"
 #include "plan/plan_file.hpp"
+#include "tests/verify/race_cases.hpp"
 #include "tests/verify/verify_cli.hpp"
 
 namespace sc::test {
@@ -21,47 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kRace = std::string(SHOPCHIMP_SHARED_DIR) + "/oracle/shop3/race";
-const std::string kModel = std::string(SHOPCHIMP_SOURCE_DIR) + "/examples/race/pr2.model";
-
 bool has(const ToolRun& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
-
-struct RaceCase {
-  fs::path dir;
-  std::string problem;  // the SHOP2 problem file
-  std::string plan;     // CHIMP's JSON plan of the strict translation
-};
-
-RaceCase race_case(int goals, int seed) {
-  RaceCase c;
-  c.dir = test_dir();
-  const std::string name = "race-g" + std::to_string(goals) + "-s" + std::to_string(seed);
-  EXPECT_EQ(run_shopchimp("generate", {"race", "--seed", std::to_string(seed), "--goals", std::to_string(goals),
-                                       "--out-dir", c.dir.string()})
-                .code,
-            0);
-  c.problem = (c.dir / (name + ".lisp")).string();
-  const std::string out = (c.dir / "tr").string();
-  EXPECT_EQ(run_shopchimp("translate", {kRace + "/shop2_domain.lisp", c.problem, "--model", kModel, "--quiet", "-o", out}).code, 0);
-  // The plan on stdout, the loader's warnings on stderr (dropped).
-  const std::string cmd = std::string("timeout 120 '") + SHOPCHIMP_BINARY + "' chimp '" + out + ".ddl' '" + out +
-                          ".pdl' --htn-unification --guess-ordering --move-durations '" + SHOPCHIMP_SHARED_DIR +
-                          "/oracle/chimp/move_duration_lookup.tsv' --format json > '" + out + ".json' 2>/dev/null";
-  EXPECT_EQ(std::system(cmd.c_str()), 0);
-  c.plan = out + ".json";
-  return c;
-}
 
 ToolRun validate(const RaceCase& c, const std::string& plan) {
   return run_shopchimp("validate", {kRace + "/shop2_domain.lisp", c.problem, plan, "--node-limit", "300000", "--stats"});
-}
-
-// The plan's SHOP2 steps (not the translation's !!NOT helpers) in earliest-start order.
-std::vector<int> real_steps(const plan::Plan& p) {
-  std::vector<int> out;
-  for (int i : plan::earliest_start_order(p))
-    if (p.actions[static_cast<size_t>(i)].name.rfind("!!", 0) != 0) out.push_back(i);
-  return out;
 }
 
 class RaceVerify : public ::testing::TestWithParam<std::pair<int, int>> {};
