@@ -40,6 +40,7 @@ struct CompareOptions {
   std::string chimp_domain;
   std::string chimp_problem;
   SearchLimits limits;
+  bool no_hint = false;   // the decomposition check without CHIMP's tree as a hint
   ChimpSearchArgs chimp;  // how the CHIMP pipelines search
   std::string out;
   std::string shard;
@@ -250,6 +251,7 @@ int run(const CompareOptions& o) {
   PipelineSettings settings;
   settings.model = &model;
   settings.limits = o.limits;
+  settings.tree_hint = !o.no_hint;
   settings.chimp = planner_options(o.chimp);
   if (!o.chimp_domain.empty() && problems.size() != 1)
     throw Error("--chimp-domain/--chimp-problem belong to one SHOP problem: choose it with --problem, or give "
@@ -270,6 +272,7 @@ int run(const CompareOptions& o) {
                        {"node limit per pipeline", o.limits.nodes > 0 ? fmt::format("{}", o.limits.nodes) : "none"},
                        {"memory limit", o.limits.memory_mb > 0 ? fmt::format("{} MB", o.limits.memory_mb) : "none"},
                        {"CHIMP options", describe(o.chimp)}};
+  if (o.no_hint) campaign.settings.emplace_back("decomposition check", "without the plan's tree as a hint (--no-hint)");
   size_t in_shard = 0;
   for (size_t i = 0; i < problems.size(); ++i) in_shard += evaluation::in_shard(i, campaign.shard) ? 1 : 0;
   evaluation::Progress progress(stderr, ::isatty(STDERR_FILENO) != 0, in_shard);
@@ -298,6 +301,9 @@ void add_compare_command(CLI::App& app) {
   command->add_option("--chimp-problem", o->chimp_problem, "hand-written CHIMP problem (.pdl)");
   add_limit_options(*command, o->limits, "per pipeline and problem");
   add_chimp_search_options(*command, o->chimp);
+  command->add_flag("--no-hint", o->no_hint,
+                    "check chimp-translated's plans without CHIMP's decomposition tree ordering the check's choices "
+                    "(same verdicts, to measure; docs/validate.md)");
   command->add_option("--out", o->out, "campaign folder: results.csv, report.md, report.html, plans; resumable");
   command->add_option("--shard", o->shard, "I/N: plan only problems I, I+N, I+2N, ... (1-based) of the campaign");
   command->add_option("--merge", o->merge, "join these shard folders of one campaign into --out");

@@ -177,6 +177,7 @@ class ShopProblem {
     options.orders = kLinearisationSamples;
     options.seed = kLinearisationSeed;
     options.limits = settings_.limits;
+    options.tree_hint = settings_.tree_hint;
     return api::validate_plan(*domain_, *problem_, session_.interpreter, plan, plan::PlanFormat::Json, "the CHIMP plan",
                               options);
   }

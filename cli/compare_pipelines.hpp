@@ -52,6 +52,8 @@ using TranslationSummarySink = std::function<void(const std::string& domain, boo
 struct PipelineSettings {
   const TimingModel* model = nullptr;
   SearchLimits limits;  // per pipeline and problem
+  // The decomposition check of chimp-translated follows CHIMP's tree (docs/validate.md).
+  bool tree_hint = true;
   // How every CHIMP pipeline searches (`chimp`'s flags, cli/chimp_options.hpp); its limits
   // are replaced by `limits`.
   chimp::search::PlannerOptions chimp;

@@ -4,6 +4,7 @@
 
 #include <charconv>
 
+#include "plan/check.hpp"
 #include "plan/json_value.hpp"
 #include "support/diagnostic.hpp"
 
@@ -148,6 +149,12 @@ Plan read_plan(const JsonValue& v) {
     plan.tree = read_tree(*t, n);
     for (size_t i = 0; i < actions.size(); ++i)
       plan.actions[i].task = optional_index(actions[i], "task", static_cast<int64_t>(plan.tree.size()), "a tree node");
+    // Links in range may still disagree (a child whose parent is another node, a cycle).
+    try {
+      check_plan(plan);
+    } catch (const Error& e) {
+      throw Error(e.what(), t->loc);
+    }
   }
   return plan;
 }

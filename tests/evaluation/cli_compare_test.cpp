@@ -176,7 +176,9 @@ TEST_F(CompareCli, ARowStoppedByTheTimeLimitReportsTheTimeSpent) {
 // it kept "yes" from the checks already done, and a campaign's summary counted it as a
 // valid plan). With a node limit of 100 CHIMP plans the strict translation of a generated
 // two-goal RACE problem (checked first below, on the translated files), and what stops the
-// pipeline is the SHOP2 replay and decomposition check that follows, with limits of its own.
+// pipeline is the SHOP2 replay and decomposition check that follows, with limits of its own:
+// without CHIMP's tree as a hint (--no-hint) the check of the 28-step plan takes 102 nodes
+// (68 with it, which would end within the limit).
 TEST_F(CompareCli, ALimitReachedAfterThePlanWasCheckedLeavesNoValidPlan) {
   const fs::path race = fs::path(plan::test::shared_dir()) / "oracle/shop3/race";
   if (!fs::exists(race / "shop2_domain.lisp")) GTEST_SKIP() << "no " << race;
@@ -192,7 +194,7 @@ TEST_F(CompareCli, ALimitReachedAfterThePlanWasCheckedLeavesNoValidPlan) {
   ASSERT_NE(out_.find("Solution found"), std::string::npos) << out_;
 
   ASSERT_EQ(run("compare " + (race / "shop2_domain.lisp").string() + " " + problem + " --model " + model +
-                " --node-limit 100 --time-limit 60 --format markdown"),
+                " --node-limit 100 --time-limit 60 --no-hint --format markdown"),
             1)
       << err_;
   const size_t row = out_.find("| chimp-translated |");

@@ -123,6 +123,11 @@ TEST(JsonReader, ReadsBackTheDecompositionTree) {
   EXPECT_NE(error_of(head + "{\"id\": 0, \"name\": \"t\", \"args\": [], \"action\": 0}]}")
                 .find("expected an action id below 0 as \"action\""),
             std::string::npos);
+  // In range, but the child does not name its parent back.
+  EXPECT_NE(error_of(head + "{\"id\": 0, \"name\": \"t\", \"args\": [], \"children\": [1]},\n"
+                            "{\"id\": 1, \"name\": \"u\", \"args\": []}]}")
+                .find("test.json:2:9: error: inconsistent unnamed plan: task 0 lists child 1, whose parent is -1"),
+            std::string::npos);
 }
 
 }  // namespace
