@@ -38,6 +38,7 @@ ArgumentValues::ArgumentValues(const shop::Domain& domain, const shop::Problem& 
     : domain_(domain), problem_(problem), analysis_(analysis), poll_(std::move(poll)) {
   index_facts();
   propagate(domain, problem);
+  index_records();
 }
 
 bool ArgumentValues::pass(const std::vector<Value>& tasks, const std::map<std::string, Values>& variables) {
@@ -249,6 +250,69 @@ std::optional<std::set<std::string>> ArgumentValues::fact_values(const std::stri
     out.insert(at[position - 1].constants.begin(), at[position - 1].constants.end());
   }
   return out;
+}
+
+void ArgumentValues::index_records() {
+  const std::vector<RecordKind>& kinds = analysis_.kinds();
+  records_.resize(kinds.size());
+  for (size_t k = 0; k < kinds.size(); ++k) records_[k].resize(kinds[k].args.size());
+  for (const InitialRecord& r : analysis_.initial_records())
+    for (size_t i = 0; i < r.args.size() && i < records_[r.kind].size(); ++i) records_[r.kind][i].constants.insert(r.args[i]);
+  for (const shop::Operator& op : domain_.operators) {
+    if (!op.add_list.is_cons()) continue;
+    std::map<std::string, size_t> parameters;
+    size_t i = 0;
+    for (Value a : ListRange(lisp::cdr(op.head))) {
+      if (is_variable(a)) parameters.emplace(lisp::symbol_name(a), i);
+      ++i;
+    }
+    std::set<std::string> fixed;
+    for (const auto& [name, at] : parameters) fixed.insert(name);
+    const std::string task = task_key(op.head);
+    auto split = analysis_.split_effects(effect_atoms(op.add_list), fixed, analysis_.name_variables(op.precondition));
+    for (const DomainAnalysis::EffectRecord& r : split.records) {
+      std::vector<Slot> slots;
+      std::map<Slot, std::string> classes;
+      for (const auto& [atom, pos] : r.atoms) {
+        slots.push_back({predicate_text(atom), pos, lisp::length(atom) - 1});
+        Value first = lisp::car(lisp::cdr(atom));
+        if (slots.back().arity == 2 && pos == 2 && !is_variable(first)) classes[slots.back()] = term_text(first);
+      }
+      std::optional<size_t> k = analysis_.kind_of(slots, classes);
+      if (!k) continue;
+      // What each fluent argument receives; an operator no task list reaches adds nothing.
+      std::vector<Values> written;
+      bool applied = true;
+      for (auto [slot, at] : kinds[*k].args) {
+        Values v{{}, true};
+        for (const auto& [atom, pos] : r.atoms) {
+          if (Slot{predicate_text(atom), pos, lisp::length(atom) - 1} != kinds[*k].slots[slot]) continue;
+          Value x = lisp::to_vector(lisp::cdr(atom))[at - 1];
+          if (!is_variable(x)) {
+            v = Values{{term_text(x)}, false};
+          } else if (auto p = parameters.find(lisp::symbol_name(x)); p != parameters.end()) {
+            const Values* t = task_values(task, p->second);
+            if (t == nullptr) applied = false;
+            else v = *t;
+          }
+        }
+        written.push_back(std::move(v));
+      }
+      if (!applied) continue;
+      for (size_t j = 0; j < written.size(); ++j) {
+        Values& into = records_[*k][j];
+        into.open |= written[j].open;
+        into.constants.insert(written[j].constants.begin(), written[j].constants.end());
+      }
+    }
+  }
+}
+
+std::optional<std::set<std::string>> ArgumentValues::record_values(size_t kind, size_t position) const {
+  if (kind >= records_.size() || position == 0 || position > records_[kind].size()) return std::nullopt;
+  const Values& v = records_[kind][position - 1];
+  if (v.open) return std::nullopt;
+  return v.constants;
 }
 
 void ArgumentValues::index_facts() {

@@ -44,6 +44,12 @@ class ArgumentValues {
   // Constants the task atom `head`'s task receives at 0-based `position`; nullopt when open
   // or when no task list reaches the task.
   [[nodiscard]] std::optional<std::set<std::string>> task_argument_values(lisp::Value head, size_t position) const;
+  // Constants a record kind's fluent argument (1-based `position`, as RecordKind::args) can
+  // hold: the initial records' and what the operators that create a record of the kind write
+  // there (a constant, or what the operator's task receives); nullopt when open. Unlike
+  // fact_values it tells kinds apart that share a slot predicate: the arm-posture records'
+  // class is never `Arm`, though (Instance Arm leftArm1) is a fact.
+  [[nodiscard]] std::optional<std::set<std::string>> record_values(size_t kind, size_t position) const;
   // Narrows `candidates` (variable -> constants) by one atom: every variable argument that
   // `open` accepts takes at most the fact values there (a first sighting sets them).
   void narrow(std::map<std::string, std::set<std::string>>& candidates, const std::string& predicate,
@@ -78,6 +84,8 @@ class ArgumentValues {
   // The initial atoms and the add effects of each predicate, read once (fact_values runs
   // for every fact a precondition requires, in every round).
   void index_facts();
+  // Fills records_ from the initial records and the add lists (after propagate).
+  void index_records();
 
   const shop::Domain& domain_;
   const shop::Problem& problem_;
@@ -87,6 +95,7 @@ class ArgumentValues {
   std::map<std::string, std::vector<Writer>> writers_;
   bool unreadable_adds_ = false;  // an add list that is no list: every fact value is open
   std::map<TaskSlot, Values> tasks_;
+  std::vector<std::vector<Values>> records_;  // kind -> fluent argument -> values
 };
 
 }  // namespace sc::translators

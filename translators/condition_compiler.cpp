@@ -253,6 +253,28 @@ bool ConditionCompiler::class_of_other_kind(size_t kind, const Slot& slot, const
   return false;
 }
 
+bool ConditionCompiler::holds_constants(size_t kind, size_t slot, const std::vector<Value>& atom_args,
+                                        const Binding& binding) const {
+  if (values_ == nullptr) return true;
+  const RecordKind& k = analysis_.kinds()[kind];
+  for (size_t j = 0; j < k.args.size(); ++j) {
+    if (k.args[j].first != slot) continue;
+    Arg a = arg(atom_args[k.args[j].second - 1], binding);
+    if (a.variable) continue;
+    auto held = values_->record_values(kind, j + 1);
+    if (held && !held->count(a.text)) return false;
+  }
+  return true;
+}
+
+bool ConditionCompiler::class_values_known(size_t kind, size_t slot) const {
+  if (values_ == nullptr) return false;
+  const RecordKind& k = analysis_.kinds()[kind];
+  for (size_t j = 0; j < k.args.size(); ++j)
+    if (k.args[j] == std::make_pair(slot, size_t{1})) return values_->record_values(kind, j + 1).has_value();
+  return false;
+}
+
 namespace {
 
 // Unifies two terms in `binding`; false when two different constants meet.
@@ -269,8 +291,11 @@ bool unify(std::map<std::string, Arg>& binding, const Arg& a, const Arg& b) {
 std::vector<Clause> ConditionCompiler::compile(Value condition, SourceLoc loc, const std::set<std::string>& bound) {
   std::vector<Clause> out;
   first_bound_ = &bound;
+  first_condition_ = condition;
   std::vector<Conj> conjs = flatten_settled(condition, loc, bound, {}, false);
   first_bound_ = nullptr;
+  first_condition_ = lisp::NIL;
+  outside_variables_.reset();
   for (const Conj& conj : conjs) {
     auto clauses = resolve(conj, bound, {}, nullptr);
     for (Clause& c : clauses) {
@@ -576,8 +601,13 @@ std::vector<Clause> ConditionCompiler::resolve(const Conj& conj, const std::set<
           auto cc = s ? kind.class_constant.find(*s) : kind.class_constant.end();
           Arg cls = arg(a[0], binding);
           if (cc == kind.class_constant.end()) {
-            // A class constant that names another kind, (Instance Holding ?h), is that kind's.
-            if (s && p == 1 && !cls.variable && class_of_other_kind(k, kind.slots[*s], cls.text)) ok = false;
+            // A constant the kind never holds there: no record of the kind is meant.
+            if (s && !holds_constants(k, *s, a, binding)) ok = false;
+            // Else a class constant that names another kind, (Instance Holding ?h), is that
+            // kind's where the kind's class values are not known.
+            else if (s && p == 1 && !cls.variable && !class_values_known(k, *s) &&
+                     class_of_other_kind(k, kind.slots[*s], cls.text))
+              ok = false;
             continue;
           }
           if (!cls.variable && cls.text != cc->second) ok = false;
@@ -935,6 +965,10 @@ std::vector<Clause> ConditionCompiler::negate_rest(const Conj& conj, SourceLoc l
   const bool plain = positive.size() == conj.size();  // no context record, no nested negation
   std::vector<Clause> result = exclude_all(plain ? &exploded : nullptr);
   if (!exploded) return result;
+  // Parts that share no unbound variable are negated apart first (exact), so that the ways
+  // below apply to the part that needs them: binding the guest's place does not help "no
+  // mug on a counter", and the mug part alone is negated per mug.
+  if (auto apart = negate_apart(conj, loc, bound, binding, context)) return *apart;
   // Too many static solutions to state one exclusion each, or fluents joined by a variable
   // ("one of them is absent" would be stricter): bind a state variable the join reads
   // first, which leaves fewer solutions to enumerate, or negate per candidate of the
@@ -961,6 +995,52 @@ constexpr size_t kMaxJoinRows = 65536;
 
 }  // namespace
 
+std::optional<std::vector<Clause>> ConditionCompiler::negate_apart(const Conj& conj, SourceLoc loc,
+                                                                   const std::set<std::string>& bound,
+                                                                   const Binding& binding, const Clause& context) {
+  std::vector<Conj> parts = independent_parts(conj, bound, binding);
+  if (parts.size() < 2) return std::nullopt;
+  std::vector<Clause> out;
+  for (const Conj& part : parts) {
+    auto sub = negate_rest(part, loc, bound, binding, context);
+    out.insert(out.end(), sub.begin(), sub.end());
+  }
+  return out;
+}
+
+std::set<std::string> ConditionCompiler::free_variables(const Literal& l, const std::set<std::string>& bound,
+                                                       const Binding& binding) const {
+  std::vector<std::string> vars;
+  collect_variables(l.form, vars);
+  collect_variables(l.other, vars);
+  std::set<std::string> out;
+  for (const std::string& v : vars) {
+    Arg t = arg(lisp::sym(v), binding);
+    if (t.variable && !bound.count(t.text)) out.insert(t.text);
+  }
+  return out;
+}
+
+std::vector<ConditionCompiler::Conj> ConditionCompiler::independent_parts(const Conj& conj,
+                                                                          const std::set<std::string>& bound,
+                                                                          const Binding& binding) const {
+  // Components of literals linked by shared unbound variables.
+  std::vector<size_t> component(conj.size());
+  for (size_t i = 0; i < conj.size(); ++i) component[i] = i;
+  std::function<size_t(size_t)> root = [&](size_t i) { return component[i] == i ? i : component[i] = root(component[i]); };
+  std::map<std::string, size_t> first_use;
+  for (size_t i = 0; i < conj.size(); ++i)
+    for (const std::string& v : free_variables(conj[i], bound, binding)) {
+      auto [it, added] = first_use.emplace(v, i);
+      if (!added) component[root(i)] = root(it->second);
+    }
+  std::map<size_t, Conj> parts;
+  for (size_t i = 0; i < conj.size(); ++i) parts[root(i)].push_back(conj[i]);
+  std::vector<Conj> out;
+  for (auto& [r, part] : parts) out.push_back(std::move(part));
+  return out;
+}
+
 // A conjunction with nested negations, not (P and (not B)), rewritten exactly:
 //  - parts that share no unbound variable are negated apart: not (A and B) = not A or not B;
 //  - static facts over unbound variables are solved now: one conjunct per solution;
@@ -969,43 +1049,13 @@ constexpr size_t kMaxJoinRows = 65536;
 std::optional<std::vector<Clause>> ConditionCompiler::negate_nested(const Conj& conj, SourceLoc loc,
                                                                     const std::set<std::string>& bound,
                                                                     const Binding& binding, const Clause& context) {
-  auto free_of = [&](const Literal& l) {
-    std::vector<std::string> vars;
-    collect_variables(l.form, vars);
-    collect_variables(l.other, vars);
-    std::set<std::string> out;
-    for (const std::string& v : vars) {
-      Arg t = arg(lisp::sym(v), binding);
-      if (t.variable && !bound.count(t.text)) out.insert(t.text);
-    }
-    return out;
-  };
-  // Components of literals linked by shared unbound variables.
-  std::vector<size_t> component(conj.size());
-  for (size_t i = 0; i < conj.size(); ++i) component[i] = i;
-  std::function<size_t(size_t)> root = [&](size_t i) { return component[i] == i ? i : component[i] = root(component[i]); };
-  std::map<std::string, size_t> first_use;
-  for (size_t i = 0; i < conj.size(); ++i)
-    for (const std::string& v : free_of(conj[i])) {
-      auto [it, added] = first_use.emplace(v, i);
-      if (!added) component[root(i)] = root(it->second);
-    }
-  std::map<size_t, Conj> parts;
-  for (size_t i = 0; i < conj.size(); ++i) parts[root(i)].push_back(conj[i]);
-  if (parts.size() > 1) {
-    std::vector<Clause> out;
-    for (const auto& [r, part] : parts) {
-      auto sub = negate_rest(part, loc, bound, binding, context);
-      out.insert(out.end(), sub.begin(), sub.end());
-    }
-    return out;
-  }
+  if (auto apart = negate_apart(conj, loc, bound, binding, context)) return apart;
   if (auto counted = negate_at_most_one(conj, loc, bound, binding, context)) return counted;
   // Static facts over unbound variables: for every solution, the rest is false.
   Conj rest;
   std::vector<Pattern> statics;
   for (const Literal& l : conj) {
-    if (l.kind == Literal::Kind::Atom && !may_change(l.form, binding) && !free_of(l).empty() &&
+    if (l.kind == Literal::Kind::Atom && !may_change(l.form, binding) && !free_variables(l, bound, binding).empty() &&
         !names_record(l.form, conj, binding)) {
       Pattern p{predicate_text(l.form), {}, true, l.loc};
       for (Value x : ListRange(lisp::cdr(l.form))) p.args.push_back(arg(x, binding));

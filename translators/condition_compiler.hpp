@@ -66,6 +66,10 @@ class ConditionCompiler {
   void set_checks_allowed(bool allowed) { checks_allowed_ = allowed; }
   // Variables the schema passes to subtasks: they name objects, never record individuals.
   void set_task_variables(std::set<std::string> variables) { task_variables_ = std::move(variables); }
+  // Variables the schema reads outside its precondition (a method's task list, an
+  // operator's effects), CHIMP spelling, for the next compile(): a :first binding them is a
+  // choice that matters (without this call, every variable is taken to be read).
+  void set_outside_variables(std::set<std::string> variables) { outside_variables_ = std::move(variables); }
   // Solutions of a condition made only of static facts over variables not in `bound`
   // (nullopt when the condition reads anything else).
   std::optional<Solutions> static_solutions(lisp::Value condition, const std::set<std::string>& bound);
@@ -117,6 +121,15 @@ class ConditionCompiler {
                                   const Binding& binding, const Clause& context);
   std::optional<std::vector<Clause>> negate_nested(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
                                                    const Binding& binding, const Clause& context);
+  // The literal's variables (resolved) that are not bound.
+  [[nodiscard]] std::set<std::string> free_variables(const Literal& l, const std::set<std::string>& bound,
+                                                     const Binding& binding) const;
+  // The conjunction's parts that share no unbound variable.
+  [[nodiscard]] std::vector<Conj> independent_parts(const Conj& conj, const std::set<std::string>& bound,
+                                                    const Binding& binding) const;
+  // not (A and B) with A, B independent parts: (not A) or (not B); nullopt for one part.
+  std::optional<std::vector<Clause>> negate_apart(const Conj& conj, SourceLoc loc, const std::set<std::string>& bound,
+                                                  const Binding& binding, const Clause& context);
   // not (X(x) and X(y) and x != y) as "at most one x with X(x)" (negate_at_most_one.cpp).
   std::optional<std::vector<Clause>> negate_at_most_one(const Conj& conj, SourceLoc loc,
                                                         const std::set<std::string>& bound, const Binding& binding,
@@ -165,6 +178,12 @@ class ConditionCompiler {
   // record slot here and everywhere else in `conj`. Such an atom is part of a fluent, even
   // when no effect writes its own pattern.
   bool names_record(lisp::Value atom, const Conj& conj, const Binding& binding) const;
+  // False when an atom at `slot` of a `kind` record has a constant where the kind's records
+  // never hold it (ArgumentValues::record_values): the atom is then no such record's.
+  bool holds_constants(size_t kind, size_t slot, const std::vector<lisp::Value>& atom_args,
+                       const Binding& binding) const;
+  // True when the values of the class (first) argument at `slot` of `kind` are known.
+  bool class_values_known(size_t kind, size_t slot) const;
   // True when `constant`, at `slot`, is the class constant of a kind other than `kind`.
   bool class_of_other_kind(size_t kind, const Slot& slot, const std::string& constant) const;
   Arg arg(lisp::Value term, const Binding& binding) const;
@@ -184,8 +203,13 @@ class ConditionCompiler {
   const ArgumentValues* values_ = nullptr;
   std::function<std::set<std::string>()> new_objects_;
   bool checks_allowed_ = false;
-  // The variables bound before the precondition compile() works on (nullptr elsewhere).
+  // The variables bound before the precondition compile() works on (nullptr elsewhere),
+  // and that precondition.
   const std::set<std::string>* first_bound_ = nullptr;
+  lisp::Value first_condition_;
+  // Variables the schema reads outside its precondition (set_outside_variables); nullopt:
+  // not known, every variable may be read.
+  std::optional<std::set<std::string>> outside_variables_;
   LispTests* tests_ = nullptr;
   lisp::Value head_;
   // flatten() keeps pure Lisp tests as Test literals (only under flatten_settled(), which

@@ -401,7 +401,9 @@ void DomainAnalysis::find_state_variables() {
     std::vector<std::vector<std::string>> added, deleted;
   };
   std::vector<std::map<size_t, Effects>> per_operator;
+  std::vector<std::string> operator_names;
   for (const shop::Operator& op : domain_.operators) {
+    operator_names.push_back(predicate_text(op.head));
     std::set<std::string> fixed = argument_names(op.head);
     std::set<std::string> fresh = name_variables(op.precondition);
     std::map<size_t, Effects> effects;
@@ -428,27 +430,43 @@ void DomainAnalysis::find_state_variables() {
   for (size_t k = 0; k < kinds_.size(); ++k) {
     for (size_t i = 0; i < kinds_[k].args.size(); ++i) {
       bool key = true, replaced = true;
+      std::string why;  // the first reason it is no key
       std::set<std::string> values;
       for (const InitialRecord& r : initial_records_)
-        if (r.kind == k) key &= values.insert(r.args[i]).second;
+        if (r.kind == k && !values.insert(r.args[i]).second && key) {
+          key = false;
+          why = fmt::format("two initial records of {} hold {} at argument {}", kinds_[k].name, r.args[i], i + 1);
+        }
       std::set<std::string> initial = values;
       auto same_key = [i](const std::vector<std::vector<std::string>>& records, const std::vector<std::string>& r) {
         return std::any_of(records.begin(), records.end(),
                            [&](const auto& d) { return d.size() == r.size() && d[i] == r[i]; });
       };
-      for (const auto& effects : per_operator) {
-        auto it = effects.find(k);
-        if (it == effects.end()) continue;
+      for (size_t o = 0; o < per_operator.size(); ++o) {
+        auto it = per_operator[o].find(k);
+        if (it == per_operator[o].end()) continue;
         for (const auto& added : it->second.added) {
-          key &= same_key(it->second.deleted, added);
+          if (key && !same_key(it->second.deleted, added)) {
+            key = false;
+            why = fmt::format("{} adds a record of {} without deleting one with the same argument {}", operator_names[o],
+                              kinds_[k].name, i + 1);
+          }
           if (added[i].empty() || added[i][0] != '?') values.insert(added[i]);
         }
         for (const auto& deleted : it->second.deleted) replaced &= same_key(it->second.added, deleted);
       }
+      if (key && values.empty()) why = fmt::format("no record of {} holds a constant at argument {}", kinds_[k].name, i + 1);
       if (key && !values.empty())
         state_variables_.push_back({k, i + 1, values, replaced ? initial : std::set<std::string>{}});
+      else
+        not_keyed_[{k, i + 1}] = why;
     }
   }
+}
+
+std::string DomainAnalysis::why_no_state_variable(size_t kind, size_t position) const {
+  auto it = not_keyed_.find({kind, position});
+  return it == not_keyed_.end() ? std::string() : it->second;
 }
 
 const DomainAnalysis::StateVariableKey* DomainAnalysis::state_variable(size_t kind, size_t position) const {

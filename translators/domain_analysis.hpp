@@ -97,6 +97,9 @@ class DomainAnalysis {
   // The state variable of a kind keyed at `position`, or nullptr.
   [[nodiscard]] const StateVariableKey* state_variable(size_t kind, size_t position) const;
   [[nodiscard]] const std::vector<StateVariableKey>& state_variables() const { return state_variables_; }
+  // Why a kind's argument keys no state variable ("!PUT adds a record of ON without deleting
+  // one with the same argument 1"); "" when it does or the position is unknown.
+  [[nodiscard]] std::string why_no_state_variable(size_t kind, size_t position) const;
 
   // Plain atoms: an atom that unifies with some plain effect pattern may change.
   [[nodiscard]] bool may_change(lisp::Value atom) const;
@@ -152,6 +155,7 @@ class DomainAnalysis {
   std::vector<GroundAtom> plain_facts_;
   std::vector<InitialRecord> initial_records_;
   std::vector<StateVariableKey> state_variables_;
+  std::map<std::pair<size_t, size_t>, std::string> not_keyed_;  // (kind, position) -> why_no_state_variable
   mutable std::map<std::pair<std::string, size_t>, std::optional<std::set<std::string>>> values_;  // cache
 };
 

@@ -8,11 +8,12 @@
 // atom solved directly under :first meets the facts last-listed first; an atom inside an
 // axiom that :first calls is solved with all its answers, which come in listed order.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <functional>
 #include <utility>
 
 #include "lisp/printer.hpp"
-#include <utility>
 
 #include "translators/condition_compiler.hpp"
 #include "translators/shop_terms.hpp"
@@ -141,15 +142,51 @@ std::vector<ConditionCompiler::Conj> ConditionCompiler::flatten_first(Value goal
     for (size_t j = 0; j < k; ++j) c.push_back(tests_fail(values[j]));
     out.push_back(std::move(c));
   }
-  if (independent_vars.empty()) {
+  // An independent variable is no choice when nothing reads its binding: every solution
+  // gives the same plan, SHOP's first among them. It matters when a test of the choice reads
+  // it (the first choice may depend on it), or the rest of the precondition or the schema
+  // (its task list, its effects) does.
+  std::set<std::string> elsewhere = outside_variables_.value_or(std::set<std::string>{});
+  bool found = false;
+  std::function<void(Value)> outside = [&](Value form) {
+    if (!form.is_cons()) {
+      if (is_variable(form)) elsewhere.insert(term_text(form));
+      return;
+    }
+    if (lisp::cdr(form) == goals) {
+      found = true;
+      return;
+    }
+    outside(lisp::car(form));
+    outside(lisp::cdr(form));
+  };
+  outside(first_condition_);
+  std::vector<std::string> matter;
+  for (const std::string& v : independent_vars) {
+    bool read = !found || !outside_variables_ || std::any_of(tests.begin(), tests.end(), [&](const Literal* t) {
+      return free_roots(t->form).count(v) != 0;
+    });
+    for (const Literal& l : conj) {
+      std::vector<std::string> names;
+      collect_variables(l.form, names);
+      collect_variables(l.other, names);
+      for (const std::string& n : names) {
+        std::string w = term_text(lisp::sym(n));
+        read |= root(w) == v && elsewhere.count(w) != 0;
+      }
+    }
+    if (read) matter.push_back(v);
+  }
+  if (matter.empty()) {
     report_.exact(Construct::LispCall, loc);
   } else {
-    std::string names;
-    for (const std::string& v : independent_vars) names += (names.empty() ? "" : ", ") + v;
     report_.approximated(Construct::LispCall, loc,
-                         fmt::format(":first: the choice of {} follows SHOP's order; {} may bind otherwise in CHIMP "
-                                     "(exact when it has one solution)",
-                                     choice, names));
+                         fmt::format(":first: the choice of {} follows SHOP's order; {} may bind otherwise in CHIMP, "
+                                     "and {} (exact when it has one solution)",
+                                     choice, fmt::join(matter, ", "),
+                                     found && outside_variables_
+                                         ? "a test of the choice, the rest of the precondition or the schema reads them"
+                                         : "where they are read is not followed here (an axiom's or a forall's :first)"));
   }
   return out;
 }

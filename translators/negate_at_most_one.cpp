@@ -122,6 +122,7 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_at_most_one(const C
   }
   if (counted == nullptr) return give_up();
   bool keyed = true;
+  std::string why;  // why the first fluent that is counted is no state variable keyed at x
   std::map<std::map<std::string, std::string>, size_t> group_of;  // by `when`: one group each
   for (Exclusion& e : counted->exclusions) {
     size_t at = 0;
@@ -131,31 +132,33 @@ std::optional<std::vector<Clause>> ConditionCompiler::negate_at_most_one(const C
       if (a == x) at = i + 1;
     }
     if (at == 0 || e.group != 0) return give_up();
-    std::optional<size_t> kind;
-    for (size_t k = 0; k < analysis_.kinds().size(); ++k)
-      if (analysis_.kinds()[k].name == e.pattern.predicate) kind = k;
-    keyed &= kind && analysis_.state_variable(*kind, at) != nullptr;
     auto [it, added] = group_of.try_emplace(e.when, exclusion_groups_ + 1);
     if (added) ++exclusion_groups_;
     e.group = it->second;
     e.tolerated = 1;
+    std::optional<size_t> kind;
+    for (size_t k = 0; k < analysis_.kinds().size(); ++k)
+      if (analysis_.kinds()[k].name == e.pattern.predicate) kind = k;
+    if (kind && analysis_.state_variable(*kind, at) != nullptr) continue;
+    if (keyed) why = kind ? analysis_.why_no_state_variable(*kind, at) : e.pattern.predicate + " is no record kind";
+    keyed = false;
   }
   // Counting fluents is stricter than SHOP's; a negation per candidate (rule 4) is exact
   // where the variables have few candidates, and is taken when it is exact.
-  if (!keyed) {
-    const size_t before = report_.mark();
-    auto per_candidate = negate_per_candidate(conj, loc, bound, binding, context);
-    if (per_candidate && report_.exact_since(before)) {
-      report_.erase(findings, before);  // what the counting attempt reported is abandoned
-      return per_candidate;
-    }
-    report_.rollback(before);
+  if (keyed) return none;
+  const size_t before = report_.mark();
+  auto per_candidate = negate_per_candidate(conj, loc, bound, binding, context);
+  if (per_candidate && report_.exact_since(before)) {
+    report_.erase(findings, before);  // what the counting attempt reported is abandoned
+    return per_candidate;
   }
-  if (!keyed)
-    report_.approximated(Construct::Negation, loc,
-                         fmt::format("'at most one {} with ...' counts fluents, not values of {}: stricter than "
-                                     "SHOP's where one value holds several such fluents at once",
-                                     x.text, x.text));
+  report_.rollback(before);
+  report_.approximated(Construct::Negation, loc,
+                       fmt::format("'at most one {} with ...' counts fluents, not values of {}: stricter than "
+                                   "SHOP's where one value holds several such fluents at once ({}; {})",
+                                   x.text, x.text, why,
+                                   per_candidate ? "the negation per candidate is not exact either"
+                                                 : "no negation per candidate applies"));
   return none;
 }
 

@@ -240,6 +240,12 @@ class Translator {
     read_effects(op.delete_list, false, deletes, foralls, revoke);
     read_effects(op.add_list, true, adds, foralls, protect);
 
+    std::vector<std::string> effect_vars;
+    collect_variables(op.delete_list, effect_vars);
+    collect_variables(op.add_list, effect_vars);
+    std::set<std::string> read_by_effects;
+    for (const std::string& v : effect_vars) read_by_effects.insert(term_text(lisp::sym(v)));
+    compiler_.set_outside_variables(std::move(read_by_effects));
     std::vector<Clause> clauses = compiler_.compile(op.precondition, op.loc, bound);
     // Each forall over fluents doubles the variants: it applies or it does not.
     std::vector<Variant> variants;
@@ -821,6 +827,7 @@ class Translator {
       }
       compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
       compiler_.set_checks_allowed(true);
+      compiler_.set_outside_variables({task_vars.begin(), task_vars.end()});
       std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
       compiler_.set_task_variables({});
       for (Value e : earlier) {

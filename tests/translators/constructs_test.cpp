@@ -7,6 +7,8 @@
 
 using namespace sc;
 using sc::testing::count;
+using sc::testing::expect_shop2s_first_plan;
+using sc::testing::steps_of;
 
 namespace {
 
@@ -360,26 +362,6 @@ TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
   EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
 }
 
-// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
-std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
-  std::vector<std::string> steps;
-  for (const auto& a : plan.actions) {
-    std::string step = "(" + a.name;
-    for (const std::string& x : a.args) step += " " + x;
-    steps.push_back(step + ")");
-  }
-  return steps;
-}
-
-// CHIMP's plan of the translation is SHOP2's first plan, step for step, and a decomposition.
-void expect_shop2s_first_plan(const sc::testing::Translated& t) {
-  auto shop = sc::testing::shop_first_plan(t);
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
-}
 
 
 // A forall split per solution of its static facts, where one static fact also reads an

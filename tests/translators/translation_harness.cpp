@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <gtest/gtest.h>
 
 #include "api/plan_actions.hpp"
 #include "chimp/model/load.hpp"
@@ -118,6 +119,25 @@ size_t count(const std::string& text, const std::string& what) {
   size_t n = 0;
   for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
   return n;
+}
+
+std::vector<std::string> steps_of(const plan::Plan& plan) {
+  std::vector<std::string> steps;
+  for (const auto& a : plan.actions) {
+    std::string step = "(" + a.name;
+    for (const std::string& x : a.args) step += " " + x;
+    steps.push_back(step + ")");
+  }
+  return steps;
+}
+
+void expect_shop2s_first_plan(const Translated& t) {
+  auto shop = shop_first_plan(t);
+  auto chimp = chimp_plan(t);
+  ASSERT_TRUE(shop.has_value());
+  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
+  EXPECT_EQ(shop_decomposition(t, *chimp), "");
 }
 
 }  // namespace sc::testing

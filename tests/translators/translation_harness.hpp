@@ -51,4 +51,11 @@ std::optional<std::vector<std::string>> shop_first_plan(const Translated& t);
 
 size_t count(const std::string& text, const std::string& what);
 
+// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
+std::vector<std::string> steps_of(const plan::Plan& plan);
+
+// Expects CHIMP's plan of the translation to be SHOP2's first plan, step for step, and a
+// decomposition of the problem (gtest failures otherwise).
+void expect_shop2s_first_plan(const Translated& t);
+
 }  // namespace sc::testing
