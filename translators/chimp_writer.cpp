@@ -175,6 +175,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
         if (pos == i) filters.emplace_back(i + 1, val);
     }
     for (const auto& [pos, val] : filters) key += fmt::format(" {}={}", pos, val);
+    if (e.copy != 0) key += fmt::format(" (check {})", e.copy);
     const std::string resource = exclusion_resource(key, {{"", e.pattern.predicate, filters}});
     std::string line = fmt::format("  (ResourceUsage (Usage {} {})", resource, kExclusionCapacity);
     std::map<size_t, std::string> head_filters;
@@ -231,8 +232,9 @@ std::optional<std::string> ChimpWriter::group_line(const SchemaDraft& s, const s
     fluents.push_back(std::move(w));
   }
   const Exclusion& first = *members.front();
-  const std::string resource =
-      exclusion_resource(fmt::format("at most {} of: {}", first.tolerated, fmt::join(keys, " | ")), fluents);
+  std::string key = fmt::format("at most {} of: {}", first.tolerated, fmt::join(keys, " | "));
+  if (first.copy != 0) key += fmt::format(" (check {})", first.copy);
+  const std::string resource = exclusion_resource(key, fluents);
   std::string line = fmt::format("  (ResourceUsage (Usage {} {})", resource,
                                  kExclusionCapacity - static_cast<int64_t>(first.tolerated));
   for (const auto& [var, val] : first.when) {

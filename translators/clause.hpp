@@ -37,6 +37,11 @@ struct Exclusion {
   SourceLoc loc;
   size_t group = 0;
   size_t tolerated = 0;
+  // The helper task (a method's check) whose methods state it, 0 for none. Helpers of one
+  // branch run at the same time, and two of them may exclude the same fluent ("c is not on
+  // the table" of one candidate, "nothing but c' is" of another): each helper gets its own
+  // copy of the exclusion's resource, or their full usages would exclude each other.
+  size_t copy = 0;
 };
 
 struct Clause {

@@ -1110,10 +1110,18 @@ std::optional<std::pair<std::string, std::set<std::string>>> ConditionCompiler::
     const Conj& conj, const std::set<std::string>& bound, const Binding& binding) const {
   std::map<std::string, std::set<std::string>> candidates;
   for (const Literal& l : conj) {
-    if (l.kind != Literal::Kind::Atom || names_record(l.form, conj, binding)) continue;
+    if (l.kind != Literal::Kind::Atom) continue;
     std::vector<Arg> args;
     for (Value x : ListRange(lisp::cdr(l.form))) args.push_back(arg(x, binding));
-    values_->narrow(candidates, predicate_text(l.form), args, [&](const std::string& v) { return bound.count(v) == 0; });
+    // A record atom's individual names the record, not an object; its other arguments take
+    // what facts of the slot predicate hold there ((hasPhysicalEntity ?on ?object)).
+    std::set<std::string> individuals;
+    if (names_record(l.form, conj, binding))
+      for (size_t p = 0; p < args.size(); ++p)
+        if (args[p].variable && analysis_.is_record_slot({predicate_text(l.form), p + 1, args.size()}))
+          individuals.insert(args[p].text);
+    values_->narrow(candidates, predicate_text(l.form), args,
+                    [&](const std::string& v) { return bound.count(v) == 0 && individuals.count(v) == 0; });
   }
   std::optional<std::pair<std::string, std::set<std::string>>> best;
   for (auto& [v, set] : candidates)

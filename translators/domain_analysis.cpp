@@ -427,6 +427,9 @@ void DomainAnalysis::find_state_variables() {
     }
     per_operator.push_back(std::move(effects));
   }
+  for (const auto& effects : per_operator)
+    for (const auto& [k, e] : effects)
+      if (!e.added.empty()) created_.insert(k);
   for (size_t k = 0; k < kinds_.size(); ++k) {
     for (size_t i = 0; i < kinds_[k].args.size(); ++i) {
       bool key = true, replaced = true;

@@ -97,6 +97,9 @@ class DomainAnalysis {
   // The state variable of a kind keyed at `position`, or nullptr.
   [[nodiscard]] const StateVariableKey* state_variable(size_t kind, size_t position) const;
   [[nodiscard]] const std::vector<StateVariableKey>& state_variables() const { return state_variables_; }
+  // True when some operator creates records of the kind; else the initial records are all
+  // there ever are (operators only delete them).
+  [[nodiscard]] bool is_created(size_t kind) const { return created_.count(kind) != 0; }
   // Why a kind's argument keys no state variable ("!PUT adds a record of ON without deleting
   // one with the same argument 1"); "" when it does or the position is unknown.
   [[nodiscard]] std::string why_no_state_variable(size_t kind, size_t position) const;
@@ -155,7 +158,8 @@ class DomainAnalysis {
   std::vector<GroundAtom> plain_facts_;
   std::vector<InitialRecord> initial_records_;
   std::vector<StateVariableKey> state_variables_;
-  std::map<std::pair<size_t, size_t>, std::string> not_keyed_;  // (kind, position) -> why_no_state_variable
+  std::map<std::pair<size_t, size_t>, std::string> not_keyed_;
+  std::set<size_t> created_;  // kinds some operator adds records of  // (kind, position) -> why_no_state_variable
   mutable std::map<std::pair<std::string, size_t>, std::optional<std::set<std::string>>> values_;  // cache
 };
 

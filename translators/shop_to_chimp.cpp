@@ -476,6 +476,10 @@ class Translator {
         most = std::max<size_t>(most, 1);
         continue;
       }
+      if (auto initial = initial_matches(*fluent, quantified)) {
+        most = std::max(most, *initial);
+        continue;
+      }
       size_t product = 1;
       std::set<std::string> counted;
       for (size_t i = 0; i < fluent->args.size(); ++i) {
@@ -486,6 +490,31 @@ class Translator {
         product = std::min<size_t>(product * values->size(), kMaxForallMatches + 1);
       }
       most = std::max(most, product);
+    }
+    return most;
+  }
+
+  // For a record kind no operator creates, the fluents that can hold are initial records:
+  // at most as many match the pattern at once as initial records agree with its constants
+  // and, for each value of the schema's variables in it, with that value (the largest such
+  // group). nullopt for any other fluent.
+  std::optional<size_t> initial_matches(const Pattern& fluent, const std::set<std::string>& quantified) const {
+    std::optional<size_t> kind;
+    for (size_t k = 0; k < analysis_.kinds().size(); ++k)
+      if (analysis_.kinds()[k].name == fluent.predicate) kind = k;
+    if (!kind || analysis_.is_created(*kind)) return std::nullopt;
+    std::map<std::vector<std::string>, size_t> groups;  // the schema's values -> matching records
+    size_t most = 0;
+    for (const InitialRecord& r : analysis_.initial_records()) {
+      if (r.kind != *kind || r.args.size() != fluent.args.size()) continue;
+      std::vector<std::string> key;
+      bool matches = true;
+      for (size_t i = 0; i < r.args.size() && matches; ++i) {
+        const Arg& a = fluent.args[i];
+        if (!a.variable) matches = a.text == r.args[i];
+        else if (!quantified.count(a.text)) key.push_back(r.args[i]);
+      }
+      if (matches) most = std::max(most, ++groups[key]);
     }
     return most;
   }
@@ -911,9 +940,11 @@ class Translator {
         if (a.variable) known.insert(a.text);
       for (std::vector<Clause>& alternatives : clause.checks) {
         Pattern task{fmt::format("{}{}", kEveryPrefix, ++checks_), {}, false, loc};
-        for (const Clause& a : alternatives)
+        for (Clause& a : alternatives) {
+          mark_copy(a, checks_);
           for (const std::string& v : clause_variables(a))
             if (known.count(v)) extend_head(task, v);
+        }
         d.subtasks.push_back(task);
         for (Clause& a : alternatives) {
           SchemaDraft way;
@@ -933,6 +964,14 @@ class Translator {
     }
     for (size_t i = first + 1; i < d.subtasks.size(); ++i)
       d.lines.push_back(fmt::format("  (Constraint Equals(s{},s{}))", first + 1, i + 1));
+  }
+
+  // The exclusions of a helper task's way, its nested checks' too (each nested helper
+  // marks its own again when its turn comes), use the helper's copy of their resources.
+  static void mark_copy(Clause& c, size_t copy) {
+    for (Exclusion& e : c.exclusions) e.copy = copy;
+    for (auto& check : c.checks)
+      for (Clause& alternative : check) mark_copy(alternative, copy);
   }
 
   // The variables a clause mentions (its patterns, restrictions, tests and exclusions).

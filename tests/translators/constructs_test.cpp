@@ -684,21 +684,23 @@ TEST(TranslateConstructs, NegationOverAVariableWithFewCandidatesIsCheckedPerCand
   EXPECT_FALSE(sc::testing::chimp_plan(none).has_value()) << none.result.domain_text;
 }
 
-// When an operator that a task list reaches can make a mug of an object a precondition
-// picks, ?m has no finite candidates: the negation stays the stricter exclusion, reported
-// at its source, never silently true.
+// When an operator that a task list reaches can make a mug standing on an area of an
+// object a precondition picks, ?m has no finite candidates (neither as a mug nor as what
+// stands somewhere): the negation stays the stricter exclusion, reported at its source,
+// never silently true.
 TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
   std::string domain = kLiftAll;
   domain.replace(domain.find("  (:method (lift_all"), 0,
-                 "  (:operator (!adopt ?x) ((thing ?x)) () ((Instance Mug ?x)))\n"
-                 "  (:method (adopt_one) ((thing ?x)) ((!adopt ?x)))\n");
+                 "  (:operator (!adopt ?x ?to) ((thing ?x) (assign ?on (intern \"ADOPTEDON\"))) ()\n"
+                 "    ((Instance Mug ?x) (Instance On ?on) (hasPhysicalEntity ?on ?x) (hasArea ?on ?to)))\n"
+                 "  (:method (adopt_one) ((thing ?x)) ((!adopt ?x a)))\n");
   std::string two = kThreeMugs;
   two.replace(two.find("(hasArea on3 b)"), 15, "(hasArea on3 a)");
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lifting", domain + two);
   EXPECT_FALSE(t.result.report.exact()) << t.result.summary;
   bool reported = false;
-  for (const std::string& w : t.result.warnings) reported |= w.find(":11:5:") != std::string::npos;
+  for (const std::string& w : t.result.warnings) reported |= w.find(":12:5:") != std::string::npos;
   EXPECT_TRUE(reported) << "the else-branch's negation is reported at its source\n" << t.result.summary;
   auto shop = sc::testing::shop_first_plan(t);
   ASSERT_TRUE(shop.has_value());

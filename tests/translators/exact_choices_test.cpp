@@ -139,4 +139,83 @@ TEST(TranslateExactChoices, IndependentPartsOfANegationAreNegatedApart) {
   expect_exact_on(kCoffee, {"ELSEWHERE", "ON-COUNTER"}, "one of them is absent");
 }
 
+// A forall effect deletes every record of people at an area. People are records no
+// operator creates: only the initial ones can match, at most two per area here, though five
+// people could (their number bounded the matches before, which is above the cap of 3).
+const char* kClearArea = R"(
+(defdomain area (
+  (:- (blocked ?a) ((Instance At ?at) (hasArea ?at ?a) (hasEntity ?at ?who)))
+  (:operator (!clear ?a)
+    ((blocked ?a))
+    ((forall (?at ?who) ((Instance At ?at) (hasArea ?at ?a) (hasEntity ?at ?who))
+             ((Instance At ?at) (hasArea ?at ?a) (hasEntity ?at ?who))))
+    ())
+  (:operator (!sit ?a) ((not (blocked ?a))) () ((seated ?a)))
+  (:method (seat ?a) free ((not (blocked ?a))) ((!sit ?a)) busy () ((!clear ?a) (!sit ?a)))))
+(defproblem two-there area
+  ((Instance At t1) (hasArea t1 a1) (hasEntity t1 p1) (Instance At t2) (hasArea t2 a1) (hasEntity t2 p2)
+   (Instance At t3) (hasArea t3 a2) (hasEntity t3 p3) (Instance At t4) (hasArea t4 a3) (hasEntity t4 p4)
+   (Instance At t5) (hasArea t5 a4) (hasEntity t5 p5))
+  (:ordered (seat a1) (seat a2) (seat a5)))
+)";
+
+TEST(TranslateExactChoices, AForallOverRecordsNoOperatorCreatesMatchesOnlyInitialOnes) {
+  expect_exact_on(kClearArea, {"TWO-THERE"}, "bindings of its condition");
+}
+
+// "Two different objects on the table", negated, where placing an object adds an At
+// record without deleting one (it deletes the Held record): At is no state variable keyed
+// by the object, so counting At fluents ("at most one") is stricter than SHOP's. Per
+// candidate object c, "c is not on the table, or no other object is" is exact: the
+// candidates of a record atom's object are what the slot predicate's facts hold there.
+// The candidates' helper tasks run at once and exclude the same fluents, each with its own
+// copy of their resources (with one copy, three objects had no CHIMP plan).
+const char* kTidy = R"(
+(defdomain tidy (
+  (:- (same ?x ?x) ())
+  (:- (different ?x ?y) ((not (same ?x ?y))))
+  (:- (new_constant ?name ?prefix ?cnt) ((assign ?name (intern (format nil "~A~A" '?prefix '?cnt)))))
+  (:- (inc_cnt ?n ?o) ((assign ?n (1+ '?o))))
+  (:- (on_table ?o ?t) ((area_of ?t ?a) (Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?a)))
+  (:operator (!pick ?o)
+    ((Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?from) (CNT ?c) (new_constant ?h Held ?c) (inc_cnt ?cn ?c))
+    ((Instance At ?r) (HasObject ?r ?o) (HasArea ?r ?from) (CNT ?c))
+    ((Instance Held ?h) (HeldObject ?h ?o) (CNT ?cn)))
+  (:operator (!place ?o ?to)
+    ((Instance Held ?h) (HeldObject ?h ?o) (CNT ?c) (new_constant ?n At ?c) (inc_cnt ?cn ?c))
+    ((Instance Held ?h) (HeldObject ?h ?o) (CNT ?c))
+    ((Instance At ?n) (HasObject ?n ?o) (HasArea ?n ?to) (CNT ?cn)))
+  (:method (clear ?t ?dest)
+    two ((area_of ?dest ?d) (on_table ?a ?t) (on_table ?b ?t) (different ?a ?b))
+        ((!pick ?a) (!pick ?b) (!place ?a ?d) (!place ?b ?d) (clear ?t ?dest))
+    one ((area_of ?dest ?d) (on_table ?a ?t)) ((!pick ?a) (!place ?a ?d) (clear ?t ?dest))
+    none () ())))
+)";
+
+std::string tidy_problem(size_t objects) {
+  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
+  for (size_t i = 1; i <= objects; ++i)
+    state += fmt::format(" (Instance At r{0}) (HasObject r{0} o{0}) (HasArea r{0} ta{1})", i, 1 + i % 2);
+  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
+}
+
+// Which two objects go first is CHIMP's choice: the plan is a decomposition, not
+// necessarily SHOP2's first one. (Initial records are named r1, r2, ...: the step counter
+// names new ones AT2, HELD3, ..., which must not collide with them.)
+TEST(TranslateExactChoices, AtMostOneObjectOfARecordNotKeyedByItIsNegatedPerCandidate) {
+  for (size_t objects : {1u, 2u, 3u, 4u}) {
+    SCOPED_TRACE(fmt::format("{} objects", objects));
+    sc::testing::Translated t;
+    sc::testing::translate_text(t, "tidy", kTidy + tidy_problem(objects));
+    EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
+    EXPECT_FALSE(warned(t, "at most one")) << t.result.summary;
+    auto shop = sc::testing::shop_first_plan(t);
+    auto chimp = sc::testing::chimp_plan(t);
+    ASSERT_TRUE(shop.has_value());
+    ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
+    EXPECT_EQ(chimp->actions.size(), shop->size());
+    EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
+  }
+}
+
 }  // namespace
