@@ -864,12 +864,7 @@ const char* kClearTable = R"(
     none () ())))
 )";
 
-std::string clear_table_problem(size_t objects) {
-  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
-  for (size_t i = 1; i <= objects; ++i)
-    state += fmt::format(" (Instance At at{0}) (HasObject at{0} o{0}) (HasArea at{0} ta{1})", i, 1 + i % 2);
-  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
-}
+std::string clear_table_problem(size_t objects) { return sc::testing::tidy_problem(objects, "at"); }
 
 TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
   // (With no object at all the record kind has no key values, so counting is reported as

@@ -192,12 +192,6 @@ const char* kTidy = R"(
     none () ())))
 )";
 
-std::string tidy_problem(size_t objects) {
-  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
-  for (size_t i = 1; i <= objects; ++i)
-    state += fmt::format(" (Instance At r{0}) (HasObject r{0} o{0}) (HasArea r{0} ta{1})", i, 1 + i % 2);
-  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
-}
 
 // Which two objects go first is CHIMP's choice: the plan is a decomposition, not
 // necessarily SHOP2's first one. (Initial records are named r1, r2, ...: the step counter
@@ -206,7 +200,7 @@ TEST(TranslateExactChoices, AtMostOneObjectOfARecordNotKeyedByItIsNegatedPerCand
   for (size_t objects : {1u, 2u, 3u, 4u}) {
     SCOPED_TRACE(fmt::format("{} objects", objects));
     sc::testing::Translated t;
-    sc::testing::translate_text(t, "tidy", kTidy + tidy_problem(objects));
+    sc::testing::translate_text(t, "tidy", kTidy + sc::testing::tidy_problem(objects, "r"));
     EXPECT_TRUE(t.result.report.exact()) << t.result.summary;
     EXPECT_FALSE(warned(t, "at most one")) << t.result.summary;
     auto shop = sc::testing::shop_first_plan(t);

@@ -121,6 +121,14 @@ size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
+std::string tidy_problem(size_t objects, const std::string& record_prefix) {
+  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
+  for (size_t i = 1; i <= objects; ++i)
+    state += fmt::format(" (Instance At {0}{1}) (HasObject {0}{1} o{1}) (HasArea {0}{1} ta{2})", record_prefix, i,
+                         1 + i % 2);
+  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
+}
+
 std::vector<std::string> steps_of(const plan::Plan& plan) {
   std::vector<std::string> steps;
   for (const auto& a : plan.actions) {

@@ -51,6 +51,11 @@ std::optional<std::vector<std::string>> shop_first_plan(const Translated& t);
 
 size_t count(const std::string& text, const std::string& what);
 
+// A problem of the table-clearing test domains `tidy`: `objects` objects o1, o2, ... on the
+// table's two areas, each an At record named `record_prefix` and its number; the task
+// clears the table onto the counter.
+std::string tidy_problem(size_t objects, const std::string& record_prefix);
+
 // A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
 std::vector<std::string> steps_of(const plan::Plan& plan);
 
