@@ -260,7 +260,7 @@ class Translator {
       for (const Variant& v : variants) {
         std::set<std::string> known = bound_by(v.clause, bound);
         std::vector<Clause> whens = compiler_.compile(del.condition, loc, known);
-        std::optional<size_t> most = del.quantified ? most_matches(whens, del) : 1;
+        std::optional<size_t> most = del.quantified ? most_matches(whens, del, known) : 1;
         if (most && *most <= 1) {
           for (const Clause& when : whens) {
             Variant applies = v;
@@ -442,7 +442,8 @@ class Translator {
   // an argument of that fluent (static facts only filter), and the fluent's other arguments
   // are fixed by the schema. At most one when the fluent is a state variable keyed by a
   // fixed argument; else at most the product of the free arguments' values.
-  std::optional<size_t> most_matches(const std::vector<Clause>& whens, const ForallEffect& del) {
+  std::optional<size_t> most_matches(const std::vector<Clause>& whens, const ForallEffect& del,
+                                     const std::set<std::string>& known) {
     size_t most = 0;
     for (const Clause& when : whens) {
       std::set<std::string> quantified;
@@ -476,7 +477,7 @@ class Translator {
         most = std::max<size_t>(most, 1);
         continue;
       }
-      if (auto initial = initial_matches(*fluent, quantified)) {
+      if (auto initial = initial_matches(*fluent, known)) {
         most = std::max(most, *initial);
         continue;
       }
@@ -496,9 +497,9 @@ class Translator {
 
   // For a record kind no operator creates, the fluents that can hold are initial records:
   // at most as many match the pattern at once as initial records agree with its constants
-  // and, for each value of the schema's variables in it, with that value (the largest such
-  // group). nullopt for any other fluent.
-  std::optional<size_t> initial_matches(const Pattern& fluent, const std::set<std::string>& quantified) const {
+  // and, for each value of the variables the schema binds (`known`), with that value (the
+  // largest such group); any other variable matches anything. nullopt for other fluents.
+  std::optional<size_t> initial_matches(const Pattern& fluent, const std::set<std::string>& known) const {
     std::optional<size_t> kind;
     for (size_t k = 0; k < analysis_.kinds().size(); ++k)
       if (analysis_.kinds()[k].name == fluent.predicate) kind = k;
@@ -512,7 +513,7 @@ class Translator {
       for (size_t i = 0; i < r.args.size() && matches; ++i) {
         const Arg& a = fluent.args[i];
         if (!a.variable) matches = a.text == r.args[i];
-        else if (!quantified.count(a.text)) key.push_back(r.args[i]);
+        else if (known.count(a.text)) key.push_back(r.args[i]);
       }
       if (matches) most = std::max(most, ++groups[key]);
     }
