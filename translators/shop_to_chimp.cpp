@@ -240,6 +240,12 @@ class Translator {
     read_effects(op.delete_list, false, deletes, foralls, revoke);
     read_effects(op.add_list, true, adds, foralls, protect);
 
+    std::vector<std::string> effect_vars;
+    collect_variables(op.delete_list, effect_vars);
+    collect_variables(op.add_list, effect_vars);
+    std::set<std::string> read_by_effects;
+    for (const std::string& v : effect_vars) read_by_effects.insert(term_text(lisp::sym(v)));
+    compiler_.set_outside_variables(std::move(read_by_effects));
     std::vector<Clause> clauses = compiler_.compile(op.precondition, op.loc, bound);
     // Each forall over fluents doubles the variants: it applies or it does not.
     std::vector<Variant> variants;
@@ -254,7 +260,7 @@ class Translator {
       for (const Variant& v : variants) {
         std::set<std::string> known = bound_by(v.clause, bound);
         std::vector<Clause> whens = compiler_.compile(del.condition, loc, known);
-        std::optional<size_t> most = del.quantified ? most_matches(whens, del) : 1;
+        std::optional<size_t> most = del.quantified ? most_matches(whens, del, known) : 1;
         if (most && *most <= 1) {
           for (const Clause& when : whens) {
             Variant applies = v;
@@ -436,7 +442,8 @@ class Translator {
   // an argument of that fluent (static facts only filter), and the fluent's other arguments
   // are fixed by the schema. At most one when the fluent is a state variable keyed by a
   // fixed argument; else at most the product of the free arguments' values.
-  std::optional<size_t> most_matches(const std::vector<Clause>& whens, const ForallEffect& del) {
+  std::optional<size_t> most_matches(const std::vector<Clause>& whens, const ForallEffect& del,
+                                     const std::set<std::string>& known) {
     size_t most = 0;
     for (const Clause& when : whens) {
       std::set<std::string> quantified;
@@ -470,6 +477,10 @@ class Translator {
         most = std::max<size_t>(most, 1);
         continue;
       }
+      if (auto initial = initial_matches(*fluent, known)) {
+        most = std::max(most, *initial);
+        continue;
+      }
       size_t product = 1;
       std::set<std::string> counted;
       for (size_t i = 0; i < fluent->args.size(); ++i) {
@@ -480,6 +491,31 @@ class Translator {
         product = std::min<size_t>(product * values->size(), kMaxForallMatches + 1);
       }
       most = std::max(most, product);
+    }
+    return most;
+  }
+
+  // For a record kind no operator creates, the fluents that can hold are initial records:
+  // at most as many match the pattern at once as initial records agree with its constants
+  // and, for each value of the variables the schema binds (`known`), with that value (the
+  // largest such group); any other variable matches anything. nullopt for other fluents.
+  std::optional<size_t> initial_matches(const Pattern& fluent, const std::set<std::string>& known) const {
+    std::optional<size_t> kind;
+    for (size_t k = 0; k < analysis_.kinds().size(); ++k)
+      if (analysis_.kinds()[k].name == fluent.predicate) kind = k;
+    if (!kind || analysis_.is_created(*kind)) return std::nullopt;
+    std::map<std::vector<std::string>, size_t> groups;  // the schema's values -> matching records
+    size_t most = 0;
+    for (const InitialRecord& r : analysis_.initial_records()) {
+      if (r.kind != *kind || r.args.size() != fluent.args.size()) continue;
+      std::vector<std::string> key;
+      bool matches = true;
+      for (size_t i = 0; i < r.args.size() && matches; ++i) {
+        const Arg& a = fluent.args[i];
+        if (!a.variable) matches = a.text == r.args[i];
+        else if (known.count(a.text)) key.push_back(r.args[i]);
+      }
+      if (matches) most = std::max(most, ++groups[key]);
     }
     return most;
   }
@@ -821,6 +857,7 @@ class Translator {
       }
       compiler_.set_task_variables({task_vars.begin(), task_vars.end()});
       compiler_.set_checks_allowed(true);
+      compiler_.set_outside_variables({task_vars.begin(), task_vars.end()});
       std::vector<Clause> clauses = compiler_.compile(br.precondition, loc, bound);
       compiler_.set_task_variables({});
       for (Value e : earlier) {
@@ -904,9 +941,11 @@ class Translator {
         if (a.variable) known.insert(a.text);
       for (std::vector<Clause>& alternatives : clause.checks) {
         Pattern task{fmt::format("{}{}", kEveryPrefix, ++checks_), {}, false, loc};
-        for (const Clause& a : alternatives)
+        for (Clause& a : alternatives) {
+          mark_copy(a, checks_);
           for (const std::string& v : clause_variables(a))
             if (known.count(v)) extend_head(task, v);
+        }
         d.subtasks.push_back(task);
         for (Clause& a : alternatives) {
           SchemaDraft way;
@@ -926,6 +965,14 @@ class Translator {
     }
     for (size_t i = first + 1; i < d.subtasks.size(); ++i)
       d.lines.push_back(fmt::format("  (Constraint Equals(s{},s{}))", first + 1, i + 1));
+  }
+
+  // The exclusions of a helper task's way, its nested checks' too (each nested helper
+  // marks its own again when its turn comes), use the helper's copy of their resources.
+  static void mark_copy(Clause& c, size_t copy) {
+    for (Exclusion& e : c.exclusions) e.copy = copy;
+    for (auto& check : c.checks)
+      for (Clause& alternative : check) mark_copy(alternative, copy);
   }
 
   // The variables a clause mentions (its patterns, restrictions, tests and exclusions).

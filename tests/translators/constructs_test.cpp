@@ -7,6 +7,8 @@
 
 using namespace sc;
 using sc::testing::count;
+using sc::testing::expect_shop2s_first_plan;
+using sc::testing::steps_of;
 
 namespace {
 
@@ -360,26 +362,6 @@ TEST(TranslateConstructs, ForallOverEveryRecordOfAStaticSetChangesEachOne) {
   EXPECT_EQ(sc::testing::shop_replay(t, *plan), "");
 }
 
-// A CHIMP plan's actions as SHOP prints its steps ("(!PICK A)"), in the plan's order.
-std::vector<std::string> steps_of(const sc::plan::Plan& plan) {
-  std::vector<std::string> steps;
-  for (const auto& a : plan.actions) {
-    std::string step = "(" + a.name;
-    for (const std::string& x : a.args) step += " " + x;
-    steps.push_back(step + ")");
-  }
-  return steps;
-}
-
-// CHIMP's plan of the translation is SHOP2's first plan, step for step, and a decomposition.
-void expect_shop2s_first_plan(const sc::testing::Translated& t) {
-  auto shop = sc::testing::shop_first_plan(t);
-  auto chimp = sc::testing::chimp_plan(t);
-  ASSERT_TRUE(shop.has_value());
-  ASSERT_TRUE(chimp.has_value()) << t.result.domain_text;
-  EXPECT_EQ(steps_of(*chimp), *shop) << t.result.domain_text;
-  EXPECT_EQ(sc::testing::shop_decomposition(t, *chimp), "");
-}
 
 
 // A forall split per solution of its static facts, where one static fact also reads an
@@ -702,21 +684,23 @@ TEST(TranslateConstructs, NegationOverAVariableWithFewCandidatesIsCheckedPerCand
   EXPECT_FALSE(sc::testing::chimp_plan(none).has_value()) << none.result.domain_text;
 }
 
-// When an operator that a task list reaches can make a mug of an object a precondition
-// picks, ?m has no finite candidates: the negation stays the stricter exclusion, reported
-// at its source, never silently true.
+// When an operator that a task list reaches can make a mug standing on an area of an
+// object a precondition picks, ?m has no finite candidates (neither as a mug nor as what
+// stands somewhere): the negation stays the stricter exclusion, reported at its source,
+// never silently true.
 TEST(TranslateConstructs, NegationOverCreatedRecordsIsNeverSilentlyTrue) {
   std::string domain = kLiftAll;
   domain.replace(domain.find("  (:method (lift_all"), 0,
-                 "  (:operator (!adopt ?x) ((thing ?x)) () ((Instance Mug ?x)))\n"
-                 "  (:method (adopt_one) ((thing ?x)) ((!adopt ?x)))\n");
+                 "  (:operator (!adopt ?x ?to) ((thing ?x) (assign ?on (intern \"ADOPTEDON\"))) ()\n"
+                 "    ((Instance Mug ?x) (Instance On ?on) (hasPhysicalEntity ?on ?x) (hasArea ?on ?to)))\n"
+                 "  (:method (adopt_one) ((thing ?x)) ((!adopt ?x a)))\n");
   std::string two = kThreeMugs;
   two.replace(two.find("(hasArea on3 b)"), 15, "(hasArea on3 a)");
   sc::testing::Translated t;
   sc::testing::translate_text(t, "lifting", domain + two);
   EXPECT_FALSE(t.result.report.exact()) << t.result.summary;
   bool reported = false;
-  for (const std::string& w : t.result.warnings) reported |= w.find(":11:5:") != std::string::npos;
+  for (const std::string& w : t.result.warnings) reported |= w.find(":12:5:") != std::string::npos;
   EXPECT_TRUE(reported) << "the else-branch's negation is reported at its source\n" << t.result.summary;
   auto shop = sc::testing::shop_first_plan(t);
   ASSERT_TRUE(shop.has_value());
@@ -880,12 +864,7 @@ const char* kClearTable = R"(
     none () ())))
 )";
 
-std::string clear_table_problem(size_t objects) {
-  std::string state = "(CNT 0) (area_of table ta1) (area_of table ta2) (area_of counter ca)";
-  for (size_t i = 1; i <= objects; ++i)
-    state += fmt::format(" (Instance At at{0}) (HasObject at{0} o{0}) (HasArea at{0} ta{1})", i, 1 + i % 2);
-  return fmt::format("(defproblem p tidy ({}) ((clear table counter)))", state);
-}
+std::string clear_table_problem(size_t objects) { return sc::testing::tidy_problem(objects, "at"); }
 
 TEST(TranslateConstructs, NegatedTwoDifferentObjectsIsAtMostOne) {
   // (With no object at all the record kind has no key values, so counting is reported as
