@@ -4,8 +4,10 @@
 #include <cctype>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "lisp/printer.hpp"
+#include "translators/atom_arguments.hpp"
 #include "translators/shop_terms.hpp"
 
 namespace sc::translators {
@@ -34,7 +36,20 @@ bool is_helper_task(std::string_view name) {
 
 // The decomposition tree without the helper tasks and their subtrees, operator nodes cut to
 // the SHOP2 operator's arguments like their actions, `index` mapping the kept actions.
-std::vector<plan::TaskNode> shop_tree(const plan::Plan& chimp_plan, const std::map<std::string, size_t>& arity,
+// A step (name, args) of the CHIMP plan as SHOP2's: arguments the translation appended cut
+// off, a specialisation to atom arguments read back as its operator's step.
+struct StepNames {
+  std::map<std::string, size_t> arity;
+  std::map<std::string, AtomArgumentOperator> specialised;
+  void map(std::string& name, std::vector<std::string>& args) const {
+    auto it = arity.find(upper_case(name));
+    if (it != arity.end() && args.size() > it->second) args.resize(it->second);
+    auto s = specialised.find(upper_case(name));
+    if (s != specialised.end()) std::tie(name, args) = shop_step(s->second, args);
+  }
+};
+
+std::vector<plan::TaskNode> shop_tree(const plan::Plan& chimp_plan, const StepNames& names,
                                       const std::vector<int>& index, std::vector<plan::Action>& actions) {
   const std::vector<plan::TaskNode>& tree = chimp_plan.tree;
   std::vector<int> node_index(tree.size(), -1);
@@ -50,8 +65,7 @@ std::vector<plan::TaskNode> shop_tree(const plan::Plan& chimp_plan, const std::m
     if (!kept(i)) continue;
     node_index[i] = static_cast<int>(out.size());
     plan::TaskNode n = tree[i];
-    auto it = arity.find(upper_case(n.name));
-    if (it != arity.end() && n.args.size() > it->second) n.args.resize(it->second);
+    names.map(n.name, n.args);
     n.action = n.action >= 0 ? index[static_cast<size_t>(n.action)] : -1;
     out.push_back(std::move(n));
   }
@@ -70,8 +84,12 @@ std::vector<plan::TaskNode> shop_tree(const plan::Plan& chimp_plan, const std::m
 }  // namespace
 
 plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain) {
-  std::map<std::string, size_t> arity;
-  for (const shop::Operator& op : domain.operators) arity[predicate_text(op.head)] = lisp::length(op.head) - 1;
+  StepNames names;
+  for (const shop::Operator& op : domain.operators) names.arity[predicate_text(op.head)] = lisp::length(op.head) - 1;
+  for (AtomArgumentOperator& s : with_atom_arguments_spread(domain, nullptr).specialised) {
+    names.arity[s.name] = s.arity();
+    names.specialised.emplace(s.name, std::move(s));
+  }
   plan::Plan out = chimp_plan;
   out.actions.clear();
   out.timelines.clear();
@@ -79,15 +97,14 @@ plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain
   for (size_t i = 0; i < chimp_plan.actions.size(); ++i) {
     plan::Action a = chimp_plan.actions[i];
     if (is_translation_helper(a.name)) continue;
-    auto it = arity.find(upper_case(a.name));
-    if (it != arity.end() && a.args.size() > it->second) a.args.resize(it->second);
+    names.map(a.name, a.args);
     a.task = -1;
     index[i] = static_cast<int>(out.actions.size());
     out.actions.push_back(std::move(a));
   }
   // The tree guides the decomposition check's choices (docs/validate.md, "The plan's tree as
   // a hint"); its helper tasks are not SHOP2's.
-  out.tree = shop_tree(chimp_plan, arity, index, out.actions);
+  out.tree = shop_tree(chimp_plan, names, index, out.actions);
   // Precedences through removed helpers are bridged: a -> helper -> b gives a -> b.
   std::map<int, std::vector<int>> succ;
   for (auto [a, b] : chimp_plan.precedences) succ[a].push_back(b);

@@ -11,6 +11,7 @@
 
 #include "lisp/printer.hpp"
 #include "support/diagnostic.hpp"
+#include "translators/atom_arguments.hpp"
 #include "translators/chimp_writer.hpp"
 #include "translators/condition_compiler.hpp"
 #include "translators/domain_analysis.hpp"
@@ -346,7 +347,10 @@ class Translator {
   std::vector<SchemaDraft> with_protections(SchemaDraft d, const std::vector<ProtectionItem>& protect,
                                             const std::vector<ProtectionItem>& revoke) {
     for (const ProtectionItem& p : protect)
-      if (auto f = protected_fluent(d.clause, p)) d.adds.push_back(std::move(*f));
+      if (auto f = protected_fluent(d.clause, p)) {
+        require_protected_atom(d, *f);
+        d.adds.push_back(std::move(*f));
+      }
     std::vector<SchemaDraft> out{std::move(d)};
     for (const ProtectionItem& p : revoke) {
       std::vector<SchemaDraft> next;
@@ -366,6 +370,18 @@ class Translator {
       out = std::move(next);
     }
     return out;
+  }
+
+  // SHOP2 stops with an error when it adds a protection of an atom that is false after the
+  // operator's effects (docs/shop3-semantics.md §4.2): a plain atom the operator neither
+  // adds nor reads (logistic's !add-protection) is read, so that no CHIMP plan runs into it.
+  static void require_protected_atom(SchemaDraft& d, const Pattern& protection) {
+    Pattern atom = protection;
+    atom.predicate = protection.predicate.substr(kProtectedPrefix.size());
+    auto same = [&](const Pattern& q) { return q.predicate == atom.predicate && q.args == atom.args; };
+    if (std::any_of(d.adds.begin(), d.adds.end(), same) || std::any_of(d.clause.pre.begin(), d.clause.pre.end(), same))
+      return;
+    d.clause.pre.push_back(std::move(atom));
   }
 
   // The PROTECTED_ fluent of a protected atom: over the record that holds a record property,
@@ -1116,8 +1132,14 @@ class Translator {
 ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop::Problem& problem,
                                          const TranslationOptions& options) {
   ChimpTranslation result;
-  const shop::Domain shop2_form = with_pddl_actions_as_operators(domain);
-  Translator translator(shop2_form, problem, options, result.report);
+  // Operators called with atoms as arguments get a specialisation per predicate
+  // (translators/atom_arguments.hpp), translated like any other operator.
+  const AtomArgumentDomain spread = with_atom_arguments_spread(with_pddl_actions_as_operators(domain), &problem);
+  for (const std::string& name : spread.left_out)
+    result.report.note(fmt::format("{} takes an atom argument and no task calls it but with atom patterns: left out, "
+                                   "its specialisations per predicate stand for it",
+                                   name));
+  Translator translator(spread.domain, problem, options, result.report);
   translator.run(result);
   result.timing_notes = translator.timing_notes();
   result.warnings = result.report.warning_lines();
