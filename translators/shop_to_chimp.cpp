@@ -15,6 +15,7 @@
 #include "translators/chimp_writer.hpp"
 #include "translators/condition_compiler.hpp"
 #include "translators/domain_analysis.hpp"
+#include "translators/immediate_tasks.hpp"
 #include "translators/pddl_actions.hpp"
 #include "translators/plan_mapping.hpp"
 #include "translators/resource_lines.hpp"
@@ -1139,6 +1140,13 @@ ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop:
     result.report.note(fmt::format("{} takes an atom argument and no task calls it but with atom patterns: left out, "
                                    "its specialisations per predicate stand for it",
                                    name));
+  if (!options.parallel)
+    for (const ImmediateTask& t : interleaved_immediate_tasks(domain, problem))
+      result.report.approximated(Construct::TaskList, t.loc,
+                                 fmt::format("{} is :immediate but runs beside other tasks (an :unordered list): SHOP2 "
+                                             "does it next, CHIMP may place their steps before it (more permissive: the "
+                                             "plan need not be a decomposition)",
+                                             lisp::print(t.task)));
   Translator translator(spread.domain, problem, options, result.report);
   translator.run(result);
   result.timing_notes = translator.timing_notes();
