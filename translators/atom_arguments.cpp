@@ -22,10 +22,11 @@ size_t AtomArgumentOperator::arity() const {
 namespace {
 
 // (p t...) with p a plain symbol and every t a variable or a constant: an atom, not a
-// quoted form or a nested term.
+// quoted form, a (call f args...) SHOP evaluates when it reduces, or a nested term.
 bool is_atom_pattern(Value a) {
   if (!a.is_cons() || !lisp::car(a).is_symbol() || lisp::car(a).is_nil() || is_variable(lisp::car(a))) return false;
-  if (lisp::symbol_info(lisp::car(a)).keyword || head_is(a, "QUOTE")) return false;
+  if (lisp::symbol_info(lisp::car(a)).keyword || head_is(a, "QUOTE") || head_is(a, "CALL") || head_is(a, "EVAL"))
+    return false;
   for (Value x = lisp::cdr(a); !x.is_nil(); x = lisp::cdr(x))
     if (!x.is_cons() || lisp::car(x).is_cons()) return false;
   return true;
