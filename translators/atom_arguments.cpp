@@ -84,7 +84,7 @@ class Spreader {
     for (size_t i = 0; i < ops.size(); ++i) {
       bool atoms = false;
       for (Value a : ListRange(lisp::cdr(ops[i].head))) atoms |= is_variable(a) && takes_atom(ops[i], a);
-      if (atoms && !generic_.count(i)) out_.left_out.push_back(predicate_text(ops[i].head));
+      if (atoms && !generic_.count(i)) out_.left_out.emplace_back(predicate_text(ops[i].head), specialised_.count(i) != 0);
       else kept.push_back(ops[i]);
     }
     for (auto& s : specialisations_) kept.push_back(std::move(s));
@@ -211,6 +211,7 @@ class Spreader {
     specialisations_.push_back(std::move(s));
     out_.specialised.push_back(std::move(info));
     made_.emplace(std::make_pair(index, key), symbol);
+    specialised_.insert(index);
     return symbol;
   }
 
@@ -219,7 +220,8 @@ class Spreader {
   std::set<std::string> taken_;              // operator and method names (CHIMP spelling)
   std::map<std::pair<size_t, std::vector<std::optional<std::pair<std::string, size_t>>>>, Value> made_;
   std::vector<shop::Operator> specialisations_;
-  std::set<size_t> generic_;  // operators some task calls as written
+  std::set<size_t> generic_;      // operators some task calls as written
+  std::set<size_t> specialised_;  // operators with a specialisation
   size_t suffix_ = 0;
 };
 

@@ -30,8 +30,9 @@ struct AtomArgumentDomain {
   shop::Domain domain;  // specialisations added (after the operators), the calls rewritten
   std::vector<AtomArgumentOperator> specialised;
   // Operators with atom parameters left out: no task (of the domain or `problem`) calls
-  // them other than with atom patterns, their specialisations stand for them.
-  std::vector<std::string> left_out;
+  // them other than with atom patterns; true when specialisations stand for them (else
+  // no task calls them at all).
+  std::vector<std::pair<std::string, bool>> left_out;
 };
 
 // The domain with every call of an operator whose argument is an atom pattern `(p t...)`

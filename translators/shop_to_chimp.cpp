@@ -1136,10 +1136,11 @@ ChimpTranslation translate_shop_to_chimp(const shop::Domain& domain, const shop:
   // Operators called with atoms as arguments get a specialisation per predicate
   // (translators/atom_arguments.hpp), translated like any other operator.
   const AtomArgumentDomain spread = with_atom_arguments_spread(with_pddl_actions_as_operators(domain), &problem);
-  for (const std::string& name : spread.left_out)
-    result.report.note(fmt::format("{} takes an atom argument and no task calls it but with atom patterns: left out, "
-                                   "its specialisations per predicate stand for it",
-                                   name));
+  for (const auto& [name, specialised] : spread.left_out)
+    result.report.note(specialised ? fmt::format("{} takes an atom argument and every task calls it with an atom "
+                                                 "pattern: left out, its specialisations per predicate stand for it",
+                                                 name)
+                                   : fmt::format("{} takes an atom argument and no task calls it: left out", name));
   if (!options.parallel)
     for (const ImmediateTask& t : interleaved_immediate_tasks(domain, problem))
       result.report.approximated(Construct::TaskList, t.loc,
