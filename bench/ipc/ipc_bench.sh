@@ -24,6 +24,12 @@
 # their same-run solved counts and CPU-time ratios. Without HYPERTENSION nothing of this runs.
 # Whole-process CPU times come from `perf stat -e task-clock` where perf works (0.01 ms),
 # else from /usr/bin/time (10 ms steps).
+# The IPC's verifier in the same run: PANDAPIPARSER names a pandaPIparser executable (built
+# outside the repository, docs/hddl.md); every plan is then also checked by
+# `pandaPIparser -C -v DOMAIN PROBLEM PLAN` (strict mode) under PANDA_LIMIT (s, default 120;
+# the oracle's verification limit) with an unlimited native stack (its plan execution recurses
+# once per plan step) and PANDA_MEMORY_LIMIT (MB of address space, default 4096). Its verdict goes into column `panda` (yes / no / limit: no verdict in
+# time / error: no verdict, e.g. a crash; na without a plan or without PANDAPIPARSER).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bin=${1:-$here/../../build/cli/shopchimp}
@@ -35,6 +41,13 @@ verify_limit=${VERIFY_LIMIT:-60}
 verify_memory_limit=${VERIFY_MEMORY_LIMIT:-4096}
 hyper=${HYPERTENSION:-}
 hyper_memory_limit=${HYPERTENSION_MEMORY_LIMIT:-4096}
+panda=${PANDAPIPARSER:-}
+panda_limit=${PANDA_LIMIT:-120}
+panda_memory_limit=${PANDA_MEMORY_LIMIT:-4096}
+if [ -n "$panda" ] && [ ! -x "$panda" ]; then
+  echo "PANDAPIPARSER=$panda is not an executable; the pandaPIparser check is skipped" >&2
+  panda=
+fi
 if [ -n "$hyper" ]; then
   if ! command -v ruby >/dev/null || [ ! -f "$hyper/Hype.rb" ]; then
     echo "HYPERTENSION=$hyper: no ruby on the PATH or no Hype.rb there; HyperTensioN is skipped" >&2
@@ -51,7 +64,7 @@ fi
 mkdir -p "$out/plans"
 out=$(cd "$out" && pwd)  # HyperTensioN runs in its own directory
 results="$out/results.tsv"
-printf 'domain\tproblem\tstatus\tplan_length\tms\tverified\tinprocess_ms\tinprocess_cpu_ms\tprocess_cpu_ms\tpeak_kb\n' >"$results"
+printf 'domain\tproblem\tstatus\tplan_length\tms\tverified\tinprocess_ms\tinprocess_cpu_ms\tprocess_cpu_ms\tpeak_kb\tpanda\n' >"$results"
 timer=()
 [ -x /usr/bin/time ] && timer=(/usr/bin/time -f '%U %S %M')
 use_perf=
@@ -80,6 +93,19 @@ measured() {
     [ -n "$c" ] && cpu_ms=$c
   fi
   return 0
+}
+# panda_verdict DOMAIN_FILE PROBLEM_FILE PLAN: pandaPIparser's verdict on the plan (see above),
+# its output in PLAN.panda.
+panda_verdict() {
+  local rc
+  set +e
+  (ulimit -s unlimited 2>/dev/null; ulimit -v $((panda_memory_limit * 1024)); timeout "$panda_limit" "$panda" -C -v "$1" "$2" "$3") >"$3.panda" 2>&1
+  rc=$?
+  set -e
+  if [ $rc = 124 ]; then echo limit
+  elif [ $rc = 0 ] && grep -q '^Plan verification result: true' "$3.panda"; then echo yes
+  elif [ $rc = 1 ] && grep -q '^Plan verification result: false' "$3.panda"; then echo no
+  else echo error; fi
 }
 # IPC plan length: the lines between ==> and root.
 plan_length() { awk '/^==>/{on=1;next} /^root/{on=0} on&&NF{n++} END{print n+0}' "$1"; }
@@ -138,7 +164,7 @@ for dir in "$oracle"/*/hddl; do
     case $code in
       0) status=ok ;; 1) status=noplan ;; 3) status=limit ;; 124) status=hung ;; *) status=error ;;
     esac
-    length=-; verified=na
+    length=-; verified=na; panda_ok=na
     # In-process time (read, compile, search; no process start) from the --stats line.
     inproc=$(sed -n 's/.*, \([0-9.]*\) s read+compile+search$/\1/p' "$plan.err" | awk '{printf "%.1f", $1 * 1000}')
     [ -n "$inproc" ] || inproc=-
@@ -149,11 +175,12 @@ for dir in "$oracle"/*/hddl; do
       length=$(plan_length "$plan")
       if "$bin" validate "$dir/domain.hddl" "$problem_file" "$plan" --time-limit "$verify_limit" \
            --memory-limit "$verify_memory_limit" >"$plan.verdict" 2>&1; then verified=yes; else verified=no; fi
+      [ -z "$panda" ] || panda_ok=$(panda_verdict "$dir/domain.hddl" "$problem_file" "$plan")
     else
       rm -f "$plan"
     fi
-    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$domain" "$problem" "$status" "$length" "$ms" "$verified" "$inproc" \
-      "$inproc_cpu" "$proc_cpu" "$peak" | tee -a "$results"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$domain" "$problem" "$status" "$length" "$ms" "$verified" "$inproc" \
+      "$inproc_cpu" "$proc_cpu" "$peak" "$panda_ok" | tee -a "$results"
     [ -z "$hyper" ] || run_hyper "$domain" "$problem" "$dir/domain.hddl" "$problem_file"
   done
 done

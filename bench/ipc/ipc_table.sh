@@ -4,7 +4,9 @@
 # ratio shopchimp / hyper-cpp (wall ms of the whole run against hyper-cpp's median_ms, which
 # excludes its translation and compilation) on the problems both solve, and the same for our
 # in-process time (column 7 of our results, when present), the in-process and whole-process
-# CPU times (columns 8, 9) and the largest peak resident memory (column 10).
+# CPU times (columns 8, 9) and the largest peak resident memory (column 10). When column 11
+# holds pandaPIparser's verdicts (a run with PANDAPIPARSER set), the column "pandaPIparser"
+# counts the plans it verified, and the plans without a "yes" are listed with their verdict.
 # With a third file (OUT_DIR/hyper.tsv of a run with HYPERTENSION set) the table also has the
 # solved counts of hyper-rb and hyper-cpp in the same run (columns "rb run", "cpp run"), and
 # the CPU-time ratios against them on the problems both solve in that run: our whole-process
@@ -16,6 +18,7 @@ awk -F'\t' '
   FNR == 1 { file++; next }
   file == 1 { key = $1 SUBSEP $2; ours[key] = $3; ourms[key] = $5; ourver[key] = $6; ourin[key] = $7
               ourcpu[key] = $8; ourproc[key] = $9
+              if ($3 == "ok" && $11 != "" && $11 != "na") { panda = 1; pandaver[key] = $11 }
               if ($10 != "" && $10 != "-" && $10 + 0 > peak) { peak = $10 + 0; peakat = $1 " " $2 " (" $3 ")" }
               if (!($1 in n)) order[++domains] = $1; n[$1]++; next }
   file == 2 { peer[$3] = 1; if ($4 == "ok") { solved[$1, $3]++; if ($7 == "yes") ver[$1, $3]++ }
@@ -28,21 +31,30 @@ awk -F'\t' '
   END {
     split("hyper-rb hyper-cpp shop3 shop3-hype", peers, " ")
     head = "| domain | n | shopchimp | hyper-rb | hyper-cpp | shop3 | shop3-hype |"; rule = "|---|---|---|---|---|---|---|"
+    if (panda) { head = head " pandaPIparser |"; rule = rule "---|" }
     if (same) { head = head " rb run | cpp run |"; rule = rule "---|---|" }
     print head; print rule
     for (i = 1; i <= domains; i++) {
-      d = order[i]; s = 0; v = 0
-      for (k in ours) { split(k, kk, SUBSEP); if (kk[1] == d && ours[k] == "ok") { s++; if (ourver[k] == "yes") v++ } }
-      tot += s; totv += v; totn += n[d]
+      d = order[i]; s = 0; v = 0; pv = 0
+      for (k in ours) { split(k, kk, SUBSEP); if (kk[1] == d && ours[k] == "ok") { s++; if (ourver[k] == "yes") v++; if ((k in pandaver) && pandaver[k] == "yes") pv++ } }
+      tot += s; totv += v; totn += n[d]; totpv += pv
       line = sprintf("| %s | %d | %d/%d", d, n[d], s, v)
       for (p = 1; p <= 4; p++) { line = line sprintf(" | %d/%d", solved[d, peers[p]], ver[d, peers[p]]); ptot[p] += solved[d, peers[p]]; pver[p] += ver[d, peers[p]] }
+      if (panda) line = line sprintf(" | %d", pv)
       if (same) { line = line sprintf(" | %d | %d", run[d, "hyper-rb"], run[d, "hyper-cpp"]); rbtot += run[d, "hyper-rb"]; cpptot += run[d, "hyper-cpp"] }
       print line " |"
     }
     line = sprintf("| total | %d | %d/%d", totn, tot, totv)
     for (p = 1; p <= 4; p++) line = line sprintf(" | %d/%d", ptot[p], pver[p])
+    if (panda) line = line sprintf(" | %d", totpv)
     if (same) line = line sprintf(" | %d | %d", rbtot, cpptot)
     print line " |"
+    # The plans pandaPIparser did not verify, sorted (the order of `for (k in a)` is unspecified).
+    m = 0
+    for (k in pandaver) if (pandaver[k] != "yes") { split(k, kk, SUBSEP); unverified[++m] = kk[1] " " kk[2] ": " pandaver[k] }
+    for (i = 2; i <= m; i++) { x = unverified[i]; j = i - 1; while (j > 0 && unverified[j] > x) { unverified[j + 1] = unverified[j]; j-- } unverified[j + 1] = x }
+    if (m > 0) print ""
+    for (i = 1; i <= m; i++) print "not verified by pandaPIparser (no: rejected, limit: no verdict in time, error: no verdict): " unverified[i]
     ratios("shopchimp/hyper-cpp (recorded)", "wall time", ourms, cpp)
     ratios("shopchimp/hyper-cpp (recorded)", "in-process time (read+compile+search)", ourin, cpp)
     ratios("shopchimp/hyper-cpp (recorded)", "in-process CPU time (read+compile+search)", ourcpu, cpp)

@@ -247,6 +247,10 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
     seek(top);
   }
   if (run_.stopped) std::rethrow_exception(run_.stopped);
+  if (run_.pending) {
+    run_.pending = false;
+    run_.result.plans.push_back(found_plan(run_.pending_cost, run_.pending_depth));
+  }
   run_.result.stats.inferences = prover_.inferences();
   // Elapsed time by the limit guard's steady clock, started when this plan's search was
   // set up (a clock read costs about as much as a small problem's whole search step; a CPU
@@ -255,12 +259,14 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   return std::move(run_.result);
 }
 
+bool Search::seek_on_fresh_stack(const Node& n) {
+  bool found = false;
+  run_on_fresh_stack([&] { found = seek(n); });
+  return found;
+}
+
 bool Search::seek(const Node& n) {
-  if (stack_room_low()) {
-    bool found = false;
-    run_on_fresh_stack([&] { found = seek(n); });
-    return found;
-  }
+  if (stack_room_low()) return seek_on_fresh_stack(n);
   // A limit reached in this node's work is caught here and the search returns through the
   // recursion (each caller checks run_.stopped): unwinding an exception through every
   // level of a deep descent cost about 3 microseconds a level, 50 ms at depth 15000.
@@ -270,14 +276,11 @@ bool Search::seek(const Node& n) {
     if (n.agenda.n == 0) return plan_found(n);
     if (guide_ != nullptr && !guide_feasible(n.root)) return false;
     if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
-    if (memo_on_ && n.stepped) {
-      uint32_t memo_at = kNoMemo;
-      if (guide_memo_enter(n, memo_at)) return false;
-      const bool found = seek_agenda(n);
-      if (!found && !run_.stopped && memo_at != kNoMemo) guide_memo_failed(memo_at);
-      return found;
-    }
-    return seek_agenda(n);
+    uint32_t memo_at = kNoMemo;  // stays so without the verifier's memo
+    if (memo_on_ && n.stepped && guide_memo_enter(n, memo_at)) return false;
+    const bool found = seek_agenda(n);
+    if (!found && !run_.stopped && memo_at != kNoMemo) guide_memo_failed(memo_at);
+    return found;
   } catch (const LimitReached&) {
     run_.stopped = std::current_exception();
     return false;
@@ -310,7 +313,7 @@ bool Search::seek_primitive(const Node& n, uint32_t task_node) {
   Node child{};
   if (!take_primitive(n, task_node, before, child)) return false;
   bool r = seek(child);
-  rollback(before);
+  if (!r) rollback(before);  // a plan ends the search: its steps stay for found_plan (run())
   return r;
 }
 
@@ -640,13 +643,12 @@ bool Search::seek_compound(const Node& n, uint32_t task_node) {
             const BindingMark before_variant = binding_mark();
             Node child{};
             if (!take_reduction(n, task_node, task, br, frame, variants_[rs.vat + vi], rs, child)) continue;
-            bool r = seek(child);
-            rollback(before_method, before_variant);
-            if (run_.stopped) return false;
-            if (r) {
+            if (seek(child)) {  // the search ends with its path in place for found_plan (run())
               end_reductions(rs);
               return true;
             }
+            rollback(before_method, before_variant);
+            if (run_.stopped) return false;
           }
           rollback(before_method, before_answer);
         }
@@ -759,49 +761,62 @@ bool Search::plan_found(const Node& n) {
     run_.result.plans.clear();
   }
   if (ok_cost) {
-    FoundPlan plan;
-    plan.total_cost = cost;
-    plan.depth = n.depth;
-    std::vector<int> step_index(options_.record_tree ? steps_.size() : 0, -1);
-    plan.steps.reserve(steps_.size());
-    // A toy plan needs a few hundred bytes; a first block of 1 KiB is one small malloc.
-    if (!run_.arena) run_.arena = std::make_shared<lisp::Heap>(1024);
-    lisp::Heap& heap = *run_.arena;
-    plan.arena = run_.arena;
-    for (size_t i = 0; i < steps_.size(); ++i) {
-      const Step& s = steps_[i];
-      if (s.name == inop_) continue;
-      Value action = lisp::NIL;
-      for (uint32_t k = s.nargs; k-- > 0;) action = heap.cons(prover_.terms().value_of(step_args_[s.args + k]), action);
-      if (options_.record_tree) step_index[i] = static_cast<int>(plan.steps.size());
-      plan.steps.push_back({heap.cons(Value::symbol(s.name), action), s.cost});
+    if (options_.which == W::First && !options_.optimize_cost) {
+      // This plan ends the search (done()): it is built once the recursion has returned and
+      // its stack is freed, from the search's arrays, which the levels leave as they are on
+      // the way up. At the end of a deep descent that stack is the largest thing there is.
+      run_.pending = true;
+      run_.pending_cost = cost;
+      run_.pending_depth = n.depth;
+      return true;
     }
-    if (options_.record_tree) {
-      // Task instance -> tree node (instances are dense indices of the network's tasks).
-      std::vector<uint32_t> node_of(net_.tasks.size(), kNone);
-      SharedTasks shared;
-      plan.tree.nodes.reserve(events_.size());
-      for (const TreeEvent& e : events_) {
-        // !!INOP is left out of the plan, so also out of the tree (the IPC plan format has
-        // no place for a step that is not in the plan).
-        if (e.step >= 0 && step_index[static_cast<size_t>(e.step)] < 0) continue;
-        auto id = static_cast<uint32_t>(plan.tree.nodes.size());
-        PlanTreeNode node;
-        node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
-        node.task = node.step >= 0 ? step_or_task(e.task, plan.steps[static_cast<size_t>(node.step)].action, shared, heap)
-                                   : shared_task(e.task, shared, heap);
-        node.method = e.label;
-        plan.tree.nodes.push_back(std::move(node));
-        node_of[e.task] = id;
-        const TaskId parent = net_.tasks[e.task].parent;
-        const uint32_t p = parent.is_none() || parent.value >= node_of.size() ? kNone : node_of[parent.value];
-        if (p == kNone) plan.tree.roots.push_back(id);
-        else plan.tree.nodes[p].children.push_back(id);
-      }
-    }
-    run_.result.plans.push_back(std::move(plan));
+    run_.result.plans.push_back(found_plan(cost, n.depth));
   }
   return done();
+}
+
+FoundPlan Search::found_plan(Value cost, uint32_t depth) {
+  FoundPlan plan;
+  plan.total_cost = cost;
+  plan.depth = depth;
+  std::vector<int> step_index(options_.record_tree ? steps_.size() : 0, -1);
+  plan.steps.reserve(steps_.size());
+  // A toy plan needs a few hundred bytes; a first block of 1 KiB is one small malloc.
+  if (!run_.arena) run_.arena = std::make_shared<lisp::Heap>(1024);
+  lisp::Heap& heap = *run_.arena;
+  plan.arena = run_.arena;
+  for (size_t i = 0; i < steps_.size(); ++i) {
+    const Step& s = steps_[i];
+    if (s.name == inop_) continue;
+    Value action = lisp::NIL;
+    for (uint32_t k = s.nargs; k-- > 0;) action = heap.cons(prover_.terms().value_of(step_args_[s.args + k]), action);
+    if (options_.record_tree) step_index[i] = static_cast<int>(plan.steps.size());
+    plan.steps.push_back({heap.cons(Value::symbol(s.name), action), s.cost});
+  }
+  if (options_.record_tree) {
+    // Task instance -> tree node (instances are dense indices of the network's tasks).
+    std::vector<uint32_t> node_of(net_.tasks.size(), kNone);
+    SharedTasks shared;
+    plan.tree.nodes.reserve(events_.size());
+    for (const TreeEvent& e : events_) {
+      // !!INOP is left out of the plan, so also out of the tree (the IPC plan format has
+      // no place for a step that is not in the plan).
+      if (e.step >= 0 && step_index[static_cast<size_t>(e.step)] < 0) continue;
+      auto id = static_cast<uint32_t>(plan.tree.nodes.size());
+      PlanTreeNode node;
+      node.step = e.step >= 0 ? step_index[static_cast<size_t>(e.step)] : -1;
+      node.task = node.step >= 0 ? step_or_task(e.task, plan.steps[static_cast<size_t>(node.step)].action, shared, heap)
+                                 : shared_task(e.task, shared, heap);
+      node.method = e.label;
+      plan.tree.nodes.push_back(std::move(node));
+      node_of[e.task] = id;
+      const TaskId parent = net_.tasks[e.task].parent;
+      const uint32_t p = parent.is_none() || parent.value >= node_of.size() ? kNone : node_of[parent.value];
+      if (p == kNone) plan.tree.roots.push_back(id);
+      else plan.tree.nodes[p].children.push_back(id);
+    }
+  }
+  return plan;
 }
 
 // ------------------------------------------------------------------------------- replay

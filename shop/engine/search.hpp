@@ -103,9 +103,14 @@ class Search : public StateView {
   // formatting does not take room in the frames of the recursion.
   [[noreturn]] void task_error(uint32_t task, const char* what, uint32_t arity, SourceLoc loc) const;
 
+  // One level of the recursion is seek -> seek_compound / seek_primitive -> seek: the
+  // agenda loop and the task's dispatch are inlined into seek, and the rare fresh stack is
+  // out of line, so that a level's frames are few and small (a million levels deep on
+  // Towers pfile_18: the frames were most of its peak memory).
   bool seek(const Node& n);
-  bool seek_agenda(const Node& n);  // seek's choice of the agenda task to work on
-  bool seek_task(const Node& n, uint32_t task_node);
+  [[gnu::noinline]] bool seek_on_fresh_stack(const Node& n);
+  [[gnu::always_inline]] inline bool seek_agenda(const Node& n);  // seek's choice of the agenda task to work on
+  [[gnu::always_inline]] inline bool seek_task(const Node& n, uint32_t task_node);
   [[gnu::noinline]] bool seek_primitive(const Node& n, uint32_t task_node);
   // Applies the primitive (false, with everything rolled back, when it does not apply) and
   // sets up the child node; out of line so that the recursion's frame stays small.
@@ -130,6 +135,8 @@ class Search : public StateView {
   [[gnu::noinline]] void begin_reductions(const CompiledBranch& br, uint32_t answers, Reductions& rs);
   void end_reductions(const Reductions& rs);
   bool plan_found(const Node& n);
+  // The plan of the current path (its steps, and its tree with record_tree).
+  FoundPlan found_plan(Value cost, uint32_t depth);
   [[nodiscard]] bool done() const;
 
   Applied apply_operator(const CompiledOperator& op, uint32_t task, SourceLoc loc, std::string* why);
@@ -295,6 +302,10 @@ class Search : public StateView {
     int64_t old_depth = -1;
     bool have_optimal = false;
     Value optimal_cost = lisp::NIL;
+    // The first plan, which ends the search, waits for the recursion to return (plan_found).
+    bool pending = false;
+    Value pending_cost = lisp::NIL;
+    uint32_t pending_depth = 0;
   };
   PlanRun run_;
   SymbolId inop_;

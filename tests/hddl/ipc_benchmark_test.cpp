@@ -159,7 +159,7 @@ class IpcBenchScript : public ::testing::Test {
     return s.str();
   }
   int bench(const std::string& env) const {
-    const std::string command = "cd " + root_.string() + " && env -u HYPERTENSION " + env + " TIME_LIMIT=5 bash " +
+    const std::string command = "cd " + root_.string() + " && env -u HYPERTENSION -u PANDAPIPARSER " + env + " TIME_LIMIT=5 bash " +
                                 SHOPCHIMP_SOURCE_DIR + "/bench/ipc/ipc_bench.sh " + SHOPCHIMP_BINARY + " " +
                                 (root_ / "oracle").string() + " out >bench.log 2>&1";
     const int status = std::system(command.c_str());
@@ -171,8 +171,42 @@ class IpcBenchScript : public ::testing::Test {
 TEST_F(IpcBenchScript, WithoutACheckoutOnlyShopchimpRuns) {
   ASSERT_EQ(bench(""), 0) << read(root_ / "bench.log");
   EXPECT_NE(read(root_ / "out/results.tsv").find("Tiny\tp1\tok\t1\t"), std::string::npos) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tna\n"), std::string::npos) << read(root_ / "out/results.tsv");
   EXPECT_FALSE(fs::exists(root_ / "out/hyper.tsv"));
   EXPECT_EQ(read(root_ / "out/table.md").find("rb run"), std::string::npos);
+  EXPECT_EQ(read(root_ / "out/table.md").find("pandaPIparser"), std::string::npos);
+}
+
+// PANDAPIPARSER names the verifier: here a stand-in that checks how it is called (strict
+// mode, no colour, domain, problem, then an IPC plan file) and answers "true" when the plan
+// has the step it expects, "false" (exit 1) otherwise, as pandaPIparser does.
+TEST_F(IpcBenchScript, RecordsPandaPiParserVerdictsWhenAVerifierIsGiven) {
+  const fs::path verifier = root_ / "pandaPIparser";
+  auto stand_in = [&](const std::string& wanted_step) {
+    write(verifier,
+          "#!/bin/sh\n"
+          "[ \"$1 $2\" = \"-C -v\" ] && [ -f \"$3\" ] && [ -f \"$4\" ] && head -1 \"$5\" | grep -qx '==>' || exit 2\n"
+          "if grep -qx '" + wanted_step + "' \"$5\"; then echo 'Plan verification result: true'; exit 0; fi\n"
+          "echo 'Plan verification result: false'; exit 1\n");
+    fs::permissions(verifier, fs::perms::owner_all);
+  };
+  stand_in("0 step a");
+  ASSERT_EQ(bench("PANDAPIPARSER=" + verifier.string()), 0) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("Tiny\tp1\tok\t1\t"), std::string::npos);
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tyes\n"), std::string::npos) << read(root_ / "out/results.tsv");
+  std::string table = read(root_ / "out/table.md");
+  EXPECT_NE(table.find("pandaPIparser |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 1 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("not verified by pandaPIparser"), std::string::npos) << table;
+
+  stand_in("0 step b");
+  ASSERT_EQ(bench("PANDAPIPARSER=" + verifier.string()), 0) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tno\n"), std::string::npos) << read(root_ / "out/results.tsv");
+  table = read(root_ / "out/table.md");
+  EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("not verified by pandaPIparser (no: rejected, limit: no verdict in time, error: no verdict): Tiny p1: no"),
+            std::string::npos)
+      << table;
 }
 
 TEST_F(IpcBenchScript, RunsHyperTensioNInTheSameRunWhenACheckoutIsGiven) {
