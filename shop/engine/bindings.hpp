@@ -54,6 +54,15 @@ class Bindings {
     return base;
   }
   void pop_to(uint32_t size) { truncate(cells_, size); }
+  // Whether a cell below `frame` that the trail since `mark` bound refers into the frame (is
+  // bound to a pattern of it); otherwise nothing outside the frame reads its cells.
+  [[nodiscard]] bool refers_into(uint32_t frame, size_t mark) const {
+    for (size_t i = mark; i < trail_.size(); ++i) {
+      const uint32_t c = trail_[i];
+      if (c < frame && cells_[c].term != ~0u && cells_[c].term_base >= frame) return true;
+    }
+    return false;
+  }
   [[nodiscard]] uint32_t top() const { return static_cast<uint32_t>(cells_.size()); }
 
   [[nodiscard]] uint32_t deref(uint32_t c) const {

@@ -223,6 +223,8 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
   net_.top_tasks(root, net_.agenda);
   agenda.n = static_cast<uint32_t>(net_.agenda.size()) - agenda.at;
   Node top{root, agenda, 0, Value::fixnum(0)};
+  // seek leaves what it applied in its own frame (forced primitives) to its caller's rollback.
+  const Checkpoint at_top = checkpoint();
   using W = PlanOptions::Which;
   if (options_.which == W::IdFirst || options_.which == W::IdAll) {
     uint64_t old_expansions = 0, old_inferences = 0;
@@ -234,7 +236,7 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
       run_.depth_cutoff = cutoff;
       expansions_before = run_.result.stats.expansions;
       inferences_before = prover_.inferences();
-      seek(top);
+      if (!seek(top)) rollback(at_top);
       if (run_.stopped) break;
       uint64_t expansions = run_.result.stats.expansions - expansions_before;
       uint64_t inferences = prover_.inferences() - inferences_before;
@@ -243,8 +245,8 @@ PlanResult Search::run(const CompiledTasks& tasks, SourceLoc loc) {
       old_inferences = inferences;
       run_.old_depth = cutoff;
     }
-  } else {
-    seek(top);
+  } else if (!seek(top)) {
+    rollback(at_top);
   }
   if (run_.stopped) std::rethrow_exception(run_.stopped);
   if (run_.pending) {
@@ -265,26 +267,65 @@ bool Search::seek_on_fresh_stack(const Node& n) {
   return found;
 }
 
-bool Search::seek(const Node& n) {
-  if (stack_room_low()) return seek_on_fresh_stack(n);
+bool Search::seek(const Node& start) {
+  if (stack_room_low()) return seek_on_fresh_stack(start);
   // A limit reached in this node's work is caught here and the search returns through the
   // recursion (each caller checks run_.stopped): unwinding an exception through every
   // level of a deep descent cost about 3 microseconds a level, 50 ms at depth 15000.
   try {
-    guard_.check();
-    ++run_.result.stats.expansions;
-    if (n.agenda.n == 0) return plan_found(n);
-    if (guide_ != nullptr && !guide_feasible(n.root)) return false;
-    if (run_.has_cutoff && n.depth >= run_.depth_cutoff) return false;
-    uint32_t memo_at = kNoMemo;  // stays so without the verifier's memo
-    if (memo_on_ && n.stepped && guide_memo_enter(n, memo_at)) return false;
-    const bool found = seek_agenda(n);
-    if (!found && !run_.stopped && memo_at != kNoMemo) guide_memo_failed(memo_at);
-    return found;
+    const Node* n = &start;
+    Node next{};
+    for (;;) {
+      guard_.check();
+      ++run_.result.stats.expansions;
+      if (n->agenda.n == 0) return plan_found(*n);
+      if (guide_ != nullptr && !guide_feasible(n->root)) return false;
+      if (run_.has_cutoff && n->depth >= run_.depth_cutoff) return false;
+      uint32_t memo_at = kNoMemo;  // stays so without the verifier's memo
+      if (memo_on_ && n->stepped && guide_memo_enter(*n, memo_at)) return false;
+      // A primitive that is the node's only candidate has no alternative here: it is applied
+      // in this frame and the loop goes on with its successor, instead of a seek_primitive
+      // and a seek frame per step (a quarter of a million steps on Towers pfile_18). When it
+      // does not apply, or the rest fails, the caller's rollback (every caller of seek rolls
+      // back to a mark taken before this node) undoes what the loop did. The verifier's memo
+      // marks every node it enters, so it keeps one node per call.
+      const uint32_t forced = memo_on_ ? kNone : forced_primitive(*n);
+      if (forced == kNone) {
+        const bool found = seek_agenda(*n);
+        if (!found && !run_.stopped && memo_at != kNoMemo) guide_memo_failed(memo_at);
+        return found;
+      }
+      if (!take_forced_primitive(*n, forced, next)) return false;
+      n = &next;
+    }
   } catch (const LimitReached&) {
     run_.stopped = std::current_exception();
     return false;
   }
+}
+
+uint32_t Search::forced_primitive(const Node& n) const {
+  // seek_agenda's candidates: the first :immediate task (or !!inop) alone, else every task.
+  uint32_t only = kNone;
+  for (uint32_t i = 0; i < n.agenda.n; ++i) {
+    const uint32_t t = net_.agenda[n.agenda.at + i];
+    const TaskInst& task = net_.tasks[net_.nodes[t].task];
+    if (task.immediate || task.name == inop_) {
+      only = t;
+      break;
+    }
+  }
+  if (only == kNone && n.agenda.n == 1) only = net_.agenda[n.agenda.at];
+  if (only == kNone || !lisp::SymbolTable::global().info(net_.tasks[net_.nodes[only].task].name).primitive) return kNone;
+  return only;
+}
+
+bool Search::take_forced_primitive(const Node& n, uint32_t task_node, Node& next) {
+  Checkpoint before;  // take_primitive's own rollback when the step does not apply
+  Node child{};
+  if (!take_primitive(n, task_node, before, child)) return false;
+  next = child;
+  return true;
 }
 
 // Called within seek's try: a limit reached here is caught there.
@@ -350,6 +391,12 @@ bool Search::take_primitive(const Node& n, uint32_t task_node, Checkpoint& befor
     return false;
   }
   if (options_.record_tree) events_.push_back({task, lisp::NIL, static_cast<int>(steps_.size() - 1)});
+  // The operator's frame was read to apply it and to write its step; nothing else reads it
+  // unless a cell below it was bound to one of its patterns, so it goes now instead of
+  // staying for the rest of the path (a quarter of a million frames on Towers pfile_18).
+  // Its trail entries stay: undoing them past this step resets cells the later frames
+  // reuse, which that rollback then truncates anyway (frames mark <= this frame).
+  if (!b_.refers_into(frame, before.bindings)) b_.pop_to(frame);
   child.root = net_.remove(n.root, task_node, n.agenda, child.agenda);
   child.depth = n.depth + 1;
   child.stepped = true;

@@ -107,8 +107,13 @@ class Search : public StateView {
   // agenda loop and the task's dispatch are inlined into seek, and the rare fresh stack is
   // out of line, so that a level's frames are few and small (a million levels deep on
   // Towers pfile_18: the frames were most of its peak memory).
-  bool seek(const Node& n);
+  bool seek(const Node& start);
   [[gnu::noinline]] bool seek_on_fresh_stack(const Node& n);
+  // The agenda task of node n that seek_agenda would try alone when it is a primitive (kNone
+  // otherwise), and that primitive applied, its successor node in `next` (false when it
+  // does not apply, everything rolled back).
+  [[nodiscard]] uint32_t forced_primitive(const Node& n) const;
+  [[gnu::noinline]] bool take_forced_primitive(const Node& n, uint32_t task_node, Node& next);
   [[gnu::always_inline]] inline bool seek_agenda(const Node& n);  // seek's choice of the agenda task to work on
   [[gnu::always_inline]] inline bool seek_task(const Node& n, uint32_t task_node);
   [[gnu::noinline]] bool seek_primitive(const Node& n, uint32_t task_node);
