@@ -1,17 +1,22 @@
 // On the IPC 2020 total-order problems of ../shared/oracle/ipc (skipped when absent): the
-// first problem of six domains that shopchimp solves is planned and its IPC plan, written in
-// the HDDL vocabulary, is accepted by our own decomposition check, and by pandaPIparser's
-// verifier (the IPC's) when the environment variable PANDAPIPARSER names its executable
-// (built from source outside the repository; skipped otherwise).
+// first problem of each of the 17 domains that shopchimp solves (all but Freecell) is
+// planned and its IPC plan, written in the HDDL vocabulary, is accepted by our own
+// decomposition check, and by pandaPIparser's verifier (the IPC's) when the environment
+// variable PANDAPIPARSER names its executable (built from source outside the repository,
+// docs/hddl.md; skipped otherwise).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -63,9 +68,49 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByPandaPiParser) {
   fs::remove(verdict);
 }
 
-// Towers pfile_15: 32 767 actions under 131 103 nested expansions. Its search used to peak
-// at 235 MB resident (136-byte checkpoints and up to 760-byte frames per recursion level, a
-// list per tree node); it now plans within a 200 MB memory limit (about 155 MB).
+// Runs `shopchimp ARGS` with its standard output in `out` and returns the peak resident size
+// of that process, in MB, as the kernel accounts it (wait4's ru_maxrss): the search, the
+// plan's conversion and its writing all count, not only what --memory-limit polls. -1 when
+// the process did not exit with 0.
+long peak_resident_mb(const std::vector<std::string>& args, const fs::path& out) {
+  std::vector<std::string> argv{SHOPCHIMP_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> ptrs;
+  for (auto& a : argv) ptrs.push_back(a.data());
+  ptrs.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (std::freopen(out.c_str(), "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) ::_exit(127);
+    ::execv(ptrs[0], ptrs.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return usage.ru_maxrss / 1024;
+}
+
+// The number of actions of an IPC plan file (the lines between "==>" and "root").
+size_t ipc_actions(const fs::path& plan) {
+  std::ifstream in(plan);
+  size_t actions = 0;
+  bool in_plan = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("==>", 0) == 0) in_plan = true;
+    else if (line.rfind("root", 0) == 0) in_plan = false;
+    else if (in_plan && !line.empty()) ++actions;
+  }
+  return actions;
+}
+
+// The deep Towers plans: a first plan found at depth d holds d levels of the recursive search
+// (C++ frames and the search's arrays) and is then converted and written. Towers pfile_15:
+// 32 767 actions, 131 103 nested expansions, peak 235 MB before the frames and checkpoints
+// were made smaller, about 135 MB now (its peak is the plan's conversion after the search).
+// Towers pfile_18: 262 143 actions, 1 048 613 expansions, peak 1 004 MiB (just under the
+// benchmark's 1 GB limit) before the first plan was built after the recursion's return, a
+// forced primitive stayed in its node's frame and an applied operator's bindings were
+// dropped; about 680 MiB now.
 TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
 #if defined(__SANITIZE_ADDRESS__)
   // The resident size under AddressSanitizer holds its shadow memory and quarantine too,
@@ -75,17 +120,28 @@ TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
   const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
   if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
   const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers15-" + std::to_string(::getpid()) + ".plan");
-  const std::string files = (dir / "domain.hddl").string() + " " + (dir / "pfile_15.hddl").string();
-  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 120 --memory-limit 200", out), 0);
-  std::ifstream in(out);
-  size_t actions = 0;
-  bool in_plan = false;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("==>", 0) == 0) in_plan = true;
-    else if (line.rfind("root", 0) == 0) in_plan = false;
-    else if (in_plan && !line.empty()) ++actions;
-  }
-  EXPECT_EQ(actions, 32767u);
+  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / "pfile_15.hddl").string(), "--format",
+                                      "ipc", "--time-limit", "120", "--memory-limit", "200"},
+                                     out);
+  ASSERT_GT(peak, 0) << "the planner failed";
+  EXPECT_LT(peak, 200);
+  EXPECT_EQ(ipc_actions(out), 32767u);
+  fs::remove(out);
+}
+
+TEST(IpcDeepPlan, TowersPfile18PlansWithinEightHundredMegabytes) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a memory bound of the optimised build";
+#endif
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers18-" + std::to_string(::getpid()) + ".plan");
+  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / "pfile_18.hddl").string(), "--format",
+                                      "ipc", "--time-limit", "300", "--memory-limit", "4096"},
+                                     out);
+  ASSERT_GT(peak, 0) << "the planner failed";
+  EXPECT_LT(peak, 800);
+  EXPECT_EQ(ipc_actions(out), 262143u);
   fs::remove(out);
 }
 
@@ -93,7 +149,13 @@ INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
                          ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Rover-GTOHP", "p01.hddl"},
                                            std::pair{"Barman-BDI", "pfile01.hddl"}, std::pair{"Towers", "pfile_01.hddl"},
                                            std::pair{"Minecraft-Regular", "p-003-003-003-003.hddl"},
-                                           std::pair{"Depots", "p01.hddl"}),
+                                           std::pair{"Depots", "p01.hddl"}, std::pair{"Blocksworld-GTOHP", "p01.hddl"},
+                                           std::pair{"Blocksworld-HPDDL", "pfile_005.hddl"}, std::pair{"Childsnack", "p01.hddl"},
+                                           std::pair{"Elevator-Learned-ECAI-16", "s01-0.hddl"},
+                                           std::pair{"Factories-simple", "pfile01.hddl"}, std::pair{"Hiking", "p01.hddl"},
+                                           std::pair{"Logistics-Learned-ECAI-16", "probLOGISTICS-04-0.hddl"},
+                                           std::pair{"Robot", "pfile_01_001.hddl"}, std::pair{"Satellite-GTOHP", "p01.hddl"},
+                                           std::pair{"Snake", "pb01.snake.hddl"}, std::pair{"Woodworking", "00--p01-variant.hddl"}),
                          [](const auto& param_info) {
                            std::string name = std::string(param_info.param.first) + "_" + param_info.param.second;
                            for (char& c : name)
