@@ -111,38 +111,38 @@ size_t ipc_actions(const fs::path& plan) {
 // benchmark's 1 GB limit) before the first plan was built after the recursion's return, a
 // forced primitive stayed in its node's frame and an applied operator's bindings were
 // dropped; about 680 MiB now.
-TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
-#if defined(__SANITIZE_ADDRESS__)
-  // The resident size under AddressSanitizer holds its shadow memory and quarantine too,
-  // which the planner does not own: the 200 MB limit is reached within 1.4 s.
-  GTEST_SKIP() << "a memory bound of the optimised build";
-#endif
+// Plans Towers PROBLEM under the memory limit given and expects its whole process to peak
+// below `bound_mb` with a plan of `actions` actions.
+void expect_towers_plan_within(const std::string& problem, const std::string& memory_limit, long bound_mb, size_t actions) {
   const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
   if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
-  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers15-" + std::to_string(::getpid()) + ".plan");
-  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / "pfile_15.hddl").string(), "--format",
-                                      "ipc", "--time-limit", "120", "--memory-limit", "200"},
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-" + problem + "-" + std::to_string(::getpid()) + ".plan");
+  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / (problem + ".hddl")).string(), "--format",
+                                      "ipc", "--time-limit", "300", "--memory-limit", memory_limit},
                                      out);
   ASSERT_GT(peak, 0) << "the planner failed";
-  EXPECT_LT(peak, 200);
-  EXPECT_EQ(ipc_actions(out), 32767u);
+  EXPECT_LT(peak, bound_mb);
+  EXPECT_EQ(ipc_actions(out), actions);
   fs::remove(out);
 }
 
-TEST(IpcDeepPlan, TowersPfile18PlansWithinEightHundredMegabytes) {
+// The resident size under AddressSanitizer holds its shadow memory and quarantine too, which
+// the planner does not own (the 200 MB limit was reached within 1.4 s): bounds of the
+// optimised build only.
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "a memory bound of the optimised build";
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
 #endif
-  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
-  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
-  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers18-" + std::to_string(::getpid()) + ".plan");
-  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / "pfile_18.hddl").string(), "--format",
-                                      "ipc", "--time-limit", "300", "--memory-limit", "4096"},
-                                     out);
-  ASSERT_GT(peak, 0) << "the planner failed";
-  EXPECT_LT(peak, 800);
-  EXPECT_EQ(ipc_actions(out), 262143u);
-  fs::remove(out);
+
+TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
+  if (kSanitized) GTEST_SKIP() << "a memory bound of the optimised build";
+  expect_towers_plan_within("pfile_15", "200", 200, 32767);
+}
+
+TEST(IpcDeepPlan, TowersPfile18PlansWithinEightHundredMegabytes) {
+  if (kSanitized) GTEST_SKIP() << "a memory bound of the optimised build";
+  expect_towers_plan_within("pfile_18", "4096", 800, 262143);
 }
 
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
