@@ -53,8 +53,8 @@ awk -F'\t' '
     m = 0
     for (k in pandaver) if (pandaver[k] != "yes") { split(k, kk, SUBSEP); unverified[++m] = kk[1] " " kk[2] ": " pandaver[k] }
     for (i = 2; i <= m; i++) { x = unverified[i]; j = i - 1; while (j > 0 && unverified[j] > x) { unverified[j + 1] = unverified[j]; j-- } unverified[j + 1] = x }
-    if (m > 0) print ""
-    for (i = 1; i <= m; i++) print "not verified by pandaPIparser (no: rejected, limit: no verdict in time, error: no verdict): " unverified[i]
+    if (m > 0) print "\nplans pandaPIparser did not verify (no: rejected, limit: no verdict in time, error: no verdict):"
+    for (i = 1; i <= m; i++) print "- " unverified[i]
     ratios("shopchimp/hyper-cpp (recorded)", "wall time", ourms, cpp)
     ratios("shopchimp/hyper-cpp (recorded)", "in-process time (read+compile+search)", ourin, cpp)
     ratios("shopchimp/hyper-cpp (recorded)", "in-process CPU time (read+compile+search)", ourcpu, cpp)

@@ -259,14 +259,15 @@ TEST_F(IpcBenchScript, RecordsPandaPiParserVerdictsWhenAVerifierIsGiven) {
   std::string table = read(root_ / "out/table.md");
   EXPECT_NE(table.find("pandaPIparser |"), std::string::npos) << table;
   EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 1 |"), std::string::npos) << table;
-  EXPECT_EQ(table.find("not verified by pandaPIparser"), std::string::npos) << table;
+  EXPECT_EQ(table.find("did not verify"), std::string::npos) << table;
 
   stand_in("0 step b");
   ASSERT_EQ(bench("PANDAPIPARSER=" + verifier.string()), 0) << read(root_ / "bench.log");
   EXPECT_NE(read(root_ / "out/results.tsv").find("\tno\n"), std::string::npos) << read(root_ / "out/results.tsv");
   table = read(root_ / "out/table.md");
   EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 0 |"), std::string::npos) << table;
-  EXPECT_NE(table.find("not verified by pandaPIparser (no: rejected, limit: no verdict in time, error: no verdict): Tiny p1: no"),
+  EXPECT_NE(table.find("plans pandaPIparser did not verify (no: rejected, limit: no verdict in time, error: no verdict):\n"
+                       "- Tiny p1: no\n"),
             std::string::npos)
       << table;
 }
