@@ -73,7 +73,7 @@ bool Search::seek_agenda_hinted(const Node& n) {
   bool found = false;
   for (size_t k = at; k < at + n.agenda.n; ++k) {
     // Indexed, not by reference: the calls below push and pop above `at`.
-    if (seek_task(n, net_.agenda[n.agenda.at + hint_order_[k].second])) {
+    if (seek_task_out_of_line(n, net_.agenda[n.agenda.at + hint_order_[k].second])) {
       found = true;
       break;
     }

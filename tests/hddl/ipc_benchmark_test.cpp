@@ -1,17 +1,22 @@
 // On the IPC 2020 total-order problems of ../shared/oracle/ipc (skipped when absent): the
-// first problem of six domains that shopchimp solves is planned and its IPC plan, written in
-// the HDDL vocabulary, is accepted by our own decomposition check, and by pandaPIparser's
-// verifier (the IPC's) when the environment variable PANDAPIPARSER names its executable
-// (built from source outside the repository; skipped otherwise).
+// first problem of each of the 17 domains that shopchimp solves (all but Freecell) is
+// planned and its IPC plan, written in the HDDL vocabulary, is accepted by our own
+// decomposition check, and by pandaPIparser's verifier (the IPC's) when the environment
+// variable PANDAPIPARSER names its executable (built from source outside the repository,
+// docs/hddl.md; skipped otherwise).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cctype>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace {
 
@@ -63,21 +68,31 @@ TEST_P(IpcFirstProblems, PlanIsAcceptedByPandaPiParser) {
   fs::remove(verdict);
 }
 
-// Towers pfile_15: 32 767 actions under 131 103 nested expansions. Its search used to peak
-// at 235 MB resident (136-byte checkpoints and up to 760-byte frames per recursion level, a
-// list per tree node); it now plans within a 200 MB memory limit (about 155 MB).
-TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
-#if defined(__SANITIZE_ADDRESS__)
-  // The resident size under AddressSanitizer holds its shadow memory and quarantine too,
-  // which the planner does not own: the 200 MB limit is reached within 1.4 s.
-  GTEST_SKIP() << "a memory bound of the optimised build";
-#endif
-  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
-  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
-  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-towers15-" + std::to_string(::getpid()) + ".plan");
-  const std::string files = (dir / "domain.hddl").string() + " " + (dir / "pfile_15.hddl").string();
-  ASSERT_EQ(run("shop " + files + " --format ipc --time-limit 120 --memory-limit 200", out), 0);
-  std::ifstream in(out);
+// Runs `shopchimp ARGS` with its standard output in `out` and returns the peak resident size
+// of that process, in MB, as the kernel accounts it (wait4's ru_maxrss): the search, the
+// plan's conversion and its writing all count, not only what --memory-limit polls. -1 when
+// the process did not exit with 0.
+long peak_resident_mb(const std::vector<std::string>& args, const fs::path& out) {
+  std::vector<std::string> argv{SHOPCHIMP_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::vector<char*> ptrs;
+  for (auto& a : argv) ptrs.push_back(a.data());
+  ptrs.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (std::freopen(out.c_str(), "w", stdout) == nullptr || std::freopen("/dev/null", "w", stderr) == nullptr) ::_exit(127);
+    ::execv(ptrs[0], ptrs.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+  return usage.ru_maxrss / 1024;
+}
+
+// The number of actions of an IPC plan file (the lines between "==>" and "root").
+size_t ipc_actions(const fs::path& plan) {
+  std::ifstream in(plan);
   size_t actions = 0;
   bool in_plan = false;
   for (std::string line; std::getline(in, line);) {
@@ -85,15 +100,62 @@ TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
     else if (line.rfind("root", 0) == 0) in_plan = false;
     else if (in_plan && !line.empty()) ++actions;
   }
-  EXPECT_EQ(actions, 32767u);
+  return actions;
+}
+
+// The deep Towers plans: a first plan found at depth d holds d levels of the recursive search
+// (C++ frames and the search's arrays) and is then converted and written. Towers pfile_15:
+// 32 767 actions, 131 103 nested expansions, peak 235 MB before the frames and checkpoints
+// were made smaller, about 135 MB now (its peak is the plan's conversion after the search).
+// Towers pfile_18: 262 143 actions, 1 048 613 expansions, peak 1 004 MiB (just under the
+// benchmark's 1 GB limit) before the first plan was built after the recursion's return, a
+// forced primitive stayed in its node's frame and an applied operator's bindings were
+// dropped; about 680 MiB now.
+// Plans Towers PROBLEM under the memory limit given and expects its whole process to peak
+// below `bound_mb` with a plan of `actions` actions.
+void expect_towers_plan_within(const std::string& problem, const std::string& memory_limit, long bound_mb, size_t actions) {
+  const fs::path dir = fs::path(SHOPCHIMP_SHARED_DIR) / "oracle/ipc/Towers/hddl";
+  if (!fs::exists(dir)) GTEST_SKIP() << dir << " is absent";
+  const fs::path out = fs::temp_directory_path() / ("shopchimp-ipc-" + problem + "-" + std::to_string(::getpid()) + ".plan");
+  const long peak = peak_resident_mb({"shop", (dir / "domain.hddl").string(), (dir / (problem + ".hddl")).string(), "--format",
+                                      "ipc", "--time-limit", "300", "--memory-limit", memory_limit},
+                                     out);
+  ASSERT_GT(peak, 0) << "the planner failed";
+  EXPECT_LT(peak, bound_mb);
+  EXPECT_EQ(ipc_actions(out), actions);
   fs::remove(out);
+}
+
+// The resident size under AddressSanitizer holds its shadow memory and quarantine too, which
+// the planner does not own (the 200 MB limit was reached within 1.4 s): bounds of the
+// optimised build only.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+TEST(IpcDeepPlan, TowersPfile15PlansWithinTwoHundredMegabytes) {
+  if (kSanitized) GTEST_SKIP() << "a memory bound of the optimised build";
+  expect_towers_plan_within("pfile_15", "200", 200, 32767);
+}
+
+TEST(IpcDeepPlan, TowersPfile18PlansWithinEightHundredMegabytes) {
+  if (kSanitized) GTEST_SKIP() << "a memory bound of the optimised build";
+  expect_towers_plan_within("pfile_18", "4096", 800, 262143);
 }
 
 INSTANTIATE_TEST_SUITE_P(Oracle, IpcFirstProblems,
                          ::testing::Values(std::pair{"Transport", "pfile01.hddl"}, std::pair{"Rover-GTOHP", "p01.hddl"},
                                            std::pair{"Barman-BDI", "pfile01.hddl"}, std::pair{"Towers", "pfile_01.hddl"},
                                            std::pair{"Minecraft-Regular", "p-003-003-003-003.hddl"},
-                                           std::pair{"Depots", "p01.hddl"}),
+                                           std::pair{"Depots", "p01.hddl"}, std::pair{"Blocksworld-GTOHP", "p01.hddl"},
+                                           std::pair{"Blocksworld-HPDDL", "pfile_005.hddl"}, std::pair{"Childsnack", "p01.hddl"},
+                                           std::pair{"Elevator-Learned-ECAI-16", "s01-0.hddl"},
+                                           std::pair{"Factories-simple", "pfile01.hddl"}, std::pair{"Hiking", "p01.hddl"},
+                                           std::pair{"Logistics-Learned-ECAI-16", "probLOGISTICS-04-0.hddl"},
+                                           std::pair{"Robot", "pfile_01_001.hddl"}, std::pair{"Satellite-GTOHP", "p01.hddl"},
+                                           std::pair{"Snake", "pb01.snake.hddl"}, std::pair{"Woodworking", "00--p01-variant.hddl"}),
                          [](const auto& param_info) {
                            std::string name = std::string(param_info.param.first) + "_" + param_info.param.second;
                            for (char& c : name)
@@ -159,7 +221,7 @@ class IpcBenchScript : public ::testing::Test {
     return s.str();
   }
   int bench(const std::string& env) const {
-    const std::string command = "cd " + root_.string() + " && env -u HYPERTENSION " + env + " TIME_LIMIT=5 bash " +
+    const std::string command = "cd " + root_.string() + " && env -u HYPERTENSION -u PANDAPIPARSER " + env + " TIME_LIMIT=5 bash " +
                                 SHOPCHIMP_SOURCE_DIR + "/bench/ipc/ipc_bench.sh " + SHOPCHIMP_BINARY + " " +
                                 (root_ / "oracle").string() + " out >bench.log 2>&1";
     const int status = std::system(command.c_str());
@@ -171,8 +233,43 @@ class IpcBenchScript : public ::testing::Test {
 TEST_F(IpcBenchScript, WithoutACheckoutOnlyShopchimpRuns) {
   ASSERT_EQ(bench(""), 0) << read(root_ / "bench.log");
   EXPECT_NE(read(root_ / "out/results.tsv").find("Tiny\tp1\tok\t1\t"), std::string::npos) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tna\n"), std::string::npos) << read(root_ / "out/results.tsv");
   EXPECT_FALSE(fs::exists(root_ / "out/hyper.tsv"));
   EXPECT_EQ(read(root_ / "out/table.md").find("rb run"), std::string::npos);
+  EXPECT_EQ(read(root_ / "out/table.md").find("pandaPIparser"), std::string::npos);
+}
+
+// PANDAPIPARSER names the verifier: here a stand-in that checks how it is called (strict
+// mode, no colour, domain, problem, then an IPC plan file) and answers "true" when the plan
+// has the step it expects, "false" (exit 1) otherwise, as pandaPIparser does.
+TEST_F(IpcBenchScript, RecordsPandaPiParserVerdictsWhenAVerifierIsGiven) {
+  const fs::path verifier = root_ / "pandaPIparser";
+  auto stand_in = [&](const std::string& wanted_step) {
+    write(verifier,
+          "#!/bin/sh\n"
+          "[ \"$1 $2\" = \"-C -v\" ] && [ -f \"$3\" ] && [ -f \"$4\" ] && head -1 \"$5\" | grep -qx '==>' || exit 2\n"
+          "if grep -qx '" + wanted_step + "' \"$5\"; then echo 'Plan verification result: true'; exit 0; fi\n"
+          "echo 'Plan verification result: false'; exit 1\n");
+    fs::permissions(verifier, fs::perms::owner_all);
+  };
+  stand_in("0 step a");
+  ASSERT_EQ(bench("PANDAPIPARSER=" + verifier.string()), 0) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("Tiny\tp1\tok\t1\t"), std::string::npos);
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tyes\n"), std::string::npos) << read(root_ / "out/results.tsv");
+  std::string table = read(root_ / "out/table.md");
+  EXPECT_NE(table.find("pandaPIparser |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 1 |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("did not verify"), std::string::npos) << table;
+
+  stand_in("0 step b");
+  ASSERT_EQ(bench("PANDAPIPARSER=" + verifier.string()), 0) << read(root_ / "bench.log");
+  EXPECT_NE(read(root_ / "out/results.tsv").find("\tno\n"), std::string::npos) << read(root_ / "out/results.tsv");
+  table = read(root_ / "out/table.md");
+  EXPECT_NE(table.find("| total | 1 | 1/1 | 0/0 | 0/0 | 0/0 | 0/0 | 0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("plans pandaPIparser did not verify (no: rejected, limit: no verdict in time, error: no verdict):\n"
+                       "- Tiny p1: no\n"),
+            std::string::npos)
+      << table;
 }
 
 TEST_F(IpcBenchScript, RunsHyperTensioNInTheSameRunWhenACheckoutIsGiven) {
