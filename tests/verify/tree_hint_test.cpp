@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include "plan/json_writer.hpp"
@@ -21,11 +20,16 @@ namespace fs = std::filesystem;
 
 bool has(const ToolRun& r, const std::string& text) { return r.out.find(text) != std::string::npos; }
 
-// The search nodes `--stats` printed, -1 if none.
+// The search nodes `--stats` printed, -1 if none. Read by hand, not with std::regex: GCC 12's
+// regex trips -Wmaybe-uninitialized (an error here) in the ASan+UBSan build.
 long nodes_of(const ToolRun& r) {
-  std::smatch m;
-  if (!std::regex_search(r.out, m, std::regex("search nodes: ([0-9]+)"))) return -1;
-  return std::stol(m[1].str());
+  const std::string label = "search nodes: ";
+  const size_t at = r.out.find(label);
+  if (at == std::string::npos) return -1;
+  const size_t digits = at + label.size();
+  size_t end = digits;
+  while (end < r.out.size() && r.out[end] >= '0' && r.out[end] <= '9') ++end;
+  return end == digits ? -1 : std::stol(r.out.substr(digits, end - digits));
 }
 
 ToolRun validate(const RaceCase& c, const std::string& plan, const std::string& node_limit, bool hint) {
