@@ -6,6 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "translators/plan_mapping.hpp"
+
 namespace sc::translators {
 
 namespace {
@@ -196,7 +198,7 @@ std::vector<std::string> ChimpWriter::exclusion_lines(const SchemaDraft& s, cons
 }
 
 std::string ChimpWriter::exclusion_resource(const std::string& key, const std::vector<WatchedFluents>& fluents) {
-  auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("not{}", exclusion_resource_.size() + 1));
+  auto [it, added] = exclusion_resource_.try_emplace(key, fmt::format("{}{}", kExclusionResourcePrefix, exclusion_resource_.size() + 1));
   if (!added) return it->second;
   for (const WatchedFluents& f : fluents) {
     watched_by_predicate_[f.predicate].push_back(watched_.size());

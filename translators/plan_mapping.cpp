@@ -12,12 +12,20 @@
 
 namespace sc::translators {
 
-bool is_translation_helper(std::string_view name) {
-  if (name == kNewObjectHelper) return true;
-  if (name.substr(0, kCheckPrefix.size()) != kCheckPrefix || name.size() == kCheckPrefix.size()) return false;
-  return std::all_of(name.begin() + static_cast<long>(kCheckPrefix.size()), name.end(),
+namespace {
+
+// `name` is `prefix` followed by one or more digits.
+bool numbered(std::string_view name, std::string_view prefix) {
+  if (name.substr(0, prefix.size()) != prefix || name.size() == prefix.size()) return false;
+  return std::all_of(name.begin() + static_cast<long>(prefix.size()), name.end(),
                      [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
 }
+
+}  // namespace
+
+bool is_translation_helper(std::string_view name) { return name == kNewObjectHelper || numbered(name, kCheckPrefix); }
+
+bool is_translation_resource(std::string_view name) { return numbered(name, kExclusionResourcePrefix); }
 
 namespace {
 
@@ -27,12 +35,7 @@ std::string upper_case(std::string name) {  // CHIMP names are read as SHOP symb
 }
 
 // A task the translation adds: the helpers above and the compound !!EVERYn checks.
-bool is_helper_task(std::string_view name) {
-  if (is_translation_helper(name)) return true;
-  if (name.substr(0, kEveryPrefix.size()) != kEveryPrefix || name.size() == kEveryPrefix.size()) return false;
-  return std::all_of(name.begin() + static_cast<long>(kEveryPrefix.size()), name.end(),
-                     [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; });
-}
+bool is_helper_task(std::string_view name) { return is_translation_helper(name) || numbered(name, kEveryPrefix); }
 
 // The decomposition tree without the helper tasks and their subtrees, operator nodes cut to
 // the SHOP2 operator's arguments like their actions, `index` mapping the kept actions.
@@ -98,6 +101,8 @@ plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain
     plan::Action a = chimp_plan.actions[i];
     if (is_translation_helper(a.name)) continue;
     names.map(a.name, a.args);
+    // The model's resources stay (the comparison draws them as lanes); the exclusions do not.
+    std::erase_if(a.resources, [](const std::string& r) { return is_translation_resource(r); });
     a.task = -1;
     index[i] = static_cast<int>(out.actions.size());
     out.actions.push_back(std::move(a));

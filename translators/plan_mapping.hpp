@@ -20,8 +20,12 @@ inline constexpr std::string_view kEveryPrefix = "!!EVERY";
 // The helper that takes a new object from the pool for a fresh name, and its fluent.
 inline constexpr std::string_view kNewObjectHelper = "!!NEW_OBJECT";
 inline constexpr std::string_view kUnusedObjectFluent = "UNUSED_OBJECT";
+// Name prefix of the exclusion resources by which negations are checked (followed by a
+// number): they exist only in the translation, so a mapped plan's actions do not name them.
+inline constexpr std::string_view kExclusionResourcePrefix = "not";
 // Operators the translation adds (negation checks, new objects): no SHOP2 step.
 [[nodiscard]] bool is_translation_helper(std::string_view action_name);
+[[nodiscard]] bool is_translation_resource(std::string_view resource_name);
 
 plan::Plan to_shop_plan(const plan::Plan& chimp_plan, const shop::Domain& domain);
 
